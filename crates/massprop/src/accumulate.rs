@@ -1,0 +1,188 @@
+//! Compensated summation and the fixed-order parallel reduction.
+//!
+//! Every sum over triangles is kept as an unevaluated pair `hi + lo` updated with
+//! Knuth's TwoSum, so the rounding error of adding millions of terms is carried instead
+//! of lost. Triangles are cut into chunks of [`CHUNK`] faces; the chunk sums are combined
+//! in chunk order, so the result is the same bit for bit for any number of threads.
+
+/// Faces per chunk of the reduction: large enough to amortise scheduling, small enough
+/// to balance two to dozens of threads on meshes of 10⁴ faces and up.
+pub const CHUNK: usize = 4096;
+
+/// An exact pair `hi + lo` with `|lo| ≤ ulp(hi)/2`, the running sum of a compensated
+/// summation (a double-double number).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Sum2 {
+    /// The leading part, the rounded value of the sum.
+    pub hi: f64,
+    /// The rounding error carried along.
+    pub lo: f64,
+}
+
+#[inline(always)]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    (s, err)
+}
+
+impl Sum2 {
+    /// A pair holding exactly `x`.
+    pub fn new(x: f64) -> Self {
+        Sum2 { hi: x, lo: 0.0 }
+    }
+
+    /// Adds one term, carrying its rounding error.
+    #[inline(always)]
+    pub fn add(&mut self, x: f64) {
+        let (s, e) = two_sum(self.hi, x);
+        self.hi = s;
+        self.lo += e;
+    }
+
+    /// Adds another compensated sum.
+    #[inline(always)]
+    pub fn merge(&mut self, other: Sum2) {
+        let (s, e) = two_sum(self.hi, other.hi);
+        self.hi = s;
+        self.lo += e + other.lo;
+    }
+
+    /// The value, rounded once.
+    #[inline]
+    pub fn value(self) -> f64 {
+        self.hi + self.lo
+    }
+
+    /// Renormalised so that `lo` is below half an ulp of `hi`.
+    pub fn normalized(self) -> Self {
+        let (hi, lo) = two_sum(self.hi, self.lo);
+        Sum2 { hi, lo }
+    }
+}
+
+/// Sums `kernel(range)` over fixed chunks of `0..n` and merges the partial results in
+/// chunk order: deterministic for any thread count.
+pub fn reduce_chunks<T, K, M>(n: usize, zero: T, kernel: K, merge: M) -> T
+where
+    T: Send + Clone,
+    K: Fn(std::ops::Range<usize>) -> T + Sync + Send,
+    M: Fn(&mut T, T),
+{
+    let chunks = n.div_ceil(CHUNK);
+    let range = |c: usize| c * CHUNK..((c + 1) * CHUNK).min(n);
+    #[cfg(feature = "parallel")]
+    let parts: Vec<T> = {
+        use rayon::prelude::*;
+        if chunks > 1 {
+            (0..chunks)
+                .into_par_iter()
+                .map(|c| kernel(range(c)))
+                .collect()
+        } else {
+            (0..chunks).map(|c| kernel(range(c))).collect()
+        }
+    };
+    #[cfg(not(feature = "parallel"))]
+    let parts: Vec<T> = (0..chunks).map(|c| kernel(range(c))).collect();
+    let mut total = zero;
+    for p in parts {
+        merge(&mut total, p);
+    }
+    total
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn carries_what_plain_summation_loses() {
+        // 1 + 1e-16 added 10⁶ times: plain f64 summation returns exactly 1.
+        let mut s = Sum2::new(1.0);
+        let mut plain = 1.0f64;
+        for _ in 0..1_000_000 {
+            s.add(1e-16);
+            plain += 1e-16;
+        }
+        assert_eq!(plain, 1.0);
+        assert!((s.value() - (1.0 + 1e-10)).abs() < 1e-22);
+    }
+
+    #[test]
+    fn chunked_reduction_is_in_order() {
+        let n = 3 * CHUNK + 17;
+        let got = reduce_chunks(n, Vec::new(), |r| vec![r.start], |acc, v| acc.extend(v));
+        assert_eq!(got, vec![0, CHUNK, 2 * CHUNK, 3 * CHUNK]);
+    }
+}
+
+/// Double-double products and quotients, for the few operations done once per mesh
+/// (shifting moments to the centroid) where a plain product would round away the
+/// digits the compensated sums kept.
+impl Sum2 {
+    /// `self × other`, error-free up to the double-double precision (~2⁻¹⁰⁴).
+    pub fn mul(self, other: Sum2) -> Sum2 {
+        let p = self.hi * other.hi;
+        let e = self.hi.mul_add(other.hi, -p);
+        let lo = e + (self.hi * other.lo + self.lo * other.hi);
+        Sum2 { hi: p, lo }.normalized()
+    }
+
+    /// `self × x`.
+    pub fn mul_f64(self, x: f64) -> Sum2 {
+        self.mul(Sum2::new(x))
+    }
+
+    /// `self / other`.
+    pub fn div(self, other: Sum2) -> Sum2 {
+        let q1 = self.hi / other.hi;
+        let r = self.sub(other.mul_f64(q1));
+        let q2 = r.hi / other.hi;
+        let r = r.sub(other.mul_f64(q2));
+        let q3 = r.hi / other.hi;
+        let mut q = Sum2::new(q1);
+        q.add(q2);
+        q.add(q3);
+        q.normalized()
+    }
+
+    /// `self − other`.
+    pub fn sub(self, other: Sum2) -> Sum2 {
+        let mut s = self;
+        s.merge(other.neg());
+        s.normalized()
+    }
+
+    /// `−self`.
+    pub fn neg(self) -> Sum2 {
+        Sum2 {
+            hi: -self.hi,
+            lo: -self.lo,
+        }
+    }
+
+    /// `self + other`.
+    pub fn plus(self, other: Sum2) -> Sum2 {
+        let mut s = self;
+        s.merge(other);
+        s.normalized()
+    }
+}
+
+#[cfg(test)]
+mod dd_tests {
+    use super::*;
+
+    #[test]
+    fn division_is_double_double_accurate() {
+        let third = Sum2::new(1.0).div(Sum2::new(3.0));
+        let back = third.mul_f64(3.0);
+        assert!((back.hi - 1.0).abs() + back.lo.abs() < 1e-30, "{back:?}");
+        // 0.1 is not a float: (0.1 as f64) × 10 ≠ 1 exactly, and the pair shows by how much.
+        let p = Sum2::new(0.1).mul_f64(10.0);
+        assert_eq!(p.hi, 1.0);
+        assert_eq!(p.lo, 5.551115123125783e-17);
+    }
+}

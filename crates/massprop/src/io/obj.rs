@@ -1,0 +1,132 @@
+//! Wavefront OBJ: `v` and `f` records (`f 1 2 3`, `1/2`, `1//3`, `1/2/3`, negative
+//! relative indices); polygons are fan-triangulated; other records are skipped.
+use crate::Mesh;
+
+/// Parses an OBJ file's bytes; the error says what is wrong and on which line.
+pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
+    let text = String::from_utf8_lossy(bytes);
+    let mut mesh = Mesh::default();
+    let mut n_vertices: i64 = 0;
+    // the largest forward index and its line, checked once all vertices are known
+    let mut max_ref: (i64, usize) = (0, 0);
+    let mut poly: Vec<u32> = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let lineno = i + 1;
+        let mut tok = line.split_whitespace();
+        match tok.next() {
+            Some("v") => {
+                let mut p = [0.0; 3];
+                for c in p.iter_mut() {
+                    let t = tok
+                        .next()
+                        .ok_or_else(|| format!("line {lineno}: 'v' needs 3 coordinates"))?;
+                    *c = t
+                        .parse::<f64>()
+                        .map_err(|_| format!("line {lineno}: '{t}' is not a number"))?;
+                    if !c.is_finite() {
+                        return Err(format!("line {lineno}: non-finite coordinate '{t}'"));
+                    }
+                }
+                mesh.vertices.extend_from_slice(&p);
+                n_vertices += 1;
+            }
+            Some("f") => {
+                poly.clear();
+                for t in tok {
+                    let first = t.split('/').next().unwrap_or("");
+                    let k: i64 = first
+                        .parse()
+                        .map_err(|_| format!("line {lineno}: bad vertex reference '{t}'"))?;
+                    let idx = match k {
+                        0 => {
+                            return Err(format!(
+                                "line {lineno}: vertex index 0 (OBJ indices start at 1)"
+                            ))
+                        }
+                        k if k < 0 => {
+                            let j = n_vertices + k;
+                            if j < 0 {
+                                return Err(format!(
+                                    "line {lineno}: relative index {k} points before the first vertex \
+                                     ({n_vertices} defined so far)"
+                                ));
+                            }
+                            j
+                        }
+                        k => {
+                            if k > max_ref.0 {
+                                max_ref = (k, lineno);
+                            }
+                            k - 1
+                        }
+                    };
+                    let idx = u32::try_from(idx)
+                        .map_err(|_| format!("line {lineno}: index {k} too large"))?;
+                    poly.push(idx);
+                }
+                if poly.len() < 3 {
+                    return Err(format!(
+                        "line {lineno}: a face needs at least 3 vertices, found {}",
+                        poly.len()
+                    ));
+                }
+                for k in 1..poly.len() - 1 {
+                    mesh.faces
+                        .extend_from_slice(&[poly[0], poly[k], poly[k + 1]]);
+                }
+            }
+            _ => {}
+        }
+    }
+    if max_ref.0 > n_vertices {
+        return Err(format!(
+            "line {}: vertex index {} is past the end (the file defines {n_vertices} vertices)",
+            max_ref.1, max_ref.0
+        ));
+    }
+    if mesh.faces.is_empty() {
+        return Err(format!(
+            "no faces ('f' records) among {n_vertices} vertices"
+        ));
+    }
+    Ok(mesh)
+}
+
+/// The mesh as OBJ text (coordinates printed to round-trip exactly).
+pub fn to_text(mesh: &Mesh) -> String {
+    let mut s = String::from("# written by massprop\n");
+    for p in mesh.vertices.chunks_exact(3) {
+        s.push_str(&format!("v {:?} {:?} {:?}\n", p[0], p[1], p[2]));
+    }
+    for t in mesh.faces.chunks_exact(3) {
+        s.push_str(&format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polygons_slashes_and_relative_indices() {
+        let m =
+            parse(b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2//2 3/3 4\nf -4 -2 -1\n").unwrap();
+        assert_eq!(m.faces, vec![0, 1, 2, 0, 2, 3, 0, 2, 3]);
+    }
+
+    #[test]
+    fn bad_indices_name_their_line() {
+        assert_eq!(
+            parse(b"v 0 0 0\nf 0 1 1\n").unwrap_err(),
+            "line 2: vertex index 0 (OBJ indices start at 1)"
+        );
+        let e = parse(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n").unwrap_err();
+        assert!(
+            e.starts_with("line 5: vertex index 9 is past the end"),
+            "{e}"
+        );
+        let m = crate::primitives::box_mesh([0.0; 3], [1.0, 2.0, 3.0]);
+        assert_eq!(parse(to_text(&m).as_bytes()).unwrap(), m);
+    }
+}

@@ -1,0 +1,185 @@
+//! STL, binary and ASCII (one or several `solid`s), told apart by content: a binary file
+//! whose 80-byte header starts with "solid" is still read as binary when its size is
+//! exactly `84 + 50 n`. Equal vertices are welded into an indexed mesh.
+use super::Welder;
+use crate::Mesh;
+
+/// Parses an STL file's bytes; the error says what is wrong and where.
+pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
+    if bytes.len() >= 84 {
+        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+        if 84 + 50 * n == bytes.len() as u64 {
+            return parse_binary(bytes, n as usize);
+        }
+    }
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(512)]);
+    if head.trim_start().starts_with("solid") && looks_textual(bytes) {
+        return parse_ascii(bytes);
+    }
+    if bytes.len() < 84 {
+        return Err(format!(
+            "not an STL file: {} bytes, shorter than a binary STL header (84 bytes) and not \
+             ASCII 'solid ...' text",
+            bytes.len()
+        ));
+    }
+    let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+    let want = 84 + 50 * n;
+    Err(if (bytes.len() as u64) < want {
+        format!(
+            "truncated binary STL: the header announces {n} triangles ({want} bytes) but the \
+             file has {} bytes; it ends inside triangle {}",
+            bytes.len(),
+            (bytes.len() as u64 - 84) / 50
+        )
+    } else {
+        format!(
+            "binary STL with {} bytes after its {n} announced triangles (expected exactly \
+             {want} bytes): corrupt or not an STL file",
+            bytes.len() as u64 - want
+        )
+    })
+}
+
+fn looks_textual(bytes: &[u8]) -> bool {
+    bytes
+        .iter()
+        .take(4096)
+        .all(|&b| b == b'\n' || b == b'\r' || b == b'\t' || (32..127).contains(&b))
+}
+
+fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
+    let mut w = Welder::with_capacity(n);
+    for t in 0..n {
+        let rec = &bytes[84 + 50 * t..84 + 50 * t + 50];
+        let coord = |k: usize| {
+            let o = 12 + 4 * k;
+            f32::from_le_bytes([rec[o], rec[o + 1], rec[o + 2], rec[o + 3]]) as f64
+        };
+        let tri: [[f64; 3]; 3] = std::array::from_fn(|v| std::array::from_fn(|k| coord(3 * v + k)));
+        if tri.iter().flatten().any(|c| !c.is_finite()) {
+            return Err(format!(
+                "triangle {t} (byte offset {}) has a non-finite coordinate",
+                84 + 50 * t + 12
+            ));
+        }
+        w.face(tri);
+    }
+    Ok(w.finish())
+}
+
+fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| format!("ASCII STL is not valid UTF-8 at byte {}", e.valid_up_to()))?;
+    let mut w = Welder::with_capacity(text.len() / 200);
+    let mut loop_pts: Vec<[f64; 3]> = Vec::new();
+    let mut in_loop = false;
+    let mut solids = 0;
+    for (i, line) in text.lines().enumerate() {
+        let lineno = i + 1;
+        let mut tok = line.split_whitespace();
+        let Some(word) = tok.next() else { continue };
+        match word {
+            "solid" => solids += 1,
+            "facet" | "endfacet" | "endsolid" => {}
+            "outer" => {
+                in_loop = true;
+                loop_pts.clear();
+            }
+            "vertex" => {
+                if !in_loop {
+                    return Err(format!("line {lineno}: 'vertex' outside 'outer loop'"));
+                }
+                let mut p = [0.0; 3];
+                for c in p.iter_mut() {
+                    let t = tok
+                        .next()
+                        .ok_or_else(|| format!("line {lineno}: 'vertex' needs 3 coordinates"))?;
+                    *c = t
+                        .parse::<f64>()
+                        .map_err(|_| format!("line {lineno}: '{t}' is not a number"))?;
+                    if !c.is_finite() {
+                        return Err(format!("line {lineno}: non-finite coordinate '{t}'"));
+                    }
+                }
+                loop_pts.push(p);
+            }
+            "endloop" => {
+                if loop_pts.len() < 3 {
+                    return Err(format!(
+                        "line {lineno}: a facet needs at least 3 vertices, found {}",
+                        loop_pts.len()
+                    ));
+                }
+                for k in 1..loop_pts.len() - 1 {
+                    w.face([loop_pts[0], loop_pts[k], loop_pts[k + 1]]);
+                }
+                in_loop = false;
+            }
+            other => {
+                return Err(format!(
+                    "line {lineno}: unexpected '{}' in ASCII STL",
+                    other.chars().take(40).collect::<String>()
+                ));
+            }
+        }
+    }
+    if in_loop {
+        return Err("ASCII STL ends inside a facet (missing 'endloop'): truncated file".into());
+    }
+    if solids == 0 {
+        return Err("ASCII STL without 'solid'".into());
+    }
+    Ok(w.finish())
+}
+
+/// A binary STL of the mesh (coordinates rounded to f32, as the format stores them).
+pub fn to_binary(mesh: &Mesh) -> Vec<u8> {
+    let m = mesh.faces.len() / 3;
+    let mut out = vec![0u8; 84];
+    out[..17].copy_from_slice(b"massprop binary  ");
+    out[80..84].copy_from_slice(&(m as u32).to_le_bytes());
+    for t in mesh.faces.chunks_exact(3) {
+        out.extend_from_slice(&[0u8; 12]);
+        for &i in t {
+            for k in 0..3 {
+                out.extend_from_slice(&(mesh.vertices[3 * i as usize + k] as f32).to_le_bytes());
+            }
+        }
+        out.extend_from_slice(&[0, 0]);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn binary_round_trip_even_with_a_solid_header() {
+        let b = crate::primitives::box_mesh([0.5; 3], [1.0; 3]);
+        let mut bytes = to_binary(&b);
+        bytes[..5].copy_from_slice(b"solid");
+        let m = parse(&bytes).unwrap();
+        assert_eq!((m.vertices.len(), m.faces.len()), (24, 36));
+        let e = parse(&bytes[..bytes.len() - 7]).unwrap_err();
+        assert!(
+            e.contains("truncated binary STL") && e.contains("triangle 11"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn ascii_with_two_solids_and_errors_with_lines() {
+        let one = "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid a\n";
+        let m = parse(format!("{one}{}", one.replace("0 1 0", "0 0 1")).as_bytes()).unwrap();
+        assert_eq!((m.vertices.len() / 3, m.faces.len() / 3), (4, 2));
+        let e = parse(one.replace("vertex 1 0 0", "vertex 1 x 0").as_bytes()).unwrap_err();
+        assert_eq!(e, "line 5: 'x' is not a number");
+        assert!(
+            parse(b"solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n")
+                .unwrap_err()
+                .contains("truncated")
+        );
+    }
+}

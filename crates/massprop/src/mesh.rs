@@ -1,0 +1,222 @@
+//! Triangle meshes: an owned [`Mesh`] and a borrowed [`MeshView`] over flat arrays.
+//!
+//! The view is what every kernel takes, so numpy arrays (or any flat buffers) are read in
+//! place: `vertices` holds `3n` coordinates `x0 y0 z0 x1 ...`, `faces` holds `3m` vertex
+//! indices. Faces are wound counter-clockwise seen from outside (outward normals).
+use crate::{Error, Result};
+
+/// An integer type usable as a vertex index (`u32`, `u64`, `i32`, `i64`, `usize`).
+pub trait FaceIndex: Copy + Send + Sync + 'static {
+    /// The index as `usize`, or `None` when it is negative or does not fit.
+    fn to_index(self) -> Option<usize>;
+}
+
+macro_rules! face_index {
+    ($($t:ty),*) => {$(
+        impl FaceIndex for $t {
+            #[inline(always)]
+            fn to_index(self) -> Option<usize> {
+                usize::try_from(self).ok()
+            }
+        }
+    )*};
+}
+face_index!(u32, u64, i32, i64, usize);
+
+/// A borrowed triangle mesh over flat coordinate and index arrays.
+#[derive(Debug, Clone, Copy)]
+pub struct MeshView<'a, I: FaceIndex = u32> {
+    vertices: &'a [f64],
+    faces: &'a [I],
+}
+
+impl<'a, I: FaceIndex> MeshView<'a, I> {
+    /// Wraps flat arrays after checking them: lengths multiple of 3, every index in
+    /// range, every coordinate finite, at least one face.
+    pub fn new(vertices: &'a [f64], faces: &'a [I]) -> Result<Self> {
+        if vertices.len() % 3 != 0 {
+            return Err(Error::InvalidMesh(format!(
+                "vertices must have 3 coordinates each: got {} numbers",
+                vertices.len()
+            )));
+        }
+        if faces.len() % 3 != 0 {
+            return Err(Error::InvalidMesh(format!(
+                "faces must have 3 indices each: got {} numbers",
+                faces.len()
+            )));
+        }
+        let n = vertices.len() / 3;
+        if let Some(k) = vertices.iter().position(|c| !c.is_finite()) {
+            return Err(Error::InvalidMesh(format!(
+                "vertex {} has a non-finite coordinate ({})",
+                k / 3,
+                vertices[k]
+            )));
+        }
+        for (k, &i) in faces.iter().enumerate() {
+            match i.to_index() {
+                Some(i) if i < n => {}
+                _ => {
+                    return Err(Error::InvalidMesh(format!(
+                        "face {} refers to vertex {} but there are only {n} vertices \
+                         (valid indices are 0..{n})",
+                        k / 3,
+                        index_text(i)
+                    )))
+                }
+            }
+        }
+        Ok(MeshView { vertices, faces })
+    }
+
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.vertices.len() / 3
+    }
+
+    /// Number of triangles.
+    pub fn face_count(&self) -> usize {
+        self.faces.len() / 3
+    }
+
+    /// The flat coordinate array.
+    pub fn vertices(&self) -> &'a [f64] {
+        self.vertices
+    }
+
+    /// The flat index array.
+    pub fn faces(&self) -> &'a [I] {
+        self.faces
+    }
+
+    /// Vertex `i` as a point.
+    #[inline(always)]
+    pub fn vertex(&self, i: usize) -> [f64; 3] {
+        [
+            self.vertices[3 * i],
+            self.vertices[3 * i + 1],
+            self.vertices[3 * i + 2],
+        ]
+    }
+
+    /// The three vertex indices of face `f` (validated at construction).
+    #[inline(always)]
+    pub fn face(&self, f: usize) -> [usize; 3] {
+        let g = |k: usize| self.faces[3 * f + k].to_index().unwrap_or(0);
+        [g(0), g(1), g(2)]
+    }
+
+    /// The three corners of face `f`.
+    #[inline(always)]
+    pub fn triangle(&self, f: usize) -> [[f64; 3]; 3] {
+        let [a, b, c] = self.face(f);
+        [self.vertex(a), self.vertex(b), self.vertex(c)]
+    }
+
+    /// Axis-aligned bounding box `(min, max)` of the vertices used by faces, or of all
+    /// vertices when there are no faces.
+    pub fn bounds(&self) -> ([f64; 3], [f64; 3]) {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in self.vertices.chunks_exact(3) {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        (lo, hi)
+    }
+
+    /// An owned copy with `u32` indices.
+    pub fn to_mesh(&self) -> Mesh {
+        Mesh {
+            vertices: self.vertices.to_vec(),
+            faces: (0..self.face_count())
+                .flat_map(|f| self.face(f).map(|i| i as u32))
+                .collect(),
+        }
+    }
+}
+
+fn index_text<I: FaceIndex>(i: I) -> String {
+    match i.to_index() {
+        Some(i) => i.to_string(),
+        None => "a negative or oversized index".to_string(),
+    }
+}
+
+/// An owned triangle mesh with `u32` indices.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Mesh {
+    /// Flat coordinates, 3 per vertex.
+    pub vertices: Vec<f64>,
+    /// Flat vertex indices, 3 per face.
+    pub faces: Vec<u32>,
+}
+
+impl Mesh {
+    /// A mesh from points and index triples (not validated until viewed).
+    pub fn from_points(points: &[[f64; 3]], triangles: &[[u32; 3]]) -> Self {
+        Mesh {
+            vertices: points.iter().flatten().copied().collect(),
+            faces: triangles.iter().flatten().copied().collect(),
+        }
+    }
+
+    /// A checked view of the mesh (see [`MeshView::new`]).
+    pub fn try_view(&self) -> Result<MeshView<'_, u32>> {
+        MeshView::new(&self.vertices, &self.faces)
+    }
+
+    /// A view of the mesh; panics if the mesh is malformed (use [`Mesh::try_view`] for
+    /// untrusted data).
+    pub fn view(&self) -> MeshView<'_, u32> {
+        self.try_view().expect("malformed mesh")
+    }
+
+    /// Applies `f` to every vertex (a translation, a rotation...).
+    pub fn map_vertices(&self, f: impl Fn([f64; 3]) -> [f64; 3]) -> Mesh {
+        let vertices = self
+            .vertices
+            .chunks_exact(3)
+            .flat_map(|p| f([p[0], p[1], p[2]]))
+            .collect();
+        Mesh {
+            vertices,
+            faces: self.faces.clone(),
+        }
+    }
+
+    /// The same surface with every face wound the other way (inside out).
+    pub fn flipped(&self) -> Mesh {
+        let faces = self
+            .faces
+            .chunks_exact(3)
+            .flat_map(|t| [t[0], t[2], t[1]])
+            .collect();
+        Mesh {
+            vertices: self.vertices.clone(),
+            faces,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_out_of_range_and_nan() {
+        let v = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let e = MeshView::new(&v, &[0u32, 1, 3]).unwrap_err();
+        assert!(e.to_string().contains("face 0 refers to vertex 3"), "{e}");
+        let e = MeshView::new(&v, &[0i64, -1, 2]).unwrap_err();
+        assert!(e.to_string().contains("negative"), "{e}");
+        let mut w = v;
+        w[4] = f64::NAN;
+        let e = MeshView::new(&w, &[0u32, 1, 2]).unwrap_err();
+        assert!(e.to_string().contains("vertex 1 has a non-finite"), "{e}");
+        assert!(MeshView::new(&v[..8], &[0u32, 1, 2]).is_err());
+    }
+}

@@ -1,0 +1,546 @@
+//! Monomial moments of any order over the solid bounded by a mesh or over its surface.
+//!
+//! Each outward triangle `(a, b, c)` and the local origin span a signed tetrahedron with
+//! `det = a · (b × c)`. For `α = (p, q, r)`, `n = |α|`:
+//!
+//! ```text
+//! ∫_tet x^α dV = det · α! / (n + 3)! · S_α        ∫_T x^α dA = 2A · α! / (n + 2)! · S_α
+//! S_α = Σ_{β1+β2+β3 = α} Π_i (|β_i|! / β_i!) v_i^β_i = [t^α] h_n(a·t, b·t, c·t)
+//! ```
+//!
+//! where `h_n` is the complete homogeneous symmetric polynomial of degree `n`, built
+//! degree by degree (`h_n(A,B,C) = C·h_{n−1}(A,B,C) + h_n(A,B)`). Summed over a closed
+//! surface this is the divergence-theorem integral of the seed note (eq. 5–11), exact.
+//! Orders up to 3 (what mass properties need) use an unrolled kernel.
+use crate::accumulate::{reduce_chunks, Sum2};
+use crate::frame::local_origin;
+use crate::mesh::{FaceIndex, MeshView};
+use crate::monomials::{self, binomial, factorial, Table};
+use crate::{Error, Result};
+
+/// What is integrated over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Region {
+    /// The solid bounded by the (closed, outward) surface: `∫ x^α dV`.
+    Solid,
+    /// The surface itself, per unit area: `∫ x^α dA`; orientation does not matter.
+    Surface,
+}
+
+/// The moments `∫ (x − o)^α` for every `|α| ≤ order` about a point `o`, graded order
+/// (see [`crate::monomials`]), each kept as a double-double.
+///
+/// Units: mesh length units^(3+|α|) for a solid, ^(2+|α|) for a surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Moments {
+    order: usize,
+    about: [f64; 3],
+    region: Region,
+    values: Vec<Sum2>,
+}
+
+impl Moments {
+    /// Integrates the mesh, in the local frame of [`local_origin`]. Use
+    /// [`Moments::about_point`] or [`Moments::central`] for another point.
+    ///
+    /// ```
+    /// use massprop::{Moments, Region};
+    /// let cube = massprop::primitives::box_mesh([0.0; 3], [2.0, 2.0, 2.0]);
+    /// let m = Moments::of_mesh(&cube.view(), 2, Region::Solid).unwrap();
+    /// assert_eq!(m.get(0, 0, 0), 8.0);
+    /// assert!((m.get(2, 0, 0) - 8.0 / 3.0).abs() < 1e-15); // ∫x² over [-1,1]³
+    /// ```
+    pub fn of_mesh<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        order: usize,
+        region: Region,
+    ) -> Result<Self> {
+        if mesh.face_count() == 0 {
+            return Err(Error::InvalidMesh("the mesh has no faces".into()));
+        }
+        let o = local_origin(mesh);
+        let values = if order <= 3 && region == Region::Solid {
+            let low = low_order_sums(mesh, o);
+            low.moments[..monomials::count(order)].to_vec()
+        } else {
+            general_sums(mesh, o, order, region)
+        };
+        Ok(Moments {
+            order,
+            about: o,
+            region,
+            values,
+        })
+    }
+
+    /// Highest order held.
+    pub fn order(&self) -> usize {
+        self.order
+    }
+
+    /// The point the moments are about.
+    pub fn about(&self) -> [f64; 3] {
+        self.about
+    }
+
+    /// Solid or surface moments.
+    pub fn region(&self) -> Region {
+        self.region
+    }
+
+    /// `∫ (x−o)^p (y−o)^q (z−o)^r`; panics if `p + q + r` exceeds the order.
+    pub fn get(&self, p: usize, q: usize, r: usize) -> f64 {
+        assert!(
+            p + q + r <= self.order,
+            "moment ({p},{q},{r}) above order {}",
+            self.order
+        );
+        self.values[monomials::index(p, q, r)].value()
+    }
+
+    /// The moment as a double-double (for further exact-ish arithmetic).
+    pub fn get_dd(&self, p: usize, q: usize, r: usize) -> Sum2 {
+        self.values[monomials::index(p, q, r)]
+    }
+
+    /// Every moment, rounded to f64, graded order.
+    pub fn values(&self) -> Vec<f64> {
+        self.values.iter().map(|v| v.value()).collect()
+    }
+
+    /// `(exponents, value)` pairs in graded order.
+    pub fn iter(&self) -> impl Iterator<Item = ([usize; 3], f64)> + '_ {
+        monomials::exponents(self.order)
+            .into_iter()
+            .zip(self.values.iter().map(|v| v.value()))
+    }
+
+    /// The same body turned inside out: every moment negated (surface moments are
+    /// unchanged, they do not depend on orientation).
+    pub fn flipped(&self) -> Moments {
+        let mut m = self.clone();
+        if m.region == Region::Solid {
+            m.values.iter_mut().for_each(|v| *v = v.neg());
+        }
+        m
+    }
+
+    /// The centroid offset from [`Moments::about`], as double-doubles: `m_e / m_0`.
+    pub fn centroid_offset(&self) -> Result<[Sum2; 3]> {
+        if self.order < 1 {
+            return Err(Error::InvalidArgument(
+                "the centroid needs moments of order 1".into(),
+            ));
+        }
+        let m0 = self.values[0];
+        if m0.hi == 0.0 {
+            return Err(Error::Topology(
+                "the volume (or area) is zero, so the centroid is undefined; \
+                 the mesh may be flat or degenerate"
+                    .into(),
+            ));
+        }
+        Ok(std::array::from_fn(|k| self.values[1 + k].div(m0)))
+    }
+
+    /// The centroid (centre of volume, or of area for a surface).
+    pub fn centroid(&self) -> Result<[f64; 3]> {
+        let d = self.centroid_offset()?;
+        Ok(std::array::from_fn(|k| self.about[k] + d[k].value()))
+    }
+
+    /// The moments about another point: `∫ (x − P)^α`.
+    pub fn about_point(&self, point: [f64; 3]) -> Moments {
+        // x − P = (x − o) + (o − P); o − P as an exact pair.
+        let d = std::array::from_fn(|k| {
+            let mut s = Sum2::new(self.about[k]);
+            s.add(-point[k]);
+            s.normalized()
+        });
+        self.shifted(d, point)
+    }
+
+    /// The central moments, about the centroid.
+    pub fn central(&self) -> Result<Moments> {
+        let c = self.centroid_offset()?;
+        let at = std::array::from_fn(|k| self.about[k] + c[k].value());
+        Ok(self.shifted(c.map(Sum2::neg), at))
+    }
+
+    /// Binomial shift by `d` (moments of `y = (x − o) + d`), one axis at a time.
+    fn shifted(&self, d: [Sum2; 3], about: [f64; 3]) -> Moments {
+        let exps = monomials::exponents(self.order);
+        let mut vals = self.values.clone();
+        for axis in 0..3 {
+            let mut powers = vec![Sum2::new(1.0)];
+            for _ in 0..self.order {
+                powers.push(powers.last().unwrap().mul(d[axis]));
+            }
+            let prev = vals.clone();
+            for (i, e) in exps.iter().enumerate() {
+                let mut acc = Sum2::default();
+                for j in 0..=e[axis] {
+                    let mut f = *e;
+                    f[axis] = j;
+                    let term = prev[monomials::index(f[0], f[1], f[2])]
+                        .mul(powers[e[axis] - j])
+                        .mul_f64(binomial(e[axis], j));
+                    acc.merge(term);
+                }
+                vals[i] = acc.normalized();
+            }
+        }
+        Moments {
+            order: self.order,
+            about,
+            region: self.region,
+            values: vals,
+        }
+    }
+}
+
+/// Sums of the order-0..3 solid kernel plus the surface area.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct LowSums {
+    pub area: Sum2,
+    pub moments: [Sum2; 20],
+}
+
+/// Axis pairs of the degree-2 monomials (xx, xy, xz, yy, yz, zz) and their index.
+const PAIRS: [[usize; 2]; 6] = [[0, 0], [0, 1], [0, 2], [1, 1], [1, 2], [2, 2]];
+const PAIR_INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+/// Axis triples of the degree-3 monomials, graded order.
+const TRIPLES: [[usize; 3]; 10] = [
+    [0, 0, 0],
+    [0, 0, 1],
+    [0, 0, 2],
+    [0, 1, 1],
+    [0, 1, 2],
+    [0, 2, 2],
+    [1, 1, 1],
+    [1, 1, 2],
+    [1, 2, 2],
+    [2, 2, 2],
+];
+
+/// The unrolled kernel: `α!·S_α` per degree from the power sums of the corners,
+/// `s = a + b + c`, `Q_pq = Σ v_p v_q`:
+/// degree 2 `s_p s_q + Q_pq`; degree 3 `s_p s_q s_r + 2 Σ v_p v_q v_r + s_p Q_qr +
+/// s_q Q_pr + s_r Q_pq` (from `h_3 = (p1³ + 3 p1 p2 + 2 p3)/6`).
+pub(crate) fn low_order_sums<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) -> LowSums {
+    let zero = LowSums {
+        area: Sum2::default(),
+        moments: [Sum2::default(); 20],
+    };
+    let mut out = reduce_chunks(
+        mesh.face_count(),
+        zero,
+        |range| {
+            let mut acc = zero;
+            for f in range {
+                let t = mesh.triangle(f);
+                let v: [[f64; 3]; 3] =
+                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
+                low_order_triangle(&v, &mut acc);
+            }
+            acc
+        },
+        |total, part| {
+            total.area.merge(part.area);
+            for (t, p) in total.moments.iter_mut().zip(part.moments) {
+                t.merge(p);
+            }
+        },
+    );
+    let scale = |n: usize| 1.0 / factorial(n + 3);
+    for (i, m) in out.moments.iter_mut().enumerate() {
+        let n = if i == 0 {
+            0
+        } else if i < 4 {
+            1
+        } else if i < 10 {
+            2
+        } else {
+            3
+        };
+        *m = m.mul_f64(scale(n));
+    }
+    out.area = out.area.mul_f64(0.5);
+    out
+}
+
+#[inline(always)]
+fn low_order_triangle(v: &[[f64; 3]; 3], acc: &mut LowSums) {
+    let [a, b, c] = v;
+    let cross = [
+        b[1] * c[2] - b[2] * c[1],
+        b[2] * c[0] - b[0] * c[2],
+        b[0] * c[1] - b[1] * c[0],
+    ];
+    let det = a[0] * cross[0] + a[1] * cross[1] + a[2] * cross[2];
+    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    acc.area
+        .add((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt());
+    let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
+    let q: [f64; 6] = std::array::from_fn(|k| {
+        let [p, r] = PAIRS[k];
+        a[p] * a[r] + b[p] * b[r] + c[p] * c[r]
+    });
+    acc.moments[0].add(det);
+    for k in 0..3 {
+        acc.moments[1 + k].add(det * s[k]);
+    }
+    for k in 0..6 {
+        let [p, r] = PAIRS[k];
+        acc.moments[4 + k].add(det * (s[p] * s[r] + q[k]));
+    }
+    for k in 0..10 {
+        let [p, r, w] = TRIPLES[k];
+        let cubes = a[p] * a[r] * a[w] + b[p] * b[r] * b[w] + c[p] * c[r] * c[w];
+        let term = s[p] * s[r] * s[w]
+            + 2.0 * cubes
+            + s[p] * q[PAIR_INDEX[r][w]]
+            + s[r] * q[PAIR_INDEX[p][w]]
+            + s[w] * q[PAIR_INDEX[p][r]];
+        acc.moments[10 + k].add(det * term);
+    }
+}
+
+/// Any order, solid or surface: `Σ weight · S_α`, then `α!/(n+3)!` (solid, weight det)
+/// or `α!/(n+2)!` (surface, weight 2A).
+fn general_sums<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    o: [f64; 3],
+    order: usize,
+    region: Region,
+) -> Vec<Sum2> {
+    let table = Table::new(order);
+    let len = monomials::count(order);
+    let mut sums = reduce_chunks(
+        mesh.face_count(),
+        vec![Sum2::default(); len],
+        |range| {
+            let mut acc = vec![Sum2::default(); len];
+            let mut scratch = Scratch::new(len);
+            for f in range {
+                let t = mesh.triangle(f);
+                let v: [[f64; 3]; 3] =
+                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
+                let w = match region {
+                    Region::Solid => det3(&v),
+                    Region::Surface => twice_area(&v),
+                };
+                let s = scratch.symmetric_poly(&table, &v);
+                for (a, x) in acc.iter_mut().zip(s) {
+                    a.add(w * x);
+                }
+            }
+            acc
+        },
+        |total, part| total.iter_mut().zip(part).for_each(|(t, p)| t.merge(p)),
+    );
+    let extra = match region {
+        Region::Solid => 3,
+        Region::Surface => 2,
+    };
+    for (m, e) in sums.iter_mut().zip(&table.exps) {
+        let n = e[0] + e[1] + e[2];
+        let alpha_fact = factorial(e[0]) * factorial(e[1]) * factorial(e[2]);
+        // α!/(n+k)! as one division keeps it within an ulp for every order ≤ 18.
+        *m = m.mul_f64(alpha_fact).div(Sum2::new(factorial(n + extra)));
+    }
+    sums
+}
+
+struct Scratch {
+    a_pow: Vec<f64>,
+    h2: Vec<f64>,
+    h3: Vec<f64>,
+}
+
+impl Scratch {
+    fn new(len: usize) -> Self {
+        Scratch {
+            a_pow: vec![0.0; len],
+            h2: vec![0.0; len],
+            h3: vec![0.0; len],
+        }
+    }
+
+    /// `S_α` for every `|α| ≤ order`: coefficients of `h_n(a·t, b·t, c·t)`.
+    fn symmetric_poly(&mut self, table: &Table, v: &[[f64; 3]; 3]) -> &[f64] {
+        let [a, b, c] = v;
+        self.a_pow.fill(0.0);
+        self.h2.fill(0.0);
+        self.h3.fill(0.0);
+        self.a_pow[0] = 1.0;
+        self.h2[0] = 1.0;
+        self.h3[0] = 1.0;
+        for n in 1..=table.order {
+            let (lo, hi) = (monomials::degree_start(n - 1), monomials::degree_start(n));
+            for j in lo..hi {
+                for axis in 0..3 {
+                    let t = table.up[axis][j];
+                    self.a_pow[t] += a[axis] * self.a_pow[j];
+                }
+            }
+            // h2_n = a_n + B·h2_{n−1}; h3_n = h2_n + C·h3_{n−1}
+            let end = monomials::degree_start(n + 1);
+            for t in hi..end {
+                self.h2[t] = self.a_pow[t];
+            }
+            for j in lo..hi {
+                for axis in 0..3 {
+                    let t = table.up[axis][j];
+                    self.h2[t] += b[axis] * self.h2[j];
+                }
+            }
+            for t in hi..end {
+                self.h3[t] = self.h2[t];
+            }
+            for j in lo..hi {
+                for axis in 0..3 {
+                    let t = table.up[axis][j];
+                    self.h3[t] += c[axis] * self.h3[j];
+                }
+            }
+        }
+        &self.h3
+    }
+}
+
+#[inline(always)]
+fn det3(v: &[[f64; 3]; 3]) -> f64 {
+    let [a, b, c] = v;
+    a[0] * (b[1] * c[2] - b[2] * c[1])
+        + a[1] * (b[2] * c[0] - b[0] * c[2])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
+#[inline(always)]
+fn twice_area(v: &[[f64; 3]; 3]) -> f64 {
+    let [a, b, c] = v;
+    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+}
+
+/// The surface area of the mesh (sum of triangle areas, mesh units²).
+pub fn surface_area<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
+    let o = local_origin(mesh);
+    reduce_chunks(
+        mesh.face_count(),
+        Sum2::default(),
+        |range| {
+            let mut acc = Sum2::default();
+            for f in range {
+                let t = mesh.triangle(f);
+                let v: [[f64; 3]; 3] =
+                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
+                acc.add(twice_area(&v));
+            }
+            acc
+        },
+        |t, p| t.merge(p),
+    )
+    .value()
+        * 0.5
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::primitives::box_mesh;
+
+    #[test]
+    fn unit_tetrahedron_matches_dirichlet_integral() {
+        // ∫ over the standard simplex of x^p y^q z^r = p! q! r! / (p+q+r+3)!
+        let tet = crate::Mesh::from_points(
+            &[
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ],
+            &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+        );
+        for order in [3, 6] {
+            let m = Moments::of_mesh(&tet.view(), order, Region::Solid)
+                .unwrap()
+                .about_point([0.0; 3]);
+            for (e, v) in m.iter() {
+                let n = e[0] + e[1] + e[2];
+                let want = factorial(e[0]) * factorial(e[1]) * factorial(e[2]) / factorial(n + 3);
+                assert!((v - want).abs() <= 4e-16 * want, "{e:?}: {v} vs {want}");
+            }
+        }
+    }
+
+    #[test]
+    fn low_order_kernel_equals_general_kernel() {
+        let b = box_mesh([0.3, -0.2, 0.1], [1.0, 2.0, 3.0]).map_vertices(|p| {
+            [
+                p[0] + 0.1 * p[1],
+                p[1] - 0.05 * p[2] * p[0],
+                p[2] + 0.02 * p[0] * p[1],
+            ]
+        });
+        let view = b.view();
+        let o = local_origin(&view);
+        let low = low_order_sums(&view, o);
+        let gen = general_sums(&view, o, 3, Region::Solid);
+        for n in 0..=3 {
+            let range = monomials::degree_start(n)..monomials::degree_start(n + 1);
+            let scale = range
+                .clone()
+                .map(|i| low.moments[i].value().abs())
+                .fold(0.0, f64::max);
+            for i in range {
+                let (x, y) = (low.moments[i].value(), gen[i].value());
+                assert!(
+                    (x - y).abs() <= 1e-14 * scale,
+                    "{i}: {x} vs {y} (scale {scale})"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn surface_moments_of_a_cube() {
+        // Surface of [-1,1]³: area 24, ∫x² dA = 2·(4·1) + 4·(4/3) = 8 + 16/3.
+        let cube = box_mesh([0.0; 3], [2.0, 2.0, 2.0]);
+        let m = Moments::of_mesh(&cube.view(), 4, Region::Surface).unwrap();
+        assert!((m.get(0, 0, 0) - 24.0).abs() < 1e-13);
+        assert!((m.get(2, 0, 0) - (8.0 + 16.0 / 3.0)).abs() < 1e-13);
+        assert!(m.get(1, 0, 0).abs() < 1e-14);
+    }
+}
+
+impl Moments {
+    /// Moments from already summed values (graded order), about `about`.
+    pub(crate) fn from_parts(
+        order: usize,
+        about: [f64; 3],
+        region: Region,
+        values: Vec<Sum2>,
+    ) -> Moments {
+        debug_assert_eq!(values.len(), monomials::count(order));
+        Moments {
+            order,
+            about,
+            region,
+            values,
+        }
+    }
+}

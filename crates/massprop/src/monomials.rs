@@ -1,0 +1,98 @@
+//! Graded ordering of the monomials `x^p y^q z^r`, `p + q + r ≤ N`.
+//!
+//! Degree by degree; within a degree `p` descending, then `q` descending:
+//! `1, x, y, z, x², xy, xz, y², yz, z², x³, ...`. This is the order of every moment
+//! array of the crate and of the Python and JSON outputs.
+
+/// Number of monomials of degree at most `order`: `(N+1)(N+2)(N+3)/6`.
+pub const fn count(order: usize) -> usize {
+    (order + 1) * (order + 2) * (order + 3) / 6
+}
+
+/// Index of the first monomial of degree `n`.
+pub const fn degree_start(n: usize) -> usize {
+    n * (n + 1) * (n + 2) / 6
+}
+
+/// Index of `x^p y^q z^r` in the graded order.
+pub const fn index(p: usize, q: usize, r: usize) -> usize {
+    let n = p + q + r;
+    let k = n - p;
+    degree_start(n) + k * (k + 1) / 2 + (k - q)
+}
+
+/// All exponents `(p, q, r)` of degree at most `order`, in graded order.
+pub fn exponents(order: usize) -> Vec<[usize; 3]> {
+    let mut out = Vec::with_capacity(count(order));
+    for n in 0..=order {
+        for p in (0..=n).rev() {
+            for q in (0..=n - p).rev() {
+                out.push([p, q, n - p - q]);
+            }
+        }
+    }
+    out
+}
+
+/// `k!` as a float (exact up to 22!).
+pub fn factorial(k: usize) -> f64 {
+    (1..=k).map(|i| i as f64).product()
+}
+
+/// Binomial coefficient as a float (exact while it fits in 53 bits).
+pub fn binomial(n: usize, k: usize) -> f64 {
+    let mut c = 1.0;
+    for i in 0..k {
+        c = c * (n - i) as f64 / (i + 1) as f64;
+    }
+    c.round()
+}
+
+/// Tables to multiply a homogeneous polynomial of degree `n − 1` by a linear form:
+/// `up[axis][j]` is the index of monomial `j` times `x_axis`.
+#[derive(Debug, Clone)]
+pub struct Table {
+    /// Highest degree.
+    pub order: usize,
+    /// Exponents of every monomial, graded order.
+    pub exps: Vec<[usize; 3]>,
+    /// `up[axis][j]`: index of monomial `j` multiplied by the axis variable.
+    pub up: [Vec<usize>; 3],
+}
+
+impl Table {
+    /// The tables up to `order`.
+    pub fn new(order: usize) -> Self {
+        let exps = exponents(order);
+        let mut up: [Vec<usize>; 3] = Default::default();
+        for e in &exps {
+            for (axis, u) in up.iter_mut().enumerate() {
+                let mut f = *e;
+                f[axis] += 1;
+                u.push(index(f[0], f[1], f[2]));
+            }
+        }
+        Table { order, exps, up }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn index_matches_enumeration() {
+        for (i, e) in exponents(9).iter().enumerate() {
+            assert_eq!(index(e[0], e[1], e[2]), i);
+        }
+        assert_eq!(exponents(9).len(), count(9));
+        assert_eq!(index(0, 0, 1), 3);
+        assert_eq!(index(1, 1, 1), 14);
+    }
+
+    #[test]
+    fn binomials_and_factorials() {
+        assert_eq!(binomial(12, 6), 924.0);
+        assert_eq!(factorial(15), 1_307_674_368_000.0);
+    }
+}

@@ -1,0 +1,227 @@
+//! Primitive meshes, and the cuboid and ellipsoid with the same principal moments as a
+//! body (seed note, part D).
+//!
+//! With principal moments `λ` and `tr = λ₀ + λ₁ + λ₂`, let `β_k = tr − 2 λ_k`. A box of
+//! full edges `d` (or an ellipsoid of semi-axes `d`) of mass `M` has
+//! `λ_k = α M (d_i² + d_j²)` with `α = 1/12` (box) or `1/5` (ellipsoid), so
+//! `d_k² = β_k / (2 α M)`: the largest extent lies along the axis of least inertia.
+//! * `Match::Mass`: the primitive has the body's mass `M` (what physics engines use).
+//! * `Match::Density`: the primitive has the body's density `ρ`, so `M = ρ · vol(d)` and
+//!   `d_k⁵ = β_k² / (γ ρ √(β_i β_j))`, `γ = 1/6` (box) or `8π/15` (ellipsoid); a flat
+//!   body (`β = 0`) has no such primitive.
+use crate::principal::VALIDITY_TOLERANCE;
+use crate::{Error, MassProperties, Mesh, Result};
+
+/// The kind of primitive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    /// A cuboid; dimensions are full edge lengths.
+    Box,
+    /// An ellipsoid; dimensions are semi-axes.
+    Ellipsoid,
+}
+
+/// What the primitive shares with the body besides the principal moments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Match {
+    /// Same density: the primitive's mass is its own volume times the body's density.
+    Density,
+    /// Same mass as the body.
+    Mass,
+}
+
+/// A box or ellipsoid centred at the body's centre of mass, aligned with its principal
+/// axes, with the same principal moments.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EquivalentPrimitive {
+    /// Box or ellipsoid.
+    pub shape: Shape,
+    /// Which variant.
+    pub matched: Match,
+    /// Centre, mesh frame (the body's centre of mass).
+    pub center: [f64; 3],
+    /// Rotation, row-major; column `k` is the direction of `dims[k]` (the body's
+    /// principal axes).
+    pub rotation: [[f64; 3]; 3],
+    /// Full edge lengths (box) or semi-axes (ellipsoid), descending, mesh units.
+    pub dims: [f64; 3],
+    /// The primitive's mass.
+    pub mass: f64,
+    /// The primitive's inertia tensor about its centre, mesh axes.
+    pub inertia: [[f64; 3]; 3],
+}
+
+impl EquivalentPrimitive {
+    /// Fits the primitive to `props`.
+    ///
+    /// ```
+    /// use massprop::{EquivalentPrimitive, MassProperties, Match, Shape};
+    /// let b = massprop::primitives::box_mesh([0.0; 3], [3.0, 2.0, 1.0]);
+    /// let props = MassProperties::from_mesh(&b.view(), 2.0).unwrap();
+    /// let fit = EquivalentPrimitive::fit(&props, Shape::Box, Match::Density).unwrap();
+    /// assert!((fit.dims[0] - 3.0).abs() < 1e-12 && (fit.dims[2] - 1.0).abs() < 1e-12);
+    /// assert!((fit.mass - 12.0).abs() < 1e-11);
+    /// ```
+    pub fn fit(props: &MassProperties, shape: Shape, matched: Match) -> Result<Self> {
+        let lam = props.principal.moments;
+        let tr = lam[0] + lam[1] + lam[2];
+        let tol = VALIDITY_TOLERANCE * tr.abs();
+        let beta: [f64; 3] = std::array::from_fn(|k| tr - 2.0 * lam[k]);
+        if let Some(k) = (0..3).find(|&k| beta[k] < -tol || lam[k] <= 0.0) {
+            return Err(Error::InvalidArgument(format!(
+                "no primitive has principal moments {lam:?}: {} (β_{k} = {:e}); the \
+                 inertia is not physically valid, the mesh is probably open or inside out",
+                if lam[k] <= 0.0 {
+                    "a moment is not positive"
+                } else {
+                    "they break the triangle inequality"
+                },
+                beta[k]
+            )));
+        }
+        let beta = beta.map(|b| b.max(0.0));
+        let (alpha, unit_volume) = match shape {
+            Shape::Box => (1.0 / 12.0, 1.0),
+            Shape::Ellipsoid => (0.2, 4.0 * std::f64::consts::PI / 3.0),
+        };
+        let (dims, mass) = match matched {
+            Match::Mass => (
+                beta.map(|b| (b / (2.0 * alpha * props.mass)).sqrt()),
+                props.mass,
+            ),
+            Match::Density => {
+                if beta.iter().any(|&b| b <= tol) {
+                    return Err(Error::InvalidArgument(format!(
+                        "the body is flat or needle-like (β = {beta:?}): a primitive of the \
+                         same density would need an infinite extent; use match=\"mass\""
+                    )));
+                }
+                let gamma = 2.0 * alpha * unit_volume;
+                let rho = props.density;
+                let d: [f64; 3] = std::array::from_fn(|k| {
+                    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                    (beta[k] * beta[k] / (gamma * rho * (beta[i] * beta[j]).sqrt())).powf(0.2)
+                });
+                (d, rho * unit_volume * d[0] * d[1] * d[2])
+            }
+        };
+        let own: [f64; 3] = std::array::from_fn(|k| {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            alpha * mass * (dims[i] * dims[i] + dims[j] * dims[j])
+        });
+        let r = props.principal.axes;
+        let inertia = std::array::from_fn(|i| {
+            std::array::from_fn(|j| (0..3).map(|k| r[i][k] * own[k] * r[j][k]).sum())
+        });
+        Ok(EquivalentPrimitive {
+            shape,
+            matched,
+            center: props.center_of_mass,
+            rotation: r,
+            dims,
+            mass,
+            inertia,
+        })
+    }
+
+    /// The primitive as a closed, outward mesh placed in the mesh frame; an ellipsoid is
+    /// tessellated with `segments` meridians (and `segments / 2` parallels).
+    pub fn to_mesh(&self, segments: usize) -> Mesh {
+        let local = match self.shape {
+            Shape::Box => box_mesh([0.0; 3], self.dims),
+            Shape::Ellipsoid => {
+                let d = self.dims;
+                uv_sphere(segments.max(8) / 2, segments.max(8))
+                    .map_vertices(|p| [p[0] * d[0], p[1] * d[1], p[2] * d[2]])
+            }
+        };
+        let (r, c) = (self.rotation, self.center);
+        local.map_vertices(|p| {
+            std::array::from_fn(|i| c[i] + r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2])
+        })
+    }
+}
+
+/// An axis-aligned box with full edge lengths `size` centred at `center`: 8 vertices,
+/// 12 outward triangles.
+pub fn box_mesh(center: [f64; 3], size: [f64; 3]) -> Mesh {
+    let h = size.map(|s| 0.5 * s);
+    let points: Vec<[f64; 3]> = (0..8)
+        .map(|i| {
+            let s = |bit: usize| if i >> bit & 1 == 1 { 1.0 } else { -1.0 };
+            [
+                center[0] + s(0) * h[0],
+                center[1] + s(1) * h[1],
+                center[2] + s(2) * h[2],
+            ]
+        })
+        .collect();
+    // corners by bits (x, y, z); each face counter-clockwise seen from outside
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let tris: Vec<[u32; 3]> = quads
+        .iter()
+        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .collect();
+    Mesh::from_points(&points, &tris)
+}
+
+/// A unit sphere with `rings` parallels bands and `segments` meridians (two pole
+/// vertices), closed and outward.
+pub fn uv_sphere(rings: usize, segments: usize) -> Mesh {
+    let (rings, segments) = (rings.max(2), segments.max(3));
+    let mut pts = vec![[0.0, 0.0, 1.0]];
+    for i in 1..rings {
+        let th = std::f64::consts::PI * i as f64 / rings as f64;
+        for j in 0..segments {
+            let ph = 2.0 * std::f64::consts::PI * j as f64 / segments as f64;
+            pts.push([th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()]);
+        }
+    }
+    pts.push([0.0, 0.0, -1.0]);
+    let south = (pts.len() - 1) as u32;
+    let at = |i: usize, j: usize| (1 + (i - 1) * segments + j % segments) as u32;
+    let mut tris = Vec::new();
+    for j in 0..segments {
+        tris.push([0, at(1, j), at(1, j + 1)]);
+        tris.push([south, at(rings - 1, j + 1), at(rings - 1, j)]);
+    }
+    for i in 1..rings - 1 {
+        for j in 0..segments {
+            let (a, b, c, d) = (at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
+            tris.push([a, c, d]);
+            tris.push([a, d, b]);
+        }
+    }
+    Mesh::from_points(&pts, &tris)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn box_and_sphere_meshes_are_closed_and_outward() {
+        for m in [box_mesh([1.0, 2.0, 3.0], [1.0, 2.0, 3.0]), uv_sphere(8, 16)] {
+            let r = crate::topology::check(&m.view());
+            assert!(r.ok() && r.manifold, "{r:?}");
+        }
+    }
+
+    #[test]
+    fn same_mass_box_of_a_box_is_the_box() {
+        let b = box_mesh([0.0; 3], [4.0, 1.0, 2.0]);
+        let p = MassProperties::from_mesh(&b.view(), 3.0).unwrap();
+        let f = EquivalentPrimitive::fit(&p, Shape::Box, Match::Mass).unwrap();
+        for (d, want) in f.dims.iter().zip([4.0, 2.0, 1.0]) {
+            assert!((d - want).abs() < 1e-12, "{:?}", f.dims);
+        }
+        assert_eq!(f.mass, p.mass);
+    }
+}

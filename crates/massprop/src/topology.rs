@@ -1,0 +1,376 @@
+//! Surface checks: is the mesh the closed, consistently oriented, outward boundary of a
+//! solid, as the divergence theorem needs?
+//!
+//! Vertices at exactly the same position are welded first (STL repeats every vertex,
+//! textured OBJ files split along seams), so the checks see the surface, not the file's
+//! indexing. Welding never changes the geometry that is integrated.
+use std::collections::HashMap;
+
+use crate::mesh::{FaceIndex, MeshView};
+
+/// At most this many examples of each problem are kept.
+const EXAMPLES: usize = 5;
+
+/// What [`check`] found. Edge examples are pairs of vertex indices of the input mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckReport {
+    /// Vertices in the input.
+    pub vertices: usize,
+    /// Faces in the input.
+    pub faces: usize,
+    /// Distinct vertex positions after welding equal ones.
+    pub welded_vertices: usize,
+    /// Every edge has exactly two faces.
+    pub watertight: bool,
+    /// Every edge with two faces is traversed once in each direction.
+    pub consistently_oriented: bool,
+    /// The signed volume is positive (normals point out). Meaningful only when the
+    /// mesh is watertight and consistently oriented.
+    pub outward: bool,
+    /// No edge has more than two faces and every vertex has one fan of faces.
+    pub manifold: bool,
+    /// Edges with a single face (holes, open borders).
+    pub boundary_edges: usize,
+    /// Edges with three or more faces.
+    pub nonmanifold_edges: usize,
+    /// Vertices where separate fans of faces meet (a "bow tie").
+    pub nonmanifold_vertices: usize,
+    /// Edges whose two faces traverse them in the same direction.
+    pub inconsistent_edges: usize,
+    /// Faces of zero area (repeated vertex or collinear corners).
+    pub degenerate_faces: usize,
+    /// Groups of faces connected through shared edges.
+    pub components: usize,
+    /// Vertices no face refers to.
+    pub unreferenced_vertices: usize,
+    /// The signed volume `Σ det / 6` about the local origin (mesh units³).
+    pub signed_volume: f64,
+    /// A few boundary edges.
+    pub boundary_edge_examples: Vec<[usize; 2]>,
+    /// A few non-manifold edges.
+    pub nonmanifold_edge_examples: Vec<[usize; 2]>,
+    /// A few inconsistently oriented edges.
+    pub inconsistent_edge_examples: Vec<[usize; 2]>,
+    /// A few degenerate faces.
+    pub degenerate_face_examples: Vec<usize>,
+}
+
+impl CheckReport {
+    /// The mesh bounds a solid whose properties are well defined as given: watertight,
+    /// consistently oriented, no edge shared by three faces, positive volume.
+    /// (Non-manifold vertices and zero-area faces are reported but harmless.)
+    pub fn ok(&self) -> bool {
+        self.closed() && self.outward
+    }
+
+    /// Watertight, consistently oriented and edge-manifold: the divergence theorem
+    /// applies, maybe after turning the whole mesh inside out.
+    pub fn closed(&self) -> bool {
+        self.watertight && self.consistently_oriented && self.nonmanifold_edges == 0
+    }
+
+    /// The problems as sentences, empty when the mesh is fine.
+    pub fn problems(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let ex = |v: &[[usize; 2]]| {
+            v.iter()
+                .map(|e| format!("{}-{}", e[0], e[1]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if self.boundary_edges > 0 {
+            out.push(format!(
+                "{} boundary edges (edges with one face: the surface has holes), e.g. {}",
+                self.boundary_edges,
+                ex(&self.boundary_edge_examples)
+            ));
+        }
+        if self.nonmanifold_edges > 0 {
+            out.push(format!(
+                "{} non-manifold edges (shared by three or more faces), e.g. {}",
+                self.nonmanifold_edges,
+                ex(&self.nonmanifold_edge_examples)
+            ));
+        }
+        if self.inconsistent_edges > 0 {
+            out.push(format!(
+                "{} inconsistently oriented edges (neighbouring faces wound opposite ways), e.g. {}",
+                self.inconsistent_edges,
+                ex(&self.inconsistent_edge_examples)
+            ));
+        }
+        if self.closed() && !self.outward {
+            out.push(format!(
+                "inside out: signed volume {} ≤ 0 (faces wound clockwise seen from outside)",
+                self.signed_volume
+            ));
+        }
+        if self.nonmanifold_vertices > 0 {
+            out.push(format!(
+                "{} non-manifold vertices (bow ties)",
+                self.nonmanifold_vertices
+            ));
+        }
+        if self.degenerate_faces > 0 {
+            out.push(format!(
+                "{} degenerate (zero-area) faces, e.g. {:?}",
+                self.degenerate_faces, self.degenerate_face_examples
+            ));
+        }
+        out
+    }
+}
+
+/// Maps each vertex to the first vertex at exactly the same position (-0.0 == 0.0).
+pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
+    let n = mesh.vertex_count();
+    let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(n);
+    let mut map = Vec::with_capacity(n);
+    for i in 0..n {
+        let key = mesh.vertex(i).map(|c| (c + 0.0).to_bits());
+        let id = *first.entry(key).or_insert(i as u32);
+        map.push(id);
+    }
+    let distinct = first.len();
+    (map, distinct)
+}
+
+struct UnionFind(Vec<u32>);
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        UnionFind((0..n as u32).collect())
+    }
+    fn find(&mut self, mut x: u32) -> u32 {
+        while self.0[x as usize] != x {
+            let p = self.0[x as usize];
+            self.0[x as usize] = self.0[p as usize];
+            x = p;
+        }
+        x
+    }
+    fn union(&mut self, a: u32, b: u32) {
+        let (a, b) = (self.find(a), self.find(b));
+        if a != b {
+            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+            self.0[hi as usize] = lo;
+        }
+    }
+}
+
+/// Checks the surface. Cost: one sort of the 3m half-edges.
+pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
+    let (weld, welded_vertices) = weld_exact(mesh);
+    let m = mesh.face_count();
+    let mut referenced = vec![false; mesh.vertex_count()];
+    let mut degenerate = Vec::new();
+    // faces with a repeated (welded) vertex have no proper edges: left out of the graph
+    let mut skipped = vec![false; m];
+    // (undirected key, face, corner index of the edge's start)
+    let mut half_edges: Vec<(u64, u32, u8)> = Vec::with_capacity(3 * m);
+    for f in 0..m {
+        let idx = mesh.face(f);
+        idx.iter().for_each(|&i| referenced[i] = true);
+        let w = idx.map(|i| weld[i]);
+        if w[0] == w[1] || w[1] == w[2] || w[0] == w[2] {
+            degenerate.push(f);
+            skipped[f] = true;
+            continue;
+        }
+        if zero_area(&mesh.triangle(f)) {
+            degenerate.push(f);
+        }
+        for k in 0..3 {
+            let (a, b) = (w[k], w[(k + 1) % 3]);
+            let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
+            half_edges.push((key, f as u32, k as u8));
+        }
+    }
+    half_edges.sort_unstable();
+
+    let mut faces_uf = UnionFind::new(m);
+    let mut corners_uf = UnionFind::new(3 * m);
+    let mut r = Report::default();
+    let mut i = 0;
+    while i < half_edges.len() {
+        let mut j = i + 1;
+        while j < half_edges.len() && half_edges[j].0 == half_edges[i].0 {
+            j += 1;
+        }
+        let group = &half_edges[i..j];
+        let key = group[0].0;
+        let edge = [(key >> 32) as usize, (key & 0xffff_ffff) as usize];
+        for g in &group[1..] {
+            faces_uf.union(group[0].1, g.1);
+        }
+        match group.len() {
+            1 => r.boundary.note(edge),
+            2 => {
+                let (f, ka) = (group[0].1 as usize, group[0].2 as usize);
+                let (g, kb) = (group[1].1 as usize, group[1].2 as usize);
+                let start_f = weld[mesh.face(f)[ka]];
+                let start_g = weld[mesh.face(g)[kb]];
+                if start_f == start_g {
+                    r.inconsistent.note(edge);
+                    // the fans still join across the edge: same vertex at the same corner
+                    corners_uf.union((3 * f + ka) as u32, (3 * g + kb) as u32);
+                    corners_uf.union((3 * f + (ka + 1) % 3) as u32, (3 * g + (kb + 1) % 3) as u32);
+                } else {
+                    corners_uf.union((3 * f + ka) as u32, (3 * g + (kb + 1) % 3) as u32);
+                    corners_uf.union((3 * f + (ka + 1) % 3) as u32, (3 * g + kb) as u32);
+                }
+            }
+            _ => r.nonmanifold.note(edge),
+        }
+        i = j;
+    }
+
+    let mut roots = std::collections::HashSet::new();
+    // fans per welded vertex: distinct corner roots
+    let mut fans: HashMap<u32, u32> = HashMap::new();
+    let mut nonmanifold_vertices = std::collections::HashSet::new();
+    for f in 0..m {
+        if skipped[f] {
+            continue;
+        }
+        roots.insert(faces_uf.find(f as u32));
+        for (k, &v) in mesh.face(f).iter().enumerate() {
+            let root = corners_uf.find((3 * f + k) as u32);
+            let wv = weld[v];
+            match fans.get(&wv) {
+                None => {
+                    fans.insert(wv, root);
+                }
+                Some(&first) if first != root => {
+                    nonmanifold_vertices.insert(wv);
+                }
+                _ => {}
+            }
+        }
+    }
+
+    let signed_volume = crate::moments::Moments::of_mesh(mesh, 0, crate::Region::Solid)
+        .map(|mo| mo.get(0, 0, 0))
+        .unwrap_or(0.0);
+    let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
+    CheckReport {
+        vertices: mesh.vertex_count(),
+        faces: m,
+        welded_vertices,
+        watertight,
+        consistently_oriented: r.inconsistent.count == 0,
+        outward: signed_volume > 0.0,
+        manifold: r.nonmanifold.count == 0 && nonmanifold_vertices.is_empty(),
+        boundary_edges: r.boundary.count,
+        nonmanifold_edges: r.nonmanifold.count,
+        nonmanifold_vertices: nonmanifold_vertices.len(),
+        inconsistent_edges: r.inconsistent.count,
+        degenerate_faces: degenerate.len(),
+        components: roots.len(),
+        unreferenced_vertices: referenced.iter().filter(|&&x| !x).count(),
+        signed_volume,
+        boundary_edge_examples: r.boundary.examples,
+        nonmanifold_edge_examples: r.nonmanifold.examples,
+        inconsistent_edge_examples: r.inconsistent.examples,
+        degenerate_face_examples: degenerate.into_iter().take(EXAMPLES).collect(),
+    }
+}
+
+#[derive(Default)]
+struct Tally {
+    count: usize,
+    examples: Vec<[usize; 2]>,
+}
+
+impl Tally {
+    fn note(&mut self, edge: [usize; 2]) {
+        self.count += 1;
+        if self.examples.len() < EXAMPLES {
+            self.examples.push(edge);
+        }
+    }
+}
+
+#[derive(Default)]
+struct Report {
+    boundary: Tally,
+    nonmanifold: Tally,
+    inconsistent: Tally,
+}
+
+fn zero_area(t: &[[f64; 3]; 3]) -> bool {
+    let e1: [f64; 3] = std::array::from_fn(|k| t[1][k] - t[0][k]);
+    let e2: [f64; 3] = std::array::from_fn(|k| t[2][k] - t[0][k]);
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    n == [0.0; 3]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::primitives::box_mesh;
+    use crate::Mesh;
+
+    #[test]
+    fn closed_box_is_ok() {
+        let b = box_mesh([0.0; 3], [1.0, 2.0, 3.0]);
+        let r = check(&b.view());
+        assert!(r.ok() && r.manifold, "{r:?}");
+        assert_eq!((r.components, r.boundary_edges, r.faces), (1, 0, 12));
+        assert!((r.signed_volume - 6.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn open_box_reports_its_hole() {
+        let b = box_mesh([0.0; 3], [1.0, 1.0, 1.0]);
+        let open = Mesh {
+            vertices: b.vertices.clone(),
+            faces: b.faces[6..].to_vec(),
+        };
+        let r = check(&open.view());
+        assert!(!r.watertight && !r.ok());
+        assert_eq!(r.boundary_edges, 4);
+        assert!(r.problems()[0].starts_with("4 boundary edges"));
+    }
+
+    #[test]
+    fn one_flipped_face_is_inconsistent_and_inside_out_is_not_outward() {
+        let b = box_mesh([0.0; 3], [1.0, 1.0, 1.0]);
+        let mut bad = b.clone();
+        bad.faces.swap(0, 1);
+        let r = check(&bad.view());
+        assert!(r.watertight && !r.consistently_oriented);
+        assert_eq!(r.inconsistent_edges, 3);
+        let r = check(&b.flipped().view());
+        assert!(r.closed() && !r.outward && !r.ok());
+    }
+
+    #[test]
+    fn split_vertices_are_welded_and_bow_ties_found() {
+        // Every face with its own three vertices, as in STL.
+        let b = box_mesh([0.0; 3], [1.0, 1.0, 1.0]);
+        let soup = Mesh {
+            vertices: b
+                .faces
+                .iter()
+                .flat_map(|&i| b.view().vertex(i as usize))
+                .collect(),
+            faces: (0..36).collect(),
+        };
+        let r = check(&soup.view());
+        assert!(r.ok() && r.manifold);
+        assert_eq!(r.welded_vertices, 8);
+        // Two cubes sharing one corner: closed, but that corner is a bow tie.
+        let c = b.map_vertices(|p| [p[0] + 1.0, p[1] + 1.0, p[2] + 1.0]);
+        let mut two = b.clone();
+        two.vertices.extend(&c.vertices);
+        two.faces.extend(c.faces.iter().map(|i| i + 8));
+        let r = check(&two.view());
+        assert!(r.ok() && !r.manifold);
+        assert_eq!((r.components, r.nonmanifold_vertices), (2, 1));
+    }
+}
