@@ -118,56 +118,57 @@ mod tests {
     }
 }
 
-/// Double-double products and quotients, for the few operations done once per mesh
-/// (shifting moments to the centroid) where a plain product would round away the
-/// digits the compensated sums kept.
-impl Sum2 {
-    /// `self × other`, error-free up to the double-double precision (~2⁻¹⁰⁴).
-    pub fn mul(self, other: Sum2) -> Sum2 {
+// Double-double products and quotients, for the few operations done once per mesh
+// (shifting moments to the centroid) where a plain product would round away the
+// digits the compensated sums kept. Accurate to ~2⁻¹⁰⁴ relative.
+impl std::ops::Mul for Sum2 {
+    type Output = Sum2;
+    fn mul(self, other: Sum2) -> Sum2 {
         let p = self.hi * other.hi;
         let e = self.hi.mul_add(other.hi, -p);
         let lo = e + (self.hi * other.lo + self.lo * other.hi);
         Sum2 { hi: p, lo }.normalized()
     }
+}
 
-    /// `self × x`.
-    pub fn mul_f64(self, x: f64) -> Sum2 {
-        self.mul(Sum2::new(x))
-    }
-
-    /// `self / other`.
-    pub fn div(self, other: Sum2) -> Sum2 {
+impl std::ops::Div for Sum2 {
+    type Output = Sum2;
+    fn div(self, other: Sum2) -> Sum2 {
         let q1 = self.hi / other.hi;
-        let r = self.sub(other.mul_f64(q1));
+        let r = self - other.mul_f64(q1);
         let q2 = r.hi / other.hi;
-        let r = r.sub(other.mul_f64(q2));
+        let r = r - other.mul_f64(q2);
         let q3 = r.hi / other.hi;
         let mut q = Sum2::new(q1);
         q.add(q2);
         q.add(q3);
         q.normalized()
     }
+}
 
-    /// `self − other`.
-    pub fn sub(self, other: Sum2) -> Sum2 {
+impl std::ops::Sub for Sum2 {
+    type Output = Sum2;
+    fn sub(self, other: Sum2) -> Sum2 {
         let mut s = self;
-        s.merge(other.neg());
+        s.merge(-other);
         s.normalized()
     }
+}
 
-    /// `−self`.
-    pub fn neg(self) -> Sum2 {
+impl std::ops::Neg for Sum2 {
+    type Output = Sum2;
+    fn neg(self) -> Sum2 {
         Sum2 {
             hi: -self.hi,
             lo: -self.lo,
         }
     }
+}
 
-    /// `self + other`.
-    pub fn plus(self, other: Sum2) -> Sum2 {
-        let mut s = self;
-        s.merge(other);
-        s.normalized()
+impl Sum2 {
+    /// `self × x` for a plain float.
+    pub fn mul_f64(self, x: f64) -> Sum2 {
+        self * Sum2::new(x)
     }
 }
 
@@ -177,7 +178,7 @@ mod dd_tests {
 
     #[test]
     fn division_is_double_double_accurate() {
-        let third = Sum2::new(1.0).div(Sum2::new(3.0));
+        let third = Sum2::new(1.0) / Sum2::new(3.0);
         let back = third.mul_f64(3.0);
         assert!((back.hi - 1.0).abs() + back.lo.abs() < 1e-30, "{back:?}");
         // 0.1 is not a float: (0.1 as f64) × 10 ≠ 1 exactly, and the pair shows by how much.

@@ -185,7 +185,7 @@ pub fn from_moments(
     mut warnings: Vec<String>,
 ) -> Result<MassProperties> {
     let volume = m.get(0, 0, 0);
-    if !(volume > 0.0) {
+    if volume.is_nan() || volume <= 0.0 {
         return Err(Error::Topology(format!(
             "the volume is {volume:e}, not positive: the surface is inside out or does not \
              enclose a solid"

@@ -23,6 +23,8 @@
 //! assert!((props.inertia[0][0] - 1.0 / 6.0).abs() < 1e-15);
 //! ```
 #![warn(missing_docs)]
+// Index loops over x, y, z read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
 
 pub mod accumulate;
 mod error;

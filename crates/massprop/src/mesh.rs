@@ -176,7 +176,7 @@ impl Mesh {
     }
 
     /// Applies `f` to every vertex (a translation, a rotation...).
-    pub fn map_vertices(&self, f: impl Fn([f64; 3]) -> [f64; 3]) -> Mesh {
+    pub fn map_vertices(&self, mut f: impl FnMut([f64; 3]) -> [f64; 3]) -> Mesh {
         let vertices = self
             .vertices
             .chunks_exact(3)

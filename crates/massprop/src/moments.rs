@@ -120,7 +120,7 @@ impl Moments {
     pub fn flipped(&self) -> Moments {
         let mut m = self.clone();
         if m.region == Region::Solid {
-            m.values.iter_mut().for_each(|v| *v = v.neg());
+            m.values.iter_mut().for_each(|v| *v = -*v);
         }
         m
     }
@@ -140,7 +140,7 @@ impl Moments {
                     .into(),
             ));
         }
-        Ok(std::array::from_fn(|k| self.values[1 + k].div(m0)))
+        Ok(std::array::from_fn(|k| self.values[1 + k] / m0))
     }
 
     /// The centroid (centre of volume, or of area for a surface).
@@ -164,7 +164,7 @@ impl Moments {
     pub fn central(&self) -> Result<Moments> {
         let c = self.centroid_offset()?;
         let at = std::array::from_fn(|k| self.about[k] + c[k].value());
-        Ok(self.shifted(c.map(Sum2::neg), at))
+        Ok(self.shifted(c.map(|x| -x), at))
     }
 
     /// Binomial shift by `d` (moments of `y = (x − o) + d`), one axis at a time.
@@ -174,7 +174,7 @@ impl Moments {
         for axis in 0..3 {
             let mut powers = vec![Sum2::new(1.0)];
             for _ in 0..self.order {
-                powers.push(powers.last().unwrap().mul(d[axis]));
+                powers.push(*powers.last().unwrap() * d[axis]);
             }
             let prev = vals.clone();
             for (i, e) in exps.iter().enumerate() {
@@ -182,8 +182,7 @@ impl Moments {
                 for j in 0..=e[axis] {
                     let mut f = *e;
                     f[axis] = j;
-                    let term = prev[monomials::index(f[0], f[1], f[2])]
-                        .mul(powers[e[axis] - j])
+                    let term = (prev[monomials::index(f[0], f[1], f[2])] * powers[e[axis] - j])
                         .mul_f64(binomial(e[axis], j));
                     acc.merge(term);
                 }
@@ -353,7 +352,7 @@ fn general_sums<I: FaceIndex>(
         let n = e[0] + e[1] + e[2];
         let alpha_fact = factorial(e[0]) * factorial(e[1]) * factorial(e[2]);
         // α!/(n+k)! as one division keeps it within an ulp for every order ≤ 18.
-        *m = m.mul_f64(alpha_fact).div(Sum2::new(factorial(n + extra)));
+        *m = m.mul_f64(alpha_fact) / Sum2::new(factorial(n + extra));
     }
     sums
 }
@@ -458,6 +457,24 @@ pub fn surface_area<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
         * 0.5
 }
 
+impl Moments {
+    /// Moments from already summed values (graded order), about `about`.
+    pub(crate) fn from_parts(
+        order: usize,
+        about: [f64; 3],
+        region: Region,
+        values: Vec<Sum2>,
+    ) -> Moments {
+        debug_assert_eq!(values.len(), monomials::count(order));
+        Moments {
+            order,
+            about,
+            region,
+            values,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -524,23 +541,5 @@ mod tests {
         assert!((m.get(0, 0, 0) - 24.0).abs() < 1e-13);
         assert!((m.get(2, 0, 0) - (8.0 + 16.0 / 3.0)).abs() < 1e-13);
         assert!(m.get(1, 0, 0).abs() < 1e-14);
-    }
-}
-
-impl Moments {
-    /// Moments from already summed values (graded order), about `about`.
-    pub(crate) fn from_parts(
-        order: usize,
-        about: [f64; 3],
-        region: Region,
-        values: Vec<Sum2>,
-    ) -> Moments {
-        debug_assert_eq!(values.len(), monomials::count(order));
-        Moments {
-            order,
-            about,
-            region,
-            values,
-        }
     }
 }

@@ -1,0 +1,55 @@
+//! Property tests: invariances that hold for any box, any rotation, any offset, and
+#![allow(clippy::needless_range_loop)]
+//! any symmetric positive definite tensor.
+mod common;
+use common::*;
+use massprop::principal::principal_frame;
+use massprop::{primitives::box_mesh, MassProperties};
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Any box, rotated and translated anywhere: the properties of the float mesh that
+    /// results equal the exact ones (translation rounds the vertices, so the oracle is
+    /// applied to the moved mesh, not to the ideal box).
+    #[test]
+    fn any_box_anywhere_matches_exact_arithmetic(
+        a in 0.1f64..10.0, b in 0.1f64..10.0, c in 0.1f64..10.0,
+        t in prop::array::uniform3(-1e9f64..1e9), seed in any::<u64>()
+    ) {
+        let mut rng = common::Rng::new(seed);
+        let body = translate(&rotate(&box_mesh([0.0; 3], [a, b, c]), rotation(&mut rng)), t);
+        let q = MassProperties::from_mesh(&body.view(), 1.0).unwrap();
+        let exact = Exact::of(&body);
+        prop_assert!(rel_error(q.volume, &exact.m0, q.volume) <= 1e-15);
+        prop_assert!(tensor_error(&q.inertia, &exact.inertia()) <= 1e-15);
+        let far = q.center_of_mass.iter().fold(a + b + c, |m, x| m.max(x.abs()));
+        let com = exact.center();
+        for k in 0..3 {
+            prop_assert!(rel_error(q.center_of_mass[k], &com[k], far) <= 1e-15);
+        }
+    }
+
+    #[test]
+    fn eigen_decomposition_of_any_spd_tensor(
+        l in prop::array::uniform3(0.01f64..100.0), seed in any::<u64>(), m3 in prop::array::uniform10(-1.0f64..1.0)
+    ) {
+        let mut rng = common::Rng::new(seed);
+        let r = rotation(&mut rng);
+        let t: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| r[i][k] * l[k] * r[j][k]).sum()));
+        let f = principal_frame(t, 1.0, 1.0, &m3);
+        prop_assert!(f.moments[0] <= f.moments[1] && f.moments[1] <= f.moments[2]);
+        let a = f.axes;
+        let det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+        prop_assert!((det - 1.0).abs() < 1e-13);
+        for i in 0..3 {
+            for j in 0..3 {
+                let back: f64 = (0..3).map(|k| a[i][k] * f.moments[k] * a[j][k]).sum();
+                prop_assert!((back - t[i][j]).abs() < 1e-13 * f.moments[2]);
+            }
+        }
+    }
+}
