@@ -1,1 +1,325 @@
-//! placeholder
+//! Python bindings of the massprop core: numpy arrays in and out, the GIL released
+//! around every computation, each core error mapped to its own Python exception.
+//! The user-facing API lives in `python/massprop`; this module is `massprop._core`.
+use massprop::primitives::Body;
+use massprop::{io, topology, EquivalentPrimitive, Error, FaceIndex, MassProperties, Match, MeshView, Moments, Region, Shape};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+pyo3::create_exception!(_core, MassPropError, PyValueError, "Base of every massprop error.");
+pyo3::create_exception!(_core, MeshError, MassPropError, "Bad mesh arrays or topology.");
+pyo3::create_exception!(_core, MeshFormatError, MassPropError, "An unreadable mesh file.");
+
+fn to_py(e: Error) -> PyErr {
+    match e {
+        Error::InvalidMesh(m) | Error::Topology(m) => MeshError::new_err(m),
+        Error::Format { .. } => MeshFormatError::new_err(e.to_string()),
+        Error::Io { not_found: true, ref path, ref reason } => {
+            PyFileNotFoundError::new_err((2, reason.clone(), path.clone()))
+        }
+        Error::Io { .. } => PyOSError::new_err(e.to_string()),
+        Error::InvalidArgument(m) => MassPropError::new_err(m),
+    }
+}
+
+/// The face array in any integer dtype numpy hands over without a copy.
+enum Faces<'py> {
+    U32(PyReadonlyArray2<'py, u32>),
+    I32(PyReadonlyArray2<'py, i32>),
+    I64(PyReadonlyArray2<'py, i64>),
+    U64(PyReadonlyArray2<'py, u64>),
+}
+
+impl<'py> FromPyObject<'_, 'py> for Faces<'py> {
+    type Error = PyErr;
+    fn extract(ob: Borrowed<'_, 'py, PyAny>) -> PyResult<Self> {
+        if let Ok(a) = ob.extract() {
+            return Ok(Faces::I64(a));
+        }
+        if let Ok(a) = ob.extract() {
+            return Ok(Faces::U32(a));
+        }
+        if let Ok(a) = ob.extract() {
+            return Ok(Faces::I32(a));
+        }
+        if let Ok(a) = ob.extract() {
+            return Ok(Faces::U64(a));
+        }
+        Err(MeshError::new_err("faces must be a 2-D integer array of shape (m, 3)"))
+    }
+}
+
+fn flat<'a, T: numpy::Element>(a: &'a PyReadonlyArray2<'_, T>, what: &str) -> PyResult<&'a [T]> {
+    let shape = a.shape();
+    if shape[1] != 3 {
+        return Err(MeshError::new_err(format!("{what} must have shape (k, 3), got ({}, {})", shape[0], shape[1])));
+    }
+    a.as_slice().map_err(|_| MeshError::new_err(format!("{what} must be C-contiguous")))
+}
+
+/// Runs `f` on a checked view of the arrays, without the GIL.
+macro_rules! with_view {
+    ($py:expr, $vertices:expr, $faces:expr, |$view:ident| $body:expr) => {{
+        let v = flat(&$vertices, "vertices")?;
+        match &$faces {
+            Faces::U32(a) => run($py, v, flat(a, "faces")?, |$view| $body),
+            Faces::I32(a) => run($py, v, flat(a, "faces")?, |$view| $body),
+            Faces::I64(a) => run($py, v, flat(a, "faces")?, |$view| $body),
+            Faces::U64(a) => run($py, v, flat(a, "faces")?, |$view| $body),
+        }
+    }};
+}
+
+fn run<I: FaceIndex, T: Send>(
+    py: Python<'_>,
+    v: &[f64],
+    f: &[I],
+    work: impl FnOnce(&MeshView<'_, I>) -> massprop::Result<T> + Send,
+) -> PyResult<T> {
+    py.detach(|| MeshView::new(v, f).and_then(|view| work(&view))).map_err(to_py)
+}
+
+fn mat<'py>(py: Python<'py>, m: &[[f64; 3]; 3]) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_slice(py, m.as_flattened()).reshape([3, 3])?.into_any())
+}
+
+fn vec3<'py>(py: Python<'py>, v: &[f64; 3]) -> Bound<'py, PyAny> {
+    PyArray1::from_slice(py, v).into_any()
+}
+
+fn report_dict<'py>(py: Python<'py>, r: &topology::CheckReport) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("vertices", r.vertices)?;
+    d.set_item("faces", r.faces)?;
+    d.set_item("welded_vertices", r.welded_vertices)?;
+    d.set_item("watertight", r.watertight)?;
+    d.set_item("consistently_oriented", r.consistently_oriented)?;
+    d.set_item("outward", r.outward)?;
+    d.set_item("manifold", r.manifold)?;
+    d.set_item("boundary_edges", r.boundary_edges)?;
+    d.set_item("nonmanifold_edges", r.nonmanifold_edges)?;
+    d.set_item("nonmanifold_vertices", r.nonmanifold_vertices)?;
+    d.set_item("inconsistent_edges", r.inconsistent_edges)?;
+    d.set_item("degenerate_faces", r.degenerate_faces)?;
+    d.set_item("components", r.components)?;
+    d.set_item("unreferenced_vertices", r.unreferenced_vertices)?;
+    d.set_item("signed_volume", r.signed_volume)?;
+    d.set_item("ok", r.ok())?;
+    d.set_item("problems", r.problems())?;
+    d.set_item("boundary_edge_examples", r.boundary_edge_examples.clone())?;
+    d.set_item("nonmanifold_edge_examples", r.nonmanifold_edge_examples.clone())?;
+    d.set_item("inconsistent_edge_examples", r.inconsistent_edge_examples.clone())?;
+    d.set_item("degenerate_face_examples", r.degenerate_face_examples.clone())?;
+    Ok(d)
+}
+
+/// validate(vertices, faces): raises MeshError for an index out of range or a
+/// non-finite coordinate.
+#[pyfunction]
+fn validate<'py>(py: Python<'py>, vertices: PyReadonlyArray2<'py, f64>, faces: Faces<'py>) -> PyResult<()> {
+    with_view!(py, vertices, faces, |_view| Ok(()))
+}
+
+/// check(vertices, faces) -> dict: the surface checks.
+#[pyfunction]
+fn check<'py>(py: Python<'py>, vertices: PyReadonlyArray2<'py, f64>, faces: Faces<'py>) -> PyResult<Bound<'py, PyDict>> {
+    let r = with_view!(py, vertices, faces, |view| Ok(topology::check(view)))?;
+    report_dict(py, &r)
+}
+
+/// mass_properties(vertices, faces, density, check) -> (dict, check dict or None).
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, density, check = true))]
+fn mass_properties<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    density: f64,
+    check: bool,
+) -> PyResult<(Bound<'py, PyDict>, Option<Bound<'py, PyDict>>)> {
+    let (p, report) = with_view!(py, vertices, faces, |view| {
+        if check {
+            let r = topology::check(view);
+            MassProperties::from_checked(view, density, &r).map(|p| (p, Some(r)))
+        } else {
+            MassProperties::from_mesh_unchecked(view, density).map(|p| (p, None))
+        }
+    })?;
+    let d = PyDict::new(py);
+    d.set_item("volume", p.volume)?;
+    d.set_item("area", p.area)?;
+    d.set_item("mass", p.mass)?;
+    d.set_item("density", p.density)?;
+    d.set_item("center_of_mass", vec3(py, &p.center_of_mass))?;
+    d.set_item("inertia", mat(py, &p.inertia)?)?;
+    d.set_item("principal_moments", vec3(py, &p.principal.moments))?;
+    d.set_item("principal_axes", mat(py, &p.principal.axes)?)?;
+    d.set_item("repeated", p.principal.repeated.to_vec())?;
+    let rules: Vec<&str> = p
+        .principal
+        .sign_rule
+        .iter()
+        .map(|r| match r {
+            massprop::principal::SignRule::Skewness => "skewness",
+            massprop::principal::SignRule::LargestComponent => "largest_component",
+            massprop::principal::SignRule::Handedness => "handedness",
+        })
+        .collect();
+    d.set_item("sign_rule", rules)?;
+    let v = p.validity();
+    d.set_item("positive_definite", v.positive_definite)?;
+    d.set_item("triangle_inequality", v.triangle_inequality)?;
+    d.set_item("warnings", p.warnings.clone())?;
+    let r = report.map(|r| report_dict(py, &r)).transpose()?;
+    Ok((d, r))
+}
+
+/// moments(vertices, faces, order, about, surface) -> (exponents (k, 3), values (k,), point).
+/// `about` is "origin", "centroid" or a point (3,).
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, order, about, surface = false))]
+#[allow(clippy::type_complexity)]
+fn moments<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    order: usize,
+    about: &Bound<'py, PyAny>,
+    surface: bool,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    if order > 40 {
+        return Err(MassPropError::new_err(format!("order {order} is above the supported maximum of 40")));
+    }
+    enum About {
+        Origin,
+        Centroid,
+        Point([f64; 3]),
+    }
+    let about = if let Ok(s) = about.extract::<String>() {
+        match s.as_str() {
+            "origin" => About::Origin,
+            "centroid" => About::Centroid,
+            other => {
+                return Err(MassPropError::new_err(format!(
+                    "about must be 'origin', 'centroid' or a point, got '{other}'"
+                )))
+            }
+        }
+    } else {
+        let p: Vec<f64> = about.extract().map_err(|_| MassPropError::new_err("about must be 'origin', 'centroid' or a point"))?;
+        if p.len() != 3 || p.iter().any(|x| !x.is_finite()) {
+            return Err(MassPropError::new_err(format!("about point must be 3 finite numbers, got {p:?}")));
+        }
+        About::Point([p[0], p[1], p[2]])
+    };
+    let region = if surface { Region::Surface } else { Region::Solid };
+    let m = with_view!(py, vertices, faces, |view| {
+        let m = Moments::of_mesh(view, order, region)?;
+        match about {
+            About::Origin => Ok(m.about_point([0.0; 3])),
+            About::Centroid => m.central(),
+            About::Point(p) => Ok(m.about_point(p)),
+        }
+    })?;
+    let exps: Vec<u32> = massprop::monomials::exponents(order).into_iter().flatten().map(|e| e as u32).collect();
+    let exps = PyArray1::from_vec(py, exps).reshape([massprop::monomials::count(order), 3])?.into_any();
+    Ok((exps, PyArray1::from_vec(py, m.values()).into_any(), vec3(py, &m.about())))
+}
+
+fn parse_choice<T: Copy>(value: &str, what: &str, options: &[(&str, T)]) -> PyResult<T> {
+    options.iter().find(|(k, _)| *k == value).map(|(_, v)| *v).ok_or_else(|| {
+        let names: Vec<_> = options.iter().map(|(k, _)| format!("'{k}'")).collect();
+        MassPropError::new_err(format!("{what} must be {}, got '{value}'", names.join(" or ")))
+    })
+}
+
+/// equivalent_primitive(moments, axes, center, mass, density, shape, match) -> dict.
+#[pyfunction]
+#[pyo3(name = "equivalent_primitive")]
+#[allow(clippy::too_many_arguments)]
+fn equivalent_primitive_py<'py>(
+    py: Python<'py>,
+    moments: [f64; 3],
+    axes: PyReadonlyArray2<'py, f64>,
+    center: [f64; 3],
+    mass: f64,
+    density: f64,
+    shape: &str,
+    matched: &str,
+    segments: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let shape = parse_choice(shape, "shape", &[("box", Shape::Box), ("ellipsoid", Shape::Ellipsoid)])?;
+    let matched = parse_choice(matched, "match", &[("density", Match::Density), ("mass", Match::Mass)])?;
+    let a = axes.as_array();
+    let axes: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| a[[i, j]]));
+    let body = Body { moments, axes, center, mass, density };
+    let f = EquivalentPrimitive::fit_body(&body, shape, matched).map_err(to_py)?;
+    let mesh = f.to_mesh(segments);
+    let d = PyDict::new(py);
+    d.set_item("center", vec3(py, &f.center))?;
+    d.set_item("rotation", mat(py, &f.rotation)?)?;
+    d.set_item("dims", vec3(py, &f.dims))?;
+    d.set_item("mass", f.mass)?;
+    d.set_item("inertia", mat(py, &f.inertia)?)?;
+    let nv = mesh.vertices.len() / 3;
+    let nf = mesh.faces.len() / 3;
+    d.set_item("mesh_vertices", PyArray1::from_vec(py, mesh.vertices).reshape([nv, 3])?)?;
+    d.set_item("mesh_faces", PyArray1::from_vec(py, mesh.faces).reshape([nf, 3])?)?;
+    Ok(d)
+}
+
+/// inertia_wrt_point(inertia, mass, center, point) -> (3, 3), by the parallel-axis theorem.
+#[pyfunction]
+fn inertia_wrt_point<'py>(
+    py: Python<'py>,
+    inertia: PyReadonlyArray2<'py, f64>,
+    mass: f64,
+    center: [f64; 3],
+    point: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = inertia.as_array();
+    let pt = point.as_array();
+    if pt.len() != 3 {
+        return Err(MassPropError::new_err(format!("point must have 3 coordinates, got {}", pt.len())));
+    }
+    let props_inertia: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| a[[i, j]]));
+    let out = massprop::inertia::shift_inertia(&props_inertia, mass, center, [pt[0], pt[1], pt[2]]);
+    mat(py, &out)
+}
+
+/// load(path) -> (vertices (n, 3) float64, faces (m, 3) uint32).
+#[pyfunction]
+fn load<'py>(py: Python<'py>, path: &str) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let mesh = py.detach(|| io::load(path)).map_err(to_py)?;
+    let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
+    Ok((
+        PyArray1::from_vec(py, mesh.vertices).reshape([nv, 3])?.into_any(),
+        PyArray1::from_vec(py, mesh.faces).reshape([nf, 3])?.into_any(),
+    ))
+}
+
+/// The extensions `load` reads.
+#[pyfunction]
+fn supported_extensions() -> Vec<&'static str> {
+    io::supported_extensions()
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("MassPropError", py.get_type::<MassPropError>())?;
+    m.add("MeshError", py.get_type::<MeshError>())?;
+    m.add("MeshFormatError", py.get_type::<MeshFormatError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(validate, m)?)?;
+    m.add_function(wrap_pyfunction!(check, m)?)?;
+    m.add_function(wrap_pyfunction!(mass_properties, m)?)?;
+    m.add_function(wrap_pyfunction!(moments, m)?)?;
+    m.add_function(wrap_pyfunction!(equivalent_primitive_py, m)?)?;
+    m.add_function(wrap_pyfunction!(inertia_wrt_point, m)?)?;
+    m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(supported_extensions, m)?)?;
+    Ok(())
+}

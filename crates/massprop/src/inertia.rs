@@ -118,14 +118,7 @@ impl MassProperties {
     /// The inertia tensor about `point` (parallel-axis theorem), mesh axes:
     /// `I_P = I_c + m (|d|² E − d dᵀ)`, `d = c − P`.
     pub fn inertia_wrt_point(&self, point: [f64; 3]) -> [[f64; 3]; 3] {
-        let d: [f64; 3] = std::array::from_fn(|k| self.center_of_mass[k] - point[k]);
-        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        std::array::from_fn(|i| {
-            std::array::from_fn(|j| {
-                let e = if i == j { d2 } else { 0.0 };
-                self.inertia[i][j] + self.mass * (e - d[i] * d[j])
-            })
-        })
+        shift_inertia(&self.inertia, self.mass, self.center_of_mass, point)
     }
 
     /// Radii of gyration about the principal axes, `√(λ_k / m)`, `L`.
@@ -139,6 +132,20 @@ impl MassProperties {
     pub fn validity(&self) -> Validity {
         self.principal.validity()
     }
+}
+
+/// The parallel-axis theorem: the inertia about `point` of a body of `mass` whose
+/// inertia about its centre of mass `center` is `inertia`:
+/// `I_P = I_c + m (|d|² E − d dᵀ)`, `d = c − P`.
+pub fn shift_inertia(inertia: &[[f64; 3]; 3], mass: f64, center: [f64; 3], point: [f64; 3]) -> [[f64; 3]; 3] {
+    let d: [f64; 3] = std::array::from_fn(|k| center[k] - point[k]);
+    let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let e = if i == j { d2 } else { 0.0 };
+            inertia[i][j] + mass * (e - d[i] * d[j])
+        })
+    })
 }
 
 fn validate_density(density: f64) -> Result<()> {

@@ -30,6 +30,21 @@ pub enum Match {
     Mass,
 }
 
+/// What a fit needs of a body: its principal frame, centre of mass, mass and density.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    /// Principal moments, ascending (mass × L²).
+    pub moments: [f64; 3],
+    /// Principal axes as the columns of a rotation, row-major.
+    pub axes: [[f64; 3]; 3],
+    /// Centre of mass, mesh frame.
+    pub center: [f64; 3],
+    /// Mass.
+    pub mass: f64,
+    /// Density, mass per L³.
+    pub density: f64,
+}
+
 /// A box or ellipsoid centred at the body's centre of mass, aligned with its principal
 /// axes, with the same principal moments.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,7 +78,19 @@ impl EquivalentPrimitive {
     /// assert!((fit.mass - 12.0).abs() < 1e-11);
     /// ```
     pub fn fit(props: &MassProperties, shape: Shape, matched: Match) -> Result<Self> {
-        let lam = props.principal.moments;
+        let body = Body {
+            moments: props.principal.moments,
+            axes: props.principal.axes,
+            center: props.center_of_mass,
+            mass: props.mass,
+            density: props.density,
+        };
+        Self::fit_body(&body, shape, matched)
+    }
+
+    /// Fits the primitive to a body given by its principal data.
+    pub fn fit_body(props: &Body, shape: Shape, matched: Match) -> Result<Self> {
+        let lam = props.moments;
         let tr = lam[0] + lam[1] + lam[2];
         let tol = VALIDITY_TOLERANCE * tr.abs();
         let beta: [f64; 3] = std::array::from_fn(|k| tr - 2.0 * lam[k]);
@@ -109,14 +136,14 @@ impl EquivalentPrimitive {
             let (i, j) = ((k + 1) % 3, (k + 2) % 3);
             alpha * mass * (dims[i] * dims[i] + dims[j] * dims[j])
         });
-        let r = props.principal.axes;
+        let r = props.axes;
         let inertia = std::array::from_fn(|i| {
             std::array::from_fn(|j| (0..3).map(|k| r[i][k] * own[k] * r[j][k]).sum())
         });
         Ok(EquivalentPrimitive {
             shape,
             matched,
-            center: props.center_of_mass,
+            center: props.center,
             rotation: r,
             dims,
             mass,

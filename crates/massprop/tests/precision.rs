@@ -1,7 +1,7 @@
 //! The main promise: compared with exact rational arithmetic on the same float vertices,
-#![allow(clippy::needless_range_loop)]
 //! relative errors ≤ 1e-15 (volume, centre of mass / size, central inertia, Frobenius)
 //! and ≤ 2e-15 (principal moments / largest), for any placement and rotation.
+#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use massprop::{MassProperties, Mesh, Moments, Region};

@@ -1,6 +1,6 @@
 //! Property tests: invariances that hold for any box, any rotation, any offset, and
-#![allow(clippy::needless_range_loop)]
 //! any symmetric positive definite tensor.
+#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use massprop::principal::principal_frame;

@@ -1,0 +1,42 @@
+# make run: build and install into .venv, then compute the mass properties of an example.
+# make test: everything CI checks (format, lints, types, Rust and Python tests).
+SHELL := /bin/bash
+VENV := .venv
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip --disable-pip-version-check -q
+STAMP := $(VENV)/.deps-stamp
+
+.PHONY: run test build lint rust-test py-test bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PIP) install "maturin>=1.7,<2" "numpy>=1.22" "pytest>=7" "hypothesis>=6" "ruff>=0.5" "mypy>=1.10"
+	touch $(STAMP)
+
+build: $(STAMP)
+	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release -q
+
+run: build
+	$(VENV)/bin/massprop props data/meshes/rocker-arm.obj
+
+lint: $(STAMP)
+	cargo fmt --all -- --check
+	cargo clippy --workspace --all-targets -- -D warnings
+	$(VENV)/bin/ruff check python tests bench
+	$(VENV)/bin/ruff format --check python tests bench
+	$(VENV)/bin/mypy
+
+rust-test:
+	cargo test --workspace --exclude massprop-py
+
+py-test: build
+	$(PY) -m pytest -q
+
+test: lint rust-test py-test
+
+bench: build
+	cargo bench -p massprop
+	$(PY) bench/precision.py
+
+clean:
+	rm -rf target $(VENV)

@@ -1,0 +1,40 @@
+"""massprop: exact mass properties and 3D moments of any order of solids given as
+triangle meshes.
+
+>>> import massprop
+>>> props = massprop.mass_properties(massprop.load("part.stl"), density=7850.0)  # doctest: +SKIP
+
+Conventions are in ``docs/conventions.md``: ``I = ∫ (|r|² E − r rᵀ) dm`` about the centre
+of mass in the mesh axes (``Ixy = −∫ x y dm``), principal moments ascending, principal
+axes the columns of a proper rotation.
+"""
+
+from ._core import MassPropError, MeshError, MeshFormatError, __version__
+from ._mesh import Mesh, load
+from ._primitives import (
+    EquivalentBox,
+    EquivalentEllipsoid,
+    equivalent_box,
+    equivalent_ellipsoid,
+)
+from ._props import CheckReport, MassProperties, check, mass_properties, moments
+from .formats import save
+
+__all__ = [
+    "CheckReport",
+    "EquivalentBox",
+    "EquivalentEllipsoid",
+    "MassPropError",
+    "MassProperties",
+    "Mesh",
+    "MeshError",
+    "MeshFormatError",
+    "__version__",
+    "check",
+    "equivalent_box",
+    "equivalent_ellipsoid",
+    "load",
+    "mass_properties",
+    "moments",
+    "save",
+]

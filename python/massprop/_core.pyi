@@ -1,0 +1,48 @@
+"""Type stubs of the compiled core (``massprop._core``). Use the functions of
+:mod:`massprop` instead: they accept meshes in every form and return typed objects."""
+
+from typing import Any, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+class MassPropError(ValueError): ...
+class MeshError(MassPropError): ...
+class MeshFormatError(MassPropError): ...
+
+_Faces = Union[
+    npt.NDArray[np.uint32], npt.NDArray[np.int32], npt.NDArray[np.int64], npt.NDArray[np.uint64]
+]
+
+def validate(vertices: npt.NDArray[np.float64], faces: _Faces) -> None: ...
+def check(vertices: npt.NDArray[np.float64], faces: _Faces) -> dict[str, Any]: ...
+def mass_properties(
+    vertices: npt.NDArray[np.float64], faces: _Faces, density: float, check: bool = True
+) -> tuple[dict[str, Any], dict[str, Any] | None]: ...
+def moments(
+    vertices: npt.NDArray[np.float64],
+    faces: _Faces,
+    order: int,
+    about: Union[str, Sequence[float], npt.NDArray[np.float64]],
+    surface: bool = False,
+) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def equivalent_primitive(
+    moments: Sequence[float],
+    axes: npt.NDArray[np.float64],
+    center: Sequence[float],
+    mass: float,
+    density: float,
+    shape: str,
+    matched: str,
+    segments: int,
+) -> dict[str, Any]: ...
+def inertia_wrt_point(
+    inertia: npt.NDArray[np.float64],
+    mass: float,
+    center: Sequence[float],
+    point: npt.NDArray[np.float64],
+) -> npt.NDArray[np.float64]: ...
+def load(path: str) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.uint32]]: ...
+def supported_extensions() -> list[str]: ...

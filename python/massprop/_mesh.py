@@ -1,0 +1,116 @@
+"""The user-facing mesh object and the coercion of anything mesh-like to arrays."""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import _core
+from ._core import MeshError
+
+_INDEX_DTYPES = (np.dtype(np.uint32), np.dtype(np.int32), np.dtype(np.int64), np.dtype(np.uint64))
+
+FloatArray = npt.NDArray[np.float64]
+IndexArray = npt.NDArray[Any]
+
+
+def _vertices(v: Any) -> FloatArray:
+    a = np.asarray(v)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise MeshError(f"vertices must have shape (n, 3), got {a.shape}")
+    if a.dtype.kind not in "fiu":
+        raise MeshError(f"vertices must be numbers, got dtype {a.dtype}")
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _faces(f: Any) -> IndexArray:
+    a = np.asarray(f)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise MeshError(f"faces must have shape (m, 3) (triangles), got {a.shape}")
+    if a.dtype in _INDEX_DTYPES:
+        return np.ascontiguousarray(a)
+    if a.dtype.kind == "f":
+        if not np.all(np.isfinite(a)) or np.any(a != np.round(a)):
+            raise MeshError("faces must hold integer vertex indices")
+        return np.ascontiguousarray(a, dtype=np.int64)
+    if a.dtype.kind in "iu":
+        return np.ascontiguousarray(a, dtype=np.int64)
+    raise MeshError(f"faces must be integers, got dtype {a.dtype}")
+
+
+class Mesh:
+    """A triangle mesh: the boundary of a solid, faces wound counter-clockwise seen from
+    outside (outward normals).
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Vertex positions, in the mesh's length unit ``L``.
+    faces : (m, 3) int
+        Vertex indices of each triangle (any integer dtype; ``uint32``, ``int32``,
+        ``int64`` and ``uint64`` are used without a copy).
+
+    Raises
+    ------
+    MeshError
+        For a wrong shape, an index out of range or a non-finite coordinate.
+    """
+
+    __slots__ = ("_vertices", "_faces")
+
+    def __init__(self, vertices: Any, faces: Any) -> None:
+        self._vertices = _vertices(vertices)
+        self._faces = _faces(faces)
+        _core.validate(self._vertices, self._faces)
+
+    @property
+    def vertices(self) -> FloatArray:
+        """(n, 3) float64: vertex positions."""
+        return self._vertices
+
+    @property
+    def faces(self) -> IndexArray:
+        """(m, 3) int: vertex indices of each triangle."""
+        return self._faces
+
+    def __repr__(self) -> str:
+        return f"Mesh({len(self._vertices)} vertices, {len(self._faces)} faces)"
+
+
+MeshLike = Union[Mesh, "tuple[Any, Any]", Any]
+
+
+def as_arrays(mesh: MeshLike) -> tuple[FloatArray, IndexArray]:
+    """The (vertices, faces) arrays of a Mesh, a ``(vertices, faces)`` pair, or any object
+    with ``.vertices`` and ``.faces`` (a ``trimesh.Trimesh``, say), without copying where
+    the dtypes allow."""
+    if isinstance(mesh, Mesh):
+        return mesh.vertices, mesh.faces
+    if isinstance(mesh, tuple) and len(mesh) == 2:
+        return _vertices(mesh[0]), _faces(mesh[1])
+    if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
+        return _vertices(mesh.vertices), _faces(mesh.faces)
+    raise MeshError(
+        f"expected a Mesh, a (vertices, faces) pair or an object with .vertices and .faces, "
+        f"got {type(mesh).__name__}"
+    )
+
+
+def load(path: Union[str, os.PathLike[str]]) -> Mesh:
+    """Reads a mesh file: binary or ASCII STL (several solids allowed), or OBJ (polygons
+    fan-triangulated).
+
+    Equal positions in an STL file are welded into shared vertices.
+
+    Raises
+    ------
+    FileNotFoundError
+        When the file does not exist.
+    MeshFormatError
+        When it cannot be parsed; the message names the file, the problem and where.
+    """
+    v, f = _core.load(os.fspath(path))
+    return Mesh(v, f)

@@ -1,0 +1,126 @@
+"""The cuboid and the ellipsoid with the same principal moments as a body (seed, part D)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from . import _core
+from ._core import MassPropError
+from ._mesh import FloatArray, Mesh
+from ._props import MassProperties
+
+_SEGMENTS = 96
+
+
+@dataclass(frozen=True)
+class _Primitive:
+    shape: str
+    match: str
+    center: FloatArray
+    rotation: FloatArray
+    mass: float
+    inertia: FloatArray
+    mesh: Mesh
+
+    def _common(self) -> dict[str, Any]:
+        return {
+            "shape": self.shape,
+            "match": self.match,
+            "center": self.center.tolist(),
+            "rotation": self.rotation.tolist(),
+            "mass": self.mass,
+            "inertia": self.inertia.tolist(),
+        }
+
+
+@dataclass(frozen=True)
+class EquivalentBox(_Primitive):
+    """A box centred at the centre of mass, aligned with the principal axes.
+
+    Attributes
+    ----------
+    center : (3,) float
+        Mesh frame, ``L``.
+    rotation : (3, 3) float
+        Columns are the box's axes (the body's principal axes); det +1.
+    size : (3,) float
+        Full edge lengths, ``size[i]`` along ``rotation[:, i]``, descending.
+    mass : float
+        The box's mass (the body's for ``match="mass"``, density × size product for
+        ``match="density"``).
+    inertia : (3, 3) float
+        The box's inertia about its centre, mesh axes.
+    mesh : Mesh
+        The box as a closed mesh, placed and oriented.
+    """
+
+    size: Any = None
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict."""
+        return {**self._common(), "size": self.size.tolist()}
+
+
+@dataclass(frozen=True)
+class EquivalentEllipsoid(_Primitive):
+    """An ellipsoid centred at the centre of mass, aligned with the principal axes;
+    ``semi_axes[i]`` lies along ``rotation[:, i]`` (descending). Other attributes as
+    :class:`EquivalentBox`; ``mesh`` is finely tessellated."""
+
+    semi_axes: Any = None
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict."""
+        return {**self._common(), "semi_axes": self.semi_axes.tolist()}
+
+
+def _fit(props: MassProperties, shape: str, match: str) -> dict[str, Any]:
+    if not isinstance(props, MassProperties):
+        raise MassPropError(f"expected MassProperties, got {type(props).__name__}")
+    return _core.equivalent_primitive(
+        list(props.principal_moments),
+        props.principal_axes,
+        list(props.center_of_mass),
+        props.mass,
+        props.density,
+        shape,
+        match,
+        _SEGMENTS,
+    )
+
+
+def equivalent_box(props: MassProperties, *, match: str = "density") -> EquivalentBox:
+    """The box with the same principal moments as the body.
+
+    ``match="density"`` (the seed's): same density, the box's mass is its own volume times
+    the density. ``match="mass"``: same mass (what physics engines use). A flat body has
+    zero thickness with ``"mass"`` and no answer with ``"density"`` (MassPropError).
+    """
+    d = _fit(props, "box", match)
+    return EquivalentBox(
+        shape="box",
+        match=match,
+        center=d["center"],
+        rotation=d["rotation"],
+        mass=d["mass"],
+        inertia=d["inertia"],
+        mesh=Mesh(d["mesh_vertices"], d["mesh_faces"]),
+        size=d["dims"],
+    )
+
+
+def equivalent_ellipsoid(props: MassProperties, *, match: str = "density") -> EquivalentEllipsoid:
+    """The ellipsoid with the same principal moments as the body (semi-axes); ``match``
+    as for :func:`equivalent_box`."""
+    d = _fit(props, "ellipsoid", match)
+    return EquivalentEllipsoid(
+        shape="ellipsoid",
+        match=match,
+        center=d["center"],
+        rotation=d["rotation"],
+        mass=d["mass"],
+        inertia=d["inertia"],
+        mesh=Mesh(d["mesh_vertices"], d["mesh_faces"]),
+        semi_axes=d["dims"],
+    )

@@ -1,0 +1,248 @@
+"""The ``massprop`` command: ``props``, ``moments``, ``fit`` and ``check``.
+
+Exit codes: 0 success; 1 bad input (one line ``massprop: error: FILE: reason`` on stderr
+per bad file, the other files still processed); 2 usage error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any, Callable, Optional, Sequence
+
+import numpy as np
+
+from . import __version__
+from ._core import MassPropError
+from ._mesh import Mesh, load
+from ._primitives import equivalent_box, equivalent_ellipsoid
+from ._props import CheckReport, MassProperties, check, mass_properties, moments
+from .formats import save
+
+UNITS = "L = mesh length unit, M = mass unit of the density (M/L^3)"
+
+
+def _positive(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not (np.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"must be positive and finite, got {text}")
+    return x
+
+
+def _order(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if not 0 <= n <= 40:
+        raise argparse.ArgumentTypeError(f"must be between 0 and 40, got {n}")
+    return n
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="massprop",
+        description="Exact mass properties and moments of solids given as triangle meshes.",
+        epilog=UNITS,
+    )
+    p.add_argument("--version", action="version", version=f"massprop {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def material(sp: argparse.ArgumentParser) -> None:
+        g = sp.add_mutually_exclusive_group()
+        g.add_argument("--density", type=_positive, default=1.0, help="M/L^3 (default 1)")
+        g.add_argument("--mass", type=_positive, help="sets the mass; density = mass / volume")
+
+    def fmt(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--format", choices=["text", "json"], default="text")
+
+    sp = sub.add_parser("props", help="volume, mass, centre of mass, inertia, principal frame")
+    sp.add_argument("files", nargs="+", metavar="FILE")
+    material(sp)
+    fmt(sp)
+
+    sp = sub.add_parser("moments", help="the moments m_pqr = ∫ x^p y^q z^r dV up to an order")
+    sp.add_argument("file", metavar="FILE")
+    sp.add_argument("--order", type=_order, required=True)
+    sp.add_argument("--about", choices=["origin", "centroid"], default="origin")
+    fmt(sp)
+
+    sp = sub.add_parser("fit", help="the box or ellipsoid with the same principal moments")
+    sp.add_argument("file", metavar="FILE")
+    sp.add_argument("--shape", choices=["box", "ellipsoid"], required=True)
+    sp.add_argument("--match", choices=["density", "mass"], default="density")
+    material(sp)
+    fmt(sp)
+    sp.add_argument("-o", "--output", metavar="OUT", help="also write the primitive (.stl or .obj)")
+
+    sp = sub.add_parser("check", help="is the mesh the closed, outward surface of a solid?")
+    sp.add_argument("files", nargs="+", metavar="FILE")
+    fmt(sp)
+    return p
+
+
+def _fail(path: str, err: BaseException) -> None:
+    msg = str(err)
+    if isinstance(err, FileNotFoundError):
+        msg = "no such file"
+    elif isinstance(err, OSError) and err.strerror:
+        msg = err.strerror
+    prefix = f"{path}: "
+    if msg.startswith(prefix):
+        msg = msg[len(prefix) :]
+    print(f"massprop: error: {path}: {msg}", file=sys.stderr)
+
+
+def _each(paths: Sequence[str], work: Callable[[str, Mesh], Any]) -> tuple[list[Any], int]:
+    """Runs ``work`` on every file; a bad file costs one error line, not the run."""
+    out, status = [], 0
+    for path in paths:
+        try:
+            out.append(work(path, load(path)))
+        except (MassPropError, OSError) as err:
+            _fail(path, err)
+            status = 1
+    return out, status
+
+
+def _num(x: float) -> str:
+    return f"{x:.12g}"
+
+
+def _vec(v: Any) -> str:
+    return "  ".join(f"{x:>19.12g}" for x in v)
+
+
+def _props_text(path: str, p: MassProperties) -> str:
+    c = p.check
+    state = ""
+    if c is not None:
+        state = f" ({c.vertices} vertices, {c.faces} faces, {c.components} component(s))"
+    lines = [
+        f"{path}{state}",
+        f"  volume             {_num(p.volume)} L^3",
+        f"  surface area       {_num(p.area)} L^2",
+        f"  density            {_num(p.density)} M/L^3",
+        f"  mass               {_num(p.mass)} M",
+        f"  centre of mass     {_vec(p.center_of_mass)}  L",
+        "  inertia about the centre of mass, mesh axes, M*L^2 (off-diagonal = -∫xy dm):",
+        *[f"    {_vec(row)}" for row in p.inertia],
+        f"  principal moments  {_vec(p.principal_moments)}  M*L^2 (ascending)",
+        "  principal axes (one per row, a right-handed frame):",
+        *[f"    {_vec(axis)}" for axis in p.principal_axes.T],
+        f"  radii of gyration  {_vec(p.radii_of_gyration)}  L",
+    ]
+    if any(p.repeated):
+        lines.append("  note: repeated principal moments; their axes are any basis of the eigenspace")
+    if not (p.positive_definite and p.triangle_inequality):
+        lines.append("  WARNING: the inertia is not physically valid")
+    lines += [f"  warning: {w}" for w in p.warnings]
+    return "\n".join(lines)
+
+
+def _cmd_props(args: argparse.Namespace) -> int:
+    def work(path: str, mesh: Mesh) -> tuple[str, MassProperties]:
+        return path, mass_properties(mesh, density=args.density, mass=args.mass)
+
+    results, status = _each(args.files, work)
+    if args.format == "json":
+        docs = [{"file": path, **p.to_dict()} for path, p in results]
+        if docs:
+            print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
+    else:
+        print("\n\n".join(_props_text(path, p) for path, p in results))
+    return status
+
+
+def _cmd_moments(args: argparse.Namespace) -> int:
+    def work(path: str, mesh: Mesh) -> dict[str, Any]:
+        report = check(mesh)
+        if not report.watertight or not report.consistently_oriented or report.nonmanifold_edges:
+            raise MassPropError(
+                "the mesh is not the closed, consistently oriented surface of a solid: "
+                + "; ".join(report.problems)
+            )
+        m = moments(mesh, args.order, about=args.about)
+        if not report.outward:
+            m = {k: -v for k, v in m.items()}
+        return {"file": path, "order": args.order, "about": args.about,
+                "moments": [[p, q, r, v] for (p, q, r), v in m.items()],
+                "warnings": [] if report.outward else ["the mesh is inside out; it was integrated turned outward"]}
+
+    results, status = _each([args.file], work)
+    for doc in results:
+        if args.format == "json":
+            print(json.dumps(doc, indent=2))
+        else:
+            print(f"{doc['file']}: moments ∫ x^p y^q z^r dV about the {doc['about']}, "
+                  f"units L^(3+p+q+r)")
+            for p, q, r, v in doc["moments"]:
+                print(f"  {p:>2} {q:>2} {r:>2}  {v!r}")
+            for w in doc["warnings"]:
+                print(f"  warning: {w}")
+    return status
+
+
+def _cmd_fit(args: argparse.Namespace) -> int:
+    def work(path: str, mesh: Mesh) -> dict[str, Any]:
+        props = mass_properties(mesh, density=args.density, mass=args.mass)
+        fit = (equivalent_box if args.shape == "box" else equivalent_ellipsoid)(props, match=args.match)
+        if args.output:
+            save(fit.mesh, args.output)
+        return {"file": path, **fit.to_dict()}
+
+    results, status = _each([args.file], work)
+    for doc in results:
+        if args.format == "json":
+            print(json.dumps(doc, indent=2))
+        else:
+            dims = "size (full edges)" if doc["shape"] == "box" else "semi-axes"
+            print(f"{doc['file']}: equivalent {doc['shape']} (same principal moments, "
+                  f"same {doc['match']})")
+            print(f"  centre      {_vec(doc['center'])}  L")
+            print(f"  {dims:<11} {_vec(doc.get('size') or doc.get('semi_axes'))}  L")
+            print(f"  mass        {_num(doc['mass'])} M")
+            print("  axes (one per row, along the dimensions above):")
+            for axis in np.asarray(doc["rotation"]).T:
+                print(f"    {_vec(axis)}")
+            if args.output:
+                print(f"  written to {args.output}")
+    return status
+
+
+def _check_text(path: str, r: CheckReport) -> str:
+    head = f"{path}: {'ok' if r.ok else 'NOT OK'} ({r.vertices} vertices, {r.faces} faces, " \
+           f"{r.components} component(s))"
+    flags = (f"  watertight={r.watertight} consistently_oriented={r.consistently_oriented} "
+             f"outward={r.outward} manifold={r.manifold}")
+    return "\n".join([head, flags, *[f"  - {p}" for p in r.problems]])
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    results, status = _each(args.files, lambda path, mesh: (path, check(mesh)))
+    if args.format == "json":
+        docs = [{"file": path, **r.to_dict()} for path, r in results]
+        if docs:
+            print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
+    else:
+        print("\n".join(_check_text(path, r) for path, r in results))
+    if any(not r.ok for _, r in results):
+        status = 1
+    return status
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Runs the command line; returns the exit code."""
+    args = _parser().parse_args(argv)
+    commands = {"props": _cmd_props, "moments": _cmd_moments, "fit": _cmd_fit, "check": _cmd_check}
+    try:
+        return commands[args.command](args)
+    except KeyboardInterrupt:
+        print("massprop: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
