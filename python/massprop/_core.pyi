@@ -1,7 +1,8 @@
 """Type stubs of the compiled core (``massprop._core``). Use the functions of
 :mod:`massprop` instead: they accept meshes in every form and return typed objects."""
 
-from typing import Any, Sequence, Union
+from collections.abc import Sequence
+from typing import Any, Union
 
 import numpy as np
 import numpy.typing as npt

@@ -9,8 +9,9 @@ Conventions (see ``docs/conventions.md``): lengths in the mesh unit ``L``, densi
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Optional, Sequence, Union
+from typing import Any, Optional, Union
 
 import numpy as np
 
@@ -53,7 +54,11 @@ class CheckReport:
     def to_dict(self) -> dict[str, Any]:
         """Every field, JSON-ready."""
         d = dict(self.__dict__)
-        for k in ("boundary_edge_examples", "nonmanifold_edge_examples", "inconsistent_edge_examples"):
+        for k in (
+            "boundary_edge_examples",
+            "nonmanifold_edge_examples",
+            "inconsistent_edge_examples",
+        ):
             d[k] = [list(e) for e in d[k]]
         return d
 
@@ -244,8 +249,8 @@ def mass_properties(
         principal_moments=d["principal_moments"],
         principal_axes=d["principal_axes"],
         warnings=d["warnings"],
-        repeated=tuple(d["repeated"]),  # type: ignore[arg-type]
-        sign_rule=tuple(d["sign_rule"]),  # type: ignore[arg-type]
+        repeated=tuple(d["repeated"]),
+        sign_rule=tuple(d["sign_rule"]),
         positive_definite=d["positive_definite"],
         triangle_inequality=d["triangle_inequality"],
         check=CheckReport._from_core(report) if report is not None else None,

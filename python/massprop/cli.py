@@ -9,7 +9,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from typing import Any, Callable, Optional, Sequence
+from collections.abc import Sequence
+from typing import Any, Callable, Optional
 
 import numpy as np
 
@@ -137,7 +138,9 @@ def _props_text(path: str, p: MassProperties) -> str:
         f"  radii of gyration  {_vec(p.radii_of_gyration)}  L",
     ]
     if any(p.repeated):
-        lines.append("  note: repeated principal moments; their axes are any basis of the eigenspace")
+        lines.append(
+            "  note: repeated principal moments; their axes are any basis of the eigenspace"
+        )
     if not (p.positive_definite and p.triangle_inequality):
         lines.append("  WARNING: the inertia is not physically valid")
     lines += [f"  warning: {w}" for w in p.warnings]
@@ -169,17 +172,25 @@ def _cmd_moments(args: argparse.Namespace) -> int:
         m = moments(mesh, args.order, about=args.about)
         if not report.outward:
             m = {k: -v for k, v in m.items()}
-        return {"file": path, "order": args.order, "about": args.about,
-                "moments": [[p, q, r, v] for (p, q, r), v in m.items()],
-                "warnings": [] if report.outward else ["the mesh is inside out; it was integrated turned outward"]}
+        return {
+            "file": path,
+            "order": args.order,
+            "about": args.about,
+            "moments": [[p, q, r, v] for (p, q, r), v in m.items()],
+            "warnings": []
+            if report.outward
+            else ["the mesh is inside out; it was integrated turned outward"],
+        }
 
     results, status = _each([args.file], work)
     for doc in results:
         if args.format == "json":
             print(json.dumps(doc, indent=2))
         else:
-            print(f"{doc['file']}: moments ∫ x^p y^q z^r dV about the {doc['about']}, "
-                  f"units L^(3+p+q+r)")
+            print(
+                f"{doc['file']}: moments ∫ x^p y^q z^r dV about the {doc['about']}, "
+                f"units L^(3+p+q+r)"
+            )
             for p, q, r, v in doc["moments"]:
                 print(f"  {p:>2} {q:>2} {r:>2}  {v!r}")
             for w in doc["warnings"]:
@@ -190,7 +201,9 @@ def _cmd_moments(args: argparse.Namespace) -> int:
 def _cmd_fit(args: argparse.Namespace) -> int:
     def work(path: str, mesh: Mesh) -> dict[str, Any]:
         props = mass_properties(mesh, density=args.density, mass=args.mass)
-        fit = (equivalent_box if args.shape == "box" else equivalent_ellipsoid)(props, match=args.match)
+        fit = (equivalent_box if args.shape == "box" else equivalent_ellipsoid)(
+            props, match=args.match
+        )
         if args.output:
             save(fit.mesh, args.output)
         return {"file": path, **fit.to_dict()}
@@ -201,8 +214,10 @@ def _cmd_fit(args: argparse.Namespace) -> int:
             print(json.dumps(doc, indent=2))
         else:
             dims = "size (full edges)" if doc["shape"] == "box" else "semi-axes"
-            print(f"{doc['file']}: equivalent {doc['shape']} (same principal moments, "
-                  f"same {doc['match']})")
+            print(
+                f"{doc['file']}: equivalent {doc['shape']} (same principal moments, "
+                f"same {doc['match']})"
+            )
             print(f"  centre      {_vec(doc['center'])}  L")
             print(f"  {dims:<11} {_vec(doc.get('size') or doc.get('semi_axes'))}  L")
             print(f"  mass        {_num(doc['mass'])} M")
@@ -215,10 +230,14 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 
 
 def _check_text(path: str, r: CheckReport) -> str:
-    head = f"{path}: {'ok' if r.ok else 'NOT OK'} ({r.vertices} vertices, {r.faces} faces, " \
-           f"{r.components} component(s))"
-    flags = (f"  watertight={r.watertight} consistently_oriented={r.consistently_oriented} "
-             f"outward={r.outward} manifold={r.manifold}")
+    head = (
+        f"{path}: {'ok' if r.ok else 'NOT OK'} ({r.vertices} vertices, {r.faces} faces, "
+        f"{r.components} component(s))"
+    )
+    flags = (
+        f"  watertight={r.watertight} consistently_oriented={r.consistently_oriented} "
+        f"outward={r.outward} manifold={r.manifold}"
+    )
     return "\n".join([head, flags, *[f"  - {p}" for p in r.problems]])
 
 

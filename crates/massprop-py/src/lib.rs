@@ -2,23 +2,43 @@
 //! around every computation, each core error mapped to its own Python exception.
 //! The user-facing API lives in `python/massprop`; this module is `massprop._core`.
 use massprop::primitives::Body;
-use massprop::{io, topology, EquivalentPrimitive, Error, FaceIndex, MassProperties, Match, MeshView, Moments, Region, Shape};
+use massprop::{
+    io, topology, EquivalentPrimitive, Error, FaceIndex, MassProperties, Match, MeshView, Moments,
+    Region, Shape,
+};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-pyo3::create_exception!(_core, MassPropError, PyValueError, "Base of every massprop error.");
-pyo3::create_exception!(_core, MeshError, MassPropError, "Bad mesh arrays or topology.");
-pyo3::create_exception!(_core, MeshFormatError, MassPropError, "An unreadable mesh file.");
+pyo3::create_exception!(
+    _core,
+    MassPropError,
+    PyValueError,
+    "Base of every massprop error."
+);
+pyo3::create_exception!(
+    _core,
+    MeshError,
+    MassPropError,
+    "Bad mesh arrays or topology."
+);
+pyo3::create_exception!(
+    _core,
+    MeshFormatError,
+    MassPropError,
+    "An unreadable mesh file."
+);
 
 fn to_py(e: Error) -> PyErr {
     match e {
         Error::InvalidMesh(m) | Error::Topology(m) => MeshError::new_err(m),
         Error::Format { .. } => MeshFormatError::new_err(e.to_string()),
-        Error::Io { not_found: true, ref path, ref reason } => {
-            PyFileNotFoundError::new_err((2, reason.clone(), path.clone()))
-        }
+        Error::Io {
+            not_found: true,
+            ref path,
+            ref reason,
+        } => PyFileNotFoundError::new_err((2, reason.clone(), path.clone())),
         Error::Io { .. } => PyOSError::new_err(e.to_string()),
         Error::InvalidArgument(m) => MassPropError::new_err(m),
     }
@@ -47,16 +67,22 @@ impl<'py> FromPyObject<'_, 'py> for Faces<'py> {
         if let Ok(a) = ob.extract() {
             return Ok(Faces::U64(a));
         }
-        Err(MeshError::new_err("faces must be a 2-D integer array of shape (m, 3)"))
+        Err(MeshError::new_err(
+            "faces must be a 2-D integer array of shape (m, 3)",
+        ))
     }
 }
 
 fn flat<'a, T: numpy::Element>(a: &'a PyReadonlyArray2<'_, T>, what: &str) -> PyResult<&'a [T]> {
     let shape = a.shape();
     if shape[1] != 3 {
-        return Err(MeshError::new_err(format!("{what} must have shape (k, 3), got ({}, {})", shape[0], shape[1])));
+        return Err(MeshError::new_err(format!(
+            "{what} must have shape (k, 3), got ({}, {})",
+            shape[0], shape[1]
+        )));
     }
-    a.as_slice().map_err(|_| MeshError::new_err(format!("{what} must be C-contiguous")))
+    a.as_slice()
+        .map_err(|_| MeshError::new_err(format!("{what} must be C-contiguous")))
 }
 
 /// Runs `f` on a checked view of the arrays, without the GIL.
@@ -78,11 +104,14 @@ fn run<I: FaceIndex, T: Send>(
     f: &[I],
     work: impl FnOnce(&MeshView<'_, I>) -> massprop::Result<T> + Send,
 ) -> PyResult<T> {
-    py.detach(|| MeshView::new(v, f).and_then(|view| work(&view))).map_err(to_py)
+    py.detach(|| MeshView::new(v, f).and_then(|view| work(&view)))
+        .map_err(to_py)
 }
 
 fn mat<'py>(py: Python<'py>, m: &[[f64; 3]; 3]) -> PyResult<Bound<'py, PyAny>> {
-    Ok(PyArray1::from_slice(py, m.as_flattened()).reshape([3, 3])?.into_any())
+    Ok(PyArray1::from_slice(py, m.as_flattened())
+        .reshape([3, 3])?
+        .into_any())
 }
 
 fn vec3<'py>(py: Python<'py>, v: &[f64; 3]) -> Bound<'py, PyAny> {
@@ -109,22 +138,39 @@ fn report_dict<'py>(py: Python<'py>, r: &topology::CheckReport) -> PyResult<Boun
     d.set_item("ok", r.ok())?;
     d.set_item("problems", r.problems())?;
     d.set_item("boundary_edge_examples", r.boundary_edge_examples.clone())?;
-    d.set_item("nonmanifold_edge_examples", r.nonmanifold_edge_examples.clone())?;
-    d.set_item("inconsistent_edge_examples", r.inconsistent_edge_examples.clone())?;
-    d.set_item("degenerate_face_examples", r.degenerate_face_examples.clone())?;
+    d.set_item(
+        "nonmanifold_edge_examples",
+        r.nonmanifold_edge_examples.clone(),
+    )?;
+    d.set_item(
+        "inconsistent_edge_examples",
+        r.inconsistent_edge_examples.clone(),
+    )?;
+    d.set_item(
+        "degenerate_face_examples",
+        r.degenerate_face_examples.clone(),
+    )?;
     Ok(d)
 }
 
 /// validate(vertices, faces): raises MeshError for an index out of range or a
 /// non-finite coordinate.
 #[pyfunction]
-fn validate<'py>(py: Python<'py>, vertices: PyReadonlyArray2<'py, f64>, faces: Faces<'py>) -> PyResult<()> {
+fn validate<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+) -> PyResult<()> {
     with_view!(py, vertices, faces, |_view| Ok(()))
 }
 
 /// check(vertices, faces) -> dict: the surface checks.
 #[pyfunction]
-fn check<'py>(py: Python<'py>, vertices: PyReadonlyArray2<'py, f64>, faces: Faces<'py>) -> PyResult<Bound<'py, PyDict>> {
+fn check<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+) -> PyResult<Bound<'py, PyDict>> {
     let r = with_view!(py, vertices, faces, |view| Ok(topology::check(view)))?;
     report_dict(py, &r)
 }
@@ -190,7 +236,9 @@ fn moments<'py>(
     surface: bool,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     if order > 40 {
-        return Err(MassPropError::new_err(format!("order {order} is above the supported maximum of 40")));
+        return Err(MassPropError::new_err(format!(
+            "order {order} is above the supported maximum of 40"
+        )));
     }
     enum About {
         Origin,
@@ -208,13 +256,21 @@ fn moments<'py>(
             }
         }
     } else {
-        let p: Vec<f64> = about.extract().map_err(|_| MassPropError::new_err("about must be 'origin', 'centroid' or a point"))?;
+        let p: Vec<f64> = about
+            .extract()
+            .map_err(|_| MassPropError::new_err("about must be 'origin', 'centroid' or a point"))?;
         if p.len() != 3 || p.iter().any(|x| !x.is_finite()) {
-            return Err(MassPropError::new_err(format!("about point must be 3 finite numbers, got {p:?}")));
+            return Err(MassPropError::new_err(format!(
+                "about point must be 3 finite numbers, got {p:?}"
+            )));
         }
         About::Point([p[0], p[1], p[2]])
     };
-    let region = if surface { Region::Surface } else { Region::Solid };
+    let region = if surface {
+        Region::Surface
+    } else {
+        Region::Solid
+    };
     let m = with_view!(py, vertices, faces, |view| {
         let m = Moments::of_mesh(view, order, region)?;
         match about {
@@ -223,16 +279,33 @@ fn moments<'py>(
             About::Point(p) => Ok(m.about_point(p)),
         }
     })?;
-    let exps: Vec<u32> = massprop::monomials::exponents(order).into_iter().flatten().map(|e| e as u32).collect();
-    let exps = PyArray1::from_vec(py, exps).reshape([massprop::monomials::count(order), 3])?.into_any();
-    Ok((exps, PyArray1::from_vec(py, m.values()).into_any(), vec3(py, &m.about())))
+    let exps: Vec<u32> = massprop::monomials::exponents(order)
+        .into_iter()
+        .flatten()
+        .map(|e| e as u32)
+        .collect();
+    let exps = PyArray1::from_vec(py, exps)
+        .reshape([massprop::monomials::count(order), 3])?
+        .into_any();
+    Ok((
+        exps,
+        PyArray1::from_vec(py, m.values()).into_any(),
+        vec3(py, &m.about()),
+    ))
 }
 
 fn parse_choice<T: Copy>(value: &str, what: &str, options: &[(&str, T)]) -> PyResult<T> {
-    options.iter().find(|(k, _)| *k == value).map(|(_, v)| *v).ok_or_else(|| {
-        let names: Vec<_> = options.iter().map(|(k, _)| format!("'{k}'")).collect();
-        MassPropError::new_err(format!("{what} must be {}, got '{value}'", names.join(" or ")))
-    })
+    options
+        .iter()
+        .find(|(k, _)| *k == value)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let names: Vec<_> = options.iter().map(|(k, _)| format!("'{k}'")).collect();
+            MassPropError::new_err(format!(
+                "{what} must be {}, got '{value}'",
+                names.join(" or ")
+            ))
+        })
 }
 
 /// equivalent_primitive(moments, axes, center, mass, density, shape, match) -> dict.
@@ -250,11 +323,25 @@ fn equivalent_primitive_py<'py>(
     matched: &str,
     segments: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let shape = parse_choice(shape, "shape", &[("box", Shape::Box), ("ellipsoid", Shape::Ellipsoid)])?;
-    let matched = parse_choice(matched, "match", &[("density", Match::Density), ("mass", Match::Mass)])?;
+    let shape = parse_choice(
+        shape,
+        "shape",
+        &[("box", Shape::Box), ("ellipsoid", Shape::Ellipsoid)],
+    )?;
+    let matched = parse_choice(
+        matched,
+        "match",
+        &[("density", Match::Density), ("mass", Match::Mass)],
+    )?;
     let a = axes.as_array();
     let axes: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| a[[i, j]]));
-    let body = Body { moments, axes, center, mass, density };
+    let body = Body {
+        moments,
+        axes,
+        center,
+        mass,
+        density,
+    };
     let f = EquivalentPrimitive::fit_body(&body, shape, matched).map_err(to_py)?;
     let mesh = f.to_mesh(segments);
     let d = PyDict::new(py);
@@ -265,8 +352,14 @@ fn equivalent_primitive_py<'py>(
     d.set_item("inertia", mat(py, &f.inertia)?)?;
     let nv = mesh.vertices.len() / 3;
     let nf = mesh.faces.len() / 3;
-    d.set_item("mesh_vertices", PyArray1::from_vec(py, mesh.vertices).reshape([nv, 3])?)?;
-    d.set_item("mesh_faces", PyArray1::from_vec(py, mesh.faces).reshape([nf, 3])?)?;
+    d.set_item(
+        "mesh_vertices",
+        PyArray1::from_vec(py, mesh.vertices).reshape([nv, 3])?,
+    )?;
+    d.set_item(
+        "mesh_faces",
+        PyArray1::from_vec(py, mesh.faces).reshape([nf, 3])?,
+    )?;
     Ok(d)
 }
 
@@ -282,7 +375,10 @@ fn inertia_wrt_point<'py>(
     let a = inertia.as_array();
     let pt = point.as_array();
     if pt.len() != 3 {
-        return Err(MassPropError::new_err(format!("point must have 3 coordinates, got {}", pt.len())));
+        return Err(MassPropError::new_err(format!(
+            "point must have 3 coordinates, got {}",
+            pt.len()
+        )));
     }
     let props_inertia: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| a[[i, j]]));
     let out = massprop::inertia::shift_inertia(&props_inertia, mass, center, [pt[0], pt[1], pt[2]]);
@@ -295,8 +391,12 @@ fn load<'py>(py: Python<'py>, path: &str) -> PyResult<(Bound<'py, PyAny>, Bound<
     let mesh = py.detach(|| io::load(path)).map_err(to_py)?;
     let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
     Ok((
-        PyArray1::from_vec(py, mesh.vertices).reshape([nv, 3])?.into_any(),
-        PyArray1::from_vec(py, mesh.faces).reshape([nf, 3])?.into_any(),
+        PyArray1::from_vec(py, mesh.vertices)
+            .reshape([nv, 3])?
+            .into_any(),
+        PyArray1::from_vec(py, mesh.faces)
+            .reshape([nf, 3])?
+            .into_any(),
     ))
 }
 

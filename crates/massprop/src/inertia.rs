@@ -137,7 +137,12 @@ impl MassProperties {
 /// The parallel-axis theorem: the inertia about `point` of a body of `mass` whose
 /// inertia about its centre of mass `center` is `inertia`:
 /// `I_P = I_c + m (|d|² E − d dᵀ)`, `d = c − P`.
-pub fn shift_inertia(inertia: &[[f64; 3]; 3], mass: f64, center: [f64; 3], point: [f64; 3]) -> [[f64; 3]; 3] {
+pub fn shift_inertia(
+    inertia: &[[f64; 3]; 3],
+    mass: f64,
+    center: [f64; 3],
+    point: [f64; 3],
+) -> [[f64; 3]; 3] {
     let d: [f64; 3] = std::array::from_fn(|k| center[k] - point[k]);
     let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     std::array::from_fn(|i| {
@@ -159,6 +164,9 @@ fn validate_density(density: f64) -> Result<()> {
 }
 
 fn refuse_unless_closed<I: FaceIndex>(mesh: &MeshView<'_, I>, r: &CheckReport) -> Result<()> {
+    if mesh.face_count() == 0 {
+        return Err(Error::InvalidMesh("the mesh has no faces".into()));
+    }
     if mesh.vertex_count() < 4 {
         return Err(Error::InvalidMesh(format!(
             "a solid needs at least 4 vertices, the mesh has {}",

@@ -1,0 +1,119 @@
+"""Shared test meshes, written by the tests themselves."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+MESHES = ROOT / "data" / "meshes"
+CLOSED = ["cow", "fandisk", "homer", "rocker-arm", "cheburashka", "spot"]
+OPEN = ["stanford-bunny", "teapot", "suzanne", "beetle"]
+
+
+def box(size=(1.0, 1.0, 1.0), center=(0.0, 0.0, 0.0)):
+    """Axis-aligned box: 8 vertices, 12 outward triangles."""
+    s = np.array(
+        [
+            [-1, -1, -1],
+            [1, -1, -1],
+            [-1, 1, -1],
+            [1, 1, -1],
+            [-1, -1, 1],
+            [1, -1, 1],
+            [-1, 1, 1],
+            [1, 1, 1],
+        ],
+        dtype=float,
+    )
+    v = np.asarray(center) + 0.5 * s * np.asarray(size)
+    quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+    f = np.array([t for q in quads for t in ([q[0], q[1], q[2]], [q[0], q[2], q[3]])])
+    return v, f
+
+
+def tetrahedron():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    return v, f
+
+
+def rotation(seed: int) -> np.ndarray:
+    q, r = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
+    q = q * np.sign(np.diag(r))
+    return q if np.linalg.det(q) > 0 else -q
+
+
+def lumpy(n: int = 12, seed: int = 0):
+    """An asymmetric closed body: a deformed octahedron-subdivided sphere."""
+    rng = np.random.default_rng(seed)
+    v, f = _icosphere(n)
+    k = 1.0 + 0.25 * np.sin(3 * v[:, 0]) * np.cos(2 * v[:, 1] + 1) + 0.01 * rng.random(len(v))
+    v = v * k[:, None] * np.array([1.3, 0.8, 0.6]) + np.array([0.1, 0.0, 0.2]) * v[:, :1] ** 2
+    return v, f
+
+
+def _icosphere(subdivisions: int):
+    """A UV sphere with `subdivisions` rings (closed, outward)."""
+    rings, seg = max(subdivisions, 3), 2 * max(subdivisions, 3)
+    pts = [[0.0, 0.0, 1.0]]
+    for i in range(1, rings):
+        th = np.pi * i / rings
+        for j in range(seg):
+            ph = 2 * np.pi * j / seg
+            pts.append([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)])
+    pts.append([0.0, 0.0, -1.0])
+    south = len(pts) - 1
+
+    def at(i, j):
+        return 1 + (i - 1) * seg + j % seg
+
+    tris = []
+    for j in range(seg):
+        tris.append([0, at(1, j), at(1, j + 1)])
+        tris.append([south, at(rings - 1, j + 1), at(rings - 1, j)])
+    for i in range(1, rings - 1):
+        for j in range(seg):
+            a, b, c, d = at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1)
+            tris += [[a, c, d], [a, d, b]]
+    return np.array(pts), np.array(tris)
+
+
+def write_ascii_stl(path: os.PathLike, v, f, name="part") -> None:
+    with open(path, "w") as fh:
+        fh.write(f"solid {name}\n")
+        for t in f:
+            fh.write("  facet normal 0 0 0\n    outer loop\n")
+            for i in t:
+                fh.write(f"      vertex {float(v[i][0])!r} {float(v[i][1])!r} {float(v[i][2])!r}\n")
+            fh.write("    endloop\n  endfacet\n")
+        fh.write(f"endsolid {name}\n")
+
+
+def write_binary_stl(path: os.PathLike, v, f, header=b"binary") -> None:
+    tri = np.asarray(v, dtype="<f4")[np.asarray(f)]
+    rec = np.zeros(len(tri), dtype=[("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")])
+    rec["v"] = tri
+    with open(path, "wb") as fh:
+        fh.write(header.ljust(80, b" "))
+        fh.write(np.uint32(len(tri)).tobytes())
+        fh.write(rec.tobytes())
+
+
+def write_obj(path: os.PathLike, v, f) -> None:
+    with open(path, "w") as fh:
+        for p in v:
+            fh.write(f"v {float(p[0])!r} {float(p[1])!r} {float(p[2])!r}\n")
+        for t in f:
+            fh.write("f " + " ".join(str(int(i) + 1) for i in t) + "\n")
+
+
+@pytest.fixture
+def cube_stl(tmp_path):
+    v, f = box((2.0, 3.0, 4.0), (1.0, 1.5, 2.0))
+    p = tmp_path / "cube.stl"
+    write_binary_stl(p, v, f)
+    return p

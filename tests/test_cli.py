@@ -1,0 +1,170 @@
+"""The command line, through subprocess: exit codes, stderr, JSON."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import MESHES, box, write_ascii_stl, write_binary_stl, write_obj
+
+
+def run(*args, check_code=None):
+    r = subprocess.run(
+        [sys.executable, "-m", "massprop", *map(str, args)], capture_output=True, text=True
+    )
+    if check_code is not None:
+        assert r.returncode == check_code, (r.stdout, r.stderr)
+    assert "Traceback" not in r.stderr
+    return r
+
+
+def test_props_json_keys_and_values(cube_stl):
+    r = run("props", cube_stl, "--density", "2", "--format", "json", check_code=0)
+    d = json.loads(r.stdout)
+    assert d["file"] == str(cube_stl)
+    assert d["volume"] == 24.0 and d["mass"] == 48.0
+    for key in (
+        "area",
+        "density",
+        "center_of_mass",
+        "inertia",
+        "principal_moments",
+        "principal_axes",
+        "radii_of_gyration",
+        "warnings",
+        "mesh",
+    ):
+        assert key in d
+    assert d["mesh"]["vertices"] == 8 and d["mesh"]["faces"] == 12
+    np.testing.assert_allclose(d["center_of_mass"], [1.0, 1.5, 2.0])
+    assert len(d["principal_axes"]) == 3 and len(d["principal_axes"][0]) == 3
+
+
+def test_props_text_states_units(cube_stl):
+    out = run("props", cube_stl, check_code=0).stdout
+    assert "volume             24 L^3" in out
+    assert "M*L^2" in out and "-∫xy dm" in out
+
+
+def test_several_files_give_an_array_and_a_bad_one_costs_one_line(tmp_path, cube_stl):
+    bad = tmp_path / "bad.stl"
+    bad.write_bytes(cube_stl.read_bytes()[:-10])
+    r = run("props", cube_stl, bad, cube_stl, "--format", "json", check_code=1)
+    docs = json.loads(r.stdout)
+    assert len(docs) == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1
+    assert lines[0].startswith(f"massprop: error: {bad}: truncated binary STL")
+
+
+def test_missing_file_and_usage_errors(tmp_path):
+    r = run("props", tmp_path / "nope.stl", check_code=1)
+    assert r.stderr.strip() == f"massprop: error: {tmp_path / 'nope.stl'}: no such file"
+    r = run("props", check_code=2)
+    assert "usage" in r.stderr
+    assert run("props", "x.stl", "--density", "-3", check_code=2).stderr
+    assert run("frobnicate", check_code=2).stderr
+    assert run("props", "a.stl", "--density", "1", "--mass", "2", check_code=2).stderr
+
+
+def test_open_mesh_is_refused_with_counts(tmp_path):
+    v, f = box()
+    p = tmp_path / "open.obj"
+    write_obj(p, v, f[2:])
+    r = run("props", p, check_code=1)
+    assert "4 boundary edges" in r.stderr and r.stderr.startswith(f"massprop: error: {p}: ")
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_moments_json(tmp_path):
+    v, f = box((2.0, 2.0, 2.0))
+    p = tmp_path / "cube.stl"
+    write_ascii_stl(p, v, f)
+    d = json.loads(
+        run(
+            "moments", p, "--order", "4", "--about", "centroid", "--format", "json", check_code=0
+        ).stdout
+    )
+    assert d["order"] == 4 and d["about"] == "centroid"
+    m = {(a, b, c): x for a, b, c, x in d["moments"]}
+    assert len(m) == 35
+    assert m[(0, 0, 0)] == 8.0
+    assert m[(2, 0, 0)] == pytest.approx(8 / 3, rel=1e-15)
+    assert m[(4, 0, 0)] == pytest.approx(8 / 5, rel=1e-15)
+    assert run("moments", p, "--order", "x", check_code=2).stderr
+
+
+def test_fit_writes_the_primitive(tmp_path, cube_stl):
+    out = tmp_path / "fit.obj"
+    d = json.loads(
+        run(
+            "fit",
+            cube_stl,
+            "--shape",
+            "box",
+            "--match",
+            "mass",
+            "--format",
+            "json",
+            "-o",
+            out,
+            check_code=0,
+        ).stdout
+    )
+    assert d["shape"] == "box" and d["match"] == "mass"
+    np.testing.assert_allclose(d["size"], [4, 3, 2], rtol=1e-12)
+    back = json.loads(
+        run("props", out, "--mass", d["mass"], "--format", "json", check_code=0).stdout
+    )
+    np.testing.assert_allclose(
+        back["principal_moments"],
+        json.loads(run("props", cube_stl, "--format", "json").stdout)["principal_moments"],
+        rtol=1e-12,
+    )
+    e = json.loads(
+        run(
+            "fit",
+            cube_stl,
+            "--shape",
+            "ellipsoid",
+            "--format",
+            "json",
+            "-o",
+            tmp_path / "e.stl",
+            check_code=0,
+        ).stdout
+    )
+    assert "semi_axes" in e and e["match"] == "density"
+    assert (tmp_path / "e.stl").stat().st_size > 84
+
+
+def test_check_exit_codes(tmp_path, cube_stl):
+    assert run("check", cube_stl, check_code=0).stdout.startswith(f"{cube_stl}: ok")
+    r = run("check", MESHES / "teapot.obj", cube_stl, "--format", "json", check_code=1)
+    docs = json.loads(r.stdout)
+    assert [d["ok"] for d in docs] == [False, True]
+    assert docs[0]["boundary_edges"] > 0
+
+
+def test_console_script_and_formats_agree(tmp_path):
+    v, f = box((1.0, 2.0, 3.0), (0.5, 0.25, 0.125))
+    paths = [tmp_path / "a.stl", tmp_path / "b.stl", tmp_path / "c.obj"]
+    write_binary_stl(paths[0], v, f, header=b"solid pretending to be ascii")
+    write_ascii_stl(paths[1], v, f)
+    write_obj(paths[2], v, f)
+    exe = [str(p) for p in paths]
+    r = subprocess.run(
+        [sys.executable.replace("python", "massprop"), "props", *exe, "--format", "json"],
+        capture_output=True,
+        text=True,
+    )
+    if r.returncode != 0:  # console script not beside the interpreter: use the module
+        r = run("props", *exe, "--format", "json")
+    docs = json.loads(r.stdout)
+    assert (
+        len({json.dumps({k: d[k] for k in ("volume", "inertia", "center_of_mass")}) for d in docs})
+        == 1
+    )

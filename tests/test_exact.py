@@ -1,0 +1,84 @@
+"""Precision against an exact rational oracle built independently (Dirichlet integrals)."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import massprop
+import numpy as np
+import pytest
+from conftest import MESHES, box, lumpy, rotation, tetrahedron
+from oracle import exact_mass_properties, exact_moments
+
+
+def _rel(got: float, want: Fraction, scale: float) -> float:
+    return abs(float(Fraction(got) - want)) / scale
+
+
+@pytest.mark.parametrize("far", [0.0, 1e3, 1e6, 1e8])
+@pytest.mark.parametrize("seed", [1, 2])
+def test_lumpy_body_anywhere(far, seed):
+    v, f = lumpy(10, seed)
+    size = 0.5 * np.linalg.norm(v.max(0) - v.min(0))
+    v = v @ rotation(seed).T + far * size * np.array([0.6, -0.48, 0.64])
+    p = massprop.mass_properties((v, f))
+    e = exact_mass_properties(v, f)
+    assert _rel(p.volume, e["volume"], p.volume) <= 1e-15
+    scale = max(size, float(np.linalg.norm(p.center_of_mass)))
+    for k in range(3):
+        assert _rel(p.center_of_mass[k], e["center"][k], scale) <= 1e-15
+    num = sum(
+        float(Fraction(p.inertia[i, j]) - e["inertia"][i][j]) ** 2
+        for i in range(3)
+        for j in range(3)
+    )
+    den = sum(float(e["inertia"][i][j]) ** 2 for i in range(3) for j in range(3))
+    assert (num / den) ** 0.5 <= 1e-15
+
+
+@pytest.mark.parametrize("order", [3, 6])
+def test_any_order_about_origin_and_centroid(order):
+    v, f = box((1.0, 0.75, 0.5), (0.3, -0.2, 0.1))
+    v = v @ rotation(5).T + np.array([10.0, 20.0, -5.0])
+    exact = exact_moments(v, f, order)
+    got = massprop.moments((v, f), order)
+    assert set(got) == set(exact)
+    L = 0.5 * float(np.linalg.norm(v.max(0) - v.min(0))) + float(np.abs(v).max())
+    for e, x in got.items():
+        n = sum(e)
+        assert abs(float(Fraction(x) - exact[e])) <= 1e-14 * 0.375 * L**n, e
+    # central moments: shift the exact ones to the exact centroid
+    c = [
+        exact[(1, 0, 0)] / exact[(0, 0, 0)],
+        exact[(0, 1, 0)] / exact[(0, 0, 0)],
+        exact[(0, 0, 1)] / exact[(0, 0, 0)],
+    ]
+    v0 = v - np.array([float(x) for x in c])
+    exact_c = exact_moments(v0, f, order)  # about the float-rounded centroid: close enough
+    central = massprop.moments((v, f), order, about="centroid")
+    lc = 0.5 * float(np.linalg.norm(v.max(0) - v.min(0)))
+    for e, x in central.items():
+        assert abs(x - float(exact_c[e])) <= 1e-12 * 0.375 * lc ** sum(e), e
+
+
+def test_tetrahedron_dirichlet():
+    m = massprop.moments(tetrahedron(), 8)
+    from math import factorial
+
+    for (p, q, r), x in m.items():
+        want = factorial(p) * factorial(q) * factorial(r) / factorial(p + q + r + 3)
+        assert x == pytest.approx(want, rel=1e-15, abs=0)
+
+
+def test_real_closed_mesh_matches_exact():
+    mesh = massprop.load(MESHES / "cow.obj")
+    p = massprop.mass_properties(mesh)
+    e = exact_mass_properties(mesh.vertices, mesh.faces)
+    assert _rel(p.volume, e["volume"], p.volume) <= 1e-15
+    num = sum(
+        float(Fraction(p.inertia[i, j]) - e["inertia"][i][j]) ** 2
+        for i in range(3)
+        for j in range(3)
+    )
+    den = sum(float(e["inertia"][i][j]) ** 2 for i in range(3) for j in range(3))
+    assert (num / den) ** 0.5 <= 1e-15
