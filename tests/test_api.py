@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import json
 
-import massprop
 import numpy as np
 import pytest
 from conftest import box, lumpy, rotation, tetrahedron
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
+import massprop
 
 
 def test_box_values_and_conventions():

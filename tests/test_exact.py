@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-import massprop
 import numpy as np
 import pytest
 from conftest import MESHES, box, lumpy, rotation, tetrahedron
 from oracle import exact_mass_properties, exact_moments
+
+import massprop
 
 
 def _rel(got: float, want: Fraction, scale: float) -> float:

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import massprop
 import numpy as np
 import pytest
 from conftest import CLOSED, MESHES, OPEN, rotation
+
+import massprop
 
 
 @pytest.mark.parametrize("name", CLOSED)

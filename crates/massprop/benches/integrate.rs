@@ -1,1 +1,31 @@
-fn main() {}
+//! Criterion benchmarks of the core kernels on a 200 k-triangle closed body (`make bench`).
+//! Side-by-side timings against other tools are in `bench/` (Python).
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use massprop::primitives::uv_sphere;
+use massprop::{topology, MassProperties, Moments, Region};
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let mesh = uv_sphere(317, 317); // ≈ 200 k triangles
+    let view = mesh.view();
+    let faces = view.face_count() as u64;
+    let mut g = c.benchmark_group("sphere-200k");
+    g.throughput(Throughput::Elements(faces));
+    g.sample_size(20);
+    g.bench_function("mass_properties (unchecked)", |b| {
+        b.iter(|| MassProperties::from_mesh_unchecked(black_box(&view), 1.0).unwrap())
+    });
+    g.bench_function("mass_properties (checked)", |b| {
+        b.iter(|| MassProperties::from_mesh(black_box(&view), 1.0).unwrap())
+    });
+    g.bench_function("check", |b| b.iter(|| topology::check(black_box(&view))));
+    for order in [3, 8] {
+        g.bench_function(format!("moments order {order}"), |b| {
+            b.iter(|| Moments::of_mesh(black_box(&view), order, Region::Solid).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
