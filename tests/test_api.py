@@ -191,3 +191,14 @@ def test_box_properties_anywhere(sides, offset, seed, density):
     np.testing.assert_allclose(p.principal_moments, want, rtol=1e-8)
     np.testing.assert_allclose(p.inertia, R @ p0.inertia @ R.T, atol=1e-8 * want[2])
     assert p.positive_definite and p.triangle_inequality
+
+
+def test_moments_check_the_surface_like_mass_properties():
+    v, f = box((1.0, 2.0, 3.0))
+    with pytest.raises(massprop.MeshError, match="boundary edges"):
+        massprop.moments((v, f[1:]), 2)
+    with pytest.warns(UserWarning, match="inside out"):
+        m = massprop.moments((v, f[:, ::-1]), 2)
+    assert m[(0, 0, 0)] == 6.0
+    # unchecked: the signed integral of the surface as given
+    assert massprop.moments((v, f[:, ::-1]), 0, check=False)[(0, 0, 0)] == -6.0

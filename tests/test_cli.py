@@ -77,6 +77,8 @@ def test_open_mesh_is_refused_with_counts(tmp_path):
     r = run("props", p, check_code=1)
     assert "4 boundary edges" in r.stderr and r.stderr.startswith(f"massprop: error: {p}: ")
     assert len(r.stderr.strip().splitlines()) == 1
+    r = run("moments", p, "--order", "2", check_code=1)
+    assert "4 boundary edges" in r.stderr and not r.stdout
 
 
 def test_moments_json(tmp_path):

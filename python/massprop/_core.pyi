@@ -28,7 +28,8 @@ def moments(
     order: int,
     about: Union[str, Sequence[float], npt.NDArray[np.float64]],
     surface: bool = False,
-) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    check: bool = True,
+) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.float64], npt.NDArray[np.float64], list[str]]: ...
 def equivalent_primitive(
     moments: Sequence[float],
     axes: npt.NDArray[np.float64],

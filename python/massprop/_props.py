@@ -9,6 +9,7 @@ Conventions (see ``docs/conventions.md``): lengths in the mesh unit ``L``, densi
 from __future__ import annotations
 
 import json
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Optional, Union
@@ -263,27 +264,47 @@ def moments(
     order: int,
     *,
     about: Union[str, Sequence[float]] = "origin",
+    check: bool = True,
 ) -> dict[tuple[int, int, int], float]:
     """The volume moments ``m_pqr = ∫ x^p y^q z^r dV`` for every ``p + q + r ≤ order``.
 
     Parameters
     ----------
     mesh : Mesh or mesh-like
-        A closed, outward surface (not checked here: run :func:`check` first).
+        The closed, outward surface of a solid.
     order : int
         Highest total degree, 0 to 40.
     about : "origin", "centroid" or (3,) float
         The point the moments are taken about: ``∫ (x − P)^α dV``. ``"centroid"`` gives
         the central moments.
+    check : bool, default True
+        Check the surface as :func:`mass_properties` does: an open or inconsistently wound
+        mesh raises :class:`MeshError`; an inside-out one is turned outward with a
+        :class:`UserWarning`.
 
     Returns
     -------
     dict mapping (p, q, r) to float, in ``L^(3+p+q+r)``, graded order.
     """
+    result, notes = moments_with_warnings(mesh, order, about=about, check=check)
+    for note in notes:
+        warnings.warn(note, stacklevel=2)
+    return result
+
+
+def moments_with_warnings(
+    mesh: MeshLike,
+    order: int,
+    *,
+    about: Union[str, Sequence[float]] = "origin",
+    check: bool = True,
+) -> tuple[dict[tuple[int, int, int], float], list[str]]:
+    """As :func:`moments`, returning the warnings as strings instead of issuing them."""
     if not isinstance(order, (int, np.integer)) or isinstance(order, bool) or order < 0:
         raise MassPropError(f"order must be a non-negative integer, got {order!r}")
     v, f = as_arrays(mesh)
     point: Union[str, list[float]]
     point = about if isinstance(about, str) else [float(x) for x in np.asarray(about).reshape(-1)]
-    exps, vals, _ = _core.moments(v, f, int(order), point)
-    return {(int(p), int(q), int(r)): float(x) for (p, q, r), x in zip(exps, vals)}
+    exps, vals, _, notes = _core.moments(v, f, int(order), point, False, check)
+    values = {(int(p), int(q), int(r)): float(x) for (p, q, r), x in zip(exps, vals)}
+    return values, list(notes)

@@ -18,7 +18,7 @@ from . import __version__
 from ._core import MassPropError
 from ._mesh import Mesh, load
 from ._primitives import equivalent_box, equivalent_ellipsoid
-from ._props import CheckReport, MassProperties, check, mass_properties, moments
+from ._props import CheckReport, MassProperties, check, mass_properties, moments_with_warnings
 from .formats import save
 
 UNITS = "L = mesh length unit, M = mass unit of the density (M/L^3)"
@@ -163,23 +163,13 @@ def _cmd_props(args: argparse.Namespace) -> int:
 
 def _cmd_moments(args: argparse.Namespace) -> int:
     def work(path: str, mesh: Mesh) -> dict[str, Any]:
-        report = check(mesh)
-        if not report.watertight or not report.consistently_oriented or report.nonmanifold_edges:
-            raise MassPropError(
-                "the mesh is not the closed, consistently oriented surface of a solid: "
-                + "; ".join(report.problems)
-            )
-        m = moments(mesh, args.order, about=args.about)
-        if not report.outward:
-            m = {k: -v for k, v in m.items()}
+        m, notes = moments_with_warnings(mesh, args.order, about=args.about)
         return {
             "file": path,
             "order": args.order,
             "about": args.about,
             "moments": [[p, q, r, v] for (p, q, r), v in m.items()],
-            "warnings": []
-            if report.outward
-            else ["the mesh is inside out; it was integrated turned outward"],
+            "warnings": notes,
         }
 
     results, status = _each([args.file], work)

@@ -222,10 +222,11 @@ fn mass_properties<'py>(
     Ok((d, r))
 }
 
-/// moments(vertices, faces, order, about, surface) -> (exponents (k, 3), values (k,), point).
-/// `about` is "origin", "centroid" or a point (3,).
+/// moments(vertices, faces, order, about, surface, check) -> (exponents (k, 3), values (k,),
+/// point, warnings). `about` is "origin", "centroid" or a point (3,). With `check`, solid
+/// moments are refused for a mesh that does not bound a solid (see `mass_properties`).
 #[pyfunction]
-#[pyo3(signature = (vertices, faces, order, about, surface = false))]
+#[pyo3(signature = (vertices, faces, order, about, surface = false, check = true))]
 #[allow(clippy::type_complexity)]
 fn moments<'py>(
     py: Python<'py>,
@@ -234,7 +235,13 @@ fn moments<'py>(
     order: usize,
     about: &Bound<'py, PyAny>,
     surface: bool,
-) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    check: bool,
+) -> PyResult<(
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Vec<String>,
+)> {
     if order > 40 {
         return Err(MassPropError::new_err(format!(
             "order {order} is above the supported maximum of 40"
@@ -271,13 +278,18 @@ fn moments<'py>(
     } else {
         Region::Solid
     };
-    let m = with_view!(py, vertices, faces, |view| {
-        let m = Moments::of_mesh(view, order, region)?;
-        match about {
-            About::Origin => Ok(m.about_point([0.0; 3])),
-            About::Centroid => m.central(),
-            About::Point(p) => Ok(m.about_point(p)),
-        }
+    let (m, warnings) = with_view!(py, vertices, faces, |view| {
+        let (m, warnings) = if check && region == Region::Solid {
+            Moments::of_solid(view, order)?
+        } else {
+            (Moments::of_mesh(view, order, region)?, Vec::new())
+        };
+        let m = match about {
+            About::Origin => m.about_point([0.0; 3]),
+            About::Centroid => m.central()?,
+            About::Point(p) => m.about_point(p),
+        };
+        Ok((m, warnings))
     })?;
     let exps: Vec<u32> = massprop::monomials::exponents(order)
         .into_iter()
@@ -291,6 +303,7 @@ fn moments<'py>(
         exps,
         PyArray1::from_vec(py, m.values()).into_any(),
         vec3(py, &m.about()),
+        warnings,
     ))
 }
 

@@ -57,15 +57,10 @@ impl MassProperties {
         report: &CheckReport,
     ) -> Result<Self> {
         validate_density(density)?;
-        refuse_unless_closed(mesh, report)?;
-        let mut warnings = Vec::new();
+        let mut warnings = refuse_unless_closed(mesh, report)?;
         let flip = !report.outward;
         if flip {
-            warnings.push(format!(
-                "the mesh is inside out (signed volume {:e}); it was integrated turned \
-                 outward",
-                report.signed_volume
-            ));
+            warnings.push(inside_out_warning(report.signed_volume));
         }
         Self::integrate(mesh, density, flip, warnings)
     }
@@ -163,7 +158,17 @@ fn validate_density(density: f64) -> Result<()> {
     }
 }
 
-fn refuse_unless_closed<I: FaceIndex>(mesh: &MeshView<'_, I>, r: &CheckReport) -> Result<()> {
+/// The warning given when a closed mesh is integrated turned outward.
+pub(crate) fn inside_out_warning(signed_volume: f64) -> String {
+    format!("the mesh is inside out (signed volume {signed_volume:e}); it was integrated turned outward")
+}
+
+/// Refuses a mesh that does not bound a solid; returns no warnings yet (a place for
+/// repairs to report).
+pub(crate) fn refuse_unless_closed<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    r: &CheckReport,
+) -> Result<Vec<String>> {
     if mesh.face_count() == 0 {
         return Err(Error::InvalidMesh("the mesh has no faces".into()));
     }
@@ -179,7 +184,7 @@ fn refuse_unless_closed<I: FaceIndex>(mesh: &MeshView<'_, I>, r: &CheckReport) -
                 "the mesh encloses zero volume (flat, or every face cancels another)".into(),
             ));
         }
-        return Ok(());
+        return Ok(Vec::new());
     }
     let mut why = r.problems();
     why.retain(|p| !p.contains("non-manifold vertices") && !p.contains("degenerate"));

@@ -73,6 +73,25 @@ impl Moments {
         })
     }
 
+    /// Solid moments of a mesh that must bound a solid: checked like
+    /// [`crate::MassProperties::from_mesh`] (refused when open or inconsistently wound,
+    /// turned outward with a warning when inside out). Returns the moments about the
+    /// local origin and the warnings.
+    pub fn of_solid<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        order: usize,
+    ) -> Result<(Self, Vec<String>)> {
+        let report = crate::topology::check(mesh);
+        let mut warnings = crate::inertia::refuse_unless_closed(mesh, &report)?;
+        let m = Moments::of_mesh(mesh, order, Region::Solid)?;
+        if report.outward {
+            Ok((m, warnings))
+        } else {
+            warnings.push(crate::inertia::inside_out_warning(report.signed_volume));
+            Ok((m.flipped(), warnings))
+        }
+    }
+
     /// Highest order held.
     pub fn order(&self) -> usize {
         self.order
@@ -433,6 +452,28 @@ fn twice_area(v: &[[f64; 3]; 3]) -> f64 {
         e1[0] * e2[1] - e1[1] * e2[0],
     ];
     (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+}
+
+/// The signed volume `Σ det / 6` (mesh units³): positive for a closed outward mesh.
+pub fn signed_volume<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
+    let o = local_origin(mesh);
+    reduce_chunks(
+        mesh.face_count(),
+        Sum2::default(),
+        |range| {
+            let mut acc = Sum2::default();
+            for f in range {
+                let t = mesh.triangle(f);
+                let v: [[f64; 3]; 3] =
+                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
+                acc.add(det3(&v));
+            }
+            acc
+        },
+        |t, p| t.merge(p),
+    )
+    .value()
+        / 6.0
 }
 
 /// The surface area of the mesh (sum of triangle areas, mesh units²).

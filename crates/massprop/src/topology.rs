@@ -249,9 +249,7 @@ pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
         }
     }
 
-    let signed_volume = crate::moments::Moments::of_mesh(mesh, 0, crate::Region::Solid)
-        .map(|mo| mo.get(0, 0, 0))
-        .unwrap_or(0.0);
+    let signed_volume = crate::moments::signed_volume(mesh);
     let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
     CheckReport {
         vertices: mesh.vertex_count(),
