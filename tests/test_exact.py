@@ -16,6 +16,13 @@ def _rel(got: float, want: Fraction, scale: float) -> float:
     return abs(float(Fraction(got) - want)) / scale
 
 
+def _tensor_error(got, want) -> float:
+    """Frobenius error relative to the exact tensor's norm, differences taken exactly."""
+    num = sum(float(Fraction(got[i, j]) - want[i][j]) ** 2 for i in range(3) for j in range(3))
+    den = sum(float(want[i][j]) ** 2 for i in range(3) for j in range(3))
+    return (num / den) ** 0.5
+
+
 @pytest.mark.parametrize("far", [0.0, 1e3, 1e6, 1e8])
 @pytest.mark.parametrize("seed", [1, 2])
 def test_lumpy_body_anywhere(far, seed):
@@ -28,13 +35,7 @@ def test_lumpy_body_anywhere(far, seed):
     scale = max(size, float(np.linalg.norm(p.center_of_mass)))
     for k in range(3):
         assert _rel(p.center_of_mass[k], e["center"][k], scale) <= 1e-15
-    num = sum(
-        float(Fraction(p.inertia[i, j]) - e["inertia"][i][j]) ** 2
-        for i in range(3)
-        for j in range(3)
-    )
-    den = sum(float(e["inertia"][i][j]) ** 2 for i in range(3) for j in range(3))
-    assert (num / den) ** 0.5 <= 1e-15
+    assert _tensor_error(p.inertia, e["inertia"]) <= 1e-15
 
 
 @pytest.mark.parametrize("order", [3, 6])
@@ -76,10 +77,4 @@ def test_real_closed_mesh_matches_exact():
     p = massprop.mass_properties(mesh)
     e = exact_mass_properties(mesh.vertices, mesh.faces)
     assert _rel(p.volume, e["volume"], p.volume) <= 1e-15
-    num = sum(
-        float(Fraction(p.inertia[i, j]) - e["inertia"][i][j]) ** 2
-        for i in range(3)
-        for j in range(3)
-    )
-    den = sum(float(e["inertia"][i][j]) ** 2 for i in range(3) for j in range(3))
-    assert (num / den) ** 0.5 <= 1e-15
+    assert _tensor_error(p.inertia, e["inertia"]) <= 1e-15

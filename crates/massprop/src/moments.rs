@@ -256,10 +256,7 @@ pub(crate) fn low_order_sums<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) 
         |range| {
             let mut acc = zero;
             for f in range {
-                let t = mesh.triangle(f);
-                let v: [[f64; 3]; 3] =
-                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
-                low_order_triangle(&v, &mut acc);
+                low_order_triangle(&local_triangle(mesh, f, o), &mut acc);
             }
             acc
         },
@@ -347,9 +344,7 @@ fn general_sums<I: FaceIndex>(
             let mut acc = vec![Sum2::default(); len];
             let mut scratch = Scratch::new(len);
             for f in range {
-                let t = mesh.triangle(f);
-                let v: [[f64; 3]; 3] =
-                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
+                let v = local_triangle(mesh, f, o);
                 let w = match region {
                     Region::Solid => det3(&v),
                     Region::Surface => twice_area(&v),
@@ -454,8 +449,18 @@ fn twice_area(v: &[[f64; 3]; 3]) -> f64 {
     (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
-/// The signed volume `Σ det / 6` (mesh units³): positive for a closed outward mesh.
-pub fn signed_volume<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
+/// The corners of face `f` relative to the local origin `o`.
+#[inline(always)]
+fn local_triangle<I: FaceIndex>(mesh: &MeshView<'_, I>, f: usize, o: [f64; 3]) -> [[f64; 3]; 3] {
+    let t = mesh.triangle(f);
+    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]))
+}
+
+/// The compensated, chunk-ordered sum of `term` over every triangle in the local frame.
+fn sum_over_triangles<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    term: impl Fn(&[[f64; 3]; 3]) -> f64 + Sync + Send,
+) -> f64 {
     let o = local_origin(mesh);
     reduce_chunks(
         mesh.face_count(),
@@ -463,39 +468,23 @@ pub fn signed_volume<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
         |range| {
             let mut acc = Sum2::default();
             for f in range {
-                let t = mesh.triangle(f);
-                let v: [[f64; 3]; 3] =
-                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
-                acc.add(det3(&v));
+                acc.add(term(&local_triangle(mesh, f, o)));
             }
             acc
         },
         |t, p| t.merge(p),
     )
     .value()
-        / 6.0
+}
+
+/// The signed volume `Σ det / 6` (mesh units³): positive for a closed outward mesh.
+pub fn signed_volume<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
+    sum_over_triangles(mesh, det3) / 6.0
 }
 
 /// The surface area of the mesh (sum of triangle areas, mesh units²).
 pub fn surface_area<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
-    let o = local_origin(mesh);
-    reduce_chunks(
-        mesh.face_count(),
-        Sum2::default(),
-        |range| {
-            let mut acc = Sum2::default();
-            for f in range {
-                let t = mesh.triangle(f);
-                let v: [[f64; 3]; 3] =
-                    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
-                acc.add(twice_area(&v));
-            }
-            acc
-        },
-        |t, p| t.merge(p),
-    )
-    .value()
-        * 0.5
+    0.5 * sum_over_triangles(mesh, twice_area)
 }
 
 impl Moments {
