@@ -76,9 +76,11 @@ class EquivalentEllipsoid(_Primitive):
 
 
 def _fit(props: MassProperties, shape: str, match: str) -> dict[str, Any]:
+    """The core's fit, as the keyword arguments common to both primitive classes plus
+    ``dims``."""
     if not isinstance(props, MassProperties):
         raise MassPropError(f"expected MassProperties, got {type(props).__name__}")
-    return _core.equivalent_primitive(
+    d = _core.equivalent_primitive(
         list(props.principal_moments),
         props.principal_axes,
         list(props.center_of_mass),
@@ -88,6 +90,16 @@ def _fit(props: MassProperties, shape: str, match: str) -> dict[str, Any]:
         match,
         _SEGMENTS,
     )
+    return {
+        "shape": shape,
+        "match": match,
+        "center": d["center"],
+        "rotation": d["rotation"],
+        "mass": d["mass"],
+        "inertia": d["inertia"],
+        "mesh": Mesh(d["mesh_vertices"], d["mesh_faces"]),
+        "dims": d["dims"],
+    }
 
 
 def equivalent_box(props: MassProperties, *, match: str = "density") -> EquivalentBox:
@@ -97,30 +109,12 @@ def equivalent_box(props: MassProperties, *, match: str = "density") -> Equivale
     the density. ``match="mass"``: same mass (what physics engines use). A flat body has
     zero thickness with ``"mass"`` and no answer with ``"density"`` (MassPropError).
     """
-    d = _fit(props, "box", match)
-    return EquivalentBox(
-        shape="box",
-        match=match,
-        center=d["center"],
-        rotation=d["rotation"],
-        mass=d["mass"],
-        inertia=d["inertia"],
-        mesh=Mesh(d["mesh_vertices"], d["mesh_faces"]),
-        size=d["dims"],
-    )
+    fit = _fit(props, "box", match)
+    return EquivalentBox(size=fit.pop("dims"), **fit)
 
 
 def equivalent_ellipsoid(props: MassProperties, *, match: str = "density") -> EquivalentEllipsoid:
     """The ellipsoid with the same principal moments as the body (semi-axes); ``match``
     as for :func:`equivalent_box`."""
-    d = _fit(props, "ellipsoid", match)
-    return EquivalentEllipsoid(
-        shape="ellipsoid",
-        match=match,
-        center=d["center"],
-        rotation=d["rotation"],
-        mass=d["mass"],
-        inertia=d["inertia"],
-        mesh=Mesh(d["mesh_vertices"], d["mesh_faces"]),
-        semi_axes=d["dims"],
-    )
+    fit = _fit(props, "ellipsoid", match)
+    return EquivalentEllipsoid(semi_axes=fit.pop("dims"), **fit)

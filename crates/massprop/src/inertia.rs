@@ -222,7 +222,8 @@ pub fn from_moments(
         [-density * xz, -density * yz, density * (xx + yy)],
     ];
     let m3: [f64; 10] = if m.order() >= 3 {
-        std::array::from_fn(|k| central.values()[10 + k])
+        let third = &central.values()[10..20];
+        std::array::from_fn(|k| third[k])
     } else {
         [0.0; 10]
     };
