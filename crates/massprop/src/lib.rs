@@ -37,11 +37,13 @@ pub mod monomials;
 pub mod primitives;
 pub mod principal;
 pub mod topology;
+pub mod units;
 
 pub use error::{Error, Result};
 pub use inertia::MassProperties;
-pub use mesh::{FaceIndex, Mesh, MeshView};
+pub use mesh::{FaceIndex, Mesh, MeshView, Part};
 pub use moments::{Moments, Region};
 pub use primitives::{EquivalentPrimitive, Match, Shape};
 pub use principal::PrincipalFrame;
 pub use topology::CheckReport;
+pub use units::LengthUnit;

@@ -3,6 +3,7 @@
 //! The view is what every kernel takes, so numpy arrays (or any flat buffers) are read in
 //! place: `vertices` holds `3n` coordinates `x0 y0 z0 x1 ...`, `faces` holds `3m` vertex
 //! indices. Faces are wound counter-clockwise seen from outside (outward normals).
+use crate::units::LengthUnit;
 use crate::{Error, Result};
 
 /// An integer type usable as a vertex index (`u32`, `u64`, `i32`, `i64`, `usize`).
@@ -135,6 +136,7 @@ impl<'a, I: FaceIndex> MeshView<'a, I> {
             faces: (0..self.face_count())
                 .flat_map(|f| self.face(f).map(|i| i as u32))
                 .collect(),
+            ..Mesh::default()
         }
     }
 }
@@ -153,6 +155,20 @@ pub struct Mesh {
     pub vertices: Vec<f64>,
     /// Flat vertex indices, 3 per face.
     pub faces: Vec<u32>,
+    /// The named pieces of the file (OBJ objects and groups, glTF nodes, 3MF objects),
+    /// each a contiguous range of faces; empty when the file has no such structure.
+    pub parts: Vec<Part>,
+    /// The length unit the file declares (glTF: metres, 3MF: its `unit`), if any.
+    pub unit: Option<LengthUnit>,
+}
+
+/// A named piece of a mesh file: the faces `faces.start..faces.end`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Part {
+    /// The name in the file (`object/group` for OBJ), or a generated `#k`.
+    pub name: String,
+    /// The range of face indices.
+    pub faces: std::ops::Range<usize>,
 }
 
 impl Mesh {
@@ -161,6 +177,21 @@ impl Mesh {
         Mesh {
             vertices: points.iter().flatten().copied().collect(),
             faces: triangles.iter().flatten().copied().collect(),
+            ..Mesh::default()
+        }
+    }
+
+    /// A view of the faces of one part (all vertices, that part's faces).
+    pub fn part_view(&self, part: &Part) -> Result<MeshView<'_, u32>> {
+        let r = 3 * part.faces.start..3 * part.faces.end;
+        match self.faces.get(r) {
+            Some(f) => MeshView::new(&self.vertices, f),
+            None => Err(Error::InvalidArgument(format!(
+                "part '{}' covers faces {:?} but the mesh has {}",
+                part.name,
+                part.faces,
+                self.faces.len() / 3
+            ))),
         }
     }
 
@@ -185,6 +216,8 @@ impl Mesh {
         Mesh {
             vertices,
             faces: self.faces.clone(),
+            parts: self.parts.clone(),
+            unit: self.unit,
         }
     }
 
@@ -198,6 +231,8 @@ impl Mesh {
         Mesh {
             vertices: self.vertices.clone(),
             faces,
+            parts: self.parts.clone(),
+            unit: self.unit,
         }
     }
 }

@@ -328,6 +328,7 @@ mod tests {
         let open = Mesh {
             vertices: b.vertices.clone(),
             faces: b.faces[6..].to_vec(),
+            ..Mesh::default()
         };
         let r = check(&open.view());
         assert!(!r.watertight && !r.ok());
@@ -358,6 +359,7 @@ mod tests {
                 .flat_map(|&i| b.view().vertex(i as usize))
                 .collect(),
             faces: (0..36).collect(),
+            ..Mesh::default()
         };
         let r = check(&soup.view());
         assert!(r.ok() && r.manifold);

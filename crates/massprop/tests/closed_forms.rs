@@ -239,6 +239,7 @@ fn refusals_say_why() {
     let open = Mesh {
         vertices: b.vertices.clone(),
         faces: b.faces[3..].to_vec(),
+        ..Mesh::default()
     };
     match MassProperties::from_mesh(&open.view(), 1.0) {
         Err(Error::Topology(m)) => assert!(
@@ -276,6 +277,7 @@ fn refusals_say_why() {
     let none = Mesh {
         vertices: b.vertices.clone(),
         faces: vec![],
+        ..Mesh::default()
     };
     assert!(MassProperties::from_mesh(&none.view(), 1.0).is_err());
     assert!(matches!(

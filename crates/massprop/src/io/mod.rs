@@ -2,12 +2,20 @@
 //! input: every problem is an [`Error::Format`] naming the file, what is wrong, and where.
 use crate::{Error, Mesh, Result};
 
+#[cfg(feature = "gltf")]
+pub mod gltf;
 #[cfg(feature = "obj")]
 pub mod obj;
+#[cfg(feature = "off")]
+pub mod off;
+#[cfg(feature = "ply")]
+pub mod ply;
 #[cfg(feature = "stl")]
 pub mod stl;
+#[cfg(feature = "threemf")]
+pub mod threemf;
 
-/// Reads a mesh, choosing the reader by content and extension.
+/// Reads a mesh, choosing the reader by content, then by extension.
 pub fn load(path: &str) -> Result<Mesh> {
     let bytes = std::fs::read(path).map_err(|e| Error::Io {
         path: path.to_string(),
@@ -17,39 +25,134 @@ pub fn load(path: &str) -> Result<Mesh> {
     parse(path, &bytes)
 }
 
-/// Parses the bytes of a file called `path` (the name picks the format).
+/// A format [`parse`] can read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// STL, binary or ASCII.
+    Stl,
+    /// Wavefront OBJ.
+    Obj,
+    /// Stanford PLY.
+    Ply,
+    /// Object File Format.
+    Off,
+    /// glTF 2.0, JSON or binary (GLB).
+    Gltf,
+    /// 3D Manufacturing Format.
+    ThreeMf,
+}
+
+impl Format {
+    /// The format named by a file extension (without the dot, any case).
+    pub fn from_extension(ext: &str) -> Option<Format> {
+        Some(match ext.to_ascii_lowercase().as_str() {
+            "stl" => Format::Stl,
+            "obj" => Format::Obj,
+            "ply" => Format::Ply,
+            "off" => Format::Off,
+            "gltf" | "glb" => Format::Gltf,
+            "3mf" => Format::ThreeMf,
+            _ => return None,
+        })
+    }
+
+    /// The format the bytes themselves announce, when they do: magic numbers, the binary
+    /// STL size rule, or the first keyword of a text format.
+    pub fn sniff(bytes: &[u8]) -> Option<Format> {
+        if bytes.len() >= 84 {
+            let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+            if 84 + 50 * n == bytes.len() as u64 {
+                return Some(Format::Stl);
+            }
+        }
+        if bytes.starts_with(b"glTF") {
+            return Some(Format::Gltf);
+        }
+        if bytes.starts_with(b"PK\x03\x04") {
+            return Some(Format::ThreeMf);
+        }
+        let head = String::from_utf8_lossy(&bytes[..bytes.len().min(4096)]);
+        let first = head
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with('#'))
+            .unwrap_or("");
+        let word = first.split_whitespace().next().unwrap_or("");
+        if word == "ply" {
+            Some(Format::Ply)
+        } else if word == "solid" {
+            Some(Format::Stl)
+        } else if word.ends_with("OFF") && word.len() <= 6 {
+            Some(Format::Off)
+        } else if first.starts_with('{') && head.contains("\"asset\"") {
+            Some(Format::Gltf)
+        } else if ["v", "f", "o", "g", "vn", "vt", "mtllib", "usemtl", "s"].contains(&word) {
+            Some(Format::Obj)
+        } else {
+            None
+        }
+    }
+}
+
+/// Parses the bytes of a file called `path`. The content decides the format when it is
+/// recognisable (a `.stl` that is really PLY is read as PLY), else the extension does.
+/// External glTF buffers are looked up beside `path`.
 pub fn parse(path: &str, bytes: &[u8]) -> Result<Mesh> {
-    let ext = std::path::Path::new(path)
+    let p = std::path::Path::new(path);
+    let ext = p
         .extension()
         .and_then(|e| e.to_str())
-        .map(|e| e.to_ascii_lowercase())
-        .unwrap_or_default();
+        .unwrap_or_default()
+        .to_ascii_lowercase();
     let fail = |reason: String| Error::Format {
         path: path.to_string(),
         reason,
     };
-    match ext.as_str() {
-        #[cfg(feature = "stl")]
-        "stl" => stl::parse(bytes).map_err(fail),
-        #[cfg(feature = "obj")]
-        "obj" => obj::parse(bytes).map_err(fail),
-        _ => Err(fail(format!(
-            "unknown mesh format '.{ext}' (readable: {})",
-            supported_extensions().join(", ")
-        ))),
+    if bytes.is_empty() {
+        return Err(fail("the file is empty".into()));
     }
+    let format = Format::sniff(bytes)
+        .or_else(|| Format::from_extension(&ext))
+        .ok_or_else(|| {
+            fail(format!(
+                "unknown mesh format '.{ext}', and the content is not recognisable as any \
+                 (readable: {})",
+                supported_extensions().join(", ")
+            ))
+        })?;
+    let mesh = match format {
+        #[cfg(feature = "stl")]
+        Format::Stl => stl::parse(bytes),
+        #[cfg(feature = "obj")]
+        Format::Obj => obj::parse(bytes),
+        #[cfg(feature = "ply")]
+        Format::Ply => ply::parse(bytes),
+        #[cfg(feature = "off")]
+        Format::Off => off::parse(bytes),
+        #[cfg(feature = "gltf")]
+        Format::Gltf => gltf::parse(bytes, p.parent()),
+        #[cfg(feature = "threemf")]
+        Format::ThreeMf => threemf::parse(bytes),
+        #[allow(unreachable_patterns)]
+        other => Err(format!(
+            "the {other:?} reader is not compiled in (cargo feature)"
+        )),
+    };
+    mesh.map_err(fail)
 }
 
 /// The extensions [`load`] reads.
 pub fn supported_extensions() -> Vec<&'static str> {
-    let mut v = Vec::new();
-    if cfg!(feature = "stl") {
-        v.push(".stl");
-    }
-    if cfg!(feature = "obj") {
-        v.push(".obj");
-    }
-    v
+    let all = [
+        (cfg!(feature = "stl"), ".stl"),
+        (cfg!(feature = "obj"), ".obj"),
+        (cfg!(feature = "ply"), ".ply"),
+        (cfg!(feature = "off"), ".off"),
+        (cfg!(feature = "gltf"), ".gltf"),
+        (cfg!(feature = "gltf"), ".glb"),
+        (cfg!(feature = "threemf"), ".3mf"),
+    ];
+    all.into_iter().filter(|a| a.0).map(|a| a.1).collect()
 }
 
 /// Welds exactly equal points while building an indexed mesh from a triangle soup.
@@ -78,6 +181,10 @@ impl Welder {
     pub(crate) fn face(&mut self, t: [[f64; 3]; 3]) {
         let ids = t.map(|p| self.vertex(p));
         self.mesh.faces.extend_from_slice(&ids);
+    }
+
+    pub(crate) fn face_count(&self) -> usize {
+        self.mesh.faces.len() / 3
     }
 
     pub(crate) fn finish(self) -> Mesh {

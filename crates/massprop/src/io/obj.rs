@@ -1,6 +1,68 @@
 //! Wavefront OBJ: `v` and `f` records (`f 1 2 3`, `1/2`, `1//3`, `1/2/3`, negative
-//! relative indices); polygons are fan-triangulated; other records are skipped.
+//! relative indices); polygons are fan-triangulated. Objects (`o`) and groups (`g`) become
+//! [`Part`]s, named `object/group`; faces are stored part by part, in order of first
+//! appearance. Other records are skipped.
+use crate::mesh::Part;
 use crate::Mesh;
+
+/// Faces collected per (object, group), in order of first appearance.
+#[derive(Default)]
+struct Parts {
+    object: String,
+    group: String,
+    current: usize,
+    names: Vec<String>,
+    faces: Vec<Vec<u32>>,
+}
+
+impl Parts {
+    fn switch(&mut self) {
+        let name = match (self.object.is_empty(), self.group.is_empty()) {
+            (true, true) => String::new(),
+            (false, true) => self.object.clone(),
+            (true, false) => self.group.clone(),
+            (false, false) => format!("{}/{}", self.object, self.group),
+        };
+        self.current = match self.names.iter().position(|n| *n == name) {
+            Some(k) => k,
+            None => {
+                self.names.push(name);
+                self.faces.push(Vec::new());
+                self.names.len() - 1
+            }
+        };
+    }
+
+    fn push(&mut self, tri: [u32; 3]) {
+        if self.faces.is_empty() {
+            self.switch();
+        }
+        self.faces[self.current].extend_from_slice(&tri);
+    }
+
+    /// Concatenates the faces part by part; no parts when the file names none.
+    fn finish(self, mesh: &mut Mesh) {
+        let named = self.names.iter().any(|n| !n.is_empty());
+        for (name, faces) in self.names.into_iter().zip(self.faces) {
+            if faces.is_empty() {
+                continue;
+            }
+            let start = mesh.faces.len() / 3;
+            mesh.faces.extend_from_slice(&faces);
+            if named {
+                let name = if name.is_empty() {
+                    "(no object)".to_string()
+                } else {
+                    name
+                };
+                mesh.parts.push(Part {
+                    name,
+                    faces: start..mesh.faces.len() / 3,
+                });
+            }
+        }
+    }
+}
 
 /// Parses an OBJ file's bytes; the error says what is wrong and on which line.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
@@ -10,6 +72,7 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     // the largest forward index and its line, checked once all vertices are known
     let mut max_ref: (i64, usize) = (0, 0);
     let mut poly: Vec<u32> = Vec::new();
+    let mut parts = Parts::default();
     for (i, line) in text.lines().enumerate() {
         let lineno = i + 1;
         let mut tok = line.split_whitespace();
@@ -71,13 +134,22 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
                     ));
                 }
                 for k in 1..poly.len() - 1 {
-                    mesh.faces
-                        .extend_from_slice(&[poly[0], poly[k], poly[k + 1]]);
+                    parts.push([poly[0], poly[k], poly[k + 1]]);
                 }
+            }
+            Some("o") => {
+                parts.object = tok.collect::<Vec<_>>().join(" ");
+                parts.group.clear();
+                parts.switch();
+            }
+            Some("g") => {
+                parts.group = tok.collect::<Vec<_>>().join(" ");
+                parts.switch();
             }
             _ => {}
         }
     }
+    parts.finish(&mut mesh);
     if max_ref.0 > n_vertices {
         return Err(format!(
             "line {}: vertex index {} is past the end (the file defines {n_vertices} vertices)",
@@ -113,6 +185,23 @@ mod tests {
         let m =
             parse(b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2//2 3/3 4\nf -4 -2 -1\n").unwrap();
         assert_eq!(m.faces, vec![0, 1, 2, 0, 2, 3, 0, 2, 3]);
+    }
+
+    #[test]
+    fn objects_and_groups_become_parts() {
+        let text = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no a\nf 1 2 3\ng g1\nf 1 3 2\n\
+                     o b\nf 2 3 1\no a\ng g1\nf 3 2 1\n";
+        let m = parse(text).unwrap();
+        let names: Vec<_> = m.parts.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["(no object)", "a", "a/g1", "b"]);
+        let ranges: Vec<_> = m.parts.iter().map(|p| p.faces.clone()).collect();
+        assert_eq!(ranges, [0..1, 1..2, 2..4, 4..5]);
+        // the revisited a/g1 keeps its faces together, in file order
+        assert_eq!(&m.faces[6..12], &[0, 2, 1, 2, 1, 0]);
+        assert!(parse(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+            .unwrap()
+            .parts
+            .is_empty());
     }
 
     #[test]

@@ -74,13 +74,21 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
     let mut w = Welder::with_capacity(text.len() / 200);
     let mut loop_pts: Vec<[f64; 3]> = Vec::new();
     let mut in_loop = false;
-    let mut solids = 0;
+    let mut solids: Vec<(String, usize)> = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let lineno = i + 1;
         let mut tok = line.split_whitespace();
         let Some(word) = tok.next() else { continue };
         match word {
-            "solid" => solids += 1,
+            "solid" => {
+                let name = tok.collect::<Vec<_>>().join(" ");
+                let name = if name.is_empty() {
+                    format!("solid {}", solids.len() + 1)
+                } else {
+                    name
+                };
+                solids.push((name, w.face_count()));
+            }
             "facet" | "endfacet" | "endsolid" => {}
             "outer" => {
                 in_loop = true;
@@ -127,10 +135,28 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
     if in_loop {
         return Err("ASCII STL ends inside a facet (missing 'endloop'): truncated file".into());
     }
-    if solids == 0 {
+    if solids.is_empty() {
         return Err("ASCII STL without 'solid'".into());
     }
-    Ok(w.finish())
+    let mut mesh = w.finish();
+    if solids.len() > 1 {
+        let ends: Vec<usize> = solids
+            .iter()
+            .skip(1)
+            .map(|s| s.1)
+            .chain([mesh.faces.len() / 3])
+            .collect();
+        mesh.parts = solids
+            .into_iter()
+            .zip(ends)
+            .filter(|((_, start), end)| end > start)
+            .map(|((name, start), end)| crate::Part {
+                name,
+                faces: start..end,
+            })
+            .collect();
+    }
+    Ok(mesh)
 }
 
 /// A binary STL of the mesh (coordinates rounded to f32, as the format stores them).
@@ -174,6 +200,11 @@ mod tests {
         let one = "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid a\n";
         let m = parse(format!("{one}{}", one.replace("0 1 0", "0 0 1")).as_bytes()).unwrap();
         assert_eq!((m.vertices.len() / 3, m.faces.len() / 3), (4, 2));
+        assert_eq!(m.parts.len(), 2);
+        assert_eq!(
+            (m.parts[1].name.as_str(), m.parts[1].faces.clone()),
+            ("a", 1..2)
+        );
         let e = parse(one.replace("vertex 1 0 0", "vertex 1 x 0").as_bytes()).unwrap_err();
         assert_eq!(e, "line 5: 'x' is not a number");
         assert!(

@@ -1,0 +1,464 @@
+//! glTF 2.0, as `.gltf` JSON (buffers in `.bin` files beside it or in `data:` URIs) or
+//! binary `.glb`. The document is parsed and validated by the `gltf` crate; buffer data
+//! is read here with every range checked. The nodes of the default scene (or of every
+//! scene) are walked with their transforms composed in f64 from the JSON numbers; each
+//! node with a mesh becomes a [`Part`]. Primitives of mode TRIANGLES, TRIANGLE_STRIP and
+//! TRIANGLE_FAN are read; points and lines have no area and are skipped. A transform
+//! with a negative determinant (a mirror) reverses the winding, which is undone so faces
+//! stay outward. glTF lengths are metres by specification.
+use std::path::Path;
+
+use base64::Engine;
+use gltf::accessor::{DataType, Dimensions};
+use gltf::mesh::Mode;
+
+use crate::mesh::Part;
+use crate::units::LengthUnit;
+use crate::Mesh;
+
+type Mat4 = [[f64; 4]; 4];
+
+const IDENTITY: Mat4 = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+/// Parses a glTF or GLB file's bytes; external buffers are looked up in `dir`.
+pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
+    let json_bytes: Vec<u8> = if bytes.starts_with(b"glTF") {
+        gltf::Glb::from_slice(bytes)
+            .map_err(|e| format!("invalid GLB container: {e}"))?
+            .json
+            .into_owned()
+    } else {
+        bytes.to_vec()
+    };
+    let doc = gltf::Gltf::from_slice(bytes).map_err(|e| format!("invalid glTF: {e}"))?;
+    // Node transforms in f64 (the typed document holds them as f32).
+    let raw: serde_json::Value =
+        serde_json::from_slice(&json_bytes).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    let buffers = load_buffers(&doc, dir)?;
+    let mut mesh = Mesh {
+        unit: Some(LengthUnit::M),
+        ..Mesh::default()
+    };
+    let roots: Vec<gltf::Node> = match doc.default_scene() {
+        Some(s) => s.nodes().collect(),
+        None => doc.scenes().flat_map(|s| s.nodes()).collect(),
+    };
+    let mut stack: Vec<(gltf::Node, Mat4, usize)> =
+        roots.into_iter().rev().map(|n| (n, IDENTITY, 0)).collect();
+    while let Some((node, parent, depth)) = stack.pop() {
+        if depth > 256 {
+            return Err(format!(
+                "node {} is nested more than 256 deep (a cycle in the node graph?)",
+                node.index()
+            ));
+        }
+        let world = mul(&parent, &node_matrix(&raw, node.index())?);
+        if let Some(m) = node.mesh() {
+            let start = mesh.faces.len() / 3;
+            for (k, prim) in m.primitives().enumerate() {
+                let what = format!("mesh {} primitive {k}", m.index());
+                add_primitive(&mut mesh, &prim, &buffers, &world, &what)?;
+            }
+            let name = node
+                .name()
+                .or(m.name())
+                .map(str::to_string)
+                .unwrap_or_else(|| format!("node {}", node.index()));
+            let end = mesh.faces.len() / 3;
+            if end > start {
+                mesh.parts.push(Part {
+                    name,
+                    faces: start..end,
+                });
+            }
+        }
+        for child in node.children().collect::<Vec<_>>().into_iter().rev() {
+            stack.push((child, world, depth + 1));
+        }
+    }
+    if mesh.faces.is_empty() {
+        return Err("no triangles in the scene's nodes".into());
+    }
+    Ok(mesh)
+}
+
+fn load_buffers(doc: &gltf::Gltf, dir: Option<&Path>) -> Result<Vec<Vec<u8>>, String> {
+    let mut out = Vec::new();
+    for b in doc.buffers() {
+        let data = match b.source() {
+            gltf::buffer::Source::Bin => doc.blob.clone().ok_or_else(|| {
+                format!(
+                    "buffer {} refers to the GLB binary chunk, which is missing",
+                    b.index()
+                )
+            })?,
+            gltf::buffer::Source::Uri(uri) => read_uri(uri, dir)
+                .map_err(|e| format!("buffer {} ('{}'): {e}", b.index(), short(uri)))?,
+        };
+        if data.len() < b.length() {
+            return Err(format!(
+                "buffer {} has {} bytes but declares byteLength {}",
+                b.index(),
+                data.len(),
+                b.length()
+            ));
+        }
+        out.push(data);
+    }
+    Ok(out)
+}
+
+fn short(uri: &str) -> String {
+    uri.chars().take(60).collect()
+}
+
+fn read_uri(uri: &str, dir: Option<&Path>) -> Result<Vec<u8>, String> {
+    if let Some(rest) = uri.strip_prefix("data:") {
+        let (_, payload) = rest
+            .split_once(";base64,")
+            .ok_or("a data URI that is not base64")?;
+        return base64::engine::general_purpose::STANDARD
+            .decode(payload)
+            .map_err(|e| format!("bad base64 data: {e}"));
+    }
+    if uri.contains("://") {
+        return Err("remote buffers are not fetched; download the file first".into());
+    }
+    let name = percent_decode(uri);
+    let path = dir.unwrap_or(Path::new(".")).join(&name);
+    std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+}
+
+fn percent_decode(s: &str) -> String {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        let hex = |c: u8| (c as char).to_digit(16);
+        if b[i] == b'%' && i + 2 < b.len() {
+            if let (Some(h), Some(l)) = (hex(b[i + 1]), hex(b[i + 2])) {
+                out.push((h * 16 + l) as u8);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(b[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The node's local transform (column-major in glTF; `m[col][row]` here) in f64.
+fn node_matrix(raw: &serde_json::Value, index: usize) -> Result<Mat4, String> {
+    let node = &raw["nodes"][index];
+    let nums = |key: &str, n: usize| -> Result<Option<Vec<f64>>, String> {
+        match node.get(key) {
+            None => Ok(None),
+            Some(v) => {
+                let a: Option<Vec<f64>> = v
+                    .as_array()
+                    .map(|a| a.iter().filter_map(|x| x.as_f64()).collect());
+                match a {
+                    Some(a) if a.len() == n && a.iter().all(|x| x.is_finite()) => Ok(Some(a)),
+                    _ => Err(format!("node {index}: '{key}' must be {n} finite numbers")),
+                }
+            }
+        }
+    };
+    if let Some(m) = nums("matrix", 16)? {
+        return Ok(std::array::from_fn(|c| {
+            std::array::from_fn(|r| m[4 * c + r])
+        }));
+    }
+    let t = nums("translation", 3)?.unwrap_or(vec![0.0; 3]);
+    let q = nums("rotation", 4)?.unwrap_or(vec![0.0, 0.0, 0.0, 1.0]);
+    let s = nums("scale", 3)?.unwrap_or(vec![1.0; 3]);
+    let n = (q.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    if n == 0.0 {
+        return Err(format!("node {index}: the rotation quaternion is zero"));
+    }
+    let (x, y, z, w) = (q[0] / n, q[1] / n, q[2] / n, q[3] / n);
+    let r = [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+        ],
+        [
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+        ],
+        [
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ];
+    // M = T R S, stored by columns
+    let mut m = IDENTITY;
+    for c in 0..3 {
+        for row in 0..3 {
+            m[c][row] = r[row][c] * s[c];
+        }
+    }
+    m[3] = [t[0], t[1], t[2], 1.0];
+    Ok(m)
+}
+
+fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+    std::array::from_fn(|c| std::array::from_fn(|r| (0..4).map(|k| a[k][r] * b[c][k]).sum()))
+}
+
+fn apply(m: &Mat4, p: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|r| m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r])
+}
+
+fn det3(m: &Mat4) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2])
+        - m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2])
+        + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2])
+}
+
+fn add_primitive(
+    mesh: &mut Mesh,
+    prim: &gltf::Primitive,
+    buffers: &[Vec<u8>],
+    world: &Mat4,
+    what: &str,
+) -> Result<(), String> {
+    let mode = prim.mode();
+    if !matches!(
+        mode,
+        Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
+    ) {
+        return Ok(());
+    }
+    let pos = prim
+        .get(&gltf::Semantic::Positions)
+        .ok_or_else(|| format!("{what} has no POSITION attribute"))?;
+    if pos.dimensions() != Dimensions::Vec3 || pos.data_type() != DataType::F32 {
+        return Err(format!(
+            "{what}: POSITION must be float VEC3, found {:?} {:?}",
+            pos.data_type(),
+            pos.dimensions()
+        ));
+    }
+    let points = read_accessor(&pos, buffers, what)?;
+    let base = mesh.vertices.len() / 3;
+    let n = points.len() / 3;
+    for p in points.chunks_exact(3) {
+        let q = apply(world, [p[0], p[1], p[2]]);
+        if q.iter().any(|c| !c.is_finite()) {
+            return Err(format!("{what}: a position is not finite"));
+        }
+        mesh.vertices.extend_from_slice(&q);
+    }
+    let indices: Vec<f64> = match prim.indices() {
+        Some(a) => {
+            if a.dimensions() != Dimensions::Scalar
+                || !matches!(a.data_type(), DataType::U8 | DataType::U16 | DataType::U32)
+            {
+                return Err(format!("{what}: indices must be unsigned integer scalars"));
+            }
+            read_accessor(&a, buffers, what)?
+        }
+        None => (0..n).map(|i| i as f64).collect(),
+    };
+    if let Some(&bad) = indices.iter().find(|&&i| i >= n as f64) {
+        return Err(format!(
+            "{what}: index {bad} is past the end of its {n} positions"
+        ));
+    }
+    let idx: Vec<u32> = indices
+        .iter()
+        .map(|&i| (base + i as usize) as u32)
+        .collect();
+    let mirror = det3(world) < 0.0;
+    let mut push = |t: [u32; 3]| {
+        let t = if mirror { [t[0], t[2], t[1]] } else { t };
+        mesh.faces.extend_from_slice(&t);
+    };
+    match mode {
+        Mode::Triangles => idx.chunks_exact(3).for_each(|t| push([t[0], t[1], t[2]])),
+        Mode::TriangleStrip => {
+            for k in 2..idx.len() {
+                if k % 2 == 0 {
+                    push([idx[k - 2], idx[k - 1], idx[k]]);
+                } else {
+                    push([idx[k - 1], idx[k - 2], idx[k]]);
+                }
+            }
+        }
+        _ => {
+            for k in 2..idx.len() {
+                push([idx[0], idx[k - 1], idx[k]]);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The accessor's values as f64, components in order, every byte range checked.
+fn read_accessor(a: &gltf::Accessor, buffers: &[Vec<u8>], what: &str) -> Result<Vec<f64>, String> {
+    if a.sparse().is_some() {
+        return Err(format!(
+            "{what}: sparse accessor {} is not supported",
+            a.index()
+        ));
+    }
+    let view = a
+        .view()
+        .ok_or_else(|| format!("{what}: accessor {} has no buffer view", a.index()))?;
+    let data = &buffers[view.buffer().index()];
+    let comps = a.dimensions().multiplicity();
+    let size = match a.data_type() {
+        DataType::I8 | DataType::U8 => 1,
+        DataType::I16 | DataType::U16 => 2,
+        DataType::U32 | DataType::F32 => 4,
+    };
+    let elem = comps * size;
+    let stride = view.stride().unwrap_or(elem);
+    let start = view.offset() + a.offset();
+    let count = a.count();
+    let view_end = view.offset().checked_add(view.length());
+    let need = if count == 0 {
+        Some(start)
+    } else {
+        (count - 1)
+            .checked_mul(stride)
+            .and_then(|x| x.checked_add(start))
+            .and_then(|x| x.checked_add(elem))
+    };
+    match (need, view_end) {
+        (Some(need), Some(end)) if need <= end && end <= data.len() => {}
+        _ => {
+            return Err(format!(
+                "{what}: accessor {} ({count} elements of {elem} bytes from byte {start}) does not \
+                 fit in its buffer view of {} bytes (buffer {} has {} bytes)",
+                a.index(),
+                view.length(),
+                view.buffer().index(),
+                data.len()
+            ))
+        }
+    }
+    let mut out = Vec::with_capacity(count * comps);
+    for i in 0..count {
+        for c in 0..comps {
+            let o = start + i * stride + c * size;
+            let b = &data[o..o + size];
+            out.push(match a.data_type() {
+                DataType::I8 => b[0] as i8 as f64,
+                DataType::U8 => b[0] as f64,
+                DataType::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
+                DataType::U16 => u16::from_le_bytes([b[0], b[1]]) as f64,
+                DataType::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+                DataType::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// A `.glb` of the mesh, one node with the given column-major `matrix` (or none), f32
+/// positions and u32 indices: for tests and for handing a mesh to glTF tools.
+pub fn to_glb(mesh: &Mesh, matrix: Option<[f64; 16]>) -> Vec<u8> {
+    let mut bin: Vec<u8> = Vec::new();
+    for &c in &mesh.vertices {
+        bin.extend_from_slice(&(c as f32).to_le_bytes());
+    }
+    let pos_len = bin.len();
+    for &i in &mesh.faces {
+        bin.extend_from_slice(&i.to_le_bytes());
+    }
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in mesh.vertices.chunks_exact(3) {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k] as f32 as f64);
+            hi[k] = hi[k].max(p[k] as f32 as f64);
+        }
+    }
+    let node = match matrix {
+        Some(m) => format!(
+            r#"{{"mesh":0,"name":"part","matrix":[{}]}}"#,
+            m.iter()
+                .map(|x| format!("{x:?}"))
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
+        None => r#"{"mesh":0,"name":"part"}"#.to_string(),
+    };
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0","generator":"massprop"}},"scene":0,"scenes":[{{"nodes":[0]}}],"nodes":[{node}],"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"indices":1,"mode":4}}]}}],"buffers":[{{"byteLength":{}}}],"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":{pos_len}}},{{"buffer":0,"byteOffset":{pos_len},"byteLength":{}}}],"accessors":[{{"bufferView":0,"componentType":5126,"count":{},"type":"VEC3","min":{lo:?},"max":{hi:?}}},{{"bufferView":1,"componentType":5125,"count":{},"type":"SCALAR"}}]}}"#,
+        bin.len(),
+        bin.len() - pos_len,
+        mesh.vertices.len() / 3,
+        mesh.faces.len()
+    );
+    let mut json = json.into_bytes();
+    while json.len() % 4 != 0 {
+        json.push(b' ');
+    }
+    while bin.len() % 4 != 0 {
+        bin.push(0);
+    }
+    let total = 12 + 8 + json.len() + 8 + bin.len();
+    let mut out = Vec::with_capacity(total);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&json);
+    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(&bin);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn glb_round_trip_with_a_mirroring_transform() {
+        let b = crate::primitives::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
+        let m = parse(&to_glb(&b, None), None).unwrap();
+        assert_eq!(m.vertices, b.vertices);
+        assert_eq!(m.faces, b.faces);
+        assert_eq!(
+            (m.unit, m.parts[0].name.as_str()),
+            (Some(LengthUnit::M), "part")
+        );
+        // x mirrored and everything moved by (10, 0, 0): faces re-wound to stay outward
+        let mut t = [0.0; 16];
+        (t[0], t[5], t[10], t[15], t[12]) = (-1.0, 1.0, 1.0, 1.0, 10.0);
+        let m = parse(&to_glb(&b, Some(t)), None).unwrap();
+        assert_eq!(m.vertices[0], 10.0 - b.vertices[0]);
+        let v = crate::moments::signed_volume(&m.view());
+        assert!((v - 8.0).abs() < 1e-12, "{v}");
+    }
+
+    #[test]
+    fn broken_files_say_what_is_wrong() {
+        let b = crate::primitives::box_mesh([0.5; 3], [1.0; 3]);
+        let glb = to_glb(&b, None);
+        assert!(parse(&glb[..glb.len() - 9], None)
+            .unwrap_err()
+            .contains("GLB"));
+        let json =
+            r#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"missing.bin"}]}"#;
+        let e = parse(json.as_bytes(), Some(Path::new("/nonexistent"))).unwrap_err();
+        assert!(e.contains("buffer 0 ('missing.bin'): cannot read"), "{e}");
+        assert!(parse(b"{not json", None)
+            .unwrap_err()
+            .contains("invalid glTF"));
+    }
+}

@@ -1,0 +1,529 @@
+//! PLY (Stanford polygon format), ASCII and binary in both byte orders. The `vertex`
+//! element's `x y z` and the `face` element's `vertex_indices` (or `vertex_index`) list
+//! are read; other properties and elements are skipped by their declared types.
+//! Polygons are fan-triangulated.
+use crate::Mesh;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Scalar {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl Scalar {
+    fn parse(name: &str) -> Option<Scalar> {
+        Some(match name {
+            "char" | "int8" => Scalar::I8,
+            "uchar" | "uint8" => Scalar::U8,
+            "short" | "int16" => Scalar::I16,
+            "ushort" | "uint16" => Scalar::U16,
+            "int" | "int32" => Scalar::I32,
+            "uint" | "uint32" => Scalar::U32,
+            "float" | "float32" => Scalar::F32,
+            "double" | "float64" => Scalar::F64,
+            _ => return None,
+        })
+    }
+
+    fn size(self) -> usize {
+        match self {
+            Scalar::I8 | Scalar::U8 => 1,
+            Scalar::I16 | Scalar::U16 => 2,
+            Scalar::I32 | Scalar::U32 | Scalar::F32 => 4,
+            Scalar::F64 => 8,
+        }
+    }
+}
+
+#[derive(Debug)]
+struct Property {
+    name: String,
+    /// `Some(count type)` for a list property.
+    list: Option<Scalar>,
+    value: Scalar,
+}
+
+#[derive(Debug)]
+struct Element {
+    name: String,
+    count: usize,
+    properties: Vec<Property>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Encoding {
+    Ascii,
+    Little,
+    Big,
+}
+
+struct Header {
+    encoding: Encoding,
+    elements: Vec<Element>,
+    /// Byte offset of the first data byte.
+    data_start: usize,
+    /// Lines in the header, so ASCII data lines can be numbered.
+    lines: usize,
+}
+
+/// Parses a PLY file's bytes; the error says what is wrong and where.
+pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
+    let header = parse_header(bytes)?;
+    let vertex = header
+        .elements
+        .iter()
+        .position(|e| e.name == "vertex")
+        .ok_or("the header declares no 'vertex' element")?;
+    let face = header
+        .elements
+        .iter()
+        .position(|e| e.name == "face")
+        .ok_or("the header declares no 'face' element (a point cloud has no volume)")?;
+    let xyz = ["x", "y", "z"].map(|n| {
+        header.elements[vertex]
+            .properties
+            .iter()
+            .position(|p| p.name == n && p.list.is_none())
+    });
+    let xyz = match xyz {
+        [Some(x), Some(y), Some(z)] => [x, y, z],
+        _ => return Err("the 'vertex' element lacks scalar x, y and z properties".into()),
+    };
+    let idx = header.elements[face]
+        .properties
+        .iter()
+        .position(|p| (p.name == "vertex_indices" || p.name == "vertex_index") && p.list.is_some())
+        .ok_or("the 'face' element lacks a 'vertex_indices' list property")?;
+    let mut reader: Box<dyn Rows> = match header.encoding {
+        Encoding::Ascii => Box::new(AsciiRows::new(bytes, &header)),
+        e => Box::new(BinaryRows {
+            bytes,
+            pos: header.data_start,
+            big: e == Encoding::Big,
+        }),
+    };
+    let mut mesh = Mesh::default();
+    let n_vertices = header.elements[vertex].count;
+    let mut row = Vec::new();
+    let mut poly = Vec::new();
+    for (e, el) in header.elements.iter().enumerate() {
+        for r in 0..el.count {
+            reader.start_row(&el.name, r)?;
+            if e == vertex {
+                mesh.vertices.extend_from_slice(&[0.0; 3]);
+            }
+            for (k, p) in el.properties.iter().enumerate() {
+                row.clear();
+                match p.list {
+                    None => row.push(reader.value(p.value, &el.name, r)?),
+                    Some(ct) => {
+                        let n = reader.value(ct, &el.name, r)?;
+                        if !(0.0..=1e6).contains(&n) || n.fract() != 0.0 {
+                            return Err(format!(
+                                "{} {r}: list '{}' has an invalid length {n}",
+                                el.name, p.name
+                            ));
+                        }
+                        for _ in 0..n as usize {
+                            row.push(reader.value(p.value, &el.name, r)?);
+                        }
+                    }
+                }
+                if e == vertex {
+                    if let Some(c) = xyz.iter().position(|&j| j == k) {
+                        if !row[0].is_finite() {
+                            return Err(format!("vertex {r} has a non-finite coordinate"));
+                        }
+                        let at = mesh.vertices.len() - 3 + c;
+                        mesh.vertices[at] = row[0];
+                    }
+                } else if e == face && k == idx {
+                    poly.clear();
+                    for &i in &row {
+                        if i < 0.0 || i.fract() != 0.0 || i >= n_vertices as f64 {
+                            return Err(format!(
+                                "face {r} refers to vertex {i}, but there are {n_vertices} \
+                                 vertices (valid indices 0..{n_vertices})"
+                            ));
+                        }
+                        poly.push(i as u32);
+                    }
+                    if poly.len() < 3 {
+                        return Err(format!(
+                            "face {r} has {} vertices, a face needs at least 3",
+                            poly.len()
+                        ));
+                    }
+                    for k in 1..poly.len() - 1 {
+                        mesh.faces
+                            .extend_from_slice(&[poly[0], poly[k], poly[k + 1]]);
+                    }
+                }
+            }
+            reader.end_row(&el.name, r)?;
+        }
+    }
+    reader.finish()?;
+    if mesh.faces.is_empty() {
+        return Err(format!("no faces among {n_vertices} vertices"));
+    }
+    Ok(mesh)
+}
+
+fn parse_header(bytes: &[u8]) -> Result<Header, String> {
+    let end_marker = b"end_header";
+    let end = bytes
+        .windows(end_marker.len())
+        .take(1 << 20)
+        .position(|w| w == end_marker)
+        .ok_or("not a PLY file: no 'end_header' in the first MiB")?;
+    let mut data_start = end + end_marker.len();
+    // the header ends with the newline after end_header (\n or \r\n)
+    if bytes.get(data_start) == Some(&b'\r') {
+        data_start += 1;
+    }
+    if bytes.get(data_start) == Some(&b'\n') {
+        data_start += 1;
+    }
+    let text = std::str::from_utf8(&bytes[..end])
+        .map_err(|e| format!("the PLY header is not text (byte {})", e.valid_up_to()))?;
+    let mut lines = text.lines().enumerate();
+    match lines.next() {
+        Some((_, l)) if l.trim() == "ply" => {}
+        _ => return Err("not a PLY file: it does not start with 'ply'".into()),
+    }
+    let mut encoding = None;
+    let mut elements: Vec<Element> = Vec::new();
+    let mut count = 1;
+    for (i, line) in lines {
+        count = i + 1;
+        let lineno = i + 1;
+        let tok: Vec<&str> = line.split_whitespace().collect();
+        match tok.as_slice() {
+            [] | ["comment", ..] | ["obj_info", ..] => {}
+            ["format", f, _version] => {
+                encoding = Some(match *f {
+                    "ascii" => Encoding::Ascii,
+                    "binary_little_endian" => Encoding::Little,
+                    "binary_big_endian" => Encoding::Big,
+                    other => return Err(format!("line {lineno}: unknown PLY format '{other}'")),
+                })
+            }
+            ["element", name, n] => {
+                let count = n
+                    .parse::<usize>()
+                    .map_err(|_| format!("line {lineno}: element count '{n}' is not a number"))?;
+                elements.push(Element {
+                    name: name.to_string(),
+                    count,
+                    properties: Vec::new(),
+                });
+            }
+            ["property", "list", ct, vt, name] => {
+                let el = elements
+                    .last_mut()
+                    .ok_or(format!("line {lineno}: property before any element"))?;
+                let (Some(c), Some(v)) = (Scalar::parse(ct), Scalar::parse(vt)) else {
+                    return Err(format!("line {lineno}: unknown list types '{ct} {vt}'"));
+                };
+                if matches!(c, Scalar::F32 | Scalar::F64) {
+                    return Err(format!("line {lineno}: a list length cannot be '{ct}'"));
+                }
+                el.properties.push(Property {
+                    name: name.to_string(),
+                    list: Some(c),
+                    value: v,
+                });
+            }
+            ["property", t, name] => {
+                let el = elements
+                    .last_mut()
+                    .ok_or(format!("line {lineno}: property before any element"))?;
+                let v = Scalar::parse(t)
+                    .ok_or(format!("line {lineno}: unknown property type '{t}'"))?;
+                el.properties.push(Property {
+                    name: name.to_string(),
+                    list: None,
+                    value: v,
+                });
+            }
+            _ => {
+                return Err(format!(
+                    "line {lineno}: unexpected header line '{}'",
+                    line.chars().take(60).collect::<String>()
+                ))
+            }
+        }
+    }
+    let encoding = encoding.ok_or("the PLY header has no 'format' line")?;
+    Ok(Header {
+        encoding,
+        elements,
+        data_start,
+        lines: count + 1,
+    })
+}
+
+/// Reads element rows value by value.
+trait Rows {
+    fn start_row(&mut self, element: &str, row: usize) -> Result<(), String>;
+    fn value(&mut self, t: Scalar, element: &str, row: usize) -> Result<f64, String>;
+    fn end_row(&mut self, element: &str, row: usize) -> Result<(), String>;
+    fn finish(&mut self) -> Result<(), String>;
+}
+
+struct BinaryRows<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+    big: bool,
+}
+
+impl Rows for BinaryRows<'_> {
+    fn start_row(&mut self, _: &str, _: usize) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn value(&mut self, t: Scalar, element: &str, row: usize) -> Result<f64, String> {
+        let n = t.size();
+        let Some(b) = self.bytes.get(self.pos..self.pos + n) else {
+            return Err(format!(
+                "truncated: the file ends at byte {} inside {element} {row} (the header's \
+                 counts promise more data)",
+                self.bytes.len()
+            ));
+        };
+        self.pos += n;
+        let mut a = [0u8; 8];
+        a[..n].copy_from_slice(b);
+        if self.big {
+            a[..n].reverse();
+        }
+        Ok(match t {
+            Scalar::I8 => a[0] as i8 as f64,
+            Scalar::U8 => a[0] as f64,
+            Scalar::I16 => i16::from_le_bytes([a[0], a[1]]) as f64,
+            Scalar::U16 => u16::from_le_bytes([a[0], a[1]]) as f64,
+            Scalar::I32 => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            Scalar::U32 => u32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            Scalar::F32 => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            Scalar::F64 => f64::from_le_bytes(a),
+        })
+    }
+
+    fn end_row(&mut self, _: &str, _: usize) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<(), String> {
+        let rest = self.bytes.len() - self.pos;
+        // a trailing newline or two is common and harmless
+        if rest > 2 {
+            return Err(format!(
+                "{rest} bytes follow the last element declared in the header (from byte {}): \
+                 the header's counts are wrong",
+                self.pos
+            ));
+        }
+        Ok(())
+    }
+}
+
+struct AsciiRows<'a> {
+    lines: std::iter::Enumerate<std::str::Lines<'a>>,
+    first_line: usize,
+    lineno: usize,
+    tokens: std::str::SplitWhitespace<'a>,
+    bad_utf8: Option<usize>,
+}
+
+impl<'a> AsciiRows<'a> {
+    fn new(bytes: &'a [u8], h: &Header) -> Self {
+        let data = &bytes[h.data_start.min(bytes.len())..];
+        let (text, bad_utf8) = match std::str::from_utf8(data) {
+            Ok(t) => (t, None),
+            Err(e) => (
+                // read what is valid; report the rest when it is reached
+                std::str::from_utf8(&data[..e.valid_up_to()]).unwrap_or(""),
+                Some(h.data_start + e.valid_up_to()),
+            ),
+        };
+        AsciiRows {
+            lines: text.lines().enumerate(),
+            first_line: h.lines + 1,
+            lineno: h.lines,
+            tokens: "".split_whitespace(),
+            bad_utf8,
+        }
+    }
+
+    fn ended(&self, element: &str, row: usize) -> String {
+        match self.bad_utf8 {
+            Some(b) => format!("byte {b}: ASCII PLY data is not text (in {element} {row})"),
+            None => format!(
+                "the file ends at line {} before {element} {row} (the header's counts \
+                 promise more rows)",
+                self.lineno
+            ),
+        }
+    }
+}
+
+impl Rows for AsciiRows<'_> {
+    fn start_row(&mut self, element: &str, row: usize) -> Result<(), String> {
+        loop {
+            let Some((i, line)) = self.lines.next() else {
+                return Err(self.ended(element, row));
+            };
+            self.lineno = self.first_line + i;
+            if !line.trim().is_empty() {
+                self.tokens = line.split_whitespace();
+                return Ok(());
+            }
+        }
+    }
+
+    fn value(&mut self, t: Scalar, element: &str, row: usize) -> Result<f64, String> {
+        let lineno = self.lineno;
+        let tok = self
+            .tokens
+            .next()
+            .ok_or_else(|| format!("line {lineno}: {element} {row} has too few values"))?;
+        let v: f64 = tok
+            .parse()
+            .map_err(|_| format!("line {lineno}: '{tok}' is not a number"))?;
+        if !matches!(t, Scalar::F32 | Scalar::F64) && v.fract() != 0.0 {
+            return Err(format!("line {lineno}: '{tok}' is not an integer"));
+        }
+        Ok(v)
+    }
+
+    fn end_row(&mut self, element: &str, row: usize) -> Result<(), String> {
+        match self.tokens.next() {
+            None => Ok(()),
+            Some(t) => Err(format!(
+                "line {}: {element} {row} has more values than its properties ('{t}')",
+                self.lineno
+            )),
+        }
+    }
+
+    fn finish(&mut self) -> Result<(), String> {
+        for (i, line) in self.lines.by_ref() {
+            if !line.trim().is_empty() {
+                return Err(format!(
+                    "line {}: data after the last element declared in the header: the \
+                     header's counts are wrong",
+                    self.first_line + i
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The mesh as PLY: `ascii` text, or binary little- or big-endian (`big`), with double
+/// coordinates and uint32 indices, so it reads back exactly.
+pub fn to_bytes(mesh: &Mesh, ascii: bool, big: bool) -> Vec<u8> {
+    let format = match (ascii, big) {
+        (true, _) => "ascii",
+        (false, false) => "binary_little_endian",
+        (false, true) => "binary_big_endian",
+    };
+    let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
+    let mut out = format!(
+        "ply\nformat {format} 1.0\ncomment written by massprop\nelement vertex {nv}\n\
+         property double x\nproperty double y\nproperty double z\nelement face {nf}\n\
+         property list uchar uint vertex_indices\nend_header\n"
+    )
+    .into_bytes();
+    if ascii {
+        for p in mesh.vertices.chunks_exact(3) {
+            out.extend(format!("{:?} {:?} {:?}\n", p[0], p[1], p[2]).bytes());
+        }
+        for t in mesh.faces.chunks_exact(3) {
+            out.extend(format!("3 {} {} {}\n", t[0], t[1], t[2]).bytes());
+        }
+        return out;
+    }
+    let f64b = |x: f64| {
+        if big {
+            x.to_be_bytes()
+        } else {
+            x.to_le_bytes()
+        }
+    };
+    let u32b = |x: u32| {
+        if big {
+            x.to_be_bytes()
+        } else {
+            x.to_le_bytes()
+        }
+    };
+    for &c in &mesh.vertices {
+        out.extend_from_slice(&f64b(c));
+    }
+    for t in mesh.faces.chunks_exact(3) {
+        out.push(3);
+        for &i in t {
+            out.extend_from_slice(&u32b(i));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_in_every_encoding() {
+        let b = crate::primitives::box_mesh([0.1, 0.2, 0.3], [1.0, 2.0, 3.0]);
+        for (ascii, big) in [(true, false), (false, false), (false, true)] {
+            assert_eq!(parse(&to_bytes(&b, ascii, big)).unwrap(), b);
+        }
+    }
+
+    #[test]
+    fn skips_other_properties_and_elements() {
+        let text = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float y\nproperty float x\n\
+                    property uchar red\nproperty float z\nelement edge 1\nproperty int a\n\
+                    property int b\nelement face 1\nproperty uchar flags\n\
+                    property list uchar int vertex_index\nproperty list uchar float uv\n\
+                    end_header\n1 0 9 0\n0 1 9 0\n1 1 9 0\n0 0 9 1\n0 1\n7 4 0 1 2 3 2 0.5 0.5\n";
+        let m = parse(text.as_bytes()).unwrap();
+        assert_eq!(&m.vertices[..3], &[0.0, 1.0, 0.0]);
+        assert_eq!(m.faces, vec![0, 1, 2, 0, 2, 3]);
+    }
+
+    #[test]
+    fn lying_headers_and_bad_indices_are_explained() {
+        let b = crate::primitives::box_mesh([0.0; 3], [1.0; 3]);
+        let bin = to_bytes(&b, false, false);
+        let e = parse(&bin[..bin.len() - 5]).unwrap_err();
+        assert!(e.contains("truncated") && e.contains("face 11"), "{e}");
+        let ascii = String::from_utf8(to_bytes(&b, true, false)).unwrap();
+        let e = parse(
+            ascii
+                .replace("element face 12", "element face 13")
+                .as_bytes(),
+        )
+        .unwrap_err();
+        assert!(e.contains("before face 12"), "{e}");
+        let e = parse(
+            ascii
+                .replace("element face 12", "element face 11")
+                .as_bytes(),
+        )
+        .unwrap_err();
+        assert!(e.contains("line 30: data after the last element"), "{e}");
+        let e = parse(ascii.replace("3 0 ", "3 8 ").as_bytes()).unwrap_err();
+        assert!(e.contains("refers to vertex 8, but there are 8"), "{e}");
+        assert!(parse(b"plx\n").unwrap_err().contains("end_header"));
+    }
+}

@@ -1,0 +1,402 @@
+//! 3MF (3D Manufacturing Format), core specification: a zip package whose model part
+//! (found through `_rels/.rels`, else the first `.model` file) holds `<object>`s with a
+//! `<mesh>` or `<components>`, and a `<build>` of `<item>`s. Every build item becomes a
+//! [`Part`], its object's meshes placed by the component and item transforms (3MF
+//! transforms act on row vectors: `p' = [x y z 1] · M`, `M` given as 12 numbers
+//! `m00 m01 m02 m10 ... m32`). The model's `unit` (default millimetre) is kept as the
+//! declared unit. Objects of type `support` or `other` are not solids and are skipped.
+use std::collections::HashMap;
+use std::io::{Read, Seek};
+
+use quick_xml::events::{BytesStart, Event};
+
+use crate::mesh::Part;
+use crate::units::LengthUnit;
+use crate::Mesh;
+
+/// A 3MF affine transform, rows `m[0..3]` linear, `m[3]` translation.
+type Affine = [[f64; 3]; 4];
+
+const IDENTITY: Affine = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0; 3]];
+
+/// The most bytes a model part may inflate to (a guard against zip bombs).
+const MAX_MODEL_BYTES: u64 = 4 << 30;
+
+#[derive(Default)]
+struct Object {
+    name: Option<String>,
+    kind: String,
+    vertices: Vec<f64>,
+    faces: Vec<u32>,
+    components: Vec<(u32, Affine)>,
+}
+
+/// Parses a 3MF package's bytes; errors say what is wrong and where.
+pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
+    let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes))
+        .map_err(|e| format!("not a 3MF (zip) package: {e}"))?;
+    let name = model_part_name(&mut zip)?;
+    let xml = read_entry(&mut zip, &name)?;
+    let (unit, objects, build) = parse_model(&xml).map_err(|e| format!("{name}: {e}"))?;
+    let mut mesh = Mesh {
+        unit: Some(unit),
+        ..Mesh::default()
+    };
+    if build.is_empty() {
+        return Err(format!("{name}: the <build> has no <item>"));
+    }
+    for (k, (id, t)) in build.iter().enumerate() {
+        let start = mesh.faces.len() / 3;
+        place(&mut mesh, &objects, *id, t, 0)
+            .map_err(|e| format!("{name}: build item {k}: {e}"))?;
+        let end = mesh.faces.len() / 3;
+        if end > start {
+            let obj_name = objects.get(id).and_then(|o| o.name.clone());
+            mesh.parts.push(Part {
+                name: obj_name.unwrap_or_else(|| format!("object {id}")),
+                faces: start..end,
+            });
+        }
+    }
+    if mesh.faces.is_empty() {
+        return Err(format!("{name}: the build items have no triangles"));
+    }
+    Ok(mesh)
+}
+
+fn model_part_name<R: Read + Seek>(zip: &mut zip::ZipArchive<R>) -> Result<String, String> {
+    if let Ok(rels) = read_entry(zip, "_rels/.rels") {
+        let text = String::from_utf8_lossy(&rels);
+        let mut reader = quick_xml::Reader::from_str(&text);
+        loop {
+            match reader.read_event() {
+                Ok(Event::Empty(e)) | Ok(Event::Start(e))
+                    if e.local_name().as_ref() == b"Relationship" =>
+                {
+                    let kind = attr(&e, b"Type").unwrap_or_default();
+                    if kind.ends_with("/3dmodel") {
+                        if let Some(t) = attr(&e, b"Target") {
+                            return Ok(t.trim_start_matches('/').to_string());
+                        }
+                    }
+                }
+                Ok(Event::Eof) | Err(_) => break,
+                _ => {}
+            }
+        }
+    }
+    zip.file_names()
+        .find(|n| n.to_ascii_lowercase().ends_with(".model"))
+        .map(str::to_string)
+        .ok_or_else(|| "the package has no 3D model part (no '.model' file)".to_string())
+}
+
+fn read_entry<R: Read + Seek>(zip: &mut zip::ZipArchive<R>, name: &str) -> Result<Vec<u8>, String> {
+    let mut f = zip
+        .by_name(name)
+        .map_err(|e| format!("cannot open '{name}' in the package: {e}"))?;
+    let mut out = Vec::new();
+    f.by_ref()
+        .take(MAX_MODEL_BYTES + 1)
+        .read_to_end(&mut out)
+        .map_err(|e| format!("cannot inflate '{name}': {e}"))?;
+    if out.len() as u64 > MAX_MODEL_BYTES {
+        return Err(format!(
+            "'{name}' inflates to more than {MAX_MODEL_BYTES} bytes"
+        ));
+    }
+    Ok(out)
+}
+
+fn attr(e: &BytesStart, key: &[u8]) -> Option<String> {
+    e.attributes()
+        .flatten()
+        .find(|a| a.key.local_name().as_ref() == key)
+        .and_then(|a| a.normalized_value(quick_xml::XmlVersion::Implicit1_0).ok().map(|v| v.into_owned()))
+}
+
+type Model = (LengthUnit, HashMap<u32, Object>, Vec<(u32, Affine)>);
+
+fn parse_model(xml: &[u8]) -> Result<Model, String> {
+    let text =
+        std::str::from_utf8(xml).map_err(|e| format!("not UTF-8 at byte {}", e.valid_up_to()))?;
+    let mut reader = quick_xml::Reader::from_str(text);
+    let line_at = |pos: u64| {
+        1 + text.as_bytes()[..(pos as usize).min(text.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+    };
+    let mut unit = LengthUnit::Mm;
+    let mut objects: HashMap<u32, Object> = HashMap::new();
+    let mut build = Vec::new();
+    let mut current: Option<(u32, Object)> = None;
+    loop {
+        let pos = reader.buffer_position();
+        let ev = reader.read_event().map_err(|e| {
+            format!(
+                "line {}: malformed XML: {e}",
+                line_at(reader.error_position())
+            )
+        })?;
+        let at = |what: String| format!("line {}: {what}", line_at(pos));
+        let num = |e: &BytesStart, k: &[u8]| -> Result<f64, String> {
+            let v = attr(e, k).ok_or_else(|| {
+                at(format!(
+                    "<{}> lacks '{}'",
+                    String::from_utf8_lossy(e.local_name().as_ref()),
+                    String::from_utf8_lossy(k)
+                ))
+            })?;
+            v.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| at(format!("'{v}' is not a finite number")))
+        };
+        match ev {
+            Event::Start(e) | Event::Empty(e) => match e.local_name().as_ref() {
+                b"model" => {
+                    if let Some(u) = attr(&e, b"unit") {
+                        unit = LengthUnit::parse(&u).map_err(|err| at(err.to_string()))?;
+                    }
+                }
+                b"object" => {
+                    let id = num(&e, b"id")?;
+                    let obj = Object {
+                        name: attr(&e, b"name"),
+                        kind: attr(&e, b"type").unwrap_or_else(|| "model".into()),
+                        ..Object::default()
+                    };
+                    current = Some((id as u32, obj));
+                }
+                b"vertex" => {
+                    let (_, o) = current
+                        .as_mut()
+                        .ok_or_else(|| at("<vertex> outside an <object>".into()))?;
+                    for k in [&b"x"[..], b"y", b"z"] {
+                        o.vertices.push(num(&e, k)?);
+                    }
+                }
+                b"triangle" => {
+                    let (_, o) = current
+                        .as_mut()
+                        .ok_or_else(|| at("<triangle> outside an <object>".into()))?;
+                    let n = o.vertices.len() / 3;
+                    for k in [&b"v1"[..], b"v2", b"v3"] {
+                        let v = num(&e, k)?;
+                        if v < 0.0 || v.fract() != 0.0 || v >= n as f64 {
+                            return Err(at(format!(
+                                "triangle vertex {v} is out of range ({n} vertices so far)"
+                            )));
+                        }
+                        o.faces.push(v as u32);
+                    }
+                }
+                b"component" => {
+                    let (_, o) = current
+                        .as_mut()
+                        .ok_or_else(|| at("<component> outside an <object>".into()))?;
+                    let id = num(&e, b"objectid")? as u32;
+                    let t = transform(&e).map_err(at)?;
+                    o.components.push((id, t));
+                }
+                b"item" => {
+                    let id = num(&e, b"objectid")? as u32;
+                    build.push((id, transform(&e).map_err(at)?));
+                }
+                _ => {}
+            },
+            Event::End(e) if e.local_name().as_ref() == b"object" => {
+                if let Some((id, o)) = current.take() {
+                    objects.insert(id, o);
+                }
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    Ok((unit, objects, build))
+}
+
+fn transform(e: &BytesStart) -> Result<Affine, String> {
+    let Some(t) = attr(e, b"transform") else {
+        return Ok(IDENTITY);
+    };
+    let v: Vec<f64> = t
+        .split_whitespace()
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    if v.len() != 12 || v.iter().any(|x| !x.is_finite()) {
+        return Err(format!("transform '{t}' is not 12 finite numbers"));
+    }
+    Ok(std::array::from_fn(|r| {
+        std::array::from_fn(|c| v[3 * r + c])
+    }))
+}
+
+/// `a` then `b`, for row vectors: `p · A · B`.
+fn then(a: &Affine, b: &Affine) -> Affine {
+    let mut m = [[0.0; 3]; 4];
+    for r in 0..4 {
+        for c in 0..3 {
+            m[r][c] =
+                (0..3).map(|k| a[r][k] * b[k][c]).sum::<f64>() + if r == 3 { b[3][c] } else { 0.0 };
+        }
+    }
+    m
+}
+
+fn place(
+    mesh: &mut Mesh,
+    objects: &HashMap<u32, Object>,
+    id: u32,
+    t: &Affine,
+    depth: usize,
+) -> Result<(), String> {
+    if depth > 64 {
+        return Err("components nest more than 64 deep (a cycle?)".into());
+    }
+    let o = objects
+        .get(&id)
+        .ok_or_else(|| format!("refers to object {id}, which is not defined"))?;
+    if o.kind == "support" || o.kind == "other" {
+        return Ok(());
+    }
+    let base = (mesh.vertices.len() / 3) as u32;
+    for p in o.vertices.chunks_exact(3) {
+        let q: [f64; 3] =
+            std::array::from_fn(|c| p[0] * t[0][c] + p[1] * t[1][c] + p[2] * t[2][c] + t[3][c]);
+        mesh.vertices.extend_from_slice(&q);
+    }
+    let det = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
+        - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
+        + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
+    for f in o.faces.chunks_exact(3) {
+        let f = if det < 0.0 {
+            [f[0], f[2], f[1]]
+        } else {
+            [f[0], f[1], f[2]]
+        };
+        mesh.faces.extend(f.iter().map(|i| base + i));
+    }
+    for (cid, ct) in &o.components {
+        place(mesh, objects, *cid, &then(ct, t), depth + 1)?;
+    }
+    Ok(())
+}
+
+/// A 3MF package of the mesh as one object and one build item with `transform` (12
+/// numbers, row-vector convention) in `unit`: for tests and for slicers.
+pub fn to_bytes(mesh: &Mesh, unit: LengthUnit, transform: Option<[f64; 12]>) -> Vec<u8> {
+    use std::io::Write;
+    let name = match unit {
+        LengthUnit::M => "meter",
+        LengthUnit::Cm => "centimeter",
+        LengthUnit::Mm => "millimeter",
+        LengthUnit::Um => "micron",
+        LengthUnit::In => "inch",
+        LengthUnit::Ft => "foot",
+    };
+    let mut model = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"{name}\" xml:lang=\"en-US\" \
+         xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n<resources>\n\
+         <object id=\"1\" type=\"model\" name=\"part\">\n<mesh>\n<vertices>\n"
+    );
+    for p in mesh.vertices.chunks_exact(3) {
+        model.push_str(&format!(
+            "<vertex x=\"{:?}\" y=\"{:?}\" z=\"{:?}\"/>\n",
+            p[0], p[1], p[2]
+        ));
+    }
+    model.push_str("</vertices>\n<triangles>\n");
+    for f in mesh.faces.chunks_exact(3) {
+        model.push_str(&format!(
+            "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"/>\n",
+            f[0], f[1], f[2]
+        ));
+    }
+    let t = transform
+        .map(|t| format!(" transform=\"{}\"", t.map(|x| format!("{x:?}")).join(" ")))
+        .unwrap_or_default();
+    model.push_str(&format!(
+        "</triangles>\n</mesh>\n</object>\n</resources>\n<build>\n<item objectid=\"1\"{t}/>\n</build>\n</model>\n"
+    ));
+    let rels = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Relationships \
+        xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\"><Relationship \
+        Target=\"/3D/3dmodel.model\" Id=\"rel0\" \
+        Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/></Relationships>";
+    let types = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Types \
+        xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\"><Default \
+        Extension=\"rels\" ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\
+        <Default Extension=\"model\" ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/></Types>";
+    let mut buf = std::io::Cursor::new(Vec::new());
+    {
+        let mut w = zip::ZipWriter::new(&mut buf);
+        let opt = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        for (n, body) in [
+            ("[Content_Types].xml", types),
+            ("_rels/.rels", rels),
+            ("3D/3dmodel.model", model.as_str()),
+        ] {
+            // writing to memory cannot fail
+            let _ = w.start_file(n, opt);
+            let _ = w.write_all(body.as_bytes());
+        }
+        let _ = w.finish();
+    }
+    buf.into_inner()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_with_unit_and_transform() {
+        let b = crate::primitives::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
+        let m = parse(&to_bytes(&b, LengthUnit::Mm, None)).unwrap();
+        assert_eq!(
+            (m.vertices.clone(), m.faces.clone()),
+            (b.vertices.clone(), b.faces.clone())
+        );
+        assert_eq!(m.unit, Some(LengthUnit::Mm));
+        assert_eq!(m.parts[0].name, "part");
+        // mirrored in y and moved: still outward, volume 8
+        let t = [1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 5.0, 6.0, 7.0];
+        let m = parse(&to_bytes(&b, LengthUnit::In, Some(t))).unwrap();
+        assert_eq!(
+            &m.vertices[..3],
+            &[
+                b.vertices[0] + 5.0,
+                6.0 - b.vertices[1],
+                b.vertices[2] + 7.0
+            ]
+        );
+        assert!((crate::moments::signed_volume(&m.view()) - 8.0).abs() < 1e-12);
+        assert_eq!(m.unit, Some(LengthUnit::In));
+    }
+
+    #[test]
+    fn errors_say_where() {
+        let b = crate::primitives::box_mesh([0.5; 3], [1.0; 3]);
+        let good = to_bytes(&b, LengthUnit::Mm, None);
+        assert!(parse(&good[..good.len() / 2])
+            .unwrap_err()
+            .contains("not a 3MF"));
+        assert!(parse(b"PK\x03\x04garbage").is_err());
+        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(&good[..])).unwrap();
+        let xml = String::from_utf8(read_entry(&mut zip, "3D/3dmodel.model").unwrap()).unwrap();
+        let bad = xml.replace("v3=\"2\"", "v3=\"99\"");
+        let e = parse_model(bad.as_bytes()).err().unwrap();
+        assert!(
+            e.starts_with("line ") && e.contains("triangle vertex 99 is out of range"),
+            "{e}"
+        );
+        let e = parse_model(xml.replace("x=\"0.0\"", "x=\"abc\"").as_bytes())
+            .err()
+            .unwrap();
+        assert!(e.contains("'abc' is not a finite number"), "{e}");
+    }
+}
