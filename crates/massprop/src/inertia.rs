@@ -12,20 +12,23 @@ use crate::accumulate::Sum2;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::moments::{low_order_sums, Moments, Region};
 use crate::principal::{principal_frame, PrincipalFrame, Validity};
-use crate::topology::{check, CheckReport};
+use crate::solid::{prepare, Repairs, SolidOptions};
+use crate::topology::CheckReport;
 use crate::{frame, Error, Result};
 
-/// Mass properties of a homogeneous solid. Lengths in mesh units `L`, density in
-/// mass units per `L³`.
+/// Mass properties of a homogeneous solid, or of a thin shell (mass on the surface).
+/// Lengths in mesh units `L`; density in mass units per `L³` (per `L²` for a shell).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MassProperties {
-    /// Volume, `L³`.
+    /// Solid (mass in the volume) or surface (a thin shell).
+    pub region: Region,
+    /// Volume, `L³` (0 for a shell: its mass is on the surface).
     pub volume: f64,
     /// Surface area, `L²`.
     pub area: f64,
-    /// Mass, density × volume.
+    /// Mass, density × volume (areal density × area for a shell).
     pub mass: f64,
-    /// Density, mass per `L³`.
+    /// Density, mass per `L³` (per `L²` for a shell).
     pub density: f64,
     /// Centre of mass, mesh frame, `L`.
     pub center_of_mass: [f64; 3],
@@ -36,33 +39,50 @@ pub struct MassProperties {
     pub principal: PrincipalFrame,
     /// Central third moments per unit density (xxx, xxy, ... zzz), `L⁶`.
     pub central_third: [f64; 10],
+    /// What was repaired before integrating.
+    pub repairs: Repairs,
     /// What was assumed or repaired, as sentences.
     pub warnings: Vec<String>,
 }
 
 impl MassProperties {
-    /// Checks the surface, then integrates. A closed mesh that is entirely inside out is
-    /// integrated turned outward, with a warning; an open, non-manifold or
-    /// inconsistently wound mesh is refused with the counts ([`Error::Topology`]).
+    /// Checks the surface, then integrates with the default policies of
+    /// [`crate::solid`]: closed meshes are re-oriented where needed (with warnings), open
+    /// or non-manifold ones are refused with the counts ([`Error::Topology`]).
     ///
     /// `density` in mass per mesh unit³ (must be positive and finite).
     pub fn from_mesh<I: FaceIndex>(mesh: &MeshView<'_, I>, density: f64) -> Result<Self> {
-        Self::from_checked(mesh, density, &check(mesh))
+        Self::from_mesh_with(mesh, density, &SolidOptions::default()).map(|(p, _)| p)
     }
 
-    /// As [`MassProperties::from_mesh`], with a check report already made.
-    pub fn from_checked<I: FaceIndex>(
+    /// As [`MassProperties::from_mesh`] with the given policies (hole closing, convex
+    /// hull, welding tolerance); also returns the check of the input surface.
+    pub fn from_mesh_with<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         density: f64,
-        report: &CheckReport,
-    ) -> Result<Self> {
+        opts: &SolidOptions,
+    ) -> Result<(Self, CheckReport)> {
         validate_density(density)?;
-        let mut warnings = refuse_unless_closed(mesh, report)?;
-        let flip = !report.outward;
-        if flip {
-            warnings.push(inside_out_warning(report.signed_volume));
+        let prep = prepare(mesh, opts)?;
+        let mut p = match &prep.mesh {
+            Some(m) => Self::integrate(&m.try_view()?, density, false, prep.warnings)?,
+            None => Self::integrate(mesh, density, prep.negate, prep.warnings)?,
+        };
+        p.repairs = prep.repairs;
+        Ok((p, prep.report))
+    }
+
+    /// A thin shell: the mass lies on the surface with `areal_density` (mass per `L²`;
+    /// `density × thickness` for sheet metal). Works for open meshes; orientation does
+    /// not matter. `volume` is 0.
+    pub fn of_shell<I: FaceIndex>(mesh: &MeshView<'_, I>, areal_density: f64) -> Result<Self> {
+        validate_density(areal_density)?;
+        let m = Moments::of_mesh(mesh, 3, Region::Surface)?;
+        let area = m.get(0, 0, 0);
+        if area.is_nan() || area <= 0.0 {
+            return Err(Error::Topology("the surface has zero area".into()));
         }
-        Self::integrate(mesh, density, flip, warnings)
+        from_moments(&m, area, areal_density, Vec::new())
     }
 
     /// Integrates without any topology check: the caller vouches that the mesh is the
@@ -86,7 +106,15 @@ impl MassProperties {
         let sign = if flip { -1.0 } else { 1.0 };
         let values: Vec<Sum2> = low.moments.iter().map(|m| m.mul_f64(sign)).collect();
         let moments = Moments::from_parts(3, o, Region::Solid, values);
-        from_moments(&moments, low.area.value(), density, warnings)
+        let p = from_moments(&moments, low.area.value(), density, warnings)?;
+        if p.volume <= 0.0 {
+            return Err(Error::Topology(format!(
+                "the volume is {:e}, not positive: the surface is inside out or does not \
+                 enclose a solid",
+                p.volume
+            )));
+        }
+        Ok(p)
     }
 
     /// Sets the mass, deriving the density (`mass` must be positive and finite).
@@ -96,15 +124,54 @@ impl MassProperties {
                 "mass must be positive and finite, got {mass}"
             )));
         }
-        Ok(self.scaled_density(mass / self.volume))
+        Ok(self.scaled_density(mass / self.measure()))
     }
 
-    /// The same body with another density.
+    /// What the density applies to: the volume (`L³`), or the area (`L²`) of a shell.
+    pub fn measure(&self) -> f64 {
+        match self.region {
+            Region::Solid => self.volume,
+            Region::Surface => self.area,
+        }
+    }
+
+    /// The same body with lengths multiplied by `s` (a change of unit: `s` = size of
+    /// the old unit in the new one) and the same density value, now per new unit³ (²
+    /// for a shell). Volume scales by `s³`, centre of mass by `s`, inertia by `s⁵`
+    /// (`s⁴` for a shell); axes are unchanged.
+    ///
+    /// ```
+    /// let cube = massprop::primitives::box_mesh([5.0; 3], [10.0; 3]); // mm
+    /// let p = massprop::MassProperties::from_mesh(&cube.view(), 1.0).unwrap();
+    /// let si = p.scaled(0.001).scaled_density(1000.0); // water, kg/m³
+    /// assert!((si.mass - 1e-3).abs() < 1e-18); // 1 cm³ of water: 1 g
+    /// assert!((si.center_of_mass[0] - 0.005).abs() < 1e-18);
+    /// ```
+    pub fn scaled(&self, s: f64) -> Self {
+        let (s2, s3) = (s * s, s * s * s);
+        let (mass_f, third_f) = match self.region {
+            Region::Solid => (s3, s3 * s3),
+            Region::Surface => (s2, s3 * s2),
+        };
+        let inertia_f = mass_f * s2;
+        let mut p = self.clone();
+        p.volume *= s3;
+        p.area *= s2;
+        p.mass *= mass_f;
+        p.center_of_mass = self.center_of_mass.map(|c| c * s);
+        p.inertia = self.inertia.map(|r| r.map(|x| x * inertia_f));
+        p.principal.moments = self.principal.moments.map(|x| x * inertia_f);
+        p.central_third = self.central_third.map(|x| x * third_f);
+        p.repairs.area_added *= s2;
+        p
+    }
+
+    /// The same body with another density (per `L³`, or `L²` for a shell).
     pub fn scaled_density(&self, density: f64) -> Self {
         let f = density / self.density;
         let mut p = self.clone();
         p.density = density;
-        p.mass = density * self.volume;
+        p.mass = density * self.measure();
         p.inertia = self.inertia.map(|r| r.map(|x| x * f));
         p.principal.moments = self.principal.moments.map(|x| x * f);
         p
@@ -163,54 +230,33 @@ pub(crate) fn inside_out_warning(signed_volume: f64) -> String {
     format!("the mesh is inside out (signed volume {signed_volume:e}); it was integrated turned outward")
 }
 
-/// Refuses a mesh that does not bound a solid; returns no warnings yet (a place for
-/// repairs to report).
-pub(crate) fn refuse_unless_closed<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    r: &CheckReport,
-) -> Result<Vec<String>> {
-    if mesh.face_count() == 0 {
-        return Err(Error::InvalidMesh("the mesh has no faces".into()));
-    }
-    if mesh.vertex_count() < 4 {
-        return Err(Error::InvalidMesh(format!(
-            "a solid needs at least 4 vertices, the mesh has {}",
-            mesh.vertex_count()
-        )));
-    }
-    if r.closed() {
-        if r.signed_volume == 0.0 {
-            return Err(Error::Topology(
-                "the mesh encloses zero volume (flat, or every face cancels another)".into(),
-            ));
-        }
-        return Ok(Vec::new());
-    }
-    let mut why = r.problems();
-    why.retain(|p| !p.contains("non-manifold vertices") && !p.contains("degenerate"));
-    Err(Error::Topology(format!(
-        "the mesh is not the closed, consistently oriented surface of a solid: {}. The \
-         volume integral of such a surface depends on where the origin is, so solid mass \
-         properties are undefined; repair the mesh (close holes, fix the winding) first",
-        why.join("; ")
-    )))
-}
-
-/// Mass properties from solid moments of order ≥ 2 (order 3 for the sign rule) per
-/// unit density and the surface area.
+/// Mass properties from moments of order ≥ 2 (order 3 for the sign rule) per unit
+/// density, solid or surface, and the surface area. `density` is per `L³` for a solid,
+/// per `L²` for a surface.
 pub fn from_moments(
     m: &Moments,
     area: f64,
     density: f64,
-    mut warnings: Vec<String>,
+    warnings: Vec<String>,
 ) -> Result<MassProperties> {
-    let volume = m.get(0, 0, 0);
-    if volume.is_nan() || volume <= 0.0 {
+    // the measure the density applies to: volume, or area for a shell
+    let measure = m.get(0, 0, 0);
+    if measure.is_nan() || measure <= 0.0 {
         return Err(Error::Topology(format!(
-            "the volume is {volume:e}, not positive: the surface is inside out or does not \
-             enclose a solid"
+            "the {} is {measure:e}, not positive: the surface is inside out or does not \
+             enclose a solid",
+            if m.region() == Region::Solid {
+                "volume"
+            } else {
+                "area"
+            }
         )));
     }
+    let volume = if m.region() == Region::Solid {
+        measure
+    } else {
+        0.0
+    };
     let central = m.central()?;
     let com = central.about();
     let c = |p, q, r| central.get(p, q, r);
@@ -227,8 +273,38 @@ pub fn from_moments(
     } else {
         [0.0; 10]
     };
-    let mass = density * volume;
-    let principal = principal_frame(inertia, mass, volume, &m3);
+    Ok(from_parts(
+        m.region(),
+        volume,
+        area,
+        density,
+        com,
+        inertia,
+        m3,
+        warnings,
+    ))
+}
+
+/// Assembles the properties from the integrals: the principal frame and the validity
+/// warning are derived here. `third` holds the central third moments per unit density.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn from_parts(
+    region: Region,
+    volume: f64,
+    area: f64,
+    density: f64,
+    center_of_mass: [f64; 3],
+    inertia: [[f64; 3]; 3],
+    third: [f64; 10],
+    mut warnings: Vec<String>,
+) -> MassProperties {
+    let measure = if region == Region::Solid {
+        volume
+    } else {
+        area
+    };
+    let mass = density * measure;
+    let principal = principal_frame(inertia, mass, measure, &third);
     let v = principal.validity();
     if !v.positive_definite || !v.triangle_inequality {
         warnings.push(format!(
@@ -243,15 +319,17 @@ pub fn from_moments(
             }
         ));
     }
-    Ok(MassProperties {
+    MassProperties {
+        region,
         volume,
         area,
         mass,
         density,
-        center_of_mass: com,
+        center_of_mass,
         inertia,
         principal,
-        central_third: m3,
+        central_third: third,
+        repairs: Repairs::default(),
         warnings,
-    })
+    }
 }

@@ -27,15 +27,20 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod accumulate;
+pub mod assembly;
 mod error;
 pub mod frame;
+pub mod holes;
+pub mod hull;
 pub mod inertia;
 pub mod io;
 pub mod mesh;
 pub mod moments;
 pub mod monomials;
+pub mod orient;
 pub mod primitives;
 pub mod principal;
+pub mod solid;
 pub mod topology;
 pub mod units;
 
@@ -45,5 +50,6 @@ pub use mesh::{FaceIndex, Mesh, MeshView, Part};
 pub use moments::{Moments, Region};
 pub use primitives::{EquivalentPrimitive, Match, Shape};
 pub use principal::PrincipalFrame;
+pub use solid::{Repairs, SolidOptions};
 pub use topology::CheckReport;
 pub use units::LengthUnit;

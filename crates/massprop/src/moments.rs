@@ -73,23 +73,22 @@ impl Moments {
         })
     }
 
-    /// Solid moments of a mesh that must bound a solid: checked like
-    /// [`crate::MassProperties::from_mesh`] (refused when open or inconsistently wound,
-    /// turned outward with a warning when inside out). Returns the moments about the
-    /// local origin and the warnings.
+    /// Solid moments of a mesh that must bound a solid, with the policies of
+    /// [`crate::solid`] (re-oriented where needed, holes closed or hull on request,
+    /// refused when no policy applies). Returns the moments about the local origin of
+    /// the surface integrated, and the warnings.
     pub fn of_solid<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         order: usize,
+        opts: &crate::SolidOptions,
     ) -> Result<(Self, Vec<String>)> {
-        let report = crate::topology::check(mesh);
-        let mut warnings = crate::inertia::refuse_unless_closed(mesh, &report)?;
-        let m = Moments::of_mesh(mesh, order, Region::Solid)?;
-        if report.outward {
-            Ok((m, warnings))
-        } else {
-            warnings.push(crate::inertia::inside_out_warning(report.signed_volume));
-            Ok((m.flipped(), warnings))
-        }
+        let prep = crate::solid::prepare(mesh, opts)?;
+        let m = match &prep.mesh {
+            Some(fixed) => Moments::of_mesh(&fixed.try_view()?, order, Region::Solid)?,
+            None => Moments::of_mesh(mesh, order, Region::Solid)?,
+        };
+        let m = if prep.negate { m.flipped() } else { m };
+        Ok((m, prep.warnings))
     }
 
     /// Highest order held.

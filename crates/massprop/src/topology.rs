@@ -135,6 +135,121 @@ pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
     (map, distinct)
 }
 
+/// Maps each vertex to a representative vertex within `tolerance` (Euclidean, mesh
+/// units) of it; `0` welds only exactly equal positions. Greedy in vertex order: a
+/// vertex joins the first earlier representative within reach, so the result is
+/// deterministic. Returns the map and the number of representatives.
+pub fn weld<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
+    if tolerance.is_nan() || tolerance <= 0.0 {
+        return weld_exact(mesh);
+    }
+    let cell = |p: [f64; 3]| p.map(|c| (c / tolerance).floor() as i64);
+    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    let mut map = Vec::with_capacity(mesh.vertex_count());
+    let mut distinct = 0;
+    for i in 0..mesh.vertex_count() {
+        let p = mesh.vertex(i);
+        let c = cell(p);
+        let mut found = None;
+        'search: for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    let Some(reps) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) else {
+                        continue;
+                    };
+                    for &r in reps {
+                        let q = mesh.vertex(r as usize);
+                        let d2: f64 = (0..3).map(|k| (p[k] - q[k]) * (p[k] - q[k])).sum();
+                        if d2 <= tolerance * tolerance {
+                            found = Some(r);
+                            break 'search;
+                        }
+                    }
+                }
+            }
+        }
+        let id = found.unwrap_or_else(|| {
+            grid.entry(c).or_default().push(i as u32);
+            distinct += 1;
+            i as u32
+        });
+        map.push(id);
+    }
+    (map, distinct)
+}
+
+/// Every proper edge of every face, keyed by its welded endpoints and sorted so the
+/// faces sharing an edge are adjacent: `(key, face, corner of the edge's start)`.
+pub(crate) struct HalfEdges {
+    /// Welded vertex of each input vertex.
+    pub weld: Vec<u32>,
+    /// Distinct welded vertices.
+    pub distinct: usize,
+    /// Sorted half-edges.
+    pub edges: Vec<(u64, u32, u8)>,
+    /// Faces with a repeated welded vertex: they have no proper edges.
+    pub skipped: Vec<bool>,
+}
+
+impl HalfEdges {
+    pub(crate) fn new<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Self {
+        let (weld, distinct) = weld(mesh, tolerance);
+        let m = mesh.face_count();
+        let mut skipped = vec![false; m];
+        let mut edges: Vec<(u64, u32, u8)> = Vec::with_capacity(3 * m);
+        for f in 0..m {
+            let w = mesh.face(f).map(|i| weld[i]);
+            if w[0] == w[1] || w[1] == w[2] || w[0] == w[2] {
+                skipped[f] = true;
+                continue;
+            }
+            for k in 0..3 {
+                let (a, b) = (w[k], w[(k + 1) % 3]);
+                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
+                edges.push((key, f as u32, k as u8));
+            }
+        }
+        edges.sort_unstable();
+        HalfEdges {
+            weld,
+            distinct,
+            edges,
+            skipped,
+        }
+    }
+
+    /// The groups of half-edges on one undirected edge.
+    pub(crate) fn groups(&self) -> impl Iterator<Item = &[(u64, u32, u8)]> {
+        self.edges.chunk_by(|a, b| a.0 == b.0)
+    }
+
+    /// The welded start vertex of the half-edge at `corner` of `face`.
+    pub(crate) fn start<I: FaceIndex>(&self, mesh: &MeshView<'_, I>, face: u32, corner: u8) -> u32 {
+        self.weld[mesh.face(face as usize)[corner as usize]]
+    }
+}
+
+/// Labels each face with its connected component (faces joined through shared edges
+/// after welding within `tolerance`), numbered by first face. Returns the labels and
+/// the number of components.
+pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
+    let he = HalfEdges::new(mesh, tolerance);
+    let mut uf = UnionFind::new(mesh.face_count());
+    for g in he.groups() {
+        for h in &g[1..] {
+            uf.union(g[0].1, h.1);
+        }
+    }
+    let mut label = vec![u32::MAX; mesh.face_count()];
+    let mut next = HashMap::new();
+    for f in 0..mesh.face_count() {
+        let root = uf.find(f as u32);
+        let n = next.len() as u32;
+        label[f] = *next.entry(root).or_insert(n);
+    }
+    (label, next.len())
+}
+
 struct UnionFind(Vec<u32>);
 
 impl UnionFind {
@@ -158,46 +273,33 @@ impl UnionFind {
     }
 }
 
-/// Checks the surface. Cost: one sort of the 3m half-edges.
+/// Checks the surface, welding exactly equal positions. Cost: one sort of the 3m
+/// half-edges.
 pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
-    let (weld, welded_vertices) = weld_exact(mesh);
+    check_welded(mesh, 0.0)
+}
+
+/// Checks the surface after welding vertices within `tolerance` (mesh units; `0`
+/// welds exactly equal positions only). Welding is for the topology only: the
+/// integrated geometry is never moved.
+pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> CheckReport {
+    let he = HalfEdges::new(mesh, tolerance);
+    let weld = &he.weld;
+    let welded_vertices = he.distinct;
     let m = mesh.face_count();
     let mut referenced = vec![false; mesh.vertex_count()];
     let mut degenerate = Vec::new();
-    // faces with a repeated (welded) vertex have no proper edges: left out of the graph
-    let mut skipped = vec![false; m];
-    // (undirected key, face, corner index of the edge's start)
-    let mut half_edges: Vec<(u64, u32, u8)> = Vec::with_capacity(3 * m);
     for f in 0..m {
-        let idx = mesh.face(f);
-        idx.iter().for_each(|&i| referenced[i] = true);
-        let w = idx.map(|i| weld[i]);
-        if w[0] == w[1] || w[1] == w[2] || w[0] == w[2] {
+        mesh.face(f).iter().for_each(|&i| referenced[i] = true);
+        if he.skipped[f] || zero_area(&mesh.triangle(f)) {
             degenerate.push(f);
-            skipped[f] = true;
-            continue;
-        }
-        if zero_area(&mesh.triangle(f)) {
-            degenerate.push(f);
-        }
-        for k in 0..3 {
-            let (a, b) = (w[k], w[(k + 1) % 3]);
-            let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
-            half_edges.push((key, f as u32, k as u8));
         }
     }
-    half_edges.sort_unstable();
-
+    let skipped = &he.skipped;
     let mut faces_uf = UnionFind::new(m);
     let mut corners_uf = UnionFind::new(3 * m);
     let mut r = Report::default();
-    let mut i = 0;
-    while i < half_edges.len() {
-        let mut j = i + 1;
-        while j < half_edges.len() && half_edges[j].0 == half_edges[i].0 {
-            j += 1;
-        }
-        let group = &half_edges[i..j];
+    for group in he.groups() {
         let key = group[0].0;
         let edge = [(key >> 32) as usize, (key & 0xffff_ffff) as usize];
         for g in &group[1..] {
@@ -222,7 +324,6 @@ pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
             }
             _ => r.nonmanifold.note(edge),
         }
-        i = j;
     }
 
     let mut roots = std::collections::HashSet::new();

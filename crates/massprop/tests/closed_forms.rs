@@ -248,10 +248,19 @@ fn refusals_say_why() {
         ),
         other => panic!("{other:?}"),
     }
+    // one face wound against its neighbours: re-oriented, same body as the box
     let mut wound = b.clone();
     wound.faces.swap(3, 4);
-    match MassProperties::from_mesh(&wound.view(), 1.0) {
-        Err(Error::Topology(m)) => assert!(m.contains("inconsistently oriented"), "{m}"),
+    let p = MassProperties::from_mesh(&wound.view(), 1.0).unwrap();
+    assert_eq!((p.volume, p.inertia), (props(&b).volume, props(&b).inertia));
+    assert_eq!(p.repairs.faces_reoriented, 1);
+    assert!(p.warnings[0].contains("re-oriented outward"), "{:?}", p.warnings);
+    // an edge shared by four faces (two boxes glued along an edge, plus a fin)
+    let mut fin = b.clone();
+    fin.vertices.extend([0.5, 0.5, 3.0]);
+    fin.faces.extend([0, 1, 8, 1, 0, 8]);
+    match MassProperties::from_mesh(&fin.view(), 1.0) {
+        Err(Error::Topology(m)) => assert!(m.contains("non-manifold edges"), "{m}"),
         other => panic!("{other:?}"),
     }
     let flat = Mesh::from_points(

@@ -1,0 +1,397 @@
+//! Re-orientation of a closed, edge-manifold mesh, component by component.
+//!
+//! Faces are first made consistent with their neighbours inside each connected
+//! component (a breadth-first walk across shared edges). Each component is then given
+//! the orientation its nesting asks for: a component inside no other is outward; one
+//! inside another is a cavity (wound opposite to its container) or, inside a cavity, an
+//! island, alternating with depth. So a hollow ball stays hollow. A component that was
+//! consistently wound keeps its relation to its container: wound the same way as the
+//! container it is an overlapping solid (counted twice, with a warning), and the whole
+//! nest is turned outward together when its outermost shell is inside out.
+use crate::mesh::{FaceIndex, MeshView};
+use crate::topology::HalfEdges;
+use crate::{Error, Result};
+
+/// How the faces of a mesh must be wound for the divergence theorem.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Orientation {
+    /// Faces to reverse.
+    pub flip: Vec<bool>,
+    /// Faces reversed because they disagreed with their neighbours.
+    pub reoriented_faces: usize,
+    /// Consistent components turned over as a whole (inside out).
+    pub flipped_components: usize,
+    /// What was changed or assumed, as sentences.
+    pub warnings: Vec<String>,
+}
+
+impl Orientation {
+    /// True when some face must be reversed.
+    pub fn changes(&self) -> bool {
+        self.flip.iter().any(|&f| f)
+    }
+}
+
+/// More point-in-component tests than this and nesting is not analysed.
+const MAX_NESTING_WORK: usize = 400_000_000;
+
+struct Component {
+    faces: Vec<u32>,
+    /// Faces that disagreed with the first face of the component.
+    disagreeing: usize,
+    /// Signed volume with the faces made consistent (first face's winding kept).
+    volume: f64,
+    lo: [f64; 3],
+    hi: [f64; 3],
+    /// A point on the component, off every other component's surface.
+    probe: [f64; 3],
+}
+
+/// Works out the winding that makes every component consistent and correctly nested.
+/// The mesh must be watertight and edge-manifold (checked by the caller).
+pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Result<Orientation> {
+    let m = mesh.face_count();
+    let (mut flip, mut comps) = make_consistent(mesh, he)?;
+    let o = crate::frame::local_origin(mesh);
+    for c in comps.iter_mut() {
+        c.volume = c
+            .faces
+            .iter()
+            .map(|&f| {
+                let t = mesh.triangle(f as usize);
+                let d = det_about(&t, o);
+                if flip[f as usize] {
+                    -d
+                } else {
+                    d
+                }
+            })
+            .sum::<f64>()
+            / 6.0;
+    }
+    let parent = nesting(mesh, &comps, &flip);
+    // the sign each component must end with, outermost first
+    let depth: Vec<usize> = (0..comps.len()).map(|i| depth_of(i, &parent)).collect();
+    let mut order: Vec<usize> = (0..comps.len()).collect();
+    order.sort_by_key(|&i| depth[i]);
+    let mut target = vec![1.0f64; comps.len()];
+    let mut warnings = Vec::new();
+    let mut flipped_components = 0;
+    let sign = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
+    for &i in &order {
+        let c = &comps[i];
+        target[i] = match parent[i] {
+            None => 1.0,
+            Some(p) => {
+                let both_consistent = c.disagreeing == 0 && comps[p].disagreeing == 0;
+                if both_consistent && sign(c.volume) == sign(comps[p].volume) {
+                    warnings.push(format!(
+                        "component {i} ({} faces) lies inside component {p} and is wound the \
+                         same way: the overlap is counted twice (an insert modelled as a \
+                         separate solid?)",
+                        c.faces.len()
+                    ));
+                    target[p]
+                } else {
+                    -target[p]
+                }
+            }
+        };
+    }
+    let mut reoriented_faces = 0;
+    for (i, c) in comps.iter().enumerate() {
+        let turn = sign(c.volume) != target[i] && c.volume != 0.0;
+        if turn {
+            for &f in &c.faces {
+                flip[f as usize] = !flip[f as usize];
+            }
+        }
+        let now_flipped = c.faces.iter().filter(|&&f| flip[f as usize]).count();
+        if c.disagreeing > 0 {
+            reoriented_faces += c.disagreeing.min(c.faces.len() - c.disagreeing);
+            let role = match parent[i] {
+                None => "outward".to_string(),
+                Some(p) if target[i] < 0.0 => format!("as a cavity inside component {p}"),
+                Some(p) => format!("as a solid inside the cavity of component {p}"),
+            };
+            warnings.push(format!(
+                "{} of the {} faces of component {i} were wound against their neighbours; \
+                 they were re-oriented {role}",
+                now_flipped.min(c.faces.len()),
+                c.faces.len()
+            ));
+        } else if turn {
+            flipped_components += 1;
+            warnings.push(if comps.len() == 1 {
+                crate::inertia::inside_out_warning(c.volume)
+            } else {
+                format!(
+                    "component {i} ({} faces) is inside out (signed volume {:e}); it was \
+                     integrated turned {}",
+                    c.faces.len(),
+                    c.volume,
+                    if target[i] > 0.0 {
+                        "outward"
+                    } else {
+                        "into a cavity"
+                    }
+                )
+            });
+        }
+    }
+    debug_assert_eq!(flip.len(), m);
+    Ok(Orientation {
+        flip,
+        reoriented_faces,
+        flipped_components,
+        warnings,
+    })
+}
+
+fn depth_of(mut i: usize, parent: &[Option<usize>]) -> usize {
+    let mut d = 0;
+    while let Some(p) = parent[i] {
+        d += 1;
+        i = p;
+        if d > parent.len() {
+            break;
+        }
+    }
+    d
+}
+
+type Consistent = (Vec<bool>, Vec<Component>);
+
+/// Breadth-first over shared edges: flips that make each component agree with its
+/// first face, and the components.
+fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Result<Consistent> {
+    let m = mesh.face_count();
+    // neighbours in CSR form: (face, same direction across the edge)
+    let mut count = vec![0u32; m + 1];
+    let pairs: Vec<(u32, u32, bool)> = he
+        .groups()
+        .filter(|g| g.len() == 2)
+        .map(|g| {
+            let same = he.start(mesh, g[0].1, g[0].2) == he.start(mesh, g[1].1, g[1].2);
+            (g[0].1, g[1].1, same)
+        })
+        .collect();
+    for &(f, g, _) in &pairs {
+        count[f as usize + 1] += 1;
+        count[g as usize + 1] += 1;
+    }
+    for i in 0..m {
+        count[i + 1] += count[i];
+    }
+    let mut fill = count.clone();
+    let mut adj = vec![(0u32, false); 2 * pairs.len()];
+    for &(f, g, same) in &pairs {
+        adj[fill[f as usize] as usize] = (g, same);
+        fill[f as usize] += 1;
+        adj[fill[g as usize] as usize] = (f, same);
+        fill[g as usize] += 1;
+    }
+    let mut flip = vec![false; m];
+    let mut comp_of = vec![u32::MAX; m];
+    let mut comps = Vec::new();
+    let mut queue = std::collections::VecDeque::new();
+    for seed in 0..m {
+        if comp_of[seed] != u32::MAX || he.skipped[seed] {
+            continue;
+        }
+        let k = comps.len() as u32;
+        let mut faces = Vec::new();
+        comp_of[seed] = k;
+        queue.push_back(seed as u32);
+        while let Some(f) = queue.pop_front() {
+            faces.push(f);
+            let range = count[f as usize] as usize..count[f as usize + 1] as usize;
+            for &(g, same) in &adj[range] {
+                // across a shared edge the two faces agree when they run it opposite ways
+                let want = flip[f as usize] ^ same;
+                if comp_of[g as usize] == u32::MAX {
+                    comp_of[g as usize] = k;
+                    flip[g as usize] = want;
+                    queue.push_back(g);
+                } else if flip[g as usize] != want {
+                    return Err(Error::Topology(format!(
+                        "component {k} cannot be oriented (it is one-sided, like a Möbius \
+                         strip or a Klein bottle: faces {f} and {g} disagree whichever way \
+                         they are wound), so it bounds no solid"
+                    )));
+                }
+            }
+        }
+        let disagreeing = faces.iter().filter(|&&f| flip[f as usize]).count();
+        let (lo, hi) = bounds(mesh, &faces);
+        let t = mesh.triangle(faces[0] as usize);
+        let probe = std::array::from_fn(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0);
+        comps.push(Component {
+            faces,
+            disagreeing,
+            volume: 0.0,
+            lo,
+            hi,
+            probe,
+        });
+    }
+    Ok((flip, comps))
+}
+
+fn bounds<I: FaceIndex>(mesh: &MeshView<'_, I>, faces: &[u32]) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for &f in faces {
+        for p in mesh.triangle(f as usize) {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+    }
+    (lo, hi)
+}
+
+/// The innermost component containing each component, if any.
+fn nesting<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    comps: &[Component],
+    flip: &[bool],
+) -> Vec<Option<usize>> {
+    let n = comps.len();
+    let mut parent = vec![None; n];
+    if n < 2 {
+        return parent;
+    }
+    let inside_box = |i: usize, j: usize| {
+        (0..3).all(|k| comps[j].lo[k] <= comps[i].lo[k] && comps[i].hi[k] <= comps[j].hi[k])
+    };
+    let candidates: Vec<(usize, usize)> = (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .filter(|&(i, j)| {
+            i != j && inside_box(i, j) && comps[j].volume.abs() > comps[i].volume.abs()
+        })
+        .collect();
+    let work: usize = candidates.iter().map(|&(_, j)| comps[j].faces.len()).sum();
+    if work > MAX_NESTING_WORK {
+        return parent;
+    }
+    let mut best: Vec<Option<(usize, f64)>> = vec![None; n];
+    for (i, j) in candidates {
+        let w = winding_number(mesh, &comps[j].faces, flip, comps[i].probe);
+        // j's own orientation decides the sign of its winding number
+        if w * comps[j].volume.signum() > 0.5 {
+            let vj = comps[j].volume.abs();
+            if best[i].is_none_or(|(_, v)| vj < v) {
+                best[i] = Some((j, vj));
+            }
+        }
+    }
+    for i in 0..n {
+        parent[i] = best[i].map(|(j, _)| j);
+    }
+    parent
+}
+
+/// The generalized winding number of a closed surface about `q` (±1 inside, 0 outside),
+/// from the solid angles of its triangles (Van Oosterom and Strackee).
+fn winding_number<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    faces: &[u32],
+    flip: &[bool],
+    q: [f64; 3],
+) -> f64 {
+    let mut total = 0.0;
+    for &f in faces {
+        let t = mesh.triangle(f as usize);
+        let [a, b, c] = t.map(|p| [p[0] - q[0], p[1] - q[1], p[2] - q[2]]);
+        let (b, c) = if flip[f as usize] { (c, b) } else { (b, c) };
+        let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+        let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        let (la, lb, lc) = (len(a), len(b), len(c));
+        let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+        total += 2.0 * det.atan2(den);
+    }
+    total / (4.0 * std::f64::consts::PI)
+}
+
+fn det_about(t: &[[f64; 3]; 3], o: [f64; 3]) -> f64 {
+    let [a, b, c] = t.map(|p| [p[0] - o[0], p[1] - o[1], p[2] - o[2]]);
+    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::primitives::box_mesh;
+    use crate::Mesh;
+
+    fn join(a: &Mesh, b: &Mesh) -> Mesh {
+        let mut out = a.clone();
+        let n = (a.vertices.len() / 3) as u32;
+        out.vertices.extend(&b.vertices);
+        out.faces.extend(b.faces.iter().map(|i| i + n));
+        out
+    }
+
+    fn run(m: &Mesh) -> Orientation {
+        let v = m.view();
+        orient(&v, &HalfEdges::new(&v, 0.0)).unwrap()
+    }
+
+    #[test]
+    fn a_hollow_box_stays_hollow_whichever_way_its_shells_are_wound() {
+        let outer = box_mesh([0.0; 3], [4.0; 3]);
+        let inner = box_mesh([0.0; 3], [2.0; 3]).flipped();
+        let hollow = join(&outer, &inner);
+        let o = run(&hollow);
+        assert!(!o.changes() && o.warnings.is_empty(), "{o:?}");
+        // everything inside out: both shells turned together
+        let o = run(&hollow.flipped());
+        assert!(o.flip.iter().all(|&f| f), "{o:?}");
+        // the cavity's faces scrambled: re-oriented as a cavity
+        let mut scrambled = hollow.clone();
+        for t in scrambled.faces[36..].chunks_exact_mut(3).step_by(2) {
+            t.swap(1, 2);
+        }
+        let o = run(&scrambled);
+        let fixed = Mesh {
+            faces: scrambled
+                .faces
+                .chunks_exact(3)
+                .zip(&o.flip)
+                .flat_map(|(t, &f)| {
+                    if f {
+                        [t[0], t[2], t[1]]
+                    } else {
+                        [t[0], t[1], t[2]]
+                    }
+                })
+                .collect(),
+            ..scrambled.clone()
+        };
+        let v = crate::moments::signed_volume(&fixed.view());
+        assert!((v - 56.0).abs() < 1e-12, "{v}");
+        assert!(
+            o.warnings[0].contains("as a cavity inside component 0"),
+            "{:?}",
+            o.warnings
+        );
+    }
+
+    #[test]
+    fn an_inside_out_part_among_others_is_turned_and_an_overlap_is_reported() {
+        let a = box_mesh([0.0; 3], [1.0; 3]);
+        let b = box_mesh([5.0, 0.0, 0.0], [1.0; 3]).flipped();
+        let o = run(&join(&a, &b));
+        assert_eq!(o.flipped_components, 1);
+        assert!(o.flip[12..].iter().all(|&f| f) && !o.flip[0]);
+        let insert = box_mesh([0.0; 3], [0.5; 3]);
+        let o = run(&join(&a, &insert));
+        assert!(!o.changes());
+        assert!(o.warnings[0].contains("counted twice"), "{:?}", o.warnings);
+    }
+}

@@ -1,0 +1,206 @@
+//! The policies that turn a real mesh into the boundary of a solid, or refuse it.
+//!
+//! * Closed, consistent, outward: integrated as given.
+//! * Closed and edge-manifold but inside out, or with faces wound against their
+//!   neighbours, or with some components inside out: re-oriented component by component
+//!   (see [`crate::orient`]), keeping cavities, with a warning for each change.
+//! * With holes: refused, unless [`SolidOptions::close_holes`] asks for each boundary
+//!   loop to be closed by a fan around its centroid ([`crate::holes`]).
+//! * Non-manifold edges, one-sided surfaces: refused.
+//! * [`SolidOptions::hull`]: the convex hull of the vertices instead, whatever the mesh.
+//!
+//! The refusal message gives the counts and the options.
+use crate::holes::close_holes;
+use crate::hull::convex_hull;
+use crate::mesh::{FaceIndex, MeshView};
+use crate::orient::orient;
+use crate::topology::{check_welded, CheckReport, HalfEdges};
+use crate::{Error, Mesh, Result};
+
+/// How a mesh that is not a perfect closed outward surface is handled.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolidOptions {
+    /// Vertices closer than this (mesh units) count as one for the topology checks
+    /// (`0`: exactly equal positions only). The integrated geometry is never moved.
+    pub weld_tolerance: f64,
+    /// Close each hole by a fan of triangles around its centroid.
+    pub close_holes: bool,
+    /// Use the convex hull of the vertices.
+    pub hull: bool,
+}
+
+/// What was done to the mesh before it was integrated.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Repairs {
+    /// Holes closed by [`SolidOptions::close_holes`].
+    pub holes_closed: usize,
+    /// Faces added to close them.
+    pub faces_added: usize,
+    /// Area added to close them, mesh units².
+    pub area_added: f64,
+    /// Faces reversed to agree with their neighbours.
+    pub faces_reoriented: usize,
+    /// Components turned over as a whole (inside out).
+    pub components_flipped: usize,
+    /// The properties are those of the convex hull (its vertex and face counts).
+    pub hull: Option<(usize, usize)>,
+}
+
+/// A mesh made ready for the divergence theorem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prepared {
+    /// The surface to integrate when it differs from the input (holes closed, faces
+    /// re-wound, hull); `None`: the input itself.
+    pub mesh: Option<Mesh>,
+    /// Integrate the input with every face reversed (cheaper than a copy).
+    pub negate: bool,
+    /// The check of the input surface.
+    pub report: CheckReport,
+    /// What was repaired.
+    pub repairs: Repairs,
+    /// Sentences for the user, one per change or assumption.
+    pub warnings: Vec<String>,
+}
+
+/// Checks the mesh and applies the policies; refuses with [`Error::Topology`] (counts
+/// and options) when no policy gives a solid.
+pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Result<Prepared> {
+    if mesh.face_count() == 0 {
+        return Err(Error::InvalidMesh("the mesh has no faces".into()));
+    }
+    let tol = opts.weld_tolerance;
+    if !(tol >= 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidArgument(format!(
+            "weld_tolerance must be a finite length ≥ 0, got {tol}"
+        )));
+    }
+    let report = check_welded(mesh, tol);
+    let mut prepared = Prepared {
+        mesh: None,
+        negate: false,
+        report,
+        repairs: Repairs::default(),
+        warnings: Vec::new(),
+    };
+    if opts.hull {
+        let h = convex_hull(mesh)?;
+        let (nv, nf) = (h.vertices.len() / 3, h.faces.len() / 3);
+        prepared.repairs.hull = Some((nv, nf));
+        prepared.warnings.push(format!(
+            "these are the properties of the convex hull of the {} vertices ({nv} hull \
+             vertices, {nf} faces), not of the mesh itself",
+            mesh.vertex_count()
+        ));
+        prepared.mesh = Some(h);
+        return Ok(prepared);
+    }
+    if mesh.vertex_count() < 4 {
+        return Err(Error::InvalidMesh(format!(
+            "a solid needs at least 4 vertices, the mesh has {}",
+            mesh.vertex_count()
+        )));
+    }
+    let r = &prepared.report;
+    if r.boundary_edges > 0 && r.nonmanifold_edges == 0 && opts.close_holes {
+        let closed = close_holes(mesh, tol);
+        let p = &mut prepared;
+        p.repairs.holes_closed = closed.holes;
+        p.repairs.faces_added = closed.faces_added;
+        p.repairs.area_added = closed.area_added;
+        p.warnings.push(format!(
+            "{} holes were closed with {} triangles around their centroids, adding area {:e} \
+             ({:.3}% of the surface); the largest hole had {} boundary edges",
+            closed.holes,
+            closed.faces_added,
+            closed.area_added,
+            100.0 * closed.area_added / crate::moments::surface_area(mesh).max(f64::MIN_POSITIVE),
+            closed.largest_loops.first().copied().unwrap_or(0)
+        ));
+        let view = closed.mesh.try_view()?;
+        let after = check_welded(&view, tol);
+        if after.boundary_edges > 0 || after.nonmanifold_edges > 0 {
+            return Err(refusal(&after, " after closing the holes"));
+        }
+        let (fixed, negate) = oriented(&view, tol, &mut p.repairs, &mut p.warnings)?;
+        p.mesh = Some(match fixed {
+            Some(m) => m,
+            None if negate => closed.mesh.flipped(),
+            None => closed.mesh,
+        });
+        return check_volume(prepared);
+    }
+    if r.boundary_edges > 0 || r.nonmanifold_edges > 0 {
+        return Err(refusal(r, ""));
+    }
+    let p = &mut prepared;
+    if !(p.report.ok() && p.report.components == 1) {
+        let (fixed, negate) = oriented(mesh, tol, &mut p.repairs, &mut p.warnings)?;
+        p.mesh = fixed;
+        p.negate = negate;
+    }
+    check_volume(prepared)
+}
+
+/// Re-orients a watertight edge-manifold mesh: a re-wound copy, or `negate` when every
+/// face is reversed, or neither when it is fine as given.
+fn oriented<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    tol: f64,
+    repairs: &mut Repairs,
+    warnings: &mut Vec<String>,
+) -> Result<(Option<Mesh>, bool)> {
+    let he = HalfEdges::new(mesh, tol);
+    let o = orient(mesh, &he)?;
+    repairs.faces_reoriented += o.reoriented_faces;
+    repairs.components_flipped += o.flipped_components;
+    warnings.extend(o.warnings.iter().cloned());
+    if !o.changes() {
+        return Ok((None, false));
+    }
+    if o.flip.iter().all(|&f| f) {
+        return Ok((None, true));
+    }
+    let mut m = mesh.to_mesh();
+    for (t, &f) in m.faces.chunks_exact_mut(3).zip(&o.flip) {
+        if f {
+            t.swap(1, 2);
+        }
+    }
+    Ok((Some(m), false))
+}
+
+fn check_volume(p: Prepared) -> Result<Prepared> {
+    let v = match &p.mesh {
+        Some(m) => crate::moments::signed_volume(&m.try_view()?),
+        None => p.report.signed_volume * if p.negate { -1.0 } else { 1.0 },
+    };
+    if v.is_nan() || v <= 0.0 {
+        return Err(Error::Topology(format!(
+            "the mesh encloses zero volume ({v:e}): it is flat, or its faces cancel each other"
+        )));
+    }
+    Ok(p)
+}
+
+fn refusal(r: &CheckReport, when: &str) -> Error {
+    let mut why = r.problems();
+    why.retain(|p| {
+        !p.contains("non-manifold vertices")
+            && !p.contains("degenerate")
+            && !p.contains("inside out")
+    });
+    let hint = if r.nonmanifold_edges > 0 {
+        "Edges shared by three or more faces cannot be repaired automatically (split the \
+         mesh into its parts, or use its convex hull: hull / --hull)"
+    } else {
+        "Options: close the holes (close_holes / --close-holes), put the mass on the \
+         surface as a thin shell (mode shell / --mode shell), or use the convex hull \
+         (hull / --hull)"
+    };
+    Error::Topology(format!(
+        "the mesh is not the closed surface of a solid{when}: {}. The volume integral over \
+         an open surface depends on where the origin is, so its mass properties are \
+         undefined. {hint}",
+        why.join("; ")
+    ))
+}
