@@ -254,7 +254,11 @@ fn refusals_say_why() {
     let p = MassProperties::from_mesh(&wound.view(), 1.0).unwrap();
     assert_eq!((p.volume, p.inertia), (props(&b).volume, props(&b).inertia));
     assert_eq!(p.repairs.faces_reoriented, 1);
-    assert!(p.warnings[0].contains("re-oriented outward"), "{:?}", p.warnings);
+    assert!(
+        p.warnings[0].contains("re-oriented outward"),
+        "{:?}",
+        p.warnings
+    );
     // an edge shared by four faces (two boxes glued along an edge, plus a fin)
     let mut fin = b.clone();
     fin.vertices.extend([0.5, 0.5, 3.0]);

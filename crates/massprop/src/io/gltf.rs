@@ -1,16 +1,16 @@
 //! glTF 2.0, as `.gltf` JSON (buffers in `.bin` files beside it or in `data:` URIs) or
-//! binary `.glb`. The document is parsed and validated by the `gltf` crate; buffer data
-//! is read here with every range checked. The nodes of the default scene (or of every
-//! scene) are walked with their transforms composed in f64 from the JSON numbers; each
-//! node with a mesh becomes a [`Part`]. Primitives of mode TRIANGLES, TRIANGLE_STRIP and
-//! TRIANGLE_FAN are read; points and lines have no area and are skipped. A transform
-//! with a negative determinant (a mirror) reverses the winding, which is undone so faces
-//! stay outward. glTF lengths are metres by specification.
+//! binary `.glb`. The JSON is parsed with `serde_json` and every index and byte range is
+//! checked here: the `gltf` crate's own validation indexes arrays unchecked and panics
+//! on a malformed file (found by this crate's fuzz tests), so it is not used. The nodes
+//! of the default scene (or of every scene) are walked with their transforms composed
+//! in f64; each node with a mesh becomes a [`Part`]. Primitives of mode TRIANGLES,
+//! TRIANGLE_STRIP and TRIANGLE_FAN are read; points and lines have no area and are
+//! skipped. A transform with a negative determinant (a mirror) reverses the winding,
+//! which is undone so faces stay outward. glTF lengths are metres by specification.
 use std::path::Path;
 
 use base64::Engine;
-use gltf::accessor::{DataType, Dimensions};
-use gltf::mesh::Mode;
+use serde_json::Value;
 
 use crate::mesh::Part;
 use crate::units::LengthUnit;
@@ -27,48 +27,67 @@ const IDENTITY: Mat4 = [
 
 /// Parses a glTF or GLB file's bytes; external buffers are looked up in `dir`.
 pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
-    let json_bytes: Vec<u8> = if bytes.starts_with(b"glTF") {
-        gltf::Glb::from_slice(bytes)
-            .map_err(|e| format!("invalid GLB container: {e}"))?
-            .json
-            .into_owned()
+    let (json, bin) = if bytes.starts_with(b"glTF") {
+        split_glb(bytes)?
     } else {
-        bytes.to_vec()
+        (bytes, None)
     };
-    let doc = gltf::Gltf::from_slice(bytes).map_err(|e| format!("invalid glTF: {e}"))?;
-    // Node transforms in f64 (the typed document holds them as f32).
-    let raw: serde_json::Value =
-        serde_json::from_slice(&json_bytes).map_err(|e| format!("invalid glTF JSON: {e}"))?;
-    let buffers = load_buffers(&doc, dir)?;
+    let doc: Value = serde_json::from_slice(json).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    let version = doc["asset"]["version"].as_str().unwrap_or("");
+    if !version.starts_with('2') {
+        return Err(format!(
+            "not a glTF 2.0 asset (asset.version is '{version}'; glTF 1.0 is not supported)"
+        ));
+    }
+    let buffers = load_buffers(&doc, bin, dir)?;
     let mut mesh = Mesh {
         unit: Some(LengthUnit::M),
         ..Mesh::default()
     };
-    let roots: Vec<gltf::Node> = match doc.default_scene() {
-        Some(s) => s.nodes().collect(),
-        None => doc.scenes().flat_map(|s| s.nodes()).collect(),
+    let scene_roots =
+        |s: &Value| -> Result<Vec<usize>, String> { indices(s.get("nodes"), "scene nodes") };
+    let scenes = list(&doc, "scenes");
+    let roots: Vec<usize> = match doc.get("scene") {
+        Some(k) => {
+            let k = index(k, scenes.len(), "scene")?;
+            scene_roots(&scenes[k])?
+        }
+        None if scenes.is_empty() => (0..list(&doc, "nodes").len()).collect(),
+        None => {
+            let mut all = Vec::new();
+            for s in scenes {
+                all.extend(scene_roots(s)?);
+            }
+            all
+        }
     };
-    let mut stack: Vec<(gltf::Node, Mat4, usize)> =
+    let nodes = list(&doc, "nodes");
+    let meshes = list(&doc, "meshes");
+    let mut stack: Vec<(usize, Mat4, usize)> =
         roots.into_iter().rev().map(|n| (n, IDENTITY, 0)).collect();
-    while let Some((node, parent, depth)) = stack.pop() {
+    while let Some((n, parent, depth)) = stack.pop() {
+        if n >= nodes.len() {
+            return Err(format!("node {n} does not exist ({} nodes)", nodes.len()));
+        }
         if depth > 256 {
             return Err(format!(
-                "node {} is nested more than 256 deep (a cycle in the node graph?)",
-                node.index()
+                "node {n} is nested more than 256 deep (a cycle in the node graph?)"
             ));
         }
-        let world = mul(&parent, &node_matrix(&raw, node.index())?);
-        if let Some(m) = node.mesh() {
+        let node = &nodes[n];
+        let world = mul(&parent, &node_matrix(node, n)?);
+        if let Some(k) = node.get("mesh") {
+            let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
             let start = mesh.faces.len() / 3;
-            for (k, prim) in m.primitives().enumerate() {
-                let what = format!("mesh {} primitive {k}", m.index());
-                add_primitive(&mut mesh, &prim, &buffers, &world, &what)?;
+            for (j, prim) in list(&meshes[k], "primitives").iter().enumerate() {
+                let what = format!("mesh {k} primitive {j}");
+                add_primitive(&mut mesh, &doc, prim, &buffers, &world, &what)?;
             }
-            let name = node
-                .name()
-                .or(m.name())
+            let name = node["name"]
+                .as_str()
+                .or(meshes[k]["name"].as_str())
                 .map(str::to_string)
-                .unwrap_or_else(|| format!("node {}", node.index()));
+                .unwrap_or_else(|| format!("node {n}"));
             let end = mesh.faces.len() / 3;
             if end > start {
                 mesh.parts.push(Part {
@@ -77,7 +96,10 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
                 });
             }
         }
-        for child in node.children().collect::<Vec<_>>().into_iter().rev() {
+        for child in indices(node.get("children"), &format!("node {n} children"))?
+            .into_iter()
+            .rev()
+        {
             stack.push((child, world, depth + 1));
         }
     }
@@ -87,25 +109,97 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     Ok(mesh)
 }
 
-fn load_buffers(doc: &gltf::Gltf, dir: Option<&Path>) -> Result<Vec<Vec<u8>>, String> {
-    let mut out = Vec::new();
-    for b in doc.buffers() {
-        let data = match b.source() {
-            gltf::buffer::Source::Bin => doc.blob.clone().ok_or_else(|| {
-                format!(
-                    "buffer {} refers to the GLB binary chunk, which is missing",
-                    b.index()
-                )
-            })?,
-            gltf::buffer::Source::Uri(uri) => read_uri(uri, dir)
-                .map_err(|e| format!("buffer {} ('{}'): {e}", b.index(), short(uri)))?,
+/// The JSON and BIN chunks of a GLB container.
+fn split_glb(bytes: &[u8]) -> Result<(&[u8], Option<&[u8]>), String> {
+    let u32_at = |o: usize| -> Option<usize> {
+        bytes
+            .get(o..o + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+    };
+    let length = u32_at(8).ok_or("invalid GLB container: shorter than its 12-byte header")?;
+    if length > bytes.len() {
+        return Err(format!(
+            "invalid GLB container: the header announces {length} bytes but the file has {}",
+            bytes.len()
+        ));
+    }
+    let mut at = 12;
+    let mut json = None;
+    let mut bin = None;
+    while at + 8 <= length {
+        let (Some(n), Some(kind)) = (u32_at(at), u32_at(at + 4)) else {
+            break;
         };
-        if data.len() < b.length() {
+        let body = bytes.get(at + 8..at + 8 + n).ok_or_else(|| {
+            format!("invalid GLB container: the chunk at byte {at} runs past the end")
+        })?;
+        match kind {
+            0x4E4F_534A if json.is_none() => json = Some(body),
+            0x004E_4942 if bin.is_none() => bin = Some(body),
+            _ => {}
+        }
+        at += 8 + n;
+    }
+    Ok((json.ok_or("invalid GLB container: no JSON chunk")?, bin))
+}
+
+fn list<'a>(v: &'a Value, key: &str) -> &'a [Value] {
+    v.get(key)
+        .and_then(Value::as_array)
+        .map(Vec::as_slice)
+        .unwrap_or(&[])
+}
+
+fn index(v: &Value, len: usize, what: &str) -> Result<usize, String> {
+    match v.as_u64() {
+        Some(i) if (i as usize) < len => Ok(i as usize),
+        _ => Err(format!("{what}: index {v} is out of range ({len} defined)")),
+    }
+}
+
+fn indices(v: Option<&Value>, what: &str) -> Result<Vec<usize>, String> {
+    let Some(v) = v else { return Ok(Vec::new()) };
+    v.as_array()
+        .ok_or_else(|| format!("{what} must be an array"))?
+        .iter()
+        .map(|x| {
+            x.as_u64()
+                .map(|i| i as usize)
+                .ok_or_else(|| format!("{what}: '{x}' is not an index"))
+        })
+        .collect()
+}
+
+fn uint(v: &Value, key: &str, default: Option<usize>, what: &str) -> Result<usize, String> {
+    match v.get(key) {
+        None => default.ok_or_else(|| format!("{what} lacks '{key}'")),
+        Some(x) => x
+            .as_u64()
+            .map(|i| i as usize)
+            .ok_or_else(|| format!("{what}: '{key}' must be a non-negative integer, got {x}")),
+    }
+}
+
+fn load_buffers(
+    doc: &Value,
+    bin: Option<&[u8]>,
+    dir: Option<&Path>,
+) -> Result<Vec<Vec<u8>>, String> {
+    let mut out = Vec::new();
+    for (k, b) in list(doc, "buffers").iter().enumerate() {
+        let length = uint(b, "byteLength", None, &format!("buffer {k}"))?;
+        let data = match b.get("uri").and_then(Value::as_str) {
+            None => bin.map(<[u8]>::to_vec).ok_or_else(|| {
+                format!("buffer {k} refers to the GLB binary chunk, which is missing")
+            })?,
+            Some(uri) => {
+                read_uri(uri, dir).map_err(|e| format!("buffer {k} ('{}'): {e}", short(uri)))?
+            }
+        };
+        if data.len() < length {
             return Err(format!(
-                "buffer {} has {} bytes but declares byteLength {}",
-                b.index(),
-                data.len(),
-                b.length()
+                "buffer {k} has {} bytes but declares byteLength {length}",
+                data.len()
             ));
         }
         out.push(data);
@@ -154,8 +248,7 @@ fn percent_decode(s: &str) -> String {
 }
 
 /// The node's local transform (column-major in glTF; `m[col][row]` here) in f64.
-fn node_matrix(raw: &serde_json::Value, index: usize) -> Result<Mat4, String> {
-    let node = &raw["nodes"][index];
+fn node_matrix(node: &Value, index: usize) -> Result<Mat4, String> {
     let nums = |key: &str, n: usize| -> Result<Option<Vec<f64>>, String> {
         match node.get(key) {
             None => Ok(None),
@@ -227,29 +320,29 @@ fn det3(m: &Mat4) -> f64 {
 
 fn add_primitive(
     mesh: &mut Mesh,
-    prim: &gltf::Primitive,
+    doc: &Value,
+    prim: &Value,
     buffers: &[Vec<u8>],
     world: &Mat4,
     what: &str,
 ) -> Result<(), String> {
-    let mode = prim.mode();
-    if !matches!(
-        mode,
-        Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
-    ) {
+    // 4 TRIANGLES (the default), 5 TRIANGLE_STRIP, 6 TRIANGLE_FAN
+    let mode = uint(prim, "mode", Some(4), what)?;
+    if !(4..=6).contains(&mode) {
         return Ok(());
     }
-    let pos = prim
-        .get(&gltf::Semantic::Positions)
+    let accessors = list(doc, "accessors");
+    let pos = prim["attributes"]
+        .get("POSITION")
         .ok_or_else(|| format!("{what} has no POSITION attribute"))?;
-    if pos.dimensions() != Dimensions::Vec3 || pos.data_type() != DataType::F32 {
+    let pos = &accessors[index(pos, accessors.len(), &format!("{what} POSITION accessor"))?];
+    if pos["type"] != "VEC3" || pos["componentType"] != 5126 {
         return Err(format!(
-            "{what}: POSITION must be float VEC3, found {:?} {:?}",
-            pos.data_type(),
-            pos.dimensions()
+            "{what}: POSITION must be float (5126) VEC3, found {} {}",
+            pos["componentType"], pos["type"]
         ));
     }
-    let points = read_accessor(&pos, buffers, what)?;
+    let points = read_accessor(doc, pos, buffers, what)?;
     let base = mesh.vertices.len() / 3;
     let n = points.len() / 3;
     for p in points.chunks_exact(3) {
@@ -259,34 +352,31 @@ fn add_primitive(
         }
         mesh.vertices.extend_from_slice(&q);
     }
-    let indices: Vec<f64> = match prim.indices() {
-        Some(a) => {
-            if a.dimensions() != Dimensions::Scalar
-                || !matches!(a.data_type(), DataType::U8 | DataType::U16 | DataType::U32)
+    let idx: Vec<f64> = match prim.get("indices") {
+        Some(k) => {
+            let a = &accessors[index(k, accessors.len(), &format!("{what} indices accessor"))?];
+            if a["type"] != "SCALAR" || ![5121, 5123, 5125].iter().any(|&c| a["componentType"] == c)
             {
                 return Err(format!("{what}: indices must be unsigned integer scalars"));
             }
-            read_accessor(&a, buffers, what)?
+            read_accessor(doc, a, buffers, what)?
         }
         None => (0..n).map(|i| i as f64).collect(),
     };
-    if let Some(&bad) = indices.iter().find(|&&i| i >= n as f64) {
+    if let Some(&bad) = idx.iter().find(|&&i| i >= n as f64) {
         return Err(format!(
             "{what}: index {bad} is past the end of its {n} positions"
         ));
     }
-    let idx: Vec<u32> = indices
-        .iter()
-        .map(|&i| (base + i as usize) as u32)
-        .collect();
+    let idx: Vec<u32> = idx.iter().map(|&i| (base + i as usize) as u32).collect();
     let mirror = det3(world) < 0.0;
     let mut push = |t: [u32; 3]| {
         let t = if mirror { [t[0], t[2], t[1]] } else { t };
         mesh.faces.extend_from_slice(&t);
     };
     match mode {
-        Mode::Triangles => idx.chunks_exact(3).for_each(|t| push([t[0], t[1], t[2]])),
-        Mode::TriangleStrip => {
+        4 => idx.chunks_exact(3).for_each(|t| push([t[0], t[1], t[2]])),
+        5 => {
             for k in 2..idx.len() {
                 if k % 2 == 0 {
                     push([idx[k - 2], idx[k - 1], idx[k]]);
@@ -305,61 +395,75 @@ fn add_primitive(
 }
 
 /// The accessor's values as f64, components in order, every byte range checked.
-fn read_accessor(a: &gltf::Accessor, buffers: &[Vec<u8>], what: &str) -> Result<Vec<f64>, String> {
-    if a.sparse().is_some() {
-        return Err(format!(
-            "{what}: sparse accessor {} is not supported",
-            a.index()
-        ));
+fn read_accessor(
+    doc: &Value,
+    a: &Value,
+    buffers: &[Vec<u8>],
+    what: &str,
+) -> Result<Vec<f64>, String> {
+    if a.get("sparse").is_some() {
+        return Err(format!("{what}: sparse accessors are not supported"));
     }
+    let views = list(doc, "bufferViews");
     let view = a
-        .view()
-        .ok_or_else(|| format!("{what}: accessor {} has no buffer view", a.index()))?;
-    let data = &buffers[view.buffer().index()];
-    let comps = a.dimensions().multiplicity();
-    let size = match a.data_type() {
-        DataType::I8 | DataType::U8 => 1,
-        DataType::I16 | DataType::U16 => 2,
-        DataType::U32 | DataType::F32 => 4,
+        .get("bufferView")
+        .ok_or_else(|| format!("{what}: an accessor has no buffer view"))?;
+    let view = &views[index(view, views.len(), &format!("{what} bufferView"))?];
+    let buffer = index(&view["buffer"], buffers.len(), &format!("{what} buffer"))?;
+    let data = &buffers[buffer];
+    let comps = match a["type"].as_str() {
+        Some("SCALAR") => 1,
+        Some("VEC3") => 3,
+        _ => return Err(format!("{what}: accessor type {} is not read", a["type"])),
+    };
+    let kind = uint(a, "componentType", None, what)?;
+    let size = match kind {
+        5120 | 5121 => 1,
+        5122 | 5123 => 2,
+        5125 | 5126 => 4,
+        other => return Err(format!("{what}: unknown componentType {other}")),
     };
     let elem = comps * size;
-    let stride = view.stride().unwrap_or(elem);
-    let start = view.offset() + a.offset();
-    let count = a.count();
-    let view_end = view.offset().checked_add(view.length());
-    let need = if count == 0 {
-        Some(start)
-    } else {
-        (count - 1)
-            .checked_mul(stride)
-            .and_then(|x| x.checked_add(start))
-            .and_then(|x| x.checked_add(elem))
+    let stride = match uint(view, "byteStride", Some(0), what)? {
+        0 => elem,
+        s => s,
     };
+    let view_offset = uint(view, "byteOffset", Some(0), what)?;
+    let view_length = uint(view, "byteLength", None, what)?;
+    let start = view_offset.checked_add(uint(a, "byteOffset", Some(0), what)?);
+    let count = uint(a, "count", None, what)?;
+    let need = match (start, count) {
+        (s, 0) => s,
+        (Some(s), c) => (c - 1)
+            .checked_mul(stride)
+            .and_then(|x| x.checked_add(s))
+            .and_then(|x| x.checked_add(elem)),
+        (None, _) => None,
+    };
+    let view_end = view_offset.checked_add(view_length);
     match (need, view_end) {
         (Some(need), Some(end)) if need <= end && end <= data.len() => {}
         _ => {
             return Err(format!(
-                "{what}: accessor {} ({count} elements of {elem} bytes from byte {start}) does not \
-                 fit in its buffer view of {} bytes (buffer {} has {} bytes)",
-                a.index(),
-                view.length(),
-                view.buffer().index(),
+                "{what}: an accessor ({count} elements of {elem} bytes) does not fit in its \
+                 buffer view of {view_length} bytes (buffer {buffer} has {} bytes)",
                 data.len()
             ))
         }
     }
+    let start = start.unwrap_or(0);
     let mut out = Vec::with_capacity(count * comps);
     for i in 0..count {
         for c in 0..comps {
             let o = start + i * stride + c * size;
             let b = &data[o..o + size];
-            out.push(match a.data_type() {
-                DataType::I8 => b[0] as i8 as f64,
-                DataType::U8 => b[0] as f64,
-                DataType::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
-                DataType::U16 => u16::from_le_bytes([b[0], b[1]]) as f64,
-                DataType::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
-                DataType::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            out.push(match kind {
+                5120 => b[0] as i8 as f64,
+                5121 => b[0] as f64,
+                5122 => i16::from_le_bytes([b[0], b[1]]) as f64,
+                5123 => u16::from_le_bytes([b[0], b[1]]) as f64,
+                5125 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+                _ => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
             });
         }
     }

@@ -407,7 +407,8 @@ impl Rows for AsciiRows<'_> {
         match self.tokens.next() {
             None => Ok(()),
             Some(t) => Err(format!(
-                "line {}: {element} {row} has more values than its properties ('{t}')",
+                "line {}: {element} {row} has more values than its properties ('{t}'): \
+                 does the header declare the right counts?",
                 self.lineno
             )),
         }
