@@ -77,9 +77,12 @@ def test_inside_out_is_flipped_with_a_warning():
     [
         (lambda v, f: (v, f[2:]), massprop.MeshError, "boundary edges"),
         (
-            lambda v, f: (v, np.vstack([f[:1, ::-1], f[1:]])),
+            lambda v, f: (
+                np.vstack([v, [[0.5, 0.5, 3.0]]]),
+                np.vstack([f, [[0, 1, 8], [1, 0, 8]]]),
+            ),
             massprop.MeshError,
-            "inconsistently oriented",
+            "non-manifold edges",
         ),
         (lambda v, f: (v, f + 8), massprop.MeshError, "refers to vertex"),
         (lambda v, f: (np.where(v == v.max(), np.nan, v), f), massprop.MeshError, "non-finite"),

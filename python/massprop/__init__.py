@@ -10,7 +10,8 @@ axes the columns of a proper rotation.
 """
 
 from ._core import MassPropError, MeshError, MeshFormatError, __version__
-from ._mesh import Mesh, load
+from ._mesh import Mesh, Part, load
+from ._parts import PartProperties, mass_properties_per_part, split_parts
 from ._primitives import (
     EquivalentBox,
     EquivalentEllipsoid,
@@ -18,15 +19,19 @@ from ._primitives import (
     equivalent_ellipsoid,
 )
 from ._props import CheckReport, MassProperties, check, mass_properties, moments
+from ._units import MATERIALS
 from .formats import save
 
 __all__ = [
     "CheckReport",
     "EquivalentBox",
     "EquivalentEllipsoid",
+    "MATERIALS",
     "MassPropError",
     "MassProperties",
     "Mesh",
+    "Part",
+    "PartProperties",
     "MeshError",
     "MeshFormatError",
     "__version__",
@@ -35,6 +40,8 @@ __all__ = [
     "equivalent_ellipsoid",
     "load",
     "mass_properties",
+    "mass_properties_per_part",
     "moments",
     "save",
+    "split_parts",
 ]

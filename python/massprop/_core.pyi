@@ -18,10 +18,26 @@ _Faces = Union[
 ]
 
 def validate(vertices: npt.NDArray[np.float64], faces: _Faces) -> None: ...
-def check(vertices: npt.NDArray[np.float64], faces: _Faces) -> dict[str, Any]: ...
+def check(
+    vertices: npt.NDArray[np.float64], faces: _Faces, weld_tolerance: float = 0.0
+) -> dict[str, Any]: ...
 def mass_properties(
-    vertices: npt.NDArray[np.float64], faces: _Faces, density: float, check: bool = True
+    vertices: npt.NDArray[np.float64],
+    faces: _Faces,
+    density: float,
+    check: bool = True,
+    close_holes: bool = False,
+    hull: bool = False,
+    weld_tolerance: float = 0.0,
+    shell: bool = False,
 ) -> tuple[dict[str, Any], dict[str, Any] | None]: ...
+def combine(parts: list[dict[str, Any]]) -> dict[str, Any]: ...
+def rescaled(props: dict[str, Any], s: float, density: float) -> dict[str, Any]: ...
+def unit(name: str) -> tuple[str, float]: ...
+def body_labels(
+    vertices: npt.NDArray[np.float64], faces: _Faces, weld_tolerance: float = 0.0
+) -> tuple[npt.NDArray[np.uint32], int]: ...
+def encode(vertices: npt.NDArray[np.float64], faces: _Faces, format: str) -> bytes: ...
 def moments(
     vertices: npt.NDArray[np.float64],
     faces: _Faces,
@@ -29,6 +45,9 @@ def moments(
     about: Union[str, Sequence[float], npt.NDArray[np.float64]],
     surface: bool = False,
     check: bool = True,
+    close_holes: bool = False,
+    hull: bool = False,
+    weld_tolerance: float = 0.0,
 ) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.float64], npt.NDArray[np.float64], list[str]]: ...
 def equivalent_primitive(
     moments: Sequence[float],
@@ -46,5 +65,9 @@ def inertia_wrt_point(
     center: Sequence[float],
     point: npt.NDArray[np.float64],
 ) -> npt.NDArray[np.float64]: ...
-def load(path: str) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.uint32]]: ...
+def load(
+    path: str,
+) -> tuple[
+    npt.NDArray[np.float64], npt.NDArray[np.uint32], list[tuple[str, int, int]], str | None
+]: ...
 def supported_extensions() -> list[str]: ...

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import os
-from typing import Any, Union
+from dataclasses import dataclass
+from typing import Any, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -41,6 +42,16 @@ def _faces(f: Any) -> IndexArray:
     raise MeshError(f"faces must be integers, got dtype {a.dtype}")
 
 
+@dataclass(frozen=True)
+class Part:
+    """A named piece of a mesh file (OBJ object/group, STL solid, glTF node, 3MF build
+    item): the faces ``start:end`` of the mesh."""
+
+    name: str
+    start: int
+    end: int
+
+
 class Mesh:
     """A triangle mesh: the boundary of a solid, faces wound counter-clockwise seen from
     outside (outward normals).
@@ -52,6 +63,10 @@ class Mesh:
     faces : (m, 3) int
         Vertex indices of each triangle (any integer dtype; ``uint32``, ``int32``,
         ``int64`` and ``uint64`` are used without a copy).
+    parts : list of Part, optional
+        Named face ranges (as read from a file).
+    unit : str, optional
+        The length unit the file declares (``"m"`` for glTF, the 3MF model's unit).
 
     Raises
     ------
@@ -59,12 +74,27 @@ class Mesh:
         For a wrong shape, an index out of range or a non-finite coordinate.
     """
 
-    __slots__ = ("_vertices", "_faces")
+    __slots__ = ("_vertices", "_faces", "parts", "unit")
 
-    def __init__(self, vertices: Any, faces: Any) -> None:
+    def __init__(
+        self,
+        vertices: Any,
+        faces: Any,
+        *,
+        parts: Optional[list[Part]] = None,
+        unit: Optional[str] = None,
+    ) -> None:
         self._vertices = _vertices(vertices)
         self._faces = _faces(faces)
         _core.validate(self._vertices, self._faces)
+        self.parts: list[Part] = list(parts or [])
+        self.unit: Optional[str] = unit
+        for p in self.parts:
+            if not 0 <= p.start <= p.end <= len(self._faces):
+                raise MeshError(
+                    f"part '{p.name}' covers faces {p.start}:{p.end} but there are "
+                    f"{len(self._faces)} faces"
+                )
 
     @property
     def vertices(self) -> FloatArray:
@@ -76,8 +106,13 @@ class Mesh:
         """(m, 3) int: vertex indices of each triangle."""
         return self._faces
 
+    def submesh(self, faces: Any) -> Mesh:
+        """The mesh of the given faces (a slice or an index array), sharing the vertices."""
+        return Mesh(self._vertices, self._faces[faces], unit=self.unit)
+
     def __repr__(self) -> str:
-        return f"Mesh({len(self._vertices)} vertices, {len(self._faces)} faces)"
+        extra = f", {len(self.parts)} parts" if self.parts else ""
+        return f"Mesh({len(self._vertices)} vertices, {len(self._faces)} faces{extra})"
 
 
 MeshLike = Union[Mesh, "tuple[Any, Any]", Any]
@@ -100,10 +135,14 @@ def as_arrays(mesh: MeshLike) -> tuple[FloatArray, IndexArray]:
 
 
 def load(path: Union[str, os.PathLike[str]]) -> Mesh:
-    """Reads a mesh file: binary or ASCII STL (several solids allowed), or OBJ (polygons
-    fan-triangulated).
+    """Reads a mesh file: STL (binary or ASCII, several solids), OBJ, PLY (ASCII or
+    binary), OFF, glTF 2.0 (``.gltf`` with its buffers, or ``.glb``) or 3MF.
 
-    Equal positions in an STL file are welded into shared vertices.
+    The content decides the format when it is recognisable (a PLY file named ``.stl`` is
+    read as PLY), else the extension. Polygons are fan-triangulated; equal positions in
+    an STL file are welded into shared vertices; glTF node and 3MF build transforms are
+    applied. OBJ objects and groups, STL solids, glTF nodes and 3MF build items become
+    :attr:`Mesh.parts`; glTF (metres) and 3MF (its ``unit``) set :attr:`Mesh.unit`.
 
     Raises
     ------
@@ -112,5 +151,5 @@ def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     MeshFormatError
         When it cannot be parsed; the message names the file, the problem and where.
     """
-    v, f = _core.load(os.fspath(path))
-    return Mesh(v, f)
+    v, f, parts, unit = _core.load(os.fspath(path))
+    return Mesh(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)

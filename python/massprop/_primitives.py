@@ -80,6 +80,11 @@ def _fit(props: MassProperties, shape: str, match: str) -> dict[str, Any]:
     ``dims``."""
     if not isinstance(props, MassProperties):
         raise MassPropError(f"expected MassProperties, got {type(props).__name__}")
+    if props.mode == "shell" and match == "density":
+        raise MassPropError(
+            "a shell's density is per unit area, so no solid primitive has it: fit a shell "
+            "with match='mass' (--match mass)"
+        )
     d = _core.equivalent_primitive(
         list(props.principal_moments),
         props.principal_axes,

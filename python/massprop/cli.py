@@ -1,5 +1,8 @@
 """The ``massprop`` command: ``props``, ``moments``, ``fit`` and ``check``.
 
+Units: with ``--unit`` (or a unit the file declares: glTF, 3MF) every figure is SI
+(m, kg, kg*m^2) and ``--density`` is kg/m^3; otherwise figures are in mesh units.
+
 Exit codes: 0 success; 1 bad input (one line ``massprop: error: FILE: reason`` on stderr
 per bad file, the other files still processed); 2 usage error.
 """
@@ -17,11 +20,17 @@ import numpy as np
 from . import __version__
 from ._core import MassPropError
 from ._mesh import Mesh, load
+from ._parts import PartProperties, mass_properties_per_part
 from ._primitives import equivalent_box, equivalent_ellipsoid
 from ._props import CheckReport, MassProperties, check, mass_properties, moments_with_warnings
+from ._units import MATERIALS, material_density
 from .formats import save
 
-UNITS = "L = mesh length unit, M = mass unit of the density (M/L^3)"
+UNITS = (
+    "Without --unit, L = mesh length unit and M = mass unit of the density (M/L^3); with "
+    "--unit (m, cm, mm, um, in, ft) results are SI and densities kg/m^3. Materials for "
+    "--density: " + ", ".join(sorted(MATERIALS)) + "."
+)
 
 
 def _positive(text: str) -> float:
@@ -31,6 +40,29 @@ def _positive(text: str) -> float:
         raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
     if not (np.isfinite(x) and x > 0):
         raise argparse.ArgumentTypeError(f"must be positive and finite, got {text}")
+    return x
+
+
+def _density(text: str) -> Any:
+    """A positive number, or a material name from the table."""
+    try:
+        float(text)
+    except ValueError:
+        try:
+            material_density(text)
+        except MassPropError as err:
+            raise argparse.ArgumentTypeError(str(err)) from None
+        return text
+    return _positive(text)
+
+
+def _length(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not (np.isfinite(x) and x >= 0):
+        raise argparse.ArgumentTypeError(f"must be a finite length >= 0, got {text}")
     return x
 
 
@@ -53,10 +85,46 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"massprop {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
+    def policies(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument(
+            "--close-holes",
+            action="store_true",
+            help="close each hole by a fan of triangles around its centroid",
+        )
+        sp.add_argument(
+            "--hull", action="store_true", help="use the convex hull of the vertices"
+        )
+        sp.add_argument(
+            "--weld-tolerance",
+            type=_length,
+            default=0.0,
+            metavar="D",
+            help="vertices closer than D count as one for the checks (default 0: equal only)",
+        )
+
     def material(sp: argparse.ArgumentParser) -> None:
         g = sp.add_mutually_exclusive_group()
-        g.add_argument("--density", type=_positive, default=1.0, help="M/L^3 (default 1)")
+        g.add_argument(
+            "--density",
+            type=_density,
+            default=1.0,
+            help="M/L^3 (kg/m^3 with --unit), or a material name (default 1)",
+        )
         g.add_argument("--mass", type=_positive, help="sets the mass; density = mass / volume")
+        sp.add_argument(
+            "--unit",
+            choices=["m", "cm", "mm", "um", "in", "ft"],
+            help="the mesh's length unit; results are then SI",
+        )
+        sp.add_argument(
+            "--mode",
+            choices=["solid", "shell"],
+            default="solid",
+            help="shell: the mass lies on the surface (thin walls, open meshes)",
+        )
+        sp.add_argument("--thickness", type=_positive, help="shell wall thickness, L")
+        sp.add_argument("--areal-density", type=_positive, help="shell mass per area, M/L^2")
+        policies(sp)
 
     def fmt(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("--format", choices=["text", "json"], default="text")
@@ -64,12 +132,18 @@ def _parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("props", help="volume, mass, centre of mass, inertia, principal frame")
     sp.add_argument("files", nargs="+", metavar="FILE")
     material(sp)
+    sp.add_argument(
+        "--per-part",
+        action="store_true",
+        help="also list each file part (OBJ object, glTF node, 3MF item) or solid body",
+    )
     fmt(sp)
 
     sp = sub.add_parser("moments", help="the moments m_pqr = ∫ x^p y^q z^r dV up to an order")
     sp.add_argument("file", metavar="FILE")
     sp.add_argument("--order", type=_order, required=True)
     sp.add_argument("--about", choices=["origin", "centroid"], default="origin")
+    policies(sp)
     fmt(sp)
 
     sp = sub.add_parser("fit", help="the box or ellipsoid with the same principal moments")
@@ -82,6 +156,7 @@ def _parser() -> argparse.ArgumentParser:
 
     sp = sub.add_parser("check", help="is the mesh the closed, outward surface of a solid?")
     sp.add_argument("files", nargs="+", metavar="FILE")
+    sp.add_argument("--weld-tolerance", type=_length, default=0.0, metavar="D")
     fmt(sp)
     return p
 
@@ -118,24 +193,56 @@ def _vec(v: Any) -> str:
     return "  ".join(f"{x:>19.12g}" for x in v)
 
 
-def _props_text(path: str, p: MassProperties) -> str:
-    c = p.check
-    state = ""
-    if c is not None:
-        state = f" ({c.vertices} vertices, {c.faces} faces, {c.components} component(s))"
-    lines = [
-        f"{path}{state}",
-        f"  volume             {_num(p.volume)} L^3",
-        f"  surface area       {_num(p.area)} L^2",
-        f"  density            {_num(p.density)} M/L^3",
-        f"  mass               {_num(p.mass)} M",
-        f"  centre of mass     {_vec(p.center_of_mass)}  L",
-        "  inertia about the centre of mass, mesh axes, M*L^2 (off-diagonal = -∫xy dm):",
+def _options(args: argparse.Namespace) -> dict[str, Any]:
+    """The mass_properties keywords of the material and policy flags."""
+    return {
+        "density": args.density,
+        "mass": args.mass,
+        "unit": args.unit,
+        "mode": args.mode,
+        "thickness": args.thickness,
+        "areal_density": args.areal_density,
+        "close_holes": args.close_holes,
+        "hull": args.hull,
+        "weld_tolerance": args.weld_tolerance,
+    }
+
+
+def _props_lines(p: MassProperties) -> list[str]:
+    u = p.units()
+    L, M, I = u["length"].split(" ")[0], u["mass"].split(" ")[0], u["inertia"]
+    what = "convex hull of the vertices" if p.hull else p.mode
+    unit_note = ""
+    if p.input_unit is not None:
+        src = "declared by the file" if p.unit_source == "file" else "--unit"
+        unit_note = f"; mesh unit {p.input_unit} ({src}), results in SI"
+    else:
+        unit_note = "; mesh units (no --unit given)"
+    lines = [f"  body               {what}{unit_note}"]
+    if p.volume is not None:
+        label = "material volume" if p.mode == "shell" else "volume"
+        lines.append(f"  {label:<18} {_num(p.volume)} {u['volume']}")
+    lines += [
+        f"  surface area       {_num(p.area)} {u['area']}",
+    ]
+    if p.thickness is not None:
+        lines.append(f"  wall thickness     {_num(p.thickness)} {L}")
+    if p.mode == "shell":
+        made_of = ""
+        if p.thickness is not None:
+            made_of = f" (= density {_num(p.density / p.thickness)} x thickness)"
+        lines.append(f"  areal density      {_num(p.density)} {u['density']}{made_of}")
+    else:
+        lines.append(f"  density            {_num(p.density)} {u['density']}")
+    lines += [
+        f"  mass               {_num(p.mass)} {M}",
+        f"  centre of mass     {_vec(p.center_of_mass)}  {L}",
+        f"  inertia about the centre of mass, mesh axes, {I} (off-diagonal = -∫xy dm):",
         *[f"    {_vec(row)}" for row in p.inertia],
-        f"  principal moments  {_vec(p.principal_moments)}  M*L^2 (ascending)",
+        f"  principal moments  {_vec(p.principal_moments)}  {I} (ascending)",
         "  principal axes (one per row, a right-handed frame):",
         *[f"    {_vec(axis)}" for axis in p.principal_axes.T],
-        f"  radii of gyration  {_vec(p.radii_of_gyration)}  L",
+        f"  radii of gyration  {_vec(p.radii_of_gyration)}  {L}",
     ]
     if any(p.repeated):
         lines.append(
@@ -144,26 +251,85 @@ def _props_text(path: str, p: MassProperties) -> str:
     if not (p.positive_definite and p.triangle_inequality):
         lines.append("  WARNING: the inertia is not physically valid")
     lines += [f"  warning: {w}" for w in p.warnings]
-    return "\n".join(lines)
+    return lines
+
+
+def _props_text(path: str, p: MassProperties) -> str:
+    c = p.check
+    state = ""
+    if c is not None:
+        state = f" ({c.vertices} vertices, {c.faces} faces, {c.components} component(s))"
+    return "\n".join([f"{path}{state}", *_props_lines(p)])
+
+
+def _part_text(part: PartProperties) -> str:
+    head = f"  part '{part.name}' ({part.faces} faces)"
+    if part.properties is None:
+        return f"{head}: not integrated: {part.error}"
+    p = part.properties
+    u = p.units()
+    L, M = u["length"].split(" ")[0], u["mass"].split(" ")[0]
+    vol = f"volume {_num(p.volume)} {u['volume']}, " if p.volume is not None else ""
+    return (
+        f"{head}: {vol}mass {_num(p.mass)} {M}, centre of mass "
+        f"{' '.join(_num(x) for x in p.center_of_mass)} {L}"
+    )
 
 
 def _cmd_props(args: argparse.Namespace) -> int:
-    def work(path: str, mesh: Mesh) -> tuple[str, MassProperties]:
-        return path, mass_properties(mesh, density=args.density, mass=args.mass)
-
-    results, status = _each(args.files, work)
+    opts = _options(args)
+    if args.per_part and args.mass is not None:
+        print("massprop: error: --mass sets one body's mass; it cannot go with --per-part",
+              file=sys.stderr)
+        return 2
+    docs: list[dict[str, Any]] = []
+    texts: list[str] = []
+    status = 0
+    for path in args.files:
+        try:
+            mesh = load(path)
+            parts = mass_properties_per_part(mesh, **opts) if args.per_part else None
+            whole: Optional[MassProperties] = None
+            try:
+                whole = mass_properties(mesh, **opts)
+            except MassPropError as err:
+                if parts is None:
+                    raise
+                _fail(path, err)
+                status = 1
+        except (MassPropError, OSError) as err:
+            _fail(path, err)
+            status = 1
+            continue
+        doc: dict[str, Any] = {"file": path, **(whole.to_dict() if whole is not None else {})}
+        text = _props_text(path, whole) if whole is not None else f"{path}: whole not integrated"
+        if parts is not None:
+            doc["parts"] = [p.to_dict() for p in parts]
+            text += f"\n  {len(parts)} part(s):\n" + "\n".join(_part_text(p) for p in parts)
+            if any(p.properties is None for p in parts):
+                status = 1
+        elif whole is not None and whole.check is not None and whole.check.components > 1:
+            text += f"\n  note: {whole.check.components} connected components (--per-part lists them)"
+        docs.append(doc)
+        texts.append(text)
     if args.format == "json":
-        docs = [{"file": path, **p.to_dict()} for path, p in results]
         if docs:
             print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
-    else:
-        print("\n\n".join(_props_text(path, p) for path, p in results))
+    elif texts:
+        print("\n\n".join(texts))
     return status
 
 
 def _cmd_moments(args: argparse.Namespace) -> int:
     def work(path: str, mesh: Mesh) -> dict[str, Any]:
-        m, notes = moments_with_warnings(mesh, args.order, about=args.about)
+        m, notes = moments_with_warnings(
+            mesh,
+            args.order,
+            about=args.about,
+            close_holes=args.close_holes,
+            hull=args.hull,
+            weld_tolerance=args.weld_tolerance,
+        )
         return {
             "file": path,
             "order": args.order,
@@ -190,13 +356,13 @@ def _cmd_moments(args: argparse.Namespace) -> int:
 
 def _cmd_fit(args: argparse.Namespace) -> int:
     def work(path: str, mesh: Mesh) -> dict[str, Any]:
-        props = mass_properties(mesh, density=args.density, mass=args.mass)
+        props = mass_properties(mesh, **_options(args))
         fit = (equivalent_box if args.shape == "box" else equivalent_ellipsoid)(
             props, match=args.match
         )
         if args.output:
             save(fit.mesh, args.output)
-        return {"file": path, **fit.to_dict()}
+        return {"file": path, **fit.to_dict(), "units": props.units()}
 
     results, status = _each([args.file], work)
     for doc in results:
@@ -208,9 +374,10 @@ def _cmd_fit(args: argparse.Namespace) -> int:
                 f"{doc['file']}: equivalent {doc['shape']} (same principal moments, "
                 f"same {doc['match']})"
             )
-            print(f"  centre      {_vec(doc['center'])}  L")
-            print(f"  {dims:<11} {_vec(doc.get('size') or doc.get('semi_axes'))}  L")
-            print(f"  mass        {_num(doc['mass'])} M")
+            L, M = doc["units"]["length"].split(" ")[0], doc["units"]["mass"].split(" ")[0]
+            print(f"  centre      {_vec(doc['center'])}  {L}")
+            print(f"  {dims:<11} {_vec(doc.get('size') or doc.get('semi_axes'))}  {L}")
+            print(f"  mass        {_num(doc['mass'])} {M}")
             print("  axes (one per row, along the dimensions above):")
             for axis in np.asarray(doc["rotation"]).T:
                 print(f"    {_vec(axis)}")
@@ -232,7 +399,9 @@ def _check_text(path: str, r: CheckReport) -> str:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    results, status = _each(args.files, lambda path, mesh: (path, check(mesh)))
+    results, status = _each(
+        args.files, lambda path, mesh: (path, check(mesh, weld_tolerance=args.weld_tolerance))
+    )
     if args.format == "json":
         docs = [{"file": path, **r.to_dict()} for path, r in results]
         if docs:

@@ -4,12 +4,12 @@
 use massprop::primitives::Body;
 use massprop::{
     io, topology, EquivalentPrimitive, Error, FaceIndex, MassProperties, Match, MeshView, Moments,
-    Region, Shape,
+    Region, Shape, SolidOptions,
 };
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBytes, PyDict};
 
 pyo3::create_exception!(
     _core,
@@ -164,36 +164,75 @@ fn validate<'py>(
     with_view!(py, vertices, faces, |_view| Ok(()))
 }
 
-/// check(vertices, faces) -> dict: the surface checks.
+/// check(vertices, faces, weld_tolerance) -> dict: the surface checks.
 #[pyfunction]
+#[pyo3(signature = (vertices, faces, weld_tolerance = 0.0))]
 fn check<'py>(
     py: Python<'py>,
     vertices: PyReadonlyArray2<'py, f64>,
     faces: Faces<'py>,
+    weld_tolerance: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let r = with_view!(py, vertices, faces, |view| Ok(topology::check(view)))?;
+    if !(weld_tolerance.is_finite() && weld_tolerance >= 0.0) {
+        return Err(MassPropError::new_err(format!(
+            "weld_tolerance must be a finite length ≥ 0, got {weld_tolerance}"
+        )));
+    }
+    let r = with_view!(py, vertices, faces, |view| Ok(topology::check_welded(
+        view,
+        weld_tolerance
+    )))?;
     report_dict(py, &r)
 }
 
-/// mass_properties(vertices, faces, density, check) -> (dict, check dict or None).
+fn solid_options(close_holes: bool, hull: bool, weld_tolerance: f64) -> SolidOptions {
+    SolidOptions {
+        weld_tolerance,
+        close_holes,
+        hull,
+    }
+}
+
+/// mass_properties(vertices, faces, density, check, close_holes, hull, weld_tolerance,
+/// shell) -> (dict, check dict or None). With `shell`, `density` is per unit area.
 #[pyfunction]
-#[pyo3(signature = (vertices, faces, density, check = true))]
+#[pyo3(signature = (vertices, faces, density, check = true, close_holes = false, hull = false, weld_tolerance = 0.0, shell = false))]
+#[allow(clippy::too_many_arguments)]
 fn mass_properties<'py>(
     py: Python<'py>,
     vertices: PyReadonlyArray2<'py, f64>,
     faces: Faces<'py>,
     density: f64,
     check: bool,
+    close_holes: bool,
+    hull: bool,
+    weld_tolerance: f64,
+    shell: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Option<Bound<'py, PyDict>>)> {
+    let opts = solid_options(close_holes, hull, weld_tolerance);
     let (p, report) = with_view!(py, vertices, faces, |view| {
-        if check {
-            let r = topology::check(view);
-            MassProperties::from_checked(view, density, &r).map(|p| (p, Some(r)))
+        if shell {
+            let r = topology::check_welded(view, weld_tolerance);
+            MassProperties::of_shell(view, density).map(|p| (p, Some(r)))
+        } else if check || hull || close_holes {
+            MassProperties::from_mesh_with(view, density, &opts).map(|(p, r)| (p, Some(r)))
         } else {
             MassProperties::from_mesh_unchecked(view, density).map(|p| (p, None))
         }
     })?;
+    let r = report.map(|r| report_dict(py, &r)).transpose()?;
+    Ok((props_dict(py, &p)?, r))
+}
+
+fn props_dict<'py>(py: Python<'py>, p: &MassProperties) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
+    d.set_item(
+        "region",
+        match p.region {
+            Region::Solid => "solid",
+            Region::Surface => "shell",
+        },
+    )?;
     d.set_item("volume", p.volume)?;
     d.set_item("area", p.area)?;
     d.set_item("mass", p.mass)?;
@@ -202,6 +241,7 @@ fn mass_properties<'py>(
     d.set_item("inertia", mat(py, &p.inertia)?)?;
     d.set_item("principal_moments", vec3(py, &p.principal.moments))?;
     d.set_item("principal_axes", mat(py, &p.principal.axes)?)?;
+    d.set_item("central_third", PyArray1::from_slice(py, &p.central_third))?;
     d.set_item("repeated", p.principal.repeated.to_vec())?;
     let rules: Vec<&str> = p
         .principal
@@ -218,16 +258,152 @@ fn mass_properties<'py>(
     d.set_item("positive_definite", v.positive_definite)?;
     d.set_item("triangle_inequality", v.triangle_inequality)?;
     d.set_item("warnings", p.warnings.clone())?;
-    let r = report.map(|r| report_dict(py, &r)).transpose()?;
-    Ok((d, r))
+    let r = PyDict::new(py);
+    r.set_item("holes_closed", p.repairs.holes_closed)?;
+    r.set_item("faces_added", p.repairs.faces_added)?;
+    r.set_item("area_added", p.repairs.area_added)?;
+    r.set_item("faces_reoriented", p.repairs.faces_reoriented)?;
+    r.set_item("components_flipped", p.repairs.components_flipped)?;
+    r.set_item("hull", p.repairs.hull.map(|(v, f)| (v, f)))?;
+    d.set_item("repairs", r)?;
+    Ok(d)
+}
+
+fn get<'py, T: for<'a> FromPyObject<'a, 'py>>(d: &Bound<'py, PyDict>, key: &str) -> PyResult<T> {
+    d.get_item(key)?
+        .ok_or_else(|| MassPropError::new_err(format!("mass properties lack '{key}'")))?
+        .extract::<T>()
+        .map_err(|_| MassPropError::new_err(format!("mass properties: bad '{key}'")))
+}
+
+/// Rebuilds the core object from `props_dict`'s output (the principal frame is
+/// recomputed from the same tensor, so it is the same).
+fn props_from_dict(d: &Bound<'_, PyDict>) -> PyResult<MassProperties> {
+    let region = match get::<String>(d, "region")?.as_str() {
+        "shell" => Region::Surface,
+        _ => Region::Solid,
+    };
+    let inertia: Vec<Vec<f64>> = get(d, "inertia")?;
+    let com: Vec<f64> = get(d, "center_of_mass")?;
+    let third: Vec<f64> = get(d, "central_third")?;
+    if inertia.len() != 3
+        || inertia.iter().any(|r| r.len() != 3)
+        || com.len() != 3
+        || third.len() != 10
+    {
+        return Err(MassPropError::new_err("mass properties: bad array shapes"));
+    }
+    let inertia: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| inertia[i][j]));
+    let r: Bound<'_, PyDict> = get(d, "repairs")?;
+    let mut p = massprop::inertia::assemble(
+        region,
+        get(d, "volume")?,
+        get(d, "area")?,
+        get(d, "density")?,
+        [com[0], com[1], com[2]],
+        inertia,
+        std::array::from_fn(|k| third[k]),
+    );
+    p.warnings = get(d, "warnings")?;
+    p.repairs = massprop::Repairs {
+        holes_closed: get(&r, "holes_closed")?,
+        faces_added: get(&r, "faces_added")?,
+        area_added: get(&r, "area_added")?,
+        faces_reoriented: get(&r, "faces_reoriented")?,
+        components_flipped: get(&r, "components_flipped")?,
+        hull: get(&r, "hull")?,
+    };
+    Ok(p)
+}
+
+/// combine(list of dicts) -> dict: the union of disjoint bodies (parallel-axis theorem).
+#[pyfunction]
+fn combine<'py>(py: Python<'py>, parts: Vec<Bound<'py, PyDict>>) -> PyResult<Bound<'py, PyDict>> {
+    let parts: Vec<MassProperties> = parts.iter().map(props_from_dict).collect::<PyResult<_>>()?;
+    let p = massprop::assembly::combine(&parts).map_err(to_py)?;
+    props_dict(py, &p)
+}
+
+/// scaled(dict, s, density) -> dict: lengths times `s`, then the given density.
+#[pyfunction]
+fn rescaled<'py>(
+    py: Python<'py>,
+    props: Bound<'py, PyDict>,
+    s: f64,
+    density: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    if !(s.is_finite() && s > 0.0) {
+        return Err(MassPropError::new_err(format!(
+            "length scale must be positive, got {s}"
+        )));
+    }
+    if !(density.is_finite() && density > 0.0) {
+        return Err(MassPropError::new_err(format!(
+            "density must be positive and finite, got {density}"
+        )));
+    }
+    let p = props_from_dict(&props)?;
+    let p = if s == 1.0 { p } else { p.scaled(s) };
+    props_dict(py, &p.scaled_density(density))
+}
+
+/// unit(name) -> (symbol, metres): a length unit by symbol or name.
+#[pyfunction]
+fn unit(name: &str) -> PyResult<(&'static str, f64)> {
+    let u = massprop::LengthUnit::parse(name).map_err(to_py)?;
+    Ok((u.symbol(), u.metres()))
+}
+
+/// body_labels(vertices, faces, weld_tolerance) -> (labels (m,) uint32, count): each
+/// face's solid body (a connected component with the cavities inside it).
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, weld_tolerance = 0.0))]
+fn body_labels<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    weld_tolerance: f64,
+) -> PyResult<(Bound<'py, PyAny>, usize)> {
+    let (labels, n) = with_view!(py, vertices, faces, |view| Ok(
+        massprop::orient::body_labels(view, weld_tolerance)
+    ))?;
+    Ok((PyArray1::from_vec(py, labels).into_any(), n))
+}
+
+/// encode(vertices, faces, format) -> bytes, format one of stl, obj, ply, ply-binary,
+/// ply-big, off, glb, 3mf.
+#[pyfunction]
+fn encode<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    format: &str,
+) -> PyResult<Bound<'py, PyBytes>> {
+    let mesh = with_view!(py, vertices, faces, |view| Ok(view.to_mesh()))?;
+    let bytes = match format {
+        "stl" => io::stl::to_binary(&mesh),
+        "obj" => io::obj::to_text(&mesh).into_bytes(),
+        "ply" => io::ply::to_bytes(&mesh, true, false),
+        "ply-binary" => io::ply::to_bytes(&mesh, false, false),
+        "ply-big" => io::ply::to_bytes(&mesh, false, true),
+        "off" => io::off::to_text(&mesh).into_bytes(),
+        "glb" => io::gltf::to_glb(&mesh, None),
+        "3mf" => io::threemf::to_bytes(&mesh, massprop::LengthUnit::M, None),
+        other => {
+            return Err(MassPropError::new_err(format!(
+                "cannot write '{other}' (stl, obj, ply, ply-binary, ply-big, off, glb, 3mf)"
+            )))
+        }
+    };
+    Ok(PyBytes::new(py, &bytes))
 }
 
 /// moments(vertices, faces, order, about, surface, check) -> (exponents (k, 3), values (k,),
 /// point, warnings). `about` is "origin", "centroid" or a point (3,). With `check`, solid
 /// moments are refused for a mesh that does not bound a solid (see `mass_properties`).
 #[pyfunction]
-#[pyo3(signature = (vertices, faces, order, about, surface = false, check = true))]
-#[allow(clippy::type_complexity)]
+#[pyo3(signature = (vertices, faces, order, about, surface = false, check = true, close_holes = false, hull = false, weld_tolerance = 0.0))]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 fn moments<'py>(
     py: Python<'py>,
     vertices: PyReadonlyArray2<'py, f64>,
@@ -236,6 +412,9 @@ fn moments<'py>(
     about: &Bound<'py, PyAny>,
     surface: bool,
     check: bool,
+    close_holes: bool,
+    hull: bool,
+    weld_tolerance: f64,
 ) -> PyResult<(
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
@@ -279,8 +458,9 @@ fn moments<'py>(
         Region::Solid
     };
     let (m, warnings) = with_view!(py, vertices, faces, |view| {
-        let (m, warnings) = if check && region == Region::Solid {
-            Moments::of_solid(view, order)?
+        let opts = solid_options(close_holes, hull, weld_tolerance);
+        let (m, warnings) = if (check || hull || close_holes) && region == Region::Solid {
+            Moments::of_solid(view, order, &opts)?
         } else {
             (Moments::of_mesh(view, order, region)?, Vec::new())
         };
@@ -398,11 +578,27 @@ fn inertia_wrt_point<'py>(
     mat(py, &out)
 }
 
-/// load(path) -> (vertices (n, 3) float64, faces (m, 3) uint32).
+/// load(path) -> (vertices (n, 3) float64, faces (m, 3) uint32, parts [(name, first
+/// face, end face)], declared unit symbol or None).
 #[pyfunction]
-fn load<'py>(py: Python<'py>, path: &str) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+#[allow(clippy::type_complexity)]
+fn load<'py>(
+    py: Python<'py>,
+    path: &str,
+) -> PyResult<(
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Vec<(String, usize, usize)>,
+    Option<&'static str>,
+)> {
     let mesh = py.detach(|| io::load(path)).map_err(to_py)?;
     let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
+    let parts = mesh
+        .parts
+        .iter()
+        .map(|p| (p.name.clone(), p.faces.start, p.faces.end))
+        .collect();
+    let unit = mesh.unit.map(|u| u.symbol());
     Ok((
         PyArray1::from_vec(py, mesh.vertices)
             .reshape([nv, 3])?
@@ -410,6 +606,8 @@ fn load<'py>(py: Python<'py>, path: &str) -> PyResult<(Bound<'py, PyAny>, Bound<
         PyArray1::from_vec(py, mesh.faces)
             .reshape([nf, 3])?
             .into_any(),
+        parts,
+        unit,
     ))
 }
 
@@ -434,5 +632,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(inertia_wrt_point, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(supported_extensions, m)?)?;
+    m.add_function(wrap_pyfunction!(combine, m)?)?;
+    m.add_function(wrap_pyfunction!(rescaled, m)?)?;
+    m.add_function(wrap_pyfunction!(unit, m)?)?;
+    m.add_function(wrap_pyfunction!(body_labels, m)?)?;
+    m.add_function(wrap_pyfunction!(encode, m)?)?;
     Ok(())
 }

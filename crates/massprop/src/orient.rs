@@ -54,20 +54,7 @@ pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Re
     let (mut flip, mut comps) = make_consistent(mesh, he)?;
     let o = crate::frame::local_origin(mesh);
     for c in comps.iter_mut() {
-        c.volume = c
-            .faces
-            .iter()
-            .map(|&f| {
-                let t = mesh.triangle(f as usize);
-                let d = det_about(&t, o);
-                if flip[f as usize] {
-                    -d
-                } else {
-                    d
-                }
-            })
-            .sum::<f64>()
-            / 6.0;
+        c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
     let parent = nesting(mesh, &comps, &flip);
     // the sign each component must end with, outermost first
@@ -146,6 +133,76 @@ pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Re
         flipped_components,
         warnings,
     })
+}
+
+/// Labels each face with the solid body it bounds: a connected component not inside a
+/// cavity, together with the cavities directly inside it (a hollow ball is one body, a
+/// ball in a hollow ball two). Falls back to plain connected components when the mesh
+/// is not watertight and edge-manifold. Returns the labels (numbered by first face) and
+/// the number of bodies.
+pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
+    let he = HalfEdges::new(mesh, tolerance);
+    let closed = he.groups().all(|g| g.len() == 2);
+    let consistent = if closed {
+        make_consistent(mesh, &he).ok()
+    } else {
+        None
+    };
+    let Some((flip, mut comps)) = consistent else {
+        return crate::topology::component_labels(mesh, tolerance);
+    };
+    let o = crate::frame::local_origin(mesh);
+    for c in comps.iter_mut() {
+        c.volume = component_volume(mesh, &c.faces, &flip, o);
+    }
+    let parent = nesting(mesh, &comps, &flip);
+    let mut label = vec![u32::MAX; mesh.face_count()];
+    let mut ids = std::collections::HashMap::new();
+    let body: Vec<usize> = (0..comps.len())
+        .map(|i| match parent[i] {
+            Some(p) if depth_of(i, &parent) % 2 == 1 => p,
+            _ => i,
+        })
+        .collect();
+    // number bodies by their first face, like components
+    let mut first: Vec<(u32, usize)> = comps
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.faces[0], i))
+        .collect();
+    first.sort_unstable();
+    for (_, i) in first {
+        let n = ids.len() as u32;
+        let id = *ids.entry(body[i]).or_insert(n);
+        for &f in &comps[i].faces {
+            label[f as usize] = id;
+        }
+    }
+    // faces in no component (repeated vertices) go with the first body
+    for l in label.iter_mut().filter(|l| **l == u32::MAX) {
+        *l = 0;
+    }
+    (label, ids.len().max(1))
+}
+
+fn component_volume<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    faces: &[u32],
+    flip: &[bool],
+    o: [f64; 3],
+) -> f64 {
+    faces
+        .iter()
+        .map(|&f| {
+            let d = det_about(&mesh.triangle(f as usize), o);
+            if flip[f as usize] {
+                -d
+            } else {
+                d
+            }
+        })
+        .sum::<f64>()
+        / 6.0
 }
 
 fn depth_of(mut i: usize, parent: &[Option<usize>]) -> usize {
@@ -380,6 +437,20 @@ mod tests {
             "{:?}",
             o.warnings
         );
+    }
+
+    #[test]
+    fn a_hollow_ball_is_one_body_and_a_ball_inside_it_another() {
+        let outer = box_mesh([0.0; 3], [4.0; 3]);
+        let cavity = box_mesh([0.0; 3], [3.0; 3]).flipped();
+        let core = box_mesh([0.0; 3], [1.0; 3]);
+        let far = box_mesh([10.0, 0.0, 0.0], [1.0; 3]);
+        let m = join(&join(&join(&outer, &cavity), &core), &far);
+        let (labels, n) = body_labels(&m.view(), 0.0);
+        assert_eq!(n, 3);
+        assert!(labels[..24].iter().all(|&l| l == 0));
+        assert!(labels[24..36].iter().all(|&l| l == 1));
+        assert!(labels[36..].iter().all(|&l| l == 2));
     }
 
     #[test]

@@ -108,9 +108,10 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         p.repairs.faces_added = closed.faces_added;
         p.repairs.area_added = closed.area_added;
         p.warnings.push(format!(
-            "{} holes were closed with {} triangles around their centroids, adding area {:e} \
+            "{} {} closed with {} triangles around their centroids, adding area {:.6e} \
              ({:.3}% of the surface); the largest hole had {} boundary edges",
             closed.holes,
+            if closed.holes == 1 { "hole was" } else { "holes were" },
             closed.faces_added,
             closed.area_added,
             100.0 * closed.area_added / crate::moments::surface_area(mesh).max(f64::MIN_POSITIVE),
@@ -190,8 +191,9 @@ fn refusal(r: &CheckReport, when: &str) -> Error {
             && !p.contains("inside out")
     });
     let hint = if r.nonmanifold_edges > 0 {
-        "Edges shared by three or more faces cannot be repaired automatically (split the \
-         mesh into its parts, or use its convex hull: hull / --hull)"
+        "Edges shared by three or more faces cannot be repaired automatically: split the \
+         mesh into its parts (--per-part), put the mass on the surface as a thin shell \
+         (mode shell / --mode shell), or use the convex hull (hull / --hull)"
     } else {
         "Options: close the holes (close_holes / --close-holes), put the mass on the \
          surface as a thin shell (mode shell / --mode shell), or use the convex hull \

@@ -63,7 +63,7 @@ fn a_planar_hole_closed_by_centroid_fan_equals_any_other_closing() {
     assert!(rel(a.volume, b.volume) < 1e-14, "{} {}", a.volume, b.volume);
     assert!(max_tensor_rel(&a.inertia, &b.inertia) < 1e-14);
     assert!(rel(a.center_of_mass[2], b.center_of_mass[2]) < 1e-13);
-    assert!(a.warnings[0].starts_with("1 holes were closed with 40 triangles"));
+    assert!(a.warnings[0].starts_with("1 hole was closed with 40 triangles"));
 }
 
 #[test]

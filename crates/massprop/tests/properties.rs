@@ -11,6 +11,33 @@ use proptest::prelude::*;
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
+    /// The hull of any point set (with many coplanar and repeated points, snapped to a
+    /// grid) is a closed outward mesh with every point inside or on it.
+    #[test]
+    fn any_point_set_lies_in_its_convex_hull(
+        pts in prop::collection::vec(prop::array::uniform3(-4i32..5), 4..120), scale in 1e-3f64..1e3
+    ) {
+        let p: Vec<[f64; 3]> = pts.iter().map(|q| q.map(|c| c as f64 * scale)).collect();
+        let mut uniq = p.clone();
+        uniq.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        uniq.dedup();
+        match massprop::hull::hull_of_points(&uniq) {
+            Err(e) => prop_assert!(e.to_string().contains("coplanar"), "{e}"),
+            Ok(h) => {
+                let r = massprop::topology::check(&h.view());
+                prop_assert!(r.ok() && r.degenerate_faces == 0, "{r:?}");
+                let v = h.view();
+                for f in 0..v.face_count() {
+                    let [a, b, c] = v.triangle(f).map(|q| robust::Coord3D { x: q[0], y: q[1], z: q[2] });
+                    for q in &p {
+                        let d = robust::Coord3D { x: q[0], y: q[1], z: q[2] };
+                        prop_assert!(robust::orient3d(a, b, c, d) >= 0.0, "point {q:?} outside face {f}");
+                    }
+                }
+            }
+        }
+    }
+
     /// Any box, rotated and translated anywhere: the properties of the float mesh that
     /// results equal the exact ones (translation rounds the vertices, so the oracle is
     /// applied to the moved mesh, not to the ideal box).

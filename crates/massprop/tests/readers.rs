@@ -101,7 +101,10 @@ fn all_parsers(bytes: &[u8]) {
 /// 256 cases per run in `make test`; `FUZZ_CASES=100000 cargo test --test readers` to
 /// fuzz for longer.
 fn fuzz_cases() -> u32 {
-    std::env::var("FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(256)
+    std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(256)
 }
 
 proptest! {

@@ -159,17 +159,31 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
     Ok(mesh)
 }
 
-/// A binary STL of the mesh (coordinates rounded to f32, as the format stores them).
+/// A binary STL of the mesh (coordinates rounded to f32, as the format stores them),
+/// with unit facet normals (zero for a degenerate face).
 pub fn to_binary(mesh: &Mesh) -> Vec<u8> {
     let m = mesh.faces.len() / 3;
-    let mut out = vec![0u8; 84];
-    out[..17].copy_from_slice(b"massprop binary  ");
+    let mut out = vec![b' '; 84];
+    out[..30].copy_from_slice(b"binary STL written by massprop");
     out[80..84].copy_from_slice(&(m as u32).to_le_bytes());
+    let p = |i: u32| -> [f64; 3] { std::array::from_fn(|k| mesh.vertices[3 * i as usize + k]) };
     for t in mesh.faces.chunks_exact(3) {
-        out.extend_from_slice(&[0u8; 12]);
-        for &i in t {
-            for k in 0..3 {
-                out.extend_from_slice(&(mesh.vertices[3 * i as usize + k] as f32).to_le_bytes());
+        let [a, b, c] = [p(t[0]), p(t[1]), p(t[2])];
+        let u: [f64; 3] = std::array::from_fn(|k| b[k] - a[k]);
+        let v: [f64; 3] = std::array::from_fn(|k| c[k] - a[k]);
+        let n = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        for k in 0..3 {
+            let x = if len > 0.0 { n[k] / len } else { 0.0 };
+            out.extend_from_slice(&(x as f32).to_le_bytes());
+        }
+        for q in [a, b, c] {
+            for x in q {
+                out.extend_from_slice(&(x as f32).to_le_bytes());
             }
         }
         out.extend_from_slice(&[0, 0]);
