@@ -170,3 +170,83 @@ def test_console_script_and_formats_agree(tmp_path):
         len({json.dumps({k: d[k] for k in ("volume", "inertia", "center_of_mass")}) for d in docs})
         == 1
     )
+
+
+def test_units_and_materials_on_the_command_line(cube_stl):
+    r = run(
+        "props", cube_stl, "--unit", "mm", "--density", "steel", "--format", "json", check_code=0
+    )
+    d = json.loads(r.stdout)
+    assert d["units"] == {
+        "length": "m",
+        "area": "m^2",
+        "volume": "m^3",
+        "mass": "kg",
+        "density": "kg/m^3",
+        "inertia": "kg*m^2",
+    }
+    assert d["input_unit"] == "mm" and d["unit_source"] == "argument"
+    assert d["mass"] == pytest.approx(24e-9 * 7850, rel=1e-14)
+    text = run("props", cube_stl, "--unit", "mm", "--density", "steel", check_code=0).stdout
+    assert "kg*m^2" in text and "mesh unit mm (--unit), results in SI" in text
+    bad = run("props", cube_stl, "--density", "unobtainium", check_code=2)
+    assert "unknown material 'unobtainium'" in bad.stderr
+    bad = run("props", cube_stl, "--density", "steel", check_code=1)
+    assert "--unit mm" in bad.stderr and bad.stderr.startswith("massprop: error: ")
+    assert run("props", cube_stl, "--unit", "furlong", check_code=2).stderr
+
+
+def test_open_mesh_policies_on_the_command_line():
+    bunny = MESHES / "stanford-bunny.obj"
+    r = run("props", bunny, check_code=1)
+    assert "223 boundary edges" in r.stderr and "--close-holes" in r.stderr
+    d = json.loads(run("props", bunny, "--close-holes", "--format", "json", check_code=0).stdout)
+    assert d["repairs"]["holes_closed"] == 5 and d["repairs"]["faces_added"] == 223
+    assert any("holes were closed" in w for w in d["warnings"])
+    d = json.loads(
+        run(
+            "props",
+            bunny,
+            "--mode",
+            "shell",
+            "--thickness",
+            "0.002",
+            "--density",
+            "1000",
+            "--format",
+            "json",
+            check_code=0,
+        ).stdout
+    )
+    assert d["mode"] == "shell" and d["thickness"] == 0.002
+    assert d["mass"] == pytest.approx(d["area"] * 0.002 * 1000, rel=1e-14)
+    d = json.loads(run("props", bunny, "--hull", "--format", "json", check_code=0).stdout)
+    assert d["hull"] and any("convex hull" in w for w in d["warnings"])
+    assert run("props", bunny, "--weld-tolerance", "-1", check_code=2).stderr
+
+
+def test_per_part_lists_parts_and_the_whole(tmp_path):
+    from writers import write_obj_parts
+
+    a, fa = box()
+    b, fb = box(size=(2, 2, 2), center=(5, 0, 0))
+    path = tmp_path / "parts.obj"
+    write_obj_parts(path, np.vstack([a, b]), [("left", fa), ("right", fb + 8)])
+    d = json.loads(run("props", path, "--per-part", "--format", "json", check_code=0).stdout)
+    assert [(p["name"], p["volume"]) for p in d["parts"]] == [("left", 1.0), ("right", 8.0)]
+    assert d["volume"] == 9.0
+    text = run("props", path, "--per-part", check_code=0).stdout
+    assert "part 'left' (12 faces): volume 1 L^3" in text
+    # one open part: listed with its error, the others still computed, exit 1
+    write_obj_parts(path, np.vstack([a, b]), [("left", fa[2:]), ("right", fb + 8)])
+    r = run("props", path, "--per-part", check_code=1)
+    assert "part 'left' (10 faces): not integrated" in r.stdout
+    assert "part 'right' (12 faces): volume 8 L^3" in r.stdout
+
+
+def test_check_and_moments_take_the_policies(tmp_path):
+    bunny = MESHES / "stanford-bunny.obj"
+    r = run("moments", bunny, "--order", "1", "--close-holes", "--format", "json", check_code=0)
+    d = json.loads(r.stdout)
+    assert d["moments"][0][3] > 0 and d["warnings"]
+    run("check", bunny, "--weld-tolerance", "1e-9", check_code=1)

@@ -10,7 +10,7 @@ axes the columns of a proper rotation.
 """
 
 from ._core import MassPropError, MeshError, MeshFormatError, __version__
-from ._mesh import Mesh, Part, load
+from ._mesh import Mesh, Part, convex_hull, load
 from ._parts import PartProperties, mass_properties_per_part, split_parts
 from ._primitives import (
     EquivalentBox,
@@ -36,6 +36,7 @@ __all__ = [
     "MeshFormatError",
     "__version__",
     "check",
+    "convex_hull",
     "equivalent_box",
     "equivalent_ellipsoid",
     "load",

@@ -134,6 +134,21 @@ def as_arrays(mesh: MeshLike) -> tuple[FloatArray, IndexArray]:
     )
 
 
+def convex_hull(mesh: MeshLike) -> Mesh:
+    """The convex hull of the vertices the faces use: a closed, outward mesh (what many
+    simulators fall back to for collision). Built by quickhull with exact orientation
+    tests, so it is watertight even for nearly coplanar points.
+
+    Raises
+    ------
+    MeshError
+        When the points are coplanar (the hull would be flat).
+    """
+    v, f = as_arrays(mesh)
+    hv, hf = _core.convex_hull(v, f)
+    return Mesh(hv, hf, unit=getattr(mesh, "unit", None))
+
+
 def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     """Reads a mesh file: STL (binary or ASCII, several solids), OBJ, PLY (ASCII or
     binary), OFF, glTF 2.0 (``.gltf`` with its buffers, or ``.glb``) or 3MF.

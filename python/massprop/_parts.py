@@ -45,9 +45,7 @@ def split_parts(mesh: Mesh, *, weld_tolerance: float = 0.0) -> list[tuple[str, M
         return [("body 0", mesh)]
     order = np.argsort(labels, kind="stable")
     bounds = np.searchsorted(labels[order], np.arange(n + 1))
-    return [
-        (f"body {k}", mesh.submesh(order[bounds[k] : bounds[k + 1]])) for k in range(n)
-    ]
+    return [(f"body {k}", mesh.submesh(order[bounds[k] : bounds[k + 1]])) for k in range(n)]
 
 
 def mass_properties_per_part(mesh: Mesh, **options: Any) -> list[PartProperties]:

@@ -162,7 +162,9 @@ class MassProperties:
     def _from_core(cls, d: dict[str, Any], **extra: Any) -> MassProperties:
         shell = d["region"] == "shell"
         thickness = extra.get("thickness")
-        volume = (d["area"] * thickness if thickness is not None else None) if shell else d["volume"]
+        volume = (
+            (d["area"] * thickness if thickness is not None else None) if shell else d["volume"]
+        )
         return cls(
             volume=volume,
             area=d["area"],
@@ -240,8 +242,9 @@ class MassProperties:
                 f"{other.unit or 'mesh units'})"
             )
         d = _core.combine([self._core_dict(), other._core_dict()])
-        both = MassProperties._from_core(d, unit=self.unit, input_unit=self.input_unit,
-                                         unit_source=self.unit_source)
+        both = MassProperties._from_core(
+            d, unit=self.unit, input_unit=self.input_unit, unit_source=self.unit_source
+        )
         if self.mode == "shell" and self.volume is not None and other.volume is not None:
             both = replace(both, volume=self.volume + other.volume)
         return both

@@ -91,9 +91,7 @@ def _parser() -> argparse.ArgumentParser:
             action="store_true",
             help="close each hole by a fan of triangles around its centroid",
         )
-        sp.add_argument(
-            "--hull", action="store_true", help="use the convex hull of the vertices"
-        )
+        sp.add_argument("--hull", action="store_true", help="use the convex hull of the vertices")
         sp.add_argument(
             "--weld-tolerance",
             type=_length,
@@ -210,9 +208,8 @@ def _options(args: argparse.Namespace) -> dict[str, Any]:
 
 def _props_lines(p: MassProperties) -> list[str]:
     u = p.units()
-    L, M, I = u["length"].split(" ")[0], u["mass"].split(" ")[0], u["inertia"]
+    L, M, inertia = u["length"].split(" ")[0], u["mass"].split(" ")[0], u["inertia"]
     what = "convex hull of the vertices" if p.hull else p.mode
-    unit_note = ""
     if p.input_unit is not None:
         src = "declared by the file" if p.unit_source == "file" else "--unit"
         unit_note = f"; mesh unit {p.input_unit} ({src}), results in SI"
@@ -237,9 +234,9 @@ def _props_lines(p: MassProperties) -> list[str]:
     lines += [
         f"  mass               {_num(p.mass)} {M}",
         f"  centre of mass     {_vec(p.center_of_mass)}  {L}",
-        f"  inertia about the centre of mass, mesh axes, {I} (off-diagonal = -∫xy dm):",
+        f"  inertia about the centre of mass, mesh axes, {inertia} (off-diagonal = -∫xy dm):",
         *[f"    {_vec(row)}" for row in p.inertia],
-        f"  principal moments  {_vec(p.principal_moments)}  {I} (ascending)",
+        f"  principal moments  {_vec(p.principal_moments)}  {inertia} (ascending)",
         "  principal axes (one per row, a right-handed frame):",
         *[f"    {_vec(axis)}" for axis in p.principal_axes.T],
         f"  radii of gyration  {_vec(p.radii_of_gyration)}  {L}",
@@ -279,8 +276,10 @@ def _part_text(part: PartProperties) -> str:
 def _cmd_props(args: argparse.Namespace) -> int:
     opts = _options(args)
     if args.per_part and args.mass is not None:
-        print("massprop: error: --mass sets one body's mass; it cannot go with --per-part",
-              file=sys.stderr)
+        print(
+            "massprop: error: --mass sets one body's mass; it cannot go with --per-part",
+            file=sys.stderr,
+        )
         return 2
     docs: list[dict[str, Any]] = []
     texts: list[str] = []
@@ -309,7 +308,9 @@ def _cmd_props(args: argparse.Namespace) -> int:
             if any(p.properties is None for p in parts):
                 status = 1
         elif whole is not None and whole.check is not None and whole.check.components > 1:
-            text += f"\n  note: {whole.check.components} connected components (--per-part lists them)"
+            text += (
+                f"\n  note: {whole.check.components} connected components (--per-part lists them)"
+            )
         docs.append(doc)
         texts.append(text)
     if args.format == "json":

@@ -264,7 +264,7 @@ fn props_dict<'py>(py: Python<'py>, p: &MassProperties) -> PyResult<Bound<'py, P
     r.set_item("area_added", p.repairs.area_added)?;
     r.set_item("faces_reoriented", p.repairs.faces_reoriented)?;
     r.set_item("components_flipped", p.repairs.components_flipped)?;
-    r.set_item("hull", p.repairs.hull.map(|(v, f)| (v, f)))?;
+    r.set_item("hull", p.repairs.hull)?;
     d.set_item("repairs", r)?;
     Ok(d)
 }
@@ -368,6 +368,26 @@ fn body_labels<'py>(
         massprop::orient::body_labels(view, weld_tolerance)
     ))?;
     Ok((PyArray1::from_vec(py, labels).into_any(), n))
+}
+
+/// convex_hull(vertices, faces) -> (vertices (k, 3), faces (h, 3) uint32): the convex
+/// hull of the vertices the faces use, closed and outward.
+#[pyfunction]
+fn convex_hull<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let h = with_view!(py, vertices, faces, |view| massprop::hull::convex_hull(
+        view
+    ))?;
+    let (nv, nf) = (h.vertices.len() / 3, h.faces.len() / 3);
+    Ok((
+        PyArray1::from_vec(py, h.vertices)
+            .reshape([nv, 3])?
+            .into_any(),
+        PyArray1::from_vec(py, h.faces).reshape([nf, 3])?.into_any(),
+    ))
 }
 
 /// encode(vertices, faces, format) -> bytes, format one of stl, obj, ply, ply-binary,
@@ -637,5 +657,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(unit, m)?)?;
     m.add_function(wrap_pyfunction!(body_labels, m)?)?;
     m.add_function(wrap_pyfunction!(encode, m)?)?;
+    m.add_function(wrap_pyfunction!(convex_hull, m)?)?;
     Ok(())
 }

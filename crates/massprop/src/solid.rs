@@ -111,7 +111,11 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
             "{} {} closed with {} triangles around their centroids, adding area {:.6e} \
              ({:.3}% of the surface); the largest hole had {} boundary edges",
             closed.holes,
-            if closed.holes == 1 { "hole was" } else { "holes were" },
+            if closed.holes == 1 {
+                "hole was"
+            } else {
+                "holes were"
+            },
             closed.faces_added,
             closed.area_added,
             100.0 * closed.area_added / crate::moments::surface_area(mesh).max(f64::MIN_POSITIVE),
