@@ -11,12 +11,14 @@ use proptest::prelude::*;
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
-    /// The hull of any point set (with many coplanar and repeated points, snapped to a
-    /// grid) is a closed outward mesh with every point inside or on it.
+    /// The hull of any point set (with many coplanar, collinear and repeated points, on a
+    /// grid scaled by a power of two so those relations are exact) is a closed outward
+    /// mesh without degenerate faces, with every point inside or on it.
     #[test]
     fn any_point_set_lies_in_its_convex_hull(
-        pts in prop::collection::vec(prop::array::uniform3(-4i32..5), 4..120), scale in 1e-3f64..1e3
+        pts in prop::collection::vec(prop::array::uniform3(-4i32..5), 4..120), e in -20i32..20
     ) {
+        let scale = 2f64.powi(e);
         let p: Vec<[f64; 3]> = pts.iter().map(|q| q.map(|c| c as f64 * scale)).collect();
         let mut uniq = p.clone();
         uniq.sort_by(|a, b| a.partial_cmp(b).unwrap());
@@ -56,6 +58,41 @@ proptest! {
         let com = exact.center();
         for k in 0..3 {
             prop_assert!(rel_error(q.center_of_mass[k], &com[k], far) <= 1e-15);
+        }
+    }
+
+    /// Points anywhere (not on a grid, some nearly coplanar on a cube's faces): every one
+    /// ends inside or on the hull, and the hull is closed and outward.
+    #[test]
+    fn hulls_of_nearly_coplanar_points_contain_them(
+        pts in prop::collection::vec((prop::array::uniform3(-1.0f64..1.0), 0usize..4), 4..200),
+        offset in prop::array::uniform3(-1e6f64..1e6)
+    ) {
+        // a quarter of the points pushed onto a face of the cube, within rounding
+        let p: Vec<[f64; 3]> = pts
+            .iter()
+            .map(|(q, k)| {
+                let mut q = *q;
+                if *k < 3 {
+                    q[*k] = if q[*k] > 0.0 { 1.0 } else { -1.0 };
+                }
+                std::array::from_fn(|i| q[i] + offset[i])
+            })
+            .collect();
+        let mut uniq = p.clone();
+        uniq.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        uniq.dedup();
+        if let Ok(h) = massprop::hull::hull_of_points(&uniq) {
+            let r = massprop::topology::check(&h.view());
+            prop_assert!(r.ok(), "{r:?}");
+            let v = h.view();
+            for f in 0..v.face_count() {
+                let [a, b, c] = v.triangle(f).map(|q| robust::Coord3D { x: q[0], y: q[1], z: q[2] });
+                for q in &p {
+                    let d = robust::Coord3D { x: q[0], y: q[1], z: q[2] };
+                    prop_assert!(robust::orient3d(a, b, c, d) >= 0.0);
+                }
+            }
         }
     }
 
