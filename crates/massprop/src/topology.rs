@@ -24,8 +24,8 @@ pub struct CheckReport {
     pub watertight: bool,
     /// Every edge with two faces is traversed once in each direction.
     pub consistently_oriented: bool,
-    /// The signed volume is positive (normals point out). Meaningful only when the
-    /// mesh is watertight and consistently oriented.
+    /// Watertight, consistently oriented and the signed volume is positive (normals
+    /// point out); false whenever the orientation of the surface is not defined.
     pub outward: bool,
     /// No edge has more than two faces and every vertex has one fan of faces.
     pub manifold: bool,
@@ -358,7 +358,7 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
         welded_vertices,
         watertight,
         consistently_oriented: r.inconsistent.count == 0,
-        outward: signed_volume > 0.0,
+        outward: watertight && r.inconsistent.count == 0 && signed_volume > 0.0,
         manifold: r.nonmanifold.count == 0 && nonmanifold_vertices.is_empty(),
         boundary_edges: r.boundary.count,
         nonmanifold_edges: r.nonmanifold.count,
