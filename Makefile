@@ -5,13 +5,19 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip --disable-pip-version-check -q
 STAMP := $(VENV)/.deps-stamp
+TEST_STAMP := $(VENV)/.test-deps-stamp
 
 .PHONY: run test build lint rust-test py-test bench clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
-	$(PIP) install "maturin>=1.7,<2" "numpy>=1.22" "pytest>=7" "hypothesis>=6" "ruff>=0.5" "mypy>=1.10"
+	$(PIP) install "maturin>=1.7,<2" "numpy>=1.22" "ruff>=0.5" "mypy>=1.10"
 	touch $(STAMP)
+
+# the simulators that check the URDF and MJCF output are test dependencies
+$(TEST_STAMP): $(STAMP) pyproject.toml
+	$(PIP) install "pytest>=7" "hypothesis>=6" "mujoco>=3.2" "pybullet>=3.2"
+	touch $(TEST_STAMP)
 
 build: $(STAMP)
 	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release -q
@@ -29,7 +35,7 @@ lint: $(STAMP)
 rust-test:
 	cargo test --workspace --exclude massprop-py
 
-py-test: build
+py-test: build $(TEST_STAMP)
 	$(PY) -m pytest -q
 
 test: lint rust-test py-test

@@ -309,6 +309,64 @@ class MassProperties:
         """``json.dumps(self.to_dict())``; floats are written to round-trip exactly."""
         return json.dumps(self.to_dict(), **kwargs)
 
+    def to_urdf(
+        self,
+        *,
+        frame: str = "mesh",
+        full: bool = False,
+        mesh_file: Optional[str] = None,
+        link: str = "part",
+        collision: str = "mesh",
+    ) -> str:
+        """The URDF ``<inertial>`` of the link whose frame is the mesh frame: ``origin``
+        at the centre of mass, ``ixy = −∫ x y dm`` (the tensor entry). ``frame="principal"``
+        puts the principal rotation in ``rpy`` and the diagonal in ``inertia``. With
+        ``full``, a robot with one link using ``mesh_file`` as visual and collision
+        geometry (``collision="box"``: the equivalent box, same inertia). SI: give the
+        mesh's unit when computing. Raises MassPropError for a tensor simulators reject."""
+        from ._sim import document
+
+        return document(
+            self, "urdf", mesh_file, link=link, frame=frame, collision=collision, full=full
+        )
+
+    def to_sdf(
+        self,
+        *,
+        frame: str = "mesh",
+        full: bool = False,
+        mesh_file: Optional[str] = None,
+        link: str = "part",
+        collision: str = "mesh",
+    ) -> str:
+        """The SDFormat ``<inertial>`` (``pose`` and the six entries, as :meth:`to_urdf`);
+        with ``full``, an SDF 1.9 model with one link."""
+        from ._sim import document
+
+        return document(
+            self, "sdf", mesh_file, link=link, frame=frame, collision=collision, full=full
+        )
+
+    def to_mjcf(
+        self,
+        *,
+        principal: bool = False,
+        full: bool = False,
+        mesh_file: Optional[str] = None,
+        body: str = "part",
+        collision: str = "mesh",
+    ) -> str:
+        """The MJCF ``<inertial pos mass fullinertia="ixx iyy izz ixy ixz iyz">``, or with
+        ``principal`` the ``quat`` (w x y z) and ``diaginertia`` form. With ``full``, a
+        MuJoCo model with the mesh asset and one free body (``collision`` "mesh", "box" or
+        "ellipsoid": the equivalent primitive, same mass and principal moments)."""
+        from ._sim import document
+
+        frame = "principal" if principal else "mesh"
+        return document(
+            self, "mjcf", mesh_file, link=body, frame=frame, collision=collision, full=full
+        )
+
 
 CONVENTIONS = {
     "units": "see 'units': SI when a length unit is declared, else mesh units",

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any, Callable, Optional
@@ -23,7 +24,9 @@ from ._mesh import Mesh, load
 from ._parts import PartProperties, mass_properties_per_part
 from ._primitives import equivalent_box, equivalent_ellipsoid
 from ._props import CheckReport, MassProperties, check, mass_properties, moments_with_warnings
-from ._units import MATERIALS, material_density
+from ._sim import document
+from ._units import MATERIALS, Unit, material_density, resolve_density
+from ._urdf_fill import fill
 from .formats import save
 
 UNITS = (
@@ -124,8 +127,8 @@ def _parser() -> argparse.ArgumentParser:
         sp.add_argument("--areal-density", type=_positive, help="shell mass per area, M/L^2")
         policies(sp)
 
-    def fmt(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--format", choices=["text", "json"], default="text")
+    def fmt(sp: argparse.ArgumentParser, extra: Sequence[str] = ()) -> None:
+        sp.add_argument("--format", choices=["text", "json", *extra], default="text")
 
     sp = sub.add_parser("props", help="volume, mass, centre of mass, inertia, principal frame")
     sp.add_argument("files", nargs="+", metavar="FILE")
@@ -135,7 +138,29 @@ def _parser() -> argparse.ArgumentParser:
         action="store_true",
         help="also list each file part (OBJ object, glTF node, 3MF item) or solid body",
     )
-    fmt(sp)
+    fmt(sp, ("urdf", "sdf", "mjcf"))
+    g = sp.add_argument_group("robot description output (--format urdf|sdf|mjcf)")
+    g.add_argument(
+        "--frame",
+        choices=["mesh", "principal"],
+        default="mesh",
+        help="URDF/SDF inertial frame axes: the mesh's, or the principal axes (rpy)",
+    )
+    g.add_argument(
+        "--principal", action="store_true", help="MJCF: quat + diaginertia instead of fullinertia"
+    )
+    g.add_argument(
+        "--link", default=None, metavar="NAME", help="link/body name (default: file stem)"
+    )
+    g.add_argument(
+        "--full", action="store_true", help="a complete one-link file using the mesh as geometry"
+    )
+    g.add_argument(
+        "--collision",
+        choices=["mesh", "box", "ellipsoid"],
+        default="mesh",
+        help="collision geometry of --full: the mesh or the equivalent primitive",
+    )
 
     sp = sub.add_parser("moments", help="the moments m_pqr = ∫ x^p y^q z^r dV up to an order")
     sp.add_argument("file", metavar="FILE")
@@ -151,6 +176,30 @@ def _parser() -> argparse.ArgumentParser:
     material(sp)
     fmt(sp)
     sp.add_argument("-o", "--output", metavar="OUT", help="also write the primitive (.stl or .obj)")
+
+    sp = sub.add_parser(
+        "urdf-fill", help="compute every link's <inertial> of a URDF from its meshes"
+    )
+    sp.add_argument("urdf", metavar="ROBOT.urdf")
+    g = sp.add_mutually_exclusive_group()
+    g.add_argument(
+        "--density", type=_density, default=1000.0, help="kg/m^3 or material (default water, 1000)"
+    )
+    g.add_argument("--material", type=_density, help="a material name (same as --density NAME)")
+    sp.add_argument(
+        "--mass-from-urdf",
+        action="store_true",
+        help="keep each link's mass from the URDF; only fix the centre of mass and inertia",
+    )
+    sp.add_argument(
+        "--package-path",
+        action="append",
+        default=[],
+        metavar="NAME=DIR",
+        help="where package://NAME/ meshes are (repeatable)",
+    )
+    sp.add_argument("-o", "--output", metavar="OUT", help="write here instead of stdout")
+    policies(sp)
 
     sp = sub.add_parser("check", help="is the mesh the closed, outward surface of a solid?")
     sp.add_argument("files", nargs="+", metavar="FILE")
@@ -321,6 +370,73 @@ def _cmd_props(args: argparse.Namespace) -> int:
     return status
 
 
+def _cmd_props_robot(args: argparse.Namespace) -> int:
+    """props --format urdf|sdf|mjcf: one element (or file) per input file."""
+    status = 0
+    for path in args.files:
+        try:
+            p = mass_properties(load(path), **_options(args))
+            if p.unit is None:
+                print(
+                    f"massprop: warning: {path}: no --unit given; the mesh units are written "
+                    "as metres (URDF, SDF and MJCF are SI)",
+                    file=sys.stderr,
+                )
+            link = args.link or os.path.splitext(os.path.basename(path))[0]
+            frame = "principal" if (args.principal or args.frame == "principal") else "mesh"
+            print(
+                document(
+                    p,
+                    args.format,
+                    path,
+                    link=link,
+                    frame=frame,
+                    collision=args.collision,
+                    full=args.full,
+                ),
+                end="",
+            )
+        except (MassPropError, OSError) as err:
+            _fail(path, err)
+            status = 1
+    return status
+
+
+def _cmd_urdf_fill(args: argparse.Namespace) -> int:
+    packages = {}
+    for item in args.package_path:
+        name, sep, folder = item.partition("=")
+        if not sep or not name:
+            print(f"massprop: error: --package-path wants NAME=DIR, got '{item}'", file=sys.stderr)
+            return 2
+        packages[name] = folder
+    try:
+        density = resolve_density(args.material or args.density, Unit("m", 1.0, "argument"))
+        text, results = fill(
+            args.urdf,
+            density=density,
+            mass_from_urdf=args.mass_from_urdf,
+            packages=packages,
+            close_holes=args.close_holes,
+            hull=args.hull,
+            weld_tolerance=args.weld_tolerance,
+        )
+    except (MassPropError, OSError) as err:
+        _fail(args.urdf, err)
+        return 1
+    for r in results:
+        what = f"mass {_num(r.properties.mass)} kg" if r.properties is not None else "unchanged"
+        print(f"massprop: link '{r.name}': {what} ({r.note})", file=sys.stderr)
+        for w in r.properties.warnings if r.properties is not None else []:
+            print(f"massprop: warning: link '{r.name}': {w}", file=sys.stderr)
+    if args.output:
+        with open(args.output, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def _cmd_moments(args: argparse.Namespace) -> int:
     def work(path: str, mesh: Mesh) -> dict[str, Any]:
         m, notes = moments_with_warnings(
@@ -417,7 +533,21 @@ def _cmd_check(args: argparse.Namespace) -> int:
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Runs the command line; returns the exit code."""
     args = _parser().parse_args(argv)
-    commands = {"props": _cmd_props, "moments": _cmd_moments, "fit": _cmd_fit, "check": _cmd_check}
+    commands = {
+        "props": _cmd_props,
+        "moments": _cmd_moments,
+        "fit": _cmd_fit,
+        "check": _cmd_check,
+        "urdf-fill": _cmd_urdf_fill,
+    }
+    if args.command == "props" and args.format in ("urdf", "sdf", "mjcf"):
+        if args.per_part:
+            print(
+                "massprop: error: --per-part does not go with --format " + args.format,
+                file=sys.stderr,
+            )
+            return 2
+        commands["props"] = _cmd_props_robot
     try:
         return commands[args.command](args)
     except KeyboardInterrupt:

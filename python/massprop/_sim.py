@@ -1,0 +1,305 @@
+"""Inertials for robot and simulation descriptions: URDF, SDFormat and MJCF.
+
+All three are SI (m, kg, kg·m²) and store the inertia tensor about the centre of mass,
+in the axes of an inertial frame placed at the centre of mass, with the products of
+inertia as tensor entries: ``ixy = −∫ x y dm`` (see ``docs/conventions.md`` for each
+format's reference). The link (body) frame is the mesh frame.
+
+Numbers are written with Python's ``repr`` (the shortest string that reads back as the
+same float), never to a fixed number of places.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import TYPE_CHECKING, Optional
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from ._core import MassPropError
+
+if TYPE_CHECKING:
+    from ._props import MassProperties
+
+FORMATS = ("urdf", "sdf", "mjcf")
+FRAMES = ("mesh", "principal")
+
+
+def _n(x: float) -> str:
+    """A float as the shortest text that reads back exactly (no '-0')."""
+    x = float(x)
+    return repr(0.0 if x == 0 else x)
+
+
+def _join(xs) -> str:  # type: ignore[no-untyped-def]
+    return " ".join(_n(x) for x in xs)
+
+
+def rpy_from_matrix(r: np.ndarray) -> tuple[float, float, float]:
+    """URDF/SDF roll, pitch, yaw (fixed axes x, y, z: ``R = Rz(yaw) Ry(pitch) Rx(roll)``)
+    of a rotation matrix."""
+    s = -float(r[2, 0])
+    if abs(s) >= 1.0 - 1e-12:
+        pitch = math.copysign(math.pi / 2, s)
+        return 0.0, pitch, math.atan2(-float(r[0, 1]), float(r[1, 1]))
+    return (
+        math.atan2(float(r[2, 1]), float(r[2, 2])),
+        math.asin(s),
+        math.atan2(float(r[1, 0]), float(r[0, 0])),
+    )
+
+
+def quat_from_matrix(r: np.ndarray) -> tuple[float, float, float, float]:
+    """The unit quaternion (w, x, y, z), w ≥ 0, of a rotation matrix (MuJoCo's order)."""
+    m = np.asarray(r, dtype=float)
+    t = m[0, 0] + m[1, 1] + m[2, 2]
+    if t > 0:
+        s = 2.0 * math.sqrt(1.0 + t)
+        q = (0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s)
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = ((m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s)
+    elif m[1, 1] > m[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        q = ((m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s)
+    else:
+        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        q = ((m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s)
+    n = math.sqrt(sum(c * c for c in q))
+    sign = -1.0 if q[0] < 0 else 1.0
+    return (sign * q[0] / n, sign * q[1] / n, sign * q[2] / n, sign * q[3] / n)
+
+
+def require_valid(p: MassProperties) -> None:
+    """Refuses a tensor simulators reject, saying why and what to do."""
+    if p.positive_definite and p.triangle_inequality:
+        return
+    broken = (
+        "not positive definite" if not p.positive_definite else "breaks the triangle inequality"
+    )
+    raise MassPropError(
+        f"refusing to write an inertia that {broken} (principal moments "
+        f"{', '.join(_n(x) for x in p.principal_moments)}): simulators reject it. It "
+        "usually comes from an open, self-intersecting or inside-out mesh; check the mesh "
+        "(massprop check), close its holes (--close-holes) or use --hull"
+    )
+
+
+def _frame(p: MassProperties, frame: str) -> tuple[np.ndarray, tuple[float, float, float]]:
+    """The inertia tensor to write and the inertial frame's rpy."""
+    if frame not in FRAMES:
+        raise MassPropError(f"frame must be 'mesh' or 'principal', got {frame!r}")
+    if frame == "mesh":
+        return p.inertia, (0.0, 0.0, 0.0)
+    return np.diag(p.principal_moments), rpy_from_matrix(p.principal_axes)
+
+
+def _unit_note(p: MassProperties) -> str:
+    if p.unit is None:
+        return (
+            "<!-- massprop: no length unit was given, so the mesh units are taken as metres "
+            "and the density as kg/m^3; pass --unit (unit=) if they are not -->\n"
+        )
+    return ""
+
+
+def urdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
+    """The URDF ``<inertial>`` element (http://wiki.ros.org/urdf/XML/link)."""
+    require_valid(p)
+    i, rpy = _frame(p, frame)
+    return (
+        f"{indent}<inertial>\n"
+        f'{indent}  <origin xyz="{_join(p.center_of_mass)}" rpy="{_join(rpy)}"/>\n'
+        f'{indent}  <mass value="{_n(p.mass)}"/>\n'
+        f'{indent}  <inertia ixx="{_n(i[0, 0])}" ixy="{_n(i[0, 1])}" ixz="{_n(i[0, 2])}" '
+        f'iyy="{_n(i[1, 1])}" iyz="{_n(i[1, 2])}" izz="{_n(i[2, 2])}"/>\n'
+        f"{indent}</inertial>"
+    )
+
+
+def sdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
+    """The SDFormat ``<inertial>`` element (http://sdformat.org/spec?elem=link)."""
+    require_valid(p)
+    i, rpy = _frame(p, frame)
+    rows = [
+        ("ixx", i[0, 0]),
+        ("ixy", i[0, 1]),
+        ("ixz", i[0, 2]),
+        ("iyy", i[1, 1]),
+        ("iyz", i[1, 2]),
+        ("izz", i[2, 2]),
+    ]
+    body = "\n".join(f"{indent}    <{k}>{_n(v)}</{k}>" for k, v in rows)
+    return (
+        f"{indent}<inertial>\n"
+        f"{indent}  <pose>{_join(p.center_of_mass)} {_join(rpy)}</pose>\n"
+        f"{indent}  <mass>{_n(p.mass)}</mass>\n"
+        f"{indent}  <inertia>\n{body}\n{indent}  </inertia>\n"
+        f"{indent}</inertial>"
+    )
+
+
+def mjcf_inertial(p: MassProperties, principal: bool = False, indent: str = "") -> str:
+    """The MJCF ``<inertial>`` element (https://mujoco.readthedocs.io, XML reference,
+    body/inertial): ``fullinertia="ixx iyy izz ixy ixz iyz"``, or with ``principal`` the
+    principal frame's ``quat`` (w x y z) and ``diaginertia``."""
+    require_valid(p)
+    pos = _join(p.center_of_mass)
+    if principal:
+        q = quat_from_matrix(p.principal_axes)
+        return (
+            f'{indent}<inertial pos="{pos}" quat="{_join(q)}" mass="{_n(p.mass)}" '
+            f'diaginertia="{_join(p.principal_moments)}"/>'
+        )
+    i = p.inertia
+    full = _join([i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2]])
+    return f'{indent}<inertial pos="{pos}" mass="{_n(p.mass)}" fullinertia="{full}"/>'
+
+
+def _collision_primitive(p: MassProperties, shape: str):  # type: ignore[no-untyped-def]
+    from ._primitives import equivalent_box, equivalent_ellipsoid
+
+    if shape == "box":
+        return equivalent_box(p, match="mass")
+    return equivalent_ellipsoid(p, match="mass")
+
+
+def _scale(p: MassProperties) -> str:
+    s = 1.0
+    if p.input_unit is not None:
+        from . import _core
+
+        s = _core.unit(p.input_unit)[1]
+    return _join([s, s, s])
+
+
+def urdf_document(
+    p: MassProperties,
+    mesh_file: str,
+    link: str = "part",
+    frame: str = "mesh",
+    collision: str = "mesh",
+) -> str:
+    """A robot with one link using the mesh as visual and collision geometry (or the
+    equivalent box as the cheap collision shape, with the same inertia)."""
+    if collision not in ("mesh", "box"):
+        raise MassPropError(f"URDF collision must be 'mesh' or 'box', got {collision!r}")
+    mesh = f'<mesh filename={quoteattr(mesh_file)} scale="{_scale(p)}"/>'
+    if collision == "mesh":
+        coll = f"      <geometry>\n        {mesh}\n      </geometry>"
+    else:
+        b = _collision_primitive(p, "box")
+        coll = (
+            f'      <origin xyz="{_join(b.center)}" rpy="{_join(rpy_from_matrix(b.rotation))}"/>\n'
+            f'      <geometry>\n        <box size="{_join(b.size)}"/>\n      </geometry>'
+        )
+    return (
+        '<?xml version="1.0"?>\n' + _unit_note(p) + f"<robot name={quoteattr(link)}>\n"
+        f"  <link name={quoteattr(link)}>\n"
+        f"{urdf_inertial(p, frame, '    ')}\n"
+        f"    <visual>\n      <geometry>\n        {mesh}\n      </geometry>\n    </visual>\n"
+        f"    <collision>\n{coll}\n    </collision>\n"
+        "  </link>\n</robot>\n"
+    )
+
+
+def sdf_document(
+    p: MassProperties,
+    mesh_file: str,
+    link: str = "part",
+    frame: str = "mesh",
+    collision: str = "mesh",
+) -> str:
+    """An SDFormat 1.9 model with one link using the mesh as visual and collision
+    geometry (or the equivalent box, with the same inertia, for collision)."""
+    if collision not in ("mesh", "box"):
+        raise MassPropError(f"SDF collision must be 'mesh' or 'box', got {collision!r}")
+    uri = mesh_file if "://" in mesh_file else "file://" + os.path.abspath(mesh_file)
+    mesh = f"<mesh><uri>{uri}</uri><scale>{_scale(p)}</scale></mesh>"
+    if collision == "mesh":
+        coll = f"        <geometry>{mesh}</geometry>"
+    else:
+        b = _collision_primitive(p, "box")
+        pose = f"{_join(b.center)} {_join(rpy_from_matrix(b.rotation))}"
+        coll = (
+            f"        <pose>{pose}</pose>\n"
+            f"        <geometry><box><size>{_join(b.size)}</size></box></geometry>"
+        )
+    return (
+        '<?xml version="1.0"?>\n' + _unit_note(p) + '<sdf version="1.9">\n'
+        f"  <model name={quoteattr(link)}>\n"
+        f"    <link name={quoteattr(link)}>\n"
+        f"{sdf_inertial(p, frame, '      ')}\n"
+        f'      <visual name="visual">\n        <geometry>{mesh}</geometry>\n      </visual>\n'
+        f'      <collision name="collision">\n{coll}\n      </collision>\n'
+        "    </link>\n  </model>\n</sdf>\n"
+    )
+
+
+def mjcf_document(
+    p: MassProperties,
+    mesh_file: str,
+    body: str = "part",
+    principal: bool = False,
+    collision: str = "mesh",
+) -> str:
+    """A MuJoCo model with the mesh as an asset and one free body carrying the inertial,
+    a visual mesh geom, and a collision geom: the mesh, or the equivalent box or ellipsoid
+    (same mass and principal moments)."""
+    if collision not in ("mesh", "box", "ellipsoid"):
+        raise MassPropError(
+            f"MJCF collision must be 'mesh', 'box' or 'ellipsoid', got {collision!r}"
+        )
+    path = os.path.abspath(mesh_file)
+    if collision == "mesh":
+        coll = f'      <geom name="collision" type="mesh" mesh={quoteattr(body)} group="3"/>'
+    else:
+        fit = _collision_primitive(p, collision)
+        half = fit.size / 2 if collision == "box" else fit.semi_axes
+        coll = (
+            f'      <geom name="collision" type="{collision}" size="{_join(half)}" '
+            f'pos="{_join(fit.center)}" quat="{_join(quat_from_matrix(fit.rotation))}" group="3"/>'
+        )
+    return (
+        _unit_note(p) + f"<mujoco model={quoteattr(body)}>\n"
+        f"  <asset>\n    <mesh name={quoteattr(body)} file={quoteattr(path)} "
+        f'scale="{_scale(p)}"/>\n  </asset>\n'
+        "  <worldbody>\n"
+        f"    <body name={quoteattr(body)}>\n"
+        "      <freejoint/>\n"
+        f"{mjcf_inertial(p, principal, '      ')}\n"
+        f'      <geom name="visual" type="mesh" mesh={quoteattr(body)} contype="0" '
+        'conaffinity="0" group="1"/>\n'
+        f"{coll}\n"
+        "    </body>\n  </worldbody>\n</mujoco>\n"
+    )
+
+
+def document(
+    p: MassProperties,
+    fmt: str,
+    mesh_file: Optional[str],
+    *,
+    link: str = "part",
+    frame: str = "mesh",
+    collision: str = "mesh",
+    full: bool = False,
+) -> str:
+    """The inertial element, or with ``full`` the whole one-link file, in ``fmt``."""
+    if fmt not in FORMATS:
+        raise MassPropError(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
+    if not full:
+        if fmt == "urdf":
+            return _unit_note(p) + urdf_inertial(p, frame) + "\n"
+        if fmt == "sdf":
+            return _unit_note(p) + sdf_inertial(p, frame) + "\n"
+        return _unit_note(p) + mjcf_inertial(p, frame == "principal") + "\n"
+    if mesh_file is None:
+        raise MassPropError("a full file needs the mesh's file name")
+    if fmt == "urdf":
+        return urdf_document(p, mesh_file, link, frame, collision)
+    if fmt == "sdf":
+        return sdf_document(p, mesh_file, link, frame, collision)
+    return mjcf_document(p, mesh_file, link, frame == "principal", collision)
