@@ -183,7 +183,9 @@ ROBOT = """<?xml version="1.0"?>
     </inertial>
     <collision>
       <origin xyz="0.1 -0.2 0.05" rpy="0.3 -0.2 1.1"/>
-      <geometry><mesh filename="package://parts/meshes/cow.stl" scale="0.001 0.001 0.001"/></geometry>
+      <geometry>
+        <mesh filename="package://parts/meshes/cow.stl" scale="0.001 0.001 0.001"/>
+      </geometry>
     </collision>
   </link>
   <joint name="j" type="fixed"><parent link="base"/><child link="tool"/></joint>
