@@ -14,9 +14,11 @@ $(STAMP): pyproject.toml
 	$(PIP) install "maturin>=1.7,<2" "numpy>=1.22" "ruff>=0.5" "mypy>=1.10"
 	touch $(STAMP)
 
-# the simulators that check the URDF and MJCF output are test dependencies
+# the simulators that check the URDF and MJCF output, and the Dask and Parquet of batch
+# runs, are test dependencies
 $(TEST_STAMP): $(STAMP) pyproject.toml
-	$(PIP) install "pytest>=7" "hypothesis>=6" "mujoco>=3.2" "pybullet>=3.2"
+	$(PIP) install "pytest>=7" "hypothesis>=6" "mujoco>=3.2" "pybullet>=3.2" \
+		"dask[distributed]>=2024.1" "pyarrow>=14"
 	touch $(TEST_STAMP)
 
 build: $(STAMP)
@@ -25,7 +27,7 @@ build: $(STAMP)
 run: build
 	$(VENV)/bin/massprop props data/meshes/rocker-arm.obj
 
-lint: $(STAMP)
+lint: $(TEST_STAMP)
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	$(VENV)/bin/ruff check python tests bench
@@ -40,9 +42,10 @@ py-test: build $(TEST_STAMP)
 
 test: lint rust-test py-test
 
-bench: build
+bench: build $(TEST_STAMP)
 	cargo bench -p massprop
 	$(PY) bench/precision.py
+	$(PY) bench/batch.py
 
 clean:
 	rm -rf target $(VENV)

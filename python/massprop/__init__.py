@@ -9,6 +9,7 @@ of mass in the mesh axes (``Ixy = −∫ x y dm``), principal moments ascending,
 axes the columns of a proper rotation.
 """
 
+from ._batch import batch
 from ._core import MassPropError, MeshError, MeshFormatError, __version__
 from ._mesh import Mesh, Part, convex_hull, load
 from ._parts import PartProperties, mass_properties_per_part, split_parts
@@ -19,6 +20,7 @@ from ._primitives import (
     equivalent_ellipsoid,
 )
 from ._props import CheckReport, MassProperties, check, mass_properties, moments
+from ._results import read_results, write_batch
 from ._units import MATERIALS
 from .formats import save
 
@@ -35,6 +37,7 @@ __all__ = [
     "MeshError",
     "MeshFormatError",
     "__version__",
+    "batch",
     "check",
     "convex_hull",
     "equivalent_box",
@@ -43,6 +46,8 @@ __all__ = [
     "mass_properties",
     "mass_properties_per_part",
     "moments",
+    "read_results",
     "save",
     "split_parts",
+    "write_batch",
 ]

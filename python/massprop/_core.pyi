@@ -73,4 +73,9 @@ def load(
 ) -> tuple[
     npt.NDArray[np.float64], npt.NDArray[np.uint32], list[tuple[str, int, int]], str | None
 ]: ...
+def parse(
+    name: str, data: bytes
+) -> tuple[
+    npt.NDArray[np.float64], npt.NDArray[np.uint32], list[tuple[str, int, int]], str | None
+]: ...
 def supported_extensions() -> list[str]: ...

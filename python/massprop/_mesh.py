@@ -168,3 +168,10 @@ def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     """
     v, f, parts, unit = _core.load(os.fspath(path))
     return Mesh(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)
+
+
+def parse(name: str, data: bytes) -> Mesh:
+    """As :func:`load`, from a file's bytes (``name`` is used for messages and, when the
+    content is not recognisable, for its extension)."""
+    v, f, parts, unit = _core.parse(name, data)
+    return Mesh(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)

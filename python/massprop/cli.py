@@ -24,6 +24,7 @@ from ._mesh import Mesh, load
 from ._parts import PartProperties, mass_properties_per_part
 from ._primitives import equivalent_box, equivalent_ellipsoid
 from ._props import CheckReport, MassProperties, check, mass_properties, moments_with_warnings
+from ._results import write_batch
 from ._sim import document
 from ._units import MATERIALS, Unit, material_density, resolve_density
 from ._urdf_fill import fill
@@ -176,6 +177,33 @@ def _parser() -> argparse.ArgumentParser:
     material(sp)
     fmt(sp)
     sp.add_argument("-o", "--output", metavar="OUT", help="also write the primitive (.stl or .obj)")
+
+    sp = sub.add_parser(
+        "batch",
+        help="mass properties of many files into a results table (resumable, parallel, Dask)",
+        description="One record per file (status ok, repaired, refused, error or timeout), "
+        "written as it completes. Exit 0 when the run completed (the statuses are in the "
+        "results), 1 when it could not run, 2 for a usage error.",
+    )
+    sp.add_argument("inputs", nargs="+", metavar="PATH_OR_GLOB", help="files, folders, globs, URLs")
+    sp.add_argument("--out", required=True, metavar="RESULTS", help=".parquet, .jsonl or .csv")
+    sp.add_argument("--jobs", type=int, default=None, metavar="N", help="files in flight locally")
+    sp.add_argument(
+        "--isolate",
+        action="store_true",
+        help="one process per worker (a file past --timeout has its process killed) "
+        "instead of threads",
+    )
+    sp.add_argument("--resume", action="store_true", help="skip files already in RESULTS")
+    sp.add_argument("--timeout", type=_positive, default=60.0, metavar="S", help="seconds per file")
+    sp.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask scheduler (tcp://...)")
+    g = sp.add_mutually_exclusive_group()
+    g.add_argument("--density", type=_density, default=1.0, help="number or material name")
+    g.add_argument("--material", type=_density, help="a material name (needs --unit)")
+    sp.add_argument("--unit", choices=["m", "cm", "mm", "um", "in", "ft"])
+    sp.add_argument("--close-holes", action="store_true")
+    sp.add_argument("--order", type=_order, default=None, help="also central moments to this order")
+    sp.add_argument("--no-progress", action="store_true", help="only the closing summary")
 
     sp = sub.add_parser(
         "urdf-fill", help="compute every link's <inertial> of a URDF from its meshes"
@@ -402,6 +430,48 @@ def _cmd_props_robot(args: argparse.Namespace) -> int:
     return status
 
 
+def _cmd_batch(args: argparse.Namespace) -> int:
+    if args.jobs is not None and args.jobs < 1:
+        print(f"massprop: error: --jobs must be at least 1, got {args.jobs}", file=sys.stderr)
+        return 2
+    client = None
+    try:
+        if args.scheduler:
+            try:
+                from dask.distributed import Client
+            except ImportError:
+                raise MassPropError(
+                    "--scheduler needs Dask: pip install 'massprop[dask]'"
+                ) from None
+            try:
+                client = Client(args.scheduler, timeout=30)  # type: ignore[no-untyped-call]
+            except OSError as err:
+                raise MassPropError(f"cannot reach the scheduler {args.scheduler}: {err}") from None
+        counts = write_batch(
+            args.inputs,
+            args.out,
+            resume=args.resume,
+            progress=not args.no_progress,
+            density=args.material or args.density,
+            unit=args.unit,
+            close_holes=args.close_holes,
+            order=args.order,
+            timeout=args.timeout,
+            jobs=args.jobs,
+            workers="processes" if args.isolate else "threads",
+            client=client,
+        )
+    except (MassPropError, OSError) as err:
+        _fail(args.out, err)
+        return 1
+    finally:
+        if client is not None:
+            client.close()  # type: ignore[no-untyped-call]
+    if not counts and args.no_progress:
+        print("massprop: nothing to do", file=sys.stderr)
+    return 0
+
+
 def _cmd_urdf_fill(args: argparse.Namespace) -> int:
     packages = {}
     for item in args.package_path:
@@ -539,6 +609,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         "fit": _cmd_fit,
         "check": _cmd_check,
         "urdf-fill": _cmd_urdf_fill,
+        "batch": _cmd_batch,
     }
     if args.command == "props" and args.format in ("urdf", "sdf", "mjcf"):
         if args.per_part:

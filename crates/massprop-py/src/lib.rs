@@ -612,6 +612,19 @@ fn load<'py>(
     Option<&'static str>,
 )> {
     let mesh = py.detach(|| io::load(path)).map_err(to_py)?;
+    mesh_tuple(py, mesh)
+}
+
+#[allow(clippy::type_complexity)]
+fn mesh_tuple(
+    py: Python<'_>,
+    mesh: massprop::Mesh,
+) -> PyResult<(
+    Bound<'_, PyAny>,
+    Bound<'_, PyAny>,
+    Vec<(String, usize, usize)>,
+    Option<&'static str>,
+)> {
     let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
     let parts = mesh
         .parts
@@ -629,6 +642,24 @@ fn load<'py>(
         parts,
         unit,
     ))
+}
+
+/// parse(name, data) -> as `load`, from the bytes of a file called `name` (the name's
+/// extension helps pick the format; glTF external buffers are looked up beside it).
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+fn parse<'py>(
+    py: Python<'py>,
+    name: &str,
+    data: &[u8],
+) -> PyResult<(
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Vec<(String, usize, usize)>,
+    Option<&'static str>,
+)> {
+    let mesh = py.detach(|| io::parse(name, data)).map_err(to_py)?;
+    mesh_tuple(py, mesh)
 }
 
 /// The extensions `load` reads.
@@ -651,6 +682,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(equivalent_primitive_py, m)?)?;
     m.add_function(wrap_pyfunction!(inertia_wrt_point, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(parse, m)?)?;
     m.add_function(wrap_pyfunction!(supported_extensions, m)?)?;
     m.add_function(wrap_pyfunction!(combine, m)?)?;
     m.add_function(wrap_pyfunction!(rescaled, m)?)?;

@@ -1,0 +1,209 @@
+"""Batch results on disk: Parquet (via pyarrow), JSON Lines or CSV, by extension.
+
+Records are written as they complete. JSON Lines and CSV are appended and flushed record
+by record; Parquet, whose footer is only written at the end, is journaled to
+``OUT.partial.jsonl`` first and converted when the run ends, so an interrupted run keeps
+every finished record in all three cases. ``resume`` reads what is there (dropping a last
+line cut short by a crash) and appends the rest.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from collections import Counter
+from collections.abc import Sequence
+from typing import Any, Optional
+
+from ._batch import batch, columns, discover, normalized, record_key, stat
+from ._core import MassPropError
+from ._progress import Progress
+
+FORMATS = {
+    ".parquet": "parquet",
+    ".pq": "parquet",
+    ".jsonl": "jsonl",
+    ".ndjson": "jsonl",
+    ".csv": "csv",
+}
+
+
+def format_of(path: str) -> str:
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in FORMATS:
+        raise MassPropError(
+            f"{path}: results must be .parquet, .jsonl or .csv (by extension), not '{ext}'"
+        )
+    return FORMATS[ext]
+
+
+def _complete_lines(path: str) -> list[str]:
+    """The file's complete lines; a last line without its newline (a crash) is cut off."""
+    if not os.path.exists(path):
+        return []
+    with open(path, "rb") as fh:
+        data = fh.read()
+    end = data.rfind(b"\n") + 1
+    if end < len(data):
+        with open(path, "r+b") as fh:
+            fh.truncate(end)
+    return data[:end].decode("utf-8").splitlines()
+
+
+def _typed(rec: dict[str, str], order: Optional[int]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for name, kind in columns(order):
+        v = rec.get(name, "")
+        if v == "" or v is None:
+            out[name] = [] if kind == "list" else None
+        elif kind == "float":
+            out[name] = float(v)
+        elif kind == "int":
+            out[name] = int(v)
+        elif kind == "bool":
+            out[name] = v == "True"
+        elif kind == "list":
+            out[name] = json.loads(v)
+        else:
+            out[name] = v
+    return out
+
+
+def _arrow_schema(order: Optional[int]) -> Any:
+    import pyarrow as pa
+
+    kinds = {
+        "str": pa.string(),
+        "float": pa.float64(),
+        "int": pa.int64(),
+        "bool": pa.bool_(),
+        "list": pa.list_(pa.string()),
+    }
+    return pa.schema([(name, kinds[kind]) for name, kind in columns(order)])
+
+
+class ResultsWriter:
+    """Appends records to a results file as they come."""
+
+    def __init__(self, path: str, order: Optional[int] = None, resume: bool = False) -> None:
+        self.path = path
+        self.order = order
+        self.format = format_of(path)
+        self.names = [n for n, _ in columns(order)]
+        if self.format == "parquet":
+            try:
+                import pyarrow  # noqa: F401
+            except ImportError:
+                raise MassPropError(
+                    f"{path}: Parquet needs pyarrow (pip install pyarrow), or use .jsonl/.csv"
+                ) from None
+        self.previous: list[dict[str, Any]] = self._read() if resume else []
+        journal = self._journal_path()
+        mode = "a" if resume else "w"
+        if self.format == "parquet":
+            self._fh = open(journal, mode, encoding="utf-8")
+        else:
+            fresh = not resume or not os.path.exists(path) or os.path.getsize(path) == 0
+            self._fh = open(path, mode, encoding="utf-8", newline="")
+            if self.format == "csv":
+                self._csv = csv.DictWriter(self._fh, fieldnames=self.names)
+                if fresh:
+                    self._csv.writeheader()
+                    self._fh.flush()
+
+    def _journal_path(self) -> str:
+        return journal_path(self.path)
+
+    def _read(self) -> list[dict[str, Any]]:
+        return read_results(self.path, self.order)
+
+    def write(self, rec: dict[str, Any]) -> None:
+        rec = normalized(rec, self.order)
+        if self.format == "csv":
+            row = {
+                k: (json.dumps(v) if isinstance(v, list) else ("" if v is None else v))
+                for k, v in rec.items()
+            }
+            self._csv.writerow(row)
+        else:
+            self._fh.write(json.dumps(rec) + "\n")
+        self._fh.flush()
+
+    def close(self) -> None:
+        self._fh.close()
+        if self.format != "parquet":
+            return
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        journal = self._journal_path()
+        lines = _complete_lines(journal)
+        new = [normalized(json.loads(line), self.order) for line in lines if line.strip()]
+        # the previous file's rows were read at start; the journal holds this run's rows
+        # and those of a crashed run before it, minus those already in the file
+        done = {r["file"] for r in self.previous}
+        rows = self.previous + [r for r in new if r["file"] not in done]
+        table = pa.Table.from_pylist(rows, schema=_arrow_schema(self.order))
+        tmp = self.path + ".tmp"
+        pq.write_table(table, tmp)
+        os.replace(tmp, self.path)
+        os.remove(journal)
+
+
+def journal_path(path: str) -> str:
+    """Where records go before they are in the results file (Parquet only)."""
+    return path + ".partial.jsonl" if format_of(path) == "parquet" else path
+
+
+def read_results(path: str, order: Optional[int] = None) -> list[dict[str, Any]]:
+    """Every record of a results file, typed (Parquet: the file and a leftover journal of
+    an interrupted run)."""
+    fmt = format_of(path)
+    out: list[dict[str, Any]] = []
+    if fmt == "parquet":
+        if os.path.exists(path):
+            import pyarrow.parquet as pq
+
+            out += pq.read_table(path).to_pylist()
+        lines = _complete_lines(journal_path(path))
+        out += [normalized(json.loads(line), order) for line in lines if line.strip()]
+    elif fmt == "jsonl":
+        lines = _complete_lines(path)
+        out += [normalized(json.loads(line), order) for line in lines if line.strip()]
+    else:
+        names = [n for n, _ in columns(order)]
+        rows = list(csv.DictReader(_complete_lines(path)))
+        out += [_typed(r, order) for r in rows if len(r) == len(names)]
+    return out
+
+
+def write_batch(
+    paths: Sequence[str],
+    out: str,
+    *,
+    resume: bool = False,
+    progress: bool = True,
+    **options: Any,
+) -> Counter[str]:
+    """Runs :func:`massprop.batch` and writes every record to ``out`` (.parquet, .jsonl or
+    .csv) as it completes; returns the counts by status. With ``resume``, files already
+    recorded (same path, size and modification time) are skipped and the rest appended.
+    An interruption (Ctrl-C) keeps every finished record."""
+    writer = ResultsWriter(out, options.get("order"), resume=resume)
+    skip = {record_key(r) for r in writer.previous} if resume else None
+    files = discover(paths)
+    todo = [f for f in files if not skip or (f, *stat(f)) not in skip]
+    bar = Progress(len(todo)) if progress else None
+    counts: Counter[str] = Counter()
+    try:
+        for rec in batch(todo, **options):
+            writer.write(rec)
+            counts[rec["status"]] += 1
+            if bar is not None:
+                bar.update(rec["status"])
+    finally:
+        writer.close()
+        if bar is not None:
+            bar.close()
+    return counts

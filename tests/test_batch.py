@@ -1,0 +1,202 @@
+"""Batch runs over a folder of a few hundred meshes, some broken in every way, one that
+hangs its reader: serial, parallel and on a Dask LocalCluster give the same records, one
+per file; a run killed halfway and resumed gives the same final set."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from conftest import box, lumpy, rotation, write_binary_stl, write_obj
+from writers import write_3mf, write_glb, write_off, write_ply
+
+import massprop
+
+TIMEOUT = 3.0
+
+
+def make_folder(root) -> dict[str, str]:
+    """About 240 files; returns the expected status of each."""
+    expect: dict[str, str] = {}
+    rng = np.random.default_rng(0)
+    sub = root / "nested" / "deeper"
+    sub.mkdir(parents=True)
+    for k in range(200):
+        v, f = lumpy(6, seed=k) if k % 2 else box(tuple(rng.uniform(0.5, 3, 3)))
+        v = (v @ rotation(k).T + rng.uniform(-100, 100, 3)).astype(np.float32).astype(float)
+        folder = sub if k % 3 == 0 else root
+        kind = ["stl", "obj", "ply", "off", "glb", "3mf"][k % 6]
+        path = folder / f"part{k:03d}.{kind}"
+        writer = {
+            "stl": write_binary_stl,
+            "obj": write_obj,
+            "ply": lambda p, v, f: write_ply(p, v, f, "binary_big_endian"),
+            "off": write_off,
+            "glb": write_glb,
+            "3mf": lambda p, v, f: write_3mf(p, [(1, "p", v, f)], [(1, None)], unit="meter"),
+        }[kind]
+        if k % 17 == 5:
+            f = f[:, ::-1]  # inside out: repaired
+            expect[str(path)] = "repaired"
+        elif k % 17 == 9:
+            f = f[2:]  # a hole: refused
+            expect[str(path)] = "refused"
+        else:
+            expect[str(path)] = "ok"
+        writer(path, v, f)
+    v, f = box()
+    broken = {
+        "truncated.stl": None,
+        "lying.ply": b"ply\nformat binary_little_endian 1.0\nelement vertex 99999999\n"
+        b"property float x\nproperty float y\nproperty float z\nelement face 1\n"
+        b"property list uchar int vertex_indices\nend_header\n\x00\x00",
+        "zero.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
+        "past.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+        "nan.off": b"OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        "empty.3mf": b"",
+        "nobuffer.gltf": json.dumps(
+            {
+                "asset": {"version": "2.0"},
+                "buffers": [{"byteLength": 10, "uri": "gone.bin"}],
+            }
+        ).encode(),
+    }
+    for name, data in broken.items():
+        path = root / name
+        if data is None:
+            write_binary_stl(path, v, f)
+            path.write_bytes(path.read_bytes()[:200])
+        else:
+            path.write_bytes(data)
+        expect[str(path)] = "error"
+    hang = root / "zz-hangs.stl"
+    os.mkfifo(hang)  # opening it blocks until a writer comes: the reader never returns
+    expect[str(hang)] = "timeout"
+    return expect
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory):
+    root = tmp_path_factory.mktemp("dataset")
+    return root, make_folder(root)
+
+
+def by_file(records):
+    out = {}
+    for r in records:
+        assert r["file"] not in out, f"two records for {r['file']}"
+        out[r["file"]] = massprop._batch.normalized(r, 2)
+    return out
+
+
+@pytest.fixture(scope="module")
+def serial(folder):
+    root, _ = folder
+    return by_file(
+        massprop.batch([str(root)], jobs=1, workers="processes", timeout=TIMEOUT, order=2)
+    )
+
+
+def test_every_file_has_one_record_with_the_expected_status(folder, serial):
+    _, expect = folder
+    assert set(serial) == set(expect)
+    assert {f: r["status"] for f, r in serial.items()} == expect
+    ok = next(r for r in serial.values() if r["status"] == "ok")
+    assert ok["volume"] > 0 and ok["m_0_0_0"] == pytest.approx(ok["volume"])
+    assert ok["m_1_0_0"] == pytest.approx(0.0, abs=1e-9 * ok["volume"] ** (4 / 3))
+    bad = [r for r in serial.values() if r["status"] == "error"]
+    assert all(r["error"] and r["file"] in r["error"] for r in bad)
+    refused = next(r for r in serial.values() if r["status"] == "refused")
+    assert refused["boundary_edges"] > 0 and refused["volume"] is None
+
+
+@pytest.mark.parametrize("workers", ["threads", "processes"])
+def test_parallel_runs_give_the_same_records(folder, serial, workers):
+    root, _ = folder
+    run = massprop.batch([str(root)], jobs=2, workers=workers, timeout=TIMEOUT, order=2)
+    assert by_file(run) == serial
+
+
+def test_a_dask_cluster_gives_the_same_records(folder, serial):
+    distributed = pytest.importorskip("dask.distributed")
+    root, _ = folder
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        records = by_file(massprop.batch([str(root)], client=client, timeout=TIMEOUT, order=2))
+    assert records == serial
+
+
+@pytest.mark.parametrize("ext", ["jsonl", "csv", "parquet"])
+def test_results_files_hold_the_same_records(folder, serial, tmp_path, ext):
+    root, _ = folder
+    out = tmp_path / f"results.{ext}"
+    counts = massprop.write_batch(
+        [str(root)], str(out), jobs=2, timeout=TIMEOUT, order=2, progress=False
+    )
+    assert sum(counts.values()) == len(serial)
+    assert by_file(massprop.read_results(str(out), order=2)) == serial
+
+
+def test_killed_then_resumed_gives_the_same_set(folder, serial, tmp_path):
+    root, _ = folder
+    out = tmp_path / "results.jsonl"
+    cmd = [
+        sys.executable,
+        "-m",
+        "massprop",
+        "batch",
+        str(root),
+        "--out",
+        str(out),
+        "--jobs",
+        "1",
+        "--isolate",
+        "--timeout",
+        str(TIMEOUT),
+        "--order",
+        "2",
+    ]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if out.exists() and out.read_bytes().count(b"\n") >= 60:
+            break
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    first = massprop.read_results(str(out), order=2)
+    assert 60 <= len(first) < len(serial)
+    r = subprocess.run([*cmd, "--resume"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr
+    assert f"{len(serial) - len(first)} files in" in r.stderr
+    assert by_file(massprop.read_results(str(out), order=2)) == serial
+
+
+def test_progress_and_summary_when_not_a_terminal(folder, tmp_path):
+    root, _ = folder
+    out = tmp_path / "r.csv"
+    r = subprocess.run(
+        [sys.executable, "-m", "massprop", "batch", str(root / "nested"), "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    last = r.stderr.strip().splitlines()[-1]
+    assert last.startswith("massprop: 67 files in ") and "ok" in last
+    bad = subprocess.run(
+        [sys.executable, "-m", "massprop", "batch", str(root), "--out", str(tmp_path / "r.xlsx")],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 1 and "must be .parquet, .jsonl or .csv" in bad.stderr
