@@ -13,6 +13,7 @@ from ._batch import batch
 from ._core import MassPropError, MeshError, MeshFormatError, __version__
 from ._mesh import Mesh, Part, convex_hull, load
 from ._parts import PartProperties, mass_properties_per_part, split_parts
+from ._picture import Picture, view
 from ._primitives import (
     EquivalentBox,
     EquivalentEllipsoid,
@@ -34,6 +35,7 @@ __all__ = [
     "Mesh",
     "Part",
     "PartProperties",
+    "Picture",
     "MeshError",
     "MeshFormatError",
     "__version__",
@@ -49,5 +51,6 @@ __all__ = [
     "read_results",
     "save",
     "split_parts",
+    "view",
     "write_batch",
 ]

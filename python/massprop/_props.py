@@ -309,6 +309,13 @@ class MassProperties:
         """``json.dumps(self.to_dict())``; floats are written to round-trip exactly."""
         return json.dumps(self.to_dict(), **kwargs)
 
+    def plot(self, mesh: Any, **kwargs: Any) -> Any:
+        """A picture of ``mesh`` with these properties (see :func:`massprop.view`):
+        returns a :class:`massprop.Picture`; ``out=`` also saves it as PNG."""
+        from ._picture import view
+
+        return view(mesh, self, **kwargs)
+
     def to_urdf(
         self,
         *,

@@ -70,6 +70,16 @@ def _length(text: str) -> float:
     return x
 
 
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(x) for x in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not WIDTHxHEIGHT, e.g. 900x700") from None
+    if not (64 <= w <= 8000 and 120 <= h <= 8000):
+        raise argparse.ArgumentTypeError(f"{w}x{h} is outside 64x120 .. 8000x8000")
+    return w, h
+
+
 def _order(text: str) -> int:
     try:
         n = int(text)
@@ -177,6 +187,20 @@ def _parser() -> argparse.ArgumentParser:
     material(sp)
     fmt(sp)
     sp.add_argument("-o", "--output", metavar="OUT", help="also write the primitive (.stl or .obj)")
+
+    sp = sub.add_parser("view", help="a picture: mesh, centre of mass, principal axes, primitive")
+    sp.add_argument("file", metavar="FILE")
+    sp.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    sp.add_argument("--shape", choices=["box", "ellipsoid", "none"], default="ellipsoid")
+    sp.add_argument("--size", type=_size, default=(900, 700), metavar="WxH")
+    sp.add_argument("--views", choices=["iso", "three"], default="iso")
+    material(sp)
+
+    sp = sub.add_parser("report", help="a self-contained HTML report with an interactive 3D view")
+    sp.add_argument("file", metavar="FILE")
+    sp.add_argument("-o", "--output", required=True, metavar="OUT.html")
+    sp.add_argument("--shape", choices=["box", "ellipsoid", "none"], default="ellipsoid")
+    material(sp)
 
     sp = sub.add_parser(
         "batch",
@@ -430,6 +454,53 @@ def _cmd_props_robot(args: argparse.Namespace) -> int:
     return status
 
 
+def _mesh_or_fail(path: str) -> Optional[Mesh]:
+    try:
+        return load(path)
+    except (MassPropError, OSError) as err:
+        _fail(path, err)
+        return None
+
+
+def _cmd_view(args: argparse.Namespace) -> int:
+    from ._picture import view
+
+    mesh = _mesh_or_fail(args.file)
+    if mesh is None:
+        return 1
+    try:
+        pic = view(
+            mesh,
+            out=args.output,
+            shape=args.shape,
+            size=args.size,
+            views=args.views,
+            title=os.path.basename(args.file),
+            **_options(args),
+        )
+    except (MassPropError, OSError) as err:
+        _fail(args.file, err)
+        return 1
+    note = "" if pic.properties is not None else " (not a closed solid: mesh and holes only)"
+    print(f"{args.output}: {pic.image.shape[1]}x{pic.image.shape[0]} picture{note}")
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from ._report import write_report
+
+    mesh = _mesh_or_fail(args.file)
+    if mesh is None:
+        return 1
+    try:
+        write_report(mesh, args.output, name=args.file, shape=args.shape, **_options(args))
+    except (MassPropError, OSError) as err:
+        _fail(args.file, err)
+        return 1
+    print(f"{args.output}: report of {args.file}")
+    return 0
+
+
 def _cmd_batch(args: argparse.Namespace) -> int:
     if args.jobs is not None and args.jobs < 1:
         print(f"massprop: error: --jobs must be at least 1, got {args.jobs}", file=sys.stderr)
@@ -610,6 +681,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         "check": _cmd_check,
         "urdf-fill": _cmd_urdf_fill,
         "batch": _cmd_batch,
+        "view": _cmd_view,
+        "report": _cmd_report,
     }
     if args.command == "props" and args.format in ("urdf", "sdf", "mjcf"):
         if args.per_part:

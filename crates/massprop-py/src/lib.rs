@@ -370,6 +370,26 @@ fn body_labels<'py>(
     Ok((PyArray1::from_vec(py, labels).into_any(), n))
 }
 
+/// boundary_edges(vertices, faces, weld_tolerance) -> (k, 2) uint32: the edges with one
+/// face, as their face runs them.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, weld_tolerance = 0.0))]
+fn boundary_edges<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    weld_tolerance: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let e = with_view!(py, vertices, faces, |view| Ok(topology::boundary_edges(
+        view,
+        weld_tolerance
+    )))?;
+    let n = e.len();
+    Ok(PyArray1::from_vec(py, e.into_iter().flatten().collect())
+        .reshape([n, 2])?
+        .into_any())
+}
+
 /// convex_hull(vertices, faces) -> (vertices (k, 3), faces (h, 3) uint32): the convex
 /// hull of the vertices the faces use, closed and outward.
 #[pyfunction]
@@ -690,5 +710,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(body_labels, m)?)?;
     m.add_function(wrap_pyfunction!(encode, m)?)?;
     m.add_function(wrap_pyfunction!(convex_hull, m)?)?;
+    m.add_function(wrap_pyfunction!(boundary_edges, m)?)?;
     Ok(())
 }

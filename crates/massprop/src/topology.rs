@@ -229,6 +229,24 @@ impl HalfEdges {
     }
 }
 
+/// Every boundary edge (an edge with one face, after welding within `tolerance`), as the
+/// pair of input vertices the face runs it from and to, in face order.
+pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Vec<[u32; 2]> {
+    let he = HalfEdges::new(mesh, tolerance);
+    let mut out: Vec<(u32, u8)> = he
+        .groups()
+        .filter(|g| g.len() == 1)
+        .map(|g| (g[0].1, g[0].2))
+        .collect();
+    out.sort_unstable();
+    out.into_iter()
+        .map(|(f, k)| {
+            let t = mesh.face(f as usize);
+            [t[k as usize] as u32, t[(k as usize + 1) % 3] as u32]
+        })
+        .collect()
+}
+
 /// Labels each face with its connected component (faces joined through shared edges
 /// after welding within `tolerance`), numbered by first face. Returns the labels and
 /// the number of components.
@@ -435,6 +453,21 @@ mod tests {
         assert!(!r.watertight && !r.ok());
         assert_eq!(r.boundary_edges, 4);
         assert!(r.problems()[0].starts_with("4 boundary edges"));
+    }
+
+    #[test]
+    fn boundary_edges_are_listed_as_their_faces_run_them() {
+        let b = box_mesh([0.0; 3], [1.0; 3]);
+        let open = Mesh {
+            faces: b.faces[6..].to_vec(),
+            ..b.clone()
+        };
+        let e = boundary_edges(&open.view(), 0.0);
+        assert_eq!(e.len(), 4);
+        // the removed side was the quad 0-2-3-1: its edges, run the other way round
+        let mut undirected: Vec<[u32; 2]> = e.iter().map(|&[a, b]| [a.min(b), a.max(b)]).collect();
+        undirected.sort_unstable();
+        assert_eq!(undirected, [[0, 1], [0, 2], [1, 3], [2, 3]]);
     }
 
     #[test]

@@ -1,0 +1,216 @@
+"""Pictures and the HTML report, judged by their pixels: the centre-of-mass marker lands at
+the projected centre of mass, the axis arrows point along the principal axes, and the
+report's 3D view draws in headless Chromium without console errors."""
+
+from __future__ import annotations
+
+import math
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import MESHES, box
+
+import massprop
+from massprop._picture import AXIS_COLORS, COM_COLOR
+
+pytest.importorskip("matplotlib")
+
+
+def iso_pixels(points, fit_points, width, height, margin=0.12):
+    """The documented isometric view, computed here: (1, 1, 1) towards the viewer, +z up,
+    the projected bounding box centred with a 12 % margin."""
+    toward = np.ones(3) / math.sqrt(3)
+    right = np.cross([0, 0, 1.0], toward)
+    right /= np.linalg.norm(right)
+    up = np.cross(toward, right)
+    q = np.asarray(fit_points) @ np.vstack([right, up]).T
+    lo, hi = q.min(0), q.max(0)
+    s = (1 - 2 * margin) * min(width / (hi - lo)[0], height / (hi - lo)[1])
+    c = (lo + hi) / 2
+    p = (np.asarray(points) @ np.vstack([right, up]).T - c) * s
+    return np.column_stack([width / 2 + p[:, 0], height / 2 - p[:, 1]])
+
+
+def pixels_of(image, color, tol=0.12):
+    rgb = image.astype(float) / 255
+    ys, xs = np.nonzero(np.all(np.abs(rgb - np.asarray(color)) < tol, axis=-1))
+    return np.column_stack([xs + 0.5, ys + 0.5])
+
+
+def torus(R=2.0, r=0.6, nu=64, nv=32, center=(3.0, -1.0, 2.0)):
+    u, v = np.meshgrid(
+        np.linspace(0, 2 * np.pi, nu, endpoint=False),
+        np.linspace(0, 2 * np.pi, nv, endpoint=False),
+        indexing="ij",
+    )
+    pts = np.stack(
+        [(R + r * np.cos(v)) * np.cos(u), (R + r * np.cos(v)) * np.sin(u), r * np.sin(v)], -1
+    )
+    idx = np.arange(nu * nv).reshape(nu, nv)
+    a, b = idx, np.roll(idx, -1, 0)
+    c, d = np.roll(idx, -1, 1), np.roll(np.roll(idx, -1, 0), -1, 1)
+    f = np.concatenate(
+        [np.stack([a, b, d], -1).reshape(-1, 3), np.stack([a, d, c], -1).reshape(-1, 3)]
+    )
+    return pts.reshape(-1, 3) + np.asarray(center), f
+
+
+def direction_of(pix, origin):
+    d = pix - origin
+    d = d[np.hypot(*d.T) > 6]  # away from the marker
+    w = d / np.hypot(*d.T)[:, None]
+    m = w.mean(axis=0)
+    return m / np.linalg.norm(m)
+
+
+@pytest.mark.parametrize("size", [(900, 700), (640, 640)])
+def test_box_marker_and_arrows_land_where_the_numbers_say(size):
+    v, f = box((3.0, 2.0, 1.0), (5.0, -2.0, 1.0))
+    pic = massprop.view((v, f), shape="none", size=size)
+    img = pic.image
+    assert img.shape == (size[1], size[0], 3)
+    assert (img < 250).any(axis=-1).mean() > 0.05  # not blank
+    w, h = size[0], size[1] - 56
+    # the picture fits the mesh and the arrow tips: 1.5 radii of gyration along x, y, z,
+    # r² = (b² + c²) / 12 for a box
+    r = np.sqrt(np.array([2.0**2 + 1.0**2, 3.0**2 + 1.0**2, 3.0**2 + 2.0**2]) / 12)
+    tips = np.array([5.0, -2.0, 1.0]) + 1.5 * np.diag(r)
+    fit = np.vstack([v, tips])
+    expect = iso_pixels([[5.0, -2.0, 1.0]], fit, w, h)[0]
+    red = pixels_of(img, COM_COLOR)
+    assert len(red) > 20
+    np.testing.assert_allclose(red.mean(axis=0), expect, atol=1.5)
+    # moments ascending: x (3 long... smallest Ixx = 5m/12), then y, then z
+    for k, axis in enumerate(np.eye(3)):
+        tip = iso_pixels([[5.0, -2.0, 1.0] + axis], fit, w, h)[0]
+        want = (tip - expect) / np.linalg.norm(tip - expect)
+        got = direction_of(pixels_of(img, AXIS_COLORS[k]), expect)
+        assert np.degrees(np.arccos(np.clip(got @ want, -1, 1))) < 4, k
+
+
+def test_an_off_centre_torus_shows_its_axis_and_centre():
+    v, f = torus()
+    p = massprop.mass_properties((v, f))
+    pic = p.plot((v, f), shape="ellipsoid")
+    w, h = 900, 700 - 56
+    from massprop._picture import arrow_tips
+
+    fit = np.vstack([v, arrow_tips(p)])
+    expect = iso_pixels([[3.0, -1.0, 2.0]], fit, w, h)[0]
+    red = pixels_of(pic.image, COM_COLOR)
+    np.testing.assert_allclose(red.mean(axis=0), expect, atol=1.5)
+    # the largest moment is about the torus's own axis, +z
+    tip = iso_pixels([[3.0, -1.0, 3.0]], fit, w, h)[0]
+    want = (tip - expect) / np.linalg.norm(tip - expect)
+    got = direction_of(pixels_of(pic.image, AXIS_COLORS[2]), expect)
+    assert got @ want > math.cos(math.radians(4))
+
+
+def test_three_views_and_an_open_mesh(tmp_path):
+    out = tmp_path / "rocker.png"
+    pic = massprop.view(
+        massprop.load(MESHES / "rocker-arm.obj"), views="three", out=out, shape="box"
+    )
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert [p.view for p in pic.panels] == ["iso", "p1", "p2", "p3"]
+    # looking along principal axis k, that axis is seen end on: no arrow for it
+    for k, panel in enumerate(pic.panels[1:]):
+        assert panel.axis_tips_px[k] is None and panel.com_px is not None
+    bunny = massprop.view(massprop.load(MESHES / "stanford-bunny.obj"))
+    assert bunny.properties is None and bunny.boundary_edges == 223
+    assert len(pixels_of(bunny.image, (1.0, 0.55, 0.0), tol=0.1)) > 50  # holes in orange
+
+
+def test_view_command(tmp_path):
+    out = tmp_path / "v.png"
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "massprop",
+            "view",
+            str(MESHES / "cow.obj"),
+            "-o",
+            str(out),
+            "--size",
+            "400x300",
+            "--views",
+            "three",
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    assert out.exists() and "400x300 picture" in r.stdout
+    bad = subprocess.run(
+        [sys.executable, "-m", "massprop", "view", "x.stl", "-o", str(out), "--size", "big"],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 2 and "WIDTHxHEIGHT" in bad.stderr
+
+
+def chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        if shutil.which(name):
+            return shutil.which(name)
+    pytest.skip("no Chromium (make test installs Debian's chromium when it can)")
+
+
+@pytest.mark.parametrize("name", ["rocker-arm", "stanford-bunny"])
+def test_report_opens_in_headless_chromium(tmp_path, name):
+    out = tmp_path / f"{name}.html"
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "massprop",
+            "report",
+            str(MESHES / f"{name}.obj"),
+            "-o",
+            str(out),
+            "--close-holes",
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    text = out.read_text()
+    assert "http://" not in text.split('<script id="mesh-data"')[0].replace("http://wiki", "")
+    assert "<script src" not in text and "<link " not in text  # self-contained
+    browser = [
+        chromium(),
+        "--headless=new",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--enable-unsafe-swiftshader",
+        "--use-angle=swiftshader",
+        "--enable-logging=stderr",
+        "--v=0",
+        "--virtual-time-budget=8000",
+        f"--user-data-dir={tmp_path / 'profile'}",
+    ]
+    dom = subprocess.run(
+        [*browser, "--dump-dom", out.as_uri()], capture_output=True, text=True, timeout=120
+    )
+    console = [line for line in dom.stderr.splitlines() if "CONSOLE" in line]
+    assert not [c for c in console if "Uncaught" in c or ":ERROR:CONSOLE" in c], console
+    body = re.search(r"<body[^>]*>", dom.stdout).group(0)
+    ink = int(re.search(r'data-ink="(\d+)"', body).group(1))
+    assert ink > 0.05 * 560 * 560, body  # the 3D view drew the mesh
+    p = massprop.mass_properties(massprop.load(MESHES / f"{name}.obj"), close_holes=True)
+    assert f"{p.volume:.12g}" in dom.stdout  # the volume is shown
+    shot = tmp_path / "shot.png"
+    subprocess.run(
+        [*browser, f"--screenshot={shot}", "--window-size=1500,1100", out.as_uri()],
+        capture_output=True,
+        timeout=120,
+    )
+    import matplotlib.image
+
+    img = matplotlib.image.imread(shot)[..., :3]
+    assert (img < 0.95).any(axis=-1).mean() > 0.05
