@@ -145,5 +145,6 @@ def boundary_edges(vertices: Float, faces: npt.NDArray[np.integer]) -> npt.NDArr
     positions (the edges an open mesh's holes are made of), from the core's check."""
     from . import _core
 
-    out: npt.NDArray[np.int64] = _core.boundary_edges(vertices, faces).astype(np.int64)
+    f = np.ascontiguousarray(faces, dtype=np.int64)
+    out: npt.NDArray[np.int64] = _core.boundary_edges(vertices, f).astype(np.int64)
     return out
