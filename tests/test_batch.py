@@ -200,3 +200,17 @@ def test_progress_and_summary_when_not_a_terminal(folder, tmp_path):
         text=True,
     )
     assert bad.returncode == 1 and "must be .parquet, .jsonl or .csv" in bad.stderr
+
+
+def test_fsspec_urls_are_read_by_the_workers(tmp_path):
+    fsspec = pytest.importorskip("fsspec")
+    v, f = box((1.0, 2.0, 3.0))
+    local = tmp_path / "cube.stl"
+    write_binary_stl(local, v, f)
+    with fsspec.open("memory://bucket/cube.stl", "wb") as fh:
+        fh.write(local.read_bytes())
+    recs = by_file(massprop.batch(["memory://bucket/cube.stl", local.as_uri()], jobs=1))
+    assert recs["memory://bucket/cube.stl"]["status"] == "ok"
+    assert recs["memory://bucket/cube.stl"]["volume"] == 6.0
+    assert recs["memory://bucket/cube.stl"]["size"] == local.stat().st_size
+    assert recs[local.as_uri()]["volume"] == 6.0

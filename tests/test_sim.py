@@ -265,3 +265,29 @@ def test_urdf_fill_errors_are_clear(tmp_path):
     bad.write_text("<robot><link name='x'>")
     assert "not valid XML" in run("urdf-fill", bad, code=1).stderr
     assert run("urdf-fill", urdf, "--package-path", "nonsense", code=2).stderr
+
+
+def test_the_bare_elements_load_in_the_simulators(tmp_path):
+    """The element-only output (what users paste into their own files) as well."""
+    path, p = part(tmp_path, "rocker-arm")
+    for principal in (False, True):
+        element = p.to_mjcf(principal=principal)
+        xml = (
+            f"<mujoco><worldbody><body name='b'><freejoint/>{element}"
+            "<geom type='sphere' size='0.01' contype='0' conaffinity='0'/>"
+            "</body></worldbody></mujoco>"
+        )
+        m = mujoco.MjModel.from_xml_string(xml)
+        assert m.body_mass[1] == pytest.approx(p.mass, rel=1e-12)
+        r = quat_matrix(*m.body_iquat[1])
+        assert_tensor(r @ np.diag(m.body_inertia[1]) @ r.T, p)
+    for frame in ("mesh", "principal"):
+        urdf = tmp_path / f"bare-{frame}.urdf"
+        urdf.write_text(
+            f"<robot name='r'><link name='l'>{p.to_urdf(frame=frame)}<collision><geometry>"
+            "<box size='0.01 0.01 0.01'/></geometry></collision></link></robot>"
+        )
+        mass, diag, pos, r = bullet_inertial(urdf)
+        assert mass == pytest.approx(p.mass, rel=1e-12)
+        np.testing.assert_allclose(np.sort(diag), p.principal_moments, rtol=1e-12)
+        assert_tensor(r @ np.diag(diag) @ r.T, p, rtol=1e-9)
