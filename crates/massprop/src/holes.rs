@@ -7,6 +7,7 @@ use std::collections::HashMap;
 
 use crate::mesh::{FaceIndex, MeshView};
 use crate::topology::HalfEdges;
+use crate::vector::{dot, triangle_normal};
 use crate::Mesh;
 
 /// What [`close_holes`] added.
@@ -103,14 +104,8 @@ fn centroid<I: FaceIndex>(mesh: &MeshView<'_, I>, lp: &[u32]) -> [f64; 3] {
 }
 
 fn area(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
-    let u: [f64; 3] = std::array::from_fn(|k| b[k] - a[k]);
-    let v: [f64; 3] = std::array::from_fn(|k| c[k] - a[k]);
-    let n = [
-        u[1] * v[2] - u[2] * v[1],
-        u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0],
-    ];
-    0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+    let n = triangle_normal(a, b, c);
+    0.5 * dot(n, n).sqrt()
 }
 
 #[cfg(test)]

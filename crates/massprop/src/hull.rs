@@ -6,6 +6,7 @@
 //! Faces coplanar with the eye point are rebuilt with the visible ones, which keeps
 //! every new face non-degenerate.
 use crate::mesh::{FaceIndex, MeshView};
+use crate::vector::{dot, triangle_normal};
 use crate::{Error, Mesh, Result};
 
 struct Face {
@@ -60,16 +61,10 @@ pub fn hull_of_points(p: &[[f64; 3]]) -> Result<Mesh> {
     let i1 = (0..p.len() as u32)
         .max_by(|&a, &b| d2(p[0], p[a as usize]).total_cmp(&d2(p[0], p[b as usize])))
         .unwrap_or(0);
+    // squared distance from the line i0-i1, times its length squared
     let line = |i: u32| {
-        let (a, b, q) = (p[i0 as usize], p[i1 as usize], p[i as usize]);
-        let u: [f64; 3] = std::array::from_fn(|k| b[k] - a[k]);
-        let w: [f64; 3] = std::array::from_fn(|k| q[k] - a[k]);
-        let c = [
-            u[1] * w[2] - u[2] * w[1],
-            u[2] * w[0] - u[0] * w[2],
-            u[0] * w[1] - u[1] * w[0],
-        ];
-        c.iter().map(|x| x * x).sum::<f64>()
+        let n = triangle_normal(p[i0 as usize], p[i1 as usize], p[i as usize]);
+        dot(n, n)
     };
     let i2 = (0..p.len() as u32)
         .max_by(|&a, &b| line(a).total_cmp(&line(b)))

@@ -43,6 +43,7 @@ pub mod principal;
 pub mod solid;
 pub mod topology;
 pub mod units;
+mod vector;
 
 pub use error::{Error, Result};
 pub use inertia::MassProperties;

@@ -10,6 +10,7 @@
 //! nest is turned outward together when its outermost shell is inside out.
 use crate::mesh::{FaceIndex, MeshView};
 use crate::topology::HalfEdges;
+use crate::vector::{cross, dot, sub};
 use crate::{Error, Result};
 
 /// How the faces of a mesh must be wound for the divergence theorem.
@@ -361,13 +362,10 @@ fn winding_number<I: FaceIndex>(
     let mut total = 0.0;
     for &f in faces {
         let t = mesh.triangle(f as usize);
-        let [a, b, c] = t.map(|p| [p[0] - q[0], p[1] - q[1], p[2] - q[2]]);
+        let [a, b, c] = t.map(|p| sub(p, q));
         let (b, c) = if flip[f as usize] { (c, b) } else { (b, c) };
-        let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-        let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-            + a[2] * (b[0] * c[1] - b[1] * c[0]);
-        let (la, lb, lc) = (len(a), len(b), len(c));
+        let det = dot(a, cross(b, c));
+        let (la, lb, lc) = (dot(a, a).sqrt(), dot(b, b).sqrt(), dot(c, c).sqrt());
         let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
         total += 2.0 * det.atan2(den);
     }
@@ -375,9 +373,8 @@ fn winding_number<I: FaceIndex>(
 }
 
 fn det_about(t: &[[f64; 3]; 3], o: [f64; 3]) -> f64 {
-    let [a, b, c] = t.map(|p| [p[0] - o[0], p[1] - o[1], p[2] - o[2]]);
-    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-        + a[2] * (b[0] * c[1] - b[1] * c[0])
+    let [a, b, c] = t.map(|p| sub(p, o));
+    dot(a, cross(b, c))
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! to a few ulps of the largest moment), a deterministic sign rule, and the checks
 //! simulators apply to an inertia tensor.
 use crate::accumulate::Sum2;
+use crate::vector::{cross, dot};
 
 /// Moments closer than this fraction of the largest are reported as repeated.
 pub const REPEATED_TOLERANCE: f64 = 1e-10;
@@ -109,18 +110,6 @@ pub fn symmetric_eigen(m: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
     let vals = order.map(|i| a[i][i]);
     let vecs = std::array::from_fn(|r| order.map(|i| v[r][i]));
     (vals, vecs)
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 fn normalize(a: [f64; 3]) -> [f64; 3] {

@@ -416,14 +416,7 @@ struct Report {
 }
 
 fn zero_area(t: &[[f64; 3]; 3]) -> bool {
-    let e1: [f64; 3] = std::array::from_fn(|k| t[1][k] - t[0][k]);
-    let e2: [f64; 3] = std::array::from_fn(|k| t[2][k] - t[0][k]);
-    let n = [
-        e1[1] * e2[2] - e1[2] * e2[1],
-        e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0],
-    ];
-    n == [0.0; 3]
+    crate::vector::triangle_normal(t[0], t[1], t[2]) == [0.0; 3]
 }
 
 #[cfg(test)]

@@ -169,14 +169,8 @@ pub fn to_binary(mesh: &Mesh) -> Vec<u8> {
     let p = |i: u32| -> [f64; 3] { std::array::from_fn(|k| mesh.vertices[3 * i as usize + k]) };
     for t in mesh.faces.chunks_exact(3) {
         let [a, b, c] = [p(t[0]), p(t[1]), p(t[2])];
-        let u: [f64; 3] = std::array::from_fn(|k| b[k] - a[k]);
-        let v: [f64; 3] = std::array::from_fn(|k| c[k] - a[k]);
-        let n = [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ];
-        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let n = crate::vector::triangle_normal(a, b, c);
+        let len = crate::vector::dot(n, n).sqrt();
         for k in 0..3 {
             let x = if len > 0.0 { n[k] / len } else { 0.0 };
             out.extend_from_slice(&(x as f32).to_le_bytes());
