@@ -166,6 +166,13 @@ def _collision_primitive(p: MassProperties, shape: str):  # type: ignore[no-unty
     return equivalent_ellipsoid(p, match="mass")
 
 
+def _box_collision(p: MassProperties) -> tuple[str, str, str]:
+    """The equivalent box (same mass and principal moments) as URDF/SDF text: its
+    centre, its rpy and its size."""
+    b = _collision_primitive(p, "box")
+    return _join(b.center), _join(rpy_from_matrix(b.rotation)), _join(b.size)
+
+
 def _scale(p: MassProperties) -> str:
     s = 1.0
     if p.input_unit is not None:
@@ -190,10 +197,10 @@ def urdf_document(
     if collision == "mesh":
         coll = f"      <geometry>\n        {mesh}\n      </geometry>"
     else:
-        b = _collision_primitive(p, "box")
+        xyz, rpy, size = _box_collision(p)
         coll = (
-            f'      <origin xyz="{_join(b.center)}" rpy="{_join(rpy_from_matrix(b.rotation))}"/>\n'
-            f'      <geometry>\n        <box size="{_join(b.size)}"/>\n      </geometry>'
+            f'      <origin xyz="{xyz}" rpy="{rpy}"/>\n'
+            f'      <geometry>\n        <box size="{size}"/>\n      </geometry>'
         )
     return (
         '<?xml version="1.0"?>\n' + _unit_note(p) + f"<robot name={quoteattr(link)}>\n"
@@ -221,11 +228,10 @@ def sdf_document(
     if collision == "mesh":
         coll = f"        <geometry>{mesh}</geometry>"
     else:
-        b = _collision_primitive(p, "box")
-        pose = f"{_join(b.center)} {_join(rpy_from_matrix(b.rotation))}"
+        xyz, rpy, size = _box_collision(p)
         coll = (
-            f"        <pose>{pose}</pose>\n"
-            f"        <geometry><box><size>{_join(b.size)}</size></box></geometry>"
+            f"        <pose>{xyz} {rpy}</pose>\n"
+            f"        <geometry><box><size>{size}</size></box></geometry>"
         )
     return (
         '<?xml version="1.0"?>\n' + _unit_note(p) + '<sdf version="1.9">\n'
