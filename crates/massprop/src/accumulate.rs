@@ -27,7 +27,53 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, err)
 }
 
+/// `a · b` as `(p, e)` with `p + e` exactly the product (Dekker's TwoProduct with
+/// Veltkamp's split: no FMA needed, so the same result on every x86-64).
+#[inline(always)]
+pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    const SPLIT: f64 = 134_217_729.0; // 2^27 + 1
+    let p = a * b;
+    let split = |x: f64| {
+        let t = SPLIT * x;
+        let hi = t - (t - x);
+        (hi, x - hi)
+    };
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    (p, e)
+}
+
+/// `a · (b × c)` as a double-double: the six triple products are formed exactly to
+/// second order, so the result is right to ~1 ulp however much the terms cancel (thin
+/// bodies far from the local origin, long slivers).
+#[inline(always)]
+pub(crate) fn det3_dd(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> Sum2 {
+    let mut s = Sum2::default();
+    let mut term = |x: f64, y: f64, z: f64| {
+        let (p, pe) = two_prod(y, z);
+        let (q, qe) = two_prod(x, p);
+        s.add(q);
+        s.lo += qe + x * pe;
+    };
+    term(a[0], b[1], c[2]);
+    term(-a[0], b[2], c[1]);
+    term(a[1], b[2], c[0]);
+    term(-a[1], b[0], c[2]);
+    term(a[2], b[0], c[1]);
+    term(-a[2], b[1], c[0]);
+    s.normalized()
+}
+
 impl Sum2 {
+    /// Adds `d · x` for a double-double `d` (the product's own rounding is kept at the
+    /// level of `x`'s precision).
+    #[inline(always)]
+    pub fn add_scaled(&mut self, d: Sum2, x: f64) {
+        self.add(d.hi * x);
+        self.lo += d.lo * x;
+    }
+
     /// A pair holding exactly `x`.
     pub fn new(x: f64) -> Self {
         Sum2 { hi: x, lo: 0.0 }
@@ -96,6 +142,23 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn two_prod_and_det_are_exact_where_plain_arithmetic_is_not() {
+        let (p, e) = two_prod(1.0 + f64::EPSILON, 1.0 - f64::EPSILON);
+        assert_eq!((p, e), (1.0, -f64::EPSILON * f64::EPSILON));
+        // a nearly flat tetrahedron: the plain determinant loses every digit
+        let a = [1e8, 1.0, 0.5];
+        let b = [1e8 + 1.0, 1.0, 0.5];
+        let c = [1e8, 2.0, 0.5 + 2f64.powi(-30)];
+        let d = det3_dd(a, b, c);
+        // b = a + u, c = a + v with u = (1, 0, 0), v = (0, 1, 2^-30), so
+        // a·(b×c) = a·(u×v) = a·(0, −2^-30, 1) = 0.5 − 2^-30 exactly
+        assert_eq!(d.value(), 0.5 - 2f64.powi(-30));
+        let plain = a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        assert_ne!(plain, 0.5 - 2f64.powi(-30));
+    }
 
     #[test]
     fn carries_what_plain_summation_loses() {

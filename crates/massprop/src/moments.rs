@@ -286,12 +286,9 @@ pub(crate) fn low_order_sums<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) 
 #[inline(always)]
 fn low_order_triangle(v: &[[f64; 3]; 3], acc: &mut LowSums) {
     let [a, b, c] = v;
-    let cross = [
-        b[1] * c[2] - b[2] * c[1],
-        b[2] * c[0] - b[0] * c[2],
-        b[0] * c[1] - b[1] * c[0],
-    ];
-    let det = a[0] * cross[0] + a[1] * cross[1] + a[2] * cross[2];
+    // the determinant in double-double: for thin bodies its terms cancel by orders of
+    // magnitude, which plain products would turn into lost digits of every moment
+    let det = crate::accumulate::det3_dd(*a, *b, *c);
     let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
     let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
     let n = [
@@ -306,13 +303,13 @@ fn low_order_triangle(v: &[[f64; 3]; 3], acc: &mut LowSums) {
         let [p, r] = PAIRS[k];
         a[p] * a[r] + b[p] * b[r] + c[p] * c[r]
     });
-    acc.moments[0].add(det);
+    acc.moments[0].merge(det);
     for k in 0..3 {
-        acc.moments[1 + k].add(det * s[k]);
+        acc.moments[1 + k].add_scaled(det, s[k]);
     }
     for k in 0..6 {
         let [p, r] = PAIRS[k];
-        acc.moments[4 + k].add(det * (s[p] * s[r] + q[k]));
+        acc.moments[4 + k].add_scaled(det, s[p] * s[r] + q[k]);
     }
     for k in 0..10 {
         let [p, r, w] = TRIPLES[k];
@@ -322,7 +319,7 @@ fn low_order_triangle(v: &[[f64; 3]; 3], acc: &mut LowSums) {
             + s[p] * q[PAIR_INDEX[r][w]]
             + s[r] * q[PAIR_INDEX[p][w]]
             + s[w] * q[PAIR_INDEX[p][r]];
-        acc.moments[10 + k].add(det * term);
+        acc.moments[10 + k].add(det.hi * term);
     }
 }
 
@@ -345,7 +342,7 @@ fn general_sums<I: FaceIndex>(
             for f in range {
                 let v = local_triangle(mesh, f, o);
                 let w = match region {
-                    Region::Solid => det3(&v),
+                    Region::Solid => crate::accumulate::det3_dd(v[0], v[1], v[2]).value(),
                     Region::Surface => twice_area(&v),
                 };
                 let s = scratch.symmetric_poly(&table, &v);

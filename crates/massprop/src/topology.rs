@@ -209,7 +209,7 @@ impl HalfEdges {
                 edges.push((key, f as u32, k as u8));
             }
         }
-        edges.sort_unstable();
+        sort_edges(&mut edges);
         HalfEdges {
             weld,
             distinct,
@@ -245,6 +245,17 @@ pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> V
             [t[k as usize] as u32, t[(k as usize + 1) % 3] as u32]
         })
         .collect()
+}
+
+#[cfg(feature = "parallel")]
+fn sort_edges(edges: &mut [(u64, u32, u8)]) {
+    use rayon::slice::ParallelSliceMut;
+    edges.par_sort_unstable();
+}
+
+#[cfg(not(feature = "parallel"))]
+fn sort_edges(edges: &mut [(u64, u32, u8)]) {
+    edges.sort_unstable();
 }
 
 /// Labels each face with its connected component (faces joined through shared edges
@@ -344,29 +355,29 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
         }
     }
 
-    let mut roots = std::collections::HashSet::new();
-    // fans per welded vertex: distinct corner roots
-    let mut fans: HashMap<u32, u32> = HashMap::new();
-    let mut nonmanifold_vertices = std::collections::HashSet::new();
+    // components: faces that are their own root; fans per welded vertex: the first
+    // corner root seen, and whether another one turned up (a bow tie)
+    let mut components = 0;
+    let mut fan = vec![u32::MAX; mesh.vertex_count()];
+    let mut bow_tie = vec![false; mesh.vertex_count()];
     for f in 0..m {
         if skipped[f] {
             continue;
         }
-        roots.insert(faces_uf.find(f as u32));
+        if faces_uf.find(f as u32) == f as u32 {
+            components += 1;
+        }
         for (k, &v) in mesh.face(f).iter().enumerate() {
             let root = corners_uf.find((3 * f + k) as u32);
-            let wv = weld[v];
-            match fans.get(&wv) {
-                None => {
-                    fans.insert(wv, root);
-                }
-                Some(&first) if first != root => {
-                    nonmanifold_vertices.insert(wv);
-                }
-                _ => {}
+            let wv = weld[v] as usize;
+            if fan[wv] == u32::MAX {
+                fan[wv] = root;
+            } else if fan[wv] != root {
+                bow_tie[wv] = true;
             }
         }
     }
+    let nonmanifold_vertices = bow_tie.iter().filter(|&&b| b).count();
 
     let signed_volume = crate::moments::signed_volume(mesh);
     let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
@@ -377,13 +388,13 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
         watertight,
         consistently_oriented: r.inconsistent.count == 0,
         outward: watertight && r.inconsistent.count == 0 && signed_volume > 0.0,
-        manifold: r.nonmanifold.count == 0 && nonmanifold_vertices.is_empty(),
+        manifold: r.nonmanifold.count == 0 && nonmanifold_vertices == 0,
         boundary_edges: r.boundary.count,
         nonmanifold_edges: r.nonmanifold.count,
-        nonmanifold_vertices: nonmanifold_vertices.len(),
+        nonmanifold_vertices,
         inconsistent_edges: r.inconsistent.count,
         degenerate_faces: degenerate.len(),
-        components: roots.len(),
+        components,
         unreferenced_vertices: referenced.iter().filter(|&&x| !x).count(),
         signed_volume,
         boundary_edge_examples: r.boundary.examples,
