@@ -155,7 +155,8 @@ mod tests {
         // b = a + u, c = a + v with u = (1, 0, 0), v = (0, 1, 2^-30), so
         // a·(b×c) = a·(u×v) = a·(0, −2^-30, 1) = 0.5 − 2^-30 exactly
         assert_eq!(d.value(), 0.5 - 2f64.powi(-30));
-        let plain = a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
+        let plain = a[0] * (b[1] * c[2] - b[2] * c[1])
+            + a[1] * (b[2] * c[0] - b[0] * c[2])
             + a[2] * (b[0] * c[1] - b[1] * c[0]);
         assert_ne!(plain, 0.5 - 2f64.powi(-30));
     }
