@@ -47,6 +47,8 @@ bench: build $(TEST_STAMP)
 	cargo bench -p massprop
 	$(PY) bench/precision.py
 	$(PY) bench/batch.py
+	$(PIP) install trimesh numpy-stl libigl manifold3d
+	$(PY) bench/compare.py
 
 clean:
 	rm -rf target $(VENV)
