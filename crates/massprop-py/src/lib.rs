@@ -173,16 +173,17 @@ fn check<'py>(
     faces: Faces<'py>,
     weld_tolerance: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    if !(weld_tolerance.is_finite() && weld_tolerance >= 0.0) {
-        return Err(MassPropError::new_err(format!(
-            "weld_tolerance must be a finite length ≥ 0, got {weld_tolerance}"
-        )));
-    }
+    let weld_tolerance = tolerance(weld_tolerance)?;
     let r = with_view!(py, vertices, faces, |view| Ok(topology::check_welded(
         view,
         weld_tolerance
     )))?;
     report_dict(py, &r)
+}
+
+/// The welding tolerance, checked by the core (one rule and one message for every call).
+fn tolerance(weld_tolerance: f64) -> PyResult<f64> {
+    topology::validate_tolerance(weld_tolerance).map_err(to_py)
 }
 
 fn solid_options(close_holes: bool, hull: bool, weld_tolerance: f64) -> SolidOptions {
@@ -209,6 +210,7 @@ fn mass_properties<'py>(
     weld_tolerance: f64,
     shell: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Option<Bound<'py, PyDict>>)> {
+    let weld_tolerance = tolerance(weld_tolerance)?;
     let opts = solid_options(close_holes, hull, weld_tolerance);
     let (p, report) = with_view!(py, vertices, faces, |view| {
         if shell {
@@ -295,7 +297,8 @@ fn props_from_dict(d: &Bound<'_, PyDict>) -> PyResult<MassProperties> {
     }
     let inertia: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| inertia[i][j]));
     let r: Bound<'_, PyDict> = get(d, "repairs")?;
-    let mut p = massprop::inertia::assemble(
+    // the stored warnings already hold any validity warning: start from them, not twice
+    let mut p = massprop::inertia::from_parts(
         region,
         get(d, "volume")?,
         get(d, "area")?,
@@ -303,6 +306,7 @@ fn props_from_dict(d: &Bound<'_, PyDict>) -> PyResult<MassProperties> {
         [com[0], com[1], com[2]],
         inertia,
         std::array::from_fn(|k| third[k]),
+        Vec::new(),
     );
     p.warnings = get(d, "warnings")?;
     p.repairs = massprop::Repairs {
@@ -364,6 +368,7 @@ fn body_labels<'py>(
     faces: Faces<'py>,
     weld_tolerance: f64,
 ) -> PyResult<(Bound<'py, PyAny>, usize)> {
+    let weld_tolerance = tolerance(weld_tolerance)?;
     let (labels, n) = with_view!(py, vertices, faces, |view| Ok(
         massprop::orient::body_labels(view, weld_tolerance)
     ))?;
@@ -380,6 +385,7 @@ fn boundary_edges<'py>(
     faces: Faces<'py>,
     weld_tolerance: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let weld_tolerance = tolerance(weld_tolerance)?;
     let e = with_view!(py, vertices, faces, |view| Ok(topology::boundary_edges(
         view,
         weld_tolerance
@@ -401,13 +407,7 @@ fn convex_hull<'py>(
     let h = with_view!(py, vertices, faces, |view| massprop::hull::convex_hull(
         view
     ))?;
-    let (nv, nf) = (h.vertices.len() / 3, h.faces.len() / 3);
-    Ok((
-        PyArray1::from_vec(py, h.vertices)
-            .reshape([nv, 3])?
-            .into_any(),
-        PyArray1::from_vec(py, h.faces).reshape([nf, 3])?.into_any(),
-    ))
+    mesh_arrays(py, h)
 }
 
 /// encode(vertices, faces, format) -> bytes, format one of stl, obj, ply, ply-binary,
@@ -583,16 +583,9 @@ fn equivalent_primitive_py<'py>(
     d.set_item("dims", vec3(py, &f.dims))?;
     d.set_item("mass", f.mass)?;
     d.set_item("inertia", mat(py, &f.inertia)?)?;
-    let nv = mesh.vertices.len() / 3;
-    let nf = mesh.faces.len() / 3;
-    d.set_item(
-        "mesh_vertices",
-        PyArray1::from_vec(py, mesh.vertices).reshape([nv, 3])?,
-    )?;
-    d.set_item(
-        "mesh_faces",
-        PyArray1::from_vec(py, mesh.faces).reshape([nf, 3])?,
-    )?;
+    let (v, f) = mesh_arrays(py, mesh)?;
+    d.set_item("mesh_vertices", v)?;
+    d.set_item("mesh_faces", f)?;
     Ok(d)
 }
 
@@ -645,13 +638,23 @@ fn mesh_tuple(
     Vec<(String, usize, usize)>,
     Option<&'static str>,
 )> {
-    let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
     let parts = mesh
         .parts
         .iter()
         .map(|p| (p.name.clone(), p.faces.start, p.faces.end))
         .collect();
     let unit = mesh.unit.map(|u| u.symbol());
+    let (v, f) = mesh_arrays(py, mesh)?;
+    Ok((v, f, parts, unit))
+}
+
+/// A core mesh as numpy arrays: vertices (n, 3) float64, faces (m, 3) uint32 (moved,
+/// not copied).
+fn mesh_arrays(
+    py: Python<'_>,
+    mesh: massprop::Mesh,
+) -> PyResult<(Bound<'_, PyAny>, Bound<'_, PyAny>)> {
+    let (nv, nf) = (mesh.vertices.len() / 3, mesh.faces.len() / 3);
     Ok((
         PyArray1::from_vec(py, mesh.vertices)
             .reshape([nv, 3])?
@@ -659,8 +662,6 @@ fn mesh_tuple(
         PyArray1::from_vec(py, mesh.faces)
             .reshape([nf, 3])?
             .into_any(),
-        parts,
-        unit,
     ))
 }
 

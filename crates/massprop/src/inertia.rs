@@ -285,34 +285,12 @@ pub fn from_moments(
     ))
 }
 
-/// Rebuilds properties from their stored integrals (as the bindings hand them back):
-/// `third` holds the central third moments per unit density; the principal frame is
-/// recomputed from the tensor, so it is the one the original had.
-pub fn assemble(
-    region: Region,
-    volume: f64,
-    area: f64,
-    density: f64,
-    center_of_mass: [f64; 3],
-    inertia: [[f64; 3]; 3],
-    third: [f64; 10],
-) -> MassProperties {
-    from_parts(
-        region,
-        volume,
-        area,
-        density,
-        center_of_mass,
-        inertia,
-        third,
-        Vec::new(),
-    )
-}
-
-/// Assembles the properties from the integrals: the principal frame and the validity
-/// warning are derived here. `third` holds the central third moments per unit density.
+/// Assembles the properties from the integrals (also to rebuild stored ones, as the
+/// bindings do): the principal frame and the validity warning are derived here, so a
+/// tensor gives the same frame every time. `third` holds the central third moments per
+/// unit density.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn from_parts(
+pub fn from_parts(
     region: Region,
     volume: f64,
     area: f64,

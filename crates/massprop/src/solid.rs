@@ -14,7 +14,7 @@ use crate::holes::close_holes;
 use crate::hull::convex_hull;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::orient::orient;
-use crate::topology::{check_welded, CheckReport, HalfEdges};
+use crate::topology::{check_welded, validate_tolerance, CheckReport, HalfEdges};
 use crate::{Error, Mesh, Result};
 
 /// How a mesh that is not a perfect closed outward surface is handled.
@@ -68,12 +68,7 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
     if mesh.face_count() == 0 {
         return Err(Error::InvalidMesh("the mesh has no faces".into()));
     }
-    let tol = opts.weld_tolerance;
-    if !(tol >= 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidArgument(format!(
-            "weld_tolerance must be a finite length ≥ 0, got {tol}"
-        )));
-    }
+    let tol = validate_tolerance(opts.weld_tolerance)?;
     let report = check_welded(mesh, tol);
     let mut prepared = Prepared {
         mesh: None,

@@ -7,6 +7,7 @@
 use std::collections::HashMap;
 
 use crate::mesh::{FaceIndex, MeshView};
+use crate::{Error, Result};
 
 /// At most this many examples of each problem are kept.
 const EXAMPLES: usize = 5;
@@ -133,6 +134,17 @@ pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
     }
     let distinct = first.len();
     (map, distinct)
+}
+
+/// The welding tolerance itself, or an error when it is not a finite length ≥ 0.
+pub fn validate_tolerance(tolerance: f64) -> Result<f64> {
+    if tolerance.is_finite() && tolerance >= 0.0 {
+        Ok(tolerance)
+    } else {
+        Err(Error::InvalidArgument(format!(
+            "weld_tolerance must be a finite length ≥ 0, got {tolerance}"
+        )))
+    }
 }
 
 /// Maps each vertex to a representative vertex within `tolerance` (Euclidean, mesh
