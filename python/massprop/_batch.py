@@ -158,15 +158,19 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
     except Exception as err:  # noqa: BLE001 - a record, never a dead run
         return {**rec, "status": "error", "error": f"{type(err).__name__}: {err}"}
     try:
-        report = check(mesh)
-        rec.update(_check_fields(report))
         p = mass_properties(
             mesh, density=options.density, unit=options.unit, close_holes=options.close_holes
         )
-    except MeshError as err:
-        return {**rec, "status": "refused", "error": str(err)}
     except MassPropError as err:
-        return {**rec, "status": "error", "error": str(err)}
+        # the surface check is part of mass_properties; a refused mesh gets its own
+        status = "refused" if isinstance(err, MeshError) else "error"
+        try:
+            rec.update(_check_fields(check(mesh)))
+        except MassPropError:
+            pass
+        return {**rec, "status": status, "error": str(err)}
+    if p.check is not None:
+        rec.update(_check_fields(p.check))
     rec.update(_props_fields(p))
     if options.order is not None:
         m, _ = moments_with_warnings(
@@ -217,17 +221,25 @@ def _props_fields(p: Any) -> dict[str, Any]:
     return {k: (float(v) if hasattr(v, "dtype") else v) for k, v in d.items()}
 
 
-def timeout_record(path: str, options: Options) -> dict[str, Any]:
+def failure_record(path: str, status: str, error: str) -> dict[str, Any]:
+    """The record of a file whose worker gave no result."""
     size, mtime = stat(path)
     return {
         "file": path,
         "size": size,
         "mtime": mtime,
         "warnings": [],
-        "status": "timeout",
-        "error": f"no result after {options.timeout:g} s (a hostile or huge file?); "
-        "its worker was stopped",
+        "status": status,
+        "error": error,
     }
+
+
+def timeout_record(path: str, options: Options) -> dict[str, Any]:
+    return failure_record(
+        path,
+        "timeout",
+        f"no result after {options.timeout:g} s (a hostile or huge file?); its worker was stopped",
+    )
 
 
 def discover(inputs: Sequence[str]) -> list[str]:
@@ -322,14 +334,11 @@ class _LocalPool:
                         try:
                             rec = s.conn.recv()
                         except (EOFError, OSError):
-                            rec = {
-                                "file": path,
-                                "size": stat(path)[0] if path else 0,
-                                "mtime": stat(path)[1] if path else 0.0,
-                                "warnings": [],
-                                "status": "error",
-                                "error": "the worker process died while reading this file",
-                            }
+                            rec = failure_record(
+                                path or "",
+                                "error",
+                                "the worker process died while reading this file",
+                            )
                             self._replace(s)
                         s.path = None
                         yield rec

@@ -166,12 +166,15 @@ def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     MeshFormatError
         When it cannot be parsed; the message names the file, the problem and where.
     """
-    v, f, parts, unit = _core.load(os.fspath(path))
-    return Mesh(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)
+    return _from_reader(*_core.load(os.fspath(path)))
 
 
 def parse(name: str, data: bytes) -> Mesh:
     """As :func:`load`, from a file's bytes (``name`` is used for messages and, when the
     content is not recognisable, for its extension)."""
-    v, f, parts, unit = _core.parse(name, data)
+    return _from_reader(*_core.parse(name, data))
+
+
+def _from_reader(v: Any, f: Any, parts: list[tuple[str, int, int]], unit: Optional[str]) -> Mesh:
+    """The Mesh of what a core reader returned."""
     return Mesh(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)

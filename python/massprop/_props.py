@@ -469,8 +469,6 @@ def mass_properties(
         if thickness is not None or areal_density is not None:
             raise MassPropError("thickness and areal_density apply to mode='shell' only")
         final = rho
-    if not (np.isfinite(weld_tolerance) and weld_tolerance >= 0):
-        raise MassPropError(f"weld_tolerance must be a finite length >= 0, got {weld_tolerance}")
     d, report = _core.mass_properties(
         v, f, 1.0, check, close_holes, hull, float(weld_tolerance), shell
     )

@@ -113,13 +113,14 @@ def _rows(p: MassProperties) -> str:
 def report_html(mesh: Mesh, *, name: str = "mesh", shape: str = "ellipsoid", **options: Any) -> str:
     """The report as one HTML string."""
     v, f = mesh.vertices, mesh.faces.astype(np.int64)
-    report = check(mesh)
     p: Optional[MassProperties] = None
     failure = None
     try:
         p = mass_properties(mesh, **options)
     except MeshError as err:
         failure = str(err)
+    # mass_properties ran the check already; only a refused mesh needs its own
+    report = p.check if p is not None and p.check is not None else check(mesh)
     pic = view(mesh, p, shape=shape, size=(900, 620), title=os.path.basename(name))
     png = base64.b64encode(pic.png()).decode()
     dv, df = display_mesh(v, f)
