@@ -250,7 +250,7 @@ def test_urdf_fill_computes_links_and_keeps_the_rest(tmp_path):
     assert float(tool.find("mass").get("value")) == pytest.approx(fan["mass"], rel=1e-13)
     ti = {k: float(v) for k, v in tool.find("inertia").attrib.items()}
     assert ti["ixx"] == pytest.approx(fan["inertia"][0][0], rel=1e-12)
-    # and pybullet reads the filled file (meshes found by relative path from a copy)
+    # --mass-from-urdf keeps the mass the URDF gives
     kept = run("urdf-fill", urdf, "--package-path", f"parts={tmp_path}", "--mass-from-urdf").stdout
     base = ET.fromstring(kept).find("link/inertial/mass")
     assert base.get("value") == "99.0"

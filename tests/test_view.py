@@ -180,7 +180,8 @@ def test_report_opens_in_headless_chromium(tmp_path, name):
     )
     assert r.returncode == 0, r.stderr
     text = out.read_text()
-    assert "http://" not in text.split('<script id="mesh-data"')[0].replace("http://wiki", "")
+    for fetch in ('src="http', "src='http", 'href="http', "url(http", "import("):
+        assert fetch not in text, fetch  # nothing is fetched: it opens offline
     assert "<script src" not in text and "<link " not in text  # self-contained
     browser = [
         chromium(),
