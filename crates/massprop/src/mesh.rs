@@ -29,46 +29,54 @@ face_index!(u32, u64, i32, i64, usize);
 pub struct MeshView<'a, I: FaceIndex = u32> {
     vertices: &'a [f64],
     faces: &'a [I],
+    bounds: ([f64; 3], [f64; 3]),
 }
 
 impl<'a, I: FaceIndex> MeshView<'a, I> {
     /// Wraps flat arrays after checking them: lengths multiple of 3, every index in
     /// range, every coordinate finite, at least one face.
     pub fn new(vertices: &'a [f64], faces: &'a [I]) -> Result<Self> {
-        if vertices.len() % 3 != 0 {
+        if !vertices.len().is_multiple_of(3) {
             return Err(Error::InvalidMesh(format!(
                 "vertices must have 3 coordinates each: got {} numbers",
                 vertices.len()
             )));
         }
-        if faces.len() % 3 != 0 {
+        if !faces.len().is_multiple_of(3) {
             return Err(Error::InvalidMesh(format!(
                 "faces must have 3 indices each: got {} numbers",
                 faces.len()
             )));
         }
         let n = vertices.len() / 3;
-        if let Some(k) = vertices.iter().position(|c| !c.is_finite()) {
+        // One parallel pass per array, fused with the bounding box; the serial search
+        // for the first offender runs only when there is one, to name it.
+        let (bounds, finite) = scan_vertices(vertices);
+        if !finite {
+            let k = vertices.iter().position(|c| !c.is_finite()).unwrap_or(0);
             return Err(Error::InvalidMesh(format!(
                 "vertex {} has a non-finite coordinate ({})",
                 k / 3,
                 vertices[k]
             )));
         }
-        for (k, &i) in faces.iter().enumerate() {
-            match i.to_index() {
-                Some(i) if i < n => {}
-                _ => {
+        if !indices_below(faces, n) {
+            for (k, &i) in faces.iter().enumerate() {
+                if !matches!(i.to_index(), Some(i) if i < n) {
                     return Err(Error::InvalidMesh(format!(
                         "face {} refers to vertex {} but there are only {n} vertices \
                          (valid indices are 0..{n})",
                         k / 3,
                         index_text(i)
-                    )))
+                    )));
                 }
             }
         }
-        Ok(MeshView { vertices, faces })
+        Ok(MeshView {
+            vertices,
+            faces,
+            bounds,
+        })
     }
 
     /// Number of vertices.
@@ -115,18 +123,10 @@ impl<'a, I: FaceIndex> MeshView<'a, I> {
         [self.vertex(a), self.vertex(b), self.vertex(c)]
     }
 
-    /// Axis-aligned bounding box `(min, max)` of the vertices used by faces, or of all
-    /// vertices when there are no faces.
+    /// Axis-aligned bounding box `(min, max)` of all vertices (found when the view
+    /// was made; `+∞, −∞` when there are none).
     pub fn bounds(&self) -> ([f64; 3], [f64; 3]) {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for p in self.vertices.chunks_exact(3) {
-            for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        (lo, hi)
+        self.bounds
     }
 
     /// An owned copy with `u32` indices.
@@ -139,6 +139,49 @@ impl<'a, I: FaceIndex> MeshView<'a, I> {
             ..Mesh::default()
         }
     }
+}
+
+/// The bounding box of flat coordinates, and whether every coordinate is finite.
+fn scan_vertices(vertices: &[f64]) -> (([f64; 3], [f64; 3]), bool) {
+    let empty = (([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]), true);
+    crate::accumulate::reduce_chunks(
+        vertices.len() / 3,
+        empty,
+        |range| {
+            let (mut lo, mut hi) = empty.0;
+            // finite iff 0·x is 0 (NaN and ±∞ give NaN): one multiply, no branch
+            let mut finite = 0.0f64;
+            for p in vertices[3 * range.start..3 * range.end].chunks_exact(3) {
+                for k in 0..3 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                    finite += p[k] * 0.0;
+                }
+            }
+            ((lo, hi), finite == 0.0)
+        },
+        |acc, ((lo, hi), ok)| {
+            for k in 0..3 {
+                acc.0 .0[k] = acc.0 .0[k].min(lo[k]);
+                acc.0 .1[k] = acc.0 .1[k].max(hi[k]);
+            }
+            acc.1 &= ok;
+        },
+    )
+}
+
+/// Whether every index is a valid vertex number below `n`.
+fn indices_below<I: FaceIndex>(faces: &[I], n: usize) -> bool {
+    crate::accumulate::reduce_chunks(
+        faces.len(),
+        true,
+        |range| {
+            faces[range]
+                .iter()
+                .fold(true, |ok, &i| ok & matches!(i.to_index(), Some(i) if i < n))
+        },
+        |acc, ok| *acc &= ok,
+    )
 }
 
 fn index_text<I: FaceIndex>(i: I) -> String {

@@ -14,6 +14,7 @@
 //! Orders up to 3 (what mass properties need) use an unrolled kernel.
 use crate::accumulate::{reduce_chunks, Sum2};
 use crate::frame::local_origin;
+pub(crate) use crate::low_order::low_order_sums;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::monomials::{self, binomial, factorial, Table};
 use crate::{Error, Result};
@@ -213,113 +214,6 @@ impl Moments {
             region: self.region,
             values: vals,
         }
-    }
-}
-
-/// Sums of the order-0..3 solid kernel plus the surface area.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct LowSums {
-    pub area: Sum2,
-    pub moments: [Sum2; 20],
-}
-
-/// Axis pairs of the degree-2 monomials (xx, xy, xz, yy, yz, zz) and their index.
-const PAIRS: [[usize; 2]; 6] = [[0, 0], [0, 1], [0, 2], [1, 1], [1, 2], [2, 2]];
-const PAIR_INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
-/// Axis triples of the degree-3 monomials, graded order.
-const TRIPLES: [[usize; 3]; 10] = [
-    [0, 0, 0],
-    [0, 0, 1],
-    [0, 0, 2],
-    [0, 1, 1],
-    [0, 1, 2],
-    [0, 2, 2],
-    [1, 1, 1],
-    [1, 1, 2],
-    [1, 2, 2],
-    [2, 2, 2],
-];
-
-/// The unrolled kernel: `α!·S_α` per degree from the power sums of the corners,
-/// `s = a + b + c`, `Q_pq = Σ v_p v_q`:
-/// degree 2 `s_p s_q + Q_pq`; degree 3 `s_p s_q s_r + 2 Σ v_p v_q v_r + s_p Q_qr +
-/// s_q Q_pr + s_r Q_pq` (from `h_3 = (p1³ + 3 p1 p2 + 2 p3)/6`).
-pub(crate) fn low_order_sums<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) -> LowSums {
-    let zero = LowSums {
-        area: Sum2::default(),
-        moments: [Sum2::default(); 20],
-    };
-    let mut out = reduce_chunks(
-        mesh.face_count(),
-        zero,
-        |range| {
-            let mut acc = zero;
-            for f in range {
-                low_order_triangle(&local_triangle(mesh, f, o), &mut acc);
-            }
-            acc
-        },
-        |total, part| {
-            total.area.merge(part.area);
-            for (t, p) in total.moments.iter_mut().zip(part.moments) {
-                t.merge(p);
-            }
-        },
-    );
-    let scale = |n: usize| 1.0 / factorial(n + 3);
-    for (i, m) in out.moments.iter_mut().enumerate() {
-        let n = if i == 0 {
-            0
-        } else if i < 4 {
-            1
-        } else if i < 10 {
-            2
-        } else {
-            3
-        };
-        *m = m.mul_f64(scale(n));
-    }
-    out.area = out.area.mul_f64(0.5);
-    out
-}
-
-#[inline(always)]
-fn low_order_triangle(v: &[[f64; 3]; 3], acc: &mut LowSums) {
-    let [a, b, c] = v;
-    // the determinant in double-double: for thin bodies its terms cancel by orders of
-    // magnitude, which plain products would turn into lost digits of every moment
-    let det = crate::accumulate::det3_dd(*a, *b, *c);
-    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [
-        e1[1] * e2[2] - e1[2] * e2[1],
-        e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0],
-    ];
-    acc.area
-        .add((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt());
-    let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
-    let q: [f64; 6] = std::array::from_fn(|k| {
-        let [p, r] = PAIRS[k];
-        a[p] * a[r] + b[p] * b[r] + c[p] * c[r]
-    });
-    acc.moments[0].merge(det);
-    for k in 0..3 {
-        acc.moments[1 + k].add_scaled(det, s[k]);
-    }
-    for k in 0..6 {
-        let [p, r] = PAIRS[k];
-        acc.moments[4 + k].add_scaled(det, s[p] * s[r] + q[k]);
-    }
-    for k in 0..10 {
-        let [p, r, w] = TRIPLES[k];
-        let cubes = a[p] * a[r] * a[w] + b[p] * b[r] * b[w] + c[p] * c[r] * c[w];
-        let term = s[p] * s[r] * s[w]
-            + 2.0 * cubes
-            + s[p] * q[PAIR_INDEX[r][w]]
-            + s[r] * q[PAIR_INDEX[p][w]]
-            + s[w] * q[PAIR_INDEX[p][r]];
-        acc.moments[10 + k].add(det.hi * term);
     }
 }
 

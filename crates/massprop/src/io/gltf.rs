@@ -510,7 +510,7 @@ pub fn to_glb(mesh: &Mesh, matrix: Option<[f64; 16]>) -> Vec<u8> {
     while json.len() % 4 != 0 {
         json.push(b' ');
     }
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let total = 12 + 8 + json.len() + 8 + bin.len();

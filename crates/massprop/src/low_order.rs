@@ -1,0 +1,395 @@
+//! The kernel mass properties run on: solid moments of orders 0 to 3 and the surface
+//! area in one pass, [`LANES`] triangles at a time, on the [`Isa`] path chosen at run
+//! time.
+//!
+//! Per triangle `(a, b, c)` in the local frame, with `det = a · (b × c)` formed in
+//! double-double, `s = a + b + c` and `Q_pq = Σ v_p v_q`, the sums `α!·S_α` are:
+//! degree 2 `s_p s_q + Q_pq`; degree 3 `s_p s_q s_r + 2 Σ v_p v_q v_r + s_p Q_qr +
+//! s_q Q_pr + s_r Q_pq` (from `h_3 = (p1³ + 3 p1 p2 + 2 p3)/6`).
+//!
+//! Each lane keeps its own compensated sums; at the end of a chunk of
+//! [`crate::accumulate::CHUNK`] faces the lanes are merged in lane order, and the
+//! chunks in chunk order, so the result is the same bit for bit for any thread count
+//! and on every path.
+use crate::accumulate::{reduce_chunks, Sum2};
+use crate::mesh::{FaceIndex, MeshView};
+use crate::monomials::factorial;
+use crate::simd::{two_sum, Dekker, Fused, Isa, Products, LANES, V};
+
+/// Sums of the order-0..3 solid kernel plus the surface area.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LowSums {
+    pub area: Sum2,
+    pub moments: [Sum2; 20],
+}
+
+/// Quantities summed: the 20 moments of orders 0..3 (graded order), then the area.
+const SUMS: usize = 21;
+const AREA: usize = 20;
+
+/// Axis pairs of the degree-2 monomials (xx, xy, xz, yy, yz, zz) and their index.
+const PAIRS: [[usize; 2]; 6] = [[0, 0], [0, 1], [0, 2], [1, 1], [1, 2], [2, 2]];
+const PAIR_INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+/// The moments of orders 0..3 (scaled by `α!/(n+3)!`, so they are the integrals) and
+/// the area, about the local origin `o`, on the active path.
+pub(crate) fn low_order_sums<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) -> LowSums {
+    low_order_sums_on(Isa::active(), mesh, o)
+}
+
+/// [`low_order_sums`] on a given path (the portable one when the CPU lacks it).
+pub(crate) fn low_order_sums_on<I: FaceIndex>(
+    isa: Isa,
+    mesh: &MeshView<'_, I>,
+    o: [f64; 3],
+) -> LowSums {
+    let isa = if isa.is_supported() {
+        isa
+    } else {
+        Isa::Portable
+    };
+    let sums = reduce_chunks(
+        mesh.face_count(),
+        [Sum2::default(); SUMS],
+        |range| chunk_on(isa, mesh, range, o),
+        |total, part| {
+            for (t, p) in total.iter_mut().zip(part) {
+                t.merge(p);
+            }
+        },
+    );
+    let mut out = LowSums {
+        area: sums[AREA].mul_f64(0.5),
+        moments: [Sum2::default(); 20],
+    };
+    for (i, m) in out.moments.iter_mut().enumerate() {
+        let degree = match i {
+            0 => 0,
+            1..=3 => 1,
+            4..=9 => 2,
+            _ => 3,
+        };
+        *m = sums[i].mul_f64(1.0 / factorial(degree + 3));
+    }
+    out
+}
+
+fn chunk_on<I: FaceIndex>(
+    isa: Isa,
+    mesh: &MeshView<'_, I>,
+    range: std::ops::Range<usize>,
+    o: [f64; 3],
+) -> [Sum2; SUMS] {
+    match isa {
+        // SAFETY: `low_order_sums_on` only passes a path the CPU supports.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { chunk_avx512(mesh, range, o) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2Fma => unsafe { chunk_avx2(mesh, range, o) },
+        _ => chunk_portable(mesh, range, o),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx2,fma")]
+fn chunk_avx512<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    range: std::ops::Range<usize>,
+    o: [f64; 3],
+) -> [Sum2; SUMS] {
+    chunk::<I, Fused>(mesh, range, o)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn chunk_avx2<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    range: std::ops::Range<usize>,
+    o: [f64; 3],
+) -> [Sum2; SUMS] {
+    chunk::<I, Fused>(mesh, range, o)
+}
+
+/// Baseline code: FMA is part of the aarch64 baseline, not of x86-64's.
+fn chunk_portable<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    range: std::ops::Range<usize>,
+    o: [f64; 3],
+) -> [Sum2; SUMS] {
+    #[cfg(target_arch = "aarch64")]
+    return chunk::<I, Fused>(mesh, range, o);
+    #[cfg(not(target_arch = "aarch64"))]
+    chunk::<I, Dekker>(mesh, range, o)
+}
+
+/// Per-lane compensated sums: `hi + lo` for every quantity in every lane.
+struct Lanes {
+    hi: [V; SUMS],
+    lo: [V; SUMS],
+}
+
+impl Lanes {
+    #[inline(always)]
+    fn add(&mut self, k: usize, x: V) {
+        let (s, e) = two_sum(self.hi[k], x);
+        self.hi[k] = s;
+        self.lo[k] = self.lo[k] + e;
+    }
+
+    /// Adds `d · x` for a double-double `d`.
+    #[inline(always)]
+    fn add_scaled(&mut self, k: usize, d: (V, V), x: V) {
+        self.add(k, d.0 * x);
+        self.lo[k] = self.lo[k] + d.1 * x;
+    }
+
+    /// The lanes merged in lane order.
+    fn fold(&self) -> [Sum2; SUMS] {
+        std::array::from_fn(|k| {
+            let mut s = Sum2::default();
+            for l in 0..LANES {
+                s.merge(Sum2 {
+                    hi: self.hi[k].0[l],
+                    lo: self.lo[k].0[l],
+                });
+            }
+            s
+        })
+    }
+}
+
+#[inline(always)]
+fn chunk<I: FaceIndex, P: Products>(
+    mesh: &MeshView<'_, I>,
+    range: std::ops::Range<usize>,
+    o: [f64; 3],
+) -> [Sum2; SUMS] {
+    let mut acc = Lanes {
+        hi: [V::default(); SUMS],
+        lo: [V::default(); SUMS],
+    };
+    let mut f = range.start;
+    while f + LANES <= range.end {
+        triangle::<P>(&corners(mesh, f, LANES, o), &mut acc);
+        f += LANES;
+    }
+    if f < range.end {
+        triangle::<P>(&corners(mesh, f, range.end - f, o), &mut acc);
+    }
+    acc.fold()
+}
+
+/// The corners of faces `first..first + count` relative to `o`, one face per lane;
+/// lanes past `count` hold the degenerate triangle at `o`, which adds exactly zero.
+#[inline(always)]
+fn corners<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    first: usize,
+    count: usize,
+    o: [f64; 3],
+) -> [[V; 3]; 3] {
+    let mut v = [[V::default(); 3]; 3];
+    for l in 0..count {
+        let t = mesh.triangle(first + l);
+        for i in 0..3 {
+            for k in 0..3 {
+                v[i][k].0[l] = t[i][k] - o[k];
+            }
+        }
+    }
+    v
+}
+
+/// `a · (b × c)` as a double-double: each component of `b × c` is formed to twice
+/// the working precision, then dotted with `a` exactly, so the result is right to
+/// about an ulp however much the terms cancel (thin bodies, long slivers).
+#[inline(always)]
+fn det3<P: Products>(a: [V; 3], b: [V; 3], c: [V; 3]) -> (V, V) {
+    let n = [
+        cross_dd::<P>(b[1], c[2], b[2], c[1]),
+        cross_dd::<P>(b[2], c[0], b[0], c[2]),
+        cross_dd::<P>(b[0], c[1], b[1], c[0]),
+    ];
+    let (r0, e0) = P::two_prod(a[0], n[0].0);
+    let (r1, e1) = P::two_prod(a[1], n[1].0);
+    let (r2, e2) = P::two_prod(a[2], n[2].0);
+    let (s, f1) = two_sum(r0, r1);
+    let (s, f2) = two_sum(s, r2);
+    let tails = (e0 + a[0] * n[0].1) + (e1 + a[1] * n[1].1) + (e2 + a[2] * n[2].1);
+    two_sum(s, (f1 + f2) + tails)
+}
+
+/// `x·y − z·w` as a double-double. (A function, not a closure: closures are not
+/// inlined with the caller's target features, and `mul_add` would become a call.)
+#[inline(always)]
+fn cross_dd<P: Products>(x: V, y: V, z: V, w: V) -> (V, V) {
+    let (p, pe) = P::two_prod(x, y);
+    let (q, qe) = P::two_prod(z, w);
+    let (h, e) = two_sum(p, -q);
+    (h, e + (pe - qe))
+}
+
+/// The six pairwise products `v_p v_q` of one corner, in [`PAIRS`] order.
+#[inline(always)]
+fn pairs(v: [V; 3]) -> [V; 6] {
+    [
+        v[0] * v[0],
+        v[0] * v[1],
+        v[0] * v[2],
+        v[1] * v[1],
+        v[1] * v[2],
+        v[2] * v[2],
+    ]
+}
+
+#[inline(always)]
+fn triangle<P: Products>(v: &[[V; 3]; 3], acc: &mut Lanes) {
+    let [a, b, c] = *v;
+    let det = det3::<P>(a, b, c);
+    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    acc.add(AREA, (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt());
+
+    let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
+    let (aa, bb, cc) = (pairs(a), pairs(b), pairs(c));
+    let mut q = [V::default(); 6];
+    for k in 0..6 {
+        q[k] = aa[k] + bb[k] + cc[k];
+    }
+
+    acc.add(0, det.0);
+    acc.lo[0] = acc.lo[0] + det.1;
+    for k in 0..3 {
+        acc.add_scaled(1 + k, det, s[k]);
+    }
+    for k in 0..6 {
+        let [p, r] = PAIRS[k];
+        acc.add_scaled(4 + k, det, s[p] * s[r] + q[k]);
+    }
+    let cubic = Cubic {
+        s,
+        q,
+        v: [a, b, c],
+        pairs: [aa, bb, cc],
+    };
+    acc.add(10, det.0 * cubic.term::<0, 0, 0>());
+    acc.add(11, det.0 * cubic.term::<0, 0, 1>());
+    acc.add(12, det.0 * cubic.term::<0, 0, 2>());
+    acc.add(13, det.0 * cubic.term::<0, 1, 1>());
+    acc.add(14, det.0 * cubic.term::<0, 1, 2>());
+    acc.add(15, det.0 * cubic.term::<0, 2, 2>());
+    acc.add(16, det.0 * cubic.term::<1, 1, 1>());
+    acc.add(17, det.0 * cubic.term::<1, 1, 2>());
+    acc.add(18, det.0 * cubic.term::<1, 2, 2>());
+    acc.add(19, det.0 * cubic.term::<2, 2, 2>());
+}
+
+/// What the degree-3 sums are built from: `s`, `Q`, the corners and their pairwise
+/// products.
+struct Cubic {
+    s: [V; 3],
+    q: [V; 6],
+    v: [[V; 3]; 3],
+    pairs: [[V; 6]; 3],
+}
+
+impl Cubic {
+    /// `α!·S_α` for `α = e_P + e_R + e_W`; the axes are constants so that every index
+    /// is resolved at compile time and the ten terms stay in registers.
+    #[inline(always)]
+    fn term<const P: usize, const R: usize, const W: usize>(&self) -> V {
+        let (s, q) = (&self.s, &self.q);
+        let pr = PAIR_INDEX[P][R];
+        let [a, b, c] = &self.v;
+        let [aa, bb, cc] = &self.pairs;
+        let cubes = aa[pr] * a[W] + bb[pr] * b[W] + cc[pr] * c[W];
+        s[P] * s[R] * s[W]
+            + V::splat(2.0) * cubes
+            + s[P] * q[PAIR_INDEX[R][W]]
+            + s[R] * q[PAIR_INDEX[P][W]]
+            + s[W] * q[pr]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frame::local_origin;
+
+    /// A lumpy closed body with 2 chunks and a ragged last group.
+    fn lumpy() -> crate::Mesh {
+        let (nu, nv) = (61usize, 70usize);
+        let mut vertices = Vec::new();
+        for i in 0..nu {
+            for j in 0..nv {
+                let (u, v) = (
+                    i as f64 / nu as f64 * std::f64::consts::TAU,
+                    j as f64 / nv as f64 * std::f64::consts::TAU,
+                );
+                let r = 0.6 + 0.1 * (3.0 * u).sin() * (2.0 * v).cos();
+                vertices.push([
+                    1e3 + (2.0 + r * v.cos()) * u.cos(),
+                    -2e3 + (2.0 + r * v.cos()) * u.sin(),
+                    0.5 + r * v.sin(),
+                ]);
+            }
+        }
+        let id = |i: usize, j: usize| ((i % nu) * nv + j % nv) as u32;
+        let mut faces = Vec::new();
+        for i in 0..nu {
+            for j in 0..nv {
+                faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                faces.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        crate::Mesh::from_points(&vertices, &faces)
+    }
+
+    #[test]
+    fn every_path_gives_the_same_bits() {
+        let mesh = lumpy();
+        let view = mesh.view();
+        assert!(!view.face_count().is_multiple_of(LANES) && view.face_count() > 2 * crate::accumulate::CHUNK);
+        let o = local_origin(&view);
+        let portable = low_order_sums_on(Isa::Portable, &view, o);
+        for isa in Isa::supported() {
+            let got = low_order_sums_on(isa, &view, o);
+            for k in 0..20 {
+                let (x, y) = (got.moments[k], portable.moments[k]);
+                assert_eq!(
+                    (x.hi.to_bits(), x.lo.to_bits()),
+                    (y.hi.to_bits(), y.lo.to_bits()),
+                    "{isa:?}, moment {k}"
+                );
+            }
+            assert_eq!(got.area, portable.area, "{isa:?}, area");
+        }
+    }
+
+    #[test]
+    fn lanes_give_the_one_at_a_time_sums() {
+        // The same moments as summing triangle by triangle with the scalar
+        // double-double determinant (the pre-vector kernel's rule), to 1e-15.
+        let mesh = lumpy();
+        let view = mesh.view();
+        let o = local_origin(&view);
+        let got = low_order_sums_on(Isa::active(), &view, o);
+        let mut vol = Sum2::default();
+        let mut area = Sum2::default();
+        for f in 0..view.face_count() {
+            let t = view.triangle(f);
+            let [a, b, c]: [[f64; 3]; 3] =
+                std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
+            vol.merge(crate::accumulate::det3_dd(a, b, c));
+            let n = crate::vector::triangle_normal(a, b, c);
+            area.add(0.5 * crate::vector::dot(n, n).sqrt());
+        }
+        let vol = vol.value() / 6.0;
+        assert!((got.moments[0].value() - vol).abs() <= 1e-15 * vol);
+        assert!((got.area.value() - area.value()).abs() <= 1e-15 * area.value());
+    }
+}

@@ -1,0 +1,222 @@
+//! The instruction sets the integration kernel is compiled for, chosen at run time.
+//!
+//! The kernel is written once over [`LANES`]-wide vectors of `f64` and compiled three
+//! times: for baseline x86-64 (SSE2) or any other target, for AVX2 with FMA, and for
+//! AVX-512. The widest path the CPU supports is taken unless `MASSPROP_ISA` names
+//! another (`portable`, `avx2`, `avx512`).
+//!
+//! Every path assigns the same triangles to the same lanes and does the same IEEE
+//! operations in the same order. FMA is used only where it forms the exact error of a
+//! product, which Dekker's portable TwoProduct also forms exactly, so **all paths give
+//! the same bits**.
+
+use std::sync::OnceLock;
+
+/// Triangles integrated side by side, one per lane, on every path (so the lane
+/// assignment, and with it every rounding, is the same everywhere).
+pub(crate) const LANES: usize = 8;
+
+/// A code path of the integration kernel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Isa {
+    /// Baseline code for any CPU (SSE2 on x86-64, NEON on aarch64).
+    Portable,
+    /// x86-64 with AVX2 and FMA (Haswell, Zen and later).
+    Avx2Fma,
+    /// x86-64 with AVX-512F (Skylake-SP, Ice Lake, Zen 4 and later).
+    Avx512,
+}
+
+impl Isa {
+    /// The path's name, as `MASSPROP_ISA` spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Portable => "portable",
+            Isa::Avx2Fma => "avx2",
+            Isa::Avx512 => "avx512",
+        }
+    }
+
+    /// Whether this CPU can run the path.
+    pub fn is_supported(self) -> bool {
+        match self {
+            Isa::Portable => true,
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2Fma => {
+                std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
+            }
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx512 => {
+                Isa::Avx2Fma.is_supported() && std::arch::is_x86_feature_detected!("avx512f")
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            _ => false,
+        }
+    }
+
+    /// Every path this CPU can run, narrowest first.
+    pub fn supported() -> Vec<Isa> {
+        [Isa::Portable, Isa::Avx2Fma, Isa::Avx512]
+            .into_iter()
+            .filter(|i| i.is_supported())
+            .collect()
+    }
+
+    /// The path in use: `MASSPROP_ISA` when it names a supported path, otherwise the
+    /// widest supported one. Decided once per process.
+    pub fn active() -> Isa {
+        static ACTIVE: OnceLock<Isa> = OnceLock::new();
+        *ACTIVE.get_or_init(|| {
+            let widest = *Isa::supported().last().unwrap_or(&Isa::Portable);
+            match std::env::var("MASSPROP_ISA") {
+                Ok(name) => Isa::supported()
+                    .into_iter()
+                    .find(|i| i.name() == name.trim())
+                    .unwrap_or(widest),
+                Err(_) => widest,
+            }
+        })
+    }
+}
+
+/// `LANES` doubles operated on lane by lane; inside a function compiled for AVX2 or
+/// AVX-512 the loops become single vector instructions.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(64))]
+pub(crate) struct V(pub [f64; LANES]);
+
+macro_rules! lanewise {
+    ($trait:ident, $fn:ident, $op:tt) => {
+        impl std::ops::$trait for V {
+            type Output = V;
+            #[inline(always)]
+            fn $fn(self, o: V) -> V {
+                let mut r = self;
+                for l in 0..LANES {
+                    r.0[l] = self.0[l] $op o.0[l];
+                }
+                r
+            }
+        }
+    };
+}
+lanewise!(Add, add, +);
+lanewise!(Sub, sub, -);
+lanewise!(Mul, mul, *);
+
+impl std::ops::Neg for V {
+    type Output = V;
+    #[inline(always)]
+    fn neg(self) -> V {
+        let mut r = self;
+        for l in 0..LANES {
+            r.0[l] = -self.0[l];
+        }
+        r
+    }
+}
+
+impl V {
+    /// Every lane set to `x`.
+    #[inline(always)]
+    pub fn splat(x: f64) -> V {
+        V([x; LANES])
+    }
+
+    /// Lane-wise square root.
+    #[inline(always)]
+    pub fn sqrt(self) -> V {
+        let mut r = self;
+        for l in 0..LANES {
+            r.0[l] = self.0[l].sqrt();
+        }
+        r
+    }
+}
+
+/// `(s, e)` with `s + e = a + b` exactly (Knuth's TwoSum, no branch).
+#[inline(always)]
+pub(crate) fn two_sum(a: V, b: V) -> (V, V) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// How the exact product error is formed; both give the same bits (for products
+/// whose error is not below the smallest normal double, about 2e-308).
+pub(crate) trait Products {
+    /// `(p, e)` with `p = fl(a·b)` and `p + e = a·b` exactly.
+    fn two_prod(a: V, b: V) -> (V, V);
+}
+
+/// Dekker's TwoProduct with Veltkamp's split: plain multiplies and adds.
+pub(crate) struct Dekker;
+
+/// Veltkamp's split: `x = hi + lo` with both halves 26 bits wide.
+#[inline(always)]
+fn split(x: V) -> (V, V) {
+    let t = V::splat(134_217_729.0) * x; // 2^27 + 1
+    let hi = t - (t - x);
+    (hi, x - hi)
+}
+
+impl Products for Dekker {
+    #[inline(always)]
+    fn two_prod(a: V, b: V) -> (V, V) {
+        let p = a * b;
+        let (ah, al) = split(a);
+        let (bh, bl) = split(b);
+        (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+    }
+}
+
+/// The error of the product read off one fused multiply-add. Only for code compiled
+/// with FMA (otherwise `mul_add` is a slow library call).
+pub(crate) struct Fused;
+
+impl Products for Fused {
+    #[inline(always)]
+    fn two_prod(a: V, b: V) -> (V, V) {
+        let p = a * b;
+        let mut e = p;
+        for l in 0..LANES {
+            e.0[l] = a.0[l].mul_add(b.0[l], -p.0[l]);
+        }
+        (p, e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_product_errors_are_exact_and_equal() {
+        let a = V([1.0 + f64::EPSILON, 3.1, -7e10, 1e-30, 0.1, 2.5, -0.0, 1e150]);
+        let b = V([
+            1.0 - f64::EPSILON,
+            1.0 / 3.0,
+            1.7e-3,
+            3.0,
+            0.1,
+            4.0,
+            5.0,
+            1e140,
+        ]);
+        let (p, e) = Dekker::two_prod(a, b);
+        let (q, f) = Fused::two_prod(a, b);
+        assert_eq!(p, q);
+        assert_eq!(e.0[0], -f64::EPSILON * f64::EPSILON);
+        assert_eq!(e.0[5], 0.0); // 2.5 × 4 is exact
+        for l in 0..LANES {
+            assert_eq!(e.0[l].to_bits(), f.0[l].to_bits(), "lane {l}");
+        }
+    }
+
+    #[test]
+    fn the_active_path_is_supported() {
+        assert!(Isa::active().is_supported());
+        assert_eq!(Isa::supported()[0], Isa::Portable);
+    }
+}
