@@ -353,7 +353,10 @@ mod tests {
     fn every_path_gives_the_same_bits() {
         let mesh = lumpy();
         let view = mesh.view();
-        assert!(!view.face_count().is_multiple_of(LANES) && view.face_count() > 2 * crate::accumulate::CHUNK);
+        assert!(
+            !view.face_count().is_multiple_of(LANES)
+                && view.face_count() > 2 * crate::accumulate::CHUNK
+        );
         let o = local_origin(&view);
         let portable = low_order_sums_on(Isa::Portable, &view, o);
         for isa in Isa::supported() {

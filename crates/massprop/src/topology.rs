@@ -125,7 +125,8 @@ impl CheckReport {
 /// Maps each vertex to the first vertex at exactly the same position (-0.0 == 0.0).
 pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
     let n = mesh.vertex_count();
-    let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(n);
+    let mut first: HashMap<[u64; 3], u32, FastHash> =
+        HashMap::with_capacity_and_hasher(n, FastHash);
     let mut map = Vec::with_capacity(n);
     for i in 0..n {
         let key = mesh.vertex(i).map(|c| (c + 0.0).to_bits());
@@ -134,6 +135,47 @@ pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
     }
     let distinct = first.len();
     (map, distinct)
+}
+
+/// A multiply-rotate hash (FxHash's) for coordinate keys: the keys are not chosen by
+/// an adversary, and SipHash would cost more than the rest of welding. The weld does
+/// not depend on the hash, only its speed does.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct FastHash;
+
+impl std::hash::BuildHasher for FastHash {
+    type Hasher = FastHasher;
+    fn build_hasher(&self) -> FastHasher {
+        FastHasher(0)
+    }
+}
+
+/// The running state of [`FastHash`].
+pub(crate) struct FastHasher(u64);
+
+impl std::hash::Hasher for FastHasher {
+    #[inline]
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    #[inline]
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+    #[inline]
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+    #[inline]
+    fn write_i64(&mut self, x: i64) {
+        self.write_u64(x as u64);
+    }
+    #[inline]
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 /// The welding tolerance itself, or an error when it is not a finite length ≥ 0.
@@ -156,7 +198,7 @@ pub fn weld<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, 
         return weld_exact(mesh);
     }
     let cell = |p: [f64; 3]| p.map(|c| (c / tolerance).floor() as i64);
-    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    let mut grid: HashMap<[i64; 3], Vec<u32>, FastHash> = HashMap::default();
     let mut map = Vec::with_capacity(mesh.vertex_count());
     let mut distinct = 0;
     for i in 0..mesh.vertex_count() {
@@ -221,7 +263,7 @@ impl HalfEdges {
                 edges.push((key, f as u32, k as u8));
             }
         }
-        sort_edges(&mut edges);
+        sort_edges(&mut edges, weld.len());
         HalfEdges {
             weld,
             distinct,
@@ -259,15 +301,32 @@ pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> V
         .collect()
 }
 
-#[cfg(feature = "parallel")]
-fn sort_edges(edges: &mut [(u64, u32, u8)]) {
-    use rayon::slice::ParallelSliceMut;
-    edges.par_sort_unstable();
-}
-
-#[cfg(not(feature = "parallel"))]
-fn sort_edges(edges: &mut [(u64, u32, u8)]) {
-    edges.sort_unstable();
+/// Sorts half-edges by `(key, face, corner)` in linear time: a counting sort on the
+/// smaller endpoint (the key's high half) keeps face order within each bucket, then
+/// each small bucket is sorted stably on the whole key. The same order a comparison
+/// sort gives, at a fraction of its cost on millions of edges.
+fn sort_edges(edges: &mut Vec<(u64, u32, u8)>, vertices: usize) {
+    let mut start = vec![0u32; vertices + 1];
+    for e in edges.iter() {
+        start[(e.0 >> 32) as usize + 1] += 1;
+    }
+    for v in 0..vertices {
+        start[v + 1] += start[v];
+    }
+    let mut next = start.clone();
+    let mut sorted = vec![(0u64, 0u32, 0u8); edges.len()];
+    for &e in edges.iter() {
+        let slot = &mut next[(e.0 >> 32) as usize];
+        sorted[*slot as usize] = e;
+        *slot += 1;
+    }
+    for v in 0..vertices {
+        let bucket = &mut sorted[start[v] as usize..start[v + 1] as usize];
+        if bucket.len() > 1 {
+            bucket.sort_by_key(|e| e.0);
+        }
+    }
+    *edges = sorted;
 }
 
 /// Labels each face with its connected component (faces joined through shared edges
