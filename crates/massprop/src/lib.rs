@@ -29,6 +29,7 @@
 pub mod accumulate;
 pub mod assembly;
 mod error;
+mod fasthash;
 pub mod frame;
 pub mod holes;
 pub mod hull;

@@ -6,6 +6,7 @@
 //! indexing. Welding never changes the geometry that is integrated.
 use std::collections::HashMap;
 
+use crate::fasthash::FastHash;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::{Error, Result};
 
@@ -135,47 +136,6 @@ pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
     }
     let distinct = first.len();
     (map, distinct)
-}
-
-/// A multiply-rotate hash (FxHash's) for coordinate keys: the keys are not chosen by
-/// an adversary, and SipHash would cost more than the rest of welding. The weld does
-/// not depend on the hash, only its speed does.
-#[derive(Clone, Copy, Default)]
-pub(crate) struct FastHash;
-
-impl std::hash::BuildHasher for FastHash {
-    type Hasher = FastHasher;
-    fn build_hasher(&self) -> FastHasher {
-        FastHasher(0)
-    }
-}
-
-/// The running state of [`FastHash`].
-pub(crate) struct FastHasher(u64);
-
-impl std::hash::Hasher for FastHasher {
-    #[inline]
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(b as u64);
-        }
-    }
-    #[inline]
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x517c_c1b7_2722_0a95);
-    }
-    #[inline]
-    fn write_usize(&mut self, x: usize) {
-        self.write_u64(x as u64);
-    }
-    #[inline]
-    fn write_i64(&mut self, x: i64) {
-        self.write_u64(x as u64);
-    }
-    #[inline]
-    fn finish(&self) -> u64 {
-        self.0
-    }
 }
 
 /// The welding tolerance itself, or an error when it is not a finite length ≥ 0.

@@ -15,13 +15,27 @@ pub mod stl;
 #[cfg(feature = "threemf")]
 pub mod threemf;
 
-/// Reads a mesh, choosing the reader by content, then by extension.
+/// Reads a mesh, choosing the reader by content, then by extension. A regular file is
+/// memory-mapped and parsed in place (no copy of its bytes); anything else (a pipe, a
+/// device) is read into memory.
 pub fn load(path: &str) -> Result<Mesh> {
-    let bytes = std::fs::read(path).map_err(|e| Error::Io {
+    let io_error = |e: std::io::Error| Error::Io {
         path: path.to_string(),
         reason: e.to_string(),
         not_found: e.kind() == std::io::ErrorKind::NotFound,
-    })?;
+    };
+    let file = std::fs::File::open(path).map_err(io_error)?;
+    let meta = file.metadata().map_err(io_error)?;
+    if meta.is_file() && meta.len() > 0 {
+        // SAFETY: the map is read-only and dropped before returning; a file truncated
+        // or rewritten by another process while it is parsed is outside the contract
+        // (as for every reader that maps files).
+        // `populate` maps every page in one call instead of one fault per 4 KiB page.
+        let map = unsafe { memmap2::MmapOptions::new().populate().map(&file) }.map_err(io_error)?;
+        return parse(path, &map);
+    }
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut &file, &mut bytes).map_err(io_error)?;
     parse(path, &bytes)
 }
 
@@ -157,15 +171,23 @@ pub fn supported_extensions() -> Vec<&'static str> {
 
 /// Welds exactly equal points while building an indexed mesh from a triangle soup.
 pub(crate) struct Welder {
-    index: std::collections::HashMap<[u64; 3], u32>,
+    index: std::collections::HashMap<[u64; 3], u32, crate::fasthash::FastHash>,
     mesh: Mesh,
 }
 
 impl Welder {
     pub(crate) fn with_capacity(faces: usize) -> Self {
+        let vertices = faces / 2 + 3; // a closed mesh has about half as many
         Welder {
-            index: std::collections::HashMap::with_capacity(faces / 2 + 3),
-            mesh: Mesh::default(),
+            index: std::collections::HashMap::with_capacity_and_hasher(
+                vertices,
+                crate::fasthash::FastHash,
+            ),
+            mesh: Mesh {
+                vertices: Vec::with_capacity(3 * vertices),
+                faces: Vec::with_capacity(3 * faces),
+                ..Mesh::default()
+            },
         }
     }
 

@@ -1,0 +1,46 @@
+//! A fast hash for keys built from coordinates, for welding.
+
+/// A folded-multiply hash for coordinate keys: the keys are not chosen by
+/// an adversary, and SipHash would cost more than the rest of welding. The weld does
+/// not depend on the hash, only its speed does.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct FastHash;
+
+impl std::hash::BuildHasher for FastHash {
+    type Hasher = FastHasher;
+    fn build_hasher(&self) -> FastHasher {
+        FastHasher(0)
+    }
+}
+
+/// The running state of [`FastHash`].
+pub(crate) struct FastHasher(u64);
+
+impl std::hash::Hasher for FastHasher {
+    #[inline]
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    #[inline]
+    fn write_u64(&mut self, x: u64) {
+        // folded 64×64→128 multiply: both halves of the product, so every input bit
+        // reaches the low bits the table indexes by (coordinates read from f32 have
+        // their low 29 bits zero, which a plain multiply would never mix upwards)
+        let p = ((self.0 ^ x) as u128).wrapping_mul(0x9e37_79b9_7f4a_7c15_u128 | 1 << 64);
+        self.0 = (p as u64) ^ ((p >> 64) as u64);
+    }
+    #[inline]
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+    #[inline]
+    fn write_i64(&mut self, x: i64) {
+        self.write_u64(x as u64);
+    }
+    #[inline]
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
