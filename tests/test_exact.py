@@ -78,3 +78,47 @@ def test_real_closed_mesh_matches_exact():
     e = exact_mass_properties(mesh.vertices, mesh.faces)
     assert _rel(p.volume, e["volume"], p.volume) <= 1e-15
     assert _tensor_error(p.inertia, e["inertia"]) <= 1e-15
+
+
+_PATH_SCRIPT = """
+import sys, numpy as np, massprop
+sys.path.insert(0, {tests!r})
+from conftest import lumpy, rotation
+v, f = lumpy(40, 3)
+v = v @ rotation(3).T + 1e6 * np.array([0.6, -0.48, 0.64])
+p = massprop.mass_properties((v, f))
+m = massprop.moments((v, f), 3, check=False)
+print(massprop.simd_path())
+print(repr([p.volume, p.area, *p.center_of_mass, *p.inertia.ravel(), *p.central_third]))
+print(repr(sorted(m.items())))
+"""
+
+
+def test_every_kernel_path_gives_the_same_bits_and_the_exact_answer():
+    """The kernel is compiled for baseline x86-64, AVX2+FMA and AVX-512 and chosen at
+    run time; MASSPROP_ISA forces a path. Each supported path must print the same
+    numbers, and those must match the exact oracle."""
+    import ast
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = _PATH_SCRIPT.format(tests=str(Path(__file__).parent))
+    outputs = {}
+    for isa in ("portable", "avx2", "avx512"):
+        env = dict(os.environ, MASSPROP_ISA=isa)
+        r = subprocess.run(
+            [sys.executable, "-c", script], env=env, capture_output=True, text=True, check=True
+        )
+        path, *numbers = r.stdout.splitlines()
+        outputs[path] = numbers  # an unsupported path falls back to the widest one
+    assert "portable" in outputs
+    first = next(iter(outputs.values()))
+    for path, numbers in outputs.items():
+        assert numbers == first, path
+    v, f = lumpy(40, 3)
+    v = v @ rotation(3).T + 1e6 * np.array([0.6, -0.48, 0.64])
+    e = exact_mass_properties(v, f)
+    volume = ast.literal_eval(first[0])[0]
+    assert _rel(volume, e["volume"], volume) <= 1e-15

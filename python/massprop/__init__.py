@@ -10,7 +10,7 @@ axes the columns of a proper rotation.
 """
 
 from ._batch import batch
-from ._core import MassPropError, MeshError, MeshFormatError, __version__
+from ._core import MassPropError, MeshError, MeshFormatError, __version__, simd_path
 from ._mesh import Mesh, Part, convex_hull, load
 from ._parts import PartProperties, mass_properties_per_part, split_parts
 from ._picture import Picture, view
@@ -50,6 +50,7 @@ __all__ = [
     "moments",
     "read_results",
     "save",
+    "simd_path",
     "split_parts",
     "view",
     "write_batch",

@@ -689,6 +689,13 @@ fn supported_extensions() -> Vec<&'static str> {
     io::supported_extensions()
 }
 
+/// The code path of the integration kernel in use: "avx512", "avx2" or "portable"
+/// (the widest the CPU runs, unless the MASSPROP_ISA environment variable names another).
+#[pyfunction]
+fn simd_path() -> &'static str {
+    massprop::simd::Isa::active().name()
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -705,6 +712,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(parse, m)?)?;
     m.add_function(wrap_pyfunction!(supported_extensions, m)?)?;
+    m.add_function(wrap_pyfunction!(simd_path, m)?)?;
     m.add_function(wrap_pyfunction!(combine, m)?)?;
     m.add_function(wrap_pyfunction!(rescaled, m)?)?;
     m.add_function(wrap_pyfunction!(unit, m)?)?;

@@ -209,21 +209,48 @@ impl HalfEdges {
     pub(crate) fn new<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Self {
         let (weld, distinct) = weld(mesh, tolerance);
         let m = mesh.face_count();
+        let welded = |f: usize| mesh.face(f).map(|i| weld[i]);
+        let proper = |w: [u32; 3]| w[0] != w[1] && w[1] != w[2] && w[0] != w[2];
+        // A counting sort on the smaller endpoint, placing each half-edge straight into
+        // its bucket (faces in order within a bucket), then a stable sort of each small
+        // bucket on the whole key: the order of a comparison sort on (key, face, corner)
+        // in linear time, with no second copy of the edges.
         let mut skipped = vec![false; m];
-        let mut edges: Vec<(u64, u32, u8)> = Vec::with_capacity(3 * m);
+        let mut start = vec![0u32; weld.len() + 1];
         for f in 0..m {
-            let w = mesh.face(f).map(|i| weld[i]);
-            if w[0] == w[1] || w[1] == w[2] || w[0] == w[2] {
+            let w = welded(f);
+            if !proper(w) {
                 skipped[f] = true;
                 continue;
             }
             for k in 0..3 {
-                let (a, b) = (w[k], w[(k + 1) % 3]);
-                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
-                edges.push((key, f as u32, k as u8));
+                start[w[k].min(w[(k + 1) % 3]) as usize + 1] += 1;
             }
         }
-        sort_edges(&mut edges, weld.len());
+        for v in 0..weld.len() {
+            start[v + 1] += start[v];
+        }
+        let mut next = start.clone();
+        let mut edges = vec![(0u64, 0u32, 0u8); start[weld.len()] as usize];
+        for f in (0..m).filter(|&f| !skipped[f]) {
+            let w = welded(f);
+            for k in 0..3 {
+                let (a, b) = (w[k], w[(k + 1) % 3]);
+                let slot = &mut next[a.min(b) as usize];
+                edges[*slot as usize] = (
+                    ((a.min(b) as u64) << 32) | a.max(b) as u64,
+                    f as u32,
+                    k as u8,
+                );
+                *slot += 1;
+            }
+        }
+        for v in 0..weld.len() {
+            let bucket = &mut edges[start[v] as usize..start[v + 1] as usize];
+            if bucket.len() > 1 {
+                bucket.sort_by_key(|e| e.0);
+            }
+        }
         HalfEdges {
             weld,
             distinct,
@@ -259,34 +286,6 @@ pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> V
             [t[k as usize] as u32, t[(k as usize + 1) % 3] as u32]
         })
         .collect()
-}
-
-/// Sorts half-edges by `(key, face, corner)` in linear time: a counting sort on the
-/// smaller endpoint (the key's high half) keeps face order within each bucket, then
-/// each small bucket is sorted stably on the whole key. The same order a comparison
-/// sort gives, at a fraction of its cost on millions of edges.
-fn sort_edges(edges: &mut Vec<(u64, u32, u8)>, vertices: usize) {
-    let mut start = vec![0u32; vertices + 1];
-    for e in edges.iter() {
-        start[(e.0 >> 32) as usize + 1] += 1;
-    }
-    for v in 0..vertices {
-        start[v + 1] += start[v];
-    }
-    let mut next = start.clone();
-    let mut sorted = vec![(0u64, 0u32, 0u8); edges.len()];
-    for &e in edges.iter() {
-        let slot = &mut next[(e.0 >> 32) as usize];
-        sorted[*slot as usize] = e;
-        *slot += 1;
-    }
-    for v in 0..vertices {
-        let bucket = &mut sorted[start[v] as usize..start[v + 1] as usize];
-        if bucket.len() > 1 {
-            bucket.sort_by_key(|e| e.0);
-        }
-    }
-    *edges = sorted;
 }
 
 /// Labels each face with its connected component (faces joined through shared edges
