@@ -47,7 +47,7 @@ bench: build $(TEST_STAMP)
 	cargo bench -p massprop
 	$(PY) bench/precision.py
 	$(PY) bench/batch.py
-	$(PIP) install -e ".[bench]" --no-deps -q && $(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
+	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
 	$(PY) bench/compare.py
 
 clean:

@@ -19,9 +19,16 @@ pub(crate) struct FastHasher(u64);
 impl std::hash::Hasher for FastHasher {
     #[inline]
     fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(b as u64);
+        // integer slices ([u32; 3] keys) arrive here as their bytes: 8 at a time
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
         }
+    }
+    #[inline]
+    fn write_u32(&mut self, x: u32) {
+        self.write_u64(x as u64);
     }
     #[inline]
     fn write_u64(&mut self, x: u64) {

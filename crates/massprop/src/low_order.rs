@@ -179,7 +179,8 @@ fn chunk<I: FaceIndex, P: Products>(
 }
 
 /// The corners of faces `first..first + count` relative to `o`, one face per lane;
-/// lanes past `count` hold the degenerate triangle at `o`, which adds exactly zero.
+/// lanes past `count` repeat vertex 0 at all three corners, a degenerate triangle
+/// that adds exactly zero to every sum.
 #[inline(always)]
 fn corners<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
@@ -187,13 +188,25 @@ fn corners<I: FaceIndex>(
     count: usize,
     o: [f64; 3],
 ) -> [[V; 3]; 3] {
-    let mut v = [[V::default(); 3]; 3];
+    let mut idx = [[0usize; LANES]; 3];
     for l in 0..count {
-        let t = mesh.triangle(first + l);
+        let f = mesh.face(first + l);
         for i in 0..3 {
-            for k in 0..3 {
-                v[i][k].0[l] = t[i][k] - o[k];
+            idx[i][l] = 3 * f[i];
+        }
+    }
+    let vertices = mesh.vertices();
+    let mut v = [[V::default(); 3]; 3];
+    for i in 0..3 {
+        for k in 0..3 {
+            // one vector per coordinate (a gather where the ISA has one), built lane by
+            // lane so that nothing is scattered back to memory
+            for l in 0..LANES {
+                // SAFETY: `MeshView::new` checked every index against the vertex count,
+                // and 0 is a vertex because the mesh has a face.
+                v[i][k].0[l] = unsafe { *vertices.get_unchecked(idx[i][l] + k) };
             }
+            v[i][k] = v[i][k] - V::splat(o[k]);
         }
     }
     v

@@ -11,6 +11,8 @@ pub mod off;
 #[cfg(feature = "ply")]
 pub mod ply;
 #[cfg(feature = "stl")]
+mod soup;
+#[cfg(feature = "stl")]
 pub mod stl;
 #[cfg(feature = "threemf")]
 pub mod threemf;

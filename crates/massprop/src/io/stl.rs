@@ -49,23 +49,35 @@ fn looks_textual(bytes: &[u8]) -> bool {
 }
 
 fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
-    let mut w = Welder::with_capacity(n);
-    for t in 0..n {
-        let rec = &bytes[84 + 50 * t..84 + 50 * t + 50];
-        let coord = |k: usize| {
-            let o = 12 + 4 * k;
-            f32::from_le_bytes([rec[o], rec[o + 1], rec[o + 2], rec[o + 3]]) as f64
-        };
-        let tri: [[f64; 3]; 3] = std::array::from_fn(|v| std::array::from_fn(|k| coord(3 * v + k)));
-        if tri.iter().flatten().any(|c| !c.is_finite()) {
-            return Err(format!(
-                "triangle {t} (byte offset {}) has a non-finite coordinate",
-                84 + 50 * t + 12
-            ));
-        }
-        w.face(tri);
+    let coord = |t: usize, j: usize| {
+        let o = 84 + 50 * t + 12 + 4 * j;
+        f32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"))
+    };
+    let finite = crate::accumulate::reduce_chunks(
+        n,
+        true,
+        |range| range.fold(true, |ok, t| ok & (0..9).all(|j| coord(t, j).is_finite())),
+        |acc, ok| *acc &= ok,
+    );
+    if !finite {
+        let t = (0..n)
+            .find(|&t| (0..9).any(|j| !coord(t, j).is_finite()))
+            .unwrap_or(0);
+        return Err(format!(
+            "triangle {t} (byte offset {}) has a non-finite coordinate",
+            84 + 50 * t + 12
+        ));
     }
-    Ok(w.finish())
+    let corner = |c: usize| {
+        let (t, k) = (c / 3, c % 3);
+        [coord(t, 3 * k), coord(t, 3 * k + 1), coord(t, 3 * k + 2)]
+    };
+    let (vertices, faces) = super::soup::weld_corners(3 * n, corner);
+    Ok(Mesh {
+        vertices,
+        faces,
+        ..Mesh::default()
+    })
 }
 
 fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
