@@ -112,7 +112,7 @@ def test_every_kernel_path_gives_the_same_bits_and_the_exact_answer():
             [sys.executable, "-c", script], env=env, capture_output=True, text=True, check=True
         )
         path, *numbers = r.stdout.splitlines()
-        outputs[path] = numbers  # an unsupported path falls back to the widest one
+        outputs[path] = numbers  # an unsupported path falls back to the preferred one
     assert "portable" in outputs
     first = next(iter(outputs.values()))
     for path, numbers in outputs.items():

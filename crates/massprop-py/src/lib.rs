@@ -690,7 +690,7 @@ fn supported_extensions() -> Vec<&'static str> {
 }
 
 /// The code path of the integration kernel in use: "avx512", "avx2" or "portable"
-/// (the widest the CPU runs, unless the MASSPROP_ISA environment variable names another).
+/// (AVX2 when the CPU has it, unless the MASSPROP_ISA environment variable names another).
 #[pyfunction]
 fn simd_path() -> &'static str {
     massprop::simd::Isa::active().name()

@@ -2,8 +2,11 @@
 //!
 //! The kernel is written once over [`LANES`]-wide vectors of `f64` and compiled three
 //! times: for baseline x86-64 (SSE2) or any other target, for AVX2 with FMA, and for
-//! AVX-512. The widest path the CPU supports is taken unless `MASSPROP_ISA` names
-//! another (`portable`, `avx2`, `avx512`).
+//! AVX-512. AVX2+FMA is taken when the CPU has it, else the portable path, unless
+//! `MASSPROP_ISA` names another (`portable`, `avx2`, `avx512`). AVX-512 is opt-in:
+//! on the Sapphire Rapids machine the benchmarks ran on it was 1.4–2× slower than AVX2
+//! (the kernel's vertex gathers and the 512-bit clock), so it is there to be measured,
+//! not assumed.
 //!
 //! Every path assigns the same triangles to the same lanes and does the same IEEE
 //! operations in the same order. FMA is used only where it forms the exact error of a
@@ -63,19 +66,25 @@ impl Isa {
             .collect()
     }
 
-    /// The path in use: `MASSPROP_ISA` when it names a supported path, otherwise the
-    /// widest supported one. Decided once per process.
+    /// The path taken when `MASSPROP_ISA` does not name one: AVX2+FMA when supported.
+    pub fn preferred() -> Isa {
+        if Isa::Avx2Fma.is_supported() {
+            Isa::Avx2Fma
+        } else {
+            Isa::Portable
+        }
+    }
+
+    /// The path in use: `MASSPROP_ISA` when it names a supported path, otherwise
+    /// [`Isa::preferred`]. Decided once per process.
     pub fn active() -> Isa {
         static ACTIVE: OnceLock<Isa> = OnceLock::new();
         *ACTIVE.get_or_init(|| {
-            let widest = *Isa::supported().last().unwrap_or(&Isa::Portable);
-            match std::env::var("MASSPROP_ISA") {
-                Ok(name) => Isa::supported()
-                    .into_iter()
-                    .find(|i| i.name() == name.trim())
-                    .unwrap_or(widest),
-                Err(_) => widest,
-            }
+            let asked = std::env::var("MASSPROP_ISA").ok();
+            Isa::supported()
+                .into_iter()
+                .find(|i| asked.as_deref().map(str::trim) == Some(i.name()))
+                .unwrap_or_else(Isa::preferred)
         })
     }
 }
