@@ -31,6 +31,7 @@ pub mod assembly;
 mod error;
 mod fasthash;
 pub mod frame;
+mod general;
 pub mod holes;
 pub mod hull;
 pub mod inertia;

@@ -182,7 +182,7 @@ fn chunk<I: FaceIndex, P: Products>(
 /// lanes past `count` repeat vertex 0 at all three corners, a degenerate triangle
 /// that adds exactly zero to every sum.
 #[inline(always)]
-fn corners<I: FaceIndex>(
+pub(crate) fn corners<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     first: usize,
     count: usize,
@@ -216,7 +216,7 @@ fn corners<I: FaceIndex>(
 /// the working precision, then dotted with `a` exactly, so the result is right to
 /// about an ulp however much the terms cancel (thin bodies, long slivers).
 #[inline(always)]
-fn det3<P: Products>(a: [V; 3], b: [V; 3], c: [V; 3]) -> (V, V) {
+pub(crate) fn det3<P: Products>(a: [V; 3], b: [V; 3], c: [V; 3]) -> (V, V) {
     let n = [
         cross_dd::<P>(b[1], c[2], b[2], c[1]),
         cross_dd::<P>(b[2], c[0], b[0], c[2]),

@@ -226,28 +226,7 @@ fn general_sums<I: FaceIndex>(
     region: Region,
 ) -> Vec<Sum2> {
     let table = Table::new(order);
-    let len = monomials::count(order);
-    let mut sums = reduce_chunks(
-        mesh.face_count(),
-        vec![Sum2::default(); len],
-        |range| {
-            let mut acc = vec![Sum2::default(); len];
-            let mut scratch = Scratch::new(len);
-            for f in range {
-                let v = local_triangle(mesh, f, o);
-                let w = match region {
-                    Region::Solid => crate::accumulate::det3_dd(v[0], v[1], v[2]).value(),
-                    Region::Surface => twice_area(&v),
-                };
-                let s = scratch.symmetric_poly(&table, &v);
-                for (a, x) in acc.iter_mut().zip(s) {
-                    a.add(w * x);
-                }
-            }
-            acc
-        },
-        |total, part| total.iter_mut().zip(part).for_each(|(t, p)| t.merge(p)),
-    );
+    let mut sums = crate::general::weighted_sums(mesh, o, &table, region);
     let extra = match region {
         Region::Solid => 3,
         Region::Surface => 2,
@@ -259,63 +238,6 @@ fn general_sums<I: FaceIndex>(
         *m = m.mul_f64(alpha_fact) / Sum2::new(factorial(n + extra));
     }
     sums
-}
-
-struct Scratch {
-    a_pow: Vec<f64>,
-    h2: Vec<f64>,
-    h3: Vec<f64>,
-}
-
-impl Scratch {
-    fn new(len: usize) -> Self {
-        Scratch {
-            a_pow: vec![0.0; len],
-            h2: vec![0.0; len],
-            h3: vec![0.0; len],
-        }
-    }
-
-    /// `S_α` for every `|α| ≤ order`: coefficients of `h_n(a·t, b·t, c·t)`.
-    fn symmetric_poly(&mut self, table: &Table, v: &[[f64; 3]; 3]) -> &[f64] {
-        let [a, b, c] = v;
-        self.a_pow.fill(0.0);
-        self.h2.fill(0.0);
-        self.h3.fill(0.0);
-        self.a_pow[0] = 1.0;
-        self.h2[0] = 1.0;
-        self.h3[0] = 1.0;
-        for n in 1..=table.order {
-            let (lo, hi) = (monomials::degree_start(n - 1), monomials::degree_start(n));
-            for j in lo..hi {
-                for axis in 0..3 {
-                    let t = table.up[axis][j];
-                    self.a_pow[t] += a[axis] * self.a_pow[j];
-                }
-            }
-            // h2_n = a_n + B·h2_{n−1}; h3_n = h2_n + C·h3_{n−1}
-            let end = monomials::degree_start(n + 1);
-            for t in hi..end {
-                self.h2[t] = self.a_pow[t];
-            }
-            for j in lo..hi {
-                for axis in 0..3 {
-                    let t = table.up[axis][j];
-                    self.h2[t] += b[axis] * self.h2[j];
-                }
-            }
-            for t in hi..end {
-                self.h3[t] = self.h2[t];
-            }
-            for j in lo..hi {
-                for axis in 0..3 {
-                    let t = table.up[axis][j];
-                    self.h3[t] += c[axis] * self.h3[j];
-                }
-            }
-        }
-        &self.h3
-    }
 }
 
 #[inline(always)]
