@@ -89,8 +89,9 @@ v = v @ rotation(3).T + 1e6 * np.array([0.6, -0.48, 0.64])
 p = massprop.mass_properties((v, f))
 m = massprop.moments((v, f), 3, check=False)
 print(massprop.simd_path())
-print(repr([p.volume, p.area, *p.center_of_mass, *p.inertia.ravel(), *p.central_third]))
-print(repr(sorted(m.items())))
+values = [p.volume, p.area, *p.center_of_mass, *p.inertia.ravel(), *p.central_third]
+print(repr([float(x) for x in values]))
+print(repr(sorted((k, float(x)) for k, x in m.items())))
 """
 
 
