@@ -1,5 +1,7 @@
 //! Criterion benchmarks of the core kernels on a 200 k-triangle closed body (`make bench`).
-//! Side-by-side timings against other tools are in `bench/` (Python).
+//! Side-by-side timings against other tools are in `bench/` (Python). The kernel path is
+//! the run-time choice (AVX2 where available); `MASSPROP_ISA=portable cargo bench` times
+//! the baseline path.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use massprop::primitives::uv_sphere;
 use massprop::{topology, MassProperties, Moments, Region};
@@ -19,6 +21,10 @@ fn bench(c: &mut Criterion) {
         b.iter(|| MassProperties::from_mesh(black_box(&view), 1.0).unwrap())
     });
     g.bench_function("check", |b| b.iter(|| topology::check(black_box(&view))));
+    let stl = massprop::io::stl::to_binary(&mesh);
+    g.bench_function("read binary STL (welded)", |b| {
+        b.iter(|| massprop::io::parse("sphere.stl", black_box(&stl)).unwrap())
+    });
     for order in [3, 8] {
         g.bench_function(format!("moments order {order}"), |b| {
             b.iter(|| Moments::of_mesh(black_box(&view), order, Region::Solid).unwrap())
