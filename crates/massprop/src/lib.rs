@@ -28,6 +28,7 @@
 
 pub mod accumulate;
 pub mod assembly;
+mod dedup;
 mod error;
 mod fasthash;
 pub mod frame;

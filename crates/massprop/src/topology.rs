@@ -125,16 +125,14 @@ impl CheckReport {
 
 /// Maps each vertex to the first vertex at exactly the same position (-0.0 == 0.0).
 pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
-    let n = mesh.vertex_count();
-    let mut first: HashMap<[u64; 3], u32, FastHash> =
-        HashMap::with_capacity_and_hasher(n, FastHash);
-    let mut map = Vec::with_capacity(n);
-    for i in 0..n {
-        let key = mesh.vertex(i).map(|c| (c + 0.0).to_bits());
-        let id = *first.entry(key).or_insert(i as u32);
-        map.push(id);
-    }
-    let distinct = first.len();
+    let map = crate::dedup::first_occurrence(mesh.vertex_count(), |i| {
+        mesh.vertex(i).map(|c| (c + 0.0).to_bits())
+    });
+    let distinct = map
+        .iter()
+        .enumerate()
+        .filter(|&(i, &r)| r as usize == i)
+        .count();
     (map, distinct)
 }
 

@@ -1,0 +1,83 @@
+//! Finding equal keys among millions, in parallel and in cache-sized pieces.
+//!
+//! One map of every key is far larger than the caches, so each lookup would be a miss
+//! to main memory. Instead the items are partitioned by the top bits of their key's
+//! hash (equal keys share a partition), their keys copied next to their numbers so each
+//! partition reads one contiguous run, and each partition is searched with its own
+//! small map. The answer does not depend on the partitioning: it is the same as one
+//! pass over one map.
+use crate::fasthash::FastHash;
+use std::collections::HashMap;
+use std::hash::{BuildHasher, Hash};
+
+/// Partitions (a power of two): about 1/256 of the keys each, a map that fits in a
+/// core's cache for millions of keys.
+const PARTS: usize = 256;
+
+/// For each item `i` in `0..n`, the first item with the same key (`first[i] ≤ i`, and
+/// `first[i] == i` exactly for the first of each key).
+pub(crate) fn first_occurrence<K>(n: usize, key: impl Fn(usize) -> K + Sync) -> Vec<u32>
+where
+    K: Hash + Eq + Copy + Default + Send + Sync,
+{
+    let part_of = |k: &K| (FastHash.hash_one(k) >> 56) as usize & (PARTS - 1);
+    let part: Vec<u8> = map_range(n, |i| part_of(&key(i)) as u8);
+    // items grouped by partition, in item order within each (a counting sort)
+    let mut start = [0usize; PARTS + 1];
+    for &p in &part {
+        start[p as usize + 1] += 1;
+    }
+    for p in 0..PARTS {
+        start[p + 1] += start[p];
+    }
+    let mut next = start;
+    let mut order = vec![(K::default(), 0u32); n];
+    for (i, &p) in part.iter().enumerate() {
+        order[next[p as usize]] = (key(i), i as u32);
+        next[p as usize] += 1;
+    }
+    drop(part);
+    let first_in = |p: usize| -> Vec<u32> {
+        let members = &order[start[p]..start[p + 1]];
+        let mut seen: HashMap<K, u32, FastHash> =
+            HashMap::with_capacity_and_hasher(members.len(), FastHash);
+        members
+            .iter()
+            .map(|&(k, i)| *seen.entry(k).or_insert(i))
+            .collect()
+    };
+    let firsts: Vec<Vec<u32>> = map_range(PARTS, first_in);
+    let mut first = vec![0u32; n];
+    for (p, fs) in firsts.into_iter().enumerate() {
+        for (&(_, i), f) in order[start[p]..start[p + 1]].iter().zip(fs) {
+            first[i as usize] = f;
+        }
+    }
+    first
+}
+
+/// `(0..n).map(f).collect()`, on all threads when the `parallel` feature is on.
+fn map_range<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..n).into_par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    (0..n).map(f).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_of_each_key_like_one_map() {
+        let keys: Vec<u64> = (0..50_000u64).map(|i| (i * 7919) % 3001).collect();
+        let got = first_occurrence(keys.len(), |i| keys[i]);
+        let mut seen = HashMap::new();
+        for (i, &k) in keys.iter().enumerate() {
+            assert_eq!(got[i], *seen.entry(k).or_insert(i as u32), "item {i}");
+        }
+    }
+}
