@@ -174,12 +174,14 @@ def mujoco_model(mujoco: Any, v: np.ndarray, f: np.ndarray) -> Any:
 
 
 def orders(v: np.ndarray, f: np.ndarray, base: float) -> None:
-    """The cost of moments of order 3 and 8 over mass properties (orders 0-2)."""
+    """The cost of moments of order 3 and 8, and of the check, over mass properties."""
     print("| moments (unchecked) | M triangles/s | time vs mass properties |")
     print("| --- | ---: | ---: |")
     for order in (3, 8):
         t = median_time(lambda n=order: massprop.moments((v, f), n, check=False))
         print(f"| order {order} | {len(f) / t / 1e6:.1f} | {t / base:.2f}x |")
+    t = median_time(lambda: massprop.check((v, f)))
+    print(f"| surface check alone ({t:.2f} s) | {len(f) / t / 1e6:.1f} | {t / base:.2f}x |")
 
 
 def readers(v: np.ndarray, f: np.ndarray, folder: str) -> None:
