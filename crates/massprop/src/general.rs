@@ -7,7 +7,7 @@
 //! sums: the weight is `det = a · (b × c)` for the solid, twice the area for the
 //! surface.
 use crate::accumulate::{reduce_chunks, Sum2};
-use crate::low_order::{corners, det3};
+use crate::low_order::{corners, det3, lane_sum, twice_area};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::moments::Region;
 use crate::monomials::{degree_start, Table};
@@ -33,11 +33,7 @@ fn weighted_sums_on<I: FaceIndex>(
     table: &Table,
     region: Region,
 ) -> Vec<Sum2> {
-    let isa = if isa.is_supported() {
-        isa
-    } else {
-        Isa::Portable
-    };
+    let isa = isa.or_portable();
     let len = table.exps.len();
     reduce_chunks(
         mesh.face_count(),
@@ -129,32 +125,7 @@ fn chunk<I: FaceIndex, P: Products>(
         }
         f += count;
     }
-    // the lanes merged in lane order
-    (0..len)
-        .map(|j| {
-            let mut s = Sum2::default();
-            for l in 0..LANES {
-                s.merge(Sum2 {
-                    hi: hi[j].0[l],
-                    lo: lo[j].0[l],
-                });
-            }
-            s
-        })
-        .collect()
-}
-
-#[inline(always)]
-fn twice_area(v: &[[V; 3]; 3]) -> V {
-    let [a, b, c] = v;
-    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [
-        e1[1] * e2[2] - e1[2] * e2[1],
-        e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0],
-    ];
-    (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+    hi.iter().zip(&lo).map(|(&h, &l)| lane_sum(h, l)).collect()
 }
 
 /// Scratch for the coefficients of `(a·t)^n`, `h_n(a·t, b·t)` and `h_n(a·t, b·t, c·t)`.

@@ -42,11 +42,7 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     o: [f64; 3],
 ) -> LowSums {
-    let isa = if isa.is_supported() {
-        isa
-    } else {
-        Isa::Portable
-    };
+    let isa = isa.or_portable();
     let sums = reduce_chunks(
         mesh.face_count(),
         [Sum2::default(); SUMS],
@@ -144,17 +140,35 @@ impl Lanes {
 
     /// The lanes merged in lane order.
     fn fold(&self) -> [Sum2; SUMS] {
-        std::array::from_fn(|k| {
-            let mut s = Sum2::default();
-            for l in 0..LANES {
-                s.merge(Sum2 {
-                    hi: self.hi[k].0[l],
-                    lo: self.lo[k].0[l],
-                });
-            }
-            s
-        })
+        std::array::from_fn(|k| lane_sum(self.hi[k], self.lo[k]))
     }
+}
+
+/// The compensated pairs of the lanes merged in lane order (the fixed rule that makes
+/// every path and thread count give the same bits).
+pub(crate) fn lane_sum(hi: V, lo: V) -> Sum2 {
+    let mut s = Sum2::default();
+    for l in 0..LANES {
+        s.merge(Sum2 {
+            hi: hi.0[l],
+            lo: lo.0[l],
+        });
+    }
+    s
+}
+
+/// Twice the area of each lane's triangle: `|(b − a) × (c − a)|`.
+#[inline(always)]
+pub(crate) fn twice_area(v: &[[V; 3]; 3]) -> V {
+    let [a, b, c] = v;
+    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
 #[inline(always)]
@@ -258,14 +272,7 @@ fn pairs(v: [V; 3]) -> [V; 6] {
 fn triangle<P: Products>(v: &[[V; 3]; 3], acc: &mut Lanes) {
     let [a, b, c] = *v;
     let det = det3::<P>(a, b, c);
-    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [
-        e1[1] * e2[2] - e1[2] * e2[1],
-        e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0],
-    ];
-    acc.add(AREA, (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt());
+    acc.add(AREA, twice_area(v));
 
     let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
     let (aa, bb, cc) = (pairs(a), pairs(b), pairs(c));

@@ -58,6 +58,16 @@ impl Isa {
         }
     }
 
+    /// This path if the CPU can run it, else the portable one: what a kernel runs, so
+    /// that an unsupported path is never entered.
+    pub fn or_portable(self) -> Isa {
+        if self.is_supported() {
+            self
+        } else {
+            Isa::Portable
+        }
+    }
+
     /// Every path this CPU can run, narrowest first.
     pub fn supported() -> Vec<Isa> {
         [Isa::Portable, Isa::Avx2Fma, Isa::Avx512]
