@@ -10,6 +10,10 @@ use crate::{Error, Result};
 pub trait FaceIndex: Copy + Send + Sync + 'static {
     /// The index as `usize`, or `None` when it is negative or does not fit.
     fn to_index(self) -> Option<usize>;
+
+    /// Whether every index in `indices` is a vertex number below `n`. (A min/max
+    /// reduction, which vectorises, rather than a test per index.)
+    fn all_below(indices: &[Self], n: usize) -> bool;
 }
 
 macro_rules! face_index {
@@ -18,6 +22,14 @@ macro_rules! face_index {
             #[inline(always)]
             fn to_index(self) -> Option<usize> {
                 usize::try_from(self).ok()
+            }
+
+            fn all_below(indices: &[Self], n: usize) -> bool {
+                let (lo, hi) = indices
+                    .iter()
+                    .fold((<$t>::MAX, <$t>::MIN), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+                indices.is_empty()
+                    || (lo.to_index().is_some() && matches!(hi.to_index(), Some(h) if h < n))
             }
         }
     )*};
@@ -147,19 +159,7 @@ fn scan_vertices(vertices: &[f64]) -> (([f64; 3], [f64; 3]), bool) {
     crate::accumulate::reduce_chunks(
         vertices.len() / 3,
         empty,
-        |range| {
-            let (mut lo, mut hi) = empty.0;
-            // finite iff 0·x is 0 (NaN and ±∞ give NaN): one multiply, no branch
-            let mut finite = 0.0f64;
-            for p in vertices[3 * range.start..3 * range.end].chunks_exact(3) {
-                for k in 0..3 {
-                    lo[k] = lo[k].min(p[k]);
-                    hi[k] = hi[k].max(p[k]);
-                    finite += p[k] * 0.0;
-                }
-            }
-            ((lo, hi), finite == 0.0)
-        },
+        |range| scan_block(&vertices[3 * range.start..3 * range.end]),
         |acc, ((lo, hi), ok)| {
             for k in 0..3 {
                 acc.0 .0[k] = acc.0 .0[k].min(lo[k]);
@@ -170,16 +170,46 @@ fn scan_vertices(vertices: &[f64]) -> (([f64; 3], [f64; 3]), bool) {
     )
 }
 
+/// [`scan_vertices`] of one block of whole vertices. Four vertices (12 numbers) are
+/// taken at a time, lane `j` always holding coordinate `j mod 3`, so the minimum,
+/// maximum and finiteness run as independent vector lanes, not as one dependent chain
+/// per coordinate.
+fn scan_block(coordinates: &[f64]) -> (([f64; 3], [f64; 3]), bool) {
+    const W: usize = 12;
+    let mut lo = [f64::INFINITY; W];
+    let mut hi = [f64::NEG_INFINITY; W];
+    // finite iff 0·x is 0 (NaN and ±∞ give NaN): one multiply, no branch
+    let mut nonfinite = [0.0f64; W];
+    let mut update = |j: usize, x: f64| {
+        // `<`, not `f64::min`: a NaN is caught by `nonfinite`, so the NaN rules of
+        // `min` are not needed and the comparison maps onto one vector instruction
+        lo[j] = if x < lo[j] { x } else { lo[j] };
+        hi[j] = if x > hi[j] { x } else { hi[j] };
+        nonfinite[j] += x * 0.0;
+    };
+    let mut blocks = coordinates.chunks_exact(W);
+    for p in &mut blocks {
+        for (j, &x) in p.iter().enumerate() {
+            update(j, x);
+        }
+    }
+    for (j, &x) in blocks.remainder().iter().enumerate() {
+        update(j, x);
+    }
+    let mut bounds = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for j in 0..W {
+        bounds.0[j % 3] = bounds.0[j % 3].min(lo[j]);
+        bounds.1[j % 3] = bounds.1[j % 3].max(hi[j]);
+    }
+    (bounds, nonfinite.iter().sum::<f64>() == 0.0)
+}
+
 /// Whether every index is a valid vertex number below `n`.
 fn indices_below<I: FaceIndex>(faces: &[I], n: usize) -> bool {
     crate::accumulate::reduce_chunks(
         faces.len(),
         true,
-        |range| {
-            faces[range]
-                .iter()
-                .fold(true, |ok, &i| ok & matches!(i.to_index(), Some(i) if i < n))
-        },
+        |range| I::all_below(&faces[range], n),
         |acc, ok| *acc &= ok,
     )
 }
@@ -296,5 +326,77 @@ mod tests {
         let e = MeshView::new(&w, &[0u32, 1, 2]).unwrap_err();
         assert!(e.to_string().contains("vertex 1 has a non-finite"), "{e}");
         assert!(MeshView::new(&v[..8], &[0u32, 1, 2]).is_err());
+    }
+
+    /// Coordinates spanning several 4-vertex blocks, several parallel chunks and a
+    /// ragged remainder, so that every lane and the tail are exercised.
+    fn cloud(n: usize) -> Vec<f64> {
+        (0..3 * n)
+            .map(|i| ((i * 7919) % 1009) as f64 - 500.25)
+            .collect()
+    }
+
+    #[test]
+    fn bounds_are_the_coordinatewise_extremes() {
+        for n in [1, 3, 4, 5, 4096 * 2 + 7] {
+            let v = cloud(n);
+            let (lo, hi) = scan_vertices(&v);
+            let mut want = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+            for p in v.chunks_exact(3) {
+                for k in 0..3 {
+                    want.0[k] = want.0[k].min(p[k]);
+                    want.1[k] = want.1[k].max(p[k]);
+                }
+            }
+            assert_eq!((lo, hi), (want, true), "n = {n}");
+        }
+    }
+
+    #[test]
+    fn every_non_finite_coordinate_is_found_wherever_it_is() {
+        let n = 4096 + 5;
+        let faces = [0u32, 1, 2];
+        for k in [0, 1, 2, 5, 11, 12, 3 * 4096 + 1, 3 * n - 1] {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut v = cloud(n);
+                v[k] = bad;
+                let e = MeshView::new(&v, &faces).unwrap_err().to_string();
+                assert!(
+                    e.contains(&format!("vertex {} has a non-finite", k / 3)),
+                    "{e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_index_type_rejects_what_is_not_a_vertex() {
+        let v = cloud(5);
+        let ok = [0usize, 1, 4, 4, 3, 2];
+        assert!(MeshView::new(&v, &ok).is_ok());
+        assert!(MeshView::new(&v, &ok.map(|i| i as u32)).is_ok());
+        assert!(MeshView::new(&v, &ok.map(|i| i as i32)).is_ok());
+        assert!(MeshView::new(&v, &ok.map(|i| i as i64)).is_ok());
+        assert!(MeshView::new(&v, &ok.map(|i| i as u64)).is_ok());
+        for at in 0..6 {
+            let mut f = ok.map(|i| i as i64);
+            f[at] = 5;
+            let e = MeshView::new(&v, &f).unwrap_err().to_string();
+            assert!(
+                e.contains(&format!("face {} refers to vertex 5", at / 3)),
+                "{e}"
+            );
+            f[at] = i64::MIN;
+            assert!(MeshView::new(&v, &f)
+                .unwrap_err()
+                .to_string()
+                .contains("negative"));
+            let mut g = ok.map(|i| i as u32);
+            g[at] = u32::MAX;
+            assert!(MeshView::new(&v, &g).is_err());
+            let mut g = ok.map(|i| i as i32);
+            g[at] = -1;
+            assert!(MeshView::new(&v, &g).is_err());
+        }
     }
 }
