@@ -115,7 +115,7 @@ fn chunk<I: FaceIndex, P: Products>(
         let count = LANES.min(range.end - f);
         let v = corners(mesh, f, count, o);
         let w = match region {
-            Region::Solid => det3::<P>(v[0], v[1], v[2]).0,
+            Region::Solid => det3::<P, LANES>(v[0], v[1], v[2]).0,
             Region::Surface => twice_area(&v),
         };
         for (j, &s) in poly.symmetric(table, &v).iter().enumerate() {

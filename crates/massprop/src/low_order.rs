@@ -3,11 +3,13 @@
 //! time.
 //!
 //! Per triangle `(a, b, c)` in the local frame, with `det = a · (b × c)` formed in
-//! double-double, `s = a + b + c` and `Q_pq = Σ v_p v_q`, the sums `α!·S_α` are:
-//! degree 2 `s_p s_q + Q_pq`; degree 3 `s_p s_q s_r + 2 Σ v_p v_q v_r + s_p Q_qr +
-//! s_q Q_pr + s_r Q_pq` (from `h_3 = (p1³ + 3 p1 p2 + 2 p3)/6`).
+//! double-double and rounded once, `s = a + b + c` and `Q_pq = Σ v_p v_q`, the sums
+//! `α!·S_α` are: degree 2 `s_p s_q + Q_pq`; degree 3 `s_p s_q s_r + 2 Σ v_p v_q v_r +
+//! s_p Q_qr + s_q Q_pr + s_r Q_pq` (from `h_3 = (p1³ + 3 p1 p2 + 2 p3)/6`), evaluated as
+//! `2 Σ w_p w_q w_r − (5/4) s_p s_q s_r` over the shifted corners `w = v + s/2`.
 //!
-//! Each lane keeps its own compensated sums; at the end of a chunk of
+//! Each lane sums [`BLOCK`] of its triangles in plain double precision, then adds the
+//! block into its compensated pair; at the end of a chunk of
 //! [`crate::accumulate::CHUNK`] faces the lanes are merged in lane order, and the
 //! chunks in chunk order, so the result is the same bit for bit for any thread count
 //! and on every path.
@@ -27,9 +29,6 @@ pub(crate) struct LowSums {
 const SUMS: usize = 21;
 const AREA: usize = 20;
 
-/// Axis pairs of the degree-2 monomials (xx, xy, xz, yy, yz, zz) and their index.
-const PAIRS: [[usize; 2]; 6] = [[0, 0], [0, 1], [0, 2], [1, 1], [1, 2], [2, 2]];
-const PAIR_INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
 /// The moments of orders 0..3 (scaled by `α!/(n+3)!`, so they are the integrals) and
 /// the area, about the local origin `o`, on the active path.
 pub(crate) fn low_order_sums<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) -> LowSums {
@@ -92,7 +91,7 @@ fn chunk_avx512<I: FaceIndex>(
     range: std::ops::Range<usize>,
     o: [f64; 3],
 ) -> [Sum2; SUMS] {
-    chunk::<I, Fused>(mesh, range, o)
+    chunk::<I, Fused, 8>(mesh, range, o)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -102,7 +101,7 @@ fn chunk_avx2<I: FaceIndex>(
     range: std::ops::Range<usize>,
     o: [f64; 3],
 ) -> [Sum2; SUMS] {
-    chunk::<I, Fused>(mesh, range, o)
+    chunk::<I, Fused, 4>(mesh, range, o)
 }
 
 /// Baseline code: FMA is part of the aarch64 baseline, not of x86-64's.
@@ -112,37 +111,42 @@ fn chunk_portable<I: FaceIndex>(
     o: [f64; 3],
 ) -> [Sum2; SUMS] {
     #[cfg(target_arch = "aarch64")]
-    return chunk::<I, Fused>(mesh, range, o);
+    return chunk::<I, Fused, 2>(mesh, range, o);
     #[cfg(not(target_arch = "aarch64"))]
-    chunk::<I, Dekker>(mesh, range, o)
+    chunk::<I, Dekker, 2>(mesh, range, o)
 }
 
-/// Per-lane compensated sums: `hi + lo` for every quantity in every lane.
-struct Lanes {
-    hi: [V; SUMS],
-    lo: [V; SUMS],
+/// Per-lane compensated sums: `hi + lo` for every quantity in each of `W` lanes.
+struct Lanes<const W: usize> {
+    hi: [V<W>; SUMS],
+    lo: [V<W>; SUMS],
 }
 
-impl Lanes {
+impl<const W: usize> Lanes<W> {
+    fn new() -> Self {
+        Lanes {
+            hi: [V::default(); SUMS],
+            lo: [V::default(); SUMS],
+        }
+    }
+
+    /// Adds one block of plain sums, each into its compensated pair (TwoSum).
     #[inline(always)]
-    fn add(&mut self, k: usize, x: V) {
-        let (s, e) = two_sum(self.hi[k], x);
-        self.hi[k] = s;
-        self.lo[k] = self.lo[k] + e;
-    }
-
-    /// Adds `d · x` for a double-double `d`.
-    #[inline(always)]
-    fn add_scaled(&mut self, k: usize, d: (V, V), x: V) {
-        self.add(k, d.0 * x);
-        self.lo[k] = self.lo[k] + d.1 * x;
-    }
-
-    /// The lanes merged in lane order.
-    fn fold(&self) -> [Sum2; SUMS] {
-        std::array::from_fn(|k| lane_sum(self.hi[k], self.lo[k]))
+    fn absorb(&mut self, block: &[V<W>; SUMS]) {
+        for k in 0..SUMS {
+            let (s, e) = two_sum(self.hi[k], block[k]);
+            self.hi[k] = s;
+            self.lo[k] = self.lo[k] + e;
+        }
     }
 }
+
+/// Each lane sums this many of its triangles in plain double precision before the
+/// block sum goes into the lane's compensated pair. The plain sum of a few terms costs
+/// no more accuracy than forming each term does (its rounding is of the same size as
+/// the terms' own), while TwoSum, six operations, runs once per block instead of once
+/// per triangle; the compensated pairs keep millions of blocks from accumulating error.
+pub(crate) const BLOCK: usize = 16;
 
 /// The compensated pairs of the lanes merged in lane order (the fixed rule that makes
 /// every path and thread count give the same bits).
@@ -159,7 +163,7 @@ pub(crate) fn lane_sum(hi: V, lo: V) -> Sum2 {
 
 /// Twice the area of each lane's triangle: `|(b − a) × (c − a)|`.
 #[inline(always)]
-pub(crate) fn twice_area(v: &[[V; 3]; 3]) -> V {
+pub(crate) fn twice_area<const W: usize>(v: &[[V<W>; 3]; 3]) -> V<W> {
     let [a, b, c] = v;
     let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
     let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
@@ -171,42 +175,74 @@ pub(crate) fn twice_area(v: &[[V; 3]; 3]) -> V {
     (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
+/// The chunk's sums. The [`LANES`] lanes are run as `LANES / W` slices of `W`, the
+/// vector width of the path (8 on AVX-512, 4 on AVX2, 2 on SSE2 and NEON): each lane
+/// still integrates the same faces in the same order, so the bits do not depend on
+/// `W`, while the working set of one slice fits the path's registers.
 #[inline(always)]
-fn chunk<I: FaceIndex, P: Products>(
+fn chunk<I: FaceIndex, P: Products, const W: usize>(
     mesh: &MeshView<'_, I>,
     range: std::ops::Range<usize>,
     o: [f64; 3],
 ) -> [Sum2; SUMS] {
-    let mut acc = Lanes {
-        hi: [V::default(); SUMS],
-        lo: [V::default(); SUMS],
-    };
+    let slices = LANES / W;
+    let mut acc = [Lanes::<W>::new(), Lanes::new(), Lanes::new(), Lanes::new()];
     let mut f = range.start;
-    while f + LANES <= range.end {
-        triangle::<P>(&corners(mesh, f, LANES, o), &mut acc);
-        f += LANES;
+    while f < range.end {
+        let mut block = [[V::<W>::default(); SUMS]; 4];
+        let end = (f + BLOCK * LANES).min(range.end);
+        while f < end {
+            let count = LANES.min(end - f);
+            for (h, block) in block.iter_mut().enumerate().take(slices) {
+                let first = f + h * W;
+                let n = count.saturating_sub(h * W).min(W);
+                triangle::<P, W>(&corners(mesh, first, n, o), block);
+            }
+            f += count;
+        }
+        for (lanes, block) in acc.iter_mut().zip(&block).take(slices) {
+            lanes.absorb(block);
+        }
     }
-    if f < range.end {
-        triangle::<P>(&corners(mesh, f, range.end - f, o), &mut acc);
-    }
-    acc.fold()
+    std::array::from_fn(|k| {
+        let (mut hi, mut lo) = (V::<LANES>::default(), V::<LANES>::default());
+        for h in 0..slices {
+            hi.0[h * W..(h + 1) * W].copy_from_slice(&acc[h].hi[k].0);
+            lo.0[h * W..(h + 1) * W].copy_from_slice(&acc[h].lo[k].0);
+        }
+        lane_sum(hi, lo)
+    })
 }
 
 /// The corners of faces `first..first + count` relative to `o`, one face per lane;
 /// lanes past `count` repeat vertex 0 at all three corners, a degenerate triangle
 /// that adds exactly zero to every sum.
 #[inline(always)]
-pub(crate) fn corners<I: FaceIndex>(
+pub(crate) fn corners<I: FaceIndex, const W: usize>(
     mesh: &MeshView<'_, I>,
     first: usize,
     count: usize,
     o: [f64; 3],
-) -> [[V; 3]; 3] {
-    let mut idx = [[0usize; LANES]; 3];
-    for l in 0..count {
-        let f = mesh.face(first + l);
-        for i in 0..3 {
-            idx[i][l] = 3 * f[i];
+) -> [[V<W>; 3]; 3] {
+    let mut idx = [[0usize; W]; 3];
+    let faces = mesh.faces();
+    if count == W {
+        // one bounds check for the whole group, not one per index
+        let group = &faces[3 * first..3 * (first + W)];
+        for l in 0..W {
+            for i in 0..3 {
+                idx[i][l] = 3 * group[3 * l + i].to_index().unwrap_or(0);
+            }
+        }
+    } else if count > 0 {
+        // (a slice past the last face has none, and its `first` may lie past the end)
+        for (l, f) in faces[3 * first..3 * (first + count)]
+            .chunks_exact(3)
+            .enumerate()
+        {
+            for i in 0..3 {
+                idx[i][l] = 3 * f[i].to_index().unwrap_or(0);
+            }
         }
     }
     let vertices = mesh.vertices();
@@ -215,7 +251,7 @@ pub(crate) fn corners<I: FaceIndex>(
         for k in 0..3 {
             // one vector per coordinate (a gather where the ISA has one), built lane by
             // lane so that nothing is scattered back to memory
-            for l in 0..LANES {
+            for l in 0..W {
                 // SAFETY: `MeshView::new` checked every index against the vertex count,
                 // and 0 is a vertex because the mesh has a face.
                 v[i][k].0[l] = unsafe { *vertices.get_unchecked(idx[i][l] + k) };
@@ -230,11 +266,15 @@ pub(crate) fn corners<I: FaceIndex>(
 /// the working precision, then dotted with `a` exactly, so the result is right to
 /// about an ulp however much the terms cancel (thin bodies, long slivers).
 #[inline(always)]
-pub(crate) fn det3<P: Products>(a: [V; 3], b: [V; 3], c: [V; 3]) -> (V, V) {
+pub(crate) fn det3<P: Products, const W: usize>(
+    a: [V<W>; 3],
+    b: [V<W>; 3],
+    c: [V<W>; 3],
+) -> (V<W>, V<W>) {
     let n = [
-        cross_dd::<P>(b[1], c[2], b[2], c[1]),
-        cross_dd::<P>(b[2], c[0], b[0], c[2]),
-        cross_dd::<P>(b[0], c[1], b[1], c[0]),
+        cross_dd::<P, W>(b[1], c[2], b[2], c[1]),
+        cross_dd::<P, W>(b[2], c[0], b[0], c[2]),
+        cross_dd::<P, W>(b[0], c[1], b[1], c[0]),
     ];
     let (r0, e0) = P::two_prod(a[0], n[0].0);
     let (r1, e1) = P::two_prod(a[1], n[1].0);
@@ -248,16 +288,16 @@ pub(crate) fn det3<P: Products>(a: [V; 3], b: [V; 3], c: [V; 3]) -> (V, V) {
 /// `x·y − z·w` as a double-double. (A function, not a closure: closures are not
 /// inlined with the caller's target features, and `mul_add` would become a call.)
 #[inline(always)]
-fn cross_dd<P: Products>(x: V, y: V, z: V, w: V) -> (V, V) {
+fn cross_dd<P: Products, const W: usize>(x: V<W>, y: V<W>, z: V<W>, w: V<W>) -> (V<W>, V<W>) {
     let (p, pe) = P::two_prod(x, y);
     let (q, qe) = P::two_prod(z, w);
     let (h, e) = two_sum(p, -q);
     (h, e + (pe - qe))
 }
 
-/// The six pairwise products `v_p v_q` of one corner, in [`PAIRS`] order.
+/// The six pairwise products `v_p v_q` of one point: xx, xy, xz, yy, yz, zz.
 #[inline(always)]
-fn pairs(v: [V; 3]) -> [V; 6] {
+fn pairs<const W: usize>(v: [V<W>; 3]) -> [V<W>; 6] {
     [
         v[0] * v[0],
         v[0] * v[1],
@@ -268,71 +308,73 @@ fn pairs(v: [V; 3]) -> [V; 6] {
     ]
 }
 
+/// Adds each lane's triangle's terms to the plain block sums `acc`, in [`SUMS`] order.
 #[inline(always)]
-fn triangle<P: Products>(v: &[[V; 3]; 3], acc: &mut Lanes) {
+fn triangle<P: Products, const W: usize>(v: &[[V<W>; 3]; 3], acc: &mut [V<W>; SUMS]) {
     let [a, b, c] = *v;
-    let det = det3::<P>(a, b, c);
-    acc.add(AREA, twice_area(v));
+    // the double-double determinant, rounded once: right to half an ulp however much
+    // its terms cancel (thin bodies, long slivers)
+    let det = {
+        let (hi, lo) = det3::<P, W>(a, b, c);
+        hi + lo
+    };
+    acc[AREA] = acc[AREA] + twice_area(v);
 
     let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
     let (aa, bb, cc) = (pairs(a), pairs(b), pairs(c));
-    let mut q = [V::default(); 6];
+    let mut q = [V::<W>::default(); 6];
     for k in 0..6 {
         q[k] = aa[k] + bb[k] + cc[k];
     }
 
-    acc.add(0, det.0);
-    acc.lo[0] = acc.lo[0] + det.1;
+    acc[0] = acc[0] + det;
     for k in 0..3 {
-        acc.add_scaled(1 + k, det, s[k]);
+        acc[1 + k] = acc[1 + k] + det * s[k];
     }
+    let ss = pairs(s);
     for k in 0..6 {
-        let [p, r] = PAIRS[k];
-        acc.add_scaled(4 + k, det, s[p] * s[r] + q[k]);
+        acc[4 + k] = acc[4 + k] + det * (ss[k] + q[k]);
     }
-    let cubic = Cubic {
-        s,
-        q,
-        v: [a, b, c],
-        pairs: [aa, bb, cc],
-    };
-    acc.add(10, det.0 * cubic.term::<0, 0, 0>());
-    acc.add(11, det.0 * cubic.term::<0, 0, 1>());
-    acc.add(12, det.0 * cubic.term::<0, 0, 2>());
-    acc.add(13, det.0 * cubic.term::<0, 1, 1>());
-    acc.add(14, det.0 * cubic.term::<0, 1, 2>());
-    acc.add(15, det.0 * cubic.term::<0, 2, 2>());
-    acc.add(16, det.0 * cubic.term::<1, 1, 1>());
-    acc.add(17, det.0 * cubic.term::<1, 1, 2>());
-    acc.add(18, det.0 * cubic.term::<1, 2, 2>());
-    acc.add(19, det.0 * cubic.term::<2, 2, 2>());
+    // 6·h3 = 2 Σ_i (v_i + s/2)^⊗3 − (5/4) s^⊗3: four cubes instead of the ten
+    // three-term products of the power-sum form (the s·Q terms are absorbed by the
+    // shift); the rounding of the shift only touches order 3, whose tolerance is loose
+    let (wa, wb, wc) = (shifted(a, s), shifted(b, s), shifted(c, s));
+    let (ca, cb, cc) = (
+        cubes(wa, &pairs(wa)),
+        cubes(wb, &pairs(wb)),
+        cubes(wc, &pairs(wc)),
+    );
+    let cs = cubes(s, &ss);
+    let det2 = det + det;
+    for k in 0..10 {
+        let t = (ca[k] + cb[k] + cc[k]) - V::splat(0.625) * cs[k];
+        acc[10 + k] = acc[10 + k] + det2 * t;
+    }
 }
 
-/// What the degree-3 sums are built from: `s`, `Q`, the corners and their pairwise
-/// products.
-struct Cubic {
-    s: [V; 3],
-    q: [V; 6],
-    v: [[V; 3]; 3],
-    pairs: [[V; 6]; 3],
+/// `v + s/2`. (A function, not a closure: see [`cross_dd`].)
+#[inline(always)]
+fn shifted<const W: usize>(v: [V<W>; 3], s: [V<W>; 3]) -> [V<W>; 3] {
+    let half = V::splat(0.5);
+    [v[0] + half * s[0], v[1] + half * s[1], v[2] + half * s[2]]
 }
 
-impl Cubic {
-    /// `α!·S_α` for `α = e_P + e_R + e_W`; the axes are constants so that every index
-    /// is resolved at compile time and the ten terms stay in registers.
-    #[inline(always)]
-    fn term<const P: usize, const R: usize, const W: usize>(&self) -> V {
-        let (s, q) = (&self.s, &self.q);
-        let pr = PAIR_INDEX[P][R];
-        let [a, b, c] = &self.v;
-        let [aa, bb, cc] = &self.pairs;
-        let cubes = aa[pr] * a[W] + bb[pr] * b[W] + cc[pr] * c[W];
-        s[P] * s[R] * s[W]
-            + V::splat(2.0) * cubes
-            + s[P] * q[PAIR_INDEX[R][W]]
-            + s[R] * q[PAIR_INDEX[P][W]]
-            + s[W] * q[pr]
-    }
+/// The ten products `u_p u_r u_w` (p ≤ r ≤ w) in graded order (xxx, xxy, xxz, xyy, xyz,
+/// xzz, yyy, yyz, yzz, zzz), from the pairwise products `uu` in [`pairs`] order.
+#[inline(always)]
+fn cubes<const W: usize>(u: [V<W>; 3], uu: &[V<W>; 6]) -> [V<W>; 10] {
+    [
+        uu[0] * u[0],
+        uu[0] * u[1],
+        uu[0] * u[2],
+        uu[1] * u[1],
+        uu[1] * u[2],
+        uu[2] * u[2],
+        uu[3] * u[1],
+        uu[3] * u[2],
+        uu[4] * u[2],
+        uu[5] * u[2],
+    ]
 }
 
 #[cfg(test)]

@@ -4,9 +4,13 @@
 //! times: for baseline x86-64 (SSE2) or any other target, for AVX2 with FMA, and for
 //! AVX-512. AVX2+FMA is taken when the CPU has it, else the portable path, unless
 //! `MASSPROP_ISA` names another (`portable`, `avx2`, `avx512`). AVX-512 is opt-in:
-//! on the Sapphire Rapids machine the benchmarks ran on it was 1.4–2× slower than AVX2
-//! (the kernel's vertex gathers and the 512-bit clock), so it is there to be measured,
-//! not assumed.
+//! on the Sapphire Rapids machine the benchmarks ran on it was 1.3–1.4× slower than
+//! AVX2. The kernel is bound by its floating-point operations, and that is what a core
+//! with one 512-bit FMA unit gives: 8 lanes at one instruction per cycle against 4 lanes
+//! at up to three. So it is there to be measured, not assumed.
+//!
+//! The kernels run the [`LANES`] lanes as slices of the path's native width (`V<W>`), so
+//! that one slice's working set fits the registers.
 //!
 //! Every path assigns the same triangles to the same lanes and does the same IEEE
 //! operations in the same order. FMA is used only where it forms the exact error of a
@@ -101,18 +105,25 @@ impl Isa {
 
 /// `LANES` doubles operated on lane by lane; inside a function compiled for AVX2 or
 /// AVX-512 the loops become single vector instructions.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C, align(64))]
-pub(crate) struct V(pub [f64; LANES]);
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub(crate) struct V<const N: usize = LANES>(pub [f64; N]);
+
+impl<const N: usize> Default for V<N> {
+    #[inline(always)]
+    fn default() -> Self {
+        V([0.0; N])
+    }
+}
 
 macro_rules! lanewise {
     ($trait:ident, $fn:ident, $op:tt) => {
-        impl std::ops::$trait for V {
-            type Output = V;
+        impl<const N: usize> std::ops::$trait for V<N> {
+            type Output = V<N>;
             #[inline(always)]
-            fn $fn(self, o: V) -> V {
+            fn $fn(self, o: V<N>) -> V<N> {
                 let mut r = self;
-                for l in 0..LANES {
+                for l in 0..N {
                     r.0[l] = self.0[l] $op o.0[l];
                 }
                 r
@@ -124,30 +135,30 @@ lanewise!(Add, add, +);
 lanewise!(Sub, sub, -);
 lanewise!(Mul, mul, *);
 
-impl std::ops::Neg for V {
-    type Output = V;
+impl<const N: usize> std::ops::Neg for V<N> {
+    type Output = V<N>;
     #[inline(always)]
-    fn neg(self) -> V {
+    fn neg(self) -> V<N> {
         let mut r = self;
-        for l in 0..LANES {
+        for l in 0..N {
             r.0[l] = -self.0[l];
         }
         r
     }
 }
 
-impl V {
+impl<const N: usize> V<N> {
     /// Every lane set to `x`.
     #[inline(always)]
-    pub fn splat(x: f64) -> V {
-        V([x; LANES])
+    pub fn splat(x: f64) -> V<N> {
+        V([x; N])
     }
 
     /// Lane-wise square root.
     #[inline(always)]
-    pub fn sqrt(self) -> V {
+    pub fn sqrt(self) -> V<N> {
         let mut r = self;
-        for l in 0..LANES {
+        for l in 0..N {
             r.0[l] = self.0[l].sqrt();
         }
         r
@@ -156,7 +167,7 @@ impl V {
 
 /// `(s, e)` with `s + e = a + b` exactly (Knuth's TwoSum, no branch).
 #[inline(always)]
-pub(crate) fn two_sum(a: V, b: V) -> (V, V) {
+pub(crate) fn two_sum<const N: usize>(a: V<N>, b: V<N>) -> (V<N>, V<N>) {
     let s = a + b;
     let bb = s - a;
     (s, (a - (s - bb)) + (b - bb))
@@ -166,7 +177,7 @@ pub(crate) fn two_sum(a: V, b: V) -> (V, V) {
 /// whose error is not below the smallest normal double, about 2e-308).
 pub(crate) trait Products {
     /// `(p, e)` with `p = fl(a·b)` and `p + e = a·b` exactly.
-    fn two_prod(a: V, b: V) -> (V, V);
+    fn two_prod<const N: usize>(a: V<N>, b: V<N>) -> (V<N>, V<N>);
 }
 
 /// Dekker's TwoProduct with Veltkamp's split: plain multiplies and adds.
@@ -174,7 +185,7 @@ pub(crate) struct Dekker;
 
 /// Veltkamp's split: `x = hi + lo` with both halves 26 bits wide.
 #[inline(always)]
-fn split(x: V) -> (V, V) {
+fn split<const N: usize>(x: V<N>) -> (V<N>, V<N>) {
     let t = V::splat(134_217_729.0) * x; // 2^27 + 1
     let hi = t - (t - x);
     (hi, x - hi)
@@ -182,7 +193,7 @@ fn split(x: V) -> (V, V) {
 
 impl Products for Dekker {
     #[inline(always)]
-    fn two_prod(a: V, b: V) -> (V, V) {
+    fn two_prod<const N: usize>(a: V<N>, b: V<N>) -> (V<N>, V<N>) {
         let p = a * b;
         let (ah, al) = split(a);
         let (bh, bl) = split(b);
@@ -196,10 +207,10 @@ pub(crate) struct Fused;
 
 impl Products for Fused {
     #[inline(always)]
-    fn two_prod(a: V, b: V) -> (V, V) {
+    fn two_prod<const N: usize>(a: V<N>, b: V<N>) -> (V<N>, V<N>) {
         let p = a * b;
         let mut e = p;
-        for l in 0..LANES {
+        for l in 0..N {
             e.0[l] = a.0[l].mul_add(b.0[l], -p.0[l]);
         }
         (p, e)
