@@ -3,11 +3,12 @@
 //! operations and so the same bits on every path, as in [`crate::low_order`]).
 //!
 //! Per triangle it forms `S_α` for every `|α| ≤ order` as the coefficients of
-//! `h_n(a·t, b·t, c·t)`, built degree by degree, and adds `weight · S_α` to compensated
-//! sums: the weight is `det = a · (b × c)` for the solid, twice the area for the
-//! surface.
+//! `h_n(a·t, b·t, c·t)`, built degree by degree, and adds `weight · S_α` to plain block
+//! sums that go into compensated pairs (the rule of [`crate::low_order`]): the weight is
+//! `det = a · (b × c)` (double-double, rounded once) for the solid, twice the area for
+//! the surface.
 use crate::accumulate::{reduce_chunks, Sum2};
-use crate::low_order::{corners, det3, lane_sum, twice_area};
+use crate::low_order::{corners, det3, lane_sum, twice_area, BLOCK};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::moments::Region;
 use crate::monomials::{degree_start, Table};
@@ -109,26 +110,40 @@ fn chunk<I: FaceIndex, P: Products>(
     let len = table.exps.len();
     let mut hi = vec![V::default(); len];
     let mut lo = vec![V::default(); len];
+    let mut block = vec![V::default(); len];
     let mut poly = Poly::new(len);
     let mut f = range.start;
     while f < range.end {
-        let count = LANES.min(range.end - f);
-        let v = corners(mesh, f, count, o);
-        let w = match region {
-            Region::Solid => det3::<P, LANES>(v[0], v[1], v[2]).0,
-            Region::Surface => twice_area(&v),
-        };
-        for (j, &s) in poly.symmetric(table, &v).iter().enumerate() {
-            let (sum, e) = two_sum(hi[j], w * s);
-            hi[j] = sum;
-            lo[j] = lo[j] + e;
+        // the low-order kernel's rule: plain sums over blocks of `BLOCK` faces per lane,
+        // each block added into the compensated pairs
+        let end = (f + BLOCK * LANES).min(range.end);
+        block.fill(V::default());
+        while f < end {
+            let count = LANES.min(end - f);
+            let v = corners(mesh, f, count, o);
+            let w = match region {
+                Region::Solid => {
+                    let (d, e) = det3::<P, LANES>(v[0], v[1], v[2]);
+                    d + e
+                }
+                Region::Surface => twice_area(&v),
+            };
+            for (b, &s) in block.iter_mut().zip(poly.symmetric(table.order, &v)) {
+                *b = *b + w * s;
+            }
+            f += count;
         }
-        f += count;
+        for ((h, l), &b) in hi.iter_mut().zip(lo.iter_mut()).zip(&block) {
+            let (sum, e) = two_sum(*h, b);
+            *h = sum;
+            *l = *l + e;
+        }
     }
     hi.iter().zip(&lo).map(|(&h, &l)| lane_sum(h, l)).collect()
 }
 
-/// Scratch for the coefficients of `(a·t)^n`, `h_n(a·t, b·t)` and `h_n(a·t, b·t, c·t)`.
+/// Scratch for the coefficients of `(a·t)^n`, `h_n(a·t, b·t)` and `h_n(a·t, b·t, c·t)`
+/// for every degree `n ≤ order`, graded order.
 struct Poly {
     a_pow: Vec<V>,
     h2: Vec<V>,
@@ -144,40 +159,102 @@ impl Poly {
         }
     }
 
-    /// `S_α` for every `|α| ≤ order`, graded order.
+    /// `S_α` for every `|α| ≤ order`, graded order: degree by degree,
+    /// `(a·t)^n = (a·t)(a·t)^(n−1)`, `h2_n = a_n + (b·t) h2_(n−1)` and
+    /// `h3_n = h2_n + (c·t) h3_(n−1)`.
     #[inline(always)]
-    fn symmetric(&mut self, table: &Table, v: &[[V; 3]; 3]) -> &[V] {
-        let [a, b, c] = v;
-        self.a_pow.fill(V::default());
+    fn symmetric(&mut self, order: usize, v: &[[V; 3]; 3]) -> &[V] {
         self.a_pow[0] = V::splat(1.0);
         self.h2[0] = V::splat(1.0);
         self.h3[0] = V::splat(1.0);
-        for n in 1..=table.order {
-            let (lo, hi, end) = (degree_start(n - 1), degree_start(n), degree_start(n + 1));
-            for j in lo..hi {
-                for axis in 0..3 {
-                    let t = table.up[axis][j];
-                    self.a_pow[t] = self.a_pow[t] + a[axis] * self.a_pow[j];
-                }
-            }
-            // h2_n = a_n + B·h2_{n−1}; h3_n = h2_n + C·h3_{n−1}
-            self.h2[hi..end].copy_from_slice(&self.a_pow[hi..end]);
-            for j in lo..hi {
-                for axis in 0..3 {
-                    let t = table.up[axis][j];
-                    self.h2[t] = self.h2[t] + b[axis] * self.h2[j];
-                }
-            }
-            self.h3[hi..end].copy_from_slice(&self.h2[hi..end]);
-            for j in lo..hi {
-                for axis in 0..3 {
-                    let t = table.up[axis][j];
-                    self.h3[t] = self.h3[t] + c[axis] * self.h3[j];
-                }
-            }
+        for n in 1..=order {
+            self.degree(v, n);
         }
         &self.h3
     }
+
+    /// The degree-`n` coefficients of the three polynomials from their degree `n − 1`.
+    ///
+    /// In graded order a degree splits into groups of equal `x` power, `g = n − p_x`
+    /// from 0 to `n`, each listing `y` power descending. Dividing by `x` maps group `g`
+    /// of degree `n` onto group `g` of degree `n − 1`, position for position; dividing by
+    /// `y` or `z` maps it onto group `g − 1` of degree `n − 1` at the same or the
+    /// previous position. So each coefficient gathers its (at most three) predecessors
+    /// from contiguous slices, with no index tables, and is written once; the three
+    /// polynomials go through one loop, each sum feeding the next in registers.
+    #[inline(always)]
+    fn degree(&mut self, v: &[[V; 3]; 3], n: usize) {
+        let (start, end) = (degree_start(n), degree_start(n + 1));
+        let (ap_lo, ap_hi) = self.a_pow.split_at_mut(start);
+        let (h2_lo, h2_hi) = self.h2.split_at_mut(start);
+        let (h3_lo, h3_hi) = self.h3.split_at_mut(start);
+        let prev = [
+            &ap_lo[degree_start(n - 1)..],
+            &h2_lo[degree_start(n - 1)..],
+            &h3_lo[degree_start(n - 1)..],
+        ];
+        let (oa, o2, o3) = (
+            &mut ap_hi[..end - start],
+            &mut h2_hi[..end - start],
+            &mut h3_hi[..end - start],
+        );
+        for g in 0..=n {
+            let o = g * (g + 1) / 2;
+            let yz = [&prev[0][o - g..o], &prev[1][o - g..o], &prev[2][o - g..o]];
+            let outs = [&mut oa[o..=o + g], &mut o2[o..=o + g], &mut o3[o..=o + g]];
+            if g < n {
+                let x = [
+                    &prev[0][o..=o + g],
+                    &prev[1][o..=o + g],
+                    &prev[2][o..=o + g],
+                ];
+                group::<true>(v, outs, x, yz);
+            } else {
+                group::<false>(v, outs, yz, yz);
+            }
+        }
+    }
+}
+
+/// One group of [`Poly::degree`]. For each polynomial, `out[i] = l_x·by_x[i] +
+/// l_y·by_yz[i] + l_z·by_yz[i − 1]` (the terms whose index falls outside left out, and
+/// `by_x` unless `X`), then `h2 += a_pow` and `h3 += h2` entry by entry. `out` and
+/// `by_x` have `g + 1` entries, `by_yz` has `g`. (No closures: they would not inherit
+/// the caller's target features.)
+#[inline(always)]
+fn group<const X: bool>(v: &[[V; 3]; 3], out: [&mut [V]; 3], by_x: [&[V]; 3], by_yz: [&[V]; 3]) {
+    let [oa, o2, o3] = out;
+    let g = by_yz[0].len();
+    for i in 0..=g {
+        let ra = linear::<X>(v[0], by_x[0], by_yz[0], i, g);
+        let rb = linear::<X>(v[1], by_x[1], by_yz[1], i, g);
+        let rc = linear::<X>(v[2], by_x[2], by_yz[2], i, g);
+        let h2 = ra + rb;
+        oa[i] = ra;
+        o2[i] = h2;
+        o3[i] = h2 + rc;
+    }
+}
+
+/// Entry `i` of `(l·t)·p` within one group (see [`group`]).
+#[inline(always)]
+fn linear<const X: bool>(l: [V; 3], by_x: &[V], by_yz: &[V], i: usize, g: usize) -> V {
+    let mut r = if X { l[0] * by_x[i] } else { V::default() };
+    if i < g {
+        r = if X || i > 0 {
+            r + l[1] * by_yz[i]
+        } else {
+            l[1] * by_yz[i]
+        };
+    }
+    if i > 0 {
+        r = if X || i < g {
+            r + l[2] * by_yz[i - 1]
+        } else {
+            l[2] * by_yz[i - 1]
+        };
+    }
+    r
 }
 
 #[cfg(test)]
