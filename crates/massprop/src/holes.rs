@@ -36,7 +36,7 @@ pub fn close_holes<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Clos
     let mut starts = Vec::new();
     for g in he.groups() {
         if g.len() == 1 {
-            let (f, k) = (g[0].1, g[0].2);
+            let (f, k) = (g.face(0), g.corner(0));
             let a = he.start(mesh, f, k);
             let b = he.start(mesh, f, (k + 1) % 3);
             next.entry(a).or_default().push(b);

@@ -240,8 +240,9 @@ fn general_sums<I: FaceIndex>(
     sums
 }
 
+/// `a · (b × c)` in plain double precision.
 #[inline(always)]
-fn det3(v: &[[f64; 3]; 3]) -> f64 {
+pub(crate) fn det3(v: &[[f64; 3]; 3]) -> f64 {
     let [a, b, c] = v;
     a[0] * (b[1] * c[2] - b[2] * c[1])
         + a[1] * (b[2] * c[0] - b[0] * c[2])
@@ -263,7 +264,11 @@ fn twice_area(v: &[[f64; 3]; 3]) -> f64 {
 
 /// The corners of face `f` relative to the local origin `o`.
 #[inline(always)]
-fn local_triangle<I: FaceIndex>(mesh: &MeshView<'_, I>, f: usize, o: [f64; 3]) -> [[f64; 3]; 3] {
+pub(crate) fn local_triangle<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    f: usize,
+    o: [f64; 3],
+) -> [[f64; 3]; 3] {
     let t = mesh.triangle(f);
     std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]))
 }

@@ -230,8 +230,9 @@ fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Resu
         .groups()
         .filter(|g| g.len() == 2)
         .map(|g| {
-            let same = he.start(mesh, g[0].1, g[0].2) == he.start(mesh, g[1].1, g[1].2);
-            (g[0].1, g[1].1, same)
+            let same =
+                he.start(mesh, g.face(0), g.corner(0)) == he.start(mesh, g.face(1), g.corner(1));
+            (g.face(0), g.face(1), same)
         })
         .collect();
     for &(f, g, _) in &pairs {

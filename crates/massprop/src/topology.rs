@@ -190,29 +190,66 @@ pub fn weld<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, 
     (map, distinct)
 }
 
-/// Every proper edge of every face, keyed by its welded endpoints and sorted so the
-/// faces sharing an edge are adjacent: `(key, face, corner of the edge's start)`.
+/// Every proper edge of every face, bucketed by its smaller welded endpoint and sorted
+/// so the faces sharing an edge are adjacent.
+///
+/// A half-edge is one `u64`: the larger endpoint in the high half, `3·face + corner of
+/// the edge's start` in the low half, so sorting a bucket by value orders it by edge
+/// and then by face, and the whole table is 8 bytes per half-edge. (Faces are thus
+/// limited to 1 431 655 765, far past what the table's memory allows anyway.)
 pub(crate) struct HalfEdges {
     /// Welded vertex of each input vertex.
     pub weld: Vec<u32>,
     /// Distinct welded vertices.
     pub distinct: usize,
-    /// Sorted half-edges.
-    pub edges: Vec<(u64, u32, u8)>,
+    /// Where each welded vertex's bucket starts in `edges` (one more entry at the end).
+    start: Vec<u32>,
+    /// The half-edges, bucket after bucket.
+    edges: Vec<u64>,
     /// Faces with a repeated welded vertex: they have no proper edges.
     pub skipped: Vec<bool>,
+}
+
+/// The half-edges on one undirected edge `key` (welded endpoints, smaller first), in
+/// face order.
+#[derive(Clone, Copy)]
+pub(crate) struct Group<'a> {
+    pub key: [u32; 2],
+    edges: &'a [u64],
+}
+
+impl Group<'_> {
+    /// Faces on the edge.
+    pub(crate) fn len(&self) -> usize {
+        self.edges.len()
+    }
+
+    /// The `i`-th face on the edge.
+    pub(crate) fn face(&self, i: usize) -> u32 {
+        self.edges[i] as u32 / 3
+    }
+
+    /// The corner of the `i`-th face where its run of the edge starts.
+    pub(crate) fn corner(&self, i: usize) -> u8 {
+        (self.edges[i] as u32 % 3) as u8
+    }
 }
 
 impl HalfEdges {
     pub(crate) fn new<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Self {
         let (weld, distinct) = weld(mesh, tolerance);
         let m = mesh.face_count();
+        assert!(
+            m <= u32::MAX as usize / 3,
+            "the surface checks take at most {} faces, got {m}",
+            u32::MAX / 3
+        );
         let welded = |f: usize| mesh.face(f).map(|i| weld[i]);
         let proper = |w: [u32; 3]| w[0] != w[1] && w[1] != w[2] && w[0] != w[2];
         // A counting sort on the smaller endpoint, placing each half-edge straight into
-        // its bucket (faces in order within a bucket), then a stable sort of each small
-        // bucket on the whole key: the order of a comparison sort on (key, face, corner)
-        // in linear time, with no second copy of the edges.
+        // its bucket (faces in order within a bucket), then a sort of each small bucket:
+        // the order of a comparison sort on (edge, face, corner) in linear time, with no
+        // second copy of the edges.
         let mut skipped = vec![false; m];
         let mut start = vec![0u32; weld.len() + 1];
         for f in 0..m {
@@ -229,37 +266,41 @@ impl HalfEdges {
             start[v + 1] += start[v];
         }
         let mut next = start.clone();
-        let mut edges = vec![(0u64, 0u32, 0u8); start[weld.len()] as usize];
+        let mut edges = vec![0u64; start[weld.len()] as usize];
         for f in (0..m).filter(|&f| !skipped[f]) {
             let w = welded(f);
             for k in 0..3 {
                 let (a, b) = (w[k], w[(k + 1) % 3]);
                 let slot = &mut next[a.min(b) as usize];
-                edges[*slot as usize] = (
-                    ((a.min(b) as u64) << 32) | a.max(b) as u64,
-                    f as u32,
-                    k as u8,
-                );
+                edges[*slot as usize] = ((a.max(b) as u64) << 32) | (3 * f + k) as u64;
                 *slot += 1;
             }
         }
         for v in 0..weld.len() {
             let bucket = &mut edges[start[v] as usize..start[v + 1] as usize];
             if bucket.len() > 1 {
-                bucket.sort_by_key(|e| e.0);
+                bucket.sort_unstable();
             }
         }
         HalfEdges {
             weld,
             distinct,
+            start,
             edges,
             skipped,
         }
     }
 
-    /// The groups of half-edges on one undirected edge.
-    pub(crate) fn groups(&self) -> impl Iterator<Item = &[(u64, u32, u8)]> {
-        self.edges.chunk_by(|a, b| a.0 == b.0)
+    /// The groups of half-edges on one undirected edge, by edge.
+    pub(crate) fn groups(&self) -> impl Iterator<Item = Group<'_>> {
+        self.start.windows(2).enumerate().flat_map(move |(v, w)| {
+            self.edges[w[0] as usize..w[1] as usize]
+                .chunk_by(|a, b| a >> 32 == b >> 32)
+                .map(move |edges| Group {
+                    key: [v as u32, (edges[0] >> 32) as u32],
+                    edges,
+                })
+        })
     }
 
     /// The welded start vertex of the half-edge at `corner` of `face`.
@@ -275,7 +316,7 @@ pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> V
     let mut out: Vec<(u32, u8)> = he
         .groups()
         .filter(|g| g.len() == 1)
-        .map(|g| (g[0].1, g[0].2))
+        .map(|g| (g.face(0), g.corner(0)))
         .collect();
     out.sort_unstable();
     out.into_iter()
@@ -293,8 +334,8 @@ pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) ->
     let he = HalfEdges::new(mesh, tolerance);
     let mut uf = UnionFind::new(mesh.face_count());
     for g in he.groups() {
-        for h in &g[1..] {
-            uf.union(g[0].1, h.1);
+        for i in 1..g.len() {
+            uf.union(g.face(0), g.face(i));
         }
     }
     let mut label = vec![u32::MAX; mesh.face_count()];
@@ -344,29 +385,21 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
     let weld = &he.weld;
     let welded_vertices = he.distinct;
     let m = mesh.face_count();
-    let mut referenced = vec![false; mesh.vertex_count()];
-    let mut degenerate = Vec::new();
-    for f in 0..m {
-        mesh.face(f).iter().for_each(|&i| referenced[i] = true);
-        if he.skipped[f] || zero_area(&mesh.triangle(f)) {
-            degenerate.push(f);
-        }
-    }
+    let faces = face_pass(mesh, &he.skipped);
     let skipped = &he.skipped;
     let mut faces_uf = UnionFind::new(m);
     let mut corners_uf = UnionFind::new(3 * m);
     let mut r = Report::default();
     for group in he.groups() {
-        let key = group[0].0;
-        let edge = [(key >> 32) as usize, (key & 0xffff_ffff) as usize];
-        for g in &group[1..] {
-            faces_uf.union(group[0].1, g.1);
+        let edge = group.key.map(|v| v as usize);
+        for i in 1..group.len() {
+            faces_uf.union(group.face(0), group.face(i));
         }
         match group.len() {
             1 => r.boundary.note(edge),
             2 => {
-                let (f, ka) = (group[0].1 as usize, group[0].2 as usize);
-                let (g, kb) = (group[1].1 as usize, group[1].2 as usize);
+                let (f, ka) = (group.face(0) as usize, group.corner(0) as usize);
+                let (g, kb) = (group.face(1) as usize, group.corner(1) as usize);
                 let start_f = weld[mesh.face(f)[ka]];
                 let start_g = weld[mesh.face(g)[kb]];
                 if start_f == start_g {
@@ -407,7 +440,8 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
     }
     let nonmanifold_vertices = bow_tie.iter().filter(|&&b| b).count();
 
-    let signed_volume = crate::moments::signed_volume(mesh);
+    let signed_volume = faces.volume;
+    let degenerate = faces.degenerate;
     let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
     CheckReport {
         vertices: mesh.vertex_count(),
@@ -423,12 +457,59 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
         inconsistent_edges: r.inconsistent.count,
         degenerate_faces: degenerate.len(),
         components,
-        unreferenced_vertices: referenced.iter().filter(|&&x| !x).count(),
+        unreferenced_vertices: faces.unreferenced,
         signed_volume,
         boundary_edge_examples: r.boundary.examples,
         nonmanifold_edge_examples: r.nonmanifold.examples,
         inconsistent_edge_examples: r.inconsistent.examples,
         degenerate_face_examples: degenerate.into_iter().take(EXAMPLES).collect(),
+    }
+}
+
+/// What one parallel pass over the faces finds.
+struct FacePass {
+    /// Faces of zero area or with a repeated welded vertex, in face order.
+    degenerate: Vec<usize>,
+    /// Vertices no face refers to.
+    unreferenced: usize,
+    /// `Σ det / 6` about the local origin: the same sum, in the same order, as
+    /// [`crate::moments::signed_volume`].
+    volume: f64,
+}
+
+fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass {
+    use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+    let referenced: Vec<AtomicBool> = (0..mesh.vertex_count())
+        .map(|_| AtomicBool::new(false))
+        .collect();
+    let o = crate::frame::local_origin(mesh);
+    let (degenerate, volume) = crate::accumulate::reduce_chunks(
+        mesh.face_count(),
+        (Vec::new(), crate::accumulate::Sum2::default()),
+        |range| {
+            let (mut degenerate, mut volume) = (Vec::new(), crate::accumulate::Sum2::default());
+            for f in range {
+                mesh.face(f)
+                    .iter()
+                    .for_each(|&i| referenced[i].store(true, Relaxed));
+                if skipped[f] || zero_area(&mesh.triangle(f)) {
+                    degenerate.push(f);
+                }
+                volume.add(crate::moments::det3(&crate::moments::local_triangle(
+                    mesh, f, o,
+                )));
+            }
+            (degenerate, volume)
+        },
+        |(all, total), (part, volume)| {
+            all.extend(part);
+            total.merge(volume);
+        },
+    );
+    FacePass {
+        degenerate,
+        unreferenced: referenced.iter().filter(|r| !r.load(Relaxed)).count(),
+        volume: volume.value() / 6.0,
     }
 }
 
