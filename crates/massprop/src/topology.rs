@@ -489,15 +489,17 @@ fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass
         |range| {
             let (mut degenerate, mut volume) = (Vec::new(), crate::accumulate::Sum2::default());
             for f in range {
-                mesh.face(f)
+                let corners = mesh.face(f);
+                corners
                     .iter()
                     .for_each(|&i| referenced[i].store(true, Relaxed));
-                if skipped[f] || zero_area(&mesh.triangle(f)) {
+                let t = corners.map(|i| mesh.vertex(i));
+                if skipped[f] || zero_area(&t) {
                     degenerate.push(f);
                 }
-                volume.add(crate::moments::det3(&crate::moments::local_triangle(
-                    mesh, f, o,
-                )));
+                // `moments::local_triangle`, from the corners already read
+                let local = t.map(|p| std::array::from_fn(|k| p[k] - o[k]));
+                volume.add(crate::moments::det3(&local));
             }
             (degenerate, volume)
         },
