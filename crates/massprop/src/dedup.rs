@@ -9,6 +9,7 @@
 use crate::fasthash::FastHash;
 use std::collections::HashMap;
 use std::hash::{BuildHasher, Hash};
+use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// Partitions (a power of two): about 1/256 of the keys each, a map that fits in a
 /// core's cache for millions of keys.
@@ -46,14 +47,17 @@ where
             .map(|&(k, i)| *seen.entry(k).or_insert(i))
             .collect()
     };
-    let firsts: Vec<Vec<u32>> = map_range(PARTS, first_in);
-    let mut first = vec![0u32; n];
-    for (p, fs) in firsts.into_iter().enumerate() {
-        for (&(_, i), f) in order[start[p]..start[p + 1]].iter().zip(fs) {
-            first[i as usize] = f;
+    // each partition writes its own items' entries, a disjoint set, straight into the
+    // answer (relaxed atomic stores: plain stores on x86-64 and aarch64), so no second
+    // n-long copy of the answers is ever held
+    let first: Vec<AtomicU32> = (0..n).map(|_| AtomicU32::new(0)).collect();
+    map_range(PARTS, |p| {
+        let members = &order[start[p]..start[p + 1]];
+        for (&(_, i), f) in members.iter().zip(first_in(p)) {
+            first[i as usize].store(f, Relaxed);
         }
-    }
-    first
+    });
+    first.into_iter().map(AtomicU32::into_inner).collect()
 }
 
 /// `(0..n).map(f).collect()`, on all threads when the `parallel` feature is on.

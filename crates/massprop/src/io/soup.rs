@@ -18,17 +18,18 @@ pub(crate) fn weld_corners(
     corner: impl Fn(usize) -> [f32; 3] + Sync,
 ) -> (Vec<f64>, Vec<u32>) {
     let mut rep = crate::dedup::first_occurrence(n, |c| key(corner(c)));
-    // number the points in order of first appearance; `rep[c] ≤ c`, so the number of
-    // a corner's first corner is known when the corner is reached
-    let mut ids = vec![0u32; n];
+    // number the points in order of first appearance, in place: `rep[c] ≤ c`, and a
+    // first corner's entry is replaced by its number when it is reached, so a later
+    // corner finds its first corner's number where its first corner was
     let mut vertices = Vec::with_capacity(3 * (n / 6 + 3));
     for c in 0..n {
         let f = rep[c] as usize;
-        if f == c {
-            ids[c] = (vertices.len() / 3) as u32;
+        rep[c] = if f == c {
             vertices.extend(corner(c).map(f64::from));
-        }
-        rep[c] = ids[f];
+            (vertices.len() / 3 - 1) as u32
+        } else {
+            rep[f]
+        };
     }
     (vertices, rep)
 }
