@@ -371,8 +371,8 @@ impl UnionFind {
     }
 }
 
-/// Checks the surface, welding exactly equal positions. Cost: one sort of the 3m
-/// half-edges.
+/// Checks the surface, welding exactly equal positions. Cost: a hash of the vertices, a
+/// counting sort of the 3m half-edges (8 bytes each) and two union-finds.
 pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
     check_welded(mesh, 0.0)
 }
