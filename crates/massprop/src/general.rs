@@ -128,9 +128,7 @@ fn chunk<I: FaceIndex, P: Products>(
                 }
                 Region::Surface => twice_area(&v),
             };
-            for (b, &s) in block.iter_mut().zip(poly.symmetric(table.order, &v)) {
-                *b = *b + w * s;
-            }
+            poly.add_weighted(table.order, &v, w, &mut block);
             f += count;
         }
         for ((h, l), &b) in hi.iter_mut().zip(lo.iter_mut()).zip(&block) {
@@ -159,18 +157,18 @@ impl Poly {
         }
     }
 
-    /// `S_α` for every `|α| ≤ order`, graded order: degree by degree,
-    /// `(a·t)^n = (a·t)(a·t)^(n−1)`, `h2_n = a_n + (b·t) h2_(n−1)` and
-    /// `h3_n = h2_n + (c·t) h3_(n−1)`.
+    /// Adds `w · S_α` to `acc[α]` for every `|α| ≤ order`, graded order, forming `S_α`
+    /// degree by degree: `(a·t)^n = (a·t)(a·t)^(n−1)`, `h2_n = a_n + (b·t) h2_(n−1)`
+    /// and `h3_n = h2_n + (c·t) h3_(n−1)`, with `S_α` the coefficients of `h3`.
     #[inline(always)]
-    fn symmetric(&mut self, order: usize, v: &[[V; 3]; 3]) -> &[V] {
+    fn add_weighted(&mut self, order: usize, v: &[[V; 3]; 3], w: V, acc: &mut [V]) {
         self.a_pow[0] = V::splat(1.0);
         self.h2[0] = V::splat(1.0);
         self.h3[0] = V::splat(1.0);
+        acc[0] = acc[0] + w * self.h3[0];
         for n in 1..=order {
-            self.degree(v, n);
+            self.degree(v, n, w, &mut acc[degree_start(n)..degree_start(n + 1)]);
         }
-        &self.h3
     }
 
     /// The degree-`n` coefficients of the three polynomials from their degree `n − 1`.
@@ -181,9 +179,10 @@ impl Poly {
     /// `y` or `z` maps it onto group `g − 1` of degree `n − 1` at the same or the
     /// previous position. So each coefficient gathers its (at most three) predecessors
     /// from contiguous slices, with no index tables, and is written once; the three
-    /// polynomials go through one loop, each sum feeding the next in registers.
+    /// polynomials go through one loop, each sum feeding the next in registers, and
+    /// `w · h3` goes straight into the degree's sums `acc`.
     #[inline(always)]
-    fn degree(&mut self, v: &[[V; 3]; 3], n: usize) {
+    fn degree(&mut self, v: &[[V; 3]; 3], n: usize, w: V, acc: &mut [V]) {
         let (start, end) = (degree_start(n), degree_start(n + 1));
         let (ap_lo, ap_hi) = self.a_pow.split_at_mut(start);
         let (h2_lo, h2_hi) = self.h2.split_at_mut(start);
@@ -202,15 +201,16 @@ impl Poly {
             let o = g * (g + 1) / 2;
             let yz = [&prev[0][o - g..o], &prev[1][o - g..o], &prev[2][o - g..o]];
             let outs = [&mut oa[o..=o + g], &mut o2[o..=o + g], &mut o3[o..=o + g]];
+            let acc = &mut acc[o..=o + g];
             if g < n {
                 let x = [
                     &prev[0][o..=o + g],
                     &prev[1][o..=o + g],
                     &prev[2][o..=o + g],
                 ];
-                group::<true>(v, outs, x, yz);
+                group::<true>(v, outs, x, yz, w, acc);
             } else {
-                group::<false>(v, outs, yz, yz);
+                group::<false>(v, outs, yz, yz, w, acc);
             }
         }
     }
@@ -218,11 +218,18 @@ impl Poly {
 
 /// One group of [`Poly::degree`]. For each polynomial, `out[i] = l_x·by_x[i] +
 /// l_y·by_yz[i] + l_z·by_yz[i − 1]` (the terms whose index falls outside left out, and
-/// `by_x` unless `X`), then `h2 += a_pow` and `h3 += h2` entry by entry. `out` and
-/// `by_x` have `g + 1` entries, `by_yz` has `g`. (No closures: they would not inherit
-/// the caller's target features.)
+/// `by_x` unless `X`), then `h2 += a_pow`, `h3 += h2` and `acc += w · h3` entry by
+/// entry. `out`, `by_x` and `acc` have `g + 1` entries, `by_yz` has `g`. (No closures:
+/// they would not inherit the caller's target features.)
 #[inline(always)]
-fn group<const X: bool>(v: &[[V; 3]; 3], out: [&mut [V]; 3], by_x: [&[V]; 3], by_yz: [&[V]; 3]) {
+fn group<const X: bool>(
+    v: &[[V; 3]; 3],
+    out: [&mut [V]; 3],
+    by_x: [&[V]; 3],
+    by_yz: [&[V]; 3],
+    w: V,
+    acc: &mut [V],
+) {
     let [oa, o2, o3] = out;
     let g = by_yz[0].len();
     for i in 0..=g {
@@ -230,9 +237,11 @@ fn group<const X: bool>(v: &[[V; 3]; 3], out: [&mut [V]; 3], by_x: [&[V]; 3], by
         let rb = linear::<X>(v[1], by_x[1], by_yz[1], i, g);
         let rc = linear::<X>(v[2], by_x[2], by_yz[2], i, g);
         let h2 = ra + rb;
+        let h3 = h2 + rc;
         oa[i] = ra;
         o2[i] = h2;
-        o3[i] = h2 + rc;
+        o3[i] = h3;
+        acc[i] = acc[i] + w * h3;
     }
 }
 
