@@ -185,6 +185,7 @@ fn chunk<I: FaceIndex, P: Products, const W: usize>(
     range: std::ops::Range<usize>,
     o: [f64; 3],
 ) -> [Sum2; SUMS] {
+    const { assert!(LANES.is_multiple_of(W) && LANES / W <= 4) };
     let slices = LANES / W;
     let mut acc = [Lanes::<W>::new(), Lanes::new(), Lanes::new(), Lanes::new()];
     let mut f = range.start;
