@@ -14,7 +14,7 @@ use crate::holes::close_holes;
 use crate::hull::convex_hull;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::orient::orient;
-use crate::topology::{check_welded, validate_tolerance, CheckReport, HalfEdges};
+use crate::topology::{check_edges, validate_tolerance, CheckReport, HalfEdges};
 use crate::{Error, Mesh, Result};
 
 /// How a mesh that is not a perfect closed outward surface is handled.
@@ -69,7 +69,8 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         return Err(Error::InvalidMesh("the mesh has no faces".into()));
     }
     let tol = validate_tolerance(opts.weld_tolerance)?;
-    let report = check_welded(mesh, tol);
+    let edges = HalfEdges::new(mesh, tol);
+    let report = check_edges(mesh, &edges);
     let mut prepared = Prepared {
         mesh: None,
         negate: false,
@@ -78,6 +79,7 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         warnings: Vec::new(),
     };
     if opts.hull {
+        drop(edges); // not needed for the hull
         let h = convex_hull(mesh)?;
         let (nv, nf) = (h.vertices.len() / 3, h.faces.len() / 3);
         prepared.repairs.hull = Some((nv, nf));
@@ -116,12 +118,14 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
             100.0 * closed.area_added / crate::moments::surface_area(mesh).max(f64::MIN_POSITIVE),
             closed.largest_loops.first().copied().unwrap_or(0)
         ));
+        drop(edges); // the input's; the closed mesh has its own
         let view = closed.mesh.try_view()?;
-        let after = check_welded(&view, tol);
+        let edges = HalfEdges::new(&view, tol);
+        let after = check_edges(&view, &edges);
         if after.boundary_edges > 0 || after.nonmanifold_edges > 0 {
             return Err(refusal(&after, " after closing the holes"));
         }
-        let (fixed, negate) = oriented(&view, tol, &mut p.repairs, &mut p.warnings)?;
+        let (fixed, negate) = oriented(&view, &edges, &mut p.repairs, &mut p.warnings)?;
         p.mesh = Some(match fixed {
             Some(m) => m,
             None if negate => closed.mesh.flipped(),
@@ -134,7 +138,7 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
     }
     let p = &mut prepared;
     if !(p.report.ok() && p.report.components == 1) {
-        let (fixed, negate) = oriented(mesh, tol, &mut p.repairs, &mut p.warnings)?;
+        let (fixed, negate) = oriented(mesh, &edges, &mut p.repairs, &mut p.warnings)?;
         p.mesh = fixed;
         p.negate = negate;
     }
@@ -145,12 +149,11 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
 /// face is reversed, or neither when it is fine as given.
 fn oriented<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
-    tol: f64,
+    he: &HalfEdges,
     repairs: &mut Repairs,
     warnings: &mut Vec<String>,
 ) -> Result<(Option<Mesh>, bool)> {
-    let he = HalfEdges::new(mesh, tol);
-    let o = orient(mesh, &he)?;
+    let o = orient(mesh, he)?;
     repairs.faces_reoriented += o.reoriented_faces;
     repairs.components_flipped += o.flipped_components;
     warnings.extend(o.warnings.iter().cloned());

@@ -381,7 +381,12 @@ pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
 /// welds exactly equal positions only). Welding is for the topology only: the
 /// integrated geometry is never moved.
 pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> CheckReport {
-    let he = HalfEdges::new(mesh, tolerance);
+    check_edges(mesh, &HalfEdges::new(mesh, tolerance))
+}
+
+/// [`check_welded`] from the half-edges already built (so a caller that goes on to
+/// re-orient the mesh builds them once).
+pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> CheckReport {
     let weld = &he.weld;
     let welded_vertices = he.distinct;
     let m = mesh.face_count();
