@@ -220,81 +220,115 @@ fn depth_of(mut i: usize, parent: &[Option<usize>]) -> usize {
 
 type Consistent = (Vec<bool>, Vec<Component>);
 
-/// Breadth-first over shared edges: flips that make each component agree with its
-/// first face, and the components.
+/// Flips that make each component agree with its first face, and the components (in
+/// order of their first face, each listing its faces in order).
+///
+/// A union-find over the faces that also keeps each face's winding relative to its
+/// parent: joining two faces across an edge fixes their relative winding (they agree
+/// when they run the edge opposite ways), and an edge whose two faces are already joined
+/// with the other winding closes a cycle that reverses orientation. Each root is the
+/// first face of its set, so a face's parity relative to the root is its flip.
 fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Result<Consistent> {
     let m = mesh.face_count();
-    // neighbours in CSR form: (face, same direction across the edge)
-    let mut count = vec![0u32; m + 1];
-    let pairs: Vec<(u32, u32, bool)> = he
-        .groups()
-        .filter(|g| g.len() == 2)
-        .map(|g| {
-            let same =
-                he.start(mesh, g.face(0), g.corner(0)) == he.start(mesh, g.face(1), g.corner(1));
-            (g.face(0), g.face(1), same)
-        })
-        .collect();
-    for &(f, g, _) in &pairs {
-        count[f as usize + 1] += 1;
-        count[g as usize + 1] += 1;
-    }
-    for i in 0..m {
-        count[i + 1] += count[i];
-    }
-    let mut fill = count.clone();
-    let mut adj = vec![(0u32, false); 2 * pairs.len()];
-    for &(f, g, same) in &pairs {
-        adj[fill[f as usize] as usize] = (g, same);
-        fill[f as usize] += 1;
-        adj[fill[g as usize] as usize] = (f, same);
-        fill[g as usize] += 1;
+    let mut sets = ParityUnionFind::new(m);
+    let mut conflict = None;
+    for g in he.groups().filter(|g| g.len() == 2) {
+        let (f, h) = (g.face(0), g.face(1));
+        let same = he.start(mesh, f, g.corner(0)) == he.start(mesh, h, g.corner(1));
+        if !sets.join(f, h, same) && conflict.is_none() {
+            conflict = Some((f, h));
+        }
     }
     let mut flip = vec![false; m];
-    let mut comp_of = vec![u32::MAX; m];
-    let mut comps = Vec::new();
-    let mut queue = std::collections::VecDeque::new();
-    for seed in 0..m {
-        if comp_of[seed] != u32::MAX || he.skipped[seed] {
+    let mut comp_of_root = vec![u32::MAX; m];
+    let mut members: Vec<Vec<u32>> = Vec::new();
+    for f in 0..m {
+        if he.skipped[f] {
             continue;
         }
-        let k = comps.len() as u32;
-        let mut faces = Vec::new();
-        comp_of[seed] = k;
-        queue.push_back(seed as u32);
-        while let Some(f) = queue.pop_front() {
-            faces.push(f);
-            let range = count[f as usize] as usize..count[f as usize + 1] as usize;
-            for &(g, same) in &adj[range] {
-                // across a shared edge the two faces agree when they run it opposite ways
-                let want = flip[f as usize] ^ same;
-                if comp_of[g as usize] == u32::MAX {
-                    comp_of[g as usize] = k;
-                    flip[g as usize] = want;
-                    queue.push_back(g);
-                } else if flip[g as usize] != want {
-                    return Err(Error::Topology(format!(
-                        "component {k} cannot be oriented (it is one-sided, like a Möbius \
-                         strip or a Klein bottle: faces {f} and {g} disagree whichever way \
-                         they are wound), so it bounds no solid"
-                    )));
-                }
-            }
+        let (root, parity) = sets.find(f as u32);
+        flip[f] = parity;
+        let k = &mut comp_of_root[root as usize];
+        if *k == u32::MAX {
+            *k = members.len() as u32;
+            members.push(Vec::new());
         }
-        let disagreeing = faces.iter().filter(|&&f| flip[f as usize]).count();
-        let (lo, hi) = bounds(mesh, &faces);
-        let t = mesh.triangle(faces[0] as usize);
-        let probe = std::array::from_fn(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0);
-        comps.push(Component {
-            faces,
-            disagreeing,
-            volume: 0.0,
-            lo,
-            hi,
-            probe,
-        });
+        members[*k as usize].push(f as u32);
     }
+    if let Some((f, h)) = conflict {
+        let k = comp_of_root[sets.find(f).0 as usize];
+        return Err(Error::Topology(format!(
+            "component {k} cannot be oriented (it is one-sided, like a Möbius strip or a \
+             Klein bottle: faces {f} and {h} disagree whichever way they are wound), so it \
+             bounds no solid"
+        )));
+    }
+    let comps = members
+        .into_iter()
+        .map(|faces| {
+            let disagreeing = faces.iter().filter(|&&f| flip[f as usize]).count();
+            let (lo, hi) = bounds(mesh, &faces);
+            let t = mesh.triangle(faces[0] as usize);
+            let probe = std::array::from_fn(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0);
+            Component {
+                faces,
+                disagreeing,
+                volume: 0.0,
+                lo,
+                hi,
+                probe,
+            }
+        })
+        .collect();
     Ok((flip, comps))
+}
+
+/// Union-find whose every element keeps its parity relative to its parent; the root of
+/// a set is its smallest element.
+struct ParityUnionFind {
+    parent: Vec<u32>,
+    parity: Vec<bool>,
+}
+
+impl ParityUnionFind {
+    fn new(n: usize) -> Self {
+        ParityUnionFind {
+            parent: (0..n as u32).collect(),
+            parity: vec![false; n],
+        }
+    }
+
+    /// The root of `x` and the parity of `x` relative to it, compressing the path.
+    fn find(&mut self, x: u32) -> (u32, bool) {
+        let (mut root, mut total) = (x, false);
+        while self.parent[root as usize] != root {
+            total ^= self.parity[root as usize];
+            root = self.parent[root as usize];
+        }
+        // every node on the path now points at the root, with its parity to the root
+        let (mut y, mut to_root) = (x, total);
+        while self.parent[y as usize] != y {
+            let next = self.parent[y as usize];
+            let next_to_root = to_root ^ self.parity[y as usize];
+            self.parent[y as usize] = root;
+            self.parity[y as usize] = to_root;
+            (y, to_root) = (next, next_to_root);
+        }
+        (root, total)
+    }
+
+    /// Joins `a` and `b` with `parity(b) = parity(a) ^ differ`; false when they are
+    /// already in one set with the other relation.
+    fn join(&mut self, a: u32, b: u32, differ: bool) -> bool {
+        let ((ra, pa), (rb, pb)) = (self.find(a), self.find(b));
+        if ra == rb {
+            return pa ^ pb == differ;
+        }
+        let (lo, hi) = if ra < rb { (ra, rb) } else { (rb, ra) };
+        self.parent[hi as usize] = lo;
+        self.parity[hi as usize] = pa ^ pb ^ differ;
+        true
+    }
 }
 
 fn bounds<I: FaceIndex>(mesh: &MeshView<'_, I>, faces: &[u32]) -> ([f64; 3], [f64; 3]) {
@@ -435,6 +469,60 @@ mod tests {
             "{:?}",
             o.warnings
         );
+    }
+
+    #[test]
+    fn faces_wound_against_their_neighbours_are_exactly_the_ones_turned() {
+        let sphere = crate::primitives::uv_sphere(40, 30);
+        let mut bad = sphere.clone();
+        let turned: Vec<bool> = (0..bad.faces.len() / 3)
+            .map(|f| f > 0 && (f * 7919) % 5 == 0)
+            .collect();
+        for (t, &turn) in bad.faces.chunks_exact_mut(3).zip(&turned) {
+            if turn {
+                t.swap(1, 2);
+            }
+        }
+        let o = run(&bad);
+        assert_eq!(o.flip, turned);
+        assert_eq!(o.reoriented_faces, turned.iter().filter(|&&t| t).count());
+        assert_eq!(o.flipped_components, 0);
+    }
+
+    #[test]
+    fn a_one_sided_surface_is_refused() {
+        // the 6-vertex real projective plane: closed, edge-manifold, non-orientable
+        let faces: [[u32; 3]; 10] = [
+            [0, 1, 2],
+            [0, 2, 3],
+            [0, 3, 4],
+            [0, 4, 5],
+            [0, 5, 1],
+            [1, 2, 4],
+            [2, 3, 5],
+            [3, 4, 1],
+            [4, 5, 2],
+            [5, 1, 3],
+        ];
+        let vertices: Vec<[f64; 3]> = (0..6)
+            .map(|i| {
+                let a = i as f64;
+                [a.cos() * (1.0 + a), a.sin(), 0.3 * a * a]
+            })
+            .collect();
+        let m = Mesh::from_points(&vertices, &faces);
+        let check = crate::topology::check(&m.view());
+        assert!(check.watertight && check.boundary_edges == 0, "{check:?}");
+        let v = m.view();
+        let Err(e) = orient(&v, &HalfEdges::new(&v, 0.0)) else {
+            panic!("a one-sided surface was oriented");
+        };
+        assert!(
+            e.to_string().contains("component 0 cannot be oriented"),
+            "{e}"
+        );
+        let e = crate::MassProperties::from_mesh(&v, 1.0).unwrap_err();
+        assert!(e.to_string().contains("cannot be oriented"), "{e}");
     }
 
     #[test]
