@@ -305,7 +305,9 @@ impl HalfEdges {
 
     /// The welded start vertex of the half-edge at `corner` of `face`.
     pub(crate) fn start<I: FaceIndex>(&self, mesh: &MeshView<'_, I>, face: u32, corner: u8) -> u32 {
-        self.weld[mesh.face(face as usize)[corner as usize]]
+        // one index read, not the face's three
+        let i = mesh.faces()[3 * face as usize + corner as usize];
+        self.weld[i.to_index().unwrap_or(0)]
     }
 }
 
@@ -405,8 +407,8 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
             2 => {
                 let (f, ka) = (group.face(0) as usize, group.corner(0) as usize);
                 let (g, kb) = (group.face(1) as usize, group.corner(1) as usize);
-                let start_f = weld[mesh.face(f)[ka]];
-                let start_g = weld[mesh.face(g)[kb]];
+                let start_f = he.start(mesh, f as u32, ka as u8);
+                let start_g = he.start(mesh, g as u32, kb as u8);
                 if start_f == start_g {
                     r.inconsistent.note(edge);
                     // the fans still join across the edge: same vertex at the same corner
