@@ -111,6 +111,26 @@ impl Sum2 {
     }
 }
 
+/// `f(i, &mut items[i])` for every item, on all threads when the `parallel` feature is
+/// on.
+pub(crate) fn for_each_mut<T: Send>(items: &mut [T], f: impl Fn(usize, &mut T) + Sync + Send) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_iter_mut().enumerate().for_each(|(i, t)| f(i, t));
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.iter_mut().enumerate().for_each(|(i, t)| f(i, t));
+}
+
+/// Threads the parallel loops run on (1 without the `parallel` feature).
+pub(crate) fn threads() -> usize {
+    #[cfg(feature = "parallel")]
+    return rayon::current_num_threads();
+    #[cfg(not(feature = "parallel"))]
+    1
+}
+
 /// Sums `kernel(range)` over fixed chunks of `0..n` and merges the partial results in
 /// chunk order: deterministic for any thread count.
 pub fn reduce_chunks<T, K, M>(n: usize, zero: T, kernel: K, merge: M) -> T

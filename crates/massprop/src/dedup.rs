@@ -23,20 +23,42 @@ where
 {
     let part_of = |k: &K| (FastHash.hash_one(k) >> 56) as usize & (PARTS - 1);
     let part: Vec<u8> = map_range(n, |i| part_of(&key(i)) as u8);
-    // items grouped by partition, in item order within each (a counting sort)
+    // items grouped by partition, in item order within each (a counting sort): the
+    // items are cut into one contiguous range per thread, each range counted and then
+    // copied into its own run of each partition, after the runs of the ranges before
+    // it, so the order is the same for any number of threads
+    let threads = crate::accumulate::threads().clamp(1, n.max(1));
+    let range = |t: usize| t * n / threads..(t + 1) * n / threads;
+    let counts: Vec<[usize; PARTS]> = map_range(threads, |t| {
+        let mut count = [0usize; PARTS];
+        for &p in &part[range(t)] {
+            count[p as usize] += 1;
+        }
+        count
+    });
     let mut start = [0usize; PARTS + 1];
-    for &p in &part {
-        start[p as usize + 1] += 1;
-    }
     for p in 0..PARTS {
-        start[p + 1] += start[p];
+        start[p + 1] = start[p] + counts.iter().map(|c| c[p]).sum::<usize>();
     }
-    let mut next = start;
     let mut order = vec![(K::default(), 0u32); n];
-    for (i, &p) in part.iter().enumerate() {
-        order[next[p as usize]] = (key(i), i as u32);
-        next[p as usize] += 1;
+    let mut runs: Vec<Vec<&mut [(K, u32)]>> = (0..threads).map(|_| Vec::new()).collect();
+    let mut rest = &mut order[..];
+    for p in 0..PARTS {
+        for (t, count) in counts.iter().enumerate() {
+            let (run, tail) = rest.split_at_mut(count[p]);
+            runs[t].push(run);
+            rest = tail;
+        }
     }
+    crate::accumulate::for_each_mut(&mut runs, |t, runs| {
+        let mut next = [0usize; PARTS];
+        for i in range(t) {
+            let p = part[i] as usize;
+            runs[p][next[p]] = (key(i), i as u32);
+            next[p] += 1;
+        }
+    });
+    drop(runs);
     drop(part);
     let first_in = |p: usize| -> Vec<u32> {
         let members = &order[start[p]..start[p + 1]];
@@ -82,6 +104,24 @@ mod tests {
         let mut seen = HashMap::new();
         for (i, &k) in keys.iter().enumerate() {
             assert_eq!(got[i], *seen.entry(k).or_insert(i as u32), "item {i}");
+        }
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn the_answer_does_not_depend_on_the_thread_count() {
+        let keys: Vec<[u64; 2]> = (0..70_001u64).map(|i| [(i * 7919) % 4099, i % 3]).collect();
+        let mut seen = HashMap::new();
+        let want: Vec<u32> = (0..keys.len())
+            .map(|i| *seen.entry(keys[i]).or_insert(i as u32))
+            .collect();
+        for threads in [1, 2, 3, 7] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let got = pool.install(|| first_occurrence(keys.len(), |i| keys[i]));
+            assert!(got == want, "{threads} threads");
         }
     }
 }
