@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 import os
 from typing import TYPE_CHECKING, Optional
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
@@ -22,6 +21,15 @@ from ._core import MassPropError
 
 if TYPE_CHECKING:
     from ._props import MassProperties
+
+
+def quoteattr(value: str) -> str:
+    """``xml.sax.saxutils.quoteattr``, imported on first use: that module pulls in
+    ``urllib.request``, about 20 ms of the CLI's start-up."""
+    from xml.sax.saxutils import quoteattr as quote
+
+    return quote(value)
+
 
 FORMATS = ("urdf", "sdf", "mjcf")
 FRAMES = ("mesh", "principal")
