@@ -48,31 +48,23 @@ pub fn binomial(n: usize, k: usize) -> f64 {
     c.round()
 }
 
-/// Tables to multiply a homogeneous polynomial of degree `n − 1` by a linear form:
-/// `up[axis][j]` is the index of monomial `j` times `x_axis`.
+/// The monomials up to a degree, in graded order. (The kernel walks them by the group
+/// structure of the graded order itself, see `general.rs`, so no index tables are kept.)
 #[derive(Debug, Clone)]
 pub struct Table {
     /// Highest degree.
     pub order: usize,
     /// Exponents of every monomial, graded order.
     pub exps: Vec<[usize; 3]>,
-    /// `up[axis][j]`: index of monomial `j` multiplied by the axis variable.
-    pub up: [Vec<usize>; 3],
 }
 
 impl Table {
-    /// The tables up to `order`.
+    /// The monomials up to `order`.
     pub fn new(order: usize) -> Self {
-        let exps = exponents(order);
-        let mut up: [Vec<usize>; 3] = Default::default();
-        for e in &exps {
-            for (axis, u) in up.iter_mut().enumerate() {
-                let mut f = *e;
-                f[axis] += 1;
-                u.push(index(f[0], f[1], f[2]));
-            }
+        Table {
+            order,
+            exps: exponents(order),
         }
-        Table { order, exps, up }
     }
 }
 
