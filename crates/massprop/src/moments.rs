@@ -264,13 +264,14 @@ fn twice_area(v: &[[f64; 3]; 3]) -> f64 {
 
 /// The corners of face `f` relative to the local origin `o`.
 #[inline(always)]
-pub(crate) fn local_triangle<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    f: usize,
-    o: [f64; 3],
-) -> [[f64; 3]; 3] {
-    let t = mesh.triangle(f);
-    std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]))
+fn local_triangle<I: FaceIndex>(mesh: &MeshView<'_, I>, f: usize, o: [f64; 3]) -> [[f64; 3]; 3] {
+    relative_to(&mesh.triangle(f), o)
+}
+
+/// The corners `t` relative to the point `o`.
+#[inline(always)]
+pub(crate) fn relative_to(t: &[[f64; 3]; 3], o: [f64; 3]) -> [[f64; 3]; 3] {
+    t.map(|p| crate::vector::sub(p, o))
 }
 
 /// The compensated, chunk-ordered sum of `term` over every triangle in the local frame.

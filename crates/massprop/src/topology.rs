@@ -504,9 +504,7 @@ fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass
                 if skipped[f] || zero_area(&t) {
                     degenerate.push(f);
                 }
-                // `moments::local_triangle`, from the corners already read
-                let local = t.map(|p| std::array::from_fn(|k| p[k] - o[k]));
-                volume.add(crate::moments::det3(&local));
+                volume.add(crate::moments::det3(&crate::moments::relative_to(&t, o)));
             }
             (degenerate, volume)
         },
