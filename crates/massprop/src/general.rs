@@ -8,11 +8,11 @@
 //! `det = a · (b × c)` (double-double, rounded once) for the solid, twice the area for
 //! the surface.
 use crate::accumulate::{reduce_chunks, Sum2};
-use crate::low_order::{corners, det3, lane_sum, twice_area, BLOCK};
+use crate::low_order::{absorb, corners, det3, lane_sum, twice_area, BLOCK};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::moments::Region;
 use crate::monomials::{degree_start, Table};
-use crate::simd::{two_sum, Dekker, Fused, Isa, Products, LANES, V};
+use crate::simd::{Dekker, Fused, Isa, Products, LANES, V};
 use std::ops::Range;
 
 /// `Σ weight · S_α` over the mesh, about `o`, graded order (not yet scaled by
@@ -131,11 +131,7 @@ fn chunk<I: FaceIndex, P: Products>(
             poly.add_weighted(table.order, &v, w, &mut block);
             f += count;
         }
-        for ((h, l), &b) in hi.iter_mut().zip(lo.iter_mut()).zip(&block) {
-            let (sum, e) = two_sum(*h, b);
-            *h = sum;
-            *l = *l + e;
-        }
+        absorb(&mut hi, &mut lo, &block);
     }
     hi.iter().zip(&lo).map(|(&h, &l)| lane_sum(h, l)).collect()
 }

@@ -130,14 +130,21 @@ impl<const W: usize> Lanes<W> {
         }
     }
 
-    /// Adds one block of plain sums, each into its compensated pair (TwoSum).
+    /// Adds one block of plain sums, each into its compensated pair.
     #[inline(always)]
     fn absorb(&mut self, block: &[V<W>; SUMS]) {
-        for k in 0..SUMS {
-            let (s, e) = two_sum(self.hi[k], block[k]);
-            self.hi[k] = s;
-            self.lo[k] = self.lo[k] + e;
-        }
+        absorb(&mut self.hi, &mut self.lo, block);
+    }
+}
+
+/// Adds each block sum into its compensated pair `hi + lo` (TwoSum): the step of the
+/// block rule (see [`BLOCK`]) both kernels share.
+#[inline(always)]
+pub(crate) fn absorb<const W: usize>(hi: &mut [V<W>], lo: &mut [V<W>], block: &[V<W>]) {
+    for ((h, l), &b) in hi.iter_mut().zip(lo.iter_mut()).zip(block) {
+        let (s, e) = two_sum(*h, b);
+        *h = s;
+        *l = *l + e;
     }
 }
 
