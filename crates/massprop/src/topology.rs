@@ -224,14 +224,20 @@ impl Group<'_> {
         self.edges.len()
     }
 
+    /// `3·face + corner` of the `i`-th half-edge: where its face's run of the edge
+    /// starts, numbered over all corners of the mesh.
+    pub(crate) fn slot(&self, i: usize) -> u32 {
+        self.edges[i] as u32
+    }
+
     /// The `i`-th face on the edge.
     pub(crate) fn face(&self, i: usize) -> u32 {
-        self.edges[i] as u32 / 3
+        self.slot(i) / 3
     }
 
     /// The corner of the `i`-th face where its run of the edge starts.
     pub(crate) fn corner(&self, i: usize) -> u8 {
-        (self.edges[i] as u32 % 3) as u8
+        (self.slot(i) % 3) as u8
     }
 }
 
@@ -405,18 +411,19 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
         match group.len() {
             1 => r.boundary.note(edge),
             2 => {
-                let (f, ka) = (group.face(0) as usize, group.corner(0) as usize);
-                let (g, kb) = (group.face(1) as usize, group.corner(1) as usize);
-                let start_f = he.start(mesh, f as u32, ka as u8);
-                let start_g = he.start(mesh, g as u32, kb as u8);
-                if start_f == start_g {
+                // the corners (3·face + corner) where each face's run starts and ends
+                let (a, b) = (group.slot(0), group.slot(1));
+                let end = |s: u32| s - s % 3 + (s % 3 + 1) % 3;
+                let start_a = he.start(mesh, group.face(0), group.corner(0));
+                let start_b = he.start(mesh, group.face(1), group.corner(1));
+                if start_a == start_b {
                     r.inconsistent.note(edge);
                     // the fans still join across the edge: same vertex at the same corner
-                    corners_uf.union((3 * f + ka) as u32, (3 * g + kb) as u32);
-                    corners_uf.union((3 * f + (ka + 1) % 3) as u32, (3 * g + (kb + 1) % 3) as u32);
+                    corners_uf.union(a, b);
+                    corners_uf.union(end(a), end(b));
                 } else {
-                    corners_uf.union((3 * f + ka) as u32, (3 * g + (kb + 1) % 3) as u32);
-                    corners_uf.union((3 * f + (ka + 1) % 3) as u32, (3 * g + kb) as u32);
+                    corners_uf.union(a, end(b));
+                    corners_uf.union(end(a), b);
                 }
             }
             _ => r.nonmanifold.note(edge),
