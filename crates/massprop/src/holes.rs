@@ -5,8 +5,8 @@
 //! when the holes are small or flat).
 use std::collections::HashMap;
 
+use crate::half_edges::HalfEdges;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::topology::HalfEdges;
 use crate::vector::{dot, triangle_normal};
 use crate::Mesh;
 
@@ -34,7 +34,7 @@ pub fn close_holes<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Clos
     // boundary half-edges a -> b (welded ids), as their face runs them
     let mut next: HashMap<u32, Vec<u32>> = HashMap::new();
     let mut starts = Vec::new();
-    for g in he.groups() {
+    for g in he.groups(mesh) {
         if g.len() == 1 {
             let (f, k) = (g.face(0), g.corner(0));
             let a = he.start(mesh, f, k);

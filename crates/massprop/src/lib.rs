@@ -33,6 +33,7 @@ mod error;
 mod fasthash;
 pub mod frame;
 mod general;
+mod half_edges;
 pub mod holes;
 pub mod hull;
 pub mod inertia;

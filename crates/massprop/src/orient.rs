@@ -8,8 +8,8 @@
 //! consistently wound keeps its relation to its container: wound the same way as the
 //! container it is an overlapping solid (counted twice, with a warning), and the whole
 //! nest is turned outward together when its outermost shell is inside out.
+use crate::half_edges::HalfEdges;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::topology::HalfEdges;
 use crate::vector::{cross, dot, sub};
 use crate::{Error, Result};
 
@@ -143,7 +143,7 @@ pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Re
 /// the number of bodies.
 pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
     let he = HalfEdges::new(mesh, tolerance);
-    let closed = he.groups().all(|g| g.len() == 2);
+    let closed = he.groups(mesh).all(|g| g.len() == 2);
     let consistent = if closed {
         make_consistent(mesh, &he).ok()
     } else {
@@ -232,7 +232,7 @@ fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Resu
     let m = mesh.face_count();
     let mut sets = ParityUnionFind::new(m);
     let mut conflict = None;
-    for g in he.groups().filter(|g| g.len() == 2) {
+    for g in he.groups(mesh).filter(|g| g.len() == 2) {
         let (f, h) = (g.face(0), g.face(1));
         let same = he.start(mesh, f, g.corner(0)) == he.start(mesh, h, g.corner(1));
         if !sets.join(f, h, same) && conflict.is_none() {

@@ -10,11 +10,12 @@
 //! * [`SolidOptions::hull`]: the convex hull of the vertices instead, whatever the mesh.
 //!
 //! The refusal message gives the counts and the options.
+use crate::half_edges::HalfEdges;
 use crate::holes::close_holes;
 use crate::hull::convex_hull;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::orient::orient;
-use crate::topology::{check_edges, validate_tolerance, CheckReport, HalfEdges};
+use crate::topology::{check_edges, validate_tolerance, CheckReport};
 use crate::{Error, Mesh, Result};
 
 /// How a mesh that is not a perfect closed outward surface is handled.

@@ -7,6 +7,7 @@
 use std::collections::HashMap;
 
 use crate::fasthash::FastHash;
+use crate::half_edges::{next_corner, Group, HalfEdges};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::{Error, Result};
 
@@ -190,139 +191,12 @@ pub fn weld<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, 
     (map, distinct)
 }
 
-/// Every proper edge of every face, bucketed by its smaller welded endpoint and sorted
-/// so the faces sharing an edge are adjacent.
-///
-/// A half-edge is one `u64`: the larger endpoint in the high half, `3·face + corner of
-/// the edge's start` in the low half, so sorting a bucket by value orders it by edge
-/// and then by face, and the whole table is 8 bytes per half-edge. (Faces are thus
-/// limited to 1 431 655 765, far past what the table's memory allows anyway.)
-pub(crate) struct HalfEdges {
-    /// Welded vertex of each input vertex.
-    pub weld: Vec<u32>,
-    /// Distinct welded vertices.
-    pub distinct: usize,
-    /// Where each welded vertex's bucket starts in `edges` (one more entry at the end).
-    start: Vec<u32>,
-    /// The half-edges, bucket after bucket.
-    edges: Vec<u64>,
-    /// Faces with a repeated welded vertex: they have no proper edges.
-    pub skipped: Vec<bool>,
-}
-
-/// The half-edges on one undirected edge `key` (welded endpoints, smaller first), in
-/// face order.
-#[derive(Clone, Copy)]
-pub(crate) struct Group<'a> {
-    pub key: [u32; 2],
-    edges: &'a [u64],
-}
-
-impl Group<'_> {
-    /// Faces on the edge.
-    pub(crate) fn len(&self) -> usize {
-        self.edges.len()
-    }
-
-    /// `3·face + corner` of the `i`-th half-edge: where its face's run of the edge
-    /// starts, numbered over all corners of the mesh.
-    pub(crate) fn slot(&self, i: usize) -> u32 {
-        self.edges[i] as u32
-    }
-
-    /// The `i`-th face on the edge.
-    pub(crate) fn face(&self, i: usize) -> u32 {
-        self.slot(i) / 3
-    }
-
-    /// The corner of the `i`-th face where its run of the edge starts.
-    pub(crate) fn corner(&self, i: usize) -> u8 {
-        (self.slot(i) % 3) as u8
-    }
-}
-
-impl HalfEdges {
-    pub(crate) fn new<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Self {
-        let (weld, distinct) = weld(mesh, tolerance);
-        let m = mesh.face_count();
-        assert!(
-            m <= u32::MAX as usize / 3,
-            "the surface checks take at most {} faces, got {m}",
-            u32::MAX / 3
-        );
-        let welded = |f: usize| mesh.face(f).map(|i| weld[i]);
-        let proper = |w: [u32; 3]| w[0] != w[1] && w[1] != w[2] && w[0] != w[2];
-        // A counting sort on the smaller endpoint, placing each half-edge straight into
-        // its bucket (faces in order within a bucket), then a sort of each small bucket:
-        // the order of a comparison sort on (edge, face, corner) in linear time, with no
-        // second copy of the edges.
-        let mut skipped = vec![false; m];
-        let mut start = vec![0u32; weld.len() + 1];
-        for f in 0..m {
-            let w = welded(f);
-            if !proper(w) {
-                skipped[f] = true;
-                continue;
-            }
-            for k in 0..3 {
-                start[w[k].min(w[(k + 1) % 3]) as usize + 1] += 1;
-            }
-        }
-        for v in 0..weld.len() {
-            start[v + 1] += start[v];
-        }
-        let mut next = start.clone();
-        let mut edges = vec![0u64; start[weld.len()] as usize];
-        for f in (0..m).filter(|&f| !skipped[f]) {
-            let w = welded(f);
-            for k in 0..3 {
-                let (a, b) = (w[k], w[(k + 1) % 3]);
-                let slot = &mut next[a.min(b) as usize];
-                edges[*slot as usize] = ((a.max(b) as u64) << 32) | (3 * f + k) as u64;
-                *slot += 1;
-            }
-        }
-        for v in 0..weld.len() {
-            let bucket = &mut edges[start[v] as usize..start[v + 1] as usize];
-            if bucket.len() > 1 {
-                bucket.sort_unstable();
-            }
-        }
-        HalfEdges {
-            weld,
-            distinct,
-            start,
-            edges,
-            skipped,
-        }
-    }
-
-    /// The groups of half-edges on one undirected edge, by edge.
-    pub(crate) fn groups(&self) -> impl Iterator<Item = Group<'_>> {
-        self.start.windows(2).enumerate().flat_map(move |(v, w)| {
-            self.edges[w[0] as usize..w[1] as usize]
-                .chunk_by(|a, b| a >> 32 == b >> 32)
-                .map(move |edges| Group {
-                    key: [v as u32, (edges[0] >> 32) as u32],
-                    edges,
-                })
-        })
-    }
-
-    /// The welded start vertex of the half-edge at `corner` of `face`.
-    pub(crate) fn start<I: FaceIndex>(&self, mesh: &MeshView<'_, I>, face: u32, corner: u8) -> u32 {
-        // one index read, not the face's three
-        let i = mesh.faces()[3 * face as usize + corner as usize];
-        self.weld[i.to_index().unwrap_or(0)]
-    }
-}
-
 /// Every boundary edge (an edge with one face, after welding within `tolerance`), as the
 /// pair of input vertices the face runs it from and to, in face order.
 pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Vec<[u32; 2]> {
     let he = HalfEdges::new(mesh, tolerance);
     let mut out: Vec<(u32, u8)> = he
-        .groups()
+        .groups(mesh)
         .filter(|g| g.len() == 1)
         .map(|g| (g.face(0), g.corner(0)))
         .collect();
@@ -341,7 +215,7 @@ pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> V
 pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
     let he = HalfEdges::new(mesh, tolerance);
     let mut uf = UnionFind::new(mesh.face_count());
-    for g in he.groups() {
+    for g in he.groups(mesh) {
         for i in 1..g.len() {
             uf.union(g.face(0), g.face(i));
         }
@@ -380,7 +254,8 @@ impl UnionFind {
 }
 
 /// Checks the surface, welding exactly equal positions. Cost: a hash of the vertices, a
-/// counting sort of the 3m half-edges (8 bytes each) and two union-finds.
+/// counting sort of the 3m half-edges (4 bytes each) and two union-finds, one after
+/// the other.
 pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
     check_welded(mesh, 0.0)
 }
@@ -395,72 +270,19 @@ pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Che
 /// [`check_welded`] from the half-edges already built (so a caller that goes on to
 /// re-orient the mesh builds them once).
 pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> CheckReport {
-    let weld = &he.weld;
-    let welded_vertices = he.distinct;
     let m = mesh.face_count();
     let faces = face_pass(mesh, &he.skipped);
-    let skipped = &he.skipped;
-    let mut faces_uf = UnionFind::new(m);
-    let mut corners_uf = UnionFind::new(3 * m);
-    let mut r = Report::default();
-    for group in he.groups() {
-        let edge = group.key.map(|v| v as usize);
-        for i in 1..group.len() {
-            faces_uf.union(group.face(0), group.face(i));
-        }
-        match group.len() {
-            1 => r.boundary.note(edge),
-            2 => {
-                // the corners (3·face + corner) where each face's run starts and ends
-                let (a, b) = (group.slot(0), group.slot(1));
-                let end = |s: u32| s - s % 3 + (s % 3 + 1) % 3;
-                let start_a = he.start(mesh, group.face(0), group.corner(0));
-                let start_b = he.start(mesh, group.face(1), group.corner(1));
-                if start_a == start_b {
-                    r.inconsistent.note(edge);
-                    // the fans still join across the edge: same vertex at the same corner
-                    corners_uf.union(a, b);
-                    corners_uf.union(end(a), end(b));
-                } else {
-                    corners_uf.union(a, end(b));
-                    corners_uf.union(end(a), b);
-                }
-            }
-            _ => r.nonmanifold.note(edge),
-        }
-    }
-
-    // components: faces that are their own root; fans per welded vertex: the first
-    // corner root seen, and whether another one turned up (a bow tie)
-    let mut components = 0;
-    let mut fan = vec![u32::MAX; mesh.vertex_count()];
-    let mut bow_tie = vec![false; mesh.vertex_count()];
-    for f in 0..m {
-        if skipped[f] {
-            continue;
-        }
-        if faces_uf.find(f as u32) == f as u32 {
-            components += 1;
-        }
-        for (k, &v) in mesh.face(f).iter().enumerate() {
-            let root = corners_uf.find((3 * f + k) as u32);
-            let wv = weld[v] as usize;
-            if fan[wv] == u32::MAX {
-                fan[wv] = root;
-            } else if fan[wv] != root {
-                bow_tie[wv] = true;
-            }
-        }
-    }
-    let nonmanifold_vertices = bow_tie.iter().filter(|&&b| b).count();
-
+    // two walks over the edges, so the face and the corner union-finds are never
+    // allocated together (the check's peak memory)
+    let (r, components) = classify_edges(mesh, he);
+    let nonmanifold_vertices = bow_ties(mesh, he);
     let signed_volume = faces.volume;
     let degenerate = faces.degenerate;
     let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
     CheckReport {
         vertices: mesh.vertex_count(),
         faces: m,
-        welded_vertices,
+        welded_vertices: he.distinct,
         watertight,
         consistently_oriented: r.inconsistent.count == 0,
         outward: watertight && r.inconsistent.count == 0 && signed_volume > 0.0,
@@ -478,6 +300,67 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
         inconsistent_edge_examples: r.inconsistent.examples,
         degenerate_face_examples: degenerate.into_iter().take(EXAMPLES).collect(),
     }
+}
+
+/// Tallies boundary, non-manifold and inconsistent edges, and counts the components
+/// (faces joined through shared edges).
+fn classify_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> (Report, usize) {
+    let mut faces_uf = UnionFind::new(mesh.face_count());
+    let mut r = Report::default();
+    for group in he.groups(mesh) {
+        let edge = group.key.map(|v| v as usize);
+        for i in 1..group.len() {
+            faces_uf.union(group.face(0), group.face(i));
+        }
+        match group.len() {
+            1 => r.boundary.note(edge),
+            2 if runs_same_way(mesh, he, &group) => r.inconsistent.note(edge),
+            2 => {}
+            _ => r.nonmanifold.note(edge),
+        }
+    }
+    let components = (0..mesh.face_count())
+        .filter(|&f| !he.skipped[f] && faces_uf.find(f as u32) == f as u32)
+        .count();
+    (r, components)
+}
+
+/// Whether the two faces of a two-face edge run it the same way (their windings
+/// disagree).
+fn runs_same_way<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges, g: &Group<'_>) -> bool {
+    he.start(mesh, g.face(0), g.corner(0)) == he.start(mesh, g.face(1), g.corner(1))
+}
+
+/// Welded vertices whose faces form more than one fan (bow ties): the corners at a
+/// vertex are joined across each two-face edge, and a vertex with corners in two or
+/// more sets is counted.
+fn bow_ties<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> usize {
+    let mut corners_uf = UnionFind::new(3 * mesh.face_count());
+    for group in he.groups(mesh).filter(|g| g.len() == 2) {
+        // the corners (3·face + corner) where each face's run starts and ends
+        let (a, b) = (group.slot(0), group.slot(1));
+        if runs_same_way(mesh, he, &group) {
+            // the fans still join across the edge: same vertex at the same corner
+            corners_uf.union(a, b);
+            corners_uf.union(next_corner(a), next_corner(b));
+        } else {
+            corners_uf.union(a, next_corner(b));
+            corners_uf.union(next_corner(a), b);
+        }
+    }
+    // each set of corners is a fan and has one root (its smallest slot): count the
+    // roots at each welded vertex, one byte per vertex
+    let mut fans = vec![0u8; mesh.vertex_count()];
+    for f in (0..mesh.face_count()).filter(|&f| !he.skipped[f]) {
+        for (k, &v) in mesh.face(f).iter().enumerate() {
+            let slot = (3 * f + k) as u32;
+            if corners_uf.find(slot) == slot {
+                let n = &mut fans[he.weld[v] as usize];
+                *n = n.saturating_add(1);
+            }
+        }
+    }
+    fans.iter().filter(|&&n| n > 1).count()
 }
 
 /// What one parallel pass over the faces finds.
