@@ -15,9 +15,27 @@ use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 /// core's cache for millions of keys.
 const PARTS: usize = 256;
 
+/// Bytes of (key, item) copies held at once: the partitions are searched in rounds of
+/// about this much, so welding the 6 M corners of a 2 M-triangle STL holds 24 MiB of
+/// copies instead of 96 MB, at the cost of one more sparse sweep over the keys per
+/// round (four here).
+const ROUND_BYTES: usize = 24 << 20;
+
 /// For each item `i` in `0..n`, the first item with the same key (`first[i] ≤ i`, and
 /// `first[i] == i` exactly for the first of each key).
 pub(crate) fn first_occurrence<K>(n: usize, key: impl Fn(usize) -> K + Sync) -> Vec<u32>
+where
+    K: Hash + Eq + Copy + Default + Send + Sync,
+{
+    first_occurrence_in_rounds(n, key, ROUND_BYTES)
+}
+
+/// [`first_occurrence`], holding about `round_bytes` of key copies at a time.
+fn first_occurrence_in_rounds<K>(
+    n: usize,
+    key: impl Fn(usize) -> K + Sync,
+    round_bytes: usize,
+) -> Vec<u32>
 where
     K: Hash + Eq + Copy + Default + Send + Sync,
 {
@@ -36,49 +54,55 @@ where
         }
         count
     });
-    let mut start = [0usize; PARTS + 1];
-    for p in 0..PARTS {
-        start[p + 1] = start[p] + counts.iter().map(|c| c[p]).sum::<usize>();
-    }
-    let mut order = vec![(K::default(), 0u32); n];
-    let mut runs: Vec<Vec<&mut [(K, u32)]>> = (0..threads).map(|_| Vec::new()).collect();
-    let mut rest = &mut order[..];
-    for p in 0..PARTS {
-        for (t, count) in counts.iter().enumerate() {
-            let (run, tail) = rest.split_at_mut(count[p]);
-            runs[t].push(run);
-            rest = tail;
-        }
-    }
-    crate::accumulate::for_each_mut(&mut runs, |t, runs| {
-        let mut next = [0usize; PARTS];
-        for i in range(t) {
-            let p = part[i] as usize;
-            runs[p][next[p]] = (key(i), i as u32);
-            next[p] += 1;
-        }
-    });
-    drop(runs);
-    drop(part);
-    let first_in = |p: usize| -> Vec<u32> {
-        let members = &order[start[p]..start[p + 1]];
-        let mut seen: HashMap<K, u32, FastHash> =
-            HashMap::with_capacity_and_hasher(members.len(), FastHash);
-        members
-            .iter()
-            .map(|&(k, i)| *seen.entry(k).or_insert(i))
-            .collect()
-    };
     // each partition writes its own items' entries, a disjoint set, straight into the
     // answer (relaxed atomic stores: plain stores on x86-64 and aarch64), so no second
     // n-long copy of the answers is ever held
     let first: Vec<AtomicU32> = (0..n).map(|_| AtomicU32::new(0)).collect();
-    map_range(PARTS, |p| {
-        let members = &order[start[p]..start[p + 1]];
-        for (&(_, i), f) in members.iter().zip(first_in(p)) {
-            first[i as usize].store(f, Relaxed);
+    let rounds = (n * std::mem::size_of::<(K, u32)>())
+        .div_ceil(round_bytes.max(1))
+        .clamp(1, PARTS);
+    let mut order = Vec::new();
+    for r in 0..rounds {
+        let parts = r * PARTS / rounds..(r + 1) * PARTS / rounds;
+        let size = |p: usize| counts.iter().map(|c| c[p]).sum::<usize>();
+        let mut start = vec![0usize; parts.len() + 1];
+        for (j, p) in parts.clone().enumerate() {
+            start[j + 1] = start[j] + size(p);
         }
-    });
+        order.clear();
+        order.resize(start[parts.len()], (K::default(), 0u32));
+        let mut runs: Vec<Vec<&mut [(K, u32)]>> = (0..threads).map(|_| Vec::new()).collect();
+        let mut rest = &mut order[..];
+        for p in parts.clone() {
+            for (t, count) in counts.iter().enumerate() {
+                let (run, tail) = rest.split_at_mut(count[p]);
+                runs[t].push(run);
+                rest = tail;
+            }
+        }
+        crate::accumulate::for_each_mut(&mut runs, |t, runs| {
+            let mut next = [0usize; PARTS];
+            for i in range(t) {
+                let p = part[i] as usize;
+                if parts.contains(&p) {
+                    let j = p - parts.start;
+                    runs[j][next[j]] = (key(i), i as u32);
+                    next[j] += 1;
+                }
+            }
+        });
+        drop(runs);
+        map_range(parts.len(), |j| {
+            let members = &order[start[j]..start[j + 1]];
+            let mut seen: HashMap<K, u32, FastHash> =
+                HashMap::with_capacity_and_hasher(members.len(), FastHash);
+            for &(k, i) in members {
+                first[i as usize].store(*seen.entry(k).or_insert(i), Relaxed);
+            }
+        });
+    }
+    drop(order);
+    drop(part);
     first.into_iter().map(AtomicU32::into_inner).collect()
 }
 
@@ -122,6 +146,20 @@ mod tests {
                 .unwrap();
             let got = pool.install(|| first_occurrence(keys.len(), |i| keys[i]));
             assert!(got == want, "{threads} threads");
+        }
+    }
+
+    #[test]
+    fn rounds_give_the_answer_of_one_round() {
+        // 70 001 items of 24 bytes in rounds of 64 KiB: 26 rounds of about 10 partitions
+        let keys: Vec<[u64; 2]> = (0..70_001u64).map(|i| [(i * 7919) % 4099, i % 3]).collect();
+        let mut seen = HashMap::new();
+        let want: Vec<u32> = (0..keys.len())
+            .map(|i| *seen.entry(keys[i]).or_insert(i as u32))
+            .collect();
+        for round_bytes in [1, 64 << 10, usize::MAX] {
+            let got = first_occurrence_in_rounds(keys.len(), |i| keys[i], round_bytes);
+            assert!(got == want, "rounds of {round_bytes} bytes");
         }
     }
 }
