@@ -48,7 +48,12 @@ impl Parts {
                 continue;
             }
             let start = mesh.faces.len() / 3;
-            mesh.faces.extend_from_slice(&faces);
+            if mesh.faces.is_empty() {
+                // the first part's faces are moved, not copied: no second face array
+                mesh.faces = faces;
+            } else {
+                mesh.faces.extend_from_slice(&faces);
+            }
             if named {
                 let name = if name.is_empty() {
                     "(no object)".to_string()
