@@ -128,7 +128,7 @@ fn chunk<I: FaceIndex, P: Products>(
                 }
                 Region::Surface => twice_area(&v),
             };
-            poly.add_weighted(table.order, &v, w, &mut block);
+            poly.add_weighted(table, &v, w, &mut block);
             f += count;
         }
         absorb(&mut hi, &mut lo, &block);
@@ -136,10 +136,10 @@ fn chunk<I: FaceIndex, P: Products>(
     hi.iter().zip(&lo).map(|(&h, &l)| lane_sum(h, l)).collect()
 }
 
-/// Scratch for the coefficients of `(a·t)^n`, `h_n(a·t, b·t)` and `h_n(a·t, b·t, c·t)`
-/// for every degree `n ≤ order`, graded order.
+/// Scratch for the monomials `a^α` and the coefficients of `h_n(a·t, b·t)` and
+/// `h_n(a·t, b·t, c·t)` for every degree `n ≤ order`, graded order.
 struct Poly {
-    a_pow: Vec<V>,
+    mono: Vec<V>,
     h2: Vec<V>,
     h3: Vec<V>,
 }
@@ -147,23 +147,26 @@ struct Poly {
 impl Poly {
     fn new(len: usize) -> Self {
         Poly {
-            a_pow: vec![V::default(); len],
+            mono: vec![V::default(); len],
             h2: vec![V::default(); len],
             h3: vec![V::default(); len],
         }
     }
 
     /// Adds `w · S_α` to `acc[α]` for every `|α| ≤ order`, graded order, forming `S_α`
-    /// degree by degree: `(a·t)^n = (a·t)(a·t)^(n−1)`, `h2_n = a_n + (b·t) h2_(n−1)`
-    /// and `h3_n = h2_n + (c·t) h3_(n−1)`, with `S_α` the coefficients of `h3`.
+    /// degree by degree: `(a·t)^n` has coefficients `(n!/α!)·a^α`, with `a^α` one
+    /// product from a monomial of degree `n − 1`; `h2_n = (a·t)^n + (b·t) h2_(n−1)` and
+    /// `h3_n = h2_n + (c·t) h3_(n−1)`, with `S_α` the coefficients of `h3`.
     #[inline(always)]
-    fn add_weighted(&mut self, order: usize, v: &[[V; 3]; 3], w: V, acc: &mut [V]) {
-        self.a_pow[0] = V::splat(1.0);
+    fn add_weighted(&mut self, table: &Table, v: &[[V; 3]; 3], w: V, acc: &mut [V]) {
+        self.mono[0] = V::splat(1.0);
         self.h2[0] = V::splat(1.0);
         self.h3[0] = V::splat(1.0);
         acc[0] = acc[0] + w * self.h3[0];
-        for n in 1..=order {
-            self.degree(v, n, w, &mut acc[degree_start(n)..degree_start(n + 1)]);
+        for n in 1..=table.order {
+            let degree = degree_start(n)..degree_start(n + 1);
+            let mult = &table.multinomials[degree.clone()];
+            self.degree(v, n, mult, w, &mut acc[degree]);
         }
     }
 
@@ -178,72 +181,137 @@ impl Poly {
     /// polynomials go through one loop, each sum feeding the next in registers, and
     /// `w · h3` goes straight into the degree's sums `acc`.
     #[inline(always)]
-    fn degree(&mut self, v: &[[V; 3]; 3], n: usize, w: V, acc: &mut [V]) {
+    fn degree(&mut self, v: &[[V; 3]; 3], n: usize, mult: &[f64], w: V, acc: &mut [V]) {
         let (start, end) = (degree_start(n), degree_start(n + 1));
-        let (ap_lo, ap_hi) = self.a_pow.split_at_mut(start);
+        let (m_lo, m_hi) = self.mono.split_at_mut(start);
         let (h2_lo, h2_hi) = self.h2.split_at_mut(start);
         let (h3_lo, h3_hi) = self.h3.split_at_mut(start);
         let prev = [
-            &ap_lo[degree_start(n - 1)..],
+            &m_lo[degree_start(n - 1)..],
             &h2_lo[degree_start(n - 1)..],
             &h3_lo[degree_start(n - 1)..],
         ];
-        let (oa, o2, o3) = (
-            &mut ap_hi[..end - start],
+        let (om, o2, o3) = (
+            &mut m_hi[..end - start],
             &mut h2_hi[..end - start],
             &mut h3_hi[..end - start],
         );
         for g in 0..=n {
             let o = g * (g + 1) / 2;
             let yz = [&prev[0][o - g..o], &prev[1][o - g..o], &prev[2][o - g..o]];
-            let outs = [&mut oa[o..=o + g], &mut o2[o..=o + g], &mut o3[o..=o + g]];
-            let acc = &mut acc[o..=o + g];
+            let outs = [&mut om[o..=o + g], &mut o2[o..=o + g], &mut o3[o..=o + g]];
+            let (mult, acc) = (&mult[o..=o + g], &mut acc[o..=o + g]);
             if g < n {
                 let x = [
                     &prev[0][o..=o + g],
                     &prev[1][o..=o + g],
                     &prev[2][o..=o + g],
                 ];
-                group::<true>(v, outs, x, yz, w, acc);
+                group::<true>(v, outs, x, yz, mult, w, acc);
             } else {
-                group::<false>(v, outs, yz, yz, w, acc);
+                group::<false>(v, outs, yz, yz, mult, w, acc);
             }
         }
     }
 }
 
-/// One group of [`Poly::degree`]. For each polynomial, `out[i] = l_x·by_x[i] +
-/// l_y·by_yz[i] + l_z·by_yz[i − 1]` (the terms whose index falls outside left out, and
-/// `by_x` unless `X`), then `h2 += a_pow`, `h3 += h2` and `acc += w · h3` entry by
-/// entry. `out`, `by_x` and `acc` have `g + 1` entries, `by_yz` has `g`. (No closures:
-/// they would not inherit the caller's target features.)
+/// One group of [`Poly::degree`]. The monomial `a^α` is `a_x`, `a_y` or `a_z` (the
+/// first axis it divides by) times its predecessor, and `(a·t)^n`'s coefficient is
+/// `mult[i]` times it; for `h2` and `h3`, `out[i] = l_x·by_x[i] + l_y·by_yz[i] +
+/// l_z·by_yz[i − 1]` (the terms whose index falls outside left out, and `by_x` unless
+/// `X`), then `h2 += (a·t)^n`, `h3 += h2` and `acc += w · h3` entry by entry. `out`,
+/// `by_x`, `mult` and `acc` have `g + 1` entries, `by_yz` has `g`. (No closures: they
+/// would not inherit the caller's target features.)
 #[inline(always)]
 fn group<const X: bool>(
     v: &[[V; 3]; 3],
     out: [&mut [V]; 3],
     by_x: [&[V]; 3],
     by_yz: [&[V]; 3],
+    mult: &[f64],
     w: V,
     acc: &mut [V],
 ) {
-    let [oa, o2, o3] = out;
     let g = by_yz[0].len();
-    for i in 0..=g {
-        let ra = linear::<X>(v[0], by_x[0], by_yz[0], i, g);
-        let rb = linear::<X>(v[1], by_x[1], by_yz[1], i, g);
-        let rc = linear::<X>(v[2], by_x[2], by_yz[2], i, g);
-        let h2 = ra + rb;
-        let h3 = h2 + rc;
-        oa[i] = ra;
-        o2[i] = h2;
-        o3[i] = h3;
-        acc[i] = acc[i] + w * h3;
+    // the lengths stated once, so the loop's indexing needs no bounds checks
+    let n = g + 1;
+    assert!(mult.len() == n && acc.len() == n);
+    assert!(out.iter().all(|o| o.len() == n));
+    assert!(by_yz.iter().all(|p| p.len() == g));
+    assert!(!X || by_x.iter().all(|p| p.len() == n));
+    let mut group = Group {
+        v,
+        out,
+        by_x,
+        by_yz,
+        mult,
+        w,
+        acc,
+    };
+    // the two ends lack a predecessor; the entries between have all three, unbranched
+    group.entry::<X, false>(0, g);
+    if g > 0 {
+        for i in 1..g {
+            group.entry::<X, true>(i, g);
+        }
+        group.entry::<X, false>(g, g);
     }
 }
 
-/// Entry `i` of `(l·t)·p` within one group (see [`group`]).
+/// The slices one [`group`] reads and writes.
+struct Group<'a> {
+    v: &'a [[V; 3]; 3],
+    out: [&'a mut [V]; 3],
+    by_x: [&'a [V]; 3],
+    by_yz: [&'a [V]; 3],
+    mult: &'a [f64],
+    w: V,
+    acc: &'a mut [V],
+}
+
+impl Group<'_> {
+    /// Entry `i` of the group of size `g + 1`; `MID` when `0 < i < g`.
+    #[inline(always)]
+    fn entry<const X: bool, const MID: bool>(&mut self, i: usize, g: usize) {
+        let (a, by_x, by_yz) = (self.v[0], self.by_x, self.by_yz);
+        let mono = if X {
+            a[0] * by_x[0][i]
+        } else if i < g {
+            a[1] * by_yz[0][i]
+        } else {
+            a[2] * by_yz[0][i - 1]
+        };
+        let ra = V::splat(self.mult[i]) * mono;
+        let rb = linear::<X, MID>(self.v[1], by_x[1], by_yz[1], i, g);
+        let rc = linear::<X, MID>(self.v[2], by_x[2], by_yz[2], i, g);
+        let h2 = ra + rb;
+        let h3 = h2 + rc;
+        let [om, o2, o3] = &mut self.out;
+        om[i] = mono;
+        o2[i] = h2;
+        o3[i] = h3;
+        self.acc[i] = self.acc[i] + self.w * h3;
+    }
+}
+
+/// Entry `i` of `(l·t)·p` within one group (see [`group`]); `MID` when `0 < i < g`,
+/// where every term is present.
 #[inline(always)]
-fn linear<const X: bool>(l: [V; 3], by_x: &[V], by_yz: &[V], i: usize, g: usize) -> V {
+fn linear<const X: bool, const MID: bool>(
+    l: [V; 3],
+    by_x: &[V],
+    by_yz: &[V],
+    i: usize,
+    g: usize,
+) -> V {
+    if MID {
+        let r = if X {
+            l[0] * by_x[i] + l[1] * by_yz[i]
+        } else {
+            l[1] * by_yz[i]
+        };
+        return r + l[2] * by_yz[i - 1];
+    }
     let mut r = if X { l[0] * by_x[i] } else { V::default() };
     if i < g {
         r = if X || i > 0 {

@@ -56,14 +56,23 @@ pub struct Table {
     pub order: usize,
     /// Exponents of every monomial, graded order.
     pub exps: Vec<[usize; 3]>,
+    /// The multinomial coefficient `|α|! / α!` of every monomial, graded order: its
+    /// coefficient in `(a·t)^|α|` is that times `a^α`.
+    pub multinomials: Vec<f64>,
 }
 
 impl Table {
     /// The monomials up to `order`.
     pub fn new(order: usize) -> Self {
+        let exps = exponents(order);
+        let multinomials = exps
+            .iter()
+            .map(|&[x, y, z]| binomial(x + y + z, x) * binomial(y + z, y))
+            .collect();
         Table {
             order,
-            exps: exponents(order),
+            exps,
+            multinomials,
         }
     }
 }
@@ -86,5 +95,18 @@ mod tests {
     fn binomials_and_factorials() {
         assert_eq!(binomial(12, 6), 924.0);
         assert_eq!(factorial(15), 1_307_674_368_000.0);
+    }
+
+    #[test]
+    fn multinomials_are_the_coefficients_of_a_power_of_a_sum() {
+        // (x + y + z)^n at x = y = z = 1 is 3^n: the coefficients of a degree sum to it
+        let t = Table::new(10);
+        for n in 0..=10 {
+            let sum: f64 = (degree_start(n)..degree_start(n + 1))
+                .map(|i| t.multinomials[i])
+                .sum();
+            assert_eq!(sum, 3f64.powi(n as i32), "degree {n}");
+        }
+        assert_eq!(t.multinomials[index(2, 3, 4)], 1260.0); // 9! / (2! 3! 4!)
     }
 }
