@@ -123,6 +123,18 @@ pub(crate) fn for_each_mut<T: Send>(items: &mut [T], f: impl Fn(usize, &mut T) +
     items.iter_mut().enumerate().for_each(|(i, t)| f(i, t));
 }
 
+/// `(0..n).map(f).collect()`, on all threads when the `parallel` feature is on (in
+/// index order either way).
+pub(crate) fn map_range<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..n).into_par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    (0..n).map(f).collect()
+}
+
 /// Threads the parallel loops run on (1 without the `parallel` feature).
 pub(crate) fn threads() -> usize {
     #[cfg(feature = "parallel")]

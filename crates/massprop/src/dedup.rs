@@ -6,6 +6,7 @@
 //! partition reads one contiguous run, and each partition is searched with its own
 //! small map. The answer does not depend on the partitioning: it is the same as one
 //! pass over one map.
+use crate::accumulate::map_range;
 use crate::fasthash::FastHash;
 use std::collections::HashMap;
 use std::hash::{BuildHasher, Hash};
@@ -61,10 +62,25 @@ where
     let rounds = (n * std::mem::size_of::<(K, u32)>())
         .div_ceil(round_bytes.max(1))
         .clamp(1, PARTS);
-    let mut order = Vec::new();
+    let round = |r: usize| r * PARTS / rounds..(r + 1) * PARTS / rounds;
+    let size = |p: usize| counts.iter().map(|c| c[p]).sum::<usize>();
+    // one buffer for every round; a large one reserved at 32 MiB or more: glibc
+    // serves a request that large from its own mapping and unmaps it when it is
+    // dropped, while a smaller block may be carved from the heap and stay resident as
+    // a hole after the check has moved on (pages never touched cost no memory)
+    let entry = std::mem::size_of::<(K, u32)>();
+    let largest = (0..rounds)
+        .map(|r| round(r).map(size).sum::<usize>())
+        .max()
+        .unwrap_or(0);
+    let mapped = (32 << 20) / entry + 1;
+    let mut order = Vec::with_capacity(if largest * entry >= 1 << 20 {
+        largest.max(mapped)
+    } else {
+        largest
+    });
     for r in 0..rounds {
-        let parts = r * PARTS / rounds..(r + 1) * PARTS / rounds;
-        let size = |p: usize| counts.iter().map(|c| c[p]).sum::<usize>();
+        let parts = round(r);
         let mut start = vec![0usize; parts.len() + 1];
         for (j, p) in parts.clone().enumerate() {
             start[j + 1] = start[j] + size(p);
@@ -104,17 +120,6 @@ where
     drop(order);
     drop(part);
     first.into_iter().map(AtomicU32::into_inner).collect()
-}
-
-/// `(0..n).map(f).collect()`, on all threads when the `parallel` feature is on.
-fn map_range<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T> {
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        (0..n).into_par_iter().map(f).collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    (0..n).map(f).collect()
 }
 
 #[cfg(test)]

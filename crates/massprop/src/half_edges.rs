@@ -10,6 +10,8 @@
 //! 24), so a check of 2 M triangles stays within 64 MiB.
 use crate::mesh::{FaceIndex, MeshView};
 use crate::topology::weld;
+use std::ops::Range;
+use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
 
 /// The half-edges of a mesh after welding, grouped by undirected edge.
 pub(crate) struct HalfEdges {
@@ -23,8 +25,9 @@ pub(crate) struct HalfEdges {
     /// then by slot (so by face).
     slots: Vec<u32>,
     /// One bit per half-edge, set where a group (an undirected edge) starts, so a walk
-    /// reads each edge's far endpoint once.
-    first: Vec<u64>,
+    /// reads each edge's far endpoint once. (Atomic so that buckets sorted on different
+    /// threads can mark bits in a shared word.)
+    first: Vec<AtomicU64>,
     /// Faces with a repeated welded vertex: they have no proper edges.
     pub skipped: Vec<bool>,
 }
@@ -107,44 +110,89 @@ impl HalfEdges {
             }
         }
         drop(next);
-        let mut he = HalfEdges {
+        let he = HalfEdges {
             weld,
             distinct,
             start,
             slots: Vec::new(),
-            first: vec![0; slots.len().div_ceil(64)],
+            first: (0..slots.len().div_ceil(64))
+                .map(|_| AtomicU64::new(0))
+                .collect(),
             skipped,
         };
         he.sort_buckets(mesh, &mut slots);
-        he.slots = slots;
-        he
+        HalfEdges { slots, ..he }
     }
 
     /// Sorts each bucket of `slots` by far endpoint (then slot), through a small
     /// buffer of `(far, slot)` keys so each far endpoint is read once, and marks where
-    /// each group starts.
-    fn sort_buckets<I: FaceIndex>(&mut self, mesh: &MeshView<'_, I>, slots: &mut [u32]) {
+    /// each group starts; the pieces of buckets on all threads.
+    fn sort_buckets<I: FaceIndex>(&self, mesh: &MeshView<'_, I>, slots: &mut [u32]) {
+        let pieces = self.pieces();
+        let mut parts: Vec<(usize, &mut [u32])> = Vec::with_capacity(pieces.len());
+        let mut rest = slots;
+        for piece in &pieces {
+            let len = (self.start[piece.end] - self.start[piece.start]) as usize;
+            let (part, tail) = rest.split_at_mut(len);
+            parts.push((piece.start, part));
+            rest = tail;
+        }
+        let ends: Vec<usize> = pieces.iter().map(|p| p.end).collect();
+        crate::accumulate::for_each_mut(&mut parts, |k, (first_vertex, part)| {
+            self.sort_piece(mesh, *first_vertex..ends[k], part);
+        });
+    }
+
+    /// [`HalfEdges::sort_buckets`] for the buckets of `vertices`, whose slots are `part`.
+    fn sort_piece<I: FaceIndex>(
+        &self,
+        mesh: &MeshView<'_, I>,
+        vertices: Range<usize>,
+        part: &mut [u32],
+    ) {
+        let base = self.start[vertices.start] as usize;
+        let mut marks = Marks::new(&self.first, base..base + part.len());
         let mut keyed: Vec<u64> = Vec::new();
-        for v in 0..self.start.len() - 1 {
+        for v in vertices {
             let (lo, hi) = (self.start[v] as usize, self.start[v + 1] as usize);
             keyed.clear();
             keyed.extend(
-                slots[lo..hi]
+                part[lo - base..hi - base]
                     .iter()
                     .map(|&s| (u64::from(self.far(mesh, s, v as u32)) << 32) | u64::from(s)),
             );
             keyed.sort_unstable();
             for (i, &k) in keyed.iter().enumerate() {
-                slots[lo + i] = k as u32;
+                part[lo - base + i] = k as u32;
                 if i == 0 || k >> 32 != keyed[i - 1] >> 32 {
-                    self.first[(lo + i) / 64] |= 1 << ((lo + i) % 64);
+                    marks.set(lo + i);
                 }
             }
         }
+        marks.flush();
+    }
+
+    /// The welded vertices cut into ranges of about equal numbers of half-edges,
+    /// several per thread, in order: the pieces the parallel walks take.
+    pub(crate) fn pieces(&self) -> Vec<Range<usize>> {
+        let (n, total) = (
+            self.start.len() - 1,
+            *self.start.last().unwrap_or(&0) as usize,
+        );
+        let count = (8 * crate::accumulate::threads()).clamp(1, n.max(1));
+        let mut cuts: Vec<usize> = (0..=count)
+            .map(|k| {
+                let target = (k * total / count) as u32;
+                self.start[..n].partition_point(|&s| s < target)
+            })
+            .collect();
+        cuts[count] = n;
+        cuts.dedup();
+        cuts.windows(2).map(|w| w[0]..w[1]).collect()
     }
 
     fn starts_group(&self, i: usize) -> bool {
-        self.first[i / 64] >> (i % 64) & 1 == 1
+        self.first[i / 64].load(Relaxed) >> (i % 64) & 1 == 1
     }
 
     /// The welded endpoint other than `near` of the half-edge at `slot`.
@@ -160,8 +208,17 @@ impl HalfEdges {
         &'s self,
         mesh: &'s MeshView<'_, I>,
     ) -> impl Iterator<Item = Group<'s>> + 's {
-        self.start.windows(2).enumerate().flat_map(move |(v, w)| {
-            let (mut at, end) = (w[0] as usize, w[1] as usize);
+        self.groups_in(mesh, 0..self.start.len() - 1)
+    }
+
+    /// The groups whose smaller endpoint is in `vertices`, by edge.
+    pub(crate) fn groups_in<'s, I: FaceIndex>(
+        &'s self,
+        mesh: &'s MeshView<'_, I>,
+        vertices: Range<usize>,
+    ) -> impl Iterator<Item = Group<'s>> + 's {
+        vertices.flat_map(move |v| {
+            let (mut at, end) = (self.start[v] as usize, self.start[v + 1] as usize);
             std::iter::from_fn(move || {
                 if at == end {
                     return None;
@@ -182,6 +239,49 @@ impl HalfEdges {
         // one index read, not the face's three
         let i = mesh.faces()[3 * face as usize + corner as usize];
         self.weld[i.to_index().unwrap_or(0)]
+    }
+}
+
+/// Bits set in increasing order within `range`, gathered a word at a time: a word
+/// wholly inside the range is stored plainly, one shared with a neighbouring range is
+/// or-ed in (an atomic read-modify-write per group start would cost more than the
+/// sort).
+struct Marks<'a> {
+    words: &'a [AtomicU64],
+    range: Range<usize>,
+    word: usize,
+    bits: u64,
+}
+
+impl<'a> Marks<'a> {
+    fn new(words: &'a [AtomicU64], range: Range<usize>) -> Self {
+        Marks {
+            words,
+            word: range.start / 64,
+            range,
+            bits: 0,
+        }
+    }
+
+    fn set(&mut self, i: usize) {
+        if i / 64 != self.word {
+            self.flush();
+            self.word = i / 64;
+        }
+        self.bits |= 1 << (i % 64);
+    }
+
+    fn flush(&mut self) {
+        if self.bits == 0 {
+            return;
+        }
+        let whole = self.range.start <= 64 * self.word && 64 * (self.word + 1) <= self.range.end;
+        if whole {
+            self.words[self.word].store(self.bits, Relaxed);
+        } else {
+            self.words[self.word].fetch_or(self.bits, Relaxed);
+        }
+        self.bits = 0;
     }
 }
 

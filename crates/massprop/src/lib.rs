@@ -48,6 +48,7 @@ pub mod principal;
 pub mod simd;
 pub mod solid;
 pub mod topology;
+mod union_find;
 pub mod units;
 mod vector;
 

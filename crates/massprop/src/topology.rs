@@ -6,10 +6,13 @@
 //! indexing. Welding never changes the geometry that is integrated.
 use std::collections::HashMap;
 
+use crate::accumulate::map_range;
 use crate::fasthash::FastHash;
 use crate::half_edges::{next_corner, Group, HalfEdges};
 use crate::mesh::{FaceIndex, MeshView};
+use crate::union_find::UnionFind;
 use crate::{Error, Result};
+use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
 
 /// At most this many examples of each problem are kept.
 const EXAMPLES: usize = 5;
@@ -214,7 +217,7 @@ pub fn boundary_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> V
 /// the number of components.
 pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
     let he = HalfEdges::new(mesh, tolerance);
-    let mut uf = UnionFind::new(mesh.face_count());
+    let uf = UnionFind::new(mesh.face_count());
     for g in he.groups(mesh) {
         for i in 1..g.len() {
             uf.union(g.face(0), g.face(i));
@@ -228,29 +231,6 @@ pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) ->
         label[f] = *next.entry(root).or_insert(n);
     }
     (label, next.len())
-}
-
-struct UnionFind(Vec<u32>);
-
-impl UnionFind {
-    fn new(n: usize) -> Self {
-        UnionFind((0..n as u32).collect())
-    }
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.0[x as usize] != x {
-            let p = self.0[x as usize];
-            self.0[x as usize] = self.0[p as usize];
-            x = p;
-        }
-        x
-    }
-    fn union(&mut self, a: u32, b: u32) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a != b {
-            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-            self.0[hi as usize] = lo;
-        }
-    }
 }
 
 /// Checks the surface, welding exactly equal positions. Cost: a hash of the vertices, a
@@ -303,24 +283,34 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
 }
 
 /// Tallies boundary, non-manifold and inconsistent edges, and counts the components
-/// (faces joined through shared edges).
+/// (faces joined through shared edges). The pieces of the edge table run on all
+/// threads; their tallies are merged in piece order, so the examples are the first
+/// ones in edge order whatever the thread count.
 fn classify_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> (Report, usize) {
-    let mut faces_uf = UnionFind::new(mesh.face_count());
+    let faces_uf = UnionFind::new(mesh.face_count());
+    let pieces = he.pieces();
+    let parts = map_range(pieces.len(), |k| {
+        let mut r = Report::default();
+        for group in he.groups_in(mesh, pieces[k].clone()) {
+            let edge = group.key.map(|v| v as usize);
+            for i in 1..group.len() {
+                faces_uf.union(group.face(0), group.face(i));
+            }
+            match group.len() {
+                1 => r.boundary.note(edge),
+                2 if runs_same_way(mesh, he, &group) => r.inconsistent.note(edge),
+                2 => {}
+                _ => r.nonmanifold.note(edge),
+            }
+        }
+        r
+    });
     let mut r = Report::default();
-    for group in he.groups(mesh) {
-        let edge = group.key.map(|v| v as usize);
-        for i in 1..group.len() {
-            faces_uf.union(group.face(0), group.face(i));
-        }
-        match group.len() {
-            1 => r.boundary.note(edge),
-            2 if runs_same_way(mesh, he, &group) => r.inconsistent.note(edge),
-            2 => {}
-            _ => r.nonmanifold.note(edge),
-        }
+    for part in parts {
+        r.merge(part);
     }
     let components = (0..mesh.face_count())
-        .filter(|&f| !he.skipped[f] && faces_uf.find(f as u32) == f as u32)
+        .filter(|&f| !he.skipped[f] && faces_uf.is_root(f as u32))
         .count();
     (r, components)
 }
@@ -332,35 +322,47 @@ fn runs_same_way<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges, g: &Group
 }
 
 /// Welded vertices whose faces form more than one fan (bow ties): the corners at a
-/// vertex are joined across each two-face edge, and a vertex with corners in two or
-/// more sets is counted.
+/// vertex are joined across each two-face edge (on all threads), and a vertex with
+/// corners in two or more sets is counted.
 fn bow_ties<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> usize {
-    let mut corners_uf = UnionFind::new(3 * mesh.face_count());
-    for group in he.groups(mesh).filter(|g| g.len() == 2) {
-        // the corners (3·face + corner) where each face's run starts and ends
-        let (a, b) = (group.slot(0), group.slot(1));
-        if runs_same_way(mesh, he, &group) {
-            // the fans still join across the edge: same vertex at the same corner
-            corners_uf.union(a, b);
-            corners_uf.union(next_corner(a), next_corner(b));
-        } else {
-            corners_uf.union(a, next_corner(b));
-            corners_uf.union(next_corner(a), b);
-        }
-    }
-    // each set of corners is a fan and has one root (its smallest slot): count the
-    // roots at each welded vertex, one byte per vertex
-    let mut fans = vec![0u8; mesh.vertex_count()];
-    for f in (0..mesh.face_count()).filter(|&f| !he.skipped[f]) {
-        for (k, &v) in mesh.face(f).iter().enumerate() {
-            let slot = (3 * f + k) as u32;
-            if corners_uf.find(slot) == slot {
-                let n = &mut fans[he.weld[v] as usize];
-                *n = n.saturating_add(1);
+    let corners_uf = UnionFind::new(3 * mesh.face_count());
+    let pieces = he.pieces();
+    map_range(pieces.len(), |k| {
+        for group in he.groups_in(mesh, pieces[k].clone()) {
+            if group.len() != 2 {
+                continue;
+            }
+            // the corners (3·face + corner) where each face's run starts and ends
+            let (a, b) = (group.slot(0), group.slot(1));
+            if runs_same_way(mesh, he, &group) {
+                // the fans still join across the edge: same vertex at the same corner
+                corners_uf.union(a, b);
+                corners_uf.union(next_corner(a), next_corner(b));
+            } else {
+                corners_uf.union(a, next_corner(b));
+                corners_uf.union(next_corner(a), b);
             }
         }
-    }
-    fans.iter().filter(|&&n| n > 1).count()
+    });
+    // each set of corners is a fan and has one root (its smallest slot): count the
+    // roots at each welded vertex (one byte each; counting stops mattering past 2)
+    let fans: Vec<AtomicU8> = (0..mesh.vertex_count()).map(|_| AtomicU8::new(0)).collect();
+    crate::accumulate::reduce_chunks(
+        mesh.face_count(),
+        (),
+        |range| {
+            for f in range.filter(|&f| !he.skipped[f]) {
+                for (k, &v) in mesh.face(f).iter().enumerate() {
+                    let n = &fans[he.weld[v] as usize];
+                    if corners_uf.is_root((3 * f + k) as u32) && n.load(Relaxed) < 2 {
+                        n.fetch_add(1, Relaxed);
+                    }
+                }
+            }
+        },
+        |_, _| {},
+    );
+    fans.iter().filter(|n| n.load(Relaxed) > 1).count()
 }
 
 /// What one parallel pass over the faces finds.
@@ -375,7 +377,7 @@ struct FacePass {
 }
 
 fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass {
-    use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+    use std::sync::atomic::AtomicBool;
     let referenced: Vec<AtomicBool> = (0..mesh.vertex_count())
         .map(|_| AtomicBool::new(false))
         .collect();
@@ -423,6 +425,13 @@ impl Tally {
             self.examples.push(edge);
         }
     }
+
+    /// Adds the tally of the edges after these.
+    fn merge(&mut self, later: Tally) {
+        self.count += later.count;
+        let room = EXAMPLES - self.examples.len();
+        self.examples.extend(later.examples.into_iter().take(room));
+    }
 }
 
 #[derive(Default)]
@@ -430,6 +439,15 @@ struct Report {
     boundary: Tally,
     nonmanifold: Tally,
     inconsistent: Tally,
+}
+
+impl Report {
+    /// Adds the report of the edges after these.
+    fn merge(&mut self, later: Report) {
+        self.boundary.merge(later.boundary);
+        self.nonmanifold.merge(later.nonmanifold);
+        self.inconsistent.merge(later.inconsistent);
+    }
 }
 
 fn zero_area(t: &[[f64; 3]; 3]) -> bool {
@@ -516,5 +534,67 @@ mod tests {
         let r = check(&two.view());
         assert!(r.ok() && !r.manifold);
         assert_eq!((r.components, r.nonmanifold_vertices), (2, 1));
+    }
+
+    /// 300 unit boxes in a diagonal chain, each touching the next at one corner; of
+    /// every ten, one misses a face, one has a face turned and one a face doubled.
+    fn chain_of_faulty_boxes() -> (Mesh, [usize; 3]) {
+        let (mut chain, mut faults) = (Mesh::default(), [0usize; 3]);
+        for i in 0..300 {
+            let b = box_mesh([i as f64 + 0.5; 3], [1.0; 3]);
+            let base = chain.vertices.len() as u32 / 3;
+            let mut faces = b.faces.clone();
+            match i % 10 {
+                1 => {
+                    faces.drain(0..3);
+                    faults[0] += 1;
+                }
+                4 => {
+                    faces.swap(3, 4);
+                    faults[1] += 1;
+                }
+                7 => {
+                    faces.extend_from_within(0..3);
+                    faults[2] += 1;
+                }
+                _ => {}
+            }
+            chain.vertices.extend(&b.vertices);
+            chain.faces.extend(faces.iter().map(|&k| k + base));
+        }
+        (chain, faults)
+    }
+
+    #[test]
+    fn faults_are_counted_edge_by_edge() {
+        let (chain, [missing, turned, doubled]) = chain_of_faulty_boxes();
+        let r = check(&chain.view());
+        // a missing triangle opens its 3 edges, a turned one runs its 3 edges the
+        // same way as its neighbours, a doubled one puts 3 faces on its 3 edges
+        assert_eq!(r.boundary_edges, 3 * missing);
+        assert_eq!(r.inconsistent_edges, 3 * turned);
+        assert_eq!(r.nonmanifold_edges, 3 * doubled);
+        // the boxes touch at single corners only: 300 components, 299 bow ties at
+        // least (a missing or doubled face can split more fans)
+        assert_eq!(r.components, 300);
+        assert!(r.nonmanifold_vertices >= 299, "{r:?}");
+        assert_eq!(r.boundary_edge_examples.len(), EXAMPLES);
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn the_check_does_not_depend_on_the_thread_count() {
+        let (chain, _) = chain_of_faulty_boxes();
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| check(&chain.view()))
+        };
+        let one = run(1);
+        for threads in [2, 3, 7] {
+            assert_eq!(run(threads), one, "{threads} threads");
+        }
     }
 }
