@@ -67,14 +67,15 @@ where
     // one buffer for every round; a large one reserved at 32 MiB or more: glibc
     // serves a request that large from its own mapping and unmaps it when it is
     // dropped, while a smaller block may be carved from the heap and stay resident as
-    // a hole after the check has moved on (pages never touched cost no memory)
+    // a hole after the check has moved on (pages never touched cost no memory). Below
+    // 8 MiB the hole matters less than the page faults of a fresh mapping.
     let entry = std::mem::size_of::<(K, u32)>();
     let largest = (0..rounds)
         .map(|r| round(r).map(size).sum::<usize>())
         .max()
         .unwrap_or(0);
     let mapped = (32 << 20) / entry + 1;
-    let mut order = Vec::with_capacity(if largest * entry >= 1 << 20 {
+    let mut order = Vec::with_capacity(if largest * entry >= 8 << 20 {
         largest.max(mapped)
     } else {
         largest
