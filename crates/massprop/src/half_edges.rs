@@ -128,18 +128,16 @@ impl HalfEdges {
     /// buffer of `(far, slot)` keys so each far endpoint is read once, and marks where
     /// each group starts; the pieces of buckets on all threads.
     fn sort_buckets<I: FaceIndex>(&self, mesh: &MeshView<'_, I>, slots: &mut [u32]) {
-        let pieces = self.pieces();
-        let mut parts: Vec<(usize, &mut [u32])> = Vec::with_capacity(pieces.len());
+        let mut parts: Vec<(Range<usize>, &mut [u32])> = Vec::new();
         let mut rest = slots;
-        for piece in &pieces {
+        for piece in self.pieces() {
             let len = (self.start[piece.end] - self.start[piece.start]) as usize;
             let (part, tail) = rest.split_at_mut(len);
-            parts.push((piece.start, part));
+            parts.push((piece, part));
             rest = tail;
         }
-        let ends: Vec<usize> = pieces.iter().map(|p| p.end).collect();
-        crate::accumulate::for_each_mut(&mut parts, |k, (first_vertex, part)| {
-            self.sort_piece(mesh, *first_vertex..ends[k], part);
+        crate::accumulate::for_each_mut(&mut parts, |_, (vertices, part)| {
+            self.sort_piece(mesh, vertices.clone(), part);
         });
     }
 
