@@ -137,19 +137,16 @@ fn chunk<I: FaceIndex, P: Products>(
 }
 
 /// Scratch for the monomials `a^α` and the coefficients of `h_n(a·t, b·t)` and
-/// `h_n(a·t, b·t, c·t)` for every degree `n ≤ order`, graded order.
+/// `h_n(a·t, b·t, c·t)` for every degree `n ≤ order`, graded order: the three side by
+/// side, `[a^α, h2_α, h3_α]` per monomial, so a group of a degree is one slice.
 struct Poly {
-    mono: Vec<V>,
-    h2: Vec<V>,
-    h3: Vec<V>,
+    c: Vec<[V; 3]>,
 }
 
 impl Poly {
     fn new(len: usize) -> Self {
         Poly {
-            mono: vec![V::default(); len],
-            h2: vec![V::default(); len],
-            h3: vec![V::default(); len],
+            c: vec![[V::default(); 3]; len],
         }
     }
 
@@ -159,10 +156,8 @@ impl Poly {
     /// `h3_n = h2_n + (c·t) h3_(n−1)`, with `S_α` the coefficients of `h3`.
     #[inline(always)]
     fn add_weighted(&mut self, table: &Table, v: &[[V; 3]; 3], w: V, acc: &mut [V]) {
-        self.mono[0] = V::splat(1.0);
-        self.h2[0] = V::splat(1.0);
-        self.h3[0] = V::splat(1.0);
-        acc[0] = acc[0] + w * self.h3[0];
+        self.c[0] = [V::splat(1.0); 3];
+        acc[0] = acc[0] + w * self.c[0][2];
         for n in 1..=table.order {
             let degree = degree_start(n)..degree_start(n + 1);
             let mult = &table.multinomials[degree.clone()];
@@ -183,33 +178,17 @@ impl Poly {
     #[inline(always)]
     fn degree(&mut self, v: &[[V; 3]; 3], n: usize, mult: &[f64], w: V, acc: &mut [V]) {
         let (start, end) = (degree_start(n), degree_start(n + 1));
-        let (m_lo, m_hi) = self.mono.split_at_mut(start);
-        let (h2_lo, h2_hi) = self.h2.split_at_mut(start);
-        let (h3_lo, h3_hi) = self.h3.split_at_mut(start);
-        let prev = [
-            &m_lo[degree_start(n - 1)..],
-            &h2_lo[degree_start(n - 1)..],
-            &h3_lo[degree_start(n - 1)..],
-        ];
-        let (om, o2, o3) = (
-            &mut m_hi[..end - start],
-            &mut h2_hi[..end - start],
-            &mut h3_hi[..end - start],
-        );
+        let (lo, hi) = self.c.split_at_mut(start);
+        let prev = &lo[degree_start(n - 1)..];
+        let out = &mut hi[..end - start];
         for g in 0..=n {
             let o = g * (g + 1) / 2;
-            let yz = [&prev[0][o - g..o], &prev[1][o - g..o], &prev[2][o - g..o]];
-            let outs = [&mut om[o..=o + g], &mut o2[o..=o + g], &mut o3[o..=o + g]];
-            let (mult, acc) = (&mult[o..=o + g], &mut acc[o..=o + g]);
+            let yz = &prev[o - g..o];
+            let (out, mult, acc) = (&mut out[o..=o + g], &mult[o..=o + g], &mut acc[o..=o + g]);
             if g < n {
-                let x = [
-                    &prev[0][o..=o + g],
-                    &prev[1][o..=o + g],
-                    &prev[2][o..=o + g],
-                ];
-                group::<true>(v, outs, x, yz, mult, w, acc);
+                group::<true>(v, out, &prev[o..=o + g], yz, mult, w, acc);
             } else {
-                group::<false>(v, outs, yz, yz, mult, w, acc);
+                group::<false>(v, out, yz, yz, mult, w, acc);
             }
         }
     }
@@ -225,20 +204,18 @@ impl Poly {
 #[inline(always)]
 fn group<const X: bool>(
     v: &[[V; 3]; 3],
-    out: [&mut [V]; 3],
-    by_x: [&[V]; 3],
-    by_yz: [&[V]; 3],
+    out: &mut [[V; 3]],
+    by_x: &[[V; 3]],
+    by_yz: &[[V; 3]],
     mult: &[f64],
     w: V,
     acc: &mut [V],
 ) {
-    let g = by_yz[0].len();
+    let g = by_yz.len();
     // the lengths stated once, so the loop's indexing needs no bounds checks
     let n = g + 1;
-    assert!(mult.len() == n && acc.len() == n);
-    assert!(out.iter().all(|o| o.len() == n));
-    assert!(by_yz.iter().all(|p| p.len() == g));
-    assert!(!X || by_x.iter().all(|p| p.len() == n));
+    assert!(mult.len() == n && acc.len() == n && out.len() == n);
+    assert!(!X || by_x.len() == n);
     let mut group = Group {
         v,
         out,
@@ -261,9 +238,9 @@ fn group<const X: bool>(
 /// The slices one [`group`] reads and writes.
 struct Group<'a> {
     v: &'a [[V; 3]; 3],
-    out: [&'a mut [V]; 3],
-    by_x: [&'a [V]; 3],
-    by_yz: [&'a [V]; 3],
+    out: &'a mut [[V; 3]],
+    by_x: &'a [[V; 3]],
+    by_yz: &'a [[V; 3]],
     mult: &'a [f64],
     w: V,
     acc: &'a mut [V],
@@ -275,56 +252,54 @@ impl Group<'_> {
     fn entry<const X: bool, const MID: bool>(&mut self, i: usize, g: usize) {
         let (a, by_x, by_yz) = (self.v[0], self.by_x, self.by_yz);
         let mono = if X {
-            a[0] * by_x[0][i]
+            a[0] * by_x[i][0]
         } else if i < g {
-            a[1] * by_yz[0][i]
+            a[1] * by_yz[i][0]
         } else {
-            a[2] * by_yz[0][i - 1]
+            a[2] * by_yz[i - 1][0]
         };
         let ra = V::splat(self.mult[i]) * mono;
-        let rb = linear::<X, MID>(self.v[1], by_x[1], by_yz[1], i, g);
-        let rc = linear::<X, MID>(self.v[2], by_x[2], by_yz[2], i, g);
+        let rb = linear::<X, MID>(self.v[1], by_x, by_yz, 1, i, g);
+        let rc = linear::<X, MID>(self.v[2], by_x, by_yz, 2, i, g);
         let h2 = ra + rb;
         let h3 = h2 + rc;
-        let [om, o2, o3] = &mut self.out;
-        om[i] = mono;
-        o2[i] = h2;
-        o3[i] = h3;
+        self.out[i] = [mono, h2, h3];
         self.acc[i] = self.acc[i] + self.w * h3;
     }
 }
 
-/// Entry `i` of `(l·t)·p` within one group (see [`group`]); `MID` when `0 < i < g`,
-/// where every term is present.
+/// Entry `i` of `(l·t)·p` within one group (see [`group`]), `p` being polynomial `k`
+/// of the side-by-side three; `MID` when `0 < i < g`, where every term is present.
 #[inline(always)]
 fn linear<const X: bool, const MID: bool>(
     l: [V; 3],
-    by_x: &[V],
-    by_yz: &[V],
+    by_x: &[[V; 3]],
+    by_yz: &[[V; 3]],
+    k: usize,
     i: usize,
     g: usize,
 ) -> V {
     if MID {
         let r = if X {
-            l[0] * by_x[i] + l[1] * by_yz[i]
+            l[0] * by_x[i][k] + l[1] * by_yz[i][k]
         } else {
-            l[1] * by_yz[i]
+            l[1] * by_yz[i][k]
         };
-        return r + l[2] * by_yz[i - 1];
+        return r + l[2] * by_yz[i - 1][k];
     }
-    let mut r = if X { l[0] * by_x[i] } else { V::default() };
+    let mut r = if X { l[0] * by_x[i][k] } else { V::default() };
     if i < g {
         r = if X || i > 0 {
-            r + l[1] * by_yz[i]
+            r + l[1] * by_yz[i][k]
         } else {
-            l[1] * by_yz[i]
+            l[1] * by_yz[i][k]
         };
     }
     if i > 0 {
         r = if X || i < g {
-            r + l[2] * by_yz[i - 1]
+            r + l[2] * by_yz[i - 1][k]
         } else {
-            l[2] * by_yz[i - 1]
+            l[2] * by_yz[i - 1][k]
         };
     }
     r
