@@ -232,6 +232,16 @@ impl HalfEdges {
         })
     }
 
+    /// Whether the first two faces of a group run its edge the same way (their
+    /// windings disagree across it).
+    pub(crate) fn runs_same_way<I: FaceIndex>(
+        &self,
+        mesh: &MeshView<'_, I>,
+        g: &Group<'_>,
+    ) -> bool {
+        self.start(mesh, g.face(0), g.corner(0)) == self.start(mesh, g.face(1), g.corner(1))
+    }
+
     /// The welded start vertex of the half-edge at `corner` of `face`.
     pub(crate) fn start<I: FaceIndex>(&self, mesh: &MeshView<'_, I>, face: u32, corner: u8) -> u32 {
         // one index read, not the face's three

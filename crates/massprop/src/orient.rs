@@ -234,8 +234,7 @@ fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Resu
     let mut conflict = None;
     for g in he.groups(mesh).filter(|g| g.len() == 2) {
         let (f, h) = (g.face(0), g.face(1));
-        let same = he.start(mesh, f, g.corner(0)) == he.start(mesh, h, g.corner(1));
-        if !sets.join(f, h, same) && conflict.is_none() {
+        if !sets.join(f, h, he.runs_same_way(mesh, &g)) && conflict.is_none() {
             conflict = Some((f, h));
         }
     }

@@ -8,7 +8,7 @@ use std::collections::HashMap;
 
 use crate::accumulate::map_range;
 use crate::fasthash::FastHash;
-use crate::half_edges::{next_corner, Group, HalfEdges};
+use crate::half_edges::{next_corner, HalfEdges};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::union_find::UnionFind;
 use crate::{Error, Result};
@@ -298,7 +298,7 @@ fn classify_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> (Repo
             }
             match group.len() {
                 1 => r.boundary.note(edge),
-                2 if runs_same_way(mesh, he, &group) => r.inconsistent.note(edge),
+                2 if he.runs_same_way(mesh, &group) => r.inconsistent.note(edge),
                 2 => {}
                 _ => r.nonmanifold.note(edge),
             }
@@ -315,12 +315,6 @@ fn classify_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> (Repo
     (r, components)
 }
 
-/// Whether the two faces of a two-face edge run it the same way (their windings
-/// disagree).
-fn runs_same_way<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges, g: &Group<'_>) -> bool {
-    he.start(mesh, g.face(0), g.corner(0)) == he.start(mesh, g.face(1), g.corner(1))
-}
-
 /// Welded vertices whose faces form more than one fan (bow ties): the corners at a
 /// vertex are joined across each two-face edge (on all threads), and a vertex with
 /// corners in two or more sets is counted.
@@ -334,7 +328,7 @@ fn bow_ties<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> usize {
             }
             // the corners (3·face + corner) where each face's run starts and ends
             let (a, b) = (group.slot(0), group.slot(1));
-            if runs_same_way(mesh, he, &group) {
+            if he.runs_same_way(mesh, &group) {
                 // the fans still join across the edge: same vertex at the same corner
                 corners_uf.union(a, b);
                 corners_uf.union(next_corner(a), next_corner(b));
