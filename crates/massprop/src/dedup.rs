@@ -59,9 +59,8 @@ where
     // answer (relaxed atomic stores: plain stores on x86-64 and aarch64), so no second
     // n-long copy of the answers is ever held
     let first: Vec<AtomicU32> = (0..n).map(|_| AtomicU32::new(0)).collect();
-    let rounds = (n * std::mem::size_of::<(K, u32)>())
-        .div_ceil(round_bytes.max(1))
-        .clamp(1, PARTS);
+    let entry = std::mem::size_of::<(K, u32)>();
+    let rounds = (n * entry).div_ceil(round_bytes.max(1)).clamp(1, PARTS);
     let round = |r: usize| r * PARTS / rounds..(r + 1) * PARTS / rounds;
     let size = |p: usize| counts.iter().map(|c| c[p]).sum::<usize>();
     // one buffer for every round; a large one reserved at 32 MiB or more: glibc
@@ -69,7 +68,6 @@ where
     // dropped, while a smaller block may be carved from the heap and stay resident as
     // a hole after the check has moved on (pages never touched cost no memory). Below
     // 8 MiB the hole matters less than the page faults of a fresh mapping.
-    let entry = std::mem::size_of::<(K, u32)>();
     let largest = (0..rounds)
         .map(|r| round(r).map(size).sum::<usize>())
         .max()
@@ -137,14 +135,20 @@ mod tests {
         }
     }
 
+    /// 70 001 keys of 16 bytes with many repeats, and the first of each by one map.
+    fn repeated_keys() -> (Vec<[u64; 2]>, Vec<u32>) {
+        let keys: Vec<[u64; 2]> = (0..70_001u64).map(|i| [(i * 7919) % 4099, i % 3]).collect();
+        let mut seen = HashMap::new();
+        let want = (0..keys.len())
+            .map(|i| *seen.entry(keys[i]).or_insert(i as u32))
+            .collect();
+        (keys, want)
+    }
+
     #[cfg(feature = "parallel")]
     #[test]
     fn the_answer_does_not_depend_on_the_thread_count() {
-        let keys: Vec<[u64; 2]> = (0..70_001u64).map(|i| [(i * 7919) % 4099, i % 3]).collect();
-        let mut seen = HashMap::new();
-        let want: Vec<u32> = (0..keys.len())
-            .map(|i| *seen.entry(keys[i]).or_insert(i as u32))
-            .collect();
+        let (keys, want) = repeated_keys();
         for threads in [1, 2, 3, 7] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
@@ -158,11 +162,7 @@ mod tests {
     #[test]
     fn rounds_give_the_answer_of_one_round() {
         // 70 001 items of 24 bytes in rounds of 64 KiB: 26 rounds of about 10 partitions
-        let keys: Vec<[u64; 2]> = (0..70_001u64).map(|i| [(i * 7919) % 4099, i % 3]).collect();
-        let mut seen = HashMap::new();
-        let want: Vec<u32> = (0..keys.len())
-            .map(|i| *seen.entry(keys[i]).or_insert(i as u32))
-            .collect();
+        let (keys, want) = repeated_keys();
         for round_bytes in [1, 64 << 10, usize::MAX] {
             let got = first_occurrence_in_rounds(keys.len(), |i| keys[i], round_bytes);
             assert!(got == want, "rounds of {round_bytes} bytes");
