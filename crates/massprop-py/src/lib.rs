@@ -1,10 +1,10 @@
 //! Python bindings of the massprop core: numpy arrays in and out, the GIL released
 //! around every computation, each core error mapped to its own Python exception.
 //! The user-facing API lives in `python/massprop`; this module is `massprop._core`.
-use massprop::primitives::Body;
+use massprop::body::primitives::Body;
 use massprop::{
-    io, topology, EquivalentPrimitive, Error, FaceIndex, MassProperties, Match, MeshView, Moments,
-    Region, Shape, SolidOptions,
+    io, surface::topology, EquivalentPrimitive, Error, FaceIndex, MassProperties, Match, MeshView,
+    Moments, Region, Shape, SolidOptions,
 };
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
@@ -250,9 +250,9 @@ fn props_dict<'py>(py: Python<'py>, p: &MassProperties) -> PyResult<Bound<'py, P
         .sign_rule
         .iter()
         .map(|r| match r {
-            massprop::principal::SignRule::Skewness => "skewness",
-            massprop::principal::SignRule::LargestComponent => "largest_component",
-            massprop::principal::SignRule::Handedness => "handedness",
+            massprop::body::principal::SignRule::Skewness => "skewness",
+            massprop::body::principal::SignRule::LargestComponent => "largest_component",
+            massprop::body::principal::SignRule::Handedness => "handedness",
         })
         .collect();
     d.set_item("sign_rule", rules)?;
@@ -298,7 +298,7 @@ fn props_from_dict(d: &Bound<'_, PyDict>) -> PyResult<MassProperties> {
     let inertia: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| inertia[i][j]));
     let r: Bound<'_, PyDict> = get(d, "repairs")?;
     // the stored warnings already hold any validity warning: start from them, not twice
-    let mut p = massprop::inertia::from_parts(
+    let mut p = massprop::body::inertia::from_parts(
         region,
         get(d, "volume")?,
         get(d, "area")?,
@@ -324,7 +324,7 @@ fn props_from_dict(d: &Bound<'_, PyDict>) -> PyResult<MassProperties> {
 #[pyfunction]
 fn combine<'py>(py: Python<'py>, parts: Vec<Bound<'py, PyDict>>) -> PyResult<Bound<'py, PyDict>> {
     let parts: Vec<MassProperties> = parts.iter().map(props_from_dict).collect::<PyResult<_>>()?;
-    let p = massprop::assembly::combine(&parts).map_err(to_py)?;
+    let p = massprop::body::assembly::combine(&parts).map_err(to_py)?;
     props_dict(py, &p)
 }
 
@@ -370,7 +370,7 @@ fn body_labels<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, usize)> {
     let weld_tolerance = tolerance(weld_tolerance)?;
     let (labels, n) = with_view!(py, vertices, faces, |view| Ok(
-        massprop::orient::body_labels(view, weld_tolerance)
+        massprop::surface::orient::body_labels(view, weld_tolerance)
     ))?;
     Ok((PyArray1::from_vec(py, labels).into_any(), n))
 }
@@ -404,9 +404,9 @@ fn convex_hull<'py>(
     vertices: PyReadonlyArray2<'py, f64>,
     faces: Faces<'py>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let h = with_view!(py, vertices, faces, |view| massprop::hull::convex_hull(
-        view
-    ))?;
+    let h = with_view!(py, vertices, faces, |view| {
+        massprop::surface::hull::convex_hull(view)
+    })?;
     mesh_arrays(py, h)
 }
 
@@ -511,13 +511,13 @@ fn moments<'py>(
         };
         Ok((m, warnings))
     })?;
-    let exps: Vec<u32> = massprop::monomials::exponents(order)
+    let exps: Vec<u32> = massprop::kernels::monomials::exponents(order)
         .into_iter()
         .flatten()
         .map(|e| e as u32)
         .collect();
     let exps = PyArray1::from_vec(py, exps)
-        .reshape([massprop::monomials::count(order), 3])?
+        .reshape([massprop::kernels::monomials::count(order), 3])?
         .into_any();
     Ok((
         exps,
@@ -607,7 +607,8 @@ fn inertia_wrt_point<'py>(
         )));
     }
     let props_inertia: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| a[[i, j]]));
-    let out = massprop::inertia::shift_inertia(&props_inertia, mass, center, [pt[0], pt[1], pt[2]]);
+    let out =
+        massprop::body::inertia::shift_inertia(&props_inertia, mass, center, [pt[0], pt[1], pt[2]]);
     mat(py, &out)
 }
 
@@ -693,7 +694,7 @@ fn supported_extensions() -> Vec<&'static str> {
 /// (AVX2 when the CPU has it, unless the MASSPROP_ISA environment variable names another).
 #[pyfunction]
 fn simd_path() -> &'static str {
-    massprop::simd::Isa::active().name()
+    massprop::kernels::simd::Isa::active().name()
 }
 
 #[pymodule]

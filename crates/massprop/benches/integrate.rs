@@ -3,8 +3,8 @@
 //! the run-time choice (AVX2 where available); `MASSPROP_ISA=portable cargo bench` times
 //! the baseline path.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use massprop::primitives::uv_sphere;
-use massprop::{topology, MassProperties, Moments, Region};
+use massprop::shapes::uv_sphere;
+use massprop::{surface::topology, MassProperties, Moments, Region};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

@@ -17,7 +17,7 @@
 //! ```
 //! use massprop::{Mesh, MassProperties};
 //! // A unit cube [0, 1]³ as 12 outward triangles.
-//! let mesh = massprop::primitives::box_mesh([0.5, 0.5, 0.5], [1.0, 1.0, 1.0]);
+//! let mesh = massprop::shapes::box_mesh([0.5, 0.5, 0.5], [1.0, 1.0, 1.0]);
 //! let props = MassProperties::from_mesh(&mesh.view(), 1.0).unwrap();
 //! assert!((props.volume - 1.0).abs() < 1e-15);
 //! assert!((props.inertia[0][0] - 1.0 / 6.0).abs() < 1e-15);
@@ -26,38 +26,24 @@
 // Index loops over x, y, z read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
-pub mod accumulate;
-pub mod assembly;
-mod dedup;
+// The layers, lowest first; a layer imports only the layers above it in this list
+// (tests/layering.rs enforces it). `error` sits outside them: every layer returns it.
+pub mod body;
 mod error;
-mod fasthash;
-pub mod frame;
-mod general;
-mod half_edges;
-pub mod holes;
-pub mod hull;
-pub mod inertia;
+#[cfg(feature = "io")]
 pub mod io;
-mod low_order;
+pub mod kernels;
 pub mod mesh;
-pub mod moments;
-pub mod monomials;
-pub mod orient;
-pub mod primitives;
-pub mod principal;
-pub mod simd;
-pub mod solid;
-pub mod topology;
-mod union_find;
-pub mod units;
-mod vector;
+pub mod numeric;
+pub mod surface;
 
+pub use body::inertia::MassProperties;
+pub use body::primitives::{EquivalentPrimitive, Match, Shape};
+pub use body::principal::{PrincipalFrame, SignRule, Validity};
 pub use error::{Error, Result};
-pub use inertia::MassProperties;
+pub use kernels::moments::{Moments, Region};
+pub use mesh::shapes;
+pub use mesh::units::LengthUnit;
 pub use mesh::{FaceIndex, Mesh, MeshView, Part};
-pub use moments::{Moments, Region};
-pub use primitives::{EquivalentPrimitive, Match, Shape};
-pub use principal::PrincipalFrame;
-pub use solid::{Repairs, SolidOptions};
-pub use topology::CheckReport;
-pub use units::LengthUnit;
+pub use surface::report::CheckReport;
+pub use surface::solid::{Repairs, SolidOptions};

@@ -2,7 +2,7 @@
 #![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
-use massprop::primitives::{box_mesh, uv_sphere};
+use massprop::shapes::{box_mesh, uv_sphere};
 use massprop::{EquivalentPrimitive, Error, MassProperties, Match, Mesh, Moments, Region, Shape};
 use std::f64::consts::PI;
 
@@ -215,8 +215,9 @@ fn principal_frame_is_a_signed_proper_rotation() {
         }
     }
     for k in 0..3 {
-        let t = massprop::principal::third_moment_along(p.principal.axis(k), &p.central_third);
-        if p.principal.sign_rule[k] == massprop::principal::SignRule::Skewness {
+        let t =
+            massprop::body::principal::third_moment_along(p.principal.axis(k), &p.central_third);
+        if p.principal.sign_rule[k] == massprop::body::principal::SignRule::Skewness {
             assert!(t > 0.0);
         }
     }

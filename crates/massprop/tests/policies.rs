@@ -2,7 +2,7 @@
 mod common;
 
 use common::{rotate, rotation, translate, Rng};
-use massprop::primitives::{box_mesh, uv_sphere};
+use massprop::shapes::{box_mesh, uv_sphere};
 use massprop::{Error, MassProperties, Mesh, Region, SolidOptions};
 
 fn rel(a: f64, b: f64) -> f64 {

@@ -20,7 +20,7 @@ struct Errors {
 fn errors(mesh: &Mesh, distinct_moments: bool) -> Errors {
     let props = MassProperties::from_mesh(&mesh.view(), 1.0).unwrap();
     let exact = Exact::of(mesh);
-    let size = massprop::frame::half_diagonal(&mesh.view());
+    let size = massprop::mesh::frame::half_diagonal(&mesh.view());
     let c = exact.center();
     // A float centre 10⁸ sizes away cannot be nearer than half an ulp of its coordinate:
     // the error is relative to the larger of the size and the distance from the origin.
@@ -51,7 +51,7 @@ fn errors(mesh: &Mesh, distinct_moments: bool) -> Errors {
 
 fn check_placements(name: &str, base: &Mesh, distinct_moments: bool) {
     let mut rng = Rng::new(7);
-    let size = massprop::frame::half_diagonal(&base.view());
+    let size = massprop::mesh::frame::half_diagonal(&base.view());
     for turn in 0..2 {
         let r = if turn == 0 {
             [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -137,7 +137,7 @@ fn ten_million_triangles_far_away() {
     assert_eq!(mesh.faces.len() / 3, 12 * n * n);
     let p = MassProperties::from_mesh(&mesh.view(), 1.0).unwrap();
     let (v, c, diag) = exact_box(size, offset);
-    let scale = massprop::frame::half_diagonal(&mesh.view());
+    let scale = massprop::mesh::frame::half_diagonal(&mesh.view());
     let ev = rel_error(p.volume, &v, p.volume);
     let dist = p.center_of_mass.iter().map(|x| x * x).sum::<f64>().sqrt();
     let ec = (0..3)
@@ -186,7 +186,7 @@ fn central_moments_to_order_12_anywhere() {
             .unwrap()
             .central()
             .unwrap();
-        let l = massprop::frame::half_diagonal(&v);
+        let l = massprop::mesh::frame::half_diagonal(&v);
         let halves = size.map(|s| rational(s / 2.0));
         let mut worst: f64 = 0.0;
         for (e, got) in central.iter() {
@@ -224,7 +224,7 @@ fn results_do_not_depend_on_thread_count() {
         })
     };
     let one = run(1);
-    assert!(mesh.faces.len() / 3 > 10 * massprop::accumulate::CHUNK);
+    assert!(mesh.faces.len() / 3 > 10 * massprop::numeric::accumulate::CHUNK);
     for threads in [2, 3, 8] {
         assert_eq!(run(threads), one, "{threads} threads");
     }

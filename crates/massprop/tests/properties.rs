@@ -3,8 +3,8 @@
 #![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
-use massprop::principal::principal_frame;
-use massprop::{primitives::box_mesh, MassProperties};
+use massprop::body::principal::principal_frame;
+use massprop::{shapes::box_mesh, MassProperties};
 
 use proptest::prelude::*;
 
@@ -23,10 +23,10 @@ proptest! {
         let mut uniq = p.clone();
         uniq.sort_by(|a, b| a.partial_cmp(b).unwrap());
         uniq.dedup();
-        match massprop::hull::hull_of_points(&uniq) {
+        match massprop::surface::hull::hull_of_points(&uniq) {
             Err(e) => prop_assert!(e.to_string().contains("coplanar"), "{e}"),
             Ok(h) => {
-                let r = massprop::topology::check(&h.view());
+                let r = massprop::surface::topology::check(&h.view());
                 prop_assert!(r.ok() && r.degenerate_faces == 0, "{r:?}");
                 let v = h.view();
                 for f in 0..v.face_count() {
@@ -82,8 +82,8 @@ proptest! {
         let mut uniq = p.clone();
         uniq.sort_by(|a, b| a.partial_cmp(b).unwrap());
         uniq.dedup();
-        if let Ok(h) = massprop::hull::hull_of_points(&uniq) {
-            let r = massprop::topology::check(&h.view());
+        if let Ok(h) = massprop::surface::hull::hull_of_points(&uniq) {
+            let r = massprop::surface::topology::check(&h.view());
             prop_assert!(r.ok(), "{r:?}");
             let v = h.view();
             for f in 0..v.face_count() {

@@ -3,7 +3,7 @@
 //! names (truncated STL, lying PLY header, OBJ index 0, glTF without its buffer) live in
 //! `tests/corpus/`, each with the message it must produce in `tests/corpus/expected.txt`.
 use massprop::io::{self, gltf, obj, off, ply, stl, threemf};
-use massprop::primitives::uv_sphere;
+use massprop::shapes::uv_sphere;
 use massprop::{LengthUnit, MassProperties, Mesh};
 use proptest::prelude::*;
 

@@ -12,8 +12,8 @@ use std::path::Path;
 use base64::Engine;
 use serde_json::Value;
 
+use crate::mesh::units::LengthUnit;
 use crate::mesh::Part;
-use crate::units::LengthUnit;
 use crate::Mesh;
 
 type Mat4 = [[f64; 4]; 4];
@@ -533,7 +533,7 @@ mod tests {
 
     #[test]
     fn glb_round_trip_with_a_mirroring_transform() {
-        let b = crate::primitives::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
         let m = parse(&to_glb(&b, None), None).unwrap();
         assert_eq!(m.vertices, b.vertices);
         assert_eq!(m.faces, b.faces);
@@ -546,13 +546,13 @@ mod tests {
         (t[0], t[5], t[10], t[15], t[12]) = (-1.0, 1.0, 1.0, 1.0, 10.0);
         let m = parse(&to_glb(&b, Some(t)), None).unwrap();
         assert_eq!(m.vertices[0], 10.0 - b.vertices[0]);
-        let v = crate::moments::signed_volume(&m.view());
+        let v = crate::kernels::moments::signed_volume(&m.view());
         assert!((v - 8.0).abs() < 1e-12, "{v}");
     }
 
     #[test]
     fn broken_files_say_what_is_wrong() {
-        let b = crate::primitives::box_mesh([0.5; 3], [1.0; 3]);
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0; 3]);
         let glb = to_glb(&b, None);
         assert!(parse(&glb[..glb.len() - 9], None)
             .unwrap_err()

@@ -173,7 +173,7 @@ pub fn supported_extensions() -> Vec<&'static str> {
 
 /// Welds exactly equal points while building an indexed mesh from a triangle soup.
 pub(crate) struct Welder {
-    index: std::collections::HashMap<[u64; 3], u32, crate::fasthash::FastHash>,
+    index: std::collections::HashMap<[u64; 3], u32, crate::mesh::fasthash::FastHash>,
     mesh: Mesh,
 }
 
@@ -183,7 +183,7 @@ impl Welder {
         Welder {
             index: std::collections::HashMap::with_capacity_and_hasher(
                 vertices,
-                crate::fasthash::FastHash,
+                crate::mesh::fasthash::FastHash,
             ),
             mesh: Mesh {
                 vertices: Vec::with_capacity(3 * vertices),

@@ -220,7 +220,7 @@ mod tests {
             e.starts_with("line 5: vertex index 9 is past the end"),
             "{e}"
         );
-        let m = crate::primitives::box_mesh([0.0; 3], [1.0, 2.0, 3.0]);
+        let m = crate::mesh::shapes::box_mesh([0.0; 3], [1.0, 2.0, 3.0]);
         assert_eq!(parse(to_text(&m).as_bytes()).unwrap(), m);
     }
 }

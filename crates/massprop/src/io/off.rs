@@ -139,7 +139,7 @@ mod tests {
 
     #[test]
     fn round_trip_and_variants() {
-        let b = crate::primitives::box_mesh([0.5; 3], [1.0, 2.0, 3.0]);
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0, 2.0, 3.0]);
         assert_eq!(parse(to_text(&b).as_bytes()).unwrap(), b);
         let m = parse(b"COFF 4 1 0\n0 0 0 255 0 0\n1 0 0 1 1 1\n1 1 0 0 0 0\n0 1 0 1 1 1\n4 0 1 2 3 255 0 0\n")
             .unwrap();

@@ -484,7 +484,7 @@ mod tests {
 
     #[test]
     fn round_trips_in_every_encoding() {
-        let b = crate::primitives::box_mesh([0.1, 0.2, 0.3], [1.0, 2.0, 3.0]);
+        let b = crate::mesh::shapes::box_mesh([0.1, 0.2, 0.3], [1.0, 2.0, 3.0]);
         for (ascii, big) in [(true, false), (false, false), (false, true)] {
             assert_eq!(parse(&to_bytes(&b, ascii, big)).unwrap(), b);
         }
@@ -504,7 +504,7 @@ mod tests {
 
     #[test]
     fn lying_headers_and_bad_indices_are_explained() {
-        let b = crate::primitives::box_mesh([0.0; 3], [1.0; 3]);
+        let b = crate::mesh::shapes::box_mesh([0.0; 3], [1.0; 3]);
         let bin = to_bytes(&b, false, false);
         let e = parse(&bin[..bin.len() - 5]).unwrap_err();
         assert!(e.contains("truncated") && e.contains("face 11"), "{e}");

@@ -1,5 +1,5 @@
 //! Welding a triangle soup of `f32` corners (binary STL) into an indexed mesh: equal
-//! corners found by [`crate::dedup::first_occurrence`] (parallel, cache-sized), then
+//! corners found by [`crate::mesh::dedup::first_occurrence`] (parallel, cache-sized), then
 //! vertices numbered in order of first appearance, which is the same mesh, bit for bit,
 //! as welding corner by corner in one map.
 
@@ -17,7 +17,7 @@ pub(crate) fn weld_corners(
     n: usize,
     corner: impl Fn(usize) -> [f32; 3] + Sync,
 ) -> (Vec<f64>, Vec<u32>) {
-    let mut rep = crate::dedup::first_occurrence(n, |c| key(corner(c)));
+    let mut rep = crate::mesh::dedup::first_occurrence(n, |c| key(corner(c)));
     // number the points in order of first appearance, in place: `rep[c] ≤ c`, and a
     // first corner's entry is replaced by its number when it is reached, so a later
     // corner finds its first corner's number where its first corner was

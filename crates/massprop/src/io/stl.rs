@@ -53,7 +53,7 @@ fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
         let o = 84 + 50 * t + 12 + 4 * j;
         f32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"))
     };
-    let finite = crate::accumulate::reduce_chunks(
+    let finite = crate::numeric::accumulate::reduce_chunks(
         n,
         true,
         |range| range.fold(true, |ok, t| ok & (0..9).all(|j| coord(t, j).is_finite())),
@@ -181,8 +181,8 @@ pub fn to_binary(mesh: &Mesh) -> Vec<u8> {
     let p = |i: u32| -> [f64; 3] { std::array::from_fn(|k| mesh.vertices[3 * i as usize + k]) };
     for t in mesh.faces.chunks_exact(3) {
         let [a, b, c] = [p(t[0]), p(t[1]), p(t[2])];
-        let n = crate::vector::triangle_normal(a, b, c);
-        let len = crate::vector::dot(n, n).sqrt();
+        let n = crate::numeric::vector::triangle_normal(a, b, c);
+        let len = crate::numeric::vector::dot(n, n).sqrt();
         for k in 0..3 {
             let x = if len > 0.0 { n[k] / len } else { 0.0 };
             out.extend_from_slice(&(x as f32).to_le_bytes());
@@ -203,7 +203,7 @@ mod tests {
 
     #[test]
     fn binary_round_trip_even_with_a_solid_header() {
-        let b = crate::primitives::box_mesh([0.5; 3], [1.0; 3]);
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0; 3]);
         let mut bytes = to_binary(&b);
         bytes[..5].copy_from_slice(b"solid");
         let m = parse(&bytes).unwrap();

@@ -10,8 +10,8 @@ use std::io::{Read, Seek};
 
 use quick_xml::events::{BytesStart, Event};
 
+use crate::mesh::units::LengthUnit;
 use crate::mesh::Part;
-use crate::units::LengthUnit;
 use crate::Mesh;
 
 /// A 3MF affine transform, rows `m[0..3]` linear, `m[3]` translation.
@@ -359,7 +359,7 @@ mod tests {
 
     #[test]
     fn round_trip_with_unit_and_transform() {
-        let b = crate::primitives::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
         let m = parse(&to_bytes(&b, LengthUnit::Mm, None)).unwrap();
         assert_eq!(
             (m.vertices.clone(), m.faces.clone()),
@@ -378,13 +378,13 @@ mod tests {
                 b.vertices[2] + 7.0
             ]
         );
-        assert!((crate::moments::signed_volume(&m.view()) - 8.0).abs() < 1e-12);
+        assert!((crate::kernels::moments::signed_volume(&m.view()) - 8.0).abs() < 1e-12);
         assert_eq!(m.unit, Some(LengthUnit::In));
     }
 
     #[test]
     fn errors_say_where() {
-        let b = crate::primitives::box_mesh([0.5; 3], [1.0; 3]);
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0; 3]);
         let good = to_bytes(&b, LengthUnit::Mm, None);
         assert!(parse(&good[..good.len() / 2])
             .unwrap_err()

@@ -88,7 +88,7 @@ pub fn torus(big: f64, small: f64, nu: usize, nv: usize) -> Mesh {
 /// A lumpy, asymmetric closed body (a sphere with a smooth radial bump and noise).
 pub fn blob(rings: usize, seed: u64) -> Mesh {
     let mut rng = Rng::new(seed);
-    let s = massprop::primitives::uv_sphere(rings, 2 * rings);
+    let s = massprop::shapes::uv_sphere(rings, 2 * rings);
     s.map_vertices(|p| {
         let bump =
             1.0 + 0.3 * (3.0 * p[0]).sin() * (2.0 * p[1] + 1.0).cos() + 0.2 * p[2] * p[2] * p[0];

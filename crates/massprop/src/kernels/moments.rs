@@ -12,11 +12,11 @@
 //! degree by degree (`h_n(A,B,C) = C·h_{n−1}(A,B,C) + h_n(A,B)`). Summed over a closed
 //! surface this is the divergence-theorem integral of the seed note (eq. 5–11), exact.
 //! Orders up to 3 (what mass properties need) use an unrolled kernel.
-use crate::accumulate::{reduce_chunks, Sum2};
-use crate::frame::local_origin;
-pub(crate) use crate::low_order::low_order_sums;
+pub(crate) use crate::kernels::low_order::low_order_sums;
+use crate::kernels::monomials::{self, binomial, factorial, Table};
+use crate::mesh::frame::local_origin;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::monomials::{self, binomial, factorial, Table};
+use crate::numeric::accumulate::{reduce_chunks, Sum2};
 use crate::{Error, Result};
 
 /// What is integrated over.
@@ -29,7 +29,7 @@ pub enum Region {
 }
 
 /// The moments `∫ (x − o)^α` for every `|α| ≤ order` about a point `o`, graded order
-/// (see [`crate::monomials`]), each kept as a double-double.
+/// (see [`crate::kernels::monomials`]), each kept as a double-double.
 ///
 /// Units: mesh length units^(3+|α|) for a solid, ^(2+|α|) for a surface.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,7 +46,7 @@ impl Moments {
     ///
     /// ```
     /// use massprop::{Moments, Region};
-    /// let cube = massprop::primitives::box_mesh([0.0; 3], [2.0, 2.0, 2.0]);
+    /// let cube = massprop::shapes::box_mesh([0.0; 3], [2.0, 2.0, 2.0]);
     /// let m = Moments::of_mesh(&cube.view(), 2, Region::Solid).unwrap();
     /// assert_eq!(m.get(0, 0, 0), 8.0);
     /// assert!((m.get(2, 0, 0) - 8.0 / 3.0).abs() < 1e-15); // ∫x² over [-1,1]³
@@ -72,24 +72,6 @@ impl Moments {
             region,
             values,
         })
-    }
-
-    /// Solid moments of a mesh that must bound a solid, with the policies of
-    /// [`crate::solid`] (re-oriented where needed, holes closed or hull on request,
-    /// refused when no policy applies). Returns the moments about the local origin of
-    /// the surface integrated, and the warnings.
-    pub fn of_solid<I: FaceIndex>(
-        mesh: &MeshView<'_, I>,
-        order: usize,
-        opts: &crate::SolidOptions,
-    ) -> Result<(Self, Vec<String>)> {
-        let prep = crate::solid::prepare(mesh, opts)?;
-        let m = match &prep.mesh {
-            Some(fixed) => Moments::of_mesh(&fixed.try_view()?, order, Region::Solid)?,
-            None => Moments::of_mesh(mesh, order, Region::Solid)?,
-        };
-        let m = if prep.negate { m.flipped() } else { m };
-        Ok((m, prep.warnings))
     }
 
     /// Highest order held.
@@ -226,7 +208,7 @@ fn general_sums<I: FaceIndex>(
     region: Region,
 ) -> Vec<Sum2> {
     let table = Table::new(order);
-    let mut sums = crate::general::weighted_sums(mesh, o, &table, region);
+    let mut sums = crate::kernels::general::weighted_sums(mesh, o, &table, region);
     let extra = match region {
         Region::Solid => 3,
         Region::Surface => 2,
@@ -271,7 +253,7 @@ fn local_triangle<I: FaceIndex>(mesh: &MeshView<'_, I>, f: usize, o: [f64; 3]) -
 /// The corners `t` relative to the point `o`.
 #[inline(always)]
 pub(crate) fn relative_to(t: &[[f64; 3]; 3], o: [f64; 3]) -> [[f64; 3]; 3] {
-    t.map(|p| crate::vector::sub(p, o))
+    t.map(|p| crate::numeric::vector::sub(p, o))
 }
 
 /// The compensated, chunk-ordered sum of `term` over every triangle in the local frame.
@@ -326,7 +308,7 @@ impl Moments {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::primitives::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     #[test]
     fn unit_tetrahedron_matches_dirichlet_integral() {

@@ -8,13 +8,14 @@
 //! ```
 //!
 //! in the axes of the mesh. Units: mass = density × length³, inertia = mass × length².
-use crate::accumulate::Sum2;
+use crate::body::principal::{principal_frame, PrincipalFrame, Validity};
+use crate::kernels::moments::{low_order_sums, Moments, Region};
+use crate::mesh::frame;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::moments::{low_order_sums, Moments, Region};
-use crate::principal::{principal_frame, PrincipalFrame, Validity};
-use crate::solid::{prepare, Repairs, SolidOptions};
-use crate::topology::CheckReport;
-use crate::{frame, Error, Result};
+use crate::numeric::accumulate::Sum2;
+use crate::surface::solid::{prepare, Repairs, SolidOptions};
+use crate::surface::topology::CheckReport;
+use crate::{Error, Result};
 
 /// Mass properties of a homogeneous solid, or of a thin shell (mass on the surface).
 /// Lengths in mesh units `L`; density in mass units per `L³` (per `L²` for a shell).
@@ -47,7 +48,7 @@ pub struct MassProperties {
 
 impl MassProperties {
     /// Checks the surface, then integrates with the default policies of
-    /// [`crate::solid`]: closed meshes are re-oriented where needed (with warnings), open
+    /// [`crate::surface::solid`]: closed meshes are re-oriented where needed (with warnings), open
     /// or non-manifold ones are refused with the counts ([`Error::Topology`]).
     ///
     /// `density` in mass per mesh unit³ (must be positive and finite).
@@ -141,7 +142,7 @@ impl MassProperties {
     /// (`s⁴` for a shell); axes are unchanged.
     ///
     /// ```
-    /// let cube = massprop::primitives::box_mesh([5.0; 3], [10.0; 3]); // mm
+    /// let cube = massprop::shapes::box_mesh([5.0; 3], [10.0; 3]); // mm
     /// let p = massprop::MassProperties::from_mesh(&cube.view(), 1.0).unwrap();
     /// let si = p.scaled(0.001).scaled_density(1000.0); // water, kg/m³
     /// assert!((si.mass - 1e-3).abs() < 1e-18); // 1 cm³ of water: 1 g
@@ -223,11 +224,6 @@ fn validate_density(density: f64) -> Result<()> {
             "density must be positive and finite, got {density}"
         )))
     }
-}
-
-/// The warning given when a closed mesh is integrated turned outward.
-pub(crate) fn inside_out_warning(signed_volume: f64) -> String {
-    format!("the mesh is inside out (signed volume {signed_volume:e}); it was integrated turned outward")
 }
 
 /// Mass properties from moments of order ≥ 2 (order 3 for the sign rule) per unit

@@ -8,9 +8,9 @@
 //! consistently wound keeps its relation to its container: wound the same way as the
 //! container it is an overlapping solid (counted twice, with a warning), and the whole
 //! nest is turned outward together when its outermost shell is inside out.
-use crate::half_edges::HalfEdges;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::vector::{cross, dot, sub};
+use crate::numeric::vector::{cross, dot, sub};
+use crate::surface::half_edges::HalfEdges;
 use crate::{Error, Result};
 
 /// How the faces of a mesh must be wound for the divergence theorem.
@@ -53,7 +53,7 @@ struct Component {
 pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Result<Orientation> {
     let m = mesh.face_count();
     let (mut flip, mut comps) = make_consistent(mesh, he)?;
-    let o = crate::frame::local_origin(mesh);
+    let o = crate::mesh::frame::local_origin(mesh);
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
@@ -111,7 +111,7 @@ pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Re
         } else if turn {
             flipped_components += 1;
             warnings.push(if comps.len() == 1 {
-                crate::inertia::inside_out_warning(c.volume)
+                inside_out_warning(c.volume)
             } else {
                 format!(
                     "component {i} ({} faces) is inside out (signed volume {:e}); it was \
@@ -150,9 +150,9 @@ pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec
         None
     };
     let Some((flip, mut comps)) = consistent else {
-        return crate::topology::component_labels(mesh, tolerance);
+        return crate::surface::topology::component_labels(mesh, tolerance);
     };
-    let o = crate::frame::local_origin(mesh);
+    let o = crate::mesh::frame::local_origin(mesh);
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
@@ -411,10 +411,15 @@ fn det_about(t: &[[f64; 3]; 3], o: [f64; 3]) -> f64 {
     dot(a, cross(b, c))
 }
 
+/// The warning given when a closed mesh is integrated turned outward.
+pub(crate) fn inside_out_warning(signed_volume: f64) -> String {
+    format!("the mesh is inside out (signed volume {signed_volume:e}); it was integrated turned outward")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::primitives::box_mesh;
+    use crate::mesh::shapes::box_mesh;
     use crate::Mesh;
 
     fn join(a: &Mesh, b: &Mesh) -> Mesh {
@@ -461,7 +466,7 @@ mod tests {
                 .collect(),
             ..scrambled.clone()
         };
-        let v = crate::moments::signed_volume(&fixed.view());
+        let v = crate::kernels::moments::signed_volume(&fixed.view());
         assert!((v - 56.0).abs() < 1e-12, "{v}");
         assert!(
             o.warnings[0].contains("as a cavity inside component 0"),
@@ -472,7 +477,7 @@ mod tests {
 
     #[test]
     fn faces_wound_against_their_neighbours_are_exactly_the_ones_turned() {
-        let sphere = crate::primitives::uv_sphere(40, 30);
+        let sphere = crate::mesh::shapes::uv_sphere(40, 30);
         let mut bad = sphere.clone();
         let turned: Vec<bool> = (0..bad.faces.len() / 3)
             .map(|f| f > 0 && (f * 7919) % 5 == 0)
@@ -510,7 +515,7 @@ mod tests {
             })
             .collect();
         let m = Mesh::from_points(&vertices, &faces);
-        let check = crate::topology::check(&m.view());
+        let check = crate::surface::topology::check(&m.view());
         assert!(check.watertight && check.boundary_edges == 0, "{check:?}");
         let v = m.view();
         let Err(e) = orient(&v, &HalfEdges::new(&v, 0.0)) else {
@@ -520,7 +525,7 @@ mod tests {
             e.to_string().contains("component 0 cannot be oriented"),
             "{e}"
         );
-        let e = crate::MassProperties::from_mesh(&v, 1.0).unwrap_err();
+        let e = crate::surface::solid::prepare(&v, &Default::default()).unwrap_err();
         assert!(e.to_string().contains("cannot be oriented"), "{e}");
     }
 

@@ -3,7 +3,17 @@
 //! The view is what every kernel takes, so numpy arrays (or any flat buffers) are read in
 //! place: `vertices` holds `3n` coordinates `x0 y0 z0 x1 ...`, `faces` holds `3m` vertex
 //! indices. Faces are wound counter-clockwise seen from outside (outward normals).
-use crate::units::LengthUnit;
+//!
+//! Layer 1: the mesh types, their validation, units, welding and simple shapes.
+//! Imports `numeric` only.
+pub(crate) mod dedup;
+pub(crate) mod fasthash;
+pub mod frame;
+pub mod shapes;
+pub mod units;
+pub mod weld;
+
+use crate::mesh::units::LengthUnit;
 use crate::{Error, Result};
 
 /// An integer type usable as a vertex index (`u32`, `u64`, `i32`, `i64`, `usize`).
@@ -156,7 +166,7 @@ impl<'a, I: FaceIndex> MeshView<'a, I> {
 /// The bounding box of flat coordinates, and whether every coordinate is finite.
 fn scan_vertices(vertices: &[f64]) -> (([f64; 3], [f64; 3]), bool) {
     let empty = (([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]), true);
-    crate::accumulate::reduce_chunks(
+    crate::numeric::accumulate::reduce_chunks(
         vertices.len() / 3,
         empty,
         |range| scan_block(&vertices[3 * range.start..3 * range.end]),
@@ -206,7 +216,7 @@ fn scan_block(coordinates: &[f64]) -> (([f64; 3], [f64; 3]), bool) {
 
 /// Whether every index is a valid vertex number below `n`.
 fn indices_below<I: FaceIndex>(faces: &[I], n: usize) -> bool {
-    crate::accumulate::reduce_chunks(
+    crate::numeric::accumulate::reduce_chunks(
         faces.len(),
         true,
         |range| I::all_below(&faces[range], n),

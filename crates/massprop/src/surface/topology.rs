@@ -6,193 +6,17 @@
 //! indexing. Welding never changes the geometry that is integrated.
 use std::collections::HashMap;
 
-use crate::accumulate::map_range;
-use crate::fasthash::FastHash;
-use crate::half_edges::{next_corner, HalfEdges};
+pub use crate::mesh::weld::{validate_tolerance, weld, weld_exact};
 use crate::mesh::{FaceIndex, MeshView};
-use crate::union_find::UnionFind;
-use crate::{Error, Result};
+use crate::numeric::accumulate::map_range;
+use crate::surface::half_edges::{next_corner, HalfEdges};
+pub use crate::surface::report::CheckReport;
+use crate::surface::union_find::UnionFind;
+
 use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
 
 /// At most this many examples of each problem are kept.
 const EXAMPLES: usize = 5;
-
-/// What [`check`] found. Edge examples are pairs of vertex indices of the input mesh.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CheckReport {
-    /// Vertices in the input.
-    pub vertices: usize,
-    /// Faces in the input.
-    pub faces: usize,
-    /// Distinct vertex positions after welding equal ones.
-    pub welded_vertices: usize,
-    /// Every edge has exactly two faces.
-    pub watertight: bool,
-    /// Every edge with two faces is traversed once in each direction.
-    pub consistently_oriented: bool,
-    /// Watertight, consistently oriented and the signed volume is positive (normals
-    /// point out); false whenever the orientation of the surface is not defined.
-    pub outward: bool,
-    /// No edge has more than two faces and every vertex has one fan of faces.
-    pub manifold: bool,
-    /// Edges with a single face (holes, open borders).
-    pub boundary_edges: usize,
-    /// Edges with three or more faces.
-    pub nonmanifold_edges: usize,
-    /// Vertices where separate fans of faces meet (a "bow tie").
-    pub nonmanifold_vertices: usize,
-    /// Edges whose two faces traverse them in the same direction.
-    pub inconsistent_edges: usize,
-    /// Faces of zero area (repeated vertex or collinear corners).
-    pub degenerate_faces: usize,
-    /// Groups of faces connected through shared edges.
-    pub components: usize,
-    /// Vertices no face refers to.
-    pub unreferenced_vertices: usize,
-    /// The signed volume `Σ det / 6` about the local origin (mesh units³).
-    pub signed_volume: f64,
-    /// A few boundary edges.
-    pub boundary_edge_examples: Vec<[usize; 2]>,
-    /// A few non-manifold edges.
-    pub nonmanifold_edge_examples: Vec<[usize; 2]>,
-    /// A few inconsistently oriented edges.
-    pub inconsistent_edge_examples: Vec<[usize; 2]>,
-    /// A few degenerate faces.
-    pub degenerate_face_examples: Vec<usize>,
-}
-
-impl CheckReport {
-    /// The mesh bounds a solid whose properties are well defined as given: watertight,
-    /// consistently oriented, no edge shared by three faces, positive volume.
-    /// (Non-manifold vertices and zero-area faces are reported but harmless.)
-    pub fn ok(&self) -> bool {
-        self.closed() && self.outward
-    }
-
-    /// Watertight, consistently oriented and edge-manifold: the divergence theorem
-    /// applies, maybe after turning the whole mesh inside out.
-    pub fn closed(&self) -> bool {
-        self.watertight && self.consistently_oriented && self.nonmanifold_edges == 0
-    }
-
-    /// The problems as sentences, empty when the mesh is fine.
-    pub fn problems(&self) -> Vec<String> {
-        let mut out = Vec::new();
-        let ex = |v: &[[usize; 2]]| {
-            v.iter()
-                .map(|e| format!("{}-{}", e[0], e[1]))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        if self.boundary_edges > 0 {
-            out.push(format!(
-                "{} boundary edges (edges with one face: the surface has holes), e.g. {}",
-                self.boundary_edges,
-                ex(&self.boundary_edge_examples)
-            ));
-        }
-        if self.nonmanifold_edges > 0 {
-            out.push(format!(
-                "{} non-manifold edges (shared by three or more faces), e.g. {}",
-                self.nonmanifold_edges,
-                ex(&self.nonmanifold_edge_examples)
-            ));
-        }
-        if self.inconsistent_edges > 0 {
-            out.push(format!(
-                "{} inconsistently oriented edges (neighbouring faces wound opposite ways), e.g. {}",
-                self.inconsistent_edges,
-                ex(&self.inconsistent_edge_examples)
-            ));
-        }
-        if self.closed() && !self.outward {
-            out.push(format!(
-                "inside out: signed volume {} ≤ 0 (faces wound clockwise seen from outside)",
-                self.signed_volume
-            ));
-        }
-        if self.nonmanifold_vertices > 0 {
-            out.push(format!(
-                "{} non-manifold vertices (bow ties)",
-                self.nonmanifold_vertices
-            ));
-        }
-        if self.degenerate_faces > 0 {
-            out.push(format!(
-                "{} degenerate (zero-area) faces, e.g. {:?}",
-                self.degenerate_faces, self.degenerate_face_examples
-            ));
-        }
-        out
-    }
-}
-
-/// Maps each vertex to the first vertex at exactly the same position (-0.0 == 0.0).
-pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
-    let map = crate::dedup::first_occurrence(mesh.vertex_count(), |i| {
-        mesh.vertex(i).map(|c| (c + 0.0).to_bits())
-    });
-    let distinct = map
-        .iter()
-        .enumerate()
-        .filter(|&(i, &r)| r as usize == i)
-        .count();
-    (map, distinct)
-}
-
-/// The welding tolerance itself, or an error when it is not a finite length ≥ 0.
-pub fn validate_tolerance(tolerance: f64) -> Result<f64> {
-    if tolerance.is_finite() && tolerance >= 0.0 {
-        Ok(tolerance)
-    } else {
-        Err(Error::InvalidArgument(format!(
-            "weld_tolerance must be a finite length ≥ 0, got {tolerance}"
-        )))
-    }
-}
-
-/// Maps each vertex to a representative vertex within `tolerance` (Euclidean, mesh
-/// units) of it; `0` welds only exactly equal positions. Greedy in vertex order: a
-/// vertex joins the first earlier representative within reach, so the result is
-/// deterministic. Returns the map and the number of representatives.
-pub fn weld<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
-    if tolerance.is_nan() || tolerance <= 0.0 {
-        return weld_exact(mesh);
-    }
-    let cell = |p: [f64; 3]| p.map(|c| (c / tolerance).floor() as i64);
-    let mut grid: HashMap<[i64; 3], Vec<u32>, FastHash> = HashMap::default();
-    let mut map = Vec::with_capacity(mesh.vertex_count());
-    let mut distinct = 0;
-    for i in 0..mesh.vertex_count() {
-        let p = mesh.vertex(i);
-        let c = cell(p);
-        let mut found = None;
-        'search: for dx in -1..=1 {
-            for dy in -1..=1 {
-                for dz in -1..=1 {
-                    let Some(reps) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) else {
-                        continue;
-                    };
-                    for &r in reps {
-                        let q = mesh.vertex(r as usize);
-                        let d2: f64 = (0..3).map(|k| (p[k] - q[k]) * (p[k] - q[k])).sum();
-                        if d2 <= tolerance * tolerance {
-                            found = Some(r);
-                            break 'search;
-                        }
-                    }
-                }
-            }
-        }
-        let id = found.unwrap_or_else(|| {
-            grid.entry(c).or_default().push(i as u32);
-            distinct += 1;
-            i as u32
-        });
-        map.push(id);
-    }
-    (map, distinct)
-}
 
 /// Every boundary edge (an edge with one face, after welding within `tolerance`), as the
 /// pair of input vertices the face runs it from and to, in face order.
@@ -341,7 +165,7 @@ fn bow_ties<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> usize {
     // each set of corners is a fan and has one root (its smallest slot): count the
     // roots at each welded vertex (one byte each; counting stops mattering past 2)
     let fans: Vec<AtomicU8> = (0..mesh.vertex_count()).map(|_| AtomicU8::new(0)).collect();
-    crate::accumulate::reduce_chunks(
+    crate::numeric::accumulate::reduce_chunks(
         mesh.face_count(),
         (),
         |range| {
@@ -366,7 +190,7 @@ struct FacePass {
     /// Vertices no face refers to.
     unreferenced: usize,
     /// `Σ det / 6` about the local origin: the same sum, in the same order, as
-    /// [`crate::moments::signed_volume`].
+    /// [`crate::kernels::moments::signed_volume`].
     volume: f64,
 }
 
@@ -375,12 +199,13 @@ fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass
     let referenced: Vec<AtomicBool> = (0..mesh.vertex_count())
         .map(|_| AtomicBool::new(false))
         .collect();
-    let o = crate::frame::local_origin(mesh);
-    let (degenerate, volume) = crate::accumulate::reduce_chunks(
+    let o = crate::mesh::frame::local_origin(mesh);
+    let (degenerate, volume) = crate::numeric::accumulate::reduce_chunks(
         mesh.face_count(),
-        (Vec::new(), crate::accumulate::Sum2::default()),
+        (Vec::new(), crate::numeric::accumulate::Sum2::default()),
         |range| {
-            let (mut degenerate, mut volume) = (Vec::new(), crate::accumulate::Sum2::default());
+            let (mut degenerate, mut volume) =
+                (Vec::new(), crate::numeric::accumulate::Sum2::default());
             for f in range {
                 let corners = mesh.face(f);
                 corners
@@ -390,7 +215,9 @@ fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass
                 if skipped[f] || zero_area(&t) {
                     degenerate.push(f);
                 }
-                volume.add(crate::moments::det3(&crate::moments::relative_to(&t, o)));
+                volume.add(crate::kernels::moments::det3(
+                    &crate::kernels::moments::relative_to(&t, o),
+                ));
             }
             (degenerate, volume)
         },
@@ -445,13 +272,13 @@ impl Report {
 }
 
 fn zero_area(t: &[[f64; 3]; 3]) -> bool {
-    crate::vector::triangle_normal(t[0], t[1], t[2]) == [0.0; 3]
+    crate::numeric::vector::triangle_normal(t[0], t[1], t[2]) == [0.0; 3]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::primitives::box_mesh;
+    use crate::mesh::shapes::box_mesh;
     use crate::Mesh;
 
     #[test]

@@ -3,19 +3,19 @@
 //! * Closed, consistent, outward: integrated as given.
 //! * Closed and edge-manifold but inside out, or with faces wound against their
 //!   neighbours, or with some components inside out: re-oriented component by component
-//!   (see [`crate::orient`]), keeping cavities, with a warning for each change.
+//!   (see [`crate::surface::orient`]), keeping cavities, with a warning for each change.
 //! * With holes: refused, unless [`SolidOptions::close_holes`] asks for each boundary
-//!   loop to be closed by a fan around its centroid ([`crate::holes`]).
+//!   loop to be closed by a fan around its centroid ([`crate::surface::holes`]).
 //! * Non-manifold edges, one-sided surfaces: refused.
 //! * [`SolidOptions::hull`]: the convex hull of the vertices instead, whatever the mesh.
 //!
 //! The refusal message gives the counts and the options.
-use crate::half_edges::HalfEdges;
-use crate::holes::close_holes;
-use crate::hull::convex_hull;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::orient::orient;
-use crate::topology::{check_edges, validate_tolerance, CheckReport};
+use crate::surface::half_edges::HalfEdges;
+use crate::surface::holes::close_holes;
+use crate::surface::hull::convex_hull;
+use crate::surface::orient::orient;
+use crate::surface::topology::{check_edges, validate_tolerance, CheckReport};
 use crate::{Error, Mesh, Result};
 
 /// How a mesh that is not a perfect closed outward surface is handled.
@@ -116,7 +116,8 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
             },
             closed.faces_added,
             closed.area_added,
-            100.0 * closed.area_added / crate::moments::surface_area(mesh).max(f64::MIN_POSITIVE),
+            100.0 * closed.area_added
+                / crate::kernels::moments::surface_area(mesh).max(f64::MIN_POSITIVE),
             closed.largest_loops.first().copied().unwrap_or(0)
         ));
         drop(edges); // the input's; the closed mesh has its own
@@ -175,7 +176,7 @@ fn oriented<I: FaceIndex>(
 
 fn check_volume(p: Prepared) -> Result<Prepared> {
     let v = match &p.mesh {
-        Some(m) => crate::moments::signed_volume(&m.try_view()?),
+        Some(m) => crate::kernels::moments::signed_volume(&m.try_view()?),
         None => p.report.signed_volume * if p.negate { -1.0 } else { 1.0 },
     };
     if v.is_nan() || v <= 0.0 {

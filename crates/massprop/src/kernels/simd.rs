@@ -1,6 +1,6 @@
 //! The instruction sets the integration kernel is compiled for, chosen at run time.
 //!
-//! The kernel is written once over [`LANES`]-wide vectors of `f64` and compiled three
+//! The kernel is written once over `LANES`-wide vectors of `f64` and compiled three
 //! times: for baseline x86-64 (SSE2) or any other target, for AVX2 with FMA, and for
 //! AVX-512. AVX2+FMA is taken when the CPU has it, else the portable path, unless
 //! `MASSPROP_ISA` names another (`portable`, `avx2`, `avx512`). AVX-512 is opt-in:
@@ -9,7 +9,7 @@
 //! with one 512-bit FMA unit gives: 8 lanes at one instruction per cycle against 4 lanes
 //! at up to three. So it is there to be measured, not assumed.
 //!
-//! The kernels run the [`LANES`] lanes as slices of the path's native width (`V<W>`), so
+//! The kernels run the `LANES` lanes as slices of the path's native width (`V<W>`), so
 //! that one slice's working set fits the registers.
 //!
 //! Every path assigns the same triangles to the same lanes and does the same IEEE

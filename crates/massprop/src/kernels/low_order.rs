@@ -10,13 +10,13 @@
 //!
 //! Each lane sums [`BLOCK`] of its triangles in plain double precision, then adds the
 //! block into its compensated pair; at the end of a chunk of
-//! [`crate::accumulate::CHUNK`] faces the lanes are merged in lane order, and the
+//! [`crate::numeric::accumulate::CHUNK`] faces the lanes are merged in lane order, and the
 //! chunks in chunk order, so the result is the same bit for bit for any thread count
 //! and on every path.
-use crate::accumulate::{reduce_chunks, Sum2};
+use crate::kernels::monomials::factorial;
+use crate::kernels::simd::{two_sum, Dekker, Fused, Isa, Products, LANES, V};
 use crate::mesh::{FaceIndex, MeshView};
-use crate::monomials::factorial;
-use crate::simd::{two_sum, Dekker, Fused, Isa, Products, LANES, V};
+use crate::numeric::accumulate::{reduce_chunks, Sum2};
 
 /// Sums of the order-0..3 solid kernel plus the surface area.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -388,7 +388,7 @@ fn cubes<const W: usize>(u: [V<W>; 3], uu: &[V<W>; 6]) -> [V<W>; 10] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frame::local_origin;
+    use crate::mesh::frame::local_origin;
 
     /// A lumpy closed body with 2 chunks and a ragged last group.
     fn lumpy() -> crate::Mesh {
@@ -425,7 +425,7 @@ mod tests {
         let view = mesh.view();
         assert!(
             !view.face_count().is_multiple_of(LANES)
-                && view.face_count() > 2 * crate::accumulate::CHUNK
+                && view.face_count() > 2 * crate::numeric::accumulate::CHUNK
         );
         let o = local_origin(&view);
         let portable = low_order_sums_on(Isa::Portable, &view, o);
@@ -457,9 +457,9 @@ mod tests {
             let t = view.triangle(f);
             let [a, b, c]: [[f64; 3]; 3] =
                 std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
-            vol.merge(crate::accumulate::det3_dd(a, b, c));
-            let n = crate::vector::triangle_normal(a, b, c);
-            area.add(0.5 * crate::vector::dot(n, n).sqrt());
+            vol.merge(crate::numeric::accumulate::det3_dd(a, b, c));
+            let n = crate::numeric::vector::triangle_normal(a, b, c);
+            area.add(0.5 * crate::numeric::vector::dot(n, n).sqrt());
         }
         let vol = vol.value() / 6.0;
         assert!((got.moments[0].value() - vol).abs() <= 1e-15 * vol);

@@ -9,7 +9,8 @@
 //! * `Match::Density`: the primitive has the body's density `ρ`, so `M = ρ · vol(d)` and
 //!   `d_k⁵ = β_k² / (γ ρ √(β_i β_j))`, `γ = 1/6` (box) or `8π/15` (ellipsoid); a flat
 //!   body (`β = 0`) has no such primitive.
-use crate::principal::VALIDITY_TOLERANCE;
+use crate::body::principal::VALIDITY_TOLERANCE;
+use crate::mesh::shapes::{box_mesh, uv_sphere};
 use crate::{Error, MassProperties, Mesh, Result};
 
 /// The kind of primitive.
@@ -71,7 +72,7 @@ impl EquivalentPrimitive {
     ///
     /// ```
     /// use massprop::{EquivalentPrimitive, MassProperties, Match, Shape};
-    /// let b = massprop::primitives::box_mesh([0.0; 3], [3.0, 2.0, 1.0]);
+    /// let b = massprop::shapes::box_mesh([0.0; 3], [3.0, 2.0, 1.0]);
     /// let props = MassProperties::from_mesh(&b.view(), 2.0).unwrap();
     /// let fit = EquivalentPrimitive::fit(&props, Shape::Box, Match::Density).unwrap();
     /// assert!((fit.dims[0] - 3.0).abs() < 1e-12 && (fit.dims[2] - 1.0).abs() < 1e-12);
@@ -169,66 +170,6 @@ impl EquivalentPrimitive {
     }
 }
 
-/// An axis-aligned box with full edge lengths `size` centred at `center`: 8 vertices,
-/// 12 outward triangles.
-pub fn box_mesh(center: [f64; 3], size: [f64; 3]) -> Mesh {
-    let h = size.map(|s| 0.5 * s);
-    let points: Vec<[f64; 3]> = (0..8)
-        .map(|i| {
-            let s = |bit: usize| if i >> bit & 1 == 1 { 1.0 } else { -1.0 };
-            [
-                center[0] + s(0) * h[0],
-                center[1] + s(1) * h[1],
-                center[2] + s(2) * h[2],
-            ]
-        })
-        .collect();
-    // corners by bits (x, y, z); each face counter-clockwise seen from outside
-    let quads = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
-    let tris: Vec<[u32; 3]> = quads
-        .iter()
-        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-        .collect();
-    Mesh::from_points(&points, &tris)
-}
-
-/// A unit sphere with `rings` parallels bands and `segments` meridians (two pole
-/// vertices), closed and outward.
-pub fn uv_sphere(rings: usize, segments: usize) -> Mesh {
-    let (rings, segments) = (rings.max(2), segments.max(3));
-    let mut pts = vec![[0.0, 0.0, 1.0]];
-    for i in 1..rings {
-        let th = std::f64::consts::PI * i as f64 / rings as f64;
-        for j in 0..segments {
-            let ph = 2.0 * std::f64::consts::PI * j as f64 / segments as f64;
-            pts.push([th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()]);
-        }
-    }
-    pts.push([0.0, 0.0, -1.0]);
-    let south = (pts.len() - 1) as u32;
-    let at = |i: usize, j: usize| (1 + (i - 1) * segments + j % segments) as u32;
-    let mut tris = Vec::new();
-    for j in 0..segments {
-        tris.push([0, at(1, j), at(1, j + 1)]);
-        tris.push([south, at(rings - 1, j + 1), at(rings - 1, j)]);
-    }
-    for i in 1..rings - 1 {
-        for j in 0..segments {
-            let (a, b, c, d) = (at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
-            tris.push([a, c, d]);
-            tris.push([a, d, b]);
-        }
-    }
-    Mesh::from_points(&pts, &tris)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -236,7 +177,7 @@ mod tests {
     #[test]
     fn box_and_sphere_meshes_are_closed_and_outward() {
         for m in [box_mesh([1.0, 2.0, 3.0], [1.0, 2.0, 3.0]), uv_sphere(8, 16)] {
-            let r = crate::topology::check(&m.view());
+            let r = crate::surface::topology::check(&m.view());
             assert!(r.ok() && r.manifold, "{r:?}");
         }
     }

@@ -1,17 +1,17 @@
 //! Bodies made of parts: the mass properties of a union of disjoint bodies from those of
 //! the parts, by the parallel-axis theorem (and its third-order analogue for the moments
 //! the principal-axis sign rule uses). Parts may have different densities.
-use crate::inertia::{from_parts, MassProperties};
-use crate::moments::Region;
-use crate::monomials::{self, binomial};
-use crate::solid::Repairs;
+use crate::body::inertia::{from_parts, MassProperties};
+use crate::kernels::moments::Region;
+use crate::kernels::monomials::{self, binomial};
+use crate::surface::solid::Repairs;
 use crate::{Error, Result};
 
 impl MassProperties {
     /// The body made of `self` and `other` (disjoint, in the same frame and units).
     ///
     /// ```
-    /// use massprop::{primitives::box_mesh, MassProperties};
+    /// use massprop::{shapes::box_mesh, MassProperties};
     /// let a = MassProperties::from_mesh(&box_mesh([0.5, 0.5, 0.5], [1.0; 3]).view(), 1.0).unwrap();
     /// let b = MassProperties::from_mesh(&box_mesh([1.5, 0.5, 0.5], [1.0; 3]).view(), 1.0).unwrap();
     /// let both = a.combined(&b).unwrap();

@@ -1,7 +1,7 @@
 //! Length units a mesh can be declared in, and their size in metres.
 //!
 //! The core integrates in mesh units; a declared unit lets results be reported in SI
-//! (m, kg, kg·m²) by scaling them afterwards (see [`crate::MassProperties::in_metres`]),
+//! (m, kg, kg·m²) by scaling them afterwards (see [`crate::MassProperties::scaled`]),
 //! so the integrated geometry is never rounded by a unit conversion.
 use crate::{Error, Result};
 

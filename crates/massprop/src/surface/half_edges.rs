@@ -8,8 +8,8 @@
 //! map, once per half-edge when the table is sorted and once per edge when it is
 //! walked. That halves the largest allocation of a check (12 bytes per face instead of
 //! 24), so a check of 2 M triangles stays within 64 MiB.
+use crate::mesh::weld::weld;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::topology::weld;
 use std::ops::Range;
 use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
 
@@ -136,7 +136,7 @@ impl HalfEdges {
             parts.push((piece, part));
             rest = tail;
         }
-        crate::accumulate::for_each_mut(&mut parts, |_, (vertices, part)| {
+        crate::numeric::accumulate::for_each_mut(&mut parts, |_, (vertices, part)| {
             self.sort_piece(mesh, vertices.clone(), part);
         });
     }
@@ -177,7 +177,7 @@ impl HalfEdges {
             self.start.len() - 1,
             *self.start.last().unwrap_or(&0) as usize,
         );
-        let count = (8 * crate::accumulate::threads()).clamp(1, n.max(1));
+        let count = (8 * crate::numeric::accumulate::threads()).clamp(1, n.max(1));
         let mut cuts: Vec<usize> = (0..=count)
             .map(|k| {
                 let target = (k * total / count) as u32;
@@ -296,7 +296,7 @@ impl<'a> Marks<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::primitives::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     #[test]
     fn each_edge_of_a_closed_box_has_two_faces_in_face_order() {

@@ -5,9 +5,9 @@
 //! when the holes are small or flat).
 use std::collections::HashMap;
 
-use crate::half_edges::HalfEdges;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::vector::{dot, triangle_normal};
+use crate::numeric::vector::{dot, triangle_normal};
+use crate::surface::half_edges::HalfEdges;
 use crate::Mesh;
 
 /// What [`close_holes`] added.
@@ -111,7 +111,7 @@ fn area(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::primitives::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     #[test]
     fn an_open_box_is_closed_into_the_box() {
@@ -125,7 +125,7 @@ mod tests {
         let c = close_holes(&open.view(), 0.0);
         assert_eq!((c.holes, c.faces_added), (2, 8));
         assert!((c.area_added - 8.0).abs() < 1e-12, "{}", c.area_added);
-        let r = crate::topology::check(&c.mesh.view());
+        let r = crate::surface::topology::check(&c.mesh.view());
         assert!(r.ok(), "{r:?}");
         assert!((r.signed_volume - 8.0).abs() < 1e-12);
     }

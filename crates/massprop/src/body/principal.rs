@@ -1,8 +1,8 @@
 //! Principal moments and axes: a symmetric eigen-decomposition (cyclic Jacobi, accurate
 //! to a few ulps of the largest moment), a deterministic sign rule, and the checks
 //! simulators apply to an inertia tensor.
-use crate::accumulate::Sum2;
-use crate::vector::{cross, dot};
+use crate::numeric::accumulate::Sum2;
+use crate::numeric::vector::{cross, dot};
 
 /// Moments closer than this fraction of the largest are reported as repeated.
 pub const REPEATED_TOLERANCE: f64 = 1e-10;

@@ -6,7 +6,7 @@
 //! Faces coplanar with the eye point are rebuilt with the visible ones, which keeps
 //! every new face non-degenerate.
 use crate::mesh::{FaceIndex, MeshView};
-use crate::vector::{dot, triangle_normal};
+use crate::numeric::vector::{dot, triangle_normal};
 use crate::{Error, Mesh, Result};
 
 struct Face {
@@ -255,7 +255,7 @@ mod tests {
             }
         }
         let h = hull_of_points(&pts).unwrap();
-        let r = crate::topology::check(&h.view());
+        let r = crate::surface::topology::check(&h.view());
         assert!(r.ok(), "{r:?}");
         assert_eq!(r.signed_volume, 64.0);
         assert_eq!(r.degenerate_faces, 0);

@@ -1,18 +1,18 @@
 //! The kernel of moments of any order, over the solid or the surface, [`LANES`]
 //! triangles at a time on the [`Isa`] path chosen at run time (the same lanes, the same
-//! operations and so the same bits on every path, as in [`crate::low_order`]).
+//! operations and so the same bits on every path, as in [`crate::kernels::low_order`]).
 //!
 //! Per triangle it forms `S_α` for every `|α| ≤ order` as the coefficients of
 //! `h_n(a·t, b·t, c·t)`, built degree by degree, and adds `weight · S_α` to plain block
-//! sums that go into compensated pairs (the rule of [`crate::low_order`]): the weight is
+//! sums that go into compensated pairs (the rule of [`crate::kernels::low_order`]): the weight is
 //! `det = a · (b × c)` (double-double, rounded once) for the solid, twice the area for
 //! the surface.
-use crate::accumulate::{reduce_chunks, Sum2};
-use crate::low_order::{absorb, corners, det3, lane_sum, twice_area, BLOCK};
+use crate::kernels::low_order::{absorb, corners, det3, lane_sum, twice_area, BLOCK};
+use crate::kernels::moments::Region;
+use crate::kernels::monomials::{degree_start, Table};
+use crate::kernels::simd::{Dekker, Fused, Isa, Products, LANES, V};
 use crate::mesh::{FaceIndex, MeshView};
-use crate::moments::Region;
-use crate::monomials::{degree_start, Table};
-use crate::simd::{Dekker, Fused, Isa, Products, LANES, V};
+use crate::numeric::accumulate::{reduce_chunks, Sum2};
 use std::ops::Range;
 
 /// `Σ weight · S_α` over the mesh, about `o`, graded order (not yet scaled by
@@ -311,7 +311,7 @@ mod tests {
 
     #[test]
     fn every_path_gives_the_same_bits() {
-        let mesh = crate::primitives::uv_sphere(46, 51).map_vertices(|p| {
+        let mesh = crate::mesh::shapes::uv_sphere(46, 51).map_vertices(|p| {
             [
                 3.0 + p[0] * (1.0 + 0.2 * p[1]),
                 -1.0 + 0.5 * p[1],
@@ -320,7 +320,7 @@ mod tests {
         });
         let view = mesh.view();
         assert!(!view.face_count().is_multiple_of(LANES));
-        let o = crate::frame::local_origin(&view);
+        let o = crate::mesh::frame::local_origin(&view);
         let table = Table::new(6);
         for region in [Region::Solid, Region::Surface] {
             let portable = weighted_sums_on(Isa::Portable, &view, o, &table, region);

@@ -6,8 +6,8 @@
 //! partition reads one contiguous run, and each partition is searched with its own
 //! small map. The answer does not depend on the partitioning: it is the same as one
 //! pass over one map.
-use crate::accumulate::map_range;
-use crate::fasthash::FastHash;
+use crate::mesh::fasthash::FastHash;
+use crate::numeric::accumulate::map_range;
 use std::collections::HashMap;
 use std::hash::{BuildHasher, Hash};
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
@@ -46,7 +46,7 @@ where
     // items are cut into one contiguous range per thread, each range counted and then
     // copied into its own run of each partition, after the runs of the ranges before
     // it, so the order is the same for any number of threads
-    let threads = crate::accumulate::threads().clamp(1, n.max(1));
+    let threads = crate::numeric::accumulate::threads().clamp(1, n.max(1));
     let range = |t: usize| t * n / threads..(t + 1) * n / threads;
     let counts: Vec<[usize; PARTS]> = map_range(threads, |t| {
         let mut count = [0usize; PARTS];
@@ -95,7 +95,7 @@ where
                 rest = tail;
             }
         }
-        crate::accumulate::for_each_mut(&mut runs, |t, runs| {
+        crate::numeric::accumulate::for_each_mut(&mut runs, |t, runs| {
             let mut next = [0usize; PARTS];
             for i in range(t) {
                 let p = part[i] as usize;

@@ -1,0 +1,8 @@
+//! Layer 4, bodies: mass properties from the moments (density applied last), the
+//! principal frame, the equivalent primitives and assemblies of disjoint bodies.
+//! Imports every layer below it.
+pub mod assembly;
+pub mod inertia;
+pub mod primitives;
+pub mod principal;
+mod solid_moments;

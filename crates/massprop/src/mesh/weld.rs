@@ -1,0 +1,74 @@
+//! Welding: which vertices count as one for the surface checks (exactly equal positions,
+//! or within a tolerance). Welding never moves the geometry that is integrated.
+use std::collections::HashMap;
+
+use crate::mesh::fasthash::FastHash;
+use crate::mesh::{FaceIndex, MeshView};
+use crate::{Error, Result};
+
+/// Maps each vertex to the first vertex at exactly the same position (-0.0 == 0.0).
+pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
+    let map = crate::mesh::dedup::first_occurrence(mesh.vertex_count(), |i| {
+        mesh.vertex(i).map(|c| (c + 0.0).to_bits())
+    });
+    let distinct = map
+        .iter()
+        .enumerate()
+        .filter(|&(i, &r)| r as usize == i)
+        .count();
+    (map, distinct)
+}
+
+/// The welding tolerance itself, or an error when it is not a finite length ≥ 0.
+pub fn validate_tolerance(tolerance: f64) -> Result<f64> {
+    if tolerance.is_finite() && tolerance >= 0.0 {
+        Ok(tolerance)
+    } else {
+        Err(Error::InvalidArgument(format!(
+            "weld_tolerance must be a finite length ≥ 0, got {tolerance}"
+        )))
+    }
+}
+
+/// Maps each vertex to a representative vertex within `tolerance` (Euclidean, mesh
+/// units) of it; `0` welds only exactly equal positions. Greedy in vertex order: a
+/// vertex joins the first earlier representative within reach, so the result is
+/// deterministic. Returns the map and the number of representatives.
+pub fn weld<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
+    if tolerance.is_nan() || tolerance <= 0.0 {
+        return weld_exact(mesh);
+    }
+    let cell = |p: [f64; 3]| p.map(|c| (c / tolerance).floor() as i64);
+    let mut grid: HashMap<[i64; 3], Vec<u32>, FastHash> = HashMap::default();
+    let mut map = Vec::with_capacity(mesh.vertex_count());
+    let mut distinct = 0;
+    for i in 0..mesh.vertex_count() {
+        let p = mesh.vertex(i);
+        let c = cell(p);
+        let mut found = None;
+        'search: for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    let Some(reps) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) else {
+                        continue;
+                    };
+                    for &r in reps {
+                        let q = mesh.vertex(r as usize);
+                        let d2: f64 = (0..3).map(|k| (p[k] - q[k]) * (p[k] - q[k])).sum();
+                        if d2 <= tolerance * tolerance {
+                            found = Some(r);
+                            break 'search;
+                        }
+                    }
+                }
+            }
+        }
+        let id = found.unwrap_or_else(|| {
+            grid.entry(c).or_default().push(i as u32);
+            distinct += 1;
+            i as u32
+        });
+        map.push(id);
+    }
+    (map, distinct)
+}
