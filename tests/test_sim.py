@@ -3,7 +3,6 @@ every MJCF, pybullet loads every URDF, and the numbers they hold are massprop's.
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import subprocess
 import sys
@@ -141,9 +140,15 @@ def test_rotation_conversions_invert_each_other():
 
 
 def test_invalid_tensors_are_refused():
+    # a box and, far from it, a smaller one turned inside out: integrated as given, the
+    # second is negative mass, so the tensor is not positive definite
     v, f = box()
-    p = massprop.mass_properties((v, f), unit="m")
-    bad = dataclasses.replace(p, triangle_inequality=False)
+    v = np.asarray(v, dtype=float)
+    f = np.asarray(f)
+    far = v * 0.5 + [10.0, 0.0, 0.0]
+    both = (np.vstack([v, far]), np.vstack([f, f[:, ::-1] + len(v)]))
+    bad = massprop.mass_properties(both, unit="m", check=False)
+    assert not (bad.positive_definite and bad.triangle_inequality)
     for write in (bad.to_urdf, bad.to_sdf, bad.to_mjcf):
         with pytest.raises(massprop.MassPropError, match="simulators reject it"):
             write()

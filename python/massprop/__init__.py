@@ -13,14 +13,14 @@ from ._batch import batch
 from ._core import MassPropError, MeshError, MeshFormatError, __version__, simd_path
 from ._mesh import Mesh, Part, convex_hull, load
 from ._parts import PartProperties, mass_properties_per_part, split_parts
-from ._picture import Picture, view
+from ._picture import Picture
 from ._primitives import (
     EquivalentBox,
     EquivalentEllipsoid,
     equivalent_box,
     equivalent_ellipsoid,
 )
-from ._props import CheckReport, MassProperties, check, mass_properties, moments
+from ._props import CheckReport, MassProperties, check, mass_properties, moments, view
 from ._results import read_results, write_batch
 from ._units import MATERIALS
 from .formats import save

@@ -96,6 +96,22 @@ class Mesh:
                     f"{len(self._faces)} faces"
                 )
 
+    @classmethod
+    def _of_core(
+        cls,
+        vertices: FloatArray,
+        faces: IndexArray,
+        *,
+        parts: Optional[list[Part]] = None,
+        unit: Optional[str] = None,
+    ) -> Mesh:
+        """A mesh of arrays the core made (a reader, the hull, a primitive): valid by
+        construction, so not validated again."""
+        m = cls.__new__(cls)
+        m._vertices, m._faces = vertices, faces
+        m.parts, m.unit = list(parts or []), unit
+        return m
+
     @property
     def vertices(self) -> FloatArray:
         """(n, 3) float64: vertex positions."""
@@ -146,7 +162,7 @@ def convex_hull(mesh: MeshLike) -> Mesh:
     """
     v, f = as_arrays(mesh)
     hv, hf = _core.convex_hull(v, f)
-    return Mesh(hv, hf, unit=getattr(mesh, "unit", None))
+    return Mesh._of_core(hv, hf, unit=getattr(mesh, "unit", None))
 
 
 def load(path: Union[str, os.PathLike[str]]) -> Mesh:
@@ -177,4 +193,4 @@ def parse(name: str, data: bytes) -> Mesh:
 
 def _from_reader(v: Any, f: Any, parts: list[tuple[str, int, int]], unit: Optional[str]) -> Mesh:
     """The Mesh of what a core reader returned."""
-    return Mesh(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)
+    return Mesh._of_core(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)

@@ -13,9 +13,8 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
-from ._core import MassPropError, MeshError
+from ._core import MassPropError, MassProperties
 from ._mesh import MeshLike, as_arrays
-from ._props import MassProperties, mass_properties
 from ._render import Camera, boundary_edges, rasterize, view_rotation
 
 COM_COLOR = (1.0, 0.0, 0.0)
@@ -98,35 +97,19 @@ def _units(p: Optional[MassProperties]) -> dict[str, str]:
     return {k: v.split(" ")[0] for k, v in u.items()}
 
 
-def view(
+def draw(
     mesh: MeshLike,
-    props: Optional[MassProperties] = None,
+    props: Optional[MassProperties],
+    failure: Optional[str],
     *,
     out: Optional[Union[str, os.PathLike[str]]] = None,
     shape: str = "ellipsoid",
     size: tuple[int, int] = (900, 700),
     views: str = "iso",
     title: Optional[str] = None,
-    **options: Any,
 ) -> Picture:
-    """A picture of the mesh and its mass properties.
-
-    Parameters
-    ----------
-    mesh : Mesh or mesh-like
-    props : MassProperties, optional
-        Computed with ``options`` (as :func:`mass_properties`) when not given. A mesh
-        that is not a closed solid is still drawn, with its holes, and without overlays.
-    shape : {"ellipsoid", "box", "none"}
-        The equivalent primitive drawn as a wireframe.
-    size : (width, height)
-        Pixels.
-    views : {"iso", "three"}
-        One isometric view, or the isometric view and the three principal-plane
-        projections (looking along each principal axis) in a 2 × 2 grid.
-    out : path, optional
-        Also save as PNG.
-    """
+    """The picture of a mesh and its properties (None, with the ``failure`` that says
+    why, for a mesh that is not a closed solid); see :func:`massprop.view`."""
     try:
         import matplotlib
 
@@ -143,12 +126,7 @@ def view(
         raise MassPropError(f"size must be at least 64 x {64 + CAPTION_PX} pixels, got {size}")
     v, f = as_arrays(mesh)
     used = np.unique(f.reshape(-1))
-    p, failure = props, None
-    if p is None:
-        try:
-            p = mass_properties(mesh, **options)
-        except MeshError as err:
-            failure = str(err)
+    p = props
     edges = boundary_edges(v, f)
     names = ["iso"] if views == "iso" else ["iso", "p1", "p2", "p3"]
     if p is None and views == "three":

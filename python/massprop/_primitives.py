@@ -6,9 +6,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from . import _core
-from ._core import MassPropError
+from ._core import MassPropError, MassProperties
 from ._mesh import FloatArray, Mesh
-from ._props import MassProperties
 
 _SEGMENTS = 96
 
@@ -85,25 +84,16 @@ def _fit(props: MassProperties, shape: str, match: str) -> dict[str, Any]:
             "a shell's density is per unit area, so no solid primitive has it: fit a shell "
             "with match='mass' (--match mass)"
         )
-    d = _core.equivalent_primitive(
-        list(props.principal_moments),
-        props.principal_axes,
-        list(props.center_of_mass),
-        props.mass,
-        props.density,
-        shape,
-        match,
-        _SEGMENTS,
-    )
+    fit = _core.equivalent_primitive(props, shape, match, _SEGMENTS)
     return {
         "shape": shape,
         "match": match,
-        "center": d["center"],
-        "rotation": d["rotation"],
-        "mass": d["mass"],
-        "inertia": d["inertia"],
-        "mesh": Mesh(d["mesh_vertices"], d["mesh_faces"]),
-        "dims": d["dims"],
+        "center": fit.center,
+        "rotation": fit.rotation,
+        "mass": fit.mass,
+        "inertia": fit.inertia,
+        "mesh": Mesh._of_core(*fit.mesh),
+        "dims": fit.dims,
     }
 
 

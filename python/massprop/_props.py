@@ -1,4 +1,7 @@
-"""Mass properties, surface checks and moments: thin typed objects over the core.
+"""The API façade: the result class, and the functions that check a mesh and compute its
+mass properties and moments. Each function is one call into the core (``_core.compute``
+or ``_core.check``), which validates the request and the mesh once, checks the surface
+once and returns typed values.
 
 Conventions (see ``docs/conventions.md``): lengths in the mesh unit ``L``, density in
 ``M/L³``, mass in ``M``, inertia in ``M·L²``. The inertia tensor is
@@ -9,76 +12,23 @@ Conventions (see ``docs/conventions.md``): lengths in the mesh unit ``L``, densi
 from __future__ import annotations
 
 import json
+import os
 import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
-from typing import Any, Optional, Union
+from typing import Any, Optional, Union, cast
 
 import numpy as np
 
 from . import _core
-from ._core import MassPropError
-from ._mesh import FloatArray, MeshLike, as_arrays
-from ._units import resolve_density, resolve_unit
+from ._core import CheckReport, MassPropError, MeshError
+from ._mesh import MeshLike, as_arrays
+from ._picture import Picture, draw
+from ._sim import document
+
+__all__ = ["CheckReport", "MassProperties", "check", "mass_properties", "moments", "view"]
 
 
-@dataclass(frozen=True)
-class CheckReport:
-    """What :func:`check` found about a surface. Vertices at exactly equal positions are
-    welded first; edge examples are pairs of input vertex indices."""
-
-    vertices: int
-    faces: int
-    welded_vertices: int
-    watertight: bool
-    consistently_oriented: bool
-    outward: bool
-    manifold: bool
-    boundary_edges: int
-    nonmanifold_edges: int
-    nonmanifold_vertices: int
-    inconsistent_edges: int
-    degenerate_faces: int
-    components: int
-    unreferenced_vertices: int
-    signed_volume: float
-    ok: bool
-    problems: list[str] = field(default_factory=list)
-    boundary_edge_examples: list[tuple[int, int]] = field(default_factory=list)
-    nonmanifold_edge_examples: list[tuple[int, int]] = field(default_factory=list)
-    inconsistent_edge_examples: list[tuple[int, int]] = field(default_factory=list)
-    degenerate_face_examples: list[int] = field(default_factory=list)
-
-    @classmethod
-    def _from_core(cls, d: dict[str, Any]) -> CheckReport:
-        return cls(**d)
-
-    def to_dict(self) -> dict[str, Any]:
-        """Every field, JSON-ready."""
-        d = dict(self.__dict__)
-        for k in (
-            "boundary_edge_examples",
-            "nonmanifold_edge_examples",
-            "inconsistent_edge_examples",
-        ):
-            d[k] = [list(e) for e in d[k]]
-        return d
-
-
-def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
-    """Checks that a mesh is the closed, consistently oriented, outward surface of a solid.
-
-    ``ok`` is true when the solid's mass properties are well defined as given: watertight
-    (every edge has two faces), consistently oriented, no edge shared by three faces, and
-    a positive signed volume. Non-manifold vertices and zero-area faces are reported but
-    do not affect the integrals.
-    """
-    v, f = as_arrays(mesh)
-    return CheckReport._from_core(_core.check(v, f, float(weld_tolerance)))
-
-
-@dataclass(frozen=True)
-class MassProperties:
+class MassProperties(_core.MassProperties):
     """Mass properties of a homogeneous solid, or of a thin shell (mass on the surface).
 
     Units: with a declared length unit (``unit=``, or one the file declares) every figure
@@ -133,187 +83,21 @@ class MassProperties:
         yzz, zzz), ``L⁶`` (``L⁵`` for a shell).
     check : CheckReport or None
         The surface check the computation ran (None with ``check=False``).
+
+    Methods ``inertia_at``, ``with_density``, ``with_mass``, ``units``, ``to_dict`` and
+    ``+`` (the body made of both, by the parallel-axis theorem) run in the core; the
+    exporters below are the functions of their own modules, given this result.
     """
 
-    volume: Optional[float]
-    area: float
-    mass: float
-    density: float
-    center_of_mass: FloatArray
-    inertia: FloatArray
-    principal_moments: FloatArray
-    principal_axes: FloatArray
-    warnings: list[str]
-    repeated: tuple[bool, bool]
-    sign_rule: tuple[str, str, str]
-    positive_definite: bool
-    triangle_inequality: bool
-    mode: str = "solid"
-    unit: Optional[str] = None
-    input_unit: Optional[str] = None
-    unit_source: Optional[str] = None
-    thickness: Optional[float] = None
-    hull: bool = False
-    repairs: dict[str, Any] = field(default_factory=dict)
-    central_third: FloatArray = field(default_factory=lambda: np.zeros(10))
-    check: Optional[CheckReport] = None
-
-    @classmethod
-    def _from_core(cls, d: dict[str, Any], **extra: Any) -> MassProperties:
-        shell = d["region"] == "shell"
-        thickness = extra.get("thickness")
-        volume = (
-            (d["area"] * thickness if thickness is not None else None) if shell else d["volume"]
-        )
-        return cls(
-            volume=volume,
-            area=d["area"],
-            mass=d["mass"],
-            density=d["density"],
-            center_of_mass=d["center_of_mass"],
-            inertia=d["inertia"],
-            principal_moments=d["principal_moments"],
-            principal_axes=d["principal_axes"],
-            warnings=list(d["warnings"]),
-            repeated=tuple(d["repeated"]),
-            sign_rule=tuple(d["sign_rule"]),
-            positive_definite=d["positive_definite"],
-            triangle_inequality=d["triangle_inequality"],
-            mode="shell" if shell else "solid",
-            hull=d["repairs"]["hull"] is not None,
-            repairs=dict(d["repairs"]),
-            central_third=d["central_third"],
-            **extra,
-        )
-
-    def _core_dict(self) -> dict[str, Any]:
-        return {
-            "region": "shell" if self.mode == "shell" else "solid",
-            "volume": 0.0 if self.mode == "shell" else self.volume,
-            "area": self.area,
-            "density": self.density,
-            "center_of_mass": self.center_of_mass.tolist(),
-            "inertia": self.inertia.tolist(),
-            "central_third": self.central_third.tolist(),
-            "warnings": list(self.warnings),
-            "repairs": dict(self.repairs),
-        }
-
-    def _carry(self) -> dict[str, Any]:
-        return {
-            "unit": self.unit,
-            "input_unit": self.input_unit,
-            "unit_source": self.unit_source,
-            "thickness": self.thickness,
-            "check": self.check,
-        }
-
-    @property
-    def radii_of_gyration(self) -> FloatArray:
-        """(3,) float: ``sqrt(λ_k / mass)`` about the principal axes, ``L``."""
-        return np.sqrt(np.maximum(self.principal_moments, 0.0) / self.mass)
-
-    def inertia_at(self, point: Sequence[float]) -> FloatArray:
-        """(3, 3) float: the inertia tensor about ``point`` (mesh frame, ``L``), mesh
-        axes, by the parallel-axis theorem ``I_P = I_c + m (|d|² E − d dᵀ)``, ``d = c − P``."""
-        p = np.asarray(point, dtype=np.float64).reshape(-1)
-        return _core.inertia_wrt_point(self.inertia, self.mass, list(self.center_of_mass), p)
-
-    def with_density(self, density: float) -> MassProperties:
-        """The same body with another density (``M/L³``, ``M/L²`` for a shell)."""
-        d = _core.rescaled(self._core_dict(), 1.0, float(density))
-        return MassProperties._from_core(d, **self._carry())
-
-    def with_mass(self, mass: float) -> MassProperties:
-        """The same body with the given mass (``M``); the density follows."""
-        if not (np.isfinite(mass) and mass > 0):
-            raise MassPropError(f"mass must be positive and finite, got {mass}")
-        measure = self.area if self.mode == "shell" else float(self.volume or 0.0)
-        return self.with_density(mass / measure)
-
-    def __add__(self, other: MassProperties) -> MassProperties:
-        """The body made of both (disjoint, same frame): masses, first moments and
-        inertias added about the common centre of mass (parallel-axis theorem)."""
-        if not isinstance(other, MassProperties):
-            return NotImplemented
-        if self.unit != other.unit:
-            raise MassPropError(
-                f"cannot add properties in different units ({self.unit or 'mesh units'} and "
-                f"{other.unit or 'mesh units'})"
-            )
-        d = _core.combine([self._core_dict(), other._core_dict()])
-        both = MassProperties._from_core(
-            d, unit=self.unit, input_unit=self.input_unit, unit_source=self.unit_source
-        )
-        if self.mode == "shell" and self.volume is not None and other.volume is not None:
-            both = replace(both, volume=self.volume + other.volume)
-        return both
-
-    def units(self) -> dict[str, str]:
-        """The unit of every figure, as the reports print them."""
-        shell = self.mode == "shell"
-        if self.unit is not None:
-            return {
-                "length": "m",
-                "area": "m^2",
-                "volume": "m^3",
-                "mass": "kg",
-                "density": "kg/m^2" if shell else "kg/m^3",
-                "inertia": "kg*m^2",
-            }
-        return {
-            "length": "L (mesh unit)",
-            "area": "L^2",
-            "volume": "L^3",
-            "mass": "M (density unit x L^2)" if shell else "M (density unit x L^3)",
-            "density": "M/L^2" if shell else "M/L^3",
-            "inertia": "M*L^2",
-        }
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict; ``principal_axes`` is the list of the three axes (columns)."""
-        d: dict[str, Any] = {
-            "mode": self.mode,
-            "hull": self.hull,
-            "volume": self.volume,
-            "area": self.area,
-            "mass": self.mass,
-            "density": self.density,
-            "center_of_mass": self.center_of_mass.tolist(),
-            "inertia": self.inertia.tolist(),
-            "principal_moments": self.principal_moments.tolist(),
-            "principal_axes": self.principal_axes.T.tolist(),
-            "radii_of_gyration": self.radii_of_gyration.tolist(),
-            "repeated_moments": list(self.repeated),
-            "sign_rule": list(self.sign_rule),
-            "positive_definite": self.positive_definite,
-            "triangle_inequality": self.triangle_inequality,
-            "warnings": list(self.warnings),
-            "repairs": dict(self.repairs),
-            "units": self.units(),
-            "input_unit": self.input_unit,
-            "unit_source": self.unit_source,
-            "conventions": CONVENTIONS,
-        }
-        if self.thickness is not None:
-            d["thickness"] = self.thickness
-        if self.check is not None:
-            d["mesh"] = {
-                "vertices": self.check.vertices,
-                "faces": self.check.faces,
-                "check": self.check.to_dict(),
-            }
-        return d
+    __slots__ = ()
 
     def to_json(self, **kwargs: Any) -> str:
         """``json.dumps(self.to_dict())``; floats are written to round-trip exactly."""
         return json.dumps(self.to_dict(), **kwargs)
 
-    def plot(self, mesh: Any, **kwargs: Any) -> Any:
+    def plot(self, mesh: Any, **kwargs: Any) -> Picture:
         """A picture of ``mesh`` with these properties (see :func:`massprop.view`):
         returns a :class:`massprop.Picture`; ``out=`` also saves it as PNG."""
-        from ._picture import view
-
         return view(mesh, self, **kwargs)
 
     def to_urdf(
@@ -331,8 +115,6 @@ class MassProperties:
         ``full``, a robot with one link using ``mesh_file`` as visual and collision
         geometry (``collision="box"``: the equivalent box, same inertia). SI: give the
         mesh's unit when computing. Raises MassPropError for a tensor simulators reject."""
-        from ._sim import document
-
         return document(
             self, "urdf", mesh_file, link=link, frame=frame, collision=collision, full=full
         )
@@ -348,8 +130,6 @@ class MassProperties:
     ) -> str:
         """The SDFormat ``<inertial>`` (``pose`` and the six entries, as :meth:`to_urdf`);
         with ``full``, an SDF 1.9 model with one link."""
-        from ._sim import document
-
         return document(
             self, "sdf", mesh_file, link=link, frame=frame, collision=collision, full=full
         )
@@ -367,23 +147,29 @@ class MassProperties:
         ``principal`` the ``quat`` (w x y z) and ``diaginertia`` form. With ``full``, a
         MuJoCo model with the mesh asset and one free body (``collision`` "mesh", "box" or
         "ellipsoid": the equivalent primitive, same mass and principal moments)."""
-        from ._sim import document
-
         frame = "principal" if principal else "mesh"
         return document(
             self, "mjcf", mesh_file, link=body, frame=frame, collision=collision, full=full
         )
 
 
-CONVENTIONS = {
-    "units": "see 'units': SI when a length unit is declared, else mesh units",
-    "inertia": "I = integral of (|r|^2 E - r r^T) dm about the centre of mass, mesh axes; "
-    "off-diagonal entries are -integral(x y dm)",
-    "principal": "moments ascending; axes are the columns of a rotation R, det +1, "
-    "I = R diag(moments) R^T",
-}
+# every result the core makes from now on is a MassProperties of this module
+_core._register_result_class(MassProperties)
 
-MODES = ("solid", "shell")
+#: The modes, as the core names them.
+MODES = tuple(_core.modes())
+
+
+def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
+    """Checks that a mesh is the closed, consistently oriented, outward surface of a solid.
+
+    ``ok`` is true when the solid's mass properties are well defined as given: watertight
+    (every edge has two faces), consistently oriented, no edge shared by three faces, and
+    a positive signed volume. Non-manifold vertices and zero-area faces are reported but
+    do not affect the integrals.
+    """
+    v, f = as_arrays(mesh)
+    return _core.check(v, f, float(weld_tolerance))
 
 
 def mass_properties(
@@ -442,46 +228,22 @@ def mass_properties(
         For a bad density, mass, unit, mode or thickness.
     """
     v, f = as_arrays(mesh)
-    if mode not in MODES:
-        raise MassPropError(f"mode must be 'solid' or 'shell', got {mode!r}")
-    u = resolve_unit(unit, getattr(mesh, "unit", None))
-    s = u.metres if u is not None else 1.0
-    rho = resolve_density(density, u)
-    if mass is not None and not (np.isfinite(mass) and mass > 0):
-        raise MassPropError(f"mass must be positive and finite, got {mass}")
-    shell = mode == "shell"
-    thick = None
-    if shell:
-        if thickness is not None:
-            if not (np.isfinite(thickness) and thickness > 0):
-                raise MassPropError(f"thickness must be positive and finite, got {thickness}")
-            thick = float(thickness) * s
-            final = rho * thick
-        elif areal_density is not None:
-            final = resolve_density(float(areal_density), u)
-        elif mass is None:
-            raise MassPropError(
-                "shell mode needs thickness= (with density) or areal_density= or mass="
-            )
-        else:
-            final = 1.0
-    else:
-        if thickness is not None or areal_density is not None:
-            raise MassPropError("thickness and areal_density apply to mode='shell' only")
-        final = rho
-    d, report = _core.mass_properties(
-        v, f, 1.0, check, close_holes, hull, float(weld_tolerance), shell
+    props, _, _, _ = _core.compute(
+        v,
+        f,
+        unit=None if unit is None else str(unit),
+        declared_unit=getattr(mesh, "unit", None),
+        density=density,
+        mass=mass,
+        mode=str(mode),
+        thickness=thickness,
+        areal_density=areal_density,
+        check=check,
+        close_holes=close_holes,
+        hull=hull,
+        weld_tolerance=float(weld_tolerance),
     )
-    d = _core.rescaled(d, s, final)
-    props = MassProperties._from_core(
-        d,
-        unit="m" if u is not None else None,
-        input_unit=u.symbol if u is not None else None,
-        unit_source=u.source if u is not None else None,
-        thickness=thick,
-        check=CheckReport._from_core(report) if report is not None else None,
-    )
-    return props.with_mass(mass) if mass is not None else props
+    return cast(MassProperties, props)
 
 
 def moments(
@@ -544,10 +306,54 @@ def moments_with_warnings(
     if not isinstance(order, (int, np.integer)) or isinstance(order, bool) or order < 0:
         raise MassPropError(f"order must be a non-negative integer, got {order!r}")
     v, f = as_arrays(mesh)
-    point: Union[str, list[float]]
     point = about if isinstance(about, str) else [float(x) for x in np.asarray(about).reshape(-1)]
-    exps, vals, _, notes = _core.moments(
-        v, f, int(order), point, False, check, close_holes, hull, float(weld_tolerance)
+    _, m, _, notes = _core.compute(
+        v,
+        f,
+        check=check,
+        close_holes=close_holes,
+        hull=hull,
+        weld_tolerance=float(weld_tolerance),
+        properties=False,
+        order=int(order),
+        about=point,
     )
-    values = {(int(p), int(q), int(r)): float(x) for (p, q, r), x in zip(exps, vals)}
-    return values, list(notes)
+    return cast(_core.Moments, m).to_dict(), list(notes)
+
+
+def view(
+    mesh: MeshLike,
+    props: Optional[_core.MassProperties] = None,
+    *,
+    out: Optional[Union[str, os.PathLike[str]]] = None,
+    shape: str = "ellipsoid",
+    size: tuple[int, int] = (900, 700),
+    views: str = "iso",
+    title: Optional[str] = None,
+    **options: Any,
+) -> Picture:
+    """A picture of the mesh and its mass properties.
+
+    Parameters
+    ----------
+    mesh : Mesh or mesh-like
+    props : MassProperties, optional
+        Computed with ``options`` (as :func:`mass_properties`) when not given. A mesh
+        that is not a closed solid is still drawn, with its holes, and without overlays.
+    shape : {"ellipsoid", "box", "none"}
+        The equivalent primitive drawn as a wireframe.
+    size : (width, height)
+        Pixels.
+    views : {"iso", "three"}
+        One isometric view, or the isometric view and the three principal-plane
+        projections (looking along each principal axis) in a 2 × 2 grid.
+    out : path, optional
+        Also save as PNG.
+    """
+    failure = None
+    if props is None:
+        try:
+            props = mass_properties(mesh, **options)
+        except MeshError as err:
+            failure = str(err)
+    return draw(mesh, props, failure, out=out, shape=shape, size=size, views=views, title=title)

@@ -18,8 +18,8 @@ import numpy as np
 
 from ._core import MassPropError, MeshError
 from ._mesh import Mesh
-from ._picture import ARROW_RADII, AXIS_COLORS, BOUNDARY_COLOR, _primitive_segments, view
-from ._props import MassProperties, check, mass_properties
+from ._picture import ARROW_RADII, AXIS_COLORS, BOUNDARY_COLOR, _primitive_segments
+from ._props import MassProperties, check, mass_properties, view
 from ._render import boundary_edges
 
 DISPLAY_TRIANGLES = 200_000

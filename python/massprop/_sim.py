@@ -13,14 +13,12 @@ from __future__ import annotations
 
 import math
 import os
-from typing import TYPE_CHECKING, Optional
+from typing import Optional
 
 import numpy as np
 
-from ._core import MassPropError
-
-if TYPE_CHECKING:
-    from ._props import MassProperties
+from . import _core
+from ._core import MassPropError, MassProperties
 
 
 def quoteattr(value: str) -> str:
@@ -184,8 +182,6 @@ def _box_collision(p: MassProperties) -> tuple[str, str, str]:
 def _scale(p: MassProperties) -> str:
     s = 1.0
     if p.input_unit is not None:
-        from . import _core
-
         s = _core.unit(p.input_unit)[1]
     return _join([s, s, s])
 

@@ -15,7 +15,7 @@ import os
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
-from typing import Optional
+from typing import Optional, Union
 
 import numpy as np
 
@@ -100,7 +100,7 @@ def link_properties(
     link: ET.Element,
     urdf_dir: str,
     packages: dict[str, str],
-    density: float,
+    density: Union[float, str],
     **policies: object,
 ) -> tuple[Optional[MassProperties], str]:
     """The properties of a link's meshes in the link frame, and a note of what was used."""
@@ -160,7 +160,7 @@ def _indent_of(text: str, start: int, end: int, base: str) -> str:
 def fill(
     urdf_path: str,
     *,
-    density: float,
+    density: Union[float, str],
     mass_from_urdf: bool = False,
     packages: Optional[dict[str, str]] = None,
     **policies: object,

@@ -23,16 +23,23 @@ from ._core import MassPropError
 from ._mesh import Mesh, load
 from ._parts import PartProperties, mass_properties_per_part
 from ._primitives import equivalent_box, equivalent_ellipsoid
-from ._props import CheckReport, MassProperties, check, mass_properties, moments_with_warnings
+from ._props import (
+    MODES,
+    CheckReport,
+    MassProperties,
+    check,
+    mass_properties,
+    moments_with_warnings,
+)
 from ._results import write_batch
 from ._sim import document
-from ._units import MATERIALS, Unit, material_density, resolve_density
+from ._units import MATERIALS, UNITS, material_density
 from ._urdf_fill import fill
 from .formats import save
 
-UNITS = (
+EPILOG = (
     "Without --unit, L = mesh length unit and M = mass unit of the density (M/L^3); with "
-    "--unit (m, cm, mm, um, in, ft) results are SI and densities kg/m^3. Materials for "
+    f"--unit ({', '.join(UNITS)}) results are SI and densities kg/m^3. Materials for "
     "--density: " + ", ".join(sorted(MATERIALS)) + "."
 )
 
@@ -94,7 +101,7 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="massprop",
         description="Exact mass properties and moments of solids given as triangle meshes.",
-        epilog=UNITS,
+        epilog=EPILOG,
     )
     p.add_argument("--version", action="version", version=f"massprop {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -125,12 +132,12 @@ def _parser() -> argparse.ArgumentParser:
         g.add_argument("--mass", type=_positive, help="sets the mass; density = mass / volume")
         sp.add_argument(
             "--unit",
-            choices=["m", "cm", "mm", "um", "in", "ft"],
+            choices=list(UNITS),
             help="the mesh's length unit; results are then SI",
         )
         sp.add_argument(
             "--mode",
-            choices=["solid", "shell"],
+            choices=list(MODES),
             default="solid",
             help="shell: the mass lies on the surface (thin walls, open meshes)",
         )
@@ -224,7 +231,7 @@ def _parser() -> argparse.ArgumentParser:
     g = sp.add_mutually_exclusive_group()
     g.add_argument("--density", type=_density, default=1.0, help="number or material name")
     g.add_argument("--material", type=_density, help="a material name (needs --unit)")
-    sp.add_argument("--unit", choices=["m", "cm", "mm", "um", "in", "ft"])
+    sp.add_argument("--unit", choices=list(UNITS))
     sp.add_argument("--close-holes", action="store_true")
     sp.add_argument("--order", type=_order, default=None, help="also central moments to this order")
     sp.add_argument("--no-progress", action="store_true", help="only the closing summary")
@@ -463,7 +470,7 @@ def _mesh_or_fail(path: str) -> Optional[Mesh]:
 
 
 def _cmd_view(args: argparse.Namespace) -> int:
-    from ._picture import view
+    from ._props import view
 
     mesh = _mesh_or_fail(args.file)
     if mesh is None:
@@ -552,7 +559,7 @@ def _cmd_urdf_fill(args: argparse.Namespace) -> int:
             return 2
         packages[name] = folder
     try:
-        density = resolve_density(args.material or args.density, Unit("m", 1.0, "argument"))
+        density = args.material or args.density
         text, results = fill(
             args.urdf,
             density=density,

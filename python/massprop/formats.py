@@ -7,26 +7,16 @@ import os
 from typing import Union
 
 from . import _core
-from ._core import MassPropError
 from ._mesh import Mesh
 
-_WRITERS = {
-    ".stl": "stl",
-    ".obj": "obj",
-    ".ply": "ply",
-    ".off": "off",
-    ".glb": "glb",
-    ".3mf": "3mf",
-}
+#: The extensions the core writes.
+WRITABLE: tuple[str, ...] = tuple(_core.writable_extensions())
 
 
 def save(mesh: Mesh, path: Union[str, os.PathLike[str]]) -> None:
     """Writes ``mesh`` in the format its extension names (.stl, .obj, .ply, .off, .glb,
     .3mf)."""
     p = os.fspath(path)
-    ext = os.path.splitext(p)[1].lower()
-    if ext not in _WRITERS:
-        raise MassPropError(f"{p}: cannot write '{ext}' files (use {', '.join(_WRITERS)})")
-    data = _core.encode(mesh.vertices, mesh.faces, _WRITERS[ext])
+    data = _core.encode(mesh.vertices, mesh.faces, p)
     with open(p, "wb") as fh:
         fh.write(data)

@@ -3,7 +3,9 @@
 mod common;
 use common::*;
 use massprop::shapes::{box_mesh, uv_sphere};
-use massprop::{EquivalentPrimitive, Error, MassProperties, Match, Mesh, Moments, Region, Shape};
+use massprop::{
+    EquivalentPrimitive, Error, MassProperties, Match, Mesh, Moments, Region, Remedy, Shape,
+};
 use std::f64::consts::PI;
 
 fn props(m: &Mesh) -> MassProperties {
@@ -243,10 +245,22 @@ fn refusals_say_why() {
         ..Mesh::default()
     };
     match MassProperties::from_mesh(&open.view(), 1.0) {
-        Err(Error::Topology(m)) => assert!(
-            m.contains("3 boundary edges") && m.contains("depends on where the origin is"),
-            "{m}"
-        ),
+        Err(e @ Error::NotASolid { .. }) => {
+            let m = e.to_string();
+            assert!(
+                m.contains("3 boundary edges") && m.contains("depends on where the origin is"),
+                "{m}"
+            );
+            let Error::NotASolid {
+                report, remedies, ..
+            } = e
+            else {
+                unreachable!()
+            };
+            assert_eq!((report.boundary_edges, report.nonmanifold_edges), (3, 0));
+            assert_eq!(remedies, [Remedy::CloseHoles, Remedy::Shell, Remedy::Hull]);
+            assert!(!m.contains("--"), "the core names no flag: {m}");
+        }
         other => panic!("{other:?}"),
     }
     // one face wound against its neighbours: re-oriented, same body as the box
@@ -265,7 +279,14 @@ fn refusals_say_why() {
     fin.vertices.extend([0.5, 0.5, 3.0]);
     fin.faces.extend([0, 1, 8, 1, 0, 8]);
     match MassProperties::from_mesh(&fin.view(), 1.0) {
-        Err(Error::Topology(m)) => assert!(m.contains("non-manifold edges"), "{m}"),
+        Err(e @ Error::NotASolid { .. }) => {
+            let m = e.to_string();
+            assert!(m.contains("non-manifold edges"), "{m}");
+            let Error::NotASolid { remedies, .. } = e else {
+                unreachable!()
+            };
+            assert_eq!(remedies[0], Remedy::PerPart);
+        }
         other => panic!("{other:?}"),
     }
     let flat = Mesh::from_points(
@@ -296,7 +317,7 @@ fn refusals_say_why() {
     assert!(MassProperties::from_mesh(&none.view(), 1.0).is_err());
     assert!(matches!(
         MassProperties::from_mesh(&b.view(), -1.0),
-        Err(Error::InvalidArgument(_))
+        Err(Error::BadValue { what: "density", value, .. }) if value == -1.0
     ));
 }
 

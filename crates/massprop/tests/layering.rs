@@ -12,7 +12,7 @@ const LAYERS: [&str; 6] = ["numeric", "mesh", "kernels", "surface", "body", "io"
 /// The layer of a name at the crate root: a layer itself, or a re-export of one.
 fn root_layer(name: &str) -> Option<usize> {
     let layer = match name {
-        "Error" | "Result" | "error" => return None,
+        "Error" | "Remedy" | "Result" | "error" => return None,
         "Mesh" | "MeshView" | "FaceIndex" | "Part" | "LengthUnit" | "shapes" => "mesh",
         "Moments" | "Region" => "kernels",
         "CheckReport" | "Repairs" | "SolidOptions" => "surface",

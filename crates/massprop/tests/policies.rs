@@ -3,7 +3,7 @@ mod common;
 
 use common::{rotate, rotation, translate, Rng};
 use massprop::shapes::{box_mesh, uv_sphere};
-use massprop::{Error, MassProperties, Mesh, Region, SolidOptions};
+use massprop::{Error, MassProperties, Mesh, Region, Remedy, SolidOptions};
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)
@@ -53,10 +53,20 @@ fn close(mesh: &Mesh) -> MassProperties {
 #[test]
 fn a_planar_hole_closed_by_centroid_fan_equals_any_other_closing() {
     let (open, closed) = capless_sphere();
-    assert!(matches!(
-        MassProperties::from_mesh(&open.view(), 1.0),
-        Err(Error::Topology(m)) if m.contains("40 boundary edges") && m.contains("--close-holes")
-    ));
+    let refused = MassProperties::from_mesh(&open.view(), 1.0).unwrap_err();
+    assert!(
+        matches!(&refused, Error::NotASolid { report, remedies, .. }
+            if report.boundary_edges == 40 && remedies.contains(&Remedy::CloseHoles)),
+        "{refused:?}"
+    );
+    // the core says what would help; the edge says how its users ask for it
+    let spelled =
+        refused.message_with(&|r| (r == Remedy::CloseHoles).then(|| "--close-holes".into()));
+    assert!(
+        spelled.contains("40 boundary edges")
+            && spelled.contains("close the holes (--close-holes)"),
+        "{spelled}"
+    );
     let a = close(&open);
     let b = MassProperties::from_mesh(&closed.view(), 1.0).unwrap();
     assert_eq!((a.repairs.holes_closed, a.repairs.faces_added), (1, 40));

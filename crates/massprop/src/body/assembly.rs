@@ -25,11 +25,23 @@ impl MassProperties {
 }
 
 /// The union of disjoint bodies given by their properties (same frame and units, all
-/// solids or all shells).
+/// solids or all shells). The result is in the first part's unit; a shell's thickness is
+/// not kept (the parts may differ), its volume is the sum when every part's is known.
 pub fn combine(parts: &[MassProperties]) -> Result<MassProperties> {
     let Some(first) = parts.first() else {
         return Err(Error::InvalidArgument("no parts to combine".into()));
     };
+    let units = |p: &MassProperties| if p.unit.is_some() { "m" } else { "mesh units" };
+    if let Some(other) = parts
+        .iter()
+        .find(|p| p.unit.is_some() != first.unit.is_some())
+    {
+        return Err(Error::InvalidArgument(format!(
+            "cannot add properties in different units ({} and {})",
+            units(first),
+            units(other)
+        )));
+    }
     if parts.iter().any(|p| p.region != first.region) {
         return Err(Error::InvalidArgument(
             "cannot add a solid and a shell: their densities are per volume and per area".into(),
@@ -52,7 +64,12 @@ pub fn combine(parts: &[MassProperties]) -> Result<MassProperties> {
             }
         }
     }
-    let volume: f64 = parts.iter().map(|p| p.volume).sum();
+    // a shell's volume is known only with its thickness (0 otherwise), so theirs adds up
+    // only when every part's is known
+    let volume: f64 = match first.region {
+        Region::Surface if parts.iter().any(|p| p.volume <= 0.0) => 0.0,
+        _ => parts.iter().map(|p| p.volume).sum(),
+    };
     let area: f64 = parts.iter().map(|p| p.area).sum();
     let measure = match first.region {
         Region::Solid => volume,
@@ -89,6 +106,7 @@ pub fn combine(parts: &[MassProperties]) -> Result<MassProperties> {
         warnings,
     );
     out.repairs = repairs;
+    out.unit = first.unit;
     Ok(out)
 }
 

@@ -11,6 +11,7 @@
 use crate::body::principal::{principal_frame, PrincipalFrame, Validity};
 use crate::kernels::moments::{low_order_sums, Moments, Region};
 use crate::mesh::frame;
+use crate::mesh::units::UnitChoice;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::Sum2;
 use crate::surface::solid::{prepare, Repairs, SolidOptions};
@@ -23,7 +24,8 @@ use crate::{Error, Result};
 pub struct MassProperties {
     /// Solid (mass in the volume) or surface (a thin shell).
     pub region: Region,
-    /// Volume, `L³` (0 for a shell: its mass is on the surface).
+    /// Volume, `L³`. For a shell (mass on the surface), area × thickness when the
+    /// thickness is known, else 0.
     pub volume: f64,
     /// Surface area, `L²`.
     pub area: f64,
@@ -44,6 +46,11 @@ pub struct MassProperties {
     pub repairs: Repairs,
     /// What was assumed or repaired, as sentences.
     pub warnings: Vec<String>,
+    /// A shell's wall thickness, `L`, when it was given.
+    pub thickness: Option<f64>,
+    /// The mesh's declared unit when the figures are SI (m, kg, kg·m²); `None`: mesh
+    /// units, and mass in the density's mass unit.
+    pub unit: Option<UnitChoice>,
 }
 
 impl MassProperties {
@@ -93,7 +100,7 @@ impl MassProperties {
         Self::integrate(mesh, density, false, Vec::new())
     }
 
-    fn integrate<I: FaceIndex>(
+    pub(crate) fn integrate<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         density: f64,
         flip: bool,
@@ -120,11 +127,7 @@ impl MassProperties {
 
     /// Sets the mass, deriving the density (`mass` must be positive and finite).
     pub fn with_mass(&self, mass: f64) -> Result<Self> {
-        if !(mass.is_finite() && mass > 0.0) {
-            return Err(Error::InvalidArgument(format!(
-                "mass must be positive and finite, got {mass}"
-            )));
-        }
+        Error::check_positive("mass", mass)?;
         Ok(self.scaled_density(mass / self.measure()))
     }
 
@@ -164,6 +167,16 @@ impl MassProperties {
         p.principal.moments = self.principal.moments.map(|x| x * inertia_f);
         p.central_third = self.central_third.map(|x| x * third_f);
         p.repairs.area_added *= s2;
+        p.thickness = self.thickness.map(|t| t * s);
+        p
+    }
+
+    /// A shell with wall thickness `thickness` (`L`): its volume becomes area ×
+    /// thickness. The mass stays on the surface, so nothing else changes.
+    pub fn with_thickness(&self, thickness: f64) -> Self {
+        let mut p = self.clone();
+        p.thickness = Some(thickness);
+        p.volume = self.area * thickness;
         p
     }
 
@@ -217,13 +230,7 @@ pub fn shift_inertia(
 }
 
 fn validate_density(density: f64) -> Result<()> {
-    if density.is_finite() && density > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::InvalidArgument(format!(
-            "density must be positive and finite, got {density}"
-        )))
-    }
+    Error::check_positive("density", density).map(|_| ())
 }
 
 /// Mass properties from moments of order ≥ 2 (order 3 for the sign rule) per unit
@@ -329,5 +336,7 @@ pub fn from_parts(
         central_third: third,
         repairs: Repairs::default(),
         warnings,
+        thickness: None,
+        unit: None,
     }
 }

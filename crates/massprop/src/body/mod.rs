@@ -3,6 +3,8 @@
 //! Imports every layer below it.
 pub mod assembly;
 pub mod inertia;
+pub mod materials;
 pub mod primitives;
 pub mod principal;
+pub mod request;
 mod solid_moments;

@@ -171,6 +171,54 @@ pub fn supported_extensions() -> Vec<&'static str> {
     all.into_iter().filter(|a| a.0).map(|a| a.1).collect()
 }
 
+/// The mesh writers, by extension: binary STL, OBJ, ASCII PLY, OFF, GLB and 3MF
+/// (metres). Coordinates are written to round-trip exactly where the format allows
+/// (STL and glTF store float32).
+const WRITERS: [(&str, bool); 6] = [
+    (".stl", cfg!(feature = "stl")),
+    (".obj", cfg!(feature = "obj")),
+    (".ply", cfg!(feature = "ply")),
+    (".off", cfg!(feature = "off")),
+    (".glb", cfg!(feature = "gltf")),
+    (".3mf", cfg!(feature = "threemf")),
+];
+
+/// The extensions [`encode`] writes.
+pub fn writable_extensions() -> Vec<&'static str> {
+    WRITERS.iter().filter(|w| w.1).map(|w| w.0).collect()
+}
+
+/// The bytes of `mesh` in the format the extension of `path` names (see
+/// [`writable_extensions`]).
+pub fn encode(mesh: &Mesh, path: &str) -> Result<Vec<u8>> {
+    let ext = std::path::Path::new(path)
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| format!(".{}", e.to_ascii_lowercase()))
+        .unwrap_or_default();
+    let bytes = match ext.as_str() {
+        #[cfg(feature = "stl")]
+        ".stl" => stl::to_binary(mesh),
+        #[cfg(feature = "obj")]
+        ".obj" => obj::to_text(mesh).into_bytes(),
+        #[cfg(feature = "ply")]
+        ".ply" => ply::to_bytes(mesh, true, false),
+        #[cfg(feature = "off")]
+        ".off" => off::to_text(mesh).into_bytes(),
+        #[cfg(feature = "gltf")]
+        ".glb" => gltf::to_glb(mesh, None),
+        #[cfg(feature = "threemf")]
+        ".3mf" => threemf::to_bytes(mesh, crate::LengthUnit::M, None),
+        _ => {
+            return Err(Error::InvalidArgument(format!(
+                "{path}: cannot write '{ext}' files (use {})",
+                writable_extensions().join(", ")
+            )))
+        }
+    };
+    Ok(bytes)
+}
+
 /// Welds exactly equal points while building an indexed mesh from a triangle soup.
 pub(crate) struct Welder {
     index: std::collections::HashMap<[u64; 3], u32, crate::mesh::fasthash::FastHash>,

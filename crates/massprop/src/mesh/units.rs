@@ -89,6 +89,60 @@ impl std::fmt::Display for LengthUnit {
     }
 }
 
+/// Where the length unit of a result came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnitSource {
+    /// The caller named it.
+    Argument,
+    /// The file declared it (glTF is in metres, 3MF names its unit).
+    File,
+}
+
+impl UnitSource {
+    /// `argument` or `file`, as reports write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitSource::Argument => "argument",
+            UnitSource::File => "file",
+        }
+    }
+}
+
+/// The length unit a mesh is in, and where that was learnt. Results computed with one
+/// are SI (m, kg, kg·m²).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct UnitChoice {
+    /// The mesh's unit.
+    pub unit: LengthUnit,
+    /// Who said so.
+    pub source: UnitSource,
+}
+
+impl UnitChoice {
+    /// The unit the caller gives (parsed by [`LengthUnit::parse`]), else the one the file
+    /// declares, else none (results in mesh units).
+    ///
+    /// ```
+    /// use massprop::mesh::units::{UnitChoice, UnitSource};
+    /// use massprop::LengthUnit;
+    /// let u = UnitChoice::resolve(Some("millimetre"), Some(LengthUnit::M)).unwrap().unwrap();
+    /// assert_eq!((u.unit, u.source), (LengthUnit::Mm, UnitSource::Argument));
+    /// assert_eq!(UnitChoice::resolve(None, None).unwrap(), None);
+    /// ```
+    pub fn resolve(given: Option<&str>, declared: Option<LengthUnit>) -> Result<Option<Self>> {
+        if let Some(name) = given {
+            return Ok(Some(UnitChoice {
+                unit: LengthUnit::parse(name)?,
+                source: UnitSource::Argument,
+            }));
+        }
+        Ok(declared.map(|unit| UnitChoice {
+            unit,
+            source: UnitSource::File,
+        }))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

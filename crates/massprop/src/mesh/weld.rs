@@ -24,9 +24,11 @@ pub fn validate_tolerance(tolerance: f64) -> Result<f64> {
     if tolerance.is_finite() && tolerance >= 0.0 {
         Ok(tolerance)
     } else {
-        Err(Error::InvalidArgument(format!(
-            "weld_tolerance must be a finite length ≥ 0, got {tolerance}"
-        )))
+        Err(Error::BadValue {
+            what: "weld_tolerance",
+            value: tolerance,
+            limit: "a finite length ≥ 0",
+        })
     }
 }
 

@@ -9,7 +9,8 @@
 //! * Non-manifold edges, one-sided surfaces: refused.
 //! * [`SolidOptions::hull`]: the convex hull of the vertices instead, whatever the mesh.
 //!
-//! The refusal message gives the counts and the options.
+//! A refusal is [`Error::NotASolid`]: the check report and the remedies.
+use crate::error::Remedy;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::holes::close_holes;
@@ -125,7 +126,7 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         let edges = HalfEdges::new(&view, tol);
         let after = check_edges(&view, &edges);
         if after.boundary_edges > 0 || after.nonmanifold_edges > 0 {
-            return Err(refusal(&after, " after closing the holes"));
+            return Err(refusal(&after, Some(Remedy::CloseHoles)));
         }
         let (fixed, negate) = oriented(&view, &edges, &mut p.repairs, &mut p.warnings)?;
         p.mesh = Some(match fixed {
@@ -136,7 +137,7 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         return check_volume(prepared);
     }
     if r.boundary_edges > 0 || r.nonmanifold_edges > 0 {
-        return Err(refusal(r, ""));
+        return Err(refusal(r, None));
     }
     let p = &mut prepared;
     if !(p.report.ok() && p.report.components == 1) {
@@ -187,26 +188,16 @@ fn check_volume(p: Prepared) -> Result<Prepared> {
     Ok(p)
 }
 
-fn refusal(r: &CheckReport, when: &str) -> Error {
-    let mut why = r.problems();
-    why.retain(|p| {
-        !p.contains("non-manifold vertices")
-            && !p.contains("degenerate")
-            && !p.contains("inside out")
-    });
-    let hint = if r.nonmanifold_edges > 0 {
-        "Edges shared by three or more faces cannot be repaired automatically: split the \
-         mesh into its parts (--per-part), put the mass on the surface as a thin shell \
-         (mode shell / --mode shell), or use the convex hull (hull / --hull)"
+/// The refusal of a surface that is not closed: the report and what would help.
+fn refusal(r: &CheckReport, after: Option<Remedy>) -> Error {
+    let remedies = if r.nonmanifold_edges > 0 {
+        vec![Remedy::PerPart, Remedy::Shell, Remedy::Hull]
     } else {
-        "Options: close the holes (close_holes / --close-holes), put the mass on the \
-         surface as a thin shell (mode shell / --mode shell), or use the convex hull \
-         (hull / --hull)"
+        vec![Remedy::CloseHoles, Remedy::Shell, Remedy::Hull]
     };
-    Error::Topology(format!(
-        "the mesh is not the closed surface of a solid{when}: {}. The volume integral over \
-         an open surface depends on where the origin is, so its mass properties are \
-         undefined. {hint}",
-        why.join("; ")
-    ))
+    Error::NotASolid {
+        report: Box::new(r.clone()),
+        remedies,
+        after,
+    }
 }

@@ -1,0 +1,533 @@
+//! Mass properties as a frozen Python value around the core's, and the one entry point
+//! (`compute`) every API function and command calls.
+use massprop::body::materials::Density;
+use massprop::body::request::{compute_arrays, About, Mode, Request};
+use massprop::{Region, SignRule, SolidOptions};
+use numpy::PyReadonlyArray2;
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyList, PyType};
+
+use crate::arrays::{mat3, py_result, vec3, vector, with_arrays, Faces};
+use crate::counters::crossing;
+use crate::errors::bad_argument;
+use crate::moments::Moments;
+use crate::report::CheckReport;
+
+/// The Python subclass results are made as (`massprop.MassProperties`, which adds the
+/// exporters); the base class until the package registers it.
+static RESULT_CLASS: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+
+/// The arrays of a result, made once.
+struct Arrays {
+    center_of_mass: Py<PyAny>,
+    inertia: Py<PyAny>,
+    principal_moments: Py<PyAny>,
+    principal_axes: Py<PyAny>,
+    central_third: Py<PyAny>,
+}
+
+/// Mass properties of a homogeneous solid, or of a thin shell (see
+/// ``massprop.MassProperties`` for the attributes and their units).
+#[pyclass(frozen, subclass, module = "massprop._core", name = "MassProperties")]
+pub(crate) struct MassProperties {
+    pub(crate) inner: massprop::MassProperties,
+    check: Option<Py<CheckReport>>,
+    arrays: Arrays,
+}
+
+impl MassProperties {
+    fn build(
+        py: Python<'_>,
+        inner: massprop::MassProperties,
+        check: Option<Py<CheckReport>>,
+    ) -> PyResult<Self> {
+        let p = &inner;
+        let arrays = Arrays {
+            center_of_mass: vec3(py, &p.center_of_mass)?,
+            inertia: mat3(py, &p.inertia)?,
+            principal_moments: vec3(py, &p.principal.moments)?,
+            principal_axes: mat3(py, &p.principal.axes)?,
+            central_third: vector(py, &p.central_third)?,
+        };
+        Ok(MassProperties {
+            inner,
+            check,
+            arrays,
+        })
+    }
+
+    /// A result as an instance of the registered class.
+    pub(crate) fn new_object(
+        py: Python<'_>,
+        inner: massprop::MassProperties,
+        check: Option<Py<CheckReport>>,
+    ) -> PyResult<Py<PyAny>> {
+        let base = Bound::new(py, Self::build(py, inner, check)?)?;
+        match RESULT_CLASS.get(py) {
+            Some(cls) => Ok(cls.bind(py).call1((base,))?.unbind()),
+            None => Ok(base.into_any().unbind()),
+        }
+    }
+
+    fn derived(&self, py: Python<'_>, inner: massprop::MassProperties) -> PyResult<Py<PyAny>> {
+        let check = self.check.as_ref().map(|c| c.clone_ref(py));
+        Self::new_object(py, inner, check)
+    }
+
+    fn shell(&self) -> bool {
+        self.inner.region == Region::Surface
+    }
+}
+
+fn sign_rule_name(r: &SignRule) -> &'static str {
+    match r {
+        SignRule::Skewness => "skewness",
+        SignRule::LargestComponent => "largest_component",
+        SignRule::Handedness => "handedness",
+    }
+}
+
+#[pymethods]
+impl MassProperties {
+    /// A copy of ``other`` (how the package makes its subclass's instances).
+    #[new]
+    fn py_new(py: Python<'_>, other: PyRef<'_, MassProperties>) -> PyResult<Self> {
+        Self::build(
+            py,
+            other.inner.clone(),
+            other.check.as_ref().map(|c| c.clone_ref(py)),
+        )
+    }
+
+    /// ``L³``; for a shell area × thickness, None when no thickness was given.
+    #[getter]
+    fn volume(&self) -> Option<f64> {
+        (!self.shell() || self.inner.volume > 0.0).then_some(self.inner.volume)
+    }
+    /// Surface area, ``L²``.
+    #[getter]
+    fn area(&self) -> f64 {
+        self.inner.area
+    }
+    /// ``M``.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass
+    }
+    /// ``M/L³`` (``M/L²`` for a shell).
+    #[getter]
+    fn density(&self) -> f64 {
+        self.inner.density
+    }
+    /// (3,) float: mesh frame, ``L``.
+    #[getter]
+    fn center_of_mass(&self, py: Python<'_>) -> Py<PyAny> {
+        self.arrays.center_of_mass.clone_ref(py)
+    }
+    /// (3, 3) float: about the centre of mass, mesh axes, ``M·L²``; ``I[0, 1] = −∫ x y dm``.
+    #[getter]
+    fn inertia(&self, py: Python<'_>) -> Py<PyAny> {
+        self.arrays.inertia.clone_ref(py)
+    }
+    /// (3,) float: eigenvalues of ``inertia``, ascending.
+    #[getter]
+    fn principal_moments(&self, py: Python<'_>) -> Py<PyAny> {
+        self.arrays.principal_moments.clone_ref(py)
+    }
+    /// (3, 3) float: columns are the principal axes, a proper rotation.
+    #[getter]
+    fn principal_axes(&self, py: Python<'_>) -> Py<PyAny> {
+        self.arrays.principal_axes.clone_ref(py)
+    }
+    /// (10,) float: central third moments per unit density (xxx, xxy, ... zzz).
+    #[getter]
+    fn central_third(&self, py: Python<'_>) -> Py<PyAny> {
+        self.arrays.central_third.clone_ref(py)
+    }
+    /// (3,) float: ``sqrt(λ_k / mass)``, ``L``.
+    #[getter]
+    fn radii_of_gyration(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        vec3(py, &self.inner.radii_of_gyration())
+    }
+    /// What was assumed or repaired, as sentences.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings.clone()
+    }
+    /// (λ0 ≈ λ1, λ1 ≈ λ2), relative 1e-10.
+    #[getter]
+    fn repeated(&self) -> (bool, bool) {
+        let r = self.inner.principal.repeated;
+        (r[0], r[1])
+    }
+    /// How each axis's sign was chosen.
+    #[getter]
+    fn sign_rule(&self) -> (&'static str, &'static str, &'static str) {
+        let r = &self.inner.principal.sign_rule;
+        (
+            sign_rule_name(&r[0]),
+            sign_rule_name(&r[1]),
+            sign_rule_name(&r[2]),
+        )
+    }
+    /// The principal moments are all positive.
+    #[getter]
+    fn positive_definite(&self) -> bool {
+        self.inner.validity().positive_definite
+    }
+    /// Each principal moment is at most the sum of the other two.
+    #[getter]
+    fn triangle_inequality(&self) -> bool {
+        self.inner.validity().triangle_inequality
+    }
+    /// ``"solid"`` or ``"shell"``.
+    #[getter]
+    fn mode(&self) -> &'static str {
+        if self.shell() {
+            "shell"
+        } else {
+            "solid"
+        }
+    }
+    /// ``"m"`` when the figures are SI, None for mesh units.
+    #[getter]
+    fn unit(&self) -> Option<&'static str> {
+        self.inner.unit.map(|_| "m")
+    }
+    /// The mesh's declared unit.
+    #[getter]
+    fn input_unit(&self) -> Option<&'static str> {
+        self.inner.unit.map(|u| u.unit.symbol())
+    }
+    /// Where the unit came from: ``"argument"`` or ``"file"``.
+    #[getter]
+    fn unit_source(&self) -> Option<&'static str> {
+        self.inner.unit.map(|u| u.source.name())
+    }
+    /// The shell thickness, ``L``.
+    #[getter]
+    fn thickness(&self) -> Option<f64> {
+        self.inner.thickness
+    }
+    /// These are the properties of the convex hull of the vertices.
+    #[getter]
+    fn hull(&self) -> bool {
+        self.inner.repairs.hull.is_some()
+    }
+    /// Counts of what was repaired.
+    #[getter]
+    fn repairs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let r = &self.inner.repairs;
+        let d = PyDict::new(py);
+        d.set_item("holes_closed", r.holes_closed)?;
+        d.set_item("faces_added", r.faces_added)?;
+        d.set_item("area_added", r.area_added)?;
+        d.set_item("faces_reoriented", r.faces_reoriented)?;
+        d.set_item("components_flipped", r.components_flipped)?;
+        d.set_item("hull", r.hull)?;
+        Ok(d)
+    }
+    /// The surface check the computation ran (None when unchecked).
+    #[getter]
+    fn check(&self, py: Python<'_>) -> Option<Py<CheckReport>> {
+        self.check.as_ref().map(|c| c.clone_ref(py))
+    }
+
+    /// (3, 3) float: the inertia about ``point`` (mesh frame, ``L``), mesh axes.
+    fn inertia_at(&self, py: Python<'_>, point: Vec<f64>) -> PyResult<Py<PyAny>> {
+        crossing();
+        let p: [f64; 3] = point.as_slice().try_into().map_err(|_| {
+            bad_argument(format!(
+                "point must have 3 coordinates, got {}",
+                point.len()
+            ))
+        })?;
+        mat3(py, &self.inner.inertia_wrt_point(p))
+    }
+
+    /// The same body with another density (``M/L³``, ``M/L²`` for a shell).
+    fn with_density(&self, py: Python<'_>, density: f64) -> PyResult<Py<PyAny>> {
+        crossing();
+        py_result(massprop::Error::check_positive("density", density))?;
+        self.derived(py, self.inner.scaled_density(density))
+    }
+
+    /// The same body with the given mass (``M``); the density follows.
+    fn with_mass(&self, py: Python<'_>, mass: f64) -> PyResult<Py<PyAny>> {
+        crossing();
+        let p = py_result(self.inner.with_mass(mass))?;
+        self.derived(py, p)
+    }
+
+    /// The body made of both (disjoint, same frame): the parallel-axis theorem.
+    fn __add__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let Ok(other) = other.cast::<MassProperties>() else {
+            return Ok(py.NotImplemented());
+        };
+        crossing();
+        let both = py_result(self.inner.combined(&other.get().inner))?;
+        MassProperties::new_object(py, both, None)
+    }
+
+    /// The unit of every figure, as the reports print them.
+    fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let shell = self.shell();
+        let d = PyDict::new(py);
+        let entries: [(&str, &str); 6] = if self.inner.unit.is_some() {
+            [
+                ("length", "m"),
+                ("area", "m^2"),
+                ("volume", "m^3"),
+                ("mass", "kg"),
+                ("density", if shell { "kg/m^2" } else { "kg/m^3" }),
+                ("inertia", "kg*m^2"),
+            ]
+        } else {
+            [
+                ("length", "L (mesh unit)"),
+                ("area", "L^2"),
+                ("volume", "L^3"),
+                (
+                    "mass",
+                    if shell {
+                        "M (density unit x L^2)"
+                    } else {
+                        "M (density unit x L^3)"
+                    },
+                ),
+                ("density", if shell { "M/L^2" } else { "M/L^3" }),
+                ("inertia", "M*L^2"),
+            ]
+        };
+        for (k, v) in entries {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+
+    /// JSON-ready dict; ``principal_axes`` is the list of the three axes (columns).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let p = &self.inner;
+        let d = PyDict::new(py);
+        d.set_item("mode", self.mode())?;
+        d.set_item("hull", self.hull())?;
+        d.set_item("volume", self.volume())?;
+        d.set_item("area", p.area)?;
+        d.set_item("mass", p.mass)?;
+        d.set_item("density", p.density)?;
+        d.set_item("center_of_mass", p.center_of_mass.to_vec())?;
+        d.set_item("inertia", p.inertia.map(|r| r.to_vec()).to_vec())?;
+        d.set_item("principal_moments", p.principal.moments.to_vec())?;
+        let axes: Vec<Vec<f64>> = (0..3).map(|k| p.principal.axis(k).to_vec()).collect();
+        d.set_item("principal_axes", axes)?;
+        d.set_item("radii_of_gyration", p.radii_of_gyration().to_vec())?;
+        d.set_item("repeated_moments", p.principal.repeated.to_vec())?;
+        d.set_item("sign_rule", PyList::new(py, self.sign_rule_list())?)?;
+        d.set_item("positive_definite", self.positive_definite())?;
+        d.set_item("triangle_inequality", self.triangle_inequality())?;
+        d.set_item("warnings", p.warnings.clone())?;
+        d.set_item("repairs", self.repairs(py)?)?;
+        d.set_item("units", self.units(py)?)?;
+        d.set_item("input_unit", self.input_unit())?;
+        d.set_item("unit_source", self.unit_source())?;
+        d.set_item("conventions", conventions(py)?)?;
+        if let Some(t) = p.thickness {
+            d.set_item("thickness", t)?;
+        }
+        if let Some(c) = &self.check {
+            let c = c.get();
+            let mesh = PyDict::new(py);
+            mesh.set_item("vertices", c.inner.vertices)?;
+            mesh.set_item("faces", c.inner.faces)?;
+            mesh.set_item("check", c.to_dict(py)?)?;
+            d.set_item("mesh", mesh)?;
+        }
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        let p = &self.inner;
+        let unit = match self.unit() {
+            Some(u) => format!("'{u}'"),
+            None => "None".into(),
+        };
+        format!(
+            "MassProperties(mode='{}', mass={:e}, center_of_mass=[{:e}, {:e}, {:e}], unit={unit})",
+            self.mode(),
+            p.mass,
+            p.center_of_mass[0],
+            p.center_of_mass[1],
+            p.center_of_mass[2],
+        )
+    }
+}
+
+impl MassProperties {
+    fn sign_rule_list(&self) -> Vec<&'static str> {
+        self.inner
+            .principal
+            .sign_rule
+            .iter()
+            .map(sign_rule_name)
+            .collect()
+    }
+}
+
+/// The conventions every JSON result states.
+pub(crate) fn conventions(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item(
+        "units",
+        "see 'units': SI when a length unit is declared, else mesh units",
+    )?;
+    d.set_item(
+        "inertia",
+        "I = integral of (|r|^2 E - r r^T) dm about the centre of mass, mesh axes; \
+         off-diagonal entries are -integral(x y dm)",
+    )?;
+    d.set_item(
+        "principal",
+        "moments ascending; axes are the columns of a rotation R, det +1, \
+         I = R diag(moments) R^T",
+    )?;
+    Ok(d)
+}
+
+/// _register_result_class(cls): results are made as instances of ``cls`` (a subclass
+/// of MassProperties) from now on.
+#[pyfunction]
+pub(crate) fn _register_result_class(py: Python<'_>, cls: Bound<'_, PyType>) -> PyResult<()> {
+    if !cls.is_subclass_of::<MassProperties>()? {
+        return Err(PyTypeError::new_err("not a subclass of MassProperties"));
+    }
+    RESULT_CLASS
+        .set(py, cls.unbind())
+        .map_err(|_| PyTypeError::new_err("the result class is already registered"))
+}
+
+/// A density as Python gives it: a number, or text (a number or a material name).
+fn density_arg(ob: &Bound<'_, PyAny>) -> PyResult<Density> {
+    if let Ok(s) = ob.extract::<String>() {
+        return Ok(Density::Named(s));
+    }
+    ob.extract::<f64>().map(Density::Value).map_err(|_| {
+        bad_argument(format!(
+            "density must be a number or a material name, got {ob}"
+        ))
+    })
+}
+
+fn about_arg(ob: &Bound<'_, PyAny>) -> PyResult<About> {
+    if let Ok(s) = ob.extract::<String>() {
+        return match s.as_str() {
+            "origin" => Ok(About::Origin),
+            "centroid" => Ok(About::Centroid),
+            other => Err(bad_argument(format!(
+                "about must be 'origin', 'centroid' or a point, got '{other}'"
+            ))),
+        };
+    }
+    let p: Vec<f64> = ob
+        .extract()
+        .map_err(|_| bad_argument("about must be 'origin', 'centroid' or a point"))?;
+    match <[f64; 3]>::try_from(p.as_slice()) {
+        Ok(a) => Ok(About::Point(a)),
+        Err(_) => Err(bad_argument(format!(
+            "about point must be 3 finite numbers, got {p:?}"
+        ))),
+    }
+}
+
+/// compute(vertices, faces, **request) -> (MassProperties | None, Moments | None,
+/// CheckReport | None, warnings): the one call behind every API function. See
+/// ``massprop.mass_properties`` for the request's keywords.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, *, unit = None, declared_unit = None, density = None,
+    mass = None, mode = "solid", thickness = None, areal_density = None, check = true,
+    close_holes = false, hull = false, weld_tolerance = 0.0, properties = true, order = None,
+    about = None))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub(crate) fn compute<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    unit: Option<String>,
+    declared_unit: Option<String>,
+    density: Option<Bound<'py, PyAny>>,
+    mass: Option<f64>,
+    mode: &str,
+    thickness: Option<f64>,
+    areal_density: Option<f64>,
+    check: bool,
+    close_holes: bool,
+    hull: bool,
+    weld_tolerance: f64,
+    properties: bool,
+    order: Option<usize>,
+    about: Option<Bound<'py, PyAny>>,
+) -> PyResult<(
+    Option<Py<PyAny>>,
+    Option<Moments>,
+    Option<Py<CheckReport>>,
+    Vec<String>,
+)> {
+    crossing();
+    let mode = py_result(Mode::parse(mode))?;
+    let declared_unit = declared_unit
+        .map(|u| massprop::LengthUnit::parse(&u))
+        .transpose();
+    let req = Request {
+        unit,
+        declared_unit: py_result(declared_unit)?,
+        density: density
+            .as_ref()
+            .map(density_arg)
+            .transpose()?
+            .unwrap_or_default(),
+        mass,
+        mode,
+        thickness,
+        areal_density,
+        check,
+        solid: SolidOptions {
+            weld_tolerance,
+            close_holes,
+            hull,
+        },
+        properties,
+        order,
+        about: about
+            .as_ref()
+            .map(about_arg)
+            .transpose()?
+            .unwrap_or_default(),
+    };
+    let out = with_arrays!(py, vertices, faces, |v, f| {
+        crate::counters::validated();
+        compute_arrays(v, f, &req)
+    })?;
+    let report = out
+        .report
+        .map(|r| Py::new(py, CheckReport::from(r)))
+        .transpose()?;
+    let props = out
+        .properties
+        .map(|p| MassProperties::new_object(py, p, report.as_ref().map(|r| r.clone_ref(py))))
+        .transpose()?;
+    let moments = out.moments.map(Moments::from);
+    Ok((props, moments, report, out.warnings))
+}
+
+/// combine(parts) -> MassProperties: the union of disjoint bodies.
+#[pyfunction]
+pub(crate) fn combine(
+    py: Python<'_>,
+    parts: Vec<PyRef<'_, MassProperties>>,
+) -> PyResult<Py<PyAny>> {
+    crossing();
+    let parts: Vec<massprop::MassProperties> = parts.iter().map(|p| p.inner.clone()).collect();
+    let p = py_result(massprop::body::assembly::combine(&parts))?;
+    MassProperties::new_object(py, p, None)
+}

@@ -1,0 +1,211 @@
+//! The surface check's report as a frozen Python value.
+use massprop::surface::topology;
+use numpy::PyReadonlyArray2;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::arrays::{on_view, with_arrays, Faces};
+use crate::counters::crossing;
+
+/// What :func:`massprop.check` found about a surface. Vertices at exactly equal
+/// positions (or within the welding tolerance) are welded first; edge examples are
+/// pairs of input vertex indices.
+#[pyclass(frozen, module = "massprop._core", name = "CheckReport")]
+pub(crate) struct CheckReport {
+    pub(crate) inner: massprop::CheckReport,
+}
+
+impl From<massprop::CheckReport> for CheckReport {
+    fn from(inner: massprop::CheckReport) -> Self {
+        CheckReport { inner }
+    }
+}
+
+fn pairs(v: &[[usize; 2]]) -> Vec<(usize, usize)> {
+    v.iter().map(|e| (e[0], e[1])).collect()
+}
+
+#[pymethods]
+impl CheckReport {
+    /// Vertices in the input.
+    #[getter]
+    fn vertices(&self) -> usize {
+        self.inner.vertices
+    }
+    /// Faces in the input.
+    #[getter]
+    fn faces(&self) -> usize {
+        self.inner.faces
+    }
+    /// Distinct vertex positions after welding.
+    #[getter]
+    fn welded_vertices(&self) -> usize {
+        self.inner.welded_vertices
+    }
+    /// Every edge has exactly two faces.
+    #[getter]
+    fn watertight(&self) -> bool {
+        self.inner.watertight
+    }
+    /// Every edge with two faces is run once in each direction.
+    #[getter]
+    fn consistently_oriented(&self) -> bool {
+        self.inner.consistently_oriented
+    }
+    /// Closed, consistent and of positive signed volume (normals point out).
+    #[getter]
+    fn outward(&self) -> bool {
+        self.inner.outward
+    }
+    /// No edge has more than two faces and every vertex has one fan of faces.
+    #[getter]
+    fn manifold(&self) -> bool {
+        self.inner.manifold
+    }
+    /// Edges with a single face (holes).
+    #[getter]
+    fn boundary_edges(&self) -> usize {
+        self.inner.boundary_edges
+    }
+    /// Edges with three or more faces.
+    #[getter]
+    fn nonmanifold_edges(&self) -> usize {
+        self.inner.nonmanifold_edges
+    }
+    /// Vertices where separate fans of faces meet (bow ties).
+    #[getter]
+    fn nonmanifold_vertices(&self) -> usize {
+        self.inner.nonmanifold_vertices
+    }
+    /// Edges whose two faces run them the same way.
+    #[getter]
+    fn inconsistent_edges(&self) -> usize {
+        self.inner.inconsistent_edges
+    }
+    /// Faces of zero area.
+    #[getter]
+    fn degenerate_faces(&self) -> usize {
+        self.inner.degenerate_faces
+    }
+    /// Groups of faces connected through shared edges.
+    #[getter]
+    fn components(&self) -> usize {
+        self.inner.components
+    }
+    /// Vertices no face refers to.
+    #[getter]
+    fn unreferenced_vertices(&self) -> usize {
+        self.inner.unreferenced_vertices
+    }
+    /// The signed volume, mesh units³.
+    #[getter]
+    fn signed_volume(&self) -> f64 {
+        self.inner.signed_volume
+    }
+    /// The solid's mass properties are well defined as given.
+    #[getter]
+    fn ok(&self) -> bool {
+        self.inner.ok()
+    }
+    /// The problems as sentences (empty when the mesh is fine).
+    #[getter]
+    fn problems(&self) -> Vec<String> {
+        self.inner.problems()
+    }
+    /// A few boundary edges, as (vertex, vertex).
+    #[getter]
+    fn boundary_edge_examples(&self) -> Vec<(usize, usize)> {
+        pairs(&self.inner.boundary_edge_examples)
+    }
+    /// A few non-manifold edges.
+    #[getter]
+    fn nonmanifold_edge_examples(&self) -> Vec<(usize, usize)> {
+        pairs(&self.inner.nonmanifold_edge_examples)
+    }
+    /// A few inconsistently oriented edges.
+    #[getter]
+    fn inconsistent_edge_examples(&self) -> Vec<(usize, usize)> {
+        pairs(&self.inner.inconsistent_edge_examples)
+    }
+    /// A few degenerate faces.
+    #[getter]
+    fn degenerate_face_examples(&self) -> Vec<usize> {
+        self.inner.degenerate_face_examples.clone()
+    }
+
+    /// Every field, JSON-ready (edge examples as lists of two).
+    pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let r = &self.inner;
+        let lists =
+            |v: &[[usize; 2]]| -> Vec<Vec<usize>> { v.iter().map(|e| e.to_vec()).collect() };
+        let d = PyDict::new(py);
+        d.set_item("vertices", r.vertices)?;
+        d.set_item("faces", r.faces)?;
+        d.set_item("welded_vertices", r.welded_vertices)?;
+        d.set_item("watertight", r.watertight)?;
+        d.set_item("consistently_oriented", r.consistently_oriented)?;
+        d.set_item("outward", r.outward)?;
+        d.set_item("manifold", r.manifold)?;
+        d.set_item("boundary_edges", r.boundary_edges)?;
+        d.set_item("nonmanifold_edges", r.nonmanifold_edges)?;
+        d.set_item("nonmanifold_vertices", r.nonmanifold_vertices)?;
+        d.set_item("inconsistent_edges", r.inconsistent_edges)?;
+        d.set_item("degenerate_faces", r.degenerate_faces)?;
+        d.set_item("components", r.components)?;
+        d.set_item("unreferenced_vertices", r.unreferenced_vertices)?;
+        d.set_item("signed_volume", r.signed_volume)?;
+        d.set_item("ok", r.ok())?;
+        d.set_item("problems", r.problems())?;
+        d.set_item("boundary_edge_examples", lists(&r.boundary_edge_examples))?;
+        d.set_item(
+            "nonmanifold_edge_examples",
+            lists(&r.nonmanifold_edge_examples),
+        )?;
+        d.set_item(
+            "inconsistent_edge_examples",
+            lists(&r.inconsistent_edge_examples),
+        )?;
+        d.set_item(
+            "degenerate_face_examples",
+            r.degenerate_face_examples.clone(),
+        )?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        let r = &self.inner;
+        format!(
+            "CheckReport(ok={}, faces={}, boundary_edges={}, nonmanifold_edges={}, \
+             inconsistent_edges={}, components={})",
+            if r.ok() { "True" } else { "False" },
+            r.faces,
+            r.boundary_edges,
+            r.nonmanifold_edges,
+            r.inconsistent_edges,
+            r.components
+        )
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<CheckReport>()
+            .is_ok_and(|o| o.get().inner == self.inner)
+    }
+}
+
+/// check(vertices, faces, weld_tolerance=0.0) -> CheckReport.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, weld_tolerance = 0.0))]
+pub(crate) fn check<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: Faces<'py>,
+    weld_tolerance: f64,
+) -> PyResult<CheckReport> {
+    crossing();
+    let r = with_arrays!(py, vertices, faces, |v, f| {
+        massprop::mesh::weld::validate_tolerance(weld_tolerance)
+            .and_then(|tol| on_view(v, f, |view| Ok(topology::check_welded(view, tol))))
+    })?;
+    Ok(r.into())
+}

@@ -1,0 +1,340 @@
+//! One request in, one typed result out: the entry point every binding calls.
+//!
+//! A [`Request`] says how to read the mesh (unit), what the mass is (density, material or
+//! mass; solid, or shell with a thickness or an areal density), which repairs are allowed
+//! and which moments to return. [`compute`] validates every value once, checks and
+//! prepares the surface once, integrates once and applies units and density last.
+//!
+//! ```
+//! use massprop::body::request::{compute, Request};
+//! use massprop::body::materials::Density;
+//! let cube = massprop::shapes::box_mesh([5.0; 3], [10.0; 3]); // a 10 mm cube
+//! let req = Request {
+//!     unit: Some("mm".into()),
+//!     density: Density::Named("water".into()),
+//!     ..Request::default()
+//! };
+//! let out = compute(&cube.view(), &req).unwrap();
+//! let p = out.properties.unwrap();
+//! assert!((p.mass - 1e-3).abs() < 1e-18); // 1 cm³ of water: 1 g, in kg
+//! assert!(out.report.unwrap().ok());
+//! ```
+use crate::body::inertia::MassProperties;
+use crate::body::materials::Density;
+use crate::kernels::moments::{Moments, Region};
+use crate::mesh::units::LengthUnit;
+use crate::mesh::units::UnitChoice;
+use crate::mesh::weld::validate_tolerance;
+use crate::mesh::{FaceIndex, MeshView};
+use crate::surface::report::CheckReport;
+use crate::surface::solid::{prepare, SolidOptions};
+use crate::surface::topology::check_welded;
+use crate::{Error, Result};
+
+/// The highest moment order [`compute`] takes.
+pub const MAX_ORDER: usize = 40;
+
+/// Where the mass is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Mode {
+    /// In the volume the surface bounds (uniform density per `L³`).
+    #[default]
+    Solid,
+    /// On the surface, as a thin shell (density per `L²`): open meshes are fine.
+    Shell,
+}
+
+impl Mode {
+    /// Every mode, as [`Mode::name`] spells it.
+    pub const ALL: [Mode; 2] = [Mode::Solid, Mode::Shell];
+
+    /// `solid` or `shell`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Solid => "solid",
+            Mode::Shell => "shell",
+        }
+    }
+
+    /// Parses `solid` or `shell`.
+    pub fn parse(name: &str) -> Result<Mode> {
+        Mode::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                Error::InvalidArgument(format!("mode must be 'solid' or 'shell', got '{name}'"))
+            })
+    }
+}
+
+/// The point moments are taken about.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum About {
+    /// The origin of the mesh frame.
+    #[default]
+    Origin,
+    /// The centroid of the region (central moments).
+    Centroid,
+    /// A point of the mesh frame, `L`.
+    Point([f64; 3]),
+}
+
+/// What to compute, and how. `Request::default()` is a checked solid of density 1 in
+/// mesh units, properties only.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Request {
+    /// The mesh's length unit as the caller names it (see [`LengthUnit::parse`]); with
+    /// a unit (or [`Request::declared_unit`]) results are SI and densities kg/m³.
+    pub unit: Option<String>,
+    /// The unit the file declares, used when [`Request::unit`] is `None`.
+    pub declared_unit: Option<LengthUnit>,
+    /// Mass per `L³` (per result unit³), or a material; ignored when `mass` is given.
+    pub density: Density,
+    /// The body's mass; the density follows.
+    pub mass: Option<f64>,
+    /// Solid, or a thin shell.
+    pub mode: Mode,
+    /// A shell's wall thickness, mesh units: areal density = density × thickness.
+    pub thickness: Option<f64>,
+    /// A shell's mass per area (per result unit²), instead of a thickness.
+    pub areal_density: Option<f64>,
+    /// Check the surface and apply the policies of [`crate::surface::solid`]; `false`
+    /// integrates as given (the caller vouches for a closed, outward surface).
+    pub check: bool,
+    /// Repairs: hole closing, convex hull, welding tolerance (mesh units).
+    pub solid: SolidOptions,
+    /// Return the mass properties (`false`: moments only).
+    pub properties: bool,
+    /// Also return the moments of every order up to this one (mesh units, unscaled).
+    pub order: Option<usize>,
+    /// The point those moments are about.
+    pub about: About,
+}
+
+impl Default for Request {
+    fn default() -> Self {
+        Request {
+            unit: None,
+            declared_unit: None,
+            density: Density::default(),
+            mass: None,
+            mode: Mode::Solid,
+            thickness: None,
+            areal_density: None,
+            check: true,
+            solid: SolidOptions::default(),
+            properties: true,
+            order: None,
+            about: About::Origin,
+        }
+    }
+}
+
+/// What [`compute`] returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// The mass properties (SI when a unit is known), when asked.
+    pub properties: Option<MassProperties>,
+    /// The moments when an order was asked: `∫ (x − P)^α dV` (`dA` for a shell) in mesh
+    /// units, `P` as [`Request::about`] says.
+    pub moments: Option<Moments>,
+    /// The check of the input surface (`None` when it was not checked).
+    pub report: Option<CheckReport>,
+    /// What was assumed or repaired, as sentences (also in the properties).
+    pub warnings: Vec<String>,
+}
+
+/// The request's values, validated, in the units the result is given in.
+struct Resolved {
+    unit: Option<UnitChoice>,
+    /// Mesh units to result units.
+    scale: f64,
+    /// The density applied last: per `L³`, or per `L²` for a shell.
+    density: f64,
+    /// The shell thickness in result units.
+    thickness: Option<f64>,
+}
+
+fn resolve(req: &Request) -> Result<Resolved> {
+    let unit = UnitChoice::resolve(req.unit.as_deref(), req.declared_unit)?;
+    let scale = unit.map_or(1.0, |u| u.unit.metres());
+    let rho = req.density.resolve(unit)?;
+    if let Some(m) = req.mass {
+        Error::check_positive("mass", m)?;
+    }
+    validate_tolerance(req.solid.weld_tolerance)?;
+    if let Some(n) = req.order {
+        if n > MAX_ORDER {
+            return Err(Error::InvalidArgument(format!(
+                "order {n} is above the supported maximum of {MAX_ORDER}"
+            )));
+        }
+    }
+    if let About::Point(p) = req.about {
+        if p.iter().any(|x| !x.is_finite()) {
+            return Err(Error::InvalidArgument(format!(
+                "about point must be 3 finite numbers, got {p:?}"
+            )));
+        }
+    }
+    let (density, thickness) = match req.mode {
+        Mode::Solid => {
+            if req.thickness.is_some() || req.areal_density.is_some() {
+                return Err(Error::InvalidArgument(
+                    "thickness and areal_density apply to mode='shell' only".into(),
+                ));
+            }
+            (rho, None)
+        }
+        Mode::Shell => match (req.thickness, req.areal_density) {
+            (Some(t), _) => {
+                let t = Error::check_positive("thickness", t)? * scale;
+                (rho * t, Some(t))
+            }
+            (None, Some(a)) => (Density::Value(a).resolve(unit)?, None),
+            (None, None) if req.mass.is_some() => (1.0, None),
+            (None, None) => {
+                return Err(Error::InvalidArgument(
+                    "shell mode needs thickness= (with density) or areal_density= or mass=".into(),
+                ))
+            }
+        },
+    };
+    Ok(Resolved {
+        unit,
+        scale,
+        density,
+        thickness,
+    })
+}
+
+/// Computes what `req` asks of the solid bounded by `mesh` (or of its surface).
+///
+/// The surface is checked once; a closed mesh is re-oriented where needed (with
+/// warnings), an open one refused with [`Error::NotASolid`] unless a repair is asked.
+/// Geometry is integrated per unit density in mesh units; the unit and the density (or
+/// mass) are applied last, so they never round the integrated geometry.
+pub fn compute<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Outcome> {
+    let r = resolve(req)?;
+    run(mesh, req, &r)
+}
+
+/// As [`compute`], on flat arrays (`3n` coordinates, `3m` indices): the request is
+/// validated before the arrays, and the arrays once.
+pub fn compute_arrays<I: FaceIndex>(
+    vertices: &[f64],
+    faces: &[I],
+    req: &Request,
+) -> Result<Outcome> {
+    let r = resolve(req)?;
+    run(&MeshView::new(vertices, faces)?, req, &r)
+}
+
+/// The geometry per unit density in mesh units, as the request's mode and policies say.
+struct Geometry {
+    props: Option<MassProperties>,
+    moments: Option<Moments>,
+    report: Option<CheckReport>,
+    warnings: Vec<String>,
+}
+
+fn run<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
+    let checked = req.check || req.solid.hull || req.solid.close_holes;
+    let g = match req.mode {
+        Mode::Shell => Geometry {
+            report: Some(check_welded(mesh, req.solid.weld_tolerance)),
+            props: req
+                .properties
+                .then(|| MassProperties::of_shell(mesh, 1.0))
+                .transpose()?,
+            moments: req
+                .order
+                .map(|n| Moments::of_mesh(mesh, n, Region::Surface))
+                .transpose()?,
+            warnings: Vec::new(),
+        },
+        Mode::Solid if checked => prepared(mesh, req)?,
+        Mode::Solid => Geometry {
+            props: req
+                .properties
+                .then(|| MassProperties::from_mesh_unchecked(mesh, 1.0))
+                .transpose()?,
+            moments: req
+                .order
+                .map(|n| Moments::of_mesh(mesh, n, Region::Solid))
+                .transpose()?,
+            report: None,
+            warnings: Vec::new(),
+        },
+    };
+    finish(g, req, r)
+}
+
+/// A solid under the surface policies: checked and prepared once, then integrated.
+fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geometry> {
+    let prep = prepare(mesh, &req.solid)?;
+    let fixed = prep.mesh.as_ref().map(|m| m.try_view()).transpose()?;
+    let negate = fixed.is_none() && prep.negate;
+    let props = if req.properties {
+        let w = prep.warnings.clone();
+        let mut p = match &fixed {
+            Some(v) => MassProperties::integrate(v, 1.0, false, w)?,
+            None => MassProperties::integrate(mesh, 1.0, negate, w)?,
+        };
+        p.repairs = prep.repairs;
+        Some(p)
+    } else {
+        None
+    };
+    let moments = match req.order {
+        Some(n) => {
+            let m = match &fixed {
+                Some(v) => Moments::of_mesh(v, n, Region::Solid)?,
+                None => Moments::of_mesh(mesh, n, Region::Solid)?,
+            };
+            Some(if negate { m.flipped() } else { m })
+        }
+        None => None,
+    };
+    Ok(Geometry {
+        props,
+        moments,
+        report: Some(prep.report),
+        warnings: prep.warnings,
+    })
+}
+
+/// Units, density or mass applied last, and the moments moved to their point.
+fn finish(g: Geometry, req: &Request, r: &Resolved) -> Result<Outcome> {
+    let properties = g.props.map(|p| in_result_units(p, req, r)).transpose()?;
+    let moments = g
+        .moments
+        .map(|m| match req.about {
+            About::Origin => Ok(m.about_point([0.0; 3])),
+            About::Centroid => m.central(),
+            About::Point(p) => Ok(m.about_point(p)),
+        })
+        .transpose()?;
+    Ok(Outcome {
+        properties,
+        moments,
+        report: g.report,
+        warnings: g.warnings,
+    })
+}
+
+/// The properties per unit density in mesh units, in the request's units, density
+/// (or mass) and thickness. The order of the operations is the one every earlier
+/// release used (scale, density, then mass), so the bits are too.
+fn in_result_units(p: MassProperties, req: &Request, r: &Resolved) -> Result<MassProperties> {
+    let p = if r.scale == 1.0 { p } else { p.scaled(r.scale) };
+    let mut p = p.scaled_density(r.density);
+    p.unit = r.unit;
+    if let Some(t) = r.thickness {
+        p = p.with_thickness(t);
+    }
+    match req.mass {
+        Some(m) => p.with_mass(m),
+        None => Ok(p),
+    }
+}
