@@ -156,24 +156,9 @@ class EquivalentPrimitive:
     def mesh(self) -> tuple[_F64, npt.NDArray[np.uint32]]: ...
 
 def compute(
-    vertices: _F64,
-    faces: _Faces,
-    *,
-    unit: Optional[str] = None,
-    declared_unit: Optional[str] = None,
-    density: Union[float, str, None] = None,
-    mass: Optional[float] = None,
-    mode: str = "solid",
-    thickness: Optional[float] = None,
-    areal_density: Optional[float] = None,
-    check: bool = True,
-    close_holes: bool = False,
-    hull: bool = False,
-    weld_tolerance: float = 0.0,
-    properties: bool = True,
-    order: Optional[int] = None,
-    about: Union[str, Sequence[float], None] = None,
+    vertices: _F64, faces: _Faces, **request: Any
 ) -> tuple[Optional[MassProperties], Optional[Moments], Optional[CheckReport], list[str]]: ...
+def validate_request(**request: Any) -> None: ...
 def combine(parts: Sequence[MassProperties]) -> Any: ...
 def _register_result_class(cls: type[MassProperties]) -> None: ...
 def check(vertices: _F64, faces: _Faces, weld_tolerance: float = 0.0) -> CheckReport: ...

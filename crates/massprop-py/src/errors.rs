@@ -48,19 +48,8 @@ pub(crate) fn to_py(e: Error) -> PyErr {
     match e {
         Error::NotASolid {
             report, remedies, ..
-        } => Python::attach(|py| {
-            let err = MeshError::new_err(message);
-            let names: Vec<&str> = remedies.iter().map(|r| r.name()).collect();
-            let attach = || -> PyResult<()> {
-                let v = err.value(py);
-                v.setattr("report", Py::new(py, CheckReport::from(*report))?)?;
-                v.setattr("remedies", names)
-            };
-            match attach() {
-                Ok(()) => err,
-                Err(other) => other,
-            }
-        }),
+        } => with_report(message, *report, &remedies),
+        Error::Undefined { report, .. } => with_report(message, *report, &[]),
         Error::InvalidMesh(_) | Error::Topology(_) => mesh_error(message),
         Error::Format { .. } => MeshFormatError::new_err(message),
         Error::Io {
@@ -71,6 +60,23 @@ pub(crate) fn to_py(e: Error) -> PyErr {
         Error::Io { .. } => PyOSError::new_err(message),
         _ => MassPropError::new_err(message),
     }
+}
+
+/// A `MeshError` about a checked surface: `.report` and `.remedies` set.
+fn with_report(message: String, report: massprop::CheckReport, remedies: &[Remedy]) -> PyErr {
+    Python::attach(|py| {
+        let err = MeshError::new_err(message);
+        let names: Vec<&str> = remedies.iter().map(|r| r.name()).collect();
+        let attach = || -> PyResult<()> {
+            let v = err.value(py);
+            v.setattr("report", Py::new(py, CheckReport::from(report))?)?;
+            v.setattr("remedies", names)
+        };
+        match attach() {
+            Ok(()) => err,
+            Err(other) => other,
+        }
+    })
 }
 
 /// A `MeshError` about the arrays or the geometry: no report, no remedies.

@@ -39,6 +39,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<moments::Moments>()?;
     m.add_class::<primitives::EquivalentPrimitive>()?;
     m.add_function(wrap_pyfunction!(properties::compute, m)?)?;
+    m.add_function(wrap_pyfunction!(properties::validate_request, m)?)?;
     m.add_function(wrap_pyfunction!(properties::combine, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;
     m.add_function(wrap_pyfunction!(report::check, m)?)?;

@@ -2,7 +2,7 @@
 //! (`compute`) every API function and command calls.
 use massprop::body::materials::Density;
 use massprop::body::request::{compute_arrays, About, Mode, Request};
-use massprop::{Region, SignRule, SolidOptions};
+use massprop::{Region, SignRule};
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -440,33 +440,59 @@ fn about_arg(ob: &Bound<'_, PyAny>) -> PyResult<About> {
     }
 }
 
+/// The request a call's keywords give (see ``massprop.mass_properties``): one parser
+/// for `compute` and `validate_request`, so they cannot disagree.
+fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
+    let mut req = Request::default();
+    let Some(kwargs) = kwargs else {
+        return Ok(req);
+    };
+    fn value<'py, T: for<'a> FromPyObject<'a, 'py>>(v: &Bound<'py, PyAny>) -> PyResult<T> {
+        v.extract::<T>().map_err(Into::into)
+    }
+    for (key, v) in kwargs.iter() {
+        if v.is_none() {
+            continue;
+        }
+        match key.extract::<String>()?.as_str() {
+            "unit" => req.unit = Some(value(&v)?),
+            "declared_unit" => {
+                req.declared_unit = Some(py_result(massprop::LengthUnit::parse(&value::<String>(
+                    &v,
+                )?))?)
+            }
+            "density" => req.density = density_arg(&v)?,
+            "mass" => req.mass = Some(value(&v)?),
+            "mode" => req.mode = py_result(Mode::parse(&value::<String>(&v)?))?,
+            "thickness" => req.thickness = Some(value(&v)?),
+            "areal_density" => req.areal_density = Some(value(&v)?),
+            "check" => req.check = value(&v)?,
+            "close_holes" => req.solid.close_holes = value(&v)?,
+            "hull" => req.solid.hull = value(&v)?,
+            "weld_tolerance" => req.solid.weld_tolerance = value(&v)?,
+            "properties" => req.properties = value(&v)?,
+            "order" => req.order = Some(value(&v)?),
+            "about" => req.about = about_arg(&v)?,
+            other => {
+                return Err(PyTypeError::new_err(format!(
+                    "unexpected keyword argument '{other}'"
+                )))
+            }
+        }
+    }
+    Ok(req)
+}
+
 /// compute(vertices, faces, **request) -> (MassProperties | None, Moments | None,
-/// CheckReport | None, warnings): the one call behind every API function. See
-/// ``massprop.mass_properties`` for the request's keywords.
+/// CheckReport | None, warnings): the one call behind every API function.
 #[pyfunction]
-#[pyo3(signature = (vertices, faces, *, unit = None, declared_unit = None, density = None,
-    mass = None, mode = "solid", thickness = None, areal_density = None, check = true,
-    close_holes = false, hull = false, weld_tolerance = 0.0, properties = true, order = None,
-    about = None))]
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+#[pyo3(signature = (vertices, faces, **request))]
+#[allow(clippy::type_complexity)]
 pub(crate) fn compute<'py>(
     py: Python<'py>,
     vertices: PyReadonlyArray2<'py, f64>,
     faces: Faces<'py>,
-    unit: Option<String>,
-    declared_unit: Option<String>,
-    density: Option<Bound<'py, PyAny>>,
-    mass: Option<f64>,
-    mode: &str,
-    thickness: Option<f64>,
-    areal_density: Option<f64>,
-    check: bool,
-    close_holes: bool,
-    hull: bool,
-    weld_tolerance: f64,
-    properties: bool,
-    order: Option<usize>,
-    about: Option<Bound<'py, PyAny>>,
+    request: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(
     Option<Py<PyAny>>,
     Option<Moments>,
@@ -474,36 +500,7 @@ pub(crate) fn compute<'py>(
     Vec<String>,
 )> {
     crossing();
-    let mode = py_result(Mode::parse(mode))?;
-    let declared_unit = declared_unit
-        .map(|u| massprop::LengthUnit::parse(&u))
-        .transpose();
-    let req = Request {
-        unit,
-        declared_unit: py_result(declared_unit)?,
-        density: density
-            .as_ref()
-            .map(density_arg)
-            .transpose()?
-            .unwrap_or_default(),
-        mass,
-        mode,
-        thickness,
-        areal_density,
-        check,
-        solid: SolidOptions {
-            weld_tolerance,
-            close_holes,
-            hull,
-        },
-        properties,
-        order,
-        about: about
-            .as_ref()
-            .map(about_arg)
-            .transpose()?
-            .unwrap_or_default(),
-    };
+    let req = request_from(request)?;
     let out = with_arrays!(py, vertices, faces, |v, f| {
         crate::counters::validated();
         compute_arrays(v, f, &req)
@@ -518,6 +515,15 @@ pub(crate) fn compute<'py>(
         .transpose()?;
     let moments = out.moments.map(Moments::from);
     Ok((props, moments, report, out.warnings))
+}
+
+/// validate_request(**request): raises for a value `compute` would refuse (a material
+/// without a unit passes: the file may declare one).
+#[pyfunction]
+#[pyo3(signature = (**request))]
+pub(crate) fn validate_request(request: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
+    crossing();
+    py_result(request_from(request)?.validate())
 }
 
 /// combine(parts) -> MassProperties: the union of disjoint bodies.

@@ -22,6 +22,14 @@ pub enum Error {
         /// The repair after which the surface was still open (`None`: as given).
         after: Option<Remedy>,
     },
+    /// The surface was checked and is closed, but bounds no solid (a one-sided surface,
+    /// zero volume, too few vertices, coplanar points for a hull).
+    Undefined {
+        /// Why, as a sentence.
+        reason: String,
+        /// The check of the input surface.
+        report: Box<CheckReport>,
+    },
     /// The mesh is valid but its topology or geometry makes the asked quantity undefined
     /// (a one-sided surface, zero volume...).
     Topology(String),
@@ -188,9 +196,10 @@ fn not_a_solid(
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::InvalidMesh(m) | Error::Topology(m) | Error::InvalidArgument(m) => {
-                f.write_str(m)
-            }
+            Error::InvalidMesh(m)
+            | Error::Topology(m)
+            | Error::InvalidArgument(m)
+            | Error::Undefined { reason: m, .. } => f.write_str(m),
             Error::NotASolid { .. } | Error::MaterialNeedsUnit { .. } => {
                 f.write_str(&self.message_with(&|_| None))
             }

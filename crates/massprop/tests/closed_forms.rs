@@ -299,7 +299,14 @@ fn refusals_say_why() {
         &[[0, 1, 2], [0, 2, 3], [1, 0, 3], [1, 3, 2]],
     );
     match MassProperties::from_mesh(&flat.view(), 1.0) {
-        Err(Error::Topology(m)) => assert!(m.contains("zero volume"), "{m}"),
+        Err(Error::Undefined { reason, report }) => {
+            assert!(reason.contains("zero volume"), "{reason}");
+            // the refusal carries the check: closed, but the faces cancel
+            assert!(
+                report.watertight && report.boundary_edges == 0,
+                "{report:?}"
+            );
+        }
         other => panic!("{other:?}"),
     }
     let tri = Mesh::from_points(
@@ -307,7 +314,7 @@ fn refusals_say_why() {
         &[[0, 1, 2], [0, 2, 1]],
     );
     assert!(
-        matches!(MassProperties::from_mesh(&tri.view(), 1.0), Err(Error::InvalidMesh(m)) if m.contains("at least 4 vertices"))
+        matches!(MassProperties::from_mesh(&tri.view(), 1.0), Err(Error::Undefined { reason, .. }) if reason.contains("at least 4 vertices"))
     );
     let none = Mesh {
         vertices: b.vertices.clone(),

@@ -208,6 +208,17 @@ fn resolve(req: &Request) -> Result<Resolved> {
     })
 }
 
+impl Request {
+    /// Checks every value of the request as [`compute`] will, before any mesh is read: a
+    /// command line refuses a bad flag once, not once per file. A material without a
+    /// unit passes, since the file may declare one.
+    pub fn validate(&self) -> Result<()> {
+        let mut req = self.clone();
+        req.declared_unit = req.declared_unit.or(Some(LengthUnit::M));
+        resolve(&req).map(|_| ())
+    }
+}
+
 /// Computes what `req` asks of the solid bounded by `mesh` (or of its surface).
 ///
 /// The surface is checked once; a closed mesh is re-oriented where needed (with

@@ -64,8 +64,10 @@ pub struct Prepared {
     pub warnings: Vec<String>,
 }
 
-/// Checks the mesh and applies the policies; refuses with [`Error::Topology`] (counts
-/// and options) when no policy gives a solid.
+/// Checks the mesh and applies the policies. Refuses with [`Error::NotASolid`] (the
+/// report and the remedies) when the surface is not closed, and with
+/// [`Error::Undefined`] (the reason and the report) when it is closed but bounds no
+/// solid (one-sided, zero volume, too few vertices, coplanar hull).
 pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Result<Prepared> {
     if mesh.face_count() == 0 {
         return Err(Error::InvalidMesh("the mesh has no faces".into()));
@@ -73,6 +75,23 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
     let tol = validate_tolerance(opts.weld_tolerance)?;
     let edges = HalfEdges::new(mesh, tol);
     let report = check_edges(mesh, &edges);
+    apply(mesh, opts, tol, edges, report.clone()).map_err(|e| match e {
+        Error::Topology(reason) | Error::InvalidMesh(reason) => Error::Undefined {
+            reason,
+            report: Box::new(report),
+        },
+        other => other,
+    })
+}
+
+/// The policies, given the check of the input.
+fn apply<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    opts: &SolidOptions,
+    tol: f64,
+    edges: HalfEdges,
+    report: CheckReport,
+) -> Result<Prepared> {
     let mut prepared = Prepared {
         mesh: None,
         negate: false,
