@@ -307,6 +307,20 @@ impl MassProperties {
         Ok(d)
     }
 
+    /// The bare symbols of length and mass (``m``, ``kg``; ``L``, ``M`` in mesh units),
+    /// for text that puts the unit after a number.
+    fn unit_symbols<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let (length, mass) = if self.inner.unit.is_some() {
+            ("m", "kg")
+        } else {
+            ("L", "M")
+        };
+        let d = PyDict::new(py);
+        d.set_item("length", length)?;
+        d.set_item("mass", mass)?;
+        Ok(d)
+    }
+
     /// JSON-ready dict; ``principal_axes`` is the list of the three axes (columns).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let p = &self.inner;

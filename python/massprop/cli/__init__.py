@@ -1,0 +1,75 @@
+"""The ``massprop`` command: ``props``, ``moments``, ``fit``, ``check``, ``view``,
+``report``, ``batch`` and ``urdf-fill``, one module each; the flags they share are in
+``_flags`` and the text they print in ``_text``.
+
+Units: with ``--unit`` (or a unit the file declares: glTF, 3MF) every figure is SI
+(m, kg, kg*m^2) and ``--density`` is kg/m^3; otherwise figures are in mesh units.
+
+Exit codes: 0 success; 1 bad input (one line ``massprop: error: FILE: reason`` on stderr
+per bad file, the other files still processed); 2 usage error (a flag's value included:
+the core checks every value before any file is read).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from typing import Any, Optional
+
+from .. import __version__
+from .._units import MATERIALS, UNITS
+from . import batch, check, fit, moments, picture, props, urdf_fill
+from ._flags import request, validate
+
+EPILOG = (
+    "Without --unit, L = mesh length unit and M = mass unit of the density (M/L^3); with "
+    f"--unit ({', '.join(UNITS)}) results are SI and densities kg/m^3. Materials for "
+    "--density: " + ", ".join(sorted(MATERIALS)) + "."
+)
+
+#: The subcommands, in the order ``--help`` lists them.
+COMMANDS = (props, moments, fit, picture, batch, urdf_fill, check)
+
+
+def parser() -> tuple[argparse.ArgumentParser, dict[str, argparse.ArgumentParser]]:
+    """The command's parser, and each subcommand's by name."""
+    p = argparse.ArgumentParser(
+        prog="massprop",
+        description="Exact mass properties and moments of solids given as triangle meshes.",
+        epilog=EPILOG,
+    )
+    p.add_argument("--version", action="version", version=f"massprop {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for command in COMMANDS:
+        command.add(sub)
+    return p, sub.choices
+
+
+def _checked(args: argparse.Namespace) -> dict[str, Any]:
+    """The request keywords of the command's flags, for the core to validate."""
+    if args.command == "urdf-fill":
+        return urdf_fill.checked(args)
+    if args.body:
+        out = request(args)
+    else:
+        out = {k: getattr(args, k) for k in ("close_holes", "hull") if hasattr(args, k)}
+        out["weld_tolerance"] = args.weld_tolerance
+    if getattr(args, "order", None) is not None:
+        out["order"] = args.order
+    return out
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Runs the command line; returns the exit code."""
+    p, subcommands = parser()
+    args = p.parse_args(argv)
+    validate(subcommands[args.command], **_checked(args))
+    try:
+        code: int = args.run(args)
+        return code
+    except KeyboardInterrupt:
+        print("massprop: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0

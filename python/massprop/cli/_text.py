@@ -1,0 +1,95 @@
+"""The text the commands print: numbers to 12 digits with their units."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .._core import CheckReport, MassProperties
+from .._parts import PartProperties
+
+
+def num(x: float) -> str:
+    return f"{x:.12g}"
+
+
+def vec(v: Any) -> str:
+    return "  ".join(f"{x:>19.12g}" for x in v)
+
+
+def props_lines(p: MassProperties) -> list[str]:
+    u, s = p.units(), p.unit_symbols()
+    L, M, inertia = s["length"], s["mass"], u["inertia"]
+    what = "convex hull of the vertices" if p.hull else p.mode
+    if p.input_unit is not None:
+        src = "declared by the file" if p.unit_source == "file" else "--unit"
+        unit_note = f"; mesh unit {p.input_unit} ({src}), results in SI"
+    else:
+        unit_note = "; mesh units (no --unit given)"
+    lines = [f"  body               {what}{unit_note}"]
+    if p.volume is not None:
+        label = "material volume" if p.mode == "shell" else "volume"
+        lines.append(f"  {label:<18} {num(p.volume)} {u['volume']}")
+    lines += [
+        f"  surface area       {num(p.area)} {u['area']}",
+    ]
+    if p.thickness is not None:
+        lines.append(f"  wall thickness     {num(p.thickness)} {L}")
+    if p.mode == "shell":
+        made_of = ""
+        if p.thickness is not None:
+            made_of = f" (= density {num(p.density / p.thickness)} x thickness)"
+        lines.append(f"  areal density      {num(p.density)} {u['density']}{made_of}")
+    else:
+        lines.append(f"  density            {num(p.density)} {u['density']}")
+    lines += [
+        f"  mass               {num(p.mass)} {M}",
+        f"  centre of mass     {vec(p.center_of_mass)}  {L}",
+        f"  inertia about the centre of mass, mesh axes, {inertia} (off-diagonal = -∫xy dm):",
+        *[f"    {vec(row)}" for row in p.inertia],
+        f"  principal moments  {vec(p.principal_moments)}  {inertia} (ascending)",
+        "  principal axes (one per row, a right-handed frame):",
+        *[f"    {vec(axis)}" for axis in p.principal_axes.T],
+        f"  radii of gyration  {vec(p.radii_of_gyration)}  {L}",
+    ]
+    if any(p.repeated):
+        lines.append(
+            "  note: repeated principal moments; their axes are any basis of the eigenspace"
+        )
+    if not (p.positive_definite and p.triangle_inequality):
+        lines.append("  WARNING: the inertia is not physically valid")
+    lines += [f"  warning: {w}" for w in p.warnings]
+    return lines
+
+
+def props_text(path: str, p: MassProperties) -> str:
+    c = p.check
+    state = ""
+    if c is not None:
+        state = f" ({c.vertices} vertices, {c.faces} faces, {c.components} component(s))"
+    return "\n".join([f"{path}{state}", *props_lines(p)])
+
+
+def part_text(part: PartProperties) -> str:
+    head = f"  part '{part.name}' ({part.faces} faces)"
+    if part.properties is None:
+        return f"{head}: not integrated: {part.error}"
+    p = part.properties
+    u, s = p.units(), p.unit_symbols()
+    L, M = s["length"], s["mass"]
+    vol = f"volume {num(p.volume)} {u['volume']}, " if p.volume is not None else ""
+    return (
+        f"{head}: {vol}mass {num(p.mass)} {M}, centre of mass "
+        f"{' '.join(num(x) for x in p.center_of_mass)} {L}"
+    )
+
+
+def check_text(path: str, r: CheckReport) -> str:
+    head = (
+        f"{path}: {'ok' if r.ok else 'NOT OK'} ({r.vertices} vertices, {r.faces} faces, "
+        f"{r.components} component(s))"
+    )
+    flags = (
+        f"  watertight={r.watertight} consistently_oriented={r.consistently_oriented} "
+        f"outward={r.outward} manifold={r.manifold}"
+    )
+    return "\n".join([head, flags, *[f"  - {p}" for p in r.problems]])

@@ -1,0 +1,141 @@
+"""``massprop props``: volume, mass, centre of mass, inertia and principal frame of each
+file (text, JSON, or a URDF/SDF/MJCF inertial)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from typing import Any, Optional
+
+from .._core import MassPropError, MassProperties
+from .._mesh import load
+from .._parts import mass_properties_per_part
+from .._props import mass_properties
+from .._sim import document
+from ._flags import add_body, add_format, fail, request
+from ._text import part_text, props_text
+
+
+def add(sub: Any) -> None:
+    sp = sub.add_parser("props", help="volume, mass, centre of mass, inertia, principal frame")
+    sp.add_argument("files", nargs="+", metavar="FILE")
+    add_body(sp)
+    sp.add_argument(
+        "--per-part",
+        action="store_true",
+        help="also list each file part (OBJ object, glTF node, 3MF item) or solid body",
+    )
+    add_format(sp, ("urdf", "sdf", "mjcf"))
+    g = sp.add_argument_group("robot description output (--format urdf|sdf|mjcf)")
+    g.add_argument(
+        "--frame",
+        choices=["mesh", "principal"],
+        default="mesh",
+        help="URDF/SDF inertial frame axes: the mesh's, or the principal axes (rpy)",
+    )
+    g.add_argument(
+        "--principal", action="store_true", help="MJCF: quat + diaginertia instead of fullinertia"
+    )
+    g.add_argument(
+        "--link", default=None, metavar="NAME", help="link/body name (default: file stem)"
+    )
+    g.add_argument(
+        "--full", action="store_true", help="a complete one-link file using the mesh as geometry"
+    )
+    g.add_argument(
+        "--collision",
+        choices=["mesh", "box", "ellipsoid"],
+        default="mesh",
+        help="collision geometry of --full: the mesh or the equivalent primitive",
+    )
+    sp.set_defaults(run=run, body=True)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.format in ("urdf", "sdf", "mjcf"):
+        if args.per_part:
+            print(
+                "massprop: error: --per-part does not go with --format " + args.format,
+                file=sys.stderr,
+            )
+            return 2
+        return _robot(args)
+    opts = request(args)
+    if args.per_part and args.mass is not None:
+        print(
+            "massprop: error: --mass sets one body's mass; it cannot go with --per-part",
+            file=sys.stderr,
+        )
+        return 2
+    docs: list[dict[str, Any]] = []
+    texts: list[str] = []
+    status = 0
+    for path in args.files:
+        try:
+            mesh = load(path)
+            parts = mass_properties_per_part(mesh, **opts) if args.per_part else None
+            whole: Optional[MassProperties] = None
+            try:
+                whole = mass_properties(mesh, **opts)
+            except MassPropError as err:
+                if parts is None:
+                    raise
+                fail(path, err)
+                status = 1
+        except (MassPropError, OSError) as err:
+            fail(path, err)
+            status = 1
+            continue
+        doc: dict[str, Any] = {"file": path, **(whole.to_dict() if whole is not None else {})}
+        text = props_text(path, whole) if whole is not None else f"{path}: whole not integrated"
+        if parts is not None:
+            doc["parts"] = [p.to_dict() for p in parts]
+            text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)
+            if any(p.properties is None for p in parts):
+                status = 1
+        elif whole is not None and whole.check is not None and whole.check.components > 1:
+            text += (
+                f"\n  note: {whole.check.components} connected components (--per-part lists them)"
+            )
+        docs.append(doc)
+        texts.append(text)
+    if args.format == "json":
+        if docs:
+            print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
+    elif texts:
+        print("\n\n".join(texts))
+    return status
+
+
+def _robot(args: argparse.Namespace) -> int:
+    """props --format urdf|sdf|mjcf: one element (or file) per input file."""
+    status = 0
+    for path in args.files:
+        try:
+            p = mass_properties(load(path), **request(args))
+            if p.unit is None:
+                print(
+                    f"massprop: warning: {path}: no --unit given; the mesh units are written "
+                    "as metres (URDF, SDF and MJCF are SI)",
+                    file=sys.stderr,
+                )
+            link = args.link or os.path.splitext(os.path.basename(path))[0]
+            frame = "principal" if (args.principal or args.frame == "principal") else "mesh"
+            print(
+                document(
+                    p,
+                    args.format,
+                    path,
+                    link=link,
+                    frame=frame,
+                    collision=args.collision,
+                    full=args.full,
+                ),
+                end="",
+            )
+        except (MassPropError, OSError) as err:
+            fail(path, err)
+            status = 1
+    return status
