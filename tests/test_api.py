@@ -60,8 +60,12 @@ def test_accepts_trimesh_like_objects_and_dtypes():
     assert massprop.mass_properties((v.astype(np.float32), f)).volume == pytest.approx(
         ref.volume, rel=1e-6
     )
-    mesh = massprop.Mesh(v, f.astype(np.int64))
-    assert mesh.vertices is not v or mesh.vertices.base is v or np.shares_memory(mesh.vertices, v)
+    # float64 vertices and uint32 / int32 / int64 / uint64 faces are read in place
+    for faces in (f.astype(np.int64), f.astype(np.uint32), f.astype(np.int32), f.astype(np.uint64)):
+        mesh = massprop.Mesh(v, faces)
+        assert np.shares_memory(mesh.vertices, v) and np.shares_memory(mesh.faces, faces)
+    # other dtypes are converted, not aliased
+    assert not np.shares_memory(massprop.Mesh(v.astype(np.float32), f).vertices, v)
 
 
 def test_inside_out_is_flipped_with_a_warning():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -158,13 +159,14 @@ def test_console_script_and_formats_agree(tmp_path):
     write_ascii_stl(paths[1], v, f)
     write_obj(paths[2], v, f)
     exe = [str(p) for p in paths]
+    # the installed console script, which must sit beside the interpreter and work
+    script = Path(sys.executable).with_name("massprop")
+    assert script.is_file(), f"no console script at {script}"
     r = subprocess.run(
-        [sys.executable.replace("python", "massprop"), "props", *exe, "--format", "json"],
-        capture_output=True,
-        text=True,
+        [str(script), "props", *exe, "--format", "json"], capture_output=True, text=True
     )
-    if r.returncode != 0:  # console script not beside the interpreter: use the module
-        r = run("props", *exe, "--format", "json")
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr
+    assert json.loads(r.stdout) == json.loads(run("props", *exe, "--format", "json").stdout)
     docs = json.loads(r.stdout)
     assert (
         len({json.dumps({k: d[k] for k in ("volume", "inertia", "center_of_mass")}) for d in docs})

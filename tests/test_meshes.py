@@ -29,9 +29,21 @@ def test_closed_meshes_are_ok_and_placement_independent(name):
 
 
 def test_spot_is_closed_once_seams_are_welded():
+    # this spot.obj shares its positions across the texture seams already; split it along
+    # a seam of our own (the second half of the faces gets its own copies of every
+    # position) and the check must weld it back into the same closed surface
     mesh = massprop.load(MESHES / "spot.obj")
-    r = massprop.check(mesh)
-    assert r.welded_vertices < r.vertices or r.ok
+    whole = massprop.check(mesh)
+    assert whole.ok and whole.welded_vertices == whole.vertices
+    v, f = mesh.vertices, mesh.faces.astype(np.int64)
+    half = len(f) // 2
+    split = (np.vstack([v, v]), np.vstack([f[:half], f[half:] + len(v)]))
+    r = massprop.check(split)
+    assert r.vertices == 2 * len(v) and r.welded_vertices == len(v)
+    assert r.ok and r.boundary_edges == 0 and r.components == 1
+    assert massprop.mass_properties(split).volume == pytest.approx(
+        massprop.mass_properties(mesh).volume, rel=1e-15
+    )
 
 
 @pytest.mark.parametrize("name", OPEN)

@@ -28,10 +28,10 @@ fn box_with_density_and_mass() {
     for k in 0..3 {
         assert!((p.inertia[k][k] - want[k]).abs() <= 1e-13 * want[0]);
     }
-    assert_eq!(
-        p.principal.moments.map(|x| (x / 28.0).round()),
-        [20.0, 40.0, 52.0]
-    );
+    // m/12 = 28: principal moments 28 × (4 + 16, 4 + 36, 16 + 36), ascending
+    for (got, want) in p.principal.moments.iter().zip([560.0, 1120.0, 1456.0]) {
+        assert!((got - want).abs() <= 1e-13 * want, "{:?}", p.principal.moments);
+    }
     let q = p.with_mass(48.0).unwrap();
     assert_eq!(q.density, 1.0);
     assert!((q.inertia[2][2] - 20.0 * 4.0).abs() < 1e-12);
@@ -216,11 +216,25 @@ fn principal_frame_is_a_signed_proper_rotation() {
             assert!((back - p.inertia[i][j]).abs() < 1e-15 * l[2]);
         }
     }
+    // the blob is skewed along every principal axis: each axis is signed so its third
+    // central moment is positive, except that when the three signs make a left-handed
+    // frame the least skewed one yields to handedness
+    use massprop::body::principal::third_moment_along;
+    use massprop::SignRule;
+    let rules = p.principal.sign_rule;
+    let skewed = rules.iter().filter(|&&r| r == SignRule::Skewness).count();
+    assert!(skewed >= 2, "the skewness rule was not exercised: {rules:?}");
+    let t: Vec<f64> = (0..3)
+        .map(|k| third_moment_along(p.principal.axis(k), &p.central_third))
+        .collect();
     for k in 0..3 {
-        let t =
-            massprop::body::principal::third_moment_along(p.principal.axis(k), &p.central_third);
-        if p.principal.sign_rule[k] == massprop::body::principal::SignRule::Skewness {
-            assert!(t > 0.0);
+        match rules[k] {
+            SignRule::Skewness => assert!(t[k] > 0.0, "axis {k}: third moment {}", t[k]),
+            SignRule::Handedness => {
+                assert!(t[k] < 0.0, "axis {k} yielded needlessly");
+                assert!((0..3).all(|j| t[k].abs() <= t[j].abs()), "{t:?}");
+            }
+            other => panic!("axis {k}: {other:?}"),
         }
     }
     assert!(p.validity().positive_definite && p.validity().triangle_inequality);

@@ -3,7 +3,8 @@
 #![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
-use massprop::body::principal::principal_frame;
+use massprop::body::principal::{principal_frame, third_moment_along};
+use massprop::SignRule;
 use massprop::{shapes::box_mesh, MassProperties};
 
 use proptest::prelude::*;
@@ -113,6 +114,27 @@ proptest! {
             for j in 0..3 {
                 let back: f64 = (0..3).map(|k| a[i][k] * f.moments[k] * a[j][k]).sum();
                 prop_assert!((back - t[i][j]).abs() < 1e-13 * f.moments[2]);
+            }
+        }
+        // DESIGN.md's sign rule: positive skewness, else the largest component positive;
+        // the one axis that yields to handedness is the least skewed
+        let third: Vec<f64> = (0..3).map(|k| third_moment_along(f.axis(k), &m3)).collect();
+        for k in 0..3 {
+            match f.sign_rule[k] {
+                SignRule::Skewness => prop_assert!(third[k] > 0.0, "axis {k}: {third:?}"),
+                SignRule::LargestComponent => {
+                    let e = f.axis(k);
+                    let big = (0..3).fold(0, |b, i| if e[i].abs() > e[b].abs() * (1.0 + 1e-12) { i } else { b });
+                    prop_assert!(e[big] > 0.0, "axis {k}: {e:?}");
+                }
+                SignRule::Handedness => {
+                    // skewness normalised by σ³, σ² = ∫(e·r)² dm / m = tr/2 − λ (m = V = 1)
+                    let half = 0.5 * (f.moments[0] + f.moments[1] + f.moments[2]);
+                    let skew = |j: usize| third[j].abs() / (half - f.moments[j]).abs().max(f64::MIN_POSITIVE).powf(1.5);
+                    for j in 0..3 {
+                        prop_assert!(skew(k) <= skew(j) * (1.0 + 1e-9), "axis {k} yielded, {j} is less skewed");
+                    }
+                }
             }
         }
     }

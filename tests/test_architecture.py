@@ -1,0 +1,152 @@
+"""The seam's promises, measured: one call into the core per user call, the mesh
+validated once, and no import circle among the package's modules."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+from conftest import MESHES, box
+
+import massprop
+from massprop import _core
+from massprop.cli import main
+
+PACKAGE = Path(massprop.__file__).resolve().parent
+
+
+def counted(work):
+    """(crossings, validations) that ``work()`` makes."""
+    c0, v0 = _core._counters()
+    work()
+    c1, v1 = _core._counters()
+    return c1 - c0, v1 - v0
+
+
+@pytest.fixture(scope="module")
+def part():
+    mesh = massprop.load(MESHES / "fandisk.obj")
+    return mesh, massprop.mass_properties(mesh, unit="mm", mass=2.0)
+
+
+def test_loading_is_one_crossing_and_no_second_validation():
+    assert counted(lambda: massprop.load(MESHES / "fandisk.obj")) == (1, 0)
+
+
+def test_each_user_call_is_one_crossing_and_one_validation(part):
+    mesh, p = part
+    assert counted(lambda: massprop.mass_properties(mesh, unit="mm", mass=2.0)) == (1, 1)
+    assert counted(lambda: massprop.mass_properties(mesh, mode="shell", thickness=1.0)) == (1, 1)
+    assert counted(lambda: massprop.check(mesh)) == (1, 1)
+    assert counted(lambda: massprop.moments(mesh, 4, about="centroid")) == (1, 1)
+    assert counted(lambda: massprop.mass_properties(mesh, close_holes=True, hull=True)) == (1, 1)
+
+
+def test_results_derive_in_one_crossing_without_the_mesh(part):
+    _, p = part
+    assert counted(lambda: p.with_density(3.0)) == (1, 0)
+    assert counted(lambda: p.with_mass(1.0)) == (1, 0)
+    assert counted(lambda: p + p) == (1, 0)
+    assert counted(lambda: p.inertia_at([0.0, 0.0, 0.0])) == (1, 0)
+    assert counted(lambda: massprop.equivalent_box(p, match="mass")) == (1, 0)
+    # reading a result's attributes is not a call into the core
+    assert counted(lambda: (p.inertia, p.mass, p.principal_axes, p.check, p.to_dict())) == (0, 0)
+
+
+def test_a_refusal_is_one_crossing_and_carries_its_report():
+    v, f = box()
+    c0, _ = _core._counters()
+    with pytest.raises(massprop.MeshError) as err:
+        massprop.mass_properties((v, f[1:]))
+    assert _core._counters()[0] - c0 == 1
+    assert err.value.report.boundary_edges == 3 and not err.value.report.ok
+    assert err.value.remedies == ["close_holes", "shell", "hull"]
+    assert "close_holes / --close-holes" in str(err.value)
+    with pytest.raises(massprop.MassPropError) as bad:
+        massprop.mass_properties((v, f), density=-1.0)
+    assert not isinstance(bad.value, massprop.MeshError)
+
+
+def test_the_command_line_checks_flags_once_then_reads_and_computes_once_per_file(capsys):
+    path = str(MESHES / "fandisk.obj")
+    args = ["props", path, path, "--unit", "mm", "--mass", "2", "--format", "json"]
+    assert counted(lambda: main(args)) == (1 + 2 * 2, 2)
+    capsys.readouterr()
+
+
+def _imports(path: Path, module: str) -> set[str]:
+    """The package modules ``module`` imports at run time (``TYPE_CHECKING`` blocks
+    excluded), wherever in the file the import statement is."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    skip: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            skip.update(id(n) for n in ast.walk(node))
+    is_package = path.name == "__init__.py"
+    here = module.split(".") if is_package else module.split(".")[:-1]
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if id(node) in skip:
+            continue
+        if isinstance(node, ast.ImportFrom) and node.level > 0:
+            base = here[: len(here) - node.level + 1]
+            target = ".".join(base + ([node.module] if node.module else []))
+            for alias in node.names:
+                sub = f"{target}.{alias.name}"
+                out.add(sub if _module_path(sub) is not None else target)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names if a.name.startswith("massprop"))
+    return {m for m in out if _module_path(m) is not None and m != module}
+
+
+def _module_path(module: str) -> Path | None:
+    rel = Path(*module.split(".")[1:])
+    # the compiled core is known by its stub
+    candidates = (PACKAGE / rel / "__init__.py", (PACKAGE / rel).with_suffix(".py"))
+    for p in (*candidates, (PACKAGE / rel).with_suffix(".pyi")):
+        if p.is_file():
+            return p
+    return None
+
+
+def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    """A cycle of the directed graph, as the path that closes it, or None."""
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(m: str) -> list[str] | None:
+        state[m] = 1
+        stack.append(m)
+        for n in sorted(graph.get(m, ())):
+            if state.get(n) == 1:
+                return stack[stack.index(n) :] + [n]
+            if n not in state and (found := visit(n)):
+                return found
+        stack.pop()
+        state[m] = 2
+        return None
+
+    for m in sorted(graph):
+        if m not in state and (found := visit(m)):
+            return found
+    return None
+
+
+def test_no_import_circles_in_the_package():
+    modules = {}
+    for p in PACKAGE.rglob("*.py"):
+        rel = p.relative_to(PACKAGE).with_suffix("")
+        parts = [x for x in rel.parts if x != "__init__"]
+        modules[".".join(["massprop", *parts])] = p
+    graph = {m: _imports(p, m) for m, p in modules.items()}
+    # the scan sees the imports that matter, lazy ones included
+    assert graph["massprop._props"] >= {"massprop._sim", "massprop._picture", "massprop._core"}
+    assert "massprop._report" in graph["massprop.cli.picture"]
+    cycle = find_cycle(graph)
+    assert cycle is None, "import circle: " + " -> ".join(cycle or [])
+
+
+def test_the_cycle_finder_finds_circles():
+    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
