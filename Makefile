@@ -28,12 +28,15 @@ build: $(STAMP)
 run: build
 	$(VENV)/bin/massprop props data/meshes/rocker-arm.obj
 
-lint: $(TEST_STAMP)
+# stubtest compares _core.pyi with the built module, so lint builds first
+lint: build $(TEST_STAMP)
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
 	$(VENV)/bin/ruff check python tests bench
 	$(VENV)/bin/ruff format --check python tests bench
 	$(VENV)/bin/mypy
+	$(PY) -m mypy.stubtest massprop._core
 
 rust-test:
 	cargo test --workspace --exclude massprop-py

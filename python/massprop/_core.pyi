@@ -6,6 +6,40 @@ from typing import Any, Optional, Union, final
 
 import numpy as np
 import numpy.typing as npt
+from typing_extensions import disjoint_base
+
+__all__ = [
+    "CheckReport",
+    "EquivalentPrimitive",
+    "MassPropError",
+    "MassProperties",
+    "MeshError",
+    "MeshFormatError",
+    "Moments",
+    "__version__",
+    "_counters",
+    "_register_result_class",
+    "body_labels",
+    "boundary_edges",
+    "check",
+    "combine",
+    "compute",
+    "convex_hull",
+    "encode",
+    "equivalent_primitive",
+    "load",
+    "material_density",
+    "materials",
+    "modes",
+    "parse",
+    "simd_path",
+    "supported_extensions",
+    "unit",
+    "units",
+    "validate",
+    "validate_request",
+    "writable_extensions",
+]
 
 __version__: str
 
@@ -68,6 +102,7 @@ class CheckReport:
     def degenerate_face_examples(self) -> list[int]: ...
     def to_dict(self) -> dict[str, Any]: ...
 
+@disjoint_base
 class MassProperties:
     def __new__(cls, other: MassProperties) -> MassProperties: ...
     @property
@@ -119,7 +154,8 @@ class MassProperties:
     def inertia_at(self, point: Sequence[float]) -> _F64: ...
     def with_density(self, density: float) -> Any: ...
     def with_mass(self, mass: float) -> Any: ...
-    def __add__(self, other: MassProperties) -> Any: ...
+    def __add__(self, other: MassProperties, /) -> Any: ...
+    def __radd__(self, other: MassProperties, /) -> Any: ...
     def units(self) -> dict[str, str]: ...
     def unit_symbols(self) -> dict[str, str]: ...
     def to_dict(self) -> dict[str, Any]: ...

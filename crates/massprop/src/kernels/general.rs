@@ -10,7 +10,7 @@
 use crate::kernels::low_order::{absorb, corners, det3, lane_sum, twice_area, BLOCK};
 use crate::kernels::moments::Region;
 use crate::kernels::monomials::{degree_start, Table};
-use crate::kernels::simd::{Dekker, Fused, Isa, Products, LANES, V};
+use crate::kernels::simd::{dispatch, Dekker, Fused, Isa, Products, LANES, V};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::{reduce_chunks, Sum2};
 use std::ops::Range;
@@ -44,59 +44,24 @@ fn weighted_sums_on<I: FaceIndex>(
     )
 }
 
-fn chunk_on<I: FaceIndex>(
-    isa: Isa,
-    mesh: &MeshView<'_, I>,
-    range: Range<usize>,
-    o: [f64; 3],
-    table: &Table,
-    region: Region,
-) -> Vec<Sum2> {
-    match isa {
-        // SAFETY: `weighted_sums_on` only passes a path the CPU supports.
-        #[cfg(target_arch = "x86_64")]
-        Isa::Avx512 => unsafe { chunk_avx512(mesh, range, o, table, region) },
-        #[cfg(target_arch = "x86_64")]
-        Isa::Avx2Fma => unsafe { chunk_avx2(mesh, range, o, table, region) },
-        _ => chunk_portable(mesh, range, o, table, region),
+dispatch! {
+    /// One chunk's weighted sums on the path `isa`.
+    fn chunk_on<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        range: Range<usize>,
+        o: [f64; 3],
+        table: &Table,
+        region: Region,
+    ) -> Vec<Sum2> {
+        avx512 => chunk::<I, Fused>(mesh, range, o, table, region),
+        avx2 => chunk::<I, Fused>(mesh, range, o, table, region),
+        portable => {
+            #[cfg(target_arch = "aarch64")]
+            return chunk::<I, Fused>(mesh, range, o, table, region);
+            #[cfg(not(target_arch = "aarch64"))]
+            chunk::<I, Dekker>(mesh, range, o, table, region)
+        },
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx2,fma")]
-fn chunk_avx512<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    range: Range<usize>,
-    o: [f64; 3],
-    table: &Table,
-    region: Region,
-) -> Vec<Sum2> {
-    chunk::<I, Fused>(mesh, range, o, table, region)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn chunk_avx2<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    range: Range<usize>,
-    o: [f64; 3],
-    table: &Table,
-    region: Region,
-) -> Vec<Sum2> {
-    chunk::<I, Fused>(mesh, range, o, table, region)
-}
-
-fn chunk_portable<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    range: Range<usize>,
-    o: [f64; 3],
-    table: &Table,
-    region: Region,
-) -> Vec<Sum2> {
-    #[cfg(target_arch = "aarch64")]
-    return chunk::<I, Fused>(mesh, range, o, table, region);
-    #[cfg(not(target_arch = "aarch64"))]
-    chunk::<I, Dekker>(mesh, range, o, table, region)
 }
 
 #[inline(always)]

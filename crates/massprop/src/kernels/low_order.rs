@@ -14,7 +14,7 @@
 //! chunks in chunk order, so the result is the same bit for bit for any thread count
 //! and on every path.
 use crate::kernels::monomials::factorial;
-use crate::kernels::simd::{two_sum, Dekker, Fused, Isa, Products, LANES, V};
+use crate::kernels::simd::{dispatch, two_sum, Dekker, Fused, Isa, Products, LANES, V};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::{reduce_chunks, Sum2};
 
@@ -68,52 +68,23 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
     out
 }
 
-fn chunk_on<I: FaceIndex>(
-    isa: Isa,
-    mesh: &MeshView<'_, I>,
-    range: std::ops::Range<usize>,
-    o: [f64; 3],
-) -> [Sum2; SUMS] {
-    match isa {
-        // SAFETY: `low_order_sums_on` only passes a path the CPU supports.
-        #[cfg(target_arch = "x86_64")]
-        Isa::Avx512 => unsafe { chunk_avx512(mesh, range, o) },
-        #[cfg(target_arch = "x86_64")]
-        Isa::Avx2Fma => unsafe { chunk_avx2(mesh, range, o) },
-        _ => chunk_portable(mesh, range, o),
+dispatch! {
+    /// One chunk's sums on the path `isa` (the portable baseline has FMA on aarch64, not
+    /// on x86-64).
+    fn chunk_on<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        range: std::ops::Range<usize>,
+        o: [f64; 3],
+    ) -> [Sum2; SUMS] {
+        avx512 => chunk::<I, Fused, 8>(mesh, range, o),
+        avx2 => chunk::<I, Fused, 4>(mesh, range, o),
+        portable => {
+            #[cfg(target_arch = "aarch64")]
+            return chunk::<I, Fused, 2>(mesh, range, o);
+            #[cfg(not(target_arch = "aarch64"))]
+            chunk::<I, Dekker, 2>(mesh, range, o)
+        },
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx2,fma")]
-fn chunk_avx512<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    range: std::ops::Range<usize>,
-    o: [f64; 3],
-) -> [Sum2; SUMS] {
-    chunk::<I, Fused, 8>(mesh, range, o)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn chunk_avx2<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    range: std::ops::Range<usize>,
-    o: [f64; 3],
-) -> [Sum2; SUMS] {
-    chunk::<I, Fused, 4>(mesh, range, o)
-}
-
-/// Baseline code: FMA is part of the aarch64 baseline, not of x86-64's.
-fn chunk_portable<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    range: std::ops::Range<usize>,
-    o: [f64; 3],
-) -> [Sum2; SUMS] {
-    #[cfg(target_arch = "aarch64")]
-    return chunk::<I, Fused, 2>(mesh, range, o);
-    #[cfg(not(target_arch = "aarch64"))]
-    chunk::<I, Dekker, 2>(mesh, range, o)
 }
 
 /// Per-lane compensated sums: `hi + lo` for every quantity in each of `W` lanes.

@@ -116,6 +116,50 @@ impl<const N: usize> Default for V<N> {
     }
 }
 
+/// Defines `$name(isa, args...)`, which runs one body compiled for the instruction set
+/// `isa` names: AVX-512, AVX2 with FMA (both x86-64, with their target features
+/// enabled) or the portable baseline. Each kernel writes its paths once, here.
+///
+/// The caller passes only a path [`Isa::is_supported`] says the CPU has (as
+/// [`Isa::active`] and [`Isa::supported`] do): that is what makes the calls of the
+/// target-feature functions sound.
+macro_rules! dispatch {
+    (
+        $(#[$meta:meta])*
+        fn $name:ident<$I:ident: FaceIndex>($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty {
+            avx512 => $avx512:expr,
+            avx2 => $avx2:expr,
+            portable => $portable:expr $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        fn $name<$I: FaceIndex>(isa: $crate::kernels::simd::Isa, $($arg: $ty),*) -> $ret {
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx512f,avx2,fma")]
+            fn avx512<$I: FaceIndex>($($arg: $ty),*) -> $ret {
+                $avx512
+            }
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx2,fma")]
+            fn avx2<$I: FaceIndex>($($arg: $ty),*) -> $ret {
+                $avx2
+            }
+            fn portable<$I: FaceIndex>($($arg: $ty),*) -> $ret {
+                $portable
+            }
+            match isa {
+                // SAFETY: callers pass only a path the CPU supports (see the macro's doc).
+                #[cfg(target_arch = "x86_64")]
+                $crate::kernels::simd::Isa::Avx512 => unsafe { avx512($($arg),*) },
+                #[cfg(target_arch = "x86_64")]
+                $crate::kernels::simd::Isa::Avx2Fma => unsafe { avx2($($arg),*) },
+                _ => portable($($arg),*),
+            }
+        }
+    };
+}
+pub(crate) use dispatch;
+
 macro_rules! lanewise {
     ($trait:ident, $fn:ident, $op:tt) => {
         impl<const N: usize> std::ops::$trait for V<N> {
