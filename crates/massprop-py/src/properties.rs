@@ -251,13 +251,13 @@ impl MassProperties {
     fn with_density(&self, py: Python<'_>, density: f64) -> PyResult<Py<PyAny>> {
         crossing();
         py_result(massprop::Error::check_positive("density", density))?;
-        self.derived(py, self.inner.scaled_density(density))
+        self.derived(py, self.inner.with_fresh_frame().scaled_density(density))
     }
 
     /// The same body with the given mass (``M``); the density follows.
     fn with_mass(&self, py: Python<'_>, mass: f64) -> PyResult<Py<PyAny>> {
         crossing();
-        let p = py_result(self.inner.with_mass(mass))?;
+        let p = py_result(self.inner.with_fresh_frame().with_mass(mass))?;
         self.derived(py, p)
     }
 

@@ -30,7 +30,11 @@ fn box_with_density_and_mass() {
     }
     // m/12 = 28: principal moments 28 × (4 + 16, 4 + 36, 16 + 36), ascending
     for (got, want) in p.principal.moments.iter().zip([560.0, 1120.0, 1456.0]) {
-        assert!((got - want).abs() <= 1e-13 * want, "{:?}", p.principal.moments);
+        assert!(
+            (got - want).abs() <= 1e-13 * want,
+            "{:?}",
+            p.principal.moments
+        );
     }
     let q = p.with_mass(48.0).unwrap();
     assert_eq!(q.density, 1.0);
@@ -223,7 +227,10 @@ fn principal_frame_is_a_signed_proper_rotation() {
     use massprop::SignRule;
     let rules = p.principal.sign_rule;
     let skewed = rules.iter().filter(|&&r| r == SignRule::Skewness).count();
-    assert!(skewed >= 2, "the skewness rule was not exercised: {rules:?}");
+    assert!(
+        skewed >= 2,
+        "the skewness rule was not exercised: {rules:?}"
+    );
     let t: Vec<f64> = (0..3)
         .map(|k| third_moment_along(p.principal.axis(k), &p.central_third))
         .collect();

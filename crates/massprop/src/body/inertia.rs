@@ -180,6 +180,23 @@ impl MassProperties {
         p
     }
 
+    /// The same values with the principal frame computed again from the tensor as it is
+    /// now (after a change of unit or density the scaled frame can differ from the
+    /// recomputed one in the last bits). The Python API derives every result from a
+    /// frame computed this way, as it always has, so its bits do not depend on how a
+    /// result was reached.
+    pub fn with_fresh_frame(&self) -> Self {
+        let mut p = self.clone();
+        let measure = self.measure();
+        p.principal = principal_frame(
+            self.inertia,
+            self.density * measure,
+            measure,
+            &self.central_third,
+        );
+        p
+    }
+
     /// The same body with another density (per `L³`, or `L²` for a shell).
     pub fn scaled_density(&self, density: f64) -> Self {
         let f = density / self.density;

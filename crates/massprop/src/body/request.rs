@@ -345,7 +345,7 @@ fn in_result_units(p: MassProperties, req: &Request, r: &Resolved) -> Result<Mas
         p = p.with_thickness(t);
     }
     match req.mass {
-        Some(m) => p.with_mass(m),
+        Some(m) => p.with_fresh_frame().with_mass(m),
         None => Ok(p),
     }
 }
