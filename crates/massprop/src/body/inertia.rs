@@ -230,7 +230,7 @@ impl MassProperties {
 /// The parallel-axis theorem: the inertia about `point` of a body of `mass` whose
 /// inertia about its centre of mass `center` is `inertia`:
 /// `I_P = I_c + m (|d|² E − d dᵀ)`, `d = c − P`.
-pub fn shift_inertia(
+pub(crate) fn shift_inertia(
     inertia: &[[f64; 3]; 3],
     mass: f64,
     center: [f64; 3],
@@ -253,7 +253,7 @@ fn validate_density(density: f64) -> Result<()> {
 /// Mass properties from moments of order ≥ 2 (order 3 for the sign rule) per unit
 /// density, solid or surface, and the surface area. `density` is per `L³` for a solid,
 /// per `L²` for a surface.
-pub fn from_moments(
+pub(crate) fn from_moments(
     m: &Moments,
     area: f64,
     density: f64,
@@ -305,12 +305,11 @@ pub fn from_moments(
     ))
 }
 
-/// Assembles the properties from the integrals (also to rebuild stored ones, as the
-/// bindings do): the principal frame and the validity warning are derived here, so a
-/// tensor gives the same frame every time. `third` holds the central third moments per
+/// Assembles the properties from the integrals: the principal frame and the validity
+/// warning are derived here, so a tensor gives the same frame every time. `third` holds the central third moments per
 /// unit density.
 #[allow(clippy::too_many_arguments)]
-pub fn from_parts(
+pub(crate) fn from_parts(
     region: Region,
     volume: f64,
     area: f64,

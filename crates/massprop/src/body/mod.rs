@@ -7,4 +7,3 @@ pub mod materials;
 pub mod primitives;
 pub mod principal;
 pub mod request;
-mod solid_moments;

@@ -31,9 +31,9 @@ pub enum Match {
     Mass,
 }
 
-/// What a fit needs of a body: its principal frame, centre of mass, mass and density.
+/// What a fit reads of a body: its principal frame, centre of mass, mass and density.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Body {
+struct Body {
     /// Principal moments, ascending (mass × L²).
     pub moments: [f64; 3],
     /// Principal axes as the columns of a rotation, row-major.
@@ -90,7 +90,7 @@ impl EquivalentPrimitive {
     }
 
     /// Fits the primitive to a body given by its principal data.
-    pub fn fit_body(props: &Body, shape: Shape, matched: Match) -> Result<Self> {
+    fn fit_body(props: &Body, shape: Shape, matched: Match) -> Result<Self> {
         let lam = props.moments;
         let tr = lam[0] + lam[1] + lam[2];
         let tol = VALIDITY_TOLERANCE * tr.abs();

@@ -56,7 +56,18 @@ pub struct MeshView<'a, I: FaceIndex = u32> {
 
 impl<'a, I: FaceIndex> MeshView<'a, I> {
     /// Wraps flat arrays after checking them: lengths multiple of 3, every index in
-    /// range, every coordinate finite, at least one face.
+    /// range, every coordinate finite. No faces is a valid view (its check is empty);
+    /// the computations refuse it ("the mesh has no faces").
+    ///
+    /// ```
+    /// use massprop::MeshView;
+    /// let v = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+    /// assert_eq!(MeshView::new(&v, &[0u32, 1, 2]).unwrap().face_count(), 1);
+    /// let e = MeshView::new(&v, &[0u32, 1, 3]).unwrap_err().to_string();
+    /// assert!(e.contains("3"), "{e}"); // the index out of range is named
+    /// assert!(MeshView::new(&[f64::NAN; 9], &[0u32, 1, 2]).is_err());
+    /// assert_eq!(MeshView::new(&v, &[] as &[u32]).unwrap().face_count(), 0);
+    /// ```
     pub fn new(vertices: &'a [f64], faces: &'a [I]) -> Result<Self> {
         if !vertices.len().is_multiple_of(3) {
             return Err(Error::InvalidMesh(format!(
