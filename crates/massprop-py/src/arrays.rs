@@ -91,6 +91,18 @@ pub(crate) fn on_view<I: FaceIndex, T>(
     MeshView::new(v, f).and_then(|view| work(&view))
 }
 
+/// Runs `work` on a validated view and the checked welding tolerance (the rule is the
+/// core's: a finite length ≥ 0), for the surface queries that take one.
+pub(crate) fn on_welded_view<I: FaceIndex, T>(
+    v: &[f64],
+    f: &[I],
+    tolerance: f64,
+    work: impl FnOnce(&MeshView<'_, I>, f64) -> T,
+) -> massprop::Result<T> {
+    let tol = massprop::mesh::weld::validate_tolerance(tolerance)?;
+    on_view(v, f, |view| Ok(work(view, tol)))
+}
+
 /// A read-only numpy array: results are values, and an array shared by every read of
 /// an attribute must not be changed through one of them.
 pub(crate) fn frozen<'py>(a: Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {

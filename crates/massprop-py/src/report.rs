@@ -4,7 +4,7 @@ use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::arrays::{on_view, with_arrays, Faces};
+use crate::arrays::{on_welded_view, with_arrays, Faces};
 use crate::counters::crossing;
 
 /// What :func:`massprop.check` found about a surface. Vertices at exactly equal
@@ -204,8 +204,7 @@ pub(crate) fn check<'py>(
 ) -> PyResult<CheckReport> {
     crossing();
     let r = with_arrays!(py, vertices, faces, |v, f| {
-        massprop::mesh::weld::validate_tolerance(weld_tolerance)
-            .and_then(|tol| on_view(v, f, |view| Ok(topology::check_welded(view, tol))))
+        on_welded_view(v, f, weld_tolerance, topology::check_welded)
     })?;
     Ok(r.into())
 }

@@ -1,11 +1,10 @@
 //! Surface queries that are not mass properties: validation, body labels, boundary
 //! edges and the convex hull.
-use massprop::mesh::weld::validate_tolerance;
 use massprop::surface::{hull, orient, topology};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 
-use crate::arrays::{mesh_arrays, on_view, with_arrays, Faces};
+use crate::arrays::{mesh_arrays, on_view, on_welded_view, with_arrays, Faces};
 use crate::counters::crossing;
 
 /// validate(vertices, faces): raises MeshError for an index out of range or a
@@ -32,8 +31,7 @@ pub(crate) fn body_labels<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, usize)> {
     crossing();
     let (labels, n) = with_arrays!(py, vertices, faces, |v, f| {
-        validate_tolerance(weld_tolerance)
-            .and_then(|tol| on_view(v, f, |view| Ok(orient::body_labels(view, tol))))
+        on_welded_view(v, f, weld_tolerance, orient::body_labels)
     })?;
     Ok((PyArray1::from_vec(py, labels).into_any(), n))
 }
@@ -50,8 +48,7 @@ pub(crate) fn boundary_edges<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     crossing();
     let e = with_arrays!(py, vertices, faces, |v, f| {
-        validate_tolerance(weld_tolerance)
-            .and_then(|tol| on_view(v, f, |view| Ok(topology::boundary_edges(view, tol))))
+        on_welded_view(v, f, weld_tolerance, topology::boundary_edges)
     })?;
     let n = e.len();
     Ok(PyArray1::from_vec(py, e.into_iter().flatten().collect())
