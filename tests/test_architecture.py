@@ -150,3 +150,18 @@ def test_no_import_circles_in_the_package():
 def test_the_cycle_finder_finds_circles():
     assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
     assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
+
+
+def test_batch_columns_are_read_from_the_result_types(part):
+    # the record is a published schema, listed once in _records; every check column is
+    # an attribute of CheckReport and every repair column a key of MassProperties.repairs,
+    # so renaming a field of a result fails here, not silently in a results file
+    from massprop._records import CHECK_FIELDS, REPAIR_FIELDS, _check_fields, _props_fields
+
+    mesh, p = part
+    assert all(isinstance(getattr(p.check, name), (int, bool)) for name in CHECK_FIELDS)
+    assert set(REPAIR_FIELDS) <= set(p.repairs)
+    record = {**_check_fields(p.check), **_props_fields(p)}
+    names = {name for name, _ in massprop._batch.columns(None)}
+    assert set(record) <= names
+    assert names - set(record) == {"file", "size", "mtime", "status", "error"}

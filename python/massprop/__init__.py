@@ -10,8 +10,8 @@ axes the columns of a proper rotation.
 """
 
 from ._batch import batch
-from ._core import MassPropError, MeshError, MeshFormatError, __version__, simd_path
-from ._mesh import Mesh, Part, convex_hull, load
+from ._core import MassPropError, MeshError, MeshFormatError, Part, __version__, simd_path
+from ._mesh import Mesh, convex_hull, load
 from ._parts import PartProperties, mass_properties_per_part, split_parts
 from ._picture import Picture
 from ._primitives import (

@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
 from typing import Any, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from . import _core
-from ._core import MeshError
+from ._core import MeshError, Part
 
 _INDEX_DTYPES = (np.dtype(np.uint32), np.dtype(np.int32), np.dtype(np.int64), np.dtype(np.uint64))
 
@@ -40,16 +39,6 @@ def _faces(f: Any) -> IndexArray:
     if a.dtype.kind in "iu":
         return np.ascontiguousarray(a, dtype=np.int64)
     raise MeshError(f"faces must be integers, got dtype {a.dtype}")
-
-
-@dataclass(frozen=True)
-class Part:
-    """A named piece of a mesh file (OBJ object/group, STL solid, glTF node, 3MF build
-    item): the faces ``start:end`` of the mesh."""
-
-    name: str
-    start: int
-    end: int
 
 
 class Mesh:
@@ -191,6 +180,6 @@ def parse(name: str, data: bytes) -> Mesh:
     return _from_reader(*_core.parse(name, data))
 
 
-def _from_reader(v: Any, f: Any, parts: list[tuple[str, int, int]], unit: Optional[str]) -> Mesh:
+def _from_reader(v: Any, f: Any, parts: list[Part], unit: Optional[str]) -> Mesh:
     """The Mesh of what a core reader returned."""
-    return Mesh._of_core(v, f, parts=[Part(n, a, b) for n, a, b in parts], unit=unit)
+    return Mesh._of_core(v, f, parts=parts, unit=unit)

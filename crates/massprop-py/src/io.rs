@@ -7,22 +7,19 @@ use pyo3::types::PyBytes;
 use crate::arrays::{mesh_arrays, on_view, with_arrays, Faces};
 use crate::counters::crossing;
 use crate::errors::to_py;
+use crate::part::Part;
 
-/// What a reader returns: vertices (n, 3) float64, faces (m, 3) uint32, parts
-/// [(name, first face, end face)], the declared unit's symbol or None.
+/// What a reader returns: vertices (n, 3) float64, faces (m, 3) uint32, the parts,
+/// the declared unit's symbol or None.
 type Loaded<'py> = (
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
-    Vec<(String, usize, usize)>,
+    Vec<Part>,
     Option<&'static str>,
 );
 
 fn loaded(py: Python<'_>, mesh: massprop::Mesh) -> PyResult<Loaded<'_>> {
-    let parts = mesh
-        .parts
-        .iter()
-        .map(|p| (p.name.clone(), p.faces.start, p.faces.end))
-        .collect();
+    let parts = mesh.parts.iter().map(Part::from).collect();
     let unit = mesh.unit.map(|u| u.symbol());
     let (v, f) = mesh_arrays(py, mesh)?;
     Ok((v, f, parts, unit))

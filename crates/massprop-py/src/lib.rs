@@ -6,7 +6,7 @@
 //!
 //! One module per concern: `errors` (exceptions and the spelling of remedies),
 //! `arrays` (numpy in and out), `properties` (the `compute` entry point and its
-//! result), `report`, `moments`, `primitives`, `surface`, `io`, `units`, `counters`.
+//! result), `report`, `moments`, `primitives`, `part`, `surface`, `io`, `units`, `counters`.
 use pyo3::prelude::*;
 
 mod arrays;
@@ -14,6 +14,7 @@ mod counters;
 mod errors;
 mod io;
 mod moments;
+mod part;
 mod primitives;
 mod properties;
 mod report;
@@ -38,6 +39,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<report::CheckReport>()?;
     m.add_class::<moments::Moments>()?;
     m.add_class::<primitives::EquivalentPrimitive>()?;
+    m.add_class::<part::Part>()?;
     m.add_function(wrap_pyfunction!(properties::compute, m)?)?;
     m.add_function(wrap_pyfunction!(properties::validate_request, m)?)?;
     m.add_function(wrap_pyfunction!(properties::combine, m)?)?;
