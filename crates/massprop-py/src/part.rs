@@ -24,11 +24,12 @@ impl Part {
         Part { name, start, end }
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "Part(name={:?}, start={}, end={})",
-            self.name, self.start, self.end
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let name = pyo3::types::PyString::new(py, &self.name).repr()?;
+        Ok(format!(
+            "Part(name={name}, start={}, end={})",
+            self.start, self.end
+        ))
     }
 }
 
