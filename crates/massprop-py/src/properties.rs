@@ -91,14 +91,22 @@ fn sign_rule_name(r: &SignRule) -> &'static str {
 
 #[pymethods]
 impl MassProperties {
-    /// A copy of ``other`` (how the package makes its subclass's instances).
+    /// A copy of ``other`` (how the package makes its subclass's instances): the same
+    /// values and the same read-only arrays.
     #[new]
-    fn py_new(py: Python<'_>, other: PyRef<'_, MassProperties>) -> PyResult<Self> {
-        Self::build(
-            py,
-            other.inner.clone(),
-            other.check.as_ref().map(|c| c.clone_ref(py)),
-        )
+    fn py_new(py: Python<'_>, other: PyRef<'_, MassProperties>) -> Self {
+        let a = &other.arrays;
+        MassProperties {
+            inner: other.inner.clone(),
+            check: other.check.as_ref().map(|c| c.clone_ref(py)),
+            arrays: Arrays {
+                center_of_mass: a.center_of_mass.clone_ref(py),
+                inertia: a.inertia.clone_ref(py),
+                principal_moments: a.principal_moments.clone_ref(py),
+                principal_axes: a.principal_axes.clone_ref(py),
+                central_third: a.central_third.clone_ref(py),
+            },
+        }
     }
 
     /// ``L³``; for a shell area × thickness, None when no thickness was given.
