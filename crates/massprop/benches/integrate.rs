@@ -4,7 +4,7 @@
 //! the baseline path.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use massprop::shapes::uv_sphere;
-use massprop::{surface::topology, MassProperties, Moments, Region};
+use massprop::{compute, surface::topology, MassProperties, Moments, Region, Request};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -19,6 +19,10 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("mass_properties (checked)", |b| {
         b.iter(|| MassProperties::from_mesh(black_box(&view), 1.0).unwrap())
+    });
+    let req = Request::default();
+    g.bench_function("compute (the bindings' entry point)", |b| {
+        b.iter(|| compute(black_box(&view), &req).unwrap())
     });
     g.bench_function("check", |b| b.iter(|| topology::check(black_box(&view))));
     let stl = massprop::io::stl::to_binary(&mesh);
