@@ -5,8 +5,9 @@
 //! user-facing API is the package `python/massprop`.
 //!
 //! One module per concern: `errors` (exceptions and the spelling of remedies),
-//! `arrays` (numpy in and out), `properties` (the `compute` entry point and its
-//! result), `report`, `moments`, `primitives`, `part`, `surface`, `io`, `units`, `counters`.
+//! `arrays` (numpy in and out), `request` (the `compute` entry point), `properties`
+//! (its result), `report`, `moments`, `primitives`, `part`, `surface`, `io`, `units`,
+//! `counters`.
 use pyo3::prelude::*;
 
 mod arrays;
@@ -18,6 +19,7 @@ mod part;
 mod primitives;
 mod properties;
 mod report;
+mod request;
 mod surface;
 mod units;
 
@@ -40,8 +42,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<moments::Moments>()?;
     m.add_class::<primitives::EquivalentPrimitive>()?;
     m.add_class::<part::Part>()?;
-    m.add_function(wrap_pyfunction!(properties::compute, m)?)?;
-    m.add_function(wrap_pyfunction!(properties::validate_request, m)?)?;
+    m.add_function(wrap_pyfunction!(request::compute, m)?)?;
+    m.add_function(wrap_pyfunction!(request::validate_request, m)?)?;
     m.add_function(wrap_pyfunction!(properties::combine, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;
     m.add_function(wrap_pyfunction!(report::check, m)?)?;

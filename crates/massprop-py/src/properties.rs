@@ -1,18 +1,13 @@
-//! Mass properties as a frozen Python value around the core's, and the one entry point
-//! (`compute`) every API function and command calls.
-use massprop::body::materials::Density;
-use massprop::body::request::{compute_arrays, About, Mode, Request};
+//! Mass properties as a frozen Python value around the core's.
 use massprop::{Region, SignRule};
-use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyList, PyType};
 
-use crate::arrays::{mat3, py_result, vec3, vector, with_arrays, Faces};
+use crate::arrays::{mat3, py_result, vec3, vector};
 use crate::counters::crossing;
 use crate::errors::bad_argument;
-use crate::moments::Moments;
 use crate::report::CheckReport;
 
 /// The Python subclass results are made as (`massprop.MassProperties`, which adds the
@@ -427,125 +422,6 @@ pub(crate) fn _register_result_class(py: Python<'_>, cls: Bound<'_, PyType>) -> 
     RESULT_CLASS
         .set(py, cls.unbind())
         .map_err(|_| PyTypeError::new_err("the result class is already registered"))
-}
-
-/// A density as Python gives it: a number, or text (a number or a material name).
-fn density_arg(ob: &Bound<'_, PyAny>) -> PyResult<Density> {
-    if let Ok(s) = ob.extract::<String>() {
-        return Ok(Density::Named(s));
-    }
-    ob.extract::<f64>().map(Density::Value).map_err(|_| {
-        bad_argument(format!(
-            "density must be a number or a material name, got {ob}"
-        ))
-    })
-}
-
-fn about_arg(ob: &Bound<'_, PyAny>) -> PyResult<About> {
-    if let Ok(s) = ob.extract::<String>() {
-        return match s.as_str() {
-            "origin" => Ok(About::Origin),
-            "centroid" => Ok(About::Centroid),
-            other => Err(bad_argument(format!(
-                "about must be 'origin', 'centroid' or a point, got '{other}'"
-            ))),
-        };
-    }
-    let p: Vec<f64> = ob
-        .extract()
-        .map_err(|_| bad_argument("about must be 'origin', 'centroid' or a point"))?;
-    match <[f64; 3]>::try_from(p.as_slice()) {
-        Ok(a) => Ok(About::Point(a)),
-        Err(_) => Err(bad_argument(format!(
-            "about point must be 3 finite numbers, got {p:?}"
-        ))),
-    }
-}
-
-/// The request a call's keywords give (see ``massprop.mass_properties``): one parser
-/// for `compute` and `validate_request`, so they cannot disagree.
-fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
-    let mut req = Request::default();
-    let Some(kwargs) = kwargs else {
-        return Ok(req);
-    };
-    fn value<'py, T: for<'a> FromPyObject<'a, 'py>>(v: &Bound<'py, PyAny>) -> PyResult<T> {
-        v.extract::<T>().map_err(Into::into)
-    }
-    for (key, v) in kwargs.iter() {
-        if v.is_none() {
-            continue;
-        }
-        match key.extract::<String>()?.as_str() {
-            "unit" => req.unit = Some(value(&v)?),
-            "declared_unit" => {
-                req.declared_unit = Some(py_result(massprop::LengthUnit::parse(&value::<String>(
-                    &v,
-                )?))?)
-            }
-            "density" => req.density = density_arg(&v)?,
-            "mass" => req.mass = Some(value(&v)?),
-            "mode" => req.mode = py_result(Mode::parse(&value::<String>(&v)?))?,
-            "thickness" => req.thickness = Some(value(&v)?),
-            "areal_density" => req.areal_density = Some(value(&v)?),
-            "check" => req.check = value(&v)?,
-            "close_holes" => req.solid.close_holes = value(&v)?,
-            "hull" => req.solid.hull = value(&v)?,
-            "weld_tolerance" => req.solid.weld_tolerance = value(&v)?,
-            "properties" => req.properties = value(&v)?,
-            "order" => req.order = Some(value(&v)?),
-            "about" => req.about = about_arg(&v)?,
-            other => {
-                return Err(PyTypeError::new_err(format!(
-                    "unexpected keyword argument '{other}'"
-                )))
-            }
-        }
-    }
-    Ok(req)
-}
-
-/// compute(vertices, faces, **request) -> (MassProperties | None, Moments | None,
-/// CheckReport | None, warnings): the one call behind every API function.
-#[pyfunction]
-#[pyo3(signature = (vertices, faces, **request))]
-#[allow(clippy::type_complexity)]
-pub(crate) fn compute<'py>(
-    py: Python<'py>,
-    vertices: PyReadonlyArray2<'py, f64>,
-    faces: Faces<'py>,
-    request: Option<&Bound<'py, PyDict>>,
-) -> PyResult<(
-    Option<Py<PyAny>>,
-    Option<Moments>,
-    Option<Py<CheckReport>>,
-    Vec<String>,
-)> {
-    crossing();
-    let req = request_from(request)?;
-    let out = with_arrays!(py, vertices, faces, |v, f| {
-        crate::counters::validated();
-        compute_arrays(v, f, &req)
-    })?;
-    let report = out
-        .report
-        .map(|r| Py::new(py, CheckReport::from(r)))
-        .transpose()?;
-    let props = out
-        .properties
-        .map(|p| MassProperties::new_object(py, p, report.as_ref().map(|r| r.clone_ref(py))))
-        .transpose()?;
-    let moments = out.moments.map(Moments::from);
-    Ok((props, moments, report, out.warnings))
-}
-
-/// validate_request(**request): raises for a value `compute` would refuse (a material
-/// without a unit passes: the file may declare one).
-#[pyfunction]
-#[pyo3(signature = (**request))]
-pub(crate) fn validate_request(request: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
-    crossing();
-    py_result(request_from(request)?.validate())
 }
 
 /// combine(parts) -> MassProperties: the union of disjoint bodies.
