@@ -28,6 +28,7 @@ __all__ = [
     "convex_hull",
     "encode",
     "equivalent_primitive",
+    "exponents",
     "load",
     "material_density",
     "materials",
@@ -215,6 +216,7 @@ def check(vertices: _F64, faces: _Faces, weld_tolerance: float = 0.0) -> CheckRe
 def equivalent_primitive(
     props: MassProperties, shape: str, matched: str, segments: int
 ) -> EquivalentPrimitive: ...
+def exponents(order: int) -> list[tuple[int, int, int]]: ...
 def validate(vertices: _F64, faces: _Faces) -> None: ...
 def body_labels(
     vertices: _F64, faces: _Faces, weld_tolerance: float = 0.0

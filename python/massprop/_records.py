@@ -42,15 +42,11 @@ AXES = ("x", "y", "z")
 
 
 def moment_columns(order: Optional[int]) -> list[str]:
-    """The moment columns ``m_p_q_r`` (central moments, per unit density)."""
+    """The moment columns ``m_p_q_r`` (central moments, per unit density), in the core's
+    graded order."""
     if order is None:
         return []
-    out = []
-    for n in range(order + 1):
-        for p in range(n, -1, -1):
-            for q in range(n - p, -1, -1):
-                out.append(f"m_{p}_{q}_{n - p - q}")
-    return out
+    return [f"m_{p}_{q}_{r}" for p, q, r in _core.exponents(order)]
 
 
 def columns(order: Optional[int] = None) -> list[tuple[str, str]]:

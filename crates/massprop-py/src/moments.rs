@@ -64,3 +64,19 @@ impl Moments {
         monomials::count(self.inner.order())
     }
 }
+
+/// exponents(order) -> [(p, q, r)]: every monomial of degree ≤ order, in the graded order
+/// the moments are listed in (by degree, then p descending, then q descending).
+#[pyfunction]
+pub(crate) fn exponents(order: usize) -> PyResult<Vec<(usize, usize, usize)>> {
+    if order > massprop::body::request::MAX_ORDER {
+        return Err(crate::errors::bad_argument(format!(
+            "order {order} is above the supported maximum of {}",
+            massprop::body::request::MAX_ORDER
+        )));
+    }
+    Ok(monomials::exponents(order)
+        .into_iter()
+        .map(|e| (e[0], e[1], e[2]))
+        .collect())
+}
