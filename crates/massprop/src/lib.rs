@@ -22,6 +22,30 @@
 //! assert!((props.volume - 1.0).abs() < 1e-15);
 //! assert!((props.inertia[0][0] - 1.0 / 6.0).abs() < 1e-15);
 //! ```
+//!
+//! The entry point the bindings use is [`compute`]: one [`Request`] (unit, density,
+//! material or mass, solid or shell, repairs, moment order) in, an [`Outcome`] out, every
+//! value validated once; a refusal is an [`Error`] with data ([`Error::NotASolid`]
+//! carries the check report and the [`Remedy`]s), rendered for people at the edge.
+//!
+//! ```
+//! use massprop::{compute, Error, Remedy, Request};
+//! let cube = massprop::shapes::box_mesh([0.0; 3], [2.0; 3]);
+//! let out = compute(&cube.view(), &Request { mass: Some(4.0), ..Request::default() }).unwrap();
+//! let p = out.properties.unwrap();
+//! assert_eq!((p.mass, p.density), (4.0, 0.5));
+//! assert!((p.inertia[2][2] - 4.0 * 8.0 / 12.0).abs() < 1e-15); // m (a² + b²) / 12
+//! // without its top two faces the cube is open: refused, with the report and remedies
+//! let mut open = cube.clone();
+//! open.faces.truncate(30);
+//! match compute(&open.view(), &Request::default()) {
+//!     Err(Error::NotASolid { report, remedies, .. }) => {
+//!         assert_eq!(report.boundary_edges, 4);
+//!         assert!(remedies.contains(&Remedy::CloseHoles));
+//!     }
+//!     other => panic!("{other:?}"),
+//! }
+//! ```
 #![warn(missing_docs)]
 // Index loops over x, y, z read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
