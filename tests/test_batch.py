@@ -214,3 +214,39 @@ def test_fsspec_urls_are_read_by_the_workers(tmp_path):
     assert recs["memory://bucket/cube.stl"]["volume"] == 6.0
     assert recs["memory://bucket/cube.stl"]["size"] == local.stat().st_size
     assert recs[local.as_uri()]["volume"] == 6.0
+
+
+def test_batch_takes_the_body_flags_of_every_computing_command(tmp_path):
+    v, f = box((1.0, 2.0, 3.0))
+    cube, opened = tmp_path / "cube.stl", tmp_path / "open.obj"
+    write_binary_stl(cube, v, f)
+    write_obj(opened, v, f[2:])  # a box without one face: refused as a solid
+    out = tmp_path / "r.jsonl"
+
+    def records(*flags):
+        out.unlink(missing_ok=True)
+        cmd = [sys.executable, "-m", "massprop", "batch", str(cube), str(opened), "--out"]
+        r = subprocess.run(
+            [*cmd, str(out), "--no-progress", *flags], capture_output=True, text=True
+        )
+        assert r.returncode == 0, r.stderr
+        return {
+            os.path.basename(x["file"]): x for x in map(json.loads, out.read_text().splitlines())
+        }
+
+    plain = records()
+    assert plain["cube.stl"]["volume"] == 6.0 and plain["open.obj"]["status"] == "refused"
+    assert plain["open.obj"]["boundary_edges"] == 4  # the refusal's own check
+    shell = records("--mode", "shell", "--thickness", "0.5", "--density", "2")
+    assert shell["open.obj"]["status"] == "ok"
+    assert shell["cube.stl"]["mass"] == pytest.approx(22.0 * 0.5 * 2.0, rel=1e-15)
+    hull = records("--hull", "--mass", "3")
+    assert hull["open.obj"]["mass"] == pytest.approx(3.0) and hull["open.obj"]["volume"] == 6.0
+    assert records("--close-holes", "--weld-tolerance", "1e-9")["open.obj"]["volume"] == 6.0
+    # a bad value is a usage error before any file is read
+    bad = subprocess.run(
+        [sys.executable, "-m", "massprop", "batch", str(cube), "--out", str(out), "--mass", "-1"],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 2 and "mass must be positive and finite, got -1" in bad.stderr
