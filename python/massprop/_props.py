@@ -222,10 +222,13 @@ def mass_properties(
     Raises
     ------
     MeshError
-        For bad arrays, or a surface that does not bound a solid (the message gives the
-        counts of boundary, non-manifold and inconsistent edges, and the options).
+        For bad arrays, or a surface that does not bound a solid: the message gives the
+        counts of boundary, non-manifold and inconsistent edges and the options;
+        ``.report`` is the :class:`CheckReport` and ``.remedies`` the options by name
+        (``"close_holes"``, ``"shell"``, ``"hull"``, ``"per_part"``).
     MassPropError
-        For a bad density, mass, unit, mode or thickness.
+        For a bad density, mass, unit, mode or thickness (checked by the core, once,
+        before the mesh is read).
     """
     v, f = as_arrays(mesh)
     props, _, _, _ = _core.compute(
