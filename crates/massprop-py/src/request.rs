@@ -47,6 +47,16 @@ fn about_arg(ob: &Bound<'_, PyAny>) -> PyResult<About> {
     }
 }
 
+/// How Python calls the Rust type a keyword wants.
+fn py_kind(rust: &str) -> &'static str {
+    match rust {
+        "f64" => "number",
+        "bool" => "bool",
+        "usize" => "whole number >= 0",
+        _ => "str",
+    }
+}
+
 /// The request a call's keywords give (see ``massprop.mass_properties``): one parser
 /// for `compute` and `validate_request`, so they cannot disagree.
 fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
@@ -54,31 +64,43 @@ fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
     let Some(kwargs) = kwargs else {
         return Ok(req);
     };
-    fn value<'py, T: for<'a> FromPyObject<'a, 'py>>(v: &Bound<'py, PyAny>) -> PyResult<T> {
-        v.extract::<T>().map_err(Into::into)
+    /// The keyword's value as `T`, or a MassPropError naming the keyword and the value.
+    fn value<'py, T: for<'a> FromPyObject<'a, 'py>>(
+        key: &str,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<T> {
+        v.extract::<T>().map_err(|_| {
+            let kind = std::any::type_name::<T>()
+                .rsplit("::")
+                .next()
+                .unwrap_or("value");
+            let shown = v.repr().map(|r| r.to_string()).unwrap_or_default();
+            bad_argument(format!("{key} must be a {}, got {shown}", py_kind(kind)))
+        })
     }
     for (key, v) in kwargs.iter() {
         if v.is_none() {
             continue;
         }
-        match key.extract::<String>()?.as_str() {
-            "unit" => req.unit = Some(value(&v)?),
+        let key: String = key.extract()?;
+        match key.as_str() {
+            "unit" => req.unit = Some(value(&key, &v)?),
             "declared_unit" => {
                 req.declared_unit = Some(py_result(massprop::LengthUnit::parse(&value::<String>(
-                    &v,
+                    &key, &v,
                 )?))?)
             }
             "density" => req.density = density_arg(&v)?,
-            "mass" => req.mass = Some(value(&v)?),
-            "mode" => req.mode = py_result(Mode::parse(&value::<String>(&v)?))?,
-            "thickness" => req.thickness = Some(value(&v)?),
-            "areal_density" => req.areal_density = Some(value(&v)?),
-            "check" => req.check = value(&v)?,
-            "close_holes" => req.solid.close_holes = value(&v)?,
-            "hull" => req.solid.hull = value(&v)?,
-            "weld_tolerance" => req.solid.weld_tolerance = value(&v)?,
-            "properties" => req.properties = value(&v)?,
-            "order" => req.order = Some(value(&v)?),
+            "mass" => req.mass = Some(value(&key, &v)?),
+            "mode" => req.mode = py_result(Mode::parse(&value::<String>(&key, &v)?))?,
+            "thickness" => req.thickness = Some(value(&key, &v)?),
+            "areal_density" => req.areal_density = Some(value(&key, &v)?),
+            "check" => req.check = value(&key, &v)?,
+            "close_holes" => req.solid.close_holes = value(&key, &v)?,
+            "hull" => req.solid.hull = value(&key, &v)?,
+            "weld_tolerance" => req.solid.weld_tolerance = value(&key, &v)?,
+            "properties" => req.properties = value(&key, &v)?,
+            "order" => req.order = Some(value(&key, &v)?),
             "about" => req.about = about_arg(&v)?,
             other => {
                 return Err(PyTypeError::new_err(format!(

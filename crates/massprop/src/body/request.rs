@@ -191,7 +191,7 @@ fn resolve(req: &Request) -> Result<Resolved> {
                 let t = Error::check_positive("thickness", t)? * scale;
                 (rho * t, Some(t))
             }
-            (None, Some(a)) => (Density::Value(a).resolve(unit)?, None),
+            (None, Some(a)) => (Error::check_positive("areal_density", a)?, None),
             (None, None) if req.mass.is_some() => (1.0, None),
             (None, None) => {
                 return Err(Error::InvalidArgument(
