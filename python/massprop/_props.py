@@ -156,9 +156,6 @@ class MassProperties(_core.MassProperties):
 # every result the core makes from now on is a MassProperties of this module
 _core._register_result_class(MassProperties)
 
-#: The modes, as the core names them.
-MODES = tuple(_core.modes())
-
 
 def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
     """Checks that a mesh is the closed, consistently oriented, outward surface of a solid.

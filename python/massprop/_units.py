@@ -16,6 +16,9 @@ MATERIALS: dict[str, float] = dict(_core.materials())
 #: The length units' symbols, as ``unit=`` and ``--unit`` take them.
 UNITS: tuple[str, ...] = tuple(symbol for symbol, _ in _core.units())
 
+#: Where the mass is, as ``mode=`` and ``--mode`` take it.
+MODES: tuple[str, ...] = tuple(_core.modes())
+
 
 def material_density(name: str) -> float:
     """The density of a named material, kg/m³ (case, spaces and underscores ignored);

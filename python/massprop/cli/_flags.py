@@ -15,9 +15,7 @@ from typing import Any, Callable
 from .. import _core
 from .._core import MassPropError
 from .._mesh import Mesh, load
-from .._units import UNITS, material_density
-
-MODES = tuple(_core.modes())
+from .._units import MODES, UNITS, material_density
 
 
 def number(text: str) -> float:
