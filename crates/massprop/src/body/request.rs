@@ -252,33 +252,37 @@ struct Geometry {
 fn run<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
     let checked = req.check || req.solid.hull || req.solid.close_holes;
     let g = match req.mode {
-        Mode::Shell => Geometry {
-            report: Some(check_welded(mesh, req.solid.weld_tolerance)),
-            props: req
-                .properties
-                .then(|| MassProperties::of_shell(mesh, 1.0))
-                .transpose()?,
-            moments: req
-                .order
-                .map(|n| Moments::of_mesh(mesh, n, Region::Surface))
-                .transpose()?,
-            warnings: Vec::new(),
-        },
+        Mode::Shell => as_given(mesh, req, Region::Surface)?,
         Mode::Solid if checked => prepared(mesh, req)?,
-        Mode::Solid => Geometry {
-            props: req
-                .properties
-                .then(|| MassProperties::from_mesh_unchecked(mesh, 1.0))
-                .transpose()?,
-            moments: req
-                .order
-                .map(|n| Moments::of_mesh(mesh, n, Region::Solid))
-                .transpose()?,
-            report: None,
-            warnings: Vec::new(),
-        },
+        Mode::Solid => as_given(mesh, req, Region::Solid)?,
     };
     finish(g, req, r)
+}
+
+/// The mesh integrated as given: a shell (checked only to report on), or a solid the
+/// caller vouches for.
+fn as_given<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    req: &Request,
+    region: Region,
+) -> Result<Geometry> {
+    let shell = region == Region::Surface;
+    let props = req.properties.then(|| {
+        if shell {
+            MassProperties::of_shell(mesh, 1.0)
+        } else {
+            MassProperties::from_mesh_unchecked(mesh, 1.0)
+        }
+    });
+    Ok(Geometry {
+        report: shell.then(|| check_welded(mesh, req.solid.weld_tolerance)),
+        props: props.transpose()?,
+        moments: req
+            .order
+            .map(|n| Moments::of_mesh(mesh, n, region))
+            .transpose()?,
+        warnings: Vec::new(),
+    })
 }
 
 /// A solid under the surface policies: checked and prepared once, then integrated.
