@@ -14,7 +14,7 @@ use crate::mesh::frame;
 use crate::mesh::units::UnitChoice;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::Sum2;
-use crate::surface::solid::{prepare, Repairs, SolidOptions};
+use crate::surface::solid::{prepare, Prepared, Repairs, SolidOptions};
 use crate::surface::topology::CheckReport;
 use crate::{Error, Result};
 
@@ -55,8 +55,9 @@ pub struct MassProperties {
 
 impl MassProperties {
     /// Checks the surface, then integrates with the default policies of
-    /// [`crate::surface::solid`]: closed meshes are re-oriented where needed (with warnings), open
-    /// or non-manifold ones are refused with the counts ([`Error::Topology`]).
+    /// [`crate::surface::solid`]: closed meshes are re-oriented where needed (with
+    /// warnings), open or non-manifold ones are refused with the report and the remedies
+    /// ([`Error::NotASolid`]).
     ///
     /// `density` in mass per mesh unit³ (must be positive and finite).
     pub fn from_mesh<I: FaceIndex>(mesh: &MeshView<'_, I>, density: f64) -> Result<Self> {
@@ -72,12 +73,24 @@ impl MassProperties {
     ) -> Result<(Self, CheckReport)> {
         validate_density(density)?;
         let prep = prepare(mesh, opts)?;
+        Ok((Self::of_prepared(mesh, &prep, density)?, prep.report))
+    }
+
+    /// Integrates what [`prepare`] made of `mesh`: the repaired copy when there is one,
+    /// else the input (turned over when `negate`), with the preparation's warnings and
+    /// repairs.
+    pub(crate) fn of_prepared<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        prep: &Prepared,
+        density: f64,
+    ) -> Result<Self> {
+        let w = prep.warnings.clone();
         let mut p = match &prep.mesh {
-            Some(m) => Self::integrate(&m.try_view()?, density, false, prep.warnings)?,
-            None => Self::integrate(mesh, density, prep.negate, prep.warnings)?,
+            Some(m) => Self::integrate(&m.try_view()?, density, false, w)?,
+            None => Self::integrate(mesh, density, prep.negate, w)?,
         };
-        p.repairs = prep.repairs;
-        Ok((p, prep.report))
+        p.repairs = prep.repairs.clone();
+        Ok(p)
     }
 
     /// A thin shell: the mass lies on the surface with `areal_density` (mass per `L²`;
@@ -306,8 +319,8 @@ pub(crate) fn from_moments(
 }
 
 /// Assembles the properties from the integrals: the principal frame and the validity
-/// warning are derived here, so a tensor gives the same frame every time. `third` holds the central third moments per
-/// unit density.
+/// warning are derived here, so a tensor gives the same frame every time. `third` holds
+/// the central third moments per unit density.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn from_parts(
     region: Region,

@@ -288,28 +288,18 @@ fn as_given<I: FaceIndex>(
 /// A solid under the surface policies: checked and prepared once, then integrated.
 fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geometry> {
     let prep = prepare(mesh, &req.solid)?;
-    let fixed = prep.mesh.as_ref().map(|m| m.try_view()).transpose()?;
-    let negate = fixed.is_none() && prep.negate;
-    let props = if req.properties {
-        let w = prep.warnings.clone();
-        let mut p = match &fixed {
-            Some(v) => MassProperties::integrate(v, 1.0, false, w)?,
-            None => MassProperties::integrate(mesh, 1.0, negate, w)?,
-        };
-        p.repairs = prep.repairs;
-        Some(p)
-    } else {
-        None
-    };
-    let moments = match req.order {
-        Some(n) => {
-            let m = match &fixed {
-                Some(v) => Moments::of_mesh(v, n, Region::Solid)?,
-                None => Moments::of_mesh(mesh, n, Region::Solid)?,
-            };
-            Some(if negate { m.flipped() } else { m })
+    let props = req
+        .properties
+        .then(|| MassProperties::of_prepared(mesh, &prep, 1.0))
+        .transpose()?;
+    // the same surface as the properties: the repaired copy, or the input (turned over)
+    let moments = match (req.order, &prep.mesh) {
+        (None, _) => None,
+        (Some(n), Some(fixed)) => Some(Moments::of_mesh(&fixed.try_view()?, n, Region::Solid)?),
+        (Some(n), None) => {
+            let m = Moments::of_mesh(mesh, n, Region::Solid)?;
+            Some(if prep.negate { m.flipped() } else { m })
         }
-        None => None,
     };
     Ok(Geometry {
         props,
