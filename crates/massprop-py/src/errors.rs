@@ -64,31 +64,33 @@ pub(crate) fn to_py(e: Error) -> PyErr {
 
 /// A `MeshError` about a checked surface: `.report` and `.remedies` set.
 fn with_report(message: String, report: massprop::CheckReport, remedies: &[Remedy]) -> PyErr {
+    mesh_error_with(message, Some(report), remedies)
+}
+
+/// A `MeshError` about the arrays or the geometry: no report, no remedies.
+pub(crate) fn mesh_error(message: impl Into<String>) -> PyErr {
+    mesh_error_with(message.into(), None, &[])
+}
+
+/// A `MeshError` with its `.report` (None when the surface was not checked) and
+/// `.remedies` (their names).
+fn mesh_error_with(
+    message: String,
+    report: Option<massprop::CheckReport>,
+    remedies: &[Remedy],
+) -> PyErr {
     Python::attach(|py| {
         let err = MeshError::new_err(message);
         let names: Vec<&str> = remedies.iter().map(|r| r.name()).collect();
         let attach = || -> PyResult<()> {
             let v = err.value(py);
-            v.setattr("report", Py::new(py, CheckReport::from(report))?)?;
+            let report = report
+                .map(|r| Py::new(py, CheckReport::from(r)))
+                .transpose()?;
+            v.setattr("report", report)?;
             v.setattr("remedies", names)
         };
         match attach() {
-            Ok(()) => err,
-            Err(other) => other,
-        }
-    })
-}
-
-/// A `MeshError` about the arrays or the geometry: no report, no remedies.
-pub(crate) fn mesh_error(message: impl Into<String>) -> PyErr {
-    let message = message.into();
-    Python::attach(|py| {
-        let err = MeshError::new_err(message);
-        let v = err.value(py);
-        match v
-            .setattr("report", py.None())
-            .and_then(|_| v.setattr("remedies", Vec::<&str>::new()))
-        {
             Ok(()) => err,
             Err(other) => other,
         }
