@@ -44,7 +44,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<part::Part>()?;
     m.add_function(wrap_pyfunction!(request::compute, m)?)?;
     m.add_function(wrap_pyfunction!(request::validate_request, m)?)?;
-    m.add_function(wrap_pyfunction!(properties::combine, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;
     m.add_function(wrap_pyfunction!(report::check, m)?)?;
     m.add_function(wrap_pyfunction!(primitives::equivalent_primitive, m)?)?;

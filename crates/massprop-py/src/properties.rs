@@ -423,15 +423,3 @@ pub(crate) fn _register_result_class(py: Python<'_>, cls: Bound<'_, PyType>) -> 
         .set(py, cls.unbind())
         .map_err(|_| PyTypeError::new_err("the result class is already registered"))
 }
-
-/// combine(parts) -> MassProperties: the union of disjoint bodies.
-#[pyfunction]
-pub(crate) fn combine(
-    py: Python<'_>,
-    parts: Vec<PyRef<'_, MassProperties>>,
-) -> PyResult<Py<PyAny>> {
-    crossing();
-    let parts: Vec<massprop::MassProperties> = parts.iter().map(|p| p.inner.clone()).collect();
-    let p = py_result(massprop::body::assembly::combine(&parts))?;
-    MassProperties::new_object(py, p, None)
-}
