@@ -83,10 +83,10 @@ def test_inside_out_is_flipped_with_a_warning():
         (
             lambda v, f: (
                 np.vstack([v, [[0.5, 0.5, 3.0]]]),
-                np.vstack([f, [[0, 1, 8], [1, 0, 8]]]),
+                np.vstack([f, [[0, 1, 8]]]),
             ),
             massprop.MeshError,
-            "non-manifold edges",
+            "1 with an odd number of faces (a fin, or a hole where parts meet)",
         ),
         (lambda v, f: (v, f + 8), massprop.MeshError, "refers to vertex"),
         (lambda v, f: (np.where(v == v.max(), np.nan, v), f), massprop.MeshError, "non-finite"),

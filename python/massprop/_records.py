@@ -30,6 +30,8 @@ CHECK_FIELDS = (
     "inconsistent_edges",
     "degenerate_faces",
     "components",
+    "closed",
+    "unbalanced_edges",
 )
 REPAIR_FIELDS = (
     "holes_closed",
@@ -64,7 +66,7 @@ def columns(order: Optional[int] = None) -> list[tuple[str, str]]:
         (
             c,
             "bool"
-            if c in ("watertight", "consistently_oriented", "outward", "manifold")
+            if c in ("watertight", "consistently_oriented", "outward", "manifold", "closed")
             else "int",
         )
         for c in CHECK_FIELDS

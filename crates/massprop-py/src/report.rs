@@ -47,12 +47,35 @@ impl CheckReport {
     fn watertight(&self) -> bool {
         self.inner.watertight
     }
+    /// A closed cycle: every edge is run as often one way as the other (parts may touch
+    /// along edges), so the volume integral does not depend on the origin.
+    #[getter]
+    fn closed(&self) -> bool {
+        self.inner.closed
+    }
+    /// Edges run more often one way than the other (holes, faces wound against their
+    /// neighbours, fins); zero exactly when closed.
+    #[getter]
+    fn unbalanced_edges(&self) -> usize {
+        self.inner.unbalanced_edges
+    }
+    /// Edges with an odd number of faces, three or more (a fin, or a hole where parts
+    /// meet).
+    #[getter]
+    fn odd_edges(&self) -> usize {
+        self.inner.odd_edges
+    }
+    /// A few unbalanced edges, as (vertex, vertex).
+    #[getter]
+    fn unbalanced_edge_examples(&self) -> Vec<(usize, usize)> {
+        pairs(&self.inner.unbalanced_edge_examples)
+    }
     /// Every edge with two faces is run once in each direction.
     #[getter]
     fn consistently_oriented(&self) -> bool {
         self.inner.consistently_oriented
     }
-    /// Closed, consistent and of positive signed volume (normals point out).
+    /// Closed and of positive signed volume (normals point out).
     #[getter]
     fn outward(&self) -> bool {
         self.inner.outward
@@ -144,12 +167,15 @@ impl CheckReport {
         d.set_item("welded_vertices", r.welded_vertices)?;
         d.set_item("watertight", r.watertight)?;
         d.set_item("consistently_oriented", r.consistently_oriented)?;
+        d.set_item("closed", r.closed)?;
         d.set_item("outward", r.outward)?;
         d.set_item("manifold", r.manifold)?;
         d.set_item("boundary_edges", r.boundary_edges)?;
         d.set_item("nonmanifold_edges", r.nonmanifold_edges)?;
         d.set_item("nonmanifold_vertices", r.nonmanifold_vertices)?;
         d.set_item("inconsistent_edges", r.inconsistent_edges)?;
+        d.set_item("unbalanced_edges", r.unbalanced_edges)?;
+        d.set_item("odd_edges", r.odd_edges)?;
         d.set_item("degenerate_faces", r.degenerate_faces)?;
         d.set_item("components", r.components)?;
         d.set_item("unreferenced_vertices", r.unreferenced_vertices)?;
@@ -166,6 +192,10 @@ impl CheckReport {
             lists(&r.inconsistent_edge_examples),
         )?;
         d.set_item(
+            "unbalanced_edge_examples",
+            lists(&r.unbalanced_edge_examples),
+        )?;
+        d.set_item(
             "degenerate_face_examples",
             r.degenerate_face_examples.clone(),
         )?;
@@ -175,9 +205,10 @@ impl CheckReport {
     fn __repr__(&self) -> String {
         let r = &self.inner;
         format!(
-            "CheckReport(ok={}, faces={}, boundary_edges={}, nonmanifold_edges={}, \
-             inconsistent_edges={}, components={})",
+            "CheckReport(ok={}, closed={}, faces={}, boundary_edges={}, \
+             nonmanifold_edges={}, inconsistent_edges={}, components={})",
             if r.ok() { "True" } else { "False" },
+            if r.closed { "True" } else { "False" },
             r.faces,
             r.boundary_edges,
             r.nonmanifold_edges,

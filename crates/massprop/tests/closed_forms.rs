@@ -295,18 +295,34 @@ fn refusals_say_why() {
         "{:?}",
         p.warnings
     );
-    // an edge shared by four faces (two boxes glued along an edge, plus a fin)
+    // a two-sided fin on an edge (four faces there): a closed cycle whose fin
+    // encloses nothing, so the box is the answer, with a note; one side only of the
+    // fin leaves three faces on the edge, and holes: refused, saying so
     let mut fin = b.clone();
     fin.vertices.extend([0.5, 0.5, 3.0]);
     fin.faces.extend([0, 1, 8, 1, 0, 8]);
+    let p = MassProperties::from_mesh(&fin.view(), 1.0).unwrap();
+    assert!((p.volume - 1.0).abs() < 1e-15);
+    for k in 0..3 {
+        assert!(
+            (p.inertia[k][k] - 1.0 / 6.0).abs() < 1e-15,
+            "{:?}",
+            p.inertia
+        );
+    }
+    assert!(
+        p.warnings
+            .iter()
+            .any(|w| w.starts_with("parts touch along 1 edge")),
+        "{:?}",
+        p.warnings
+    );
+    fin.faces.truncate(fin.faces.len() - 3);
     match MassProperties::from_mesh(&fin.view(), 1.0) {
         Err(e @ Error::NotASolid { .. }) => {
             let m = e.to_string();
-            assert!(m.contains("non-manifold edges"), "{m}");
-            let Error::NotASolid { remedies, .. } = e else {
-                unreachable!()
-            };
-            assert_eq!(remedies[0], Remedy::PerPart);
+            assert!(m.contains("odd number of faces"), "{m}");
+            assert!(m.contains("2 boundary edges"), "{m}");
         }
         other => panic!("{other:?}"),
     }

@@ -14,7 +14,7 @@ use crate::mesh::frame;
 use crate::mesh::units::UnitChoice;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::Sum2;
-use crate::surface::solid::{prepare, Prepared, Repairs, SolidOptions};
+use crate::surface::solid::{overlap_warning, prepare, Prepared, Repairs, SolidOptions};
 use crate::surface::topology::CheckReport;
 use crate::{Error, Result};
 
@@ -84,7 +84,12 @@ impl MassProperties {
         prep: &Prepared,
         density: f64,
     ) -> Result<Self> {
-        let w = prep.warnings.clone();
+        let mut w = prep.warnings.clone();
+        w.extend(
+            prep.overlaps
+                .iter()
+                .map(|o| overlap_warning(o.map(|(i, _)| format!("component {i}")))),
+        );
         let mut p = match &prep.mesh {
             Some(m) => Self::integrate(&m.try_view()?, density, false, w)?,
             None => Self::integrate(mesh, density, prep.negate, w)?,

@@ -1,4 +1,5 @@
-//! Re-orientation of a closed, edge-manifold mesh, component by component.
+//! Re-orientation of a closed mesh, component by component (parts touching along
+//! non-manifold edges are separate components, see [`crate::surface::pairing`]).
 //!
 //! Faces are first made consistent with their neighbours inside each connected
 //! component (a breadth-first walk across shared edges). Each component is then given
@@ -11,6 +12,7 @@
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::vector::{cross, dot, sub};
 use crate::surface::half_edges::HalfEdges;
+use crate::surface::pairing::{balanced, pair_faces, runs_forward};
 use crate::{Error, Result};
 
 /// How the faces of a mesh must be wound for the divergence theorem.
@@ -24,6 +26,9 @@ pub struct Orientation {
     pub flipped_components: usize,
     /// What was changed or assumed, as sentences.
     pub warnings: Vec<String>,
+    /// Solid components whose volumes overlap (so the overlap is counted twice), each
+    /// as its number and first face.
+    pub overlaps: Vec<[(usize, u32); 2]>,
 }
 
 impl Orientation {
@@ -44,15 +49,48 @@ struct Component {
     volume: f64,
     lo: [f64; 3],
     hi: [f64; 3],
-    /// A point on the component, off every other component's surface.
-    probe: [f64; 3],
 }
 
 /// Works out the winding that makes every component consistent and correctly nested.
-/// The mesh must be watertight and edge-manifold (checked by the caller).
-pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Result<Orientation> {
+/// Every edge of the mesh must have an even number of faces (checked by the caller).
+///
+/// Where parts touch (`nonmanifold`), how the faces around a shared edge pair up
+/// depends on which way each part is wound, which is what is being worked out: the
+/// first pairing reads every face as the whole mesh is wound (`inside_out`: its signed
+/// volume is negative), each later one as the previous orientation found, until the
+/// orientation no longer changes.
+pub(crate) fn orient<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    he: &HalfEdges,
+    inside_out: bool,
+    nonmanifold: bool,
+) -> Result<Orientation> {
+    let mut hint = vec![inside_out; mesh.face_count()];
+    let mut o = orient_once(mesh, he, &hint)?;
+    if nonmanifold {
+        for _ in 0..MAX_ROUNDS {
+            if o.flip == hint {
+                break;
+            }
+            hint = o.flip.clone();
+            o = orient_once(mesh, he, &hint)?;
+        }
+    }
+    Ok(o)
+}
+
+/// Pairings tried at most by [`orient`] after the first (each is a walk of the edges).
+const MAX_ROUNDS: usize = 4;
+
+/// One round of [`orient`], pairing faces around non-manifold edges as `hint` says
+/// each face is wound.
+fn orient_once<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    he: &HalfEdges,
+    hint: &[bool],
+) -> Result<Orientation> {
     let m = mesh.face_count();
-    let (mut flip, mut comps) = make_consistent(mesh, he)?;
+    let (mut flip, mut comps) = make_consistent(mesh, he, hint)?;
     let o = crate::mesh::frame::local_origin(mesh);
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
@@ -128,24 +166,35 @@ pub(crate) fn orient<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Re
         }
     }
     debug_assert_eq!(flip.len(), m);
+    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target)
+        .into_iter()
+        .map(|(i, j)| [(i, comps[i].faces[0]), (j, comps[j].faces[0])])
+        .collect();
     Ok(Orientation {
         flip,
         reoriented_faces,
         flipped_components,
         warnings,
+        overlaps,
     })
 }
 
 /// Labels each face with the solid body it bounds: a connected component not inside a
 /// cavity, together with the cavities directly inside it (a hollow ball is one body, a
-/// ball in a hollow ball two). Falls back to plain connected components when the mesh
-/// is not watertight and edge-manifold. Returns the labels (numbered by first face) and
+/// ball in a hollow ball two; parts touching along edges or faces are bodies of their
+/// own). Falls back to plain connected components when the mesh is not a closed cycle.
+/// Returns the labels (numbered by first face) and
 /// the number of bodies.
 pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec<u32>, usize) {
     let he = HalfEdges::new(mesh, tolerance);
-    let closed = he.groups(mesh).all(|g| g.len() == 2);
+    let closed = he.groups(mesh).all(|g| balanced(mesh, &he, &g));
     let consistent = if closed {
-        make_consistent(mesh, &he).ok()
+        // the pairing where parts touch follows the orientation that makes them solid
+        let inside_out = crate::kernels::moments::signed_volume(mesh) < 0.0;
+        let nonmanifold = he.groups(mesh).any(|g| g.len() > 2);
+        orient(mesh, &he, inside_out, nonmanifold)
+            .and_then(|o| make_consistent(mesh, &he, &o.flip))
+            .ok()
     } else {
         None
     };
@@ -206,6 +255,95 @@ fn component_volume<I: FaceIndex>(
         / 6.0
 }
 
+/// Faces of each component whose inner side is probed for the other's volume.
+const OVERLAP_PROBES: usize = 8;
+
+/// Pairs of solid components, neither nested in the other, whose volumes overlap: a
+/// point just inside one has winding number one about the other. Components that
+/// only touch (along faces, edges or corners) have their probes just outside each
+/// other. Bounding boxes are compared first, and the work is bounded like nesting.
+fn overlapping<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    comps: &[Component],
+    flip: &[bool],
+    parent: &[Option<usize>],
+    target: &[f64],
+) -> Vec<(usize, usize)> {
+    let ancestor = |mut i: usize, a: usize| {
+        for _ in 0..parent.len() {
+            match parent[i] {
+                Some(p) if p == a => return true,
+                Some(p) => i = p,
+                None => return false,
+            }
+        }
+        false
+    };
+    let boxes_meet = |i: usize, j: usize| {
+        (0..3).all(|k| comps[i].lo[k] < comps[j].hi[k] && comps[j].lo[k] < comps[i].hi[k])
+    };
+    let n = comps.len();
+    let candidates: Vec<(usize, usize)> = (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .filter(|&(i, j)| {
+            target[i] > 0.0
+                && target[j] > 0.0
+                && !ancestor(i, j)
+                && !ancestor(j, i)
+                && boxes_meet(i, j)
+        })
+        .collect();
+    let work: usize = candidates
+        .iter()
+        .map(|&(i, j)| OVERLAP_PROBES * (comps[i].faces.len() + comps[j].faces.len()))
+        .sum();
+    if work > MAX_NESTING_WORK {
+        return Vec::new();
+    }
+    let inside = |i: usize, j: usize| {
+        inner_points(mesh, &comps[i].faces, flip, false, OVERLAP_PROBES)
+            .into_iter()
+            .any(|q| winding_number(mesh, &comps[j].faces, flip, q) > 0.5)
+    };
+    candidates
+        .into_iter()
+        .filter(|&(i, j)| inside(i, j) || inside(j, i))
+        .collect()
+}
+
+/// Points just behind `count` faces spread over a component (wound as `flip` says,
+/// all reversed when `reverse`): a step of 1e-5 of the face's size from its
+/// centroid, against its normal.
+fn inner_points<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    faces: &[u32],
+    flip: &[bool],
+    reverse: bool,
+    count: usize,
+) -> Vec<[f64; 3]> {
+    let step = faces.len().div_ceil(count).max(1);
+    faces
+        .iter()
+        .step_by(step)
+        .filter_map(|&f| {
+            let t = mesh.triangle(f as usize);
+            let mut n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
+            if flip[f as usize] != reverse {
+                n = n.map(|x| -x);
+            }
+            let len = dot(n, n).sqrt();
+            if len == 0.0 || !len.is_finite() {
+                return None;
+            }
+            // |n| is twice the area: a step of 1e-5 √area along −n̂
+            let h = 1e-5 * (0.5 * len).sqrt() / len;
+            Some(std::array::from_fn(|k| {
+                (t[0][k] + t[1][k] + t[2][k]) / 3.0 - h * n[k]
+            }))
+        })
+        .collect()
+}
+
 fn depth_of(mut i: usize, parent: &[Option<usize>]) -> usize {
     let mut d = 0;
     while let Some(p) = parent[i] {
@@ -221,21 +359,37 @@ fn depth_of(mut i: usize, parent: &[Option<usize>]) -> usize {
 type Consistent = (Vec<bool>, Vec<Component>);
 
 /// Flips that make each component agree with its first face, and the components (in
-/// order of their first face, each listing its faces in order).
+/// order of their first face, each listing its faces in order). Faces are joined across
+/// each edge as [`crate::surface::pairing`] pairs them, so parts touching along edges
+/// are components of their own.
 ///
 /// A union-find over the faces that also keeps each face's winding relative to its
 /// parent: joining two faces across an edge fixes their relative winding (they agree
 /// when they run the edge opposite ways), and an edge whose two faces are already joined
 /// with the other winding closes a cycle that reverses orientation. Each root is the
 /// first face of its set, so a face's parity relative to the root is its flip.
-fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Result<Consistent> {
+fn make_consistent<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    he: &HalfEdges,
+    hint: &[bool],
+) -> Result<Consistent> {
     let m = mesh.face_count();
     let mut sets = ParityUnionFind::new(m);
-    let mut conflict = None;
+    // the sheets of faces joined through manifold edges, which pair up first where
+    // they meet other sheets
+    let sheets = crate::surface::union_find::UnionFind::new(m);
     for g in he.groups(mesh).filter(|g| g.len() == 2) {
-        let (f, h) = (g.face(0), g.face(1));
-        if !sets.join(f, h, he.runs_same_way(mesh, &g)) && conflict.is_none() {
-            conflict = Some((f, h));
+        sheets.union(g.face(0), g.face(1));
+    }
+    let mut conflict = None;
+    for g in he.groups(mesh).filter(|g| g.len() >= 2) {
+        let pairs = pair_faces(mesh, he, &g, |f| hint[f as usize], |f| sheets.find(f));
+        for (i, j) in pairs {
+            let (f, h) = (g.face(i), g.face(j));
+            let same_way = runs_forward(mesh, he, &g, i) == runs_forward(mesh, he, &g, j);
+            if !sets.join(f, h, same_way) && conflict.is_none() {
+                conflict = Some((f, h));
+            }
         }
     }
     let mut flip = vec![false; m];
@@ -267,15 +421,12 @@ fn make_consistent<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Resu
         .map(|faces| {
             let disagreeing = faces.iter().filter(|&&f| flip[f as usize]).count();
             let (lo, hi) = bounds(mesh, &faces);
-            let t = mesh.triangle(faces[0] as usize);
-            let probe = std::array::from_fn(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0);
             Component {
                 faces,
                 disagreeing,
                 volume: 0.0,
                 lo,
                 hi,
-                probe,
             }
         })
         .collect();
@@ -364,14 +515,27 @@ fn nesting<I: FaceIndex>(
             i != j && inside_box(i, j) && comps[j].volume.abs() > comps[i].volume.abs()
         })
         .collect();
-    let work: usize = candidates.iter().map(|&(_, j)| comps[j].faces.len()).sum();
+    let work: usize = candidates
+        .iter()
+        .map(|&(_, j)| 3 * comps[j].faces.len())
+        .sum();
     if work > MAX_NESTING_WORK {
         return parent;
     }
+    // points just inside each component: inside whatever contains it, even where it
+    // touches its container's surface
+    let probes: Vec<Vec<[f64; 3]>> = comps
+        .iter()
+        .map(|c| inner_points(mesh, &c.faces, flip, c.volume < 0.0, 3))
+        .collect();
     let mut best: Vec<Option<(usize, f64)>> = vec![None; n];
     for (i, j) in candidates {
-        let w = winding_number(mesh, &comps[j].faces, flip, comps[i].probe);
-        // j's own orientation decides the sign of its winding number
+        // the probe farthest from j's surface (winding ½ on it) decides
+        let w = probes[i]
+            .iter()
+            .map(|&q| winding_number(mesh, &comps[j].faces, flip, q))
+            .max_by(|a, b| (a.abs() - 0.5).abs().total_cmp(&(b.abs() - 0.5).abs()))
+            .unwrap_or(0.0);
         if w * comps[j].volume.signum() > 0.5 {
             let vj = comps[j].volume.abs();
             if best[i].is_none_or(|(_, v)| vj < v) {
@@ -432,7 +596,8 @@ mod tests {
 
     fn run(m: &Mesh) -> Orientation {
         let v = m.view();
-        orient(&v, &HalfEdges::new(&v, 0.0)).unwrap()
+        let inside_out = crate::kernels::moments::signed_volume(&v) < 0.0;
+        orient(&v, &HalfEdges::new(&v, 0.0), inside_out, true).unwrap()
     }
 
     #[test]
@@ -518,7 +683,7 @@ mod tests {
         let check = crate::surface::topology::check(&m.view());
         assert!(check.watertight && check.boundary_edges == 0, "{check:?}");
         let v = m.view();
-        let Err(e) = orient(&v, &HalfEdges::new(&v, 0.0)) else {
+        let Err(e) = orient(&v, &HalfEdges::new(&v, 0.0), false, false) else {
             panic!("a one-sided surface was oriented");
         };
         assert!(

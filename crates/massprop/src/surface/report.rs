@@ -12,10 +12,15 @@ pub struct CheckReport {
     pub welded_vertices: usize,
     /// Every edge has exactly two faces.
     pub watertight: bool,
+    /// A closed cycle: every edge is run as often in one direction as in the other, so
+    /// the divergence theorem gives a volume that does not depend on the origin.
+    /// Parts touching along edges (four faces on an edge) are closed; holes and faces
+    /// wound against their neighbours are not.
+    pub closed: bool,
     /// Every edge with two faces is traversed once in each direction.
     pub consistently_oriented: bool,
-    /// Watertight, consistently oriented and the signed volume is positive (normals
-    /// point out); false whenever the orientation of the surface is not defined.
+    /// Closed and the signed volume is positive (normals point out); false whenever
+    /// the orientation of the surface is not defined.
     pub outward: bool,
     /// No edge has more than two faces and every vertex has one fan of faces.
     pub manifold: bool,
@@ -27,6 +32,12 @@ pub struct CheckReport {
     pub nonmanifold_vertices: usize,
     /// Edges whose two faces traverse them in the same direction.
     pub inconsistent_edges: usize,
+    /// Edges run more often in one direction than in the other: holes (one face),
+    /// faces wound against their neighbours, fins. Zero exactly when `closed`.
+    pub unbalanced_edges: usize,
+    /// Edges with an odd number of faces, three or more (a hole or a fin where parts
+    /// meet): no re-orientation balances them.
+    pub odd_edges: usize,
     /// Faces of zero area (repeated vertex or collinear corners).
     pub degenerate_faces: usize,
     /// Groups of faces connected through shared edges.
@@ -41,22 +52,49 @@ pub struct CheckReport {
     pub nonmanifold_edge_examples: Vec<[usize; 2]>,
     /// A few inconsistently oriented edges.
     pub inconsistent_edge_examples: Vec<[usize; 2]>,
+    /// A few unbalanced edges.
+    pub unbalanced_edge_examples: Vec<[usize; 2]>,
     /// A few degenerate faces.
     pub degenerate_face_examples: Vec<usize>,
 }
 
 impl CheckReport {
-    /// The mesh bounds a solid whose properties are well defined as given: watertight,
-    /// consistently oriented, no edge shared by three faces, positive volume.
-    /// (Non-manifold vertices and zero-area faces are reported but harmless.)
+    /// The mesh bounds a solid whose properties are well defined as given: a closed
+    /// cycle with positive volume. (Non-manifold edges and vertices, where parts touch,
+    /// and zero-area faces are reported but harmless.)
     pub fn ok(&self) -> bool {
-        self.closed() && self.outward
+        self.closed && self.outward
     }
 
-    /// Watertight, consistently oriented and edge-manifold: the divergence theorem
-    /// applies, maybe after turning the whole mesh inside out.
-    pub fn closed(&self) -> bool {
-        self.watertight && self.consistently_oriented && self.nonmanifold_edges == 0
+    /// Why some non-manifold edges leave the surface open, as a clause ("" when none
+    /// do).
+    fn unbalanced_nonmanifold(&self) -> String {
+        let open = self.unbalanced_edges - self.boundary_edges - self.inconsistent_edges;
+        if open == 0 {
+            return String::new();
+        }
+        let wound = open.saturating_sub(self.odd_edges);
+        let mut why = Vec::new();
+        if self.odd_edges > 0 {
+            why.push(format!(
+                "{} with an odd number of faces (a fin, or a hole where parts meet)",
+                self.odd_edges
+            ));
+        }
+        if wound > 0 {
+            why.push(format!("{wound} with faces wound against their neighbours"));
+        }
+        format!(
+            "; {open} of them are run more often one way than the other, so the surface is \
+             not closed: {}",
+            why.join(", ")
+        )
+    }
+
+    /// Every edge has an even number of faces, so re-orienting faces can make the
+    /// surface a closed cycle (it has no holes and no fins).
+    pub fn orientable_to_closed(&self) -> bool {
+        self.boundary_edges == 0 && self.odd_edges == 0
     }
 
     /// The problems as sentences, empty when the mesh is fine.
@@ -77,8 +115,10 @@ impl CheckReport {
         }
         if self.nonmanifold_edges > 0 {
             out.push(format!(
-                "{} non-manifold edges (shared by three or more faces), e.g. {}",
+                "{} non-manifold edges (shared by three or more faces: parts touch there){}, \
+                 e.g. {}",
                 self.nonmanifold_edges,
+                self.unbalanced_nonmanifold(),
                 ex(&self.nonmanifold_edge_examples)
             ));
         }
@@ -89,7 +129,7 @@ impl CheckReport {
                 ex(&self.inconsistent_edge_examples)
             ));
         }
-        if self.closed() && !self.outward {
+        if self.closed && !self.outward {
             out.push(format!(
                 "inside out: signed volume {} ≤ 0 (faces wound clockwise seen from outside)",
                 self.signed_volume

@@ -1,12 +1,16 @@
 //! The policies that turn a real mesh into the boundary of a solid, or refuse it.
 //!
-//! * Closed, consistent, outward: integrated as given.
-//! * Closed and edge-manifold but inside out, or with faces wound against their
-//!   neighbours, or with some components inside out: re-oriented component by component
-//!   (see [`crate::surface::orient`]), keeping cavities, with a warning for each change.
+//! * A closed cycle (every edge run as often one way as the other), outward:
+//!   integrated as given. Parts touching along edges (non-manifold edges) or at
+//!   vertices are fine; a warning says where they touch.
+//! * Every edge with an even number of faces, but inside out, or with faces wound
+//!   against their neighbours, or with some components inside out: re-oriented
+//!   component by component (see [`crate::surface::orient`]; touching parts are split
+//!   apart first, [`crate::surface::pairing`]), keeping cavities, with a warning for
+//!   each change.
 //! * With holes: refused, unless [`SolidOptions::close_holes`] asks for each boundary
 //!   loop to be closed by a fan around its centroid ([`crate::surface::holes`]).
-//! * Non-manifold edges, one-sided surfaces: refused.
+//! * Fins (an odd number of faces on an edge), one-sided surfaces: refused.
 //! * [`SolidOptions::hull`]: the convex hull of the vertices instead, whatever the mesh.
 //!
 //! A refusal is [`Error::NotASolid`]: the check report and the remedies.
@@ -16,6 +20,7 @@ use crate::surface::half_edges::HalfEdges;
 use crate::surface::holes::close_holes;
 use crate::surface::hull::convex_hull;
 use crate::surface::orient::orient;
+use crate::surface::pairing::unbalanced_after;
 use crate::surface::topology::{check_edges, validate_tolerance, CheckReport};
 use crate::{Error, Mesh, Result};
 
@@ -62,6 +67,18 @@ pub struct Prepared {
     pub repairs: Repairs,
     /// Sentences for the user, one per change or assumption.
     pub warnings: Vec<String>,
+    /// Solid components whose volumes overlap, each as its number and first face (see
+    /// [`overlap_warning`]).
+    pub overlaps: Vec<[(usize, u32); 2]>,
+}
+
+/// The warning for two overlapping parts, named by `name` (given a face of each).
+pub fn overlap_warning(names: [String; 2]) -> String {
+    format!(
+        "{} and {} overlap: the volume they share is counted twice (give the overlap to \
+         one part, or model it as one solid)",
+        names[0], names[1]
+    )
 }
 
 /// Checks the mesh and applies the policies. Refuses with [`Error::NotASolid`] (the
@@ -98,6 +115,7 @@ fn apply<I: FaceIndex>(
         report,
         repairs: Repairs::default(),
         warnings: Vec::new(),
+        overlaps: Vec::new(),
     };
     if opts.hull {
         drop(edges); // not needed for the hull
@@ -119,7 +137,7 @@ fn apply<I: FaceIndex>(
         )));
     }
     let r = &prepared.report;
-    if r.boundary_edges > 0 && r.nonmanifold_edges == 0 && opts.close_holes {
+    if r.boundary_edges > 0 && opts.close_holes {
         let closed = close_holes(mesh, tol);
         let p = &mut prepared;
         p.repairs.holes_closed = closed.holes;
@@ -144,10 +162,11 @@ fn apply<I: FaceIndex>(
         let view = closed.mesh.try_view()?;
         let edges = HalfEdges::new(&view, tol);
         let after = check_edges(&view, &edges);
-        if after.boundary_edges > 0 || after.nonmanifold_edges > 0 {
+        if !after.orientable_to_closed() {
             return Err(refusal(&after, Some(Remedy::CloseHoles)));
         }
-        let (fixed, negate) = oriented(&view, &edges, &mut p.repairs, &mut p.warnings)?;
+        let (fixed, negate) = oriented(&view, &edges, &after, p)?;
+        p.warnings.extend(touching(&after));
         p.mesh = Some(match fixed {
             Some(m) => m,
             None if negate => closed.mesh.flipped(),
@@ -155,30 +174,80 @@ fn apply<I: FaceIndex>(
         });
         return check_volume(prepared);
     }
-    if r.boundary_edges > 0 || r.nonmanifold_edges > 0 {
+    if !r.orientable_to_closed() {
         return Err(refusal(r, None));
     }
     let p = &mut prepared;
     if !(p.report.ok() && p.report.components == 1) {
-        let (fixed, negate) = oriented(mesh, &edges, &mut p.repairs, &mut p.warnings)?;
+        let report = p.report.clone();
+        let (fixed, negate) = oriented(mesh, &edges, &report, p)?;
         p.mesh = fixed;
         p.negate = negate;
     }
+    p.warnings.extend(touching(&p.report));
     check_volume(prepared)
 }
 
-/// Re-orients a watertight edge-manifold mesh: a re-wound copy, or `negate` when every
-/// face is reversed, or neither when it is fine as given.
+/// The note that parts touch (non-manifold edges or vertices), if they do: the
+/// surface is still closed and its parts are integrated together.
+fn touching(r: &CheckReport) -> Option<String> {
+    let ex = |v: &[[usize; 2]]| {
+        v.iter()
+            .map(|e| format!("{}-{}", e[0], e[1]))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    match (r.nonmanifold_edges, r.nonmanifold_vertices) {
+        (0, 0) => None,
+        (0, v) => Some(format!(
+            "parts touch at {v} {} (bow ties); the surface is closed and is integrated as \
+             given",
+            if v == 1 { "vertex" } else { "vertices" }
+        )),
+        (e, v) => Some(format!(
+            "parts touch along {e} {} (shared by four or more faces, e.g. {}){}; the \
+             surface is closed, and each part is integrated with its own volume",
+            if e == 1 { "edge" } else { "edges" },
+            ex(&r.nonmanifold_edge_examples),
+            if v > 0 {
+                format!(" and at {v} non-manifold vertices")
+            } else {
+                String::new()
+            }
+        )),
+    }
+}
+
+/// Re-orients a mesh whose edges all have an even number of faces: a re-wound copy,
+/// or `negate` when every face is reversed, or neither when it is fine as given.
+/// Refuses when faces around non-manifold edges stay unbalanced whichever way the
+/// components are wound.
 fn oriented<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     he: &HalfEdges,
-    repairs: &mut Repairs,
-    warnings: &mut Vec<String>,
+    report: &CheckReport,
+    p: &mut Prepared,
 ) -> Result<(Option<Mesh>, bool)> {
-    let o = orient(mesh, he)?;
-    repairs.faces_reoriented += o.reoriented_faces;
-    repairs.components_flipped += o.flipped_components;
-    warnings.extend(o.warnings.iter().cloned());
+    let o = orient(
+        mesh,
+        he,
+        report.signed_volume < 0.0,
+        report.nonmanifold_edges > 0,
+    )?;
+    if report.nonmanifold_edges > 0 {
+        let left = unbalanced_after(mesh, he, &o.flip);
+        if left > 0 {
+            return Err(Error::Topology(format!(
+                "{left} non-manifold edges stay unbalanced whichever way the faces around \
+                 them are wound: faces are wound against their neighbours where parts \
+                 meet, or parts cross there"
+            )));
+        }
+    }
+    p.repairs.faces_reoriented += o.reoriented_faces;
+    p.repairs.components_flipped += o.flipped_components;
+    p.warnings.extend(o.warnings.iter().cloned());
+    p.overlaps.extend(&o.overlaps);
     if !o.changes() {
         return Ok((None, false));
     }
@@ -209,7 +278,7 @@ fn check_volume(p: Prepared) -> Result<Prepared> {
 
 /// The refusal of a surface that is not closed: the report and what would help.
 fn refusal(r: &CheckReport, after: Option<Remedy>) -> Error {
-    let remedies = if r.nonmanifold_edges > 0 {
+    let remedies = if r.boundary_edges == 0 {
         vec![Remedy::PerPart, Remedy::Shell, Remedy::Hull]
     } else {
         vec![Remedy::CloseHoles, Remedy::Shell, Remedy::Hull]

@@ -10,6 +10,7 @@ pub use crate::mesh::weld::{validate_tolerance, weld, weld_exact};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::map_range;
 use crate::surface::half_edges::{next_corner, HalfEdges};
+use crate::surface::pairing::{balanced, pair_faces};
 pub use crate::surface::report::CheckReport;
 use crate::surface::union_find::UnionFind;
 
@@ -78,23 +79,27 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
     let faces = face_pass(mesh, &he.skipped);
     // two walks over the edges, so the face and the corner union-finds are never
     // allocated together (the check's peak memory)
-    let (r, components) = classify_edges(mesh, he);
-    let nonmanifold_vertices = bow_ties(mesh, he);
     let signed_volume = faces.volume;
+    let (r, components) = classify_edges(mesh, he, signed_volume < 0.0);
+    let nonmanifold_vertices = bow_ties(mesh, he);
     let degenerate = faces.degenerate;
     let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
+    let closed = r.unbalanced.count == 0 && m > degenerate.len();
     CheckReport {
         vertices: mesh.vertex_count(),
         faces: m,
         welded_vertices: he.distinct,
         watertight,
         consistently_oriented: r.inconsistent.count == 0,
-        outward: watertight && r.inconsistent.count == 0 && signed_volume > 0.0,
+        closed,
+        outward: closed && signed_volume > 0.0,
         manifold: r.nonmanifold.count == 0 && nonmanifold_vertices == 0,
         boundary_edges: r.boundary.count,
         nonmanifold_edges: r.nonmanifold.count,
         nonmanifold_vertices,
         inconsistent_edges: r.inconsistent.count,
+        unbalanced_edges: r.unbalanced.count,
+        odd_edges: r.odd,
         degenerate_faces: degenerate.len(),
         components,
         unreferenced_vertices: faces.unreferenced,
@@ -102,29 +107,51 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
         boundary_edge_examples: r.boundary.examples,
         nonmanifold_edge_examples: r.nonmanifold.examples,
         inconsistent_edge_examples: r.inconsistent.examples,
+        unbalanced_edge_examples: r.unbalanced.examples,
         degenerate_face_examples: degenerate.into_iter().take(EXAMPLES).collect(),
     }
 }
 
-/// Tallies boundary, non-manifold and inconsistent edges, and counts the components
-/// (faces joined through shared edges). The pieces of the edge table run on all
-/// threads; their tallies are merged in piece order, so the examples are the first
-/// ones in edge order whatever the thread count.
-fn classify_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> (Report, usize) {
+/// Tallies boundary, non-manifold, inconsistent and unbalanced edges, and counts the
+/// components (faces joined through shared edges, split along non-manifold edges as
+/// [`crate::surface::pairing`] pairs them; `inside_out` says how to read the wedges).
+/// The pieces of the edge table run on all threads; their tallies are merged in piece
+/// order, so the examples are the first ones in edge order whatever the thread count.
+fn classify_edges<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    he: &HalfEdges,
+    inside_out: bool,
+) -> (Report, usize) {
     let faces_uf = UnionFind::new(mesh.face_count());
     let pieces = he.pieces();
     let parts = map_range(pieces.len(), |k| {
         let mut r = Report::default();
         for group in he.groups_in(mesh, pieces[k].clone()) {
             let edge = group.key.map(|v| v as usize);
-            for i in 1..group.len() {
-                faces_uf.union(group.face(0), group.face(i));
+            let same_way = group.len() == 2 && he.runs_same_way(mesh, &group);
+            if group.len() == 2 {
+                faces_uf.union(group.face(0), group.face(1));
+            } else {
+                for (i, j) in pair_faces(mesh, he, &group, |_| inside_out, |f| f) {
+                    faces_uf.union(group.face(i), group.face(j));
+                }
             }
             match group.len() {
                 1 => r.boundary.note(edge),
-                2 if he.runs_same_way(mesh, &group) => r.inconsistent.note(edge),
+                2 if same_way => r.inconsistent.note(edge),
                 2 => {}
-                _ => r.nonmanifold.note(edge),
+                n => {
+                    r.nonmanifold.note(edge);
+                    r.odd += n % 2;
+                }
+            }
+            let unbalanced = match group.len() {
+                1 => true,
+                2 => same_way,
+                _ => !balanced(mesh, he, &group),
+            };
+            if unbalanced {
+                r.unbalanced.note(edge);
             }
         }
         r
@@ -260,6 +287,9 @@ struct Report {
     boundary: Tally,
     nonmanifold: Tally,
     inconsistent: Tally,
+    unbalanced: Tally,
+    /// Edges with an odd number of faces.
+    odd: usize,
 }
 
 impl Report {
@@ -268,6 +298,8 @@ impl Report {
         self.boundary.merge(later.boundary);
         self.nonmanifold.merge(later.nonmanifold);
         self.inconsistent.merge(later.inconsistent);
+        self.unbalanced.merge(later.unbalanced);
+        self.odd += later.odd;
     }
 }
 
@@ -328,7 +360,7 @@ mod tests {
         assert!(r.watertight && !r.consistently_oriented);
         assert_eq!(r.inconsistent_edges, 3);
         let r = check(&b.flipped().view());
-        assert!(r.closed() && !r.outward && !r.ok());
+        assert!(r.closed && !r.outward && !r.ok());
     }
 
     #[test]
