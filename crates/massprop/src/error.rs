@@ -179,8 +179,10 @@ fn not_a_solid(
         Some((last, rest)) => format!("{}, or {last}", rest.join(", ")),
         None => String::new(),
     };
-    let hint = if r.nonmanifold_edges > 0 {
-        format!("Edges shared by three or more faces cannot be repaired automatically: {options}")
+    let hint = if r.boundary_edges == 0 && r.odd_edges > 0 {
+        format!(
+            "A fin (an odd number of faces on an edge) cannot be repaired automatically: {options}"
+        )
     } else {
         format!("Options: {options}")
     };

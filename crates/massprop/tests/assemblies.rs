@@ -239,3 +239,243 @@ fn a_fin_and_faces_wound_against_their_neighbours_at_a_shared_edge_are_refused()
     let p = props(&turned);
     assert_eq!((p.volume, p.repairs.faces_reoriented), (2.0, 1));
 }
+
+mod hammer {
+    use super::*;
+    use massprop::body::materials::Density;
+    use massprop::body::parts::PartRequest;
+    use massprop::{compute, Part, Request};
+    use num_rational::BigRational;
+
+    /// Head, shaft and grip: the shaft's top is inside the head's bottom face, the grip
+    /// shares the shaft's whole bottom face (four faces on each of its edges).
+    fn hammer() -> (Mesh, Vec<Mesh>, Vec<Part>) {
+        let pieces = vec![
+            block([-2.0, -0.5, 4.0], [2.0, 0.5, 5.0]),
+            block([-0.25, -0.25, 0.0], [0.25, 0.25, 4.0]),
+            block([-0.25, -0.25, -2.0], [0.25, 0.25, 0.0]),
+        ];
+        let names = ["head", "shaft", "grip"]
+            .iter()
+            .enumerate()
+            .map(|(k, n)| Part {
+                name: n.to_string(),
+                faces: 12 * k..12 * (k + 1),
+            })
+            .collect();
+        (join(&pieces), pieces, names)
+    }
+
+    fn request(parts: Vec<Part>, density: &[(&str, Density)]) -> Request {
+        Request {
+            parts: PartRequest {
+                names: parts,
+                density: density
+                    .iter()
+                    .map(|(n, d)| (n.to_string(), d.clone()))
+                    .collect(),
+                ..PartRequest::default()
+            },
+            ..Request::default()
+        }
+    }
+
+    /// Σ ρ_k × the exact moments of part k.
+    fn weighted(pieces: &[Mesh], rho: &[f64]) -> Exact {
+        let mut all: Option<Exact> = None;
+        for (m, &r) in pieces.iter().zip(rho) {
+            let e = Exact::of(m);
+            let r = rational(r);
+            let scaled = Exact {
+                m0: &e.m0 * &r,
+                m1: std::array::from_fn(|p| &e.m1[p] * &r),
+                m2: std::array::from_fn(|p| std::array::from_fn(|q| &e.m2[p][q] * &r)),
+            };
+            all = Some(match all {
+                None => scaled,
+                Some(a) => Exact {
+                    m0: &a.m0 + &scaled.m0,
+                    m1: std::array::from_fn(|p| &a.m1[p] + &scaled.m1[p]),
+                    m2: std::array::from_fn(|p| {
+                        std::array::from_fn(|q| &a.m2[p][q] + &scaled.m2[p][q])
+                    }),
+                },
+            });
+        }
+        all.unwrap()
+    }
+
+    #[test]
+    fn three_densities_far_away_and_rotated_match_exact_arithmetic() {
+        let (_, pieces, parts) = hammer();
+        let rho = [7.85, 2.7, 1.1];
+        let mut rng = Rng::new(5);
+        for far in [0.0, 1e5, 1e8] {
+            let r = rotation(&mut rng);
+            let t = [far, 0.6 * far, -0.8 * far];
+            let moved: Vec<Mesh> = pieces.iter().map(|m| translate(&rotate(m, r), t)).collect();
+            let req = request(
+                parts.clone(),
+                &[
+                    ("head", Density::Value(rho[0])),
+                    ("shaft", Density::Value(rho[1])),
+                    ("grip", Density::Value(rho[2])),
+                ],
+            );
+            let p = compute(&join(&moved).view(), &req)
+                .unwrap()
+                .properties
+                .unwrap();
+            let exact = weighted(&moved, &rho);
+            assert!(
+                rel_error(p.mass, &exact.m0, p.mass) <= 1e-15,
+                "far {far}: mass"
+            );
+            let c = exact.center();
+            let size: f64 = 5.0;
+            for k in 0..3 {
+                let scale = size.max(far);
+                assert!(
+                    rel_error(p.center_of_mass[k], &c[k], scale) <= 1e-15,
+                    "far {far}: com"
+                );
+            }
+            let err = tensor_error(&p.inertia, &exact.inertia());
+            assert!(err <= 1e-15, "far {far}: inertia error {err:e}");
+            let volume: BigRational = moved.iter().map(|m| Exact::of(m).m0).sum();
+            assert!(rel_error(p.volume, &volume, p.volume) <= 1e-15);
+            // each part on its own, with its own density
+            let names: Vec<&str> = p.parts.iter().map(|q| q.name.as_str()).collect();
+            assert_eq!(names, ["head", "shaft", "grip"]);
+            for (q, (m, &r)) in p.parts.iter().zip(moved.iter().zip(&rho)) {
+                let own = q.properties.as_ref().unwrap();
+                assert!(q.closed);
+                assert_eq!(own.density, r);
+                let v = Exact::of(m).m0;
+                assert!(rel_error(own.volume, &v, own.volume) <= 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn materials_need_the_unit_and_give_si() {
+        let (m, pieces, parts) = hammer();
+        let mut req = request(
+            parts,
+            &[
+                ("head", Density::Named("steel".into())),
+                ("shaft", Density::Named("aluminium".into())),
+                ("grip", Density::Named("1100".into())),
+            ],
+        );
+        assert!(matches!(
+            compute(&m.view(), &req),
+            Err(Error::MaterialNeedsUnit { .. })
+        ));
+        req.unit = Some("mm".into());
+        let p = compute(&m.view(), &req).unwrap().properties.unwrap();
+        let v: Vec<f64> = pieces.iter().map(|m| props(m).volume * 1e-9).collect();
+        let want = 7850.0 * v[0] + 2700.0 * v[1] + 1100.0 * v[2];
+        assert!(
+            (p.mass - want).abs() <= 1e-15 * want,
+            "{} vs {want}",
+            p.mass
+        );
+        assert_eq!(p.parts[0].material.as_deref(), Some("steel"));
+        assert_eq!(p.parts[2].material, None);
+        assert!(p.unit.is_some());
+        // a known mass instead of a density: the grip weighs 0.5 g
+        req.parts.density.pop();
+        req.parts.mass.push(("grip".into(), 0.0005));
+        let q = compute(&m.view(), &req).unwrap().properties.unwrap();
+        let want = 7850.0 * v[0] + 2700.0 * v[1] + 0.0005;
+        assert!((q.mass - want).abs() <= 1e-15 * want);
+        let grip = q.parts[2].properties.as_ref().unwrap();
+        assert!((grip.density - 0.0005 / v[2]).abs() <= 1e-12 * grip.density);
+    }
+
+    #[test]
+    fn one_density_for_all_parts_is_the_mesh_integrated_as_one() {
+        let (m, _, parts) = hammer();
+        let mut req = request(parts, &[]);
+        req.parts.list = true;
+        let p = compute(&m.view(), &req).unwrap().properties.unwrap();
+        let whole = props(&m);
+        assert_eq!((p.volume, p.inertia), (whole.volume, whole.inertia));
+        assert_eq!(p.parts.len(), 3);
+        // every part named with one value is the same
+        req.parts.density = ["head", "shaft", "grip"]
+            .map(|n| (n.to_string(), Density::Value(2.0)))
+            .to_vec();
+        let q = compute(&m.view(), &req).unwrap().properties.unwrap();
+        assert_eq!(q.mass, 2.0 * whole.volume);
+    }
+
+    #[test]
+    fn wrong_names_and_missing_densities_are_refused_with_the_part_names() {
+        let (m, _, parts) = hammer();
+        let req = request(parts.clone(), &[("hed", Density::Value(1.0))]);
+        let e = compute(&m.view(), &req).unwrap_err().to_string();
+        assert!(
+            e.contains("no part is named 'hed'") && e.contains("'head', 'shaft', 'grip'"),
+            "{e}"
+        );
+        let req = request(parts.clone(), &[("head", Density::Value(7.0))]);
+        let e = compute(&m.view(), &req).unwrap_err().to_string();
+        assert!(e.contains("no density for parts 'shaft', 'grip'"), "{e}");
+        let mut req = request(parts, &[("head", Density::Value(7.0))]);
+        req.parts.default = true;
+        let p = compute(&m.view(), &req).unwrap().properties.unwrap();
+        assert_eq!(p.parts[1].properties.as_ref().unwrap().density, 1.0);
+    }
+
+    #[test]
+    fn bodies_are_the_parts_when_the_file_names_none() {
+        let (m, pieces, _) = hammer();
+        let req = request(
+            Vec::new(),
+            &[
+                ("body 0", Density::Value(3.0)),
+                ("body 2", Density::Value(5.0)),
+            ],
+        );
+        let mut req = req;
+        req.parts.default = true;
+        let p = compute(&m.view(), &req).unwrap().properties.unwrap();
+        let v: Vec<f64> = pieces.iter().map(|m| props(m).volume).collect();
+        let want = 3.0 * v[0] + v[1] + 5.0 * v[2];
+        assert!(
+            (p.mass - want).abs() <= 1e-14 * want,
+            "{} vs {want}",
+            p.mass
+        );
+    }
+
+    #[test]
+    fn overlapping_named_parts_are_warned_by_name() {
+        let pieces = [cube([0.0; 3]), cube([0.5, 0.5, 0.5])];
+        let parts = vec![
+            Part {
+                name: "left".into(),
+                faces: 0..12,
+            },
+            Part {
+                name: "right".into(),
+                faces: 12..24,
+            },
+        ];
+        let mut req = request(parts, &[("left", Density::Value(2.0))]);
+        req.parts.default = true;
+        let p = compute(&join(&pieces).view(), &req)
+            .unwrap()
+            .properties
+            .unwrap();
+        assert!(
+            p.warnings
+                .iter()
+                .any(|w| w.contains("part 'left' and part 'right' overlap")),
+            "{:?}",
+            p.warnings
+        );
+    }
+}

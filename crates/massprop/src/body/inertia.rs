@@ -8,6 +8,7 @@
 //! ```
 //!
 //! in the axes of the mesh. Units: mass = density × length³, inertia = mass × length².
+use crate::body::parts::PartProperties;
 use crate::body::principal::{principal_frame, PrincipalFrame, Validity};
 use crate::kernels::moments::{low_order_sums, Moments, Region};
 use crate::mesh::frame;
@@ -51,6 +52,9 @@ pub struct MassProperties {
     /// The mesh's declared unit when the figures are SI (m, kg, kg·m²); `None`: mesh
     /// units, and mass in the density's mass unit.
     pub unit: Option<UnitChoice>,
+    /// The parts of an assembly, each on its own, when they were asked for (see
+    /// [`crate::body::parts`]); empty otherwise.
+    pub parts: Vec<PartProperties>,
 }
 
 impl MassProperties {
@@ -73,7 +77,9 @@ impl MassProperties {
     ) -> Result<(Self, CheckReport)> {
         validate_density(density)?;
         let prep = prepare(mesh, opts)?;
-        Ok((Self::of_prepared(mesh, &prep, density)?, prep.report))
+        let mut p = Self::of_prepared(mesh, &prep, density)?;
+        p.warnings.extend(overlaps_by_component(&prep));
+        Ok((p, prep.report))
     }
 
     /// Integrates what [`prepare`] made of `mesh`: the repaired copy when there is one,
@@ -84,12 +90,7 @@ impl MassProperties {
         prep: &Prepared,
         density: f64,
     ) -> Result<Self> {
-        let mut w = prep.warnings.clone();
-        w.extend(
-            prep.overlaps
-                .iter()
-                .map(|o| overlap_warning(o.map(|(i, _)| format!("component {i}")))),
-        );
+        let w = prep.warnings.clone();
         let mut p = match &prep.mesh {
             Some(m) => Self::integrate(&m.try_view()?, density, false, w)?,
             None => Self::integrate(mesh, density, prep.negate, w)?,
@@ -245,6 +246,14 @@ impl MassProperties {
     }
 }
 
+/// Warnings for the overlapping components [`prepare`] found, by component number.
+pub(crate) fn overlaps_by_component(prep: &Prepared) -> Vec<String> {
+    prep.overlaps
+        .iter()
+        .map(|o| overlap_warning(o.map(|(i, _)| format!("component {i}"))))
+        .collect()
+}
+
 /// The parallel-axis theorem: the inertia about `point` of a body of `mass` whose
 /// inertia about its centre of mass `center` is `inertia`:
 /// `I_P = I_c + m (|d|² E − d dᵀ)`, `d = c − P`.
@@ -372,5 +381,6 @@ pub(crate) fn from_parts(
         warnings,
         thickness: None,
         unit: None,
+        parts: Vec::new(),
     }
 }

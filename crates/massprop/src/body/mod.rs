@@ -4,6 +4,7 @@
 pub mod assembly;
 pub mod inertia;
 pub mod materials;
+pub mod parts;
 pub mod primitives;
 pub mod principal;
 pub mod request;

@@ -19,8 +19,9 @@
 //! assert!((p.mass - 1e-3).abs() < 1e-18); // 1 cm³ of water: 1 g, in kg
 //! assert!(out.report.unwrap().ok());
 //! ```
-use crate::body::inertia::MassProperties;
+use crate::body::inertia::{overlaps_by_component, MassProperties};
 use crate::body::materials::Density;
+use crate::body::parts::{integrate_parts, PartRequest};
 use crate::kernels::moments::{Moments, Region};
 use crate::mesh::units::LengthUnit;
 use crate::mesh::units::UnitChoice;
@@ -109,6 +110,9 @@ pub struct Request {
     pub order: Option<usize>,
     /// The point those moments are about.
     pub about: About,
+    /// The mesh's parts and their densities (see [`crate::body::parts`]); inactive by
+    /// default.
+    pub parts: PartRequest,
 }
 
 impl Default for Request {
@@ -126,6 +130,7 @@ impl Default for Request {
             properties: true,
             order: None,
             about: About::Origin,
+            parts: PartRequest::default(),
         }
     }
 }
@@ -145,6 +150,7 @@ pub struct Outcome {
 }
 
 /// The request's values, validated, in the units the result is given in.
+#[derive(Clone, Copy)]
 struct Resolved {
     unit: Option<UnitChoice>,
     /// Mesh units to result units.
@@ -161,6 +167,9 @@ fn resolve(req: &Request) -> Result<Resolved> {
     let rho = req.density.resolve(unit)?;
     if let Some(m) = req.mass {
         Error::check_positive("mass", m)?;
+    }
+    for (_, d) in &req.parts.density {
+        d.resolve(unit)?;
     }
     validate_tolerance(req.solid.weld_tolerance)?;
     if let Some(n) = req.order {
@@ -250,6 +259,14 @@ struct Geometry {
 }
 
 fn run<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
+    if req.parts.active() {
+        return assembly(mesh, req, r);
+    }
+    run_whole(mesh, req, r)
+}
+
+/// The mesh as one surface.
+fn run_whole<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
     let checked = req.check || req.solid.hull || req.solid.close_holes;
     let g = match req.mode {
         Mode::Shell => as_given(mesh, req, Region::Surface)?,
@@ -257,6 +274,57 @@ fn run<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Res
         Mode::Solid => as_given(mesh, req, Region::Solid)?,
     };
     finish(g, req, r)
+}
+
+/// An assembly: each part integrated on its own, and the whole composed from them
+/// when their densities differ, else integrated as one surface.
+fn assembly<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
+    let asm = integrate_parts(mesh, req, r.scale, r.unit)?;
+    let mut out = match asm.whole {
+        Some(whole) => {
+            if req.order.is_some() {
+                return Err(Error::InvalidArgument(
+                    "moments are per unit density: with densities per part, ask them of \
+                     each part"
+                        .into(),
+                ));
+            }
+            Outcome {
+                warnings: whole.warnings.clone(),
+                report: Some(check_welded(mesh, req.solid.weld_tolerance)),
+                properties: req.properties.then_some(whole),
+                moments: None,
+            }
+        }
+        None => {
+            let common = Resolved {
+                density: match (req.mode, asm.common_density) {
+                    (Mode::Solid, Some(d)) => d,
+                    _ => r.density,
+                },
+                ..*r
+            };
+            let mut out = run_whole(mesh, req, &common)?;
+            if let Some(p) = out.properties.as_mut() {
+                p.warnings.extend(asm.overlaps.iter().cloned());
+            }
+            out.warnings.extend(asm.overlaps);
+            out
+        }
+    };
+    if let Some(p) = out.properties.as_mut() {
+        let mut parts = asm.parts;
+        if req.mass.is_some() || req.mode == Mode::Shell {
+            // one density for all: the one the whole ended with
+            for part in parts.iter_mut() {
+                if let Ok(q) = part.properties.as_mut() {
+                    *q = q.scaled_density(p.density);
+                }
+            }
+        }
+        p.parts = parts;
+    }
+    Ok(out)
 }
 
 /// The mesh integrated as given: a shell (checked only to report on), or a solid the
@@ -288,10 +356,19 @@ fn as_given<I: FaceIndex>(
 /// A solid under the surface policies: checked and prepared once, then integrated.
 fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geometry> {
     let prep = prepare(mesh, &req.solid)?;
-    let props = req
+    let mut props = req
         .properties
         .then(|| MassProperties::of_prepared(mesh, &prep, 1.0))
         .transpose()?;
+    // an assembly names its overlapping parts itself
+    let overlaps = if req.parts.active() {
+        Vec::new()
+    } else {
+        overlaps_by_component(&prep)
+    };
+    if let Some(p) = props.as_mut() {
+        p.warnings.extend(overlaps.iter().cloned());
+    }
     // the same surface as the properties: the repaired copy, or the input (turned over)
     let moments = match (req.order, &prep.mesh) {
         (None, _) => None,
@@ -301,11 +378,13 @@ fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geome
             Some(if prep.negate { m.flipped() } else { m })
         }
     };
+    let mut warnings = prep.warnings;
+    warnings.extend(overlaps);
     Ok(Geometry {
         props,
         moments,
         report: Some(prep.report),
-        warnings: prep.warnings,
+        warnings,
     })
 }
 

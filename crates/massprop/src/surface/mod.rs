@@ -11,3 +11,4 @@ pub mod report;
 pub mod solid;
 pub mod topology;
 pub(crate) mod union_find;
+pub(crate) mod winding;

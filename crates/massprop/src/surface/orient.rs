@@ -13,6 +13,7 @@ use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::vector::{cross, dot, sub};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::pairing::{balanced, pair_faces, runs_forward};
+use crate::surface::winding::{inner_points, volumes_overlap, winding_number};
 use crate::{Error, Result};
 
 /// How the faces of a mesh must be wound for the divergence theorem.
@@ -300,46 +301,10 @@ fn overlapping<I: FaceIndex>(
     if work > MAX_NESTING_WORK {
         return Vec::new();
     }
-    let inside = |i: usize, j: usize| {
-        inner_points(mesh, &comps[i].faces, flip, false, OVERLAP_PROBES)
-            .into_iter()
-            .any(|q| winding_number(mesh, &comps[j].faces, flip, q) > 0.5)
-    };
     candidates
         .into_iter()
-        .filter(|&(i, j)| inside(i, j) || inside(j, i))
-        .collect()
-}
-
-/// Points just behind `count` faces spread over a component (wound as `flip` says,
-/// all reversed when `reverse`): a step of 1e-5 of the face's size from its
-/// centroid, against its normal.
-fn inner_points<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    faces: &[u32],
-    flip: &[bool],
-    reverse: bool,
-    count: usize,
-) -> Vec<[f64; 3]> {
-    let step = faces.len().div_ceil(count).max(1);
-    faces
-        .iter()
-        .step_by(step)
-        .filter_map(|&f| {
-            let t = mesh.triangle(f as usize);
-            let mut n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
-            if flip[f as usize] != reverse {
-                n = n.map(|x| -x);
-            }
-            let len = dot(n, n).sqrt();
-            if len == 0.0 || !len.is_finite() {
-                return None;
-            }
-            // |n| is twice the area: a step of 1e-5 √area along −n̂
-            let h = 1e-5 * (0.5 * len).sqrt() / len;
-            Some(std::array::from_fn(|k| {
-                (t[0][k] + t[1][k] + t[2][k]) / 3.0 - h * n[k]
-            }))
+        .filter(|&(i, j)| {
+            volumes_overlap(mesh, &comps[i].faces, &comps[j].faces, flip, OVERLAP_PROBES)
         })
         .collect()
 }
@@ -526,7 +491,7 @@ fn nesting<I: FaceIndex>(
     // touches its container's surface
     let probes: Vec<Vec<[f64; 3]>> = comps
         .iter()
-        .map(|c| inner_points(mesh, &c.faces, flip, c.volume < 0.0, 3))
+        .map(|c| inner_points(mesh, &c.faces, flip, c.volume < 0.0, 3, false))
         .collect();
     let mut best: Vec<Option<(usize, f64)>> = vec![None; n];
     for (i, j) in candidates {
@@ -547,27 +512,6 @@ fn nesting<I: FaceIndex>(
         parent[i] = best[i].map(|(j, _)| j);
     }
     parent
-}
-
-/// The generalized winding number of a closed surface about `q` (±1 inside, 0 outside),
-/// from the solid angles of its triangles (Van Oosterom and Strackee).
-fn winding_number<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    faces: &[u32],
-    flip: &[bool],
-    q: [f64; 3],
-) -> f64 {
-    let mut total = 0.0;
-    for &f in faces {
-        let t = mesh.triangle(f as usize);
-        let [a, b, c] = t.map(|p| sub(p, q));
-        let (b, c) = if flip[f as usize] { (c, b) } else { (b, c) };
-        let det = dot(a, cross(b, c));
-        let (la, lb, lc) = (dot(a, a).sqrt(), dot(b, b).sqrt(), dot(c, c).sqrt());
-        let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-        total += 2.0 * det.atan2(den);
-    }
-    total / (4.0 * std::f64::consts::PI)
 }
 
 fn det_about(t: &[[f64; 3]; 3], o: [f64; 3]) -> f64 {
