@@ -33,6 +33,7 @@ __all__ = [
     "materials",
     "modes",
     "parse",
+    "parts",
     "simd_path",
     "supported_extensions",
     "unit",
@@ -56,6 +57,16 @@ _Faces = Union[
     npt.NDArray[np.uint32], npt.NDArray[np.int32], npt.NDArray[np.int64], npt.NDArray[np.uint64]
 ]
 _F64 = npt.NDArray[np.float64]
+_PartRow = tuple[
+    str,
+    int,
+    bool,
+    list[float],
+    list[float],
+    Optional[str],
+    Optional[MassProperties],
+    Optional[str],
+]
 
 @final
 class CheckReport:
@@ -114,6 +125,8 @@ class CheckReport:
 @disjoint_base
 class MassProperties:
     def __new__(cls, other: MassProperties) -> MassProperties: ...
+    @property
+    def _parts(self) -> list[_PartRow]: ...
     @property
     def volume(self) -> Optional[float]: ...
     @property
@@ -217,6 +230,7 @@ def compute(
     vertices: _F64, faces: _Faces, **request: Any
 ) -> tuple[Optional[MassProperties], Optional[Moments], Optional[CheckReport], list[str]]: ...
 def validate_request(**request: Any) -> None: ...
+def parts(vertices: _F64, faces: _Faces, **request: Any) -> list[_PartRow]: ...
 def _register_result_class(cls: type[MassProperties]) -> None: ...
 def check(vertices: _F64, faces: _Faces, weld_tolerance: float = 0.0) -> CheckReport: ...
 def equivalent_primitive(

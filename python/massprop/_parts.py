@@ -4,34 +4,17 @@ component with the cavities inside it)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, Optional
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
 from . import _core
 from ._core import MassPropError
-from ._mesh import Mesh
-from ._props import MassProperties, mass_properties
+from ._mesh import Mesh, as_arrays
+from ._props import PartProperties, request_of
 
-
-@dataclass(frozen=True)
-class PartProperties:
-    """One part: its name, face count, and properties (or why it has none)."""
-
-    name: str
-    faces: int
-    properties: Optional[MassProperties]
-    error: Optional[str] = None
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict."""
-        d: dict[str, Any] = {"name": self.name, "faces": self.faces}
-        if self.properties is not None:
-            d.update(self.properties.to_dict())
-        else:
-            d["error"] = self.error
-        return d
+__all__ = ["PartProperties", "mass_properties_per_part", "split_parts"]
 
 
 def split_parts(mesh: Mesh, *, weld_tolerance: float = 0.0) -> list[tuple[str, Mesh]]:
@@ -49,15 +32,13 @@ def split_parts(mesh: Mesh, *, weld_tolerance: float = 0.0) -> list[tuple[str, M
 
 
 def mass_properties_per_part(mesh: Mesh, **options: Any) -> list[PartProperties]:
-    """:func:`mass_properties` of every part (see :func:`split_parts`), with the same
-    options. A part that cannot be integrated (open, say) gets its error message; the
-    others are still computed."""
-    if "mass" in options and options["mass"] is not None:
+    """Each part of the mesh (its file parts, else its solid bodies) checked and
+    integrated on its own, with :func:`mass_properties`' options (``density`` may map
+    part names to densities). A part that cannot be integrated (open, say) gets its error
+    message; the others are still computed. One call into the core."""
+    mass = options.get("mass")
+    if mass is not None and not isinstance(mass, Mapping):
         raise MassPropError("mass= sets one body's mass; it does not apply part by part")
-    out = []
-    for name, part in split_parts(mesh, weld_tolerance=options.get("weld_tolerance", 0.0)):
-        try:
-            out.append(PartProperties(name, len(part.faces), mass_properties(part, **options)))
-        except MassPropError as err:
-            out.append(PartProperties(name, len(part.faces), None, str(err)))
-    return out
+    v, f = as_arrays(mesh)
+    rows = _core.parts(v, f, **request_of(mesh, **options))
+    return [PartProperties._of_row(r) for r in rows]

@@ -14,7 +14,8 @@ from __future__ import annotations
 import json
 import os
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any, Optional, Union, cast
 
 import numpy as np
@@ -25,7 +26,17 @@ from ._mesh import MeshLike, as_arrays
 from ._picture import Picture, draw
 from ._sim import document
 
-__all__ = ["CheckReport", "MassProperties", "check", "mass_properties", "moments", "view"]
+__all__ = [
+    "CheckReport",
+    "MassProperties",
+    "PartProperties",
+    "check",
+    "mass_properties",
+    "moments",
+    "view",
+]
+
+Density = Union[float, str]
 
 
 class MassProperties(_core.MassProperties):
@@ -83,6 +94,9 @@ class MassProperties(_core.MassProperties):
         yzz, zzz), ``L⁶`` (``L⁵`` for a shell).
     check : CheckReport or None
         The surface check the computation ran (None with ``check=False``).
+    parts : list of PartProperties
+        An assembly's parts, each integrated on its own with its own density (empty
+        unless densities per part or ``parts=True`` were given).
 
     Methods ``inertia_at``, ``with_density``, ``with_mass``, ``units``, ``to_dict`` and
     ``+`` (the body made of both, by the parallel-axis theorem) run in the core; the
@@ -90,6 +104,11 @@ class MassProperties(_core.MassProperties):
     """
 
     __slots__ = ()
+
+    @property
+    def parts(self) -> list[PartProperties]:
+        """An assembly's parts, each on its own (see :class:`PartProperties`)."""
+        return [PartProperties._of_row(r) for r in self._parts]
 
     def to_json(self, **kwargs: Any) -> str:
         """``json.dumps(self.to_dict())``; floats are written to round-trip exactly."""
@@ -157,13 +176,127 @@ class MassProperties(_core.MassProperties):
 _core._register_result_class(MassProperties)
 
 
-def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
-    """Checks that a mesh is the closed, consistently oriented, outward surface of a solid.
+@dataclass(frozen=True)
+class PartProperties:
+    """One part of an assembly (a file part, or a solid body of the mesh), checked and
+    integrated on its own with its own density.
 
-    ``ok`` is true when the solid's mass properties are well defined as given: watertight
-    (every edge has two faces), consistently oriented, no edge shared by three faces, and
-    a positive signed volume. Non-manifold vertices and zero-area faces are reported but
-    do not affect the integrals.
+    Attributes
+    ----------
+    name : str
+        The part's name in the file (OBJ object/group/material, PLY colour ``#rrggbb``,
+        glTF node, 3MF object, STL solid), or ``body k``.
+    faces : int
+        Its faces.
+    properties : MassProperties or None
+        Its properties in the result's units, None when it has none (see ``error``).
+    error : str or None
+        Why it has none (open, say).
+    closed : bool
+        Its surface on its own is a closed cycle.
+    material : str or None
+        The material its density came from, when it was named.
+    bounds : ((3,) float, (3,) float) or None
+        Lowest and highest corner of its bounding box, mesh frame, result units.
+    """
+
+    name: str
+    faces: int
+    properties: Optional[MassProperties]
+    error: Optional[str] = None
+    closed: bool = False
+    material: Optional[str] = None
+    bounds: Optional[tuple[tuple[float, ...], tuple[float, ...]]] = None
+
+    @classmethod
+    def _of_row(cls, row: Any) -> PartProperties:
+        name, faces, closed, lo, hi, material, props, error = row
+        return cls(name, faces, props, error, closed, material, (tuple(lo), tuple(hi)))
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict: name, faces, closed, bounds, material, and the part's own
+        properties (or ``error``)."""
+        d: dict[str, Any] = {"name": self.name, "faces": self.faces}
+        d.update({"closed": self.closed, "material": self.material})
+        if self.bounds is not None:
+            d["bounds"] = [list(self.bounds[0]), list(self.bounds[1])]
+        if self.properties is not None:
+            d.update(self.properties.to_dict())
+        else:
+            d["error"] = self.error
+        return d
+
+
+def request_of(
+    mesh: MeshLike,
+    *,
+    density: Union[Density, Mapping[str, Density]] = 1.0,
+    mass: Union[None, float, Mapping[str, float]] = None,
+    default: Optional[Density] = None,
+    parts: bool = False,
+    unit: Optional[str] = None,
+    mode: str = "solid",
+    thickness: Optional[float] = None,
+    areal_density: Optional[float] = None,
+    close_holes: bool = False,
+    hull: bool = False,
+    weld_tolerance: float = 0.0,
+    check: bool = True,
+) -> dict[str, Any]:
+    """The core's keywords for :func:`mass_properties`' options on ``mesh``."""
+    return {
+        "unit": None if unit is None else str(unit),
+        "declared_unit": getattr(mesh, "unit", None),
+        **body_request(mesh, density, mass, default, parts),
+        "mode": str(mode),
+        "thickness": thickness,
+        "areal_density": areal_density,
+        "check": check,
+        "close_holes": close_holes,
+        "hull": hull,
+        "weld_tolerance": float(weld_tolerance),
+    }
+
+
+def body_request(
+    mesh: MeshLike,
+    density: Union[Density, Mapping[str, Density]] = 1.0,
+    mass: Union[None, float, Mapping[str, float]] = None,
+    default: Optional[Density] = None,
+    parts: bool = False,
+) -> dict[str, Any]:
+    """The core's keywords for a density (one, or one per part) and a mass (the
+    whole's, or per part), with the mesh's named parts."""
+    req: dict[str, Any] = {"parts": list(getattr(mesh, "parts", None) or [])}
+    if isinstance(density, Mapping):
+        req["part_density"] = {str(k): v for k, v in density.items()}
+        req["density"] = 1.0 if default is None else default
+        req["part_default"] = default is not None
+    else:
+        if default is not None:
+            raise MassPropError(
+                "default= is the density of the parts a density mapping does not name; "
+                "it goes with density={part: value, ...}"
+            )
+        req["density"] = density
+        req["part_default"] = True
+    if isinstance(mass, Mapping):
+        req["part_mass"] = {str(k): float(v) for k, v in mass.items()}
+    else:
+        req["mass"] = mass
+    req["list_parts"] = bool(parts)
+    return req
+
+
+def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
+    """Checks that a mesh is the closed, outward surface of a solid.
+
+    ``ok`` is true when the solid's mass properties are well defined as given: the
+    surface is ``closed`` (a closed cycle: every edge is run as often in one direction as
+    in the other, so parts may touch along edges shared by four faces) and its signed
+    volume is positive. ``unbalanced_edges`` counts the edges that break the cycle
+    (holes, fins, faces wound against their neighbours). Non-manifold edges and
+    vertices, and zero-area faces, are reported but do not affect the integrals.
     """
     v, f = as_arrays(mesh)
     return _core.check(v, f, float(weld_tolerance))
@@ -172,8 +305,10 @@ def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
 def mass_properties(
     mesh: MeshLike,
     *,
-    density: Union[float, str] = 1.0,
-    mass: Optional[float] = None,
+    density: Union[Density, Mapping[str, Density]] = 1.0,
+    mass: Union[None, float, Mapping[str, float]] = None,
+    default: Optional[Density] = None,
+    parts: bool = False,
     unit: Optional[str] = None,
     mode: str = "solid",
     thickness: Optional[float] = None,
@@ -191,12 +326,22 @@ def mass_properties(
     mesh : Mesh, (vertices, faces) pair, or object with ``.vertices`` and ``.faces``
         ``vertices`` (n, 3) float, ``faces`` (m, 3) int, wound counter-clockwise seen
         from outside.
-    density : float or str, default 1.0
+    density : float, str, or dict of str to float or str, default 1.0
         ``M/L³``: a number, or a material name (``"steel"``, ``"aluminium"``, ``"PLA"``...
         see ``massprop.MATERIALS``, kg/m³, which needs a unit). Ignored when ``mass`` is
-        given.
-    mass : float, optional
-        Sets the mass (``M``); the density becomes ``mass / volume``.
+        given. A dict gives each part its own (``{"#a0a0a0": "steel", "grip": 1100}``):
+        the parts are the file's (``mesh.parts``), else the solid bodies of the mesh
+        (``"body 0"``, ``"body 1"``...); every name must be a part's.
+    mass : float or dict of str to float, optional
+        Sets the mass (``M``); the density becomes ``mass / volume``. A dict gives the
+        known masses of some parts (their densities follow).
+    default : float or str, optional
+        With a density dict, the density of the parts it does not name (without it,
+        every part must be named).
+    parts : bool
+        Also integrate each part on its own (``props.parts``), when they share one
+        density. Parts touching along faces or edges are fine; parts whose volumes
+        overlap are warned about by name.
     unit : {"m", "cm", "mm", "um", "in", "ft"}, optional
         The mesh's length unit. With a unit (given, or declared by a glTF or 3MF file)
         results are SI (m, kg, kg·m²) and ``density`` is kg/m³.
@@ -231,17 +376,21 @@ def mass_properties(
     props, _, _, _ = _core.compute(
         v,
         f,
-        unit=None if unit is None else str(unit),
-        declared_unit=getattr(mesh, "unit", None),
-        density=density,
-        mass=mass,
-        mode=str(mode),
-        thickness=thickness,
-        areal_density=areal_density,
-        check=check,
-        close_holes=close_holes,
-        hull=hull,
-        weld_tolerance=float(weld_tolerance),
+        **request_of(
+            mesh,
+            density=density,
+            mass=mass,
+            default=default,
+            parts=parts,
+            unit=unit,
+            mode=mode,
+            thickness=thickness,
+            areal_density=areal_density,
+            close_holes=close_holes,
+            hull=hull,
+            weld_tolerance=weld_tolerance,
+            check=check,
+        ),
     )
     return cast(MassProperties, props)
 

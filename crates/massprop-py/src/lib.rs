@@ -6,7 +6,7 @@
 //!
 //! One module per concern: `errors` (exceptions and the spelling of remedies),
 //! `arrays` (numpy in and out), `request` (the `compute` entry point), `properties`
-//! (its result), `report`, `moments`, `primitives`, `part`, `surface`, `io`, `units`,
+//! (its result), `parts` (an assembly's), `report`, `moments`, `primitives`, `part`, `surface`, `io`, `units`,
 //! `counters`.
 use pyo3::prelude::*;
 
@@ -16,6 +16,7 @@ mod errors;
 mod io;
 mod moments;
 mod part;
+mod parts;
 mod primitives;
 mod properties;
 mod report;
@@ -44,6 +45,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<part::Part>()?;
     m.add_function(wrap_pyfunction!(request::compute, m)?)?;
     m.add_function(wrap_pyfunction!(request::validate_request, m)?)?;
+    m.add_function(wrap_pyfunction!(parts::parts, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;
     m.add_function(wrap_pyfunction!(report::check, m)?)?;
     m.add_function(wrap_pyfunction!(primitives::equivalent_primitive, m)?)?;

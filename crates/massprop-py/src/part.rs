@@ -8,13 +8,13 @@ use pyo3::prelude::*;
 pub(crate) struct Part {
     /// The part's name in the file.
     #[pyo3(get)]
-    name: String,
+    pub(crate) name: String,
     /// Its first face.
     #[pyo3(get)]
-    start: usize,
+    pub(crate) start: usize,
     /// One past its last face.
     #[pyo3(get)]
-    end: usize,
+    pub(crate) end: usize,
 }
 
 #[pymethods]

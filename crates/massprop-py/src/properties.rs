@@ -53,6 +53,11 @@ impl MassProperties {
         })
     }
 
+    /// A result of the base class, for a dict that is not handed out.
+    pub(crate) fn plain(py: Python<'_>, inner: massprop::MassProperties) -> PyResult<Self> {
+        Self::build(py, inner, None)
+    }
+
     /// A result as an instance of the registered class.
     pub(crate) fn new_object(
         py: Python<'_>,
@@ -104,6 +109,12 @@ impl MassProperties {
         }
     }
 
+    /// An assembly's parts, each on its own, as rows (see ``massprop.PartProperties``);
+    /// empty unless parts were asked for.
+    #[getter]
+    fn _parts(&self, py: Python<'_>) -> PyResult<Vec<crate::parts::PartRow>> {
+        crate::parts::rows(py, &self.inner.parts)
+    }
     /// ``L³``; for a shell area × thickness, None when no thickness was given.
     #[getter]
     fn volume(&self) -> Option<f64> {
@@ -325,7 +336,7 @@ impl MassProperties {
     }
 
     /// JSON-ready dict; ``principal_axes`` is the list of the three axes (columns).
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let p = &self.inner;
         let d = PyDict::new(py);
         d.set_item("mode", self.mode())?;
@@ -352,6 +363,9 @@ impl MassProperties {
         d.set_item("conventions", conventions(py)?)?;
         if let Some(t) = p.thickness {
             d.set_item("thickness", t)?;
+        }
+        if !p.parts.is_empty() {
+            d.set_item("parts", crate::parts::dicts(py, &p.parts)?)?;
         }
         if let Some(c) = &self.check {
             let c = c.get();

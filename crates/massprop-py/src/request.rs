@@ -47,6 +47,47 @@ fn about_arg(ob: &Bound<'_, PyAny>) -> PyResult<About> {
     }
 }
 
+/// A mapping from part names to values, in its own order.
+fn named<T>(
+    key: &str,
+    ob: &Bound<'_, PyAny>,
+    each: impl Fn(&Bound<'_, PyAny>) -> PyResult<T>,
+) -> PyResult<Vec<(String, T)>> {
+    let d = ob
+        .cast::<PyDict>()
+        .map_err(|_| bad_argument(format!("{key} must map part names to values")))?;
+    d.iter()
+        .map(|(k, v)| {
+            let name: String = k
+                .extract()
+                .map_err(|_| bad_argument(format!("{key}: part names must be text, got {k}")))?;
+            Ok((name, each(&v)?))
+        })
+        .collect()
+}
+
+/// The mesh's parts: `Part` values (or `(name, start, end)` tuples).
+fn parts_arg(ob: &Bound<'_, PyAny>) -> PyResult<Vec<massprop::Part>> {
+    let mut out = Vec::new();
+    for item in ob.try_iter()? {
+        let item = item?;
+        let (name, start, end): (String, usize, usize) = match item.cast::<crate::part::Part>() {
+            Ok(p) => {
+                let p = p.get();
+                (p.name.clone(), p.start, p.end)
+            }
+            Err(_) => item
+                .extract()
+                .map_err(|_| bad_argument("parts must be Part values or (name, start, end)"))?,
+        };
+        out.push(massprop::Part {
+            name,
+            faces: start..end,
+        });
+    }
+    Ok(out)
+}
+
 /// How Python calls the Rust type a keyword wants.
 fn py_kind(rust: &str) -> &'static str {
     match rust {
@@ -59,7 +100,7 @@ fn py_kind(rust: &str) -> &'static str {
 
 /// The request a call's keywords give (see ``massprop.mass_properties``): one parser
 /// for `compute` and `validate_request`, so they cannot disagree.
-fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
+pub(crate) fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
     let mut req = Request::default();
     let Some(kwargs) = kwargs else {
         return Ok(req);
@@ -102,6 +143,13 @@ fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Request> {
             "properties" => req.properties = value(&key, &v)?,
             "order" => req.order = Some(value(&key, &v)?),
             "about" => req.about = about_arg(&v)?,
+            "parts" => req.parts.names = parts_arg(&v)?,
+            "part_density" => {
+                req.parts.density = named(&key, &v, density_arg)?;
+            }
+            "part_mass" => req.parts.mass = named(&key, &v, |x| value::<f64>("part_mass", x))?,
+            "part_default" => req.parts.default = value(&key, &v)?,
+            "list_parts" => req.parts.list = value(&key, &v)?,
             other => {
                 return Err(PyTypeError::new_err(format!(
                     "unexpected keyword argument '{other}'"

@@ -187,6 +187,12 @@ impl MassProperties {
         p.central_third = self.central_third.map(|x| x * third_f);
         p.repairs.area_added *= s2;
         p.thickness = self.thickness.map(|t| t * s);
+        for part in p.parts.iter_mut() {
+            if let Ok(q) = part.properties.as_mut() {
+                *q = q.scaled(s);
+            }
+            part.bounds = (part.bounds.0.map(|x| x * s), part.bounds.1.map(|x| x * s));
+        }
         p
     }
 
@@ -224,6 +230,12 @@ impl MassProperties {
         p.mass = density * self.measure();
         p.inertia = self.inertia.map(|r| r.map(|x| x * f));
         p.principal.moments = self.principal.moments.map(|x| x * f);
+        // an assembly's parts keep their ratios of density
+        for part in p.parts.iter_mut() {
+            if let Ok(q) = part.properties.as_mut() {
+                *q = q.scaled_density(q.density * f);
+            }
+        }
         p
     }
 

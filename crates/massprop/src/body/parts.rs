@@ -60,7 +60,7 @@ pub struct PartProperties {
     pub faces: usize,
     /// Its surface on its own is a closed cycle (see [`crate::CheckReport::closed`]).
     pub closed: bool,
-    /// Lowest and highest corner of its bounding box, mesh frame and units.
+    /// Lowest and highest corner of its bounding box, mesh frame, result units.
     pub bounds: ([f64; 3], [f64; 3]),
     /// The material its density came from, when it was given by name.
     pub material: Option<String>,
@@ -103,12 +103,13 @@ pub(crate) struct Assembly {
 
 /// The parts as [`PartRequest::names`] says, each checked and integrated on its own
 /// under `req`'s policies and densities (`scale`: mesh units to result units, `unit`
-/// the result's unit); and the whole when their densities differ.
+/// the result's unit); and, when `whole` asks, the whole when their densities differ.
 pub(crate) fn integrate_parts<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     req: &Request,
     scale: f64,
     unit: Option<UnitChoice>,
+    whole: bool,
 ) -> Result<Assembly> {
     if req.solid.hull && req.parts.per_part() {
         return Err(Error::InvalidArgument(
@@ -138,7 +139,7 @@ pub(crate) fn integrate_parts<I: FaceIndex>(
             name: spec.name.clone(),
             faces: spec.faces.len(),
             closed,
-            bounds: (lo, hi),
+            bounds: (lo.map(|x| x * scale), hi.map(|x| x * scale)),
             material: spec.material.clone(),
             properties: properties.map_err(|e| e.to_string()),
         });
@@ -146,7 +147,7 @@ pub(crate) fn integrate_parts<I: FaceIndex>(
     let overlaps = overlap_warnings(&parts, &integrated);
     let uniform =
         req.parts.mass.is_empty() && specs.windows(2).all(|w| w[0].density == w[1].density);
-    if uniform {
+    if uniform || !whole {
         let common_density = specs.first().and_then(|s| s.density);
         return Ok(Assembly {
             parts,

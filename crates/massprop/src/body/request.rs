@@ -21,7 +21,7 @@
 //! ```
 use crate::body::inertia::{overlaps_by_component, MassProperties};
 use crate::body::materials::Density;
-use crate::body::parts::{integrate_parts, PartRequest};
+use crate::body::parts::{integrate_parts, PartProperties, PartRequest};
 use crate::kernels::moments::{Moments, Region};
 use crate::mesh::units::LengthUnit;
 use crate::mesh::units::UnitChoice;
@@ -250,6 +250,19 @@ pub fn compute_arrays<I: FaceIndex>(
     run(&MeshView::new(vertices, faces)?, req, &r)
 }
 
+/// Each part of the mesh on its own (see [`crate::body::parts`]), as [`compute`]
+/// would list them, on flat arrays: also when the whole has no answer (a part that
+/// has none says why).
+pub fn compute_parts<I: FaceIndex>(
+    vertices: &[f64],
+    faces: &[I],
+    req: &Request,
+) -> Result<Vec<PartProperties>> {
+    let r = resolve(req)?;
+    let mesh = MeshView::new(vertices, faces)?;
+    Ok(integrate_parts(&mesh, req, r.scale, r.unit, false)?.parts)
+}
+
 /// The geometry per unit density in mesh units, as the request's mode and policies say.
 struct Geometry {
     props: Option<MassProperties>,
@@ -279,7 +292,7 @@ fn run_whole<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) 
 /// An assembly: each part integrated on its own, and the whole composed from them
 /// when their densities differ, else integrated as one surface.
 fn assembly<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
-    let asm = integrate_parts(mesh, req, r.scale, r.unit)?;
+    let asm = integrate_parts(mesh, req, r.scale, r.unit, true)?;
     let mut out = match asm.whole {
         Some(whole) => {
             if req.order.is_some() {
@@ -289,9 +302,14 @@ fn assembly<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -
                         .into(),
                 ));
             }
+            let report = check_welded(mesh, req.solid.weld_tolerance);
+            let mut whole = whole;
+            whole
+                .warnings
+                .extend(crate::surface::solid::touching(&report));
             Outcome {
                 warnings: whole.warnings.clone(),
-                report: Some(check_welded(mesh, req.solid.weld_tolerance)),
+                report: Some(report),
                 properties: req.properties.then_some(whole),
                 moments: None,
             }

@@ -6,7 +6,7 @@ pub(crate) mod half_edges;
 pub mod holes;
 pub mod hull;
 pub mod orient;
-pub(crate) mod pairing;
+pub mod pairing;
 pub mod report;
 pub mod solid;
 pub mod topology;

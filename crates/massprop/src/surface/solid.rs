@@ -190,7 +190,7 @@ fn apply<I: FaceIndex>(
 
 /// The note that parts touch (non-manifold edges or vertices), if they do: the
 /// surface is still closed and its parts are integrated together.
-fn touching(r: &CheckReport) -> Option<String> {
+pub(crate) fn touching(r: &CheckReport) -> Option<String> {
     let ex = |v: &[[usize; 2]]| {
         v.iter()
             .map(|e| format!("{}-{}", e[0], e[1]))
