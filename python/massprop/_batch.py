@@ -20,6 +20,7 @@ from ._core import MassPropError
 from ._discovery import discover, stat
 from ._executors import LocalPool, dask_task, threaded
 from ._records import STATUSES, Options, columns, normalized, record_key, to_json_line
+from ._request import request_of
 
 __all__ = [
     "STATUSES",
@@ -82,7 +83,7 @@ def batch(
         raise MassPropError(f"workers must be 'threads' or 'processes', got {workers!r}")
     if not (timeout > 0 and math.isfinite(timeout)):
         raise MassPropError(f"timeout must be a positive number of seconds, got {timeout}")
-    _core.validate_request(order=order, **request)
+    _core.validate_request(**request_of(None, order=order, **request))
     options = Options(dict(request), order, float(timeout))
     files = discover(paths)
     if skip:

@@ -12,7 +12,8 @@ import numpy as np
 from . import _core
 from ._core import MassPropError
 from ._mesh import Mesh, as_arrays
-from ._props import PartProperties, request_of
+from ._props import PartProperties
+from ._request import request_of
 
 __all__ = ["PartProperties", "mass_properties_per_part", "split_parts"]
 

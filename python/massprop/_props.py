@@ -24,6 +24,7 @@ from . import _core
 from ._core import CheckReport, MassPropError, MeshError
 from ._mesh import MeshLike, as_arrays
 from ._picture import Picture, draw
+from ._request import Density, request_of
 from ._sim import document
 
 __all__ = [
@@ -35,8 +36,6 @@ __all__ = [
     "moments",
     "view",
 ]
-
-Density = Union[float, str]
 
 
 class MassProperties(_core.MassProperties):
@@ -225,67 +224,6 @@ class PartProperties:
         else:
             d["error"] = self.error
         return d
-
-
-def request_of(
-    mesh: MeshLike,
-    *,
-    density: Union[Density, Mapping[str, Density]] = 1.0,
-    mass: Union[None, float, Mapping[str, float]] = None,
-    default: Optional[Density] = None,
-    parts: bool = False,
-    unit: Optional[str] = None,
-    mode: str = "solid",
-    thickness: Optional[float] = None,
-    areal_density: Optional[float] = None,
-    close_holes: bool = False,
-    hull: bool = False,
-    weld_tolerance: float = 0.0,
-    check: bool = True,
-) -> dict[str, Any]:
-    """The core's keywords for :func:`mass_properties`' options on ``mesh``."""
-    return {
-        "unit": None if unit is None else str(unit),
-        "declared_unit": getattr(mesh, "unit", None),
-        **body_request(mesh, density, mass, default, parts),
-        "mode": str(mode),
-        "thickness": thickness,
-        "areal_density": areal_density,
-        "check": check,
-        "close_holes": close_holes,
-        "hull": hull,
-        "weld_tolerance": float(weld_tolerance),
-    }
-
-
-def body_request(
-    mesh: MeshLike,
-    density: Union[Density, Mapping[str, Density]] = 1.0,
-    mass: Union[None, float, Mapping[str, float]] = None,
-    default: Optional[Density] = None,
-    parts: bool = False,
-) -> dict[str, Any]:
-    """The core's keywords for a density (one, or one per part) and a mass (the
-    whole's, or per part), with the mesh's named parts."""
-    req: dict[str, Any] = {"parts": list(getattr(mesh, "parts", None) or [])}
-    if isinstance(density, Mapping):
-        req["part_density"] = {str(k): v for k, v in density.items()}
-        req["density"] = 1.0 if default is None else default
-        req["part_default"] = default is not None
-    else:
-        if default is not None:
-            raise MassPropError(
-                "default= is the density of the parts a density mapping does not name; "
-                "it goes with density={part: value, ...}"
-            )
-        req["density"] = density
-        req["part_default"] = True
-    if isinstance(mass, Mapping):
-        req["part_mass"] = {str(k): float(v) for k, v in mass.items()}
-    else:
-        req["mass"] = mass
-    req["list_parts"] = bool(parts)
-    return req
 
 
 def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:

@@ -13,6 +13,7 @@ from typing import Any, Optional
 from . import _core
 from ._core import MassPropError, MeshError
 from ._discovery import read_mesh, stat
+from ._request import request_of
 
 STATUSES = ("ok", "repaired", "refused", "error", "timeout")
 
@@ -86,6 +87,7 @@ def columns(order: Optional[int] = None) -> list[tuple[str, str]]:
     cols += [("positive_definite", "bool"), ("triangle_inequality", "bool")]
     cols += [(r, "float" if r == "area_added" else "int") for r in REPAIR_FIELDS]
     cols += [(m, "float") for m in moment_columns(order)]
+    cols += [("parts", "str")]
     return cols
 
 
@@ -110,10 +112,12 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
         return {**rec, "status": "error", "error": _message(path, err)}
     except Exception as err:  # noqa: BLE001 - a record, never a dead run
         return {**rec, "status": "error", "error": f"{type(err).__name__}: {err}"}
-    moments = {} if options.order is None else {"order": options.order, "about": "centroid"}
+    moments: dict[str, Any] = {}
+    if options.order is not None:
+        moments = {"order": options.order, "about": "centroid"}
     try:
         p, m, report, _ = _core.compute(
-            mesh.vertices, mesh.faces, declared_unit=mesh.unit, **options.request, **moments
+            mesh.vertices, mesh.faces, **request_of(mesh, **options.request, **moments)
         )
     except MassPropError as err:
         # a refusal carries the check that found the problem
@@ -169,7 +173,22 @@ def _props_fields(p: Any) -> dict[str, Any]:
             d[f"axis_{k + 1}_{a}"] = float(p.principal_axes[j, k])
     for r in REPAIR_FIELDS:
         d[r] = p.repairs.get(r)
+    if p._parts:
+        d["parts"] = json.dumps([part_summary(row) for row in p._parts])
     return {k: (float(v) if hasattr(v, "dtype") else v) for k, v in d.items()}
+
+
+def part_summary(row: Any) -> dict[str, Any]:
+    """A part's line in a record, from the core's row: name, faces, closed, material,
+    density, volume, mass, centre of mass (or its error)."""
+    name, faces, closed, _, _, material, q, error = row
+    d: dict[str, Any] = {"name": name, "faces": faces, "closed": closed, "material": material}
+    if q is None:
+        d["error"] = error
+        return d
+    d.update(density=q.density, volume=q.volume, mass=q.mass)
+    d["center_of_mass"] = [float(x) for x in q.center_of_mass]
+    return d
 
 
 def failure_record(path: str, status: str, error: str) -> dict[str, Any]:

@@ -1,4 +1,4 @@
-"""The ``massprop`` command: ``props``, ``moments``, ``fit``, ``check``, ``view``,
+"""The ``massprop`` command: ``props``, ``parts``, ``moments``, ``fit``, ``check``, ``view``,
 ``report``, ``batch`` and ``urdf-fill``, one module each; the flags they share are in
 ``_flags`` and the text they print in ``_text``.
 
@@ -18,8 +18,9 @@ from collections.abc import Sequence
 from typing import Any, Optional
 
 from .. import __version__
+from .._core import MassPropError
 from .._units import MATERIALS, UNITS
-from . import batch, check, fit, moments, picture, props, urdf_fill
+from . import batch, check, fit, moments, parts, picture, props, urdf_fill
 from ._flags import request, validate
 
 EPILOG = (
@@ -29,7 +30,7 @@ EPILOG = (
 )
 
 #: The subcommands, in the order ``--help`` lists them.
-COMMANDS = (props, moments, fit, picture, batch, urdf_fill, check)
+COMMANDS = (props, parts, moments, fit, picture, batch, urdf_fill, check)
 
 
 def parser() -> tuple[argparse.ArgumentParser, dict[str, argparse.ArgumentParser]]:
@@ -64,7 +65,12 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     """Runs the command line; returns the exit code."""
     p, subcommands = parser()
     args = p.parse_args(argv)
-    validate(subcommands[args.command], **_checked(args))
+    sp = subcommands[args.command]
+    try:
+        checked = _checked(args)
+    except MassPropError as err:
+        sp.error(str(err))
+    validate(sp, **checked)
     try:
         code: int = args.run(args)
         return code

@@ -8,13 +8,15 @@ error (exit 2). The unit, material and mode lists come from the core.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
-from typing import Any, Callable
+from typing import Any, Callable, Optional
 
 from .. import _core
 from .._core import MassPropError
 from .._mesh import Mesh, load
+from .._request import request_of
 from .._units import MODES, UNITS, material_density
 
 
@@ -49,6 +51,63 @@ def density(text: str) -> Any:
         return text
 
 
+def named_density(text: str) -> tuple[Optional[str], Any]:
+    """``VALUE`` (the body's density) or ``NAME=VALUE`` (part NAME's): a number or a
+    material."""
+    name, eq, value = text.rpartition("=")
+    if not eq:
+        return None, density(text)
+    if not name:
+        raise argparse.ArgumentTypeError(f"'{text}': NAME=VALUE needs a part name")
+    return name, density(value)
+
+
+def named_mass(text: str) -> tuple[Optional[str], float]:
+    """``KG`` (the body's mass) or ``NAME=KG`` (part NAME's)."""
+    name, eq, value = text.rpartition("=")
+    if not eq:
+        return None, number(text)
+    if not name:
+        raise argparse.ArgumentTypeError(f"'{text}': NAME=KG needs a part name")
+    return name, number(value)
+
+
+def density_file(path: str) -> dict[str, Any]:
+    """A parts file (TOML or JSON): ``default`` (a density), a ``density`` table of part
+    names to numbers or materials, and a ``mass`` table of part names to masses."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as err:
+        raise MassPropError(f"{path}: {err.strerror or err}") from None
+    try:
+        if path.lower().endswith(".json"):
+            doc = json.loads(data)
+        else:
+            try:
+                import tomllib  # type: ignore[import-not-found, unused-ignore]
+            except ModuleNotFoundError:  # Python < 3.11
+                raise MassPropError(f"{path}: TOML needs Python 3.11; write it as JSON") from None
+            doc = tomllib.loads(data.decode("utf-8"))
+    except (ValueError, UnicodeDecodeError) as err:
+        raise MassPropError(f"{path}: not a valid parts file: {err}") from None
+    if not isinstance(doc, dict) or set(doc) - {"default", "density", "mass"}:
+        raise MassPropError(
+            f"{path}: a parts file has 'default', a 'density' table and a 'mass' table, "
+            f"got {sorted(doc) if isinstance(doc, dict) else type(doc).__name__}"
+        )
+    for table in ("density", "mass"):
+        if not isinstance(doc.get(table, {}), dict):
+            raise MassPropError(f"{path}: '{table}' must map part names to values")
+    for name, value in doc.get("density", {}).items():
+        if not isinstance(value, (int, float, str)) or isinstance(value, bool):
+            raise MassPropError(f"{path}: density of '{name}' must be a number or a material")
+    for name, value in doc.get("mass", {}).items():
+        if not isinstance(value, (int, float)) or isinstance(value, bool):
+            raise MassPropError(f"{path}: mass of '{name}' must be a number")
+    return doc
+
+
 def add_policies(sp: argparse.ArgumentParser) -> None:
     """--close-holes, --hull, --weld-tolerance."""
     sp.add_argument(
@@ -69,16 +128,28 @@ def add_policies(sp: argparse.ArgumentParser) -> None:
 def add_body(sp: argparse.ArgumentParser, *, material: bool = False) -> None:
     """The flags of what the body is: density or mass (or, with ``material``, a
     --material alias), unit, mode, shell thickness or areal density, and the policies."""
-    g = sp.add_mutually_exclusive_group()
-    g.add_argument(
+    sp.add_argument(
         "--density",
-        type=density,
-        default=1.0,
-        help="M/L^3 (kg/m^3 with --unit), or a material name (default 1)",
+        type=named_density,
+        action="append",
+        metavar="[NAME=]VALUE",
+        help="M/L^3 (kg/m^3 with --unit), or a material name (default 1); NAME=VALUE "
+        "gives part NAME its own (repeatable; `massprop parts FILE` lists the names)",
     )
     if material:
-        g.add_argument("--material", type=density, help="a material name (needs --unit)")
-    g.add_argument("--mass", type=number, help="sets the mass; density = mass / volume")
+        sp.add_argument("--material", type=density, help="a material name (needs --unit)")
+    sp.add_argument(
+        "--mass",
+        type=named_mass,
+        action="append",
+        metavar="[NAME=]KG",
+        help="sets the mass (density = mass / volume); NAME=KG sets part NAME's (repeatable)",
+    )
+    sp.add_argument(
+        "--density-file",
+        metavar="FILE",
+        help="densities and masses per part (TOML or JSON: default, [density], [mass])",
+    )
     sp.add_argument("--unit", choices=list(UNITS), help="the mesh's length unit; results are SI")
     sp.add_argument(
         "--mode",
@@ -95,11 +166,35 @@ def add_format(sp: argparse.ArgumentParser, extra: Sequence[str] = ()) -> None:
     sp.add_argument("--format", choices=["text", "json", *extra], default="text")
 
 
+def densities(args: argparse.Namespace) -> dict[str, Any]:
+    """``density``, ``default`` and ``mass`` for :func:`massprop.mass_properties`: one
+    value each, or a mapping of part names (from --density NAME=..., --mass NAME=... and
+    --density-file; the command line wins over the file)."""
+    doc = density_file(args.density_file) if getattr(args, "density_file", None) else {}
+    given = [v for n, v in args.density or [] if n is None]
+    masses = [v for n, v in args.mass or [] if n is None]
+    body = getattr(args, "material", None) or (given[-1] if given else doc.get("default"))
+    if masses and (body is not None or getattr(args, "material", None)):
+        raise MassPropError("--mass sets the density: give --mass or --density, not both")
+    per_density = {**doc.get("density", {}), **{n: v for n, v in args.density or [] if n}}
+    per_mass = {**doc.get("mass", {}), **{n: v for n, v in args.mass or [] if n}}
+    if masses and (per_density or per_mass):
+        raise MassPropError(
+            "--mass KG sets the whole body's mass; with densities or masses per part give "
+            "--mass NAME=KG"
+        )
+    if per_density:
+        return {"density": per_density, "default": body, "mass": per_mass or None}
+    return {
+        "density": 1.0 if body is None else body,
+        "mass": per_mass or (masses[-1] if masses else None),
+    }
+
+
 def request(args: argparse.Namespace) -> dict[str, Any]:
     """The keywords of :func:`massprop.mass_properties` the body flags give."""
     return {
-        "density": getattr(args, "material", None) or args.density,
-        "mass": args.mass,
+        **densities(args),
         "unit": args.unit,
         "mode": args.mode,
         "thickness": args.thickness,
@@ -113,7 +208,7 @@ def request(args: argparse.Namespace) -> dict[str, Any]:
 def validate(parser: argparse.ArgumentParser, **req: Any) -> None:
     """A usage error (exit 2) for a value the core would refuse."""
     try:
-        _core.validate_request(**req)
+        _core.validate_request(**request_of(None, **req))
     except MassPropError as err:
         parser.error(str(err))
 

@@ -39,6 +39,8 @@ def props_lines(p: MassProperties) -> list[str]:
         if p.thickness is not None:
             made_of = f" (= density {num(p.density / p.thickness)} x thickness)"
         lines.append(f"  areal density      {num(p.density)} {u['density']}{made_of}")
+    elif len({q.properties.density for q in p.parts if q.properties is not None}) > 1:
+        lines.append(f"  mean density       {num(p.density)} {u['density']} (parts below)")
     else:
         lines.append(f"  density            {num(p.density)} {u['density']}")
     lines += [
@@ -70,7 +72,8 @@ def props_text(path: str, p: MassProperties) -> str:
 
 
 def part_text(part: PartProperties) -> str:
-    head = f"  part '{part.name}' ({part.faces} faces)"
+    made_of = f", {part.material}" if part.material else ""
+    head = f"  part '{part.name}' ({part.faces} faces{made_of})"
     if part.properties is None:
         return f"{head}: not integrated: {part.error}"
     p = part.properties
@@ -78,9 +81,26 @@ def part_text(part: PartProperties) -> str:
     L, M = s["length"], s["mass"]
     vol = f"volume {num(p.volume)} {u['volume']}, " if p.volume is not None else ""
     return (
-        f"{head}: {vol}mass {num(p.mass)} {M}, centre of mass "
-        f"{' '.join(num(x) for x in p.center_of_mass)} {L}"
+        f"{head}: density {num(p.density)} {u['density']}, {vol}mass {num(p.mass)} {M}, "
+        f"centre of mass {' '.join(num(x) for x in p.center_of_mass)} {L}"
     )
+
+
+def parts_text(path: str, parts: list[PartProperties], unit: str) -> str:
+    """The table of ``massprop parts``: name, faces, closed, volume, bounding box."""
+    rows = [f"{path}: {len(parts)} part(s)"]
+    rows.append(f"  {'name':<24} {'faces':>8}  closed  {'volume':>19}  bounding box ({unit})")
+    for p in parts:
+        vol = "-"
+        if p.properties is not None and p.properties.volume is not None:
+            vol = num(p.properties.volume)
+        lo, hi = p.bounds or ((), ())
+        box = " .. ".join("(" + ", ".join(num(x) for x in c) + ")" for c in (lo, hi))
+        closed = "yes" if p.closed else "no"
+        rows.append(f"  {p.name:<24} {p.faces:>8}  {closed:<6}  {vol:>19}  {box}")
+        if p.properties is None and p.error:
+            rows.append(f"    {p.error}")
+    return "\n".join(rows)
 
 
 def check_text(path: str, r: CheckReport) -> str:
@@ -89,7 +109,8 @@ def check_text(path: str, r: CheckReport) -> str:
         f"{r.components} component(s))"
     )
     flags = (
-        f"  watertight={r.watertight} consistently_oriented={r.consistently_oriented} "
-        f"outward={r.outward} manifold={r.manifold}"
+        f"  closed={r.closed} watertight={r.watertight} "
+        f"consistently_oriented={r.consistently_oriented} outward={r.outward} "
+        f"manifold={r.manifold}"
     )
     return "\n".join([head, flags, *[f"  - {p}" for p in r.problems]])

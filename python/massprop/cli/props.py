@@ -12,7 +12,7 @@ from typing import Any, Optional
 from .._core import MassPropError, MassProperties
 from .._mesh import load
 from .._parts import mass_properties_per_part
-from .._props import mass_properties
+from .._props import PartProperties, mass_properties
 from .._sim import document
 from ._flags import add_body, add_format, fail, request
 from ._text import part_text, props_text
@@ -63,9 +63,11 @@ def run(args: argparse.Namespace) -> int:
             return 2
         return _robot(args)
     opts = request(args)
-    if args.per_part and args.mass is not None:
+    per_part = args.per_part or isinstance(opts["density"], dict) or bool(opts.get("mass"))
+    if per_part and not isinstance(opts.get("mass"), (dict, type(None))):
         print(
-            "massprop: error: --mass sets one body's mass; it cannot go with --per-part",
+            "massprop: error: --mass KG sets one body's mass; it cannot go with --per-part "
+            "(give --mass NAME=KG for a part)",
             file=sys.stderr,
         )
         return 2
@@ -75,19 +77,25 @@ def run(args: argparse.Namespace) -> int:
     for path in args.files:
         try:
             mesh = load(path)
-            parts = mass_properties_per_part(mesh, **opts) if args.per_part else None
-            whole: Optional[MassProperties] = None
-            try:
-                whole = mass_properties(mesh, **opts)
-            except MassPropError as err:
-                if parts is None:
-                    raise
-                fail(path, err)
-                status = 1
         except (MassPropError, OSError) as err:
             fail(path, err)
             status = 1
             continue
+        whole: Optional[MassProperties] = None
+        parts: Optional[list[PartProperties]] = None
+        try:
+            whole = mass_properties(mesh, **opts, parts=per_part)
+            parts = whole.parts if per_part else None
+        except MassPropError as err:
+            fail(path, err)
+            status = 1
+            if not args.per_part:
+                continue
+            try:
+                # the whole has no answer: each part on its own still may
+                parts = mass_properties_per_part(mesh, **opts)
+            except MassPropError:
+                continue
         doc: dict[str, Any] = {"file": path, **(whole.to_dict() if whole is not None else {})}
         text = props_text(path, whole) if whole is not None else f"{path}: whole not integrated"
         if parts is not None:
