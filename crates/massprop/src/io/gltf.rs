@@ -3,7 +3,8 @@
 //! checked here: the `gltf` crate's own validation indexes arrays unchecked and panics
 //! on a malformed file (found by this crate's fuzz tests), so it is not used. The nodes
 //! of the default scene (or of every scene) are walked with their transforms composed
-//! in f64; each node with a mesh becomes a [`Part`]. Primitives of mode TRIANGLES,
+//! in f64; each node with a mesh becomes a [`Part`] (one per material, named
+//! `node [material]`, when its primitives have several). Primitives of mode TRIANGLES,
 //! TRIANGLE_STRIP and TRIANGLE_FAN are read; points and lines have no area and are
 //! skipped. A transform with a negative determinant (a mirror) reverses the winding,
 //! which is undone so faces stay outward. glTF lengths are metres by specification.
@@ -12,6 +13,7 @@ use std::path::Path;
 use base64::Engine;
 use serde_json::Value;
 
+use crate::io::labels::group_by_label;
 use crate::mesh::units::LengthUnit;
 use crate::mesh::Part;
 use crate::Mesh;
@@ -63,6 +65,9 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     };
     let nodes = list(&doc, "nodes");
     let meshes = list(&doc, "meshes");
+    let materials = list(&doc, "materials");
+    // each primitive's faces and its part (the node's, split by material)
+    let (mut keyed, mut split): (Vec<(std::ops::Range<usize>, String)>, bool) = (Vec::new(), false);
     let mut stack: Vec<(usize, Mat4, usize)> =
         roots.into_iter().rev().map(|n| (n, IDENTITY, 0)).collect();
     while let Some((n, parent, depth)) = stack.pop() {
@@ -79,9 +84,18 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         if let Some(k) = node.get("mesh") {
             let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
             let start = mesh.faces.len() / 3;
+            let mut used = Vec::new();
             for (j, prim) in list(&meshes[k], "primitives").iter().enumerate() {
                 let what = format!("mesh {k} primitive {j}");
+                let before = mesh.faces.len() / 3;
                 add_primitive(&mut mesh, &doc, prim, &buffers, &world, &what)?;
+                let material = prim.get("material").and_then(|m| m.as_u64()).map(|m| {
+                    materials
+                        .get(m as usize)
+                        .and_then(|x| x["name"].as_str())
+                        .map_or_else(|| format!("material {m}"), str::to_string)
+                });
+                used.push((before..mesh.faces.len() / 3, material));
             }
             let name = node["name"]
                 .as_str()
@@ -91,9 +105,20 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
             let end = mesh.faces.len() / 3;
             if end > start {
                 mesh.parts.push(Part {
-                    name,
+                    name: name.clone(),
                     faces: start..end,
                 });
+            }
+            let mut distinct: Vec<&Option<String>> = used.iter().map(|(_, m)| m).collect();
+            distinct.sort();
+            distinct.dedup();
+            for (faces, material) in used.iter().filter(|(f, _)| !f.is_empty()) {
+                let key = match material {
+                    Some(m) if distinct.len() > 1 => format!("{name} [{m}]"),
+                    _ => name.clone(),
+                };
+                split |= distinct.len() > 1;
+                keyed.push((faces.clone(), key));
             }
         }
         for child in indices(node.get("children"), &format!("node {n} children"))?
@@ -105,6 +130,20 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     }
     if mesh.faces.is_empty() {
         return Err("no triangles in the scene's nodes".into());
+    }
+    if split {
+        // a node whose primitives have several materials: a part per material
+        let mut names: Vec<String> = Vec::new();
+        let mut labels = vec![0u32; mesh.faces.len() / 3];
+        for (faces, key) in keyed {
+            let k = names.iter().position(|x| *x == key).unwrap_or_else(|| {
+                names.push(key);
+                names.len() - 1
+            });
+            labels[faces].fill(k as u32);
+        }
+        mesh.parts.clear();
+        group_by_label(&mut mesh, &labels, |k| names[k as usize].clone());
     }
     Ok(mesh)
 }
@@ -548,6 +587,51 @@ mod tests {
         assert_eq!(m.vertices[0], 10.0 - b.vertices[0]);
         let v = crate::kernels::moments::signed_volume(&m.view());
         assert!((v - 8.0).abs() < 1e-12, "{v}");
+    }
+
+    #[test]
+    fn a_node_whose_primitives_have_two_materials_is_two_parts() {
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0; 3]);
+        let mut bin: Vec<u8> = b
+            .vertices
+            .iter()
+            .flat_map(|&c| (c as f32).to_le_bytes())
+            .collect();
+        bin.extend(b.faces.iter().flat_map(|i| i.to_le_bytes()));
+        let data = base64::engine::general_purpose::STANDARD.encode(&bin);
+        let prim = |offset: usize, m: usize| {
+            format!(
+                r#"{{"attributes":{{"POSITION":0}},"indices":{},"material":{m}}}"#,
+                1 + offset
+            )
+        };
+        let json = format!(
+            r#"{{"asset":{{"version":"2.0"}},"nodes":[{{"mesh":0,"name":"hammer"}}],
+            "meshes":[{{"primitives":[{},{},{}]}}],
+            "materials":[{{"name":"steel"}},{{"name":"rubber"}}],
+            "buffers":[{{"byteLength":{},"uri":"data:application/octet-stream;base64,{data}"}}],
+            "bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":96}},
+                           {{"buffer":0,"byteOffset":96,"byteLength":144}}],
+            "accessors":[{{"bufferView":0,"componentType":5126,"count":8,"type":"VEC3"}},
+              {{"bufferView":1,"byteOffset":0,"componentType":5125,"count":12,"type":"SCALAR"}},
+              {{"bufferView":1,"byteOffset":48,"componentType":5125,"count":12,"type":"SCALAR"}},
+              {{"bufferView":1,"byteOffset":96,"componentType":5125,"count":12,"type":"SCALAR"}}]}}"#,
+            prim(0, 0),
+            prim(1, 1),
+            prim(2, 0),
+            bin.len()
+        );
+        let m = parse(json.as_bytes(), None).unwrap();
+        let parts: Vec<_> = m
+            .parts
+            .iter()
+            .map(|p| (p.name.as_str(), p.faces.clone()))
+            .collect();
+        assert_eq!(
+            parts,
+            [("hammer [steel]", 0..8), ("hammer [rubber]", 8..12)]
+        );
+        assert!((crate::kernels::moments::signed_volume(&m.view()) - 1.0).abs() < 1e-12);
     }
 
     #[test]

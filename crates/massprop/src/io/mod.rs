@@ -4,6 +4,7 @@ use crate::{Error, Mesh, Result};
 
 #[cfg(feature = "gltf")]
 pub mod gltf;
+mod labels;
 #[cfg(feature = "obj")]
 pub mod obj;
 #[cfg(feature = "off")]

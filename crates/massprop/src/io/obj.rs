@@ -1,7 +1,9 @@
 //! Wavefront OBJ: `v` and `f` records (`f 1 2 3`, `1/2`, `1//3`, `1/2/3`, negative
-//! relative indices); polygons are fan-triangulated. Objects (`o`) and groups (`g`) become
-//! [`Part`]s, named `object/group`; faces are stored part by part, in order of first
-//! appearance. Other records are skipped.
+//! relative indices); polygons are fan-triangulated. Objects (`o`), groups (`g`) and
+//! materials (`usemtl`) become [`Part`]s, named `object/group`, with ` [material]` added
+//! where one object or group has several materials (and named by the material alone in a
+//! file with materials but no objects or groups); faces are stored part by part, in
+//! order of first appearance. Other records are skipped.
 use crate::mesh::Part;
 use crate::Mesh;
 
@@ -10,8 +12,10 @@ use crate::Mesh;
 struct Parts {
     object: String,
     group: String,
+    material: String,
     current: usize,
-    names: Vec<String>,
+    /// (object/group, material) of each part.
+    names: Vec<(String, String)>,
     faces: Vec<Vec<u32>>,
 }
 
@@ -23,6 +27,7 @@ impl Parts {
             (true, false) => self.group.clone(),
             (false, false) => format!("{}/{}", self.object, self.group),
         };
+        let name = (name, self.material.clone());
         self.current = match self.names.iter().position(|n| *n == name) {
             Some(k) => k,
             None => {
@@ -40,10 +45,37 @@ impl Parts {
         self.faces[self.current].extend_from_slice(&tri);
     }
 
+    /// The parts' names: object/group, with the material where one object or group has
+    /// several, or the material alone in a file without objects and groups.
+    fn part_names(&self) -> Vec<String> {
+        let used: Vec<usize> = (0..self.names.len())
+            .filter(|&k| !self.faces[k].is_empty())
+            .collect();
+        let grouped = used.iter().any(|&k| !self.names[k].0.is_empty());
+        let materials = |g: &str| {
+            let mut m: Vec<&str> = used
+                .iter()
+                .filter(|&&k| self.names[k].0 == g)
+                .map(|&k| self.names[k].1.as_str())
+                .collect();
+            m.dedup();
+            m.len()
+        };
+        self.names
+            .iter()
+            .map(|(g, m)| match (grouped, m.is_empty()) {
+                (false, _) => m.clone(),
+                (true, false) if materials(g) > 1 => format!("{g} [{m}]"),
+                (true, _) => g.clone(),
+            })
+            .collect()
+    }
+
     /// Concatenates the faces part by part; no parts when the file names none.
     fn finish(self, mesh: &mut Mesh) {
-        let named = self.names.iter().any(|n| !n.is_empty());
-        for (name, faces) in self.names.into_iter().zip(self.faces) {
+        let names = self.part_names();
+        let named = names.iter().any(|n| !n.is_empty());
+        for (name, faces) in names.into_iter().zip(self.faces) {
             if faces.is_empty() {
                 continue;
             }
@@ -151,6 +183,10 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
                 parts.group = tok.collect::<Vec<_>>().join(" ");
                 parts.switch();
             }
+            Some("usemtl") => {
+                parts.material = tok.collect::<Vec<_>>().join(" ");
+                parts.switch();
+            }
             _ => {}
         }
     }
@@ -207,6 +243,23 @@ mod tests {
             .unwrap()
             .parts
             .is_empty());
+    }
+
+    #[test]
+    fn materials_become_parts_or_split_an_object() {
+        // materials only: a part per material, in order of first use
+        let text = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl steel\nf 1 2 3\nusemtl rubber\n\
+                     f 1 3 2\nusemtl steel\nf 2 3 1\n";
+        let m = parse(text).unwrap();
+        let names: Vec<_> = m.parts.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["steel", "rubber"]);
+        assert_eq!(m.parts[0].faces, 0..2);
+        // an object with one material keeps its name; one with two is split
+        let text = b"v 0 0 0\nv 1 0 0\nv 0 1 0\no head\nusemtl steel\nf 1 2 3\n\
+                     o grip\nusemtl rubber\nf 1 3 2\nusemtl foam\nf 2 3 1\n";
+        let m = parse(text).unwrap();
+        let names: Vec<_> = m.parts.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["head", "grip [rubber]", "grip [foam]"]);
     }
 
     #[test]

@@ -1,8 +1,28 @@
 //! PLY (Stanford polygon format), ASCII and binary in both byte orders. The `vertex`
 //! element's `x y z` and the `face` element's `vertex_indices` (or `vertex_index`) list
 //! are read; other properties and elements are skipped by their declared types.
-//! Polygons are fan-triangulated.
+//! Polygons are fan-triangulated. Faces with colours (`red green blue`, as CAD
+//! programs write them to mark bodies) become a part per colour, named `#rrggbb`; faces
+//! with an integer part id (`part`, `part_id`, `body`, `object`, `label`, `segment`,
+//! `material_index`...) a part per id, named `name value`.
+use crate::io::labels::{group_by_label, hex_colour};
 use crate::Mesh;
+
+/// Integer face properties that say which part a face belongs to.
+const PART_IDS: [&str; 12] = [
+    "part",
+    "part_id",
+    "partid",
+    "body",
+    "body_id",
+    "object",
+    "object_id",
+    "label",
+    "segment",
+    "region",
+    "material",
+    "material_index",
+];
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Scalar {
@@ -100,6 +120,26 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
         .iter()
         .position(|p| (p.name == "vertex_indices" || p.name == "vertex_index") && p.list.is_some())
         .ok_or("the 'face' element lacks a 'vertex_indices' list property")?;
+    let face_props = &header.elements[face].properties;
+    let scalar = |names: &[&str]| {
+        face_props
+            .iter()
+            .position(|p| p.list.is_none() && names.contains(&p.name.as_str()))
+    };
+    let colour = [
+        scalar(&["red", "diffuse_red", "r"]),
+        scalar(&["green", "diffuse_green", "g"]),
+        scalar(&["blue", "diffuse_blue", "b"]),
+    ];
+    let colour = match colour {
+        [Some(r), Some(g), Some(b)] => Some([r, g, b]),
+        _ => None,
+    };
+    let part_id =
+        scalar(&PART_IDS).filter(|&k| !matches!(face_props[k].value, Scalar::F32 | Scalar::F64));
+    let mut labels: Vec<u32> = Vec::new();
+    let mut label = [0u8; 3];
+    let mut id = 0u32;
     let mut reader: Box<dyn Rows> = match header.encoding {
         Encoding::Ascii => Box::new(AsciiRows::new(bytes, &header)),
         e => Box::new(BinaryRows {
@@ -143,6 +183,11 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
                         let at = mesh.vertices.len() - 3 + c;
                         mesh.vertices[at] = row[0];
                     }
+                } else if e == face && colour.is_some_and(|c| c.contains(&k)) {
+                    let c = colour.map_or(0, |c| c.iter().position(|&j| j == k).unwrap_or(0));
+                    label[c] = channel(row[0], p.value);
+                } else if e == face && part_id == Some(k) {
+                    id = row[0] as u32;
                 } else if e == face && k == idx {
                     poly.clear();
                     for &i in &row {
@@ -166,6 +211,15 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
                     }
                 }
             }
+            if e == face && (colour.is_some() || part_id.is_some()) {
+                // a face's properties may come after its indices: label its triangles now
+                let key = if colour.is_some() {
+                    u32::from_be_bytes([0, label[0], label[1], label[2]])
+                } else {
+                    id
+                };
+                labels.resize(mesh.faces.len() / 3, key);
+            }
             reader.end_row(&el.name, r)?;
         }
     }
@@ -173,7 +227,27 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     if mesh.faces.is_empty() {
         return Err(format!("no faces among {n_vertices} vertices"));
     }
+    match (colour, part_id) {
+        (Some(_), _) => group_by_label(&mut mesh, &labels, |l| {
+            let [_, r, g, b] = l.to_be_bytes();
+            hex_colour([r, g, b])
+        }),
+        (None, Some(k)) => {
+            let name = face_props[k].name.clone();
+            group_by_label(&mut mesh, &labels, |l| format!("{name} {l}"));
+        }
+        (None, None) => {}
+    }
     Ok(mesh)
+}
+
+/// A colour channel as 8 bits: integers as given (clamped), floats as fractions of one.
+fn channel(x: f64, t: Scalar) -> u8 {
+    let v = match t {
+        Scalar::F32 | Scalar::F64 => (x * 255.0).round(),
+        _ => x,
+    };
+    v.clamp(0.0, 255.0) as u8
 }
 
 fn parse_header(bytes: &[u8]) -> Result<Header, String> {
@@ -500,6 +574,88 @@ mod tests {
         let m = parse(text.as_bytes()).unwrap();
         assert_eq!(&m.vertices[..3], &[0.0, 1.0, 0.0]);
         assert_eq!(m.faces, vec![0, 1, 2, 0, 2, 3]);
+    }
+
+    /// A binary PLY as SolidWorks writes one: CRLF header lines, float coordinates,
+    /// int indices, then an RGBA colour per face marking the body.
+    fn solidworks_style(meshes: &[(&Mesh, [u8; 4])]) -> Vec<u8> {
+        let nv: usize = meshes.iter().map(|(m, _)| m.vertices.len() / 3).sum();
+        let nf: usize = meshes.iter().map(|(m, _)| m.faces.len() / 3).sum();
+        let mut out = format!(
+            "ply\r\nformat binary_little_endian 1.0\r\ncomment SOLIDWORKS generated, \
+             length unit = Millimeters\r\nelement vertex {nv}\r\nproperty float x\r\n\
+             property float y\r\nproperty float z\r\nelement face {nf}\r\n\
+             property list uchar int vertex_indices\r\nproperty uchar red\r\n\
+             property uchar green\r\nproperty uchar blue\r\nproperty uchar alpha\r\n\
+             end_header\r\n"
+        )
+        .into_bytes();
+        for (m, _) in meshes {
+            for &c in &m.vertices {
+                out.extend_from_slice(&(c as f32).to_le_bytes());
+            }
+        }
+        let mut base = 0i32;
+        for (m, rgba) in meshes {
+            for t in m.faces.chunks_exact(3) {
+                out.push(3);
+                for &i in t {
+                    out.extend_from_slice(&(i as i32 + base).to_le_bytes());
+                }
+                out.extend_from_slice(rgba);
+            }
+            base += (m.vertices.len() / 3) as i32;
+        }
+        out
+    }
+
+    #[test]
+    fn face_colours_become_parts_in_a_solidworks_style_file() {
+        let head = crate::mesh::shapes::box_mesh([0.0, 0.0, 45.0], [40.0, 10.0, 10.0]);
+        let shaft = crate::mesh::shapes::box_mesh([0.0, 0.0, 20.0], [5.0, 5.0, 40.0]);
+        let grip = crate::mesh::shapes::box_mesh([0.0, 0.0, -10.0], [5.0, 5.0, 20.0]);
+        let steel = [160, 160, 160, 255];
+        let bytes =
+            solidworks_style(&[(&head, steel), (&shaft, [200, 30, 10, 255]), (&grip, steel)]);
+        let m = parse(&bytes).unwrap();
+        let parts: Vec<_> = m
+            .parts
+            .iter()
+            .map(|p| (p.name.as_str(), p.faces.clone()))
+            .collect();
+        // the grip has the head's colour: one part, its faces after the head's
+        assert_eq!(parts, [("#a0a0a0", 0..24), ("#c81e0a", 24..36)]);
+        assert_eq!(
+            &m.faces[36..39],
+            &[16, 18, 19],
+            "grip's first face, shifted by 16"
+        );
+        // float colours are fractions of one; an integer part id names parts too
+        let text = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+                    property float z\nelement face 2\nproperty list uchar int vertex_indices\n\
+                    property float red\nproperty float green\nproperty float blue\nend_header\n\
+                    0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 0.5 0\n3 0 2 1 0 0 1\n";
+        let names: Vec<_> = parse(text.as_bytes())
+            .unwrap()
+            .parts
+            .into_iter()
+            .map(|p| p.name)
+            .collect();
+        assert_eq!(names, ["#ff8000", "#0000ff"]);
+        let text = text
+            .replace(
+                "property float red\nproperty float green\nproperty float blue",
+                "property int body",
+            )
+            .replace("1 0.5 0\n", "4\n")
+            .replace("0 0 1\n", "9\n");
+        let names: Vec<_> = parse(text.as_bytes())
+            .unwrap()
+            .parts
+            .into_iter()
+            .map(|p| p.name)
+            .collect();
+        assert_eq!(names, ["body 4", "body 9"]);
     }
 
     #[test]

@@ -1,6 +1,14 @@
 //! STL, binary and ASCII (one or several `solid`s), told apart by content: a binary file
 //! whose 80-byte header starts with "solid" is still read as binary when its size is
 //! exactly `84 + 50 n`. Equal vertices are welded into an indexed mesh.
+//!
+//! Parts: an ASCII file's `solid`s; a binary file's facet colours, in either 15-bit
+//! convention of the attribute bytes. Materialise Magics (the header holds `COLOR=`):
+//! bit 15 clear means the facet has its own colour, red in bits 0–4, green 5–9, blue
+//! 10–14, and a facet with bit 15 set has the header's colour. VisCAM and SolidView:
+//! bit 15 set means a valid colour, blue in bits 0–4, green 5–9, red 10–14. A part per
+//! colour, named `#rrggbb` (and `(no colour)`), when the facets have two or more.
+use super::labels::{group_by_label, hex_colour};
 use super::Welder;
 use crate::Mesh;
 
@@ -73,11 +81,60 @@ fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
         [coord(t, 3 * k), coord(t, 3 * k + 1), coord(t, 3 * k + 2)]
     };
     let (vertices, faces) = super::soup::weld_corners(3 * n, corner);
-    Ok(Mesh {
+    let mut mesh = Mesh {
         vertices,
         faces,
         ..Mesh::default()
-    })
+    };
+    colour_parts(&mut mesh, bytes, n);
+    Ok(mesh)
+}
+
+/// A facet's colour (`0x00rrggbb`) from its attribute bytes, in the Magics convention
+/// or the VisCAM one; `default` for a Magics facet without its own.
+fn facet_colour(a: u16, magics: bool, default: u32) -> u32 {
+    let five = |v: u16| ((u32::from(v & 31) * 255 + 15) / 31) as u8;
+    let valid = a & 0x8000 != 0;
+    let rgb = match (magics, valid) {
+        (true, false) => [five(a), five(a >> 5), five(a >> 10)],
+        (true, true) => return default,
+        (false, true) => [five(a >> 10), five(a >> 5), five(a)],
+        (false, false) => return NO_COLOUR,
+    };
+    u32::from_be_bytes([0, rgb[0], rgb[1], rgb[2]])
+}
+
+/// The label of a facet without a colour.
+const NO_COLOUR: u32 = u32::MAX;
+
+/// Parts by facet colour, when the facets have two colours or more.
+fn colour_parts(mesh: &mut Mesh, bytes: &[u8], n: usize) {
+    let header = &bytes[..80];
+    let magics = header.windows(6).position(|w| w == b"COLOR=");
+    let default = magics
+        .and_then(|at| header.get(at + 6..at + 9))
+        .map_or(NO_COLOUR, |c| u32::from_be_bytes([0, c[0], c[1], c[2]]));
+    let labels: Vec<u32> = (0..n)
+        .map(|t| {
+            let o = 84 + 50 * t + 48;
+            facet_colour(
+                u16::from_le_bytes([bytes[o], bytes[o + 1]]),
+                magics.is_some(),
+                default,
+            )
+        })
+        .collect();
+    if labels.iter().all(|&l| Some(&l) == labels.first()) {
+        return;
+    }
+    group_by_label(mesh, &labels, |l| {
+        if l == NO_COLOUR {
+            "(no colour)".to_string()
+        } else {
+            let [_, r, g, b] = l.to_be_bytes();
+            hex_colour([r, g, b])
+        }
+    });
 }
 
 fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
@@ -213,6 +270,40 @@ mod tests {
             e.contains("truncated binary STL") && e.contains("triangle 11"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn facet_colours_become_parts_in_both_conventions() {
+        let a = crate::mesh::shapes::box_mesh([0.5; 3], [1.0; 3]);
+        let b = crate::mesh::shapes::box_mesh([1.5, 0.5, 0.5], [1.0; 3]);
+        let mut both = a.clone();
+        both.vertices.extend(&b.vertices);
+        both.faces.extend(b.faces.iter().map(|i| i + 8));
+        let bytes = to_binary(&both);
+        let coloured = |header: &[u8], attr: &dyn Fn(usize) -> u16| {
+            let mut out = bytes.clone();
+            out[..header.len()].copy_from_slice(header);
+            for t in 0..24 {
+                out[84 + 50 * t + 48..84 + 50 * t + 50].copy_from_slice(&attr(t).to_le_bytes());
+            }
+            parse(&out).unwrap()
+        };
+        // VisCAM: valid bit set, red in the high bits; the second cube pure red
+        let m = coloured(b"binary", &|t| if t < 12 { 0 } else { 0x8000 | (31 << 10) });
+        let parts: Vec<_> = m
+            .parts
+            .iter()
+            .map(|p| (p.name.as_str(), p.faces.clone()))
+            .collect();
+        assert_eq!(parts, [("(no colour)", 0..12), ("#ff0000", 12..24)]);
+        // Magics: the header's COLOR= for facets with bit 15 set, red in the low bits
+        let mut header = b"COLOR=".to_vec();
+        header.extend([10, 20, 30, 255]);
+        let m = coloured(&header, &|t| if t < 12 { 0x8000 } else { 31 });
+        let names: Vec<_> = m.parts.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["#0a141e", "#ff0000"]);
+        // one colour for all: no parts
+        assert!(coloured(b"binary", &|_| 0x8000 | 31).parts.is_empty());
     }
 
     #[test]

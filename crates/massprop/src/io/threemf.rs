@@ -5,11 +5,15 @@
 //! transforms act on row vectors: `p' = [x y z 1] · M`, `M` given as 12 numbers
 //! `m00 m01 m02 m10 ... m32`). The model's `unit` (default millimetre) is kept as the
 //! declared unit. Objects of type `support` or `other` are not solids and are skipped.
+//! Base materials (`<basematerials>`, given to an object by its `pid`/`pindex` and to a
+//! triangle by its `pid`/`p1`) split a build item whose triangles have several into
+//! parts named `object [material]`.
 use std::collections::HashMap;
 use std::io::{Read, Seek};
 
 use quick_xml::events::{BytesStart, Event};
 
+use crate::io::labels::group_by_label;
 use crate::mesh::units::LengthUnit;
 use crate::mesh::Part;
 use crate::Mesh;
@@ -29,7 +33,14 @@ struct Object {
     vertices: Vec<f64>,
     faces: Vec<u32>,
     components: Vec<(u32, Affine)>,
+    /// The object's property group and index (`pid`, `pindex`).
+    property: Option<(u32, u32)>,
+    /// Each triangle's own (`pid`, `p1`), if it has one.
+    triangle_property: Vec<Option<(u32, u32)>>,
 }
+
+/// Base material names by group id.
+type Materials = HashMap<u32, Vec<String>>;
 
 /// Parses a 3MF package's bytes; errors say what is wrong and where.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
@@ -37,7 +48,8 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
         .map_err(|e| format!("not a 3MF (zip) package: {e}"))?;
     let name = model_part_name(&mut zip)?;
     let xml = read_entry(&mut zip, &name)?;
-    let (unit, objects, build) = parse_model(&xml).map_err(|e| format!("{name}: {e}"))?;
+    let (unit, objects, build, materials) =
+        parse_model(&xml).map_err(|e| format!("{name}: {e}"))?;
     let mut mesh = Mesh {
         unit: Some(unit),
         ..Mesh::default()
@@ -45,23 +57,71 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     if build.is_empty() {
         return Err(format!("{name}: the <build> has no <item>"));
     }
+    let mut placed = Placed {
+        mesh: &mut mesh,
+        objects: &objects,
+        materials: &materials,
+        material: Vec::new(),
+    };
+    let mut items = Vec::new();
     for (k, (id, t)) in build.iter().enumerate() {
-        let start = mesh.faces.len() / 3;
-        place(&mut mesh, &objects, *id, t, 0)
+        let start = placed.mesh.faces.len() / 3;
+        placed
+            .place(*id, t, None, 0)
             .map_err(|e| format!("{name}: build item {k}: {e}"))?;
-        let end = mesh.faces.len() / 3;
+        let end = placed.mesh.faces.len() / 3;
         if end > start {
             let obj_name = objects.get(id).and_then(|o| o.name.clone());
-            mesh.parts.push(Part {
-                name: obj_name.unwrap_or_else(|| format!("object {id}")),
-                faces: start..end,
-            });
+            items.push((
+                obj_name.unwrap_or_else(|| format!("object {id}")),
+                start..end,
+            ));
         }
     }
+    let material = std::mem::take(&mut placed.material);
     if mesh.faces.is_empty() {
         return Err(format!("{name}: the build items have no triangles"));
     }
+    name_parts(&mut mesh, &items, &material);
     Ok(mesh)
+}
+
+/// A part per build item, split by material where an item's triangles have several.
+fn name_parts(
+    mesh: &mut Mesh,
+    items: &[(String, std::ops::Range<usize>)],
+    material: &[Option<String>],
+) {
+    let mut keys: Vec<String> = Vec::new();
+    let mut labels = vec![0u32; mesh.faces.len() / 3];
+    for (name, faces) in items {
+        let mut used: Vec<&Option<String>> = material[faces.clone()].iter().collect();
+        used.sort();
+        used.dedup();
+        for f in faces.clone() {
+            let key = match (&material[f], used.len()) {
+                (Some(m), 2..) => format!("{name} [{m}]"),
+                _ => name.clone(),
+            };
+            let k = keys.iter().position(|x| *x == key).unwrap_or_else(|| {
+                keys.push(key);
+                keys.len() - 1
+            });
+            labels[f] = k as u32;
+        }
+    }
+    if keys.len() == items.len() {
+        // no item is split: its faces are already together
+        mesh.parts = items
+            .iter()
+            .map(|(name, faces)| Part {
+                name: name.clone(),
+                faces: faces.clone(),
+            })
+            .collect();
+    } else {
+        group_by_label(mesh, &labels, |k| keys[k as usize].clone());
+    }
 }
 
 fn model_part_name<R: Read + Seek>(zip: &mut zip::ZipArchive<R>) -> Result<String, String> {
@@ -119,7 +179,12 @@ fn attr(e: &BytesStart, key: &[u8]) -> Option<String> {
         })
 }
 
-type Model = (LengthUnit, HashMap<u32, Object>, Vec<(u32, Affine)>);
+type Model = (
+    LengthUnit,
+    HashMap<u32, Object>,
+    Vec<(u32, Affine)>,
+    Materials,
+);
 
 fn parse_model(xml: &[u8]) -> Result<Model, String> {
     let text =
@@ -135,6 +200,8 @@ fn parse_model(xml: &[u8]) -> Result<Model, String> {
     let mut objects: HashMap<u32, Object> = HashMap::new();
     let mut build = Vec::new();
     let mut current: Option<(u32, Object)> = None;
+    let mut materials: Materials = HashMap::new();
+    let mut group: Option<u32> = None;
     loop {
         let pos = reader.buffer_position();
         let ev = reader.read_event().map_err(|e| {
@@ -170,9 +237,22 @@ fn parse_model(xml: &[u8]) -> Result<Model, String> {
                     let obj = Object {
                         name: attr(&e, b"name"),
                         kind: attr(&e, b"type").unwrap_or_else(|| "model".into()),
+                        property: property(&e, b"pindex"),
                         ..Object::default()
                     };
                     current = Some((id as u32, obj));
+                }
+                b"basematerials" => {
+                    let id = num(&e, b"id")? as u32;
+                    materials.entry(id).or_default();
+                    group = Some(id);
+                }
+                b"base" => {
+                    if let Some(g) = group {
+                        let list = materials.entry(g).or_default();
+                        let n = list.len();
+                        list.push(attr(&e, b"name").unwrap_or_else(|| format!("material {n}")));
+                    }
                 }
                 b"vertex" => {
                     let (_, o) = current
@@ -196,6 +276,7 @@ fn parse_model(xml: &[u8]) -> Result<Model, String> {
                         }
                         o.faces.push(v as u32);
                     }
+                    o.triangle_property.push(property(&e, b"p1"));
                 }
                 b"component" => {
                     let (_, o) = current
@@ -216,11 +297,18 @@ fn parse_model(xml: &[u8]) -> Result<Model, String> {
                     objects.insert(id, o);
                 }
             }
+            Event::End(e) if e.local_name().as_ref() == b"basematerials" => group = None,
             Event::Eof => break,
             _ => {}
         }
     }
-    Ok((unit, objects, build))
+    Ok((unit, objects, build, materials))
+}
+
+/// An element's (`pid`, index attribute) when it has both as whole numbers.
+fn property(e: &BytesStart, index: &[u8]) -> Option<(u32, u32)> {
+    let whole = |k: &[u8]| attr(e, k).and_then(|v| v.trim().parse::<u32>().ok());
+    Some((whole(b"pid")?, whole(index)?))
 }
 
 fn transform(e: &BytesStart) -> Result<Affine, String> {
@@ -251,49 +339,66 @@ fn then(a: &Affine, b: &Affine) -> Affine {
     m
 }
 
-fn place(
-    mesh: &mut Mesh,
-    objects: &HashMap<u32, Object>,
-    id: u32,
-    t: &Affine,
-    depth: usize,
-) -> Result<(), String> {
-    if depth > 64 {
-        return Err("components nest more than 64 deep (a cycle?)".into());
+/// The build being placed: the mesh so far and each triangle's material.
+struct Placed<'a> {
+    mesh: &'a mut Mesh,
+    objects: &'a HashMap<u32, Object>,
+    materials: &'a Materials,
+    material: Vec<Option<String>>,
+}
+
+impl Placed<'_> {
+    /// Places object `id` with transform `t`; `inherited` is the material property of
+    /// the object that refers to it.
+    fn place(
+        &mut self,
+        id: u32,
+        t: &Affine,
+        inherited: Option<(u32, u32)>,
+        depth: usize,
+    ) -> Result<(), String> {
+        if depth > 64 {
+            return Err("components nest more than 64 deep (a cycle?)".into());
+        }
+        let o = self
+            .objects
+            .get(&id)
+            .ok_or_else(|| format!("refers to object {id}, which is not defined"))?;
+        if o.kind == "support" || o.kind == "other" {
+            return Ok(());
+        }
+        let mesh = &mut *self.mesh;
+        let base = (mesh.vertices.len() / 3) as u32;
+        for p in o.vertices.chunks_exact(3) {
+            let q: [f64; 3] =
+                std::array::from_fn(|c| p[0] * t[0][c] + p[1] * t[1][c] + p[2] * t[2][c] + t[3][c]);
+            mesh.vertices.extend_from_slice(&q);
+        }
+        let det = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
+            - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
+            + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
+        let own = o.property.or(inherited);
+        for (k, f) in o.faces.chunks_exact(3).enumerate() {
+            let f = if det < 0.0 {
+                [f[0], f[2], f[1]]
+            } else {
+                [f[0], f[1], f[2]]
+            };
+            mesh.faces.extend(f.iter().map(|i| base + i));
+            let p = o.triangle_property.get(k).copied().flatten().or(own);
+            let name = p.and_then(|(g, i)| self.materials.get(&g)?.get(i as usize).cloned());
+            self.material.push(name);
+        }
+        for (cid, ct) in &o.components {
+            self.place(*cid, &then(ct, t), own, depth + 1)?;
+        }
+        Ok(())
     }
-    let o = objects
-        .get(&id)
-        .ok_or_else(|| format!("refers to object {id}, which is not defined"))?;
-    if o.kind == "support" || o.kind == "other" {
-        return Ok(());
-    }
-    let base = (mesh.vertices.len() / 3) as u32;
-    for p in o.vertices.chunks_exact(3) {
-        let q: [f64; 3] =
-            std::array::from_fn(|c| p[0] * t[0][c] + p[1] * t[1][c] + p[2] * t[2][c] + t[3][c]);
-        mesh.vertices.extend_from_slice(&q);
-    }
-    let det = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
-        - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
-        + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
-    for f in o.faces.chunks_exact(3) {
-        let f = if det < 0.0 {
-            [f[0], f[2], f[1]]
-        } else {
-            [f[0], f[1], f[2]]
-        };
-        mesh.faces.extend(f.iter().map(|i| base + i));
-    }
-    for (cid, ct) in &o.components {
-        place(mesh, objects, *cid, &then(ct, t), depth + 1)?;
-    }
-    Ok(())
 }
 
 /// A 3MF package of the mesh as one object and one build item with `transform` (12
 /// numbers, row-vector convention) in `unit`: for tests and for slicers.
 pub fn to_bytes(mesh: &Mesh, unit: LengthUnit, transform: Option<[f64; 12]>) -> Vec<u8> {
-    use std::io::Write;
     let name = match unit {
         LengthUnit::M => "meter",
         LengthUnit::Cm => "centimeter",
@@ -326,6 +431,12 @@ pub fn to_bytes(mesh: &Mesh, unit: LengthUnit, transform: Option<[f64; 12]>) -> 
     model.push_str(&format!(
         "</triangles>\n</mesh>\n</object>\n</resources>\n<build>\n<item objectid=\"1\"{t}/>\n</build>\n</model>\n"
     ));
+    package(&model)
+}
+
+/// A 3MF package holding `model` as its model part.
+fn package(model: &str) -> Vec<u8> {
+    use std::io::Write;
     let rels = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Relationships \
         xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\"><Relationship \
         Target=\"/3D/3dmodel.model\" Id=\"rel0\" \
@@ -342,7 +453,7 @@ pub fn to_bytes(mesh: &Mesh, unit: LengthUnit, transform: Option<[f64; 12]>) -> 
         for (n, body) in [
             ("[Content_Types].xml", types),
             ("_rels/.rels", rels),
-            ("3D/3dmodel.model", model.as_str()),
+            ("3D/3dmodel.model", model),
         ] {
             // writing to memory cannot fail
             let _ = w.start_file(n, opt);
@@ -380,6 +491,34 @@ mod tests {
         );
         assert!((crate::kernels::moments::signed_volume(&m.view()) - 8.0).abs() < 1e-12);
         assert_eq!(m.unit, Some(LengthUnit::In));
+    }
+
+    #[test]
+    fn base_materials_split_an_object_into_parts() {
+        let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0; 3]);
+        let mut zip =
+            zip::ZipArchive::new(std::io::Cursor::new(to_bytes(&b, LengthUnit::Mm, None))).unwrap();
+        let xml = String::from_utf8(read_entry(&mut zip, "3D/3dmodel.model").unwrap()).unwrap();
+        let with = xml
+            .replace(
+                "<resources>",
+                "<resources><basematerials id=\"7\"><base name=\"Steel\" \
+                 displaycolor=\"#A0A0A0\"/><base name=\"Rubber\"/></basematerials>",
+            )
+            .replace("name=\"part\"", "name=\"part\" pid=\"7\" pindex=\"0\"")
+            .replacen("v3=\"2\"/>", "v3=\"2\" pid=\"7\" p1=\"1\"/>", 1);
+        let m = parse(&package(&with)).unwrap();
+        let parts: Vec<_> = m
+            .parts
+            .iter()
+            .map(|p| (p.name.as_str(), p.faces.clone()))
+            .collect();
+        assert_eq!(parts, [("part [Steel]", 0..11), ("part [Rubber]", 11..12)]);
+        // one material for the whole object: the object's name alone
+        let one = with.replace(" pid=\"7\" p1=\"1\"", "");
+        let m = parse(&package(&one)).unwrap();
+        assert_eq!(m.parts.len(), 1);
+        assert_eq!(m.parts[0].name, "part");
     }
 
     #[test]

@@ -1,0 +1,63 @@
+//! Parts from a label per face (a PLY colour or part id, an STL colour, a 3MF
+//! material): the faces grouped label by label, in order of first appearance, each
+//! group a named [`Part`].
+use crate::mesh::Part;
+use crate::Mesh;
+
+/// Reorders the faces so each label's faces are contiguous (in file order within a
+/// label, labels in order of first appearance) and makes each group a part named
+/// `name(label)`. `labels` has one entry per triangle.
+pub(crate) fn group_by_label(mesh: &mut Mesh, labels: &[u32], name: impl Fn(u32) -> String) {
+    debug_assert_eq!(labels.len(), mesh.faces.len() / 3);
+    let mut order: Vec<u32> = Vec::new(); // labels by first appearance
+    let mut rank = std::collections::HashMap::new();
+    for &l in labels {
+        rank.entry(l).or_insert_with(|| {
+            order.push(l);
+            order.len() - 1
+        });
+    }
+    let mut faces: Vec<usize> = (0..labels.len()).collect();
+    faces.sort_by_key(|&f| rank[&labels[f]]); // stable
+    mesh.faces = faces
+        .iter()
+        .flat_map(|&f| mesh.faces[3 * f..3 * f + 3].to_vec())
+        .collect();
+    let mut start = 0;
+    for (k, &l) in order.iter().enumerate() {
+        let n = labels.iter().filter(|&&x| rank[&x] == k).count();
+        mesh.parts.push(Part {
+            name: name(l),
+            faces: start..start + n,
+        });
+        start += n;
+    }
+}
+
+/// `#rrggbb` of an 8-bit colour.
+pub(crate) fn hex_colour(rgb: [u8; 3]) -> String {
+    format!("#{:02x}{:02x}{:02x}", rgb[0], rgb[1], rgb[2])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn faces_are_grouped_stably_by_first_appearance() {
+        let mut m = Mesh {
+            vertices: vec![0.0; 9],
+            faces: vec![0, 1, 2, 1, 2, 0, 2, 0, 1, 0, 2, 1],
+            ..Mesh::default()
+        };
+        group_by_label(&mut m, &[7, 3, 7, 3], |l| format!("L{l}"));
+        assert_eq!(m.faces, [0, 1, 2, 2, 0, 1, 1, 2, 0, 0, 2, 1]);
+        let parts: Vec<_> = m
+            .parts
+            .iter()
+            .map(|p| (p.name.as_str(), p.faces.clone()))
+            .collect();
+        assert_eq!(parts, [("L7", 0..2), ("L3", 2..4)]);
+        assert_eq!(hex_colour([160, 16, 255]), "#a010ff");
+    }
+}
