@@ -164,4 +164,5 @@ def test_batch_columns_are_read_from_the_result_types(part):
     record = {**_check_fields(p.check), **_props_fields(p)}
     names = {name for name, _ in massprop._batch.columns(None)}
     assert set(record) <= names
-    assert names - set(record) == {"file", "size", "mtime", "status", "error"}
+    # "parts" is filled for assemblies only (densities per part)
+    assert names - set(record) == {"file", "size", "mtime", "status", "error", "parts"}

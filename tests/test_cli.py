@@ -238,7 +238,7 @@ def test_per_part_lists_parts_and_the_whole(tmp_path):
     assert [(p["name"], p["volume"]) for p in d["parts"]] == [("left", 1.0), ("right", 8.0)]
     assert d["volume"] == 9.0
     text = run("props", path, "--per-part", check_code=0).stdout
-    assert "part 'left' (12 faces): volume 1 L^3" in text
+    assert "part 'left' (12 faces): density 1 M/L^3, volume 1 L^3" in text
     # one open part: listed with its error, the others still computed, exit 1
     write_obj_parts(path, np.vstack([a, b]), [("left", fa[2:]), ("right", fb + 8)])
     r = run("props", path, "--per-part", check_code=1)

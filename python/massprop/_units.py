@@ -10,8 +10,11 @@ from __future__ import annotations
 
 from . import _core
 
-#: Nominal densities, kg/m³ (see ``docs/conventions.md`` for the table and sources).
-MATERIALS: dict[str, float] = dict(_core.materials())
+#: Nominal densities, kg/m³ (``docs/materials.md`` has the table with sources).
+MATERIALS: dict[str, float] = {name: rho for name, rho, _ in _core.materials()}
+
+#: Where each density comes from.
+MATERIAL_SOURCES: dict[str, str] = {name: src for name, _, src in _core.materials()}
 
 #: The length units' symbols, as ``unit=`` and ``--unit`` take them.
 UNITS: tuple[str, ...] = tuple(symbol for symbol, _ in _core.units())

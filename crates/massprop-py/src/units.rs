@@ -23,10 +23,13 @@ pub(crate) fn units() -> Vec<(&'static str, f64)> {
         .collect()
 }
 
-/// materials() -> {name: density kg/m³}.
+/// materials() -> [(name, density kg/m³, source)].
 #[pyfunction]
-pub(crate) fn materials() -> Vec<(&'static str, f64)> {
-    MATERIALS.to_vec()
+pub(crate) fn materials() -> Vec<(&'static str, f64, &'static str)> {
+    MATERIALS
+        .iter()
+        .map(|m| (m.name, m.density, m.source))
+        .collect()
 }
 
 /// modes() -> ["solid", "shell"].

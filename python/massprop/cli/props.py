@@ -63,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
             return 2
         return _robot(args)
     opts = request(args)
-    per_part = args.per_part or isinstance(opts["density"], dict) or bool(opts.get("mass"))
+    per_part = args.per_part or any(isinstance(opts.get(k), dict) for k in ("density", "mass"))
     if per_part and not isinstance(opts.get("mass"), (dict, type(None))):
         print(
             "massprop: error: --mass KG sets one body's mass; it cannot go with --per-part "
