@@ -289,3 +289,22 @@ def test_batch_records_carry_the_parts(tmp_path):
     parts = json.loads(rec["parts"])
     assert [p["name"] for p in parts] == ["head", "shaft", "grip"]
     assert rec["mass"] == pytest.approx(closed_form()[0], rel=1e-14)
+
+
+def test_robot_outputs_and_the_report_list_the_parts(tmp_path):
+    path, _ = write_hammer("obj", tmp_path)
+    flags = [f"--density={n}={m}" for n, _, _, m, _ in HAMMER]
+    mass, com, inertia = closed_form()
+    for fmt in ("urdf", "sdf", "mjcf"):
+        out = run("props", path, "--unit", "mm", *flags, "--format", fmt, code=0).stdout
+        assert "one inertial for 3 parts" in out and "grip (12 faces, rubber)" in out
+    import xml.dom.minidom
+
+    full = run("props", path, "--unit", "mm", *flags, "--format", "urdf", "--full", code=0)
+    doc = xml.dom.minidom.parseString(full.stdout)
+    m = doc.getElementsByTagName("mass")[0].getAttribute("value")
+    assert float(m) == pytest.approx(mass, rel=1e-14)
+    html_path = tmp_path / "r.html"
+    run("report", path, "-o", html_path, "--unit", "mm", *flags, code=0)
+    text = html_path.read_text()
+    assert "<h2>Parts</h2>" in text and "rubber" in text and "mean density" in text

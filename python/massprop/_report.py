@@ -92,7 +92,7 @@ def _rows(p: MassProperties) -> str:
         ("body", f"{p.mode}{' (convex hull)' if p.hull else ''}", ""),
         ("volume", "—" if p.volume is None else f"{p.volume:.12g}", u["volume"]),
         ("surface area", f"{p.area:.12g}", u["area"]),
-        ("density", f"{p.density:.12g}", u["density"]),
+        ("mean density" if p.parts else "density", f"{p.density:.12g}", u["density"]),
         ("mass", f"{p.mass:.12g}", u["mass"]),
         ("centre of mass", vec(p.center_of_mass), u["length"]),
         (
@@ -108,6 +108,35 @@ def _rows(p: MassProperties) -> str:
         f"<tr><th>{html.escape(a)}</th><td class='num' id='v-{i}'>{b}</td><td>{html.escape(c)}</td></tr>"
         for i, (a, b, c) in enumerate(rows)
     )
+
+
+def _parts_table(p: MassProperties) -> str:
+    """An assembly's parts: name, material, density, volume, mass, centre of mass."""
+    if not p.parts:
+        return ""
+    u = p.units()
+    head = (
+        "<h2>Parts</h2><table><tr><th>part</th><th>faces</th><th>material</th>"
+        f"<th>density ({u['density']})</th><th>volume ({u['volume']})</th>"
+        f"<th>mass ({u['mass']})</th><th>centre of mass ({u['length']})</th></tr>"
+    )
+    rows = []
+    for part in p.parts:
+        q = part.properties
+        name = f"<td>{html.escape(part.name)}</td><td class='num'>{part.faces}</td>"
+        name += f"<td>{html.escape(part.material or '')}</td>"
+        if q is None:
+            rows.append(
+                f"<tr>{name}<td colspan='4' class='bad'>{html.escape(part.error or '')}</td></tr>"
+            )
+            continue
+        vol = "—" if q.volume is None else f"{q.volume:.9g}"
+        com = " ".join(f"{x:.9g}" for x in q.center_of_mass)
+        rows.append(
+            f"<tr>{name}<td class='num'>{q.density:.9g}</td><td class='num'>{vol}</td>"
+            f"<td class='num'>{q.mass:.9g}</td><td class='num'>{com}</td></tr>"
+        )
+    return head + "".join(rows) + "</table>"
 
 
 def report_html(mesh: Mesh, *, name: str = "mesh", shape: str = "ellipsoid", **options: Any) -> str:
@@ -134,10 +163,10 @@ def report_html(mesh: Mesh, *, name: str = "mesh", shape: str = "ellipsoid", **o
     problems = "".join(f"<li>{html.escape(x)}</li>" for x in report.problems) or "<li>none</li>"
     flags = ", ".join(
         f"{k}={getattr(report, k)}"
-        for k in ("watertight", "consistently_oriented", "outward", "manifold")
+        for k in ("closed", "watertight", "consistently_oriented", "outward", "manifold")
     )
     if p is not None:
-        table = f"<table>{_rows(p)}</table>"
+        table = f"<table>{_rows(p)}</table>{_parts_table(p)}"
         warnings = "".join(f"<li>{html.escape(w)}</li>" for w in p.warnings) or "<li>none</li>"
         try:
             urdf, mjcf = p.to_urdf(), p.to_mjcf()

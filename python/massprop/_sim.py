@@ -111,6 +111,30 @@ def _unit_note(p: MassProperties) -> str:
     return ""
 
 
+def _parts_note(p: MassProperties) -> str:
+    """An XML comment listing an assembly's parts (one link, one inertial for them all)."""
+    rows = p._parts
+    if not rows:
+        return ""
+    lines = [f"massprop: one inertial for {len(rows)} parts (SI when a unit was given):"]
+    for name, faces, _, _, _, material, q, error in rows:
+        what = f"{name} ({faces} faces" + (f", {material})" if material else ")")
+        if q is None:
+            lines.append(f"  {what}: not integrated: {error}")
+        else:
+            com = " ".join(f"{x:.9g}" for x in q.center_of_mass)
+            lines.append(
+                f"  {what}: density {q.density:.9g}, mass {q.mass:.9g}, centre of mass {com}"
+            )
+    # "--" may not appear inside an XML comment
+    body = "\n".join(line.replace("--", "- -") for line in lines)
+    return f"<!-- {body} -->\n"
+
+
+def _notes(p: MassProperties) -> str:
+    return _unit_note(p) + _parts_note(p)
+
+
 def urdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
     """The URDF ``<inertial>`` element (http://wiki.ros.org/urdf/XML/link)."""
     require_valid(p)
@@ -207,7 +231,7 @@ def urdf_document(
             f'      <geometry>\n        <box size="{size}"/>\n      </geometry>'
         )
     return (
-        '<?xml version="1.0"?>\n' + _unit_note(p) + f"<robot name={quoteattr(link)}>\n"
+        '<?xml version="1.0"?>\n' + _notes(p) + f"<robot name={quoteattr(link)}>\n"
         f"  <link name={quoteattr(link)}>\n"
         f"{urdf_inertial(p, frame, '    ')}\n"
         f"    <visual>\n      <geometry>\n        {mesh}\n      </geometry>\n    </visual>\n"
@@ -238,7 +262,7 @@ def sdf_document(
             f"        <geometry><box><size>{size}</size></box></geometry>"
         )
     return (
-        '<?xml version="1.0"?>\n' + _unit_note(p) + '<sdf version="1.9">\n'
+        '<?xml version="1.0"?>\n' + _notes(p) + '<sdf version="1.9">\n'
         f"  <model name={quoteattr(link)}>\n"
         f"    <link name={quoteattr(link)}>\n"
         f"{sdf_inertial(p, frame, '      ')}\n"
@@ -273,7 +297,7 @@ def mjcf_document(
             f'pos="{_join(fit.center)}" quat="{_join(quat_from_matrix(fit.rotation))}" group="3"/>'
         )
     return (
-        _unit_note(p) + f"<mujoco model={quoteattr(body)}>\n"
+        _notes(p) + f"<mujoco model={quoteattr(body)}>\n"
         f"  <asset>\n    <mesh name={quoteattr(body)} file={quoteattr(path)} "
         f'scale="{_scale(p)}"/>\n  </asset>\n'
         "  <worldbody>\n"
@@ -302,10 +326,10 @@ def document(
         raise MassPropError(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
     if not full:
         if fmt == "urdf":
-            return _unit_note(p) + urdf_inertial(p, frame) + "\n"
+            return _notes(p) + urdf_inertial(p, frame) + "\n"
         if fmt == "sdf":
-            return _unit_note(p) + sdf_inertial(p, frame) + "\n"
-        return _unit_note(p) + mjcf_inertial(p, frame == "principal") + "\n"
+            return _notes(p) + sdf_inertial(p, frame) + "\n"
+        return _notes(p) + mjcf_inertial(p, frame == "principal") + "\n"
     if mesh_file is None:
         raise MassPropError("a full file needs the mesh's file name")
     if fmt == "urdf":

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from .._core import CheckReport, MassProperties
+from .._core import CheckReport
 from .._parts import PartProperties
+from .._props import MassProperties
 
 
 def num(x: float) -> str:

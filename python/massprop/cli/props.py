@@ -9,10 +9,10 @@ import os
 import sys
 from typing import Any, Optional
 
-from .._core import MassPropError, MassProperties
+from .._core import MassPropError
 from .._mesh import load
 from .._parts import mass_properties_per_part
-from .._props import PartProperties, mass_properties
+from .._props import MassProperties, PartProperties, mass_properties
 from .._sim import document
 from ._flags import add_body, add_format, fail, request
 from ._text import part_text, props_text
@@ -25,7 +25,8 @@ def add(sub: Any) -> None:
     sp.add_argument(
         "--per-part",
         action="store_true",
-        help="also list each file part (OBJ object, glTF node, 3MF item) or solid body",
+        help="also list each part (OBJ object/material, PLY or STL colour, glTF node, 3MF "
+        "object, STL solid) or solid body, each integrated on its own",
     )
     add_format(sp, ("urdf", "sdf", "mjcf"))
     g = sp.add_argument_group("robot description output (--format urdf|sdf|mjcf)")
@@ -55,12 +56,6 @@ def add(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.format in ("urdf", "sdf", "mjcf"):
-        if args.per_part:
-            print(
-                "massprop: error: --per-part does not go with --format " + args.format,
-                file=sys.stderr,
-            )
-            return 2
         return _robot(args)
     opts = request(args)
     per_part = args.per_part or any(isinstance(opts.get(k), dict) for k in ("density", "mass"))
@@ -118,11 +113,12 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _robot(args: argparse.Namespace) -> int:
-    """props --format urdf|sdf|mjcf: one element (or file) per input file."""
+    """props --format urdf|sdf|mjcf: one element (or file) per input file; an
+    assembly's parts are listed in a comment above its one inertial."""
     status = 0
     for path in args.files:
         try:
-            p = mass_properties(load(path), **request(args))
+            p = mass_properties(load(path), **request(args), parts=args.per_part)
             if p.unit is None:
                 print(
                     f"massprop: warning: {path}: no --unit given; the mesh units are written "
