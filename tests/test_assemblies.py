@@ -308,3 +308,15 @@ def test_robot_outputs_and_the_report_list_the_parts(tmp_path):
     run("report", path, "-o", html_path, "--unit", "mm", *flags, code=0)
     text = html_path.read_text()
     assert "<h2>Parts</h2>" in text and "rubber" in text and "mean density" in text
+
+
+def test_the_bundled_hammer_is_the_one_its_writer_makes(tmp_path):
+    bundled = MESHES.parent / "assemblies" / "hammer.ply"
+    write_solidworks_ply(tmp_path / "h.ply")
+    assert bundled.read_bytes() == (tmp_path / "h.ply").read_bytes()
+    mesh = massprop.load(bundled)
+    density = {HEX[n]: m for n, _, _, m, _ in HAMMER}
+    p = massprop.mass_properties(mesh, unit="mm", density=density)
+    mass, com, inertia = closed_form()
+    assert p.mass == pytest.approx(mass, rel=1e-15)
+    np.testing.assert_allclose(p.inertia, inertia, rtol=1e-14)
