@@ -382,35 +382,61 @@ fn in_units(
     Ok(p)
 }
 
+/// More winding-number terms than this and overlaps between parts are not tested.
+const MAX_OVERLAP_WORK: usize = 400_000_000;
+
 /// Warnings for parts whose volumes overlap (the overlap counts twice).
 fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]) -> Vec<String> {
     let mut out = Vec::new();
     let meets = |a: &PartProperties, b: &PartProperties| {
         (0..3).all(|k| a.bounds.0[k] < b.bounds.1[k] && b.bounds.0[k] < a.bounds.1[k])
     };
-    for (x, (i, a)) in integrated.iter().enumerate() {
-        for (j, b) in integrated[x + 1..].iter() {
-            if !meets(&parts[*i], &parts[*j]) || a.sums.is_empty() {
-                continue;
-            }
-            let mut both = a.surface.clone();
-            let base = (both.vertices.len() / 3) as u32;
-            both.vertices.extend(&b.surface.vertices);
-            both.faces.extend(b.surface.faces.iter().map(|k| k + base));
-            let Ok(v) = both.try_view() else { continue };
-            let na = (a.surface.faces.len() / 3) as u32;
-            let fa: Vec<u32> = (0..na).collect();
-            let fb: Vec<u32> = (na..(both.faces.len() / 3) as u32).collect();
-            let flip = vec![false; fa.len() + fb.len()];
-            if crate::surface::winding::volumes_overlap(&v, &fa, &fb, &flip, 8) {
-                out.push(overlap_warning([
-                    format!("part '{}'", parts[*i].name),
-                    format!("part '{}'", parts[*j].name),
-                ]));
-            }
+    type Numbered = (usize, Integrated);
+    let pairs: Vec<(&Numbered, &Numbered)> = integrated
+        .iter()
+        .enumerate()
+        .flat_map(|(x, a)| integrated[x + 1..].iter().map(move |b| (a, b)))
+        .filter(|((i, a), (j, _))| !a.sums.is_empty() && meets(&parts[*i], &parts[*j]))
+        .collect();
+    // each probe point is a pass over the other part's faces: bound the work as the
+    // nesting analysis does, and say so when it is skipped
+    let faces = |m: &Mesh| m.faces.len() / 3;
+    let work: usize = pairs
+        .iter()
+        .map(|((_, a), (_, b))| 32 * (faces(&a.surface) + faces(&b.surface)))
+        .sum();
+    if work > MAX_OVERLAP_WORK {
+        return vec![format!(
+            "{} pairs of parts have overlapping bounding boxes, too many to test whether \
+             their volumes overlap",
+            pairs.len()
+        )];
+    }
+    for ((i, a), (j, b)) in pairs {
+        if surfaces_overlap(&a.surface, &b.surface) {
+            out.push(overlap_warning([
+                format!("part '{}'", parts[*i].name),
+                format!("part '{}'", parts[*j].name),
+            ]));
         }
     }
     out
+}
+
+/// Whether two closed, outward surfaces enclose volume in common.
+fn surfaces_overlap(a: &Mesh, b: &Mesh) -> bool {
+    let mut both = a.clone();
+    let base = (both.vertices.len() / 3) as u32;
+    both.vertices.extend(&b.vertices);
+    both.faces.extend(b.faces.iter().map(|k| k + base));
+    let Ok(v) = both.try_view() else {
+        return false;
+    };
+    let na = (a.faces.len() / 3) as u32;
+    let fa: Vec<u32> = (0..na).collect();
+    let fb: Vec<u32> = (na..v.face_count() as u32).collect();
+    let flip = vec![false; v.face_count()];
+    crate::surface::winding::volumes_overlap(&v, &fa, &fb, &flip, 8)
 }
 
 /// The whole from parts of different densities: the parts' moments about `o`, each
