@@ -37,5 +37,29 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// Many disjoint bodies (a 3D grid of unit cubes): the nesting analysis and the overlap
+/// test compare only boxes that meet, so the checked path grows near-linearly.
+fn many_bodies(c: &mut Criterion) {
+    let mut g = c.benchmark_group("disjoint-cubes");
+    g.sample_size(10);
+    for side in [10usize, 20, 30] {
+        let mut mesh = massprop::Mesh::default();
+        for k in 0..side * side * side {
+            let at = [k % side, k / side % side, k / (side * side)].map(|x| 2.0 * x as f64);
+            let cube = massprop::shapes::box_mesh(at, [1.0; 3]);
+            let base = (mesh.vertices.len() / 3) as u32;
+            mesh.vertices.extend(&cube.vertices);
+            mesh.faces.extend(cube.faces.iter().map(|i| i + base));
+        }
+        let view = mesh.view();
+        g.throughput(Throughput::Elements((side * side * side) as u64));
+        g.bench_function(
+            format!("mass_properties (checked), {} cubes", side.pow(3)),
+            |b| b.iter(|| MassProperties::from_mesh(black_box(&view), 1.0).unwrap()),
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, many_bodies);
 criterion_main!(benches);

@@ -392,10 +392,10 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
         (0..3).all(|k| a.bounds.0[k] < b.bounds.1[k] && b.bounds.0[k] < a.bounds.1[k])
     };
     type Numbered = (usize, Integrated);
-    let pairs: Vec<(&Numbered, &Numbered)> = integrated
-        .iter()
-        .enumerate()
-        .flat_map(|(x, a)| integrated[x + 1..].iter().map(move |b| (a, b)))
+    let boxes: Vec<_> = integrated.iter().map(|(i, _)| parts[*i].bounds).collect();
+    let pairs: Vec<(&Numbered, &Numbered)> = crate::surface::boxes::meeting_pairs(&boxes)
+        .into_iter()
+        .map(|(x, y)| (&integrated[x], &integrated[y]))
         .filter(|((i, a), (j, _))| !a.sums.is_empty() && meets(&parts[*i], &parts[*j]))
         .collect();
     // each probe point is a pass over the other part's faces: bound the work as the

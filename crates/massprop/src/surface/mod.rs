@@ -2,6 +2,7 @@
 //! components, orientation), its repairs (re-orientation, hole closing, convex hull) and
 //! the policies that chain them ([`solid::prepare`]). Imports `numeric`, `mesh` and
 //! `kernels`.
+pub(crate) mod boxes;
 pub(crate) mod half_edges;
 pub mod holes;
 pub mod hull;

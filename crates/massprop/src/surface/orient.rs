@@ -11,6 +11,7 @@
 //! nest is turned outward together when its outermost shell is inside out.
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::vector::{cross, dot, sub};
+use crate::surface::boxes::{meeting_pairs, Aabb};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::pairing::{balanced, pair_faces, runs_forward};
 use crate::surface::winding::{inner_points, volumes_overlap, winding_number};
@@ -283,9 +284,8 @@ fn overlapping<I: FaceIndex>(
     let boxes_meet = |i: usize, j: usize| {
         (0..3).all(|k| comps[i].lo[k] < comps[j].hi[k] && comps[j].lo[k] < comps[i].hi[k])
     };
-    let n = comps.len();
-    let candidates: Vec<(usize, usize)> = (0..n)
-        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+    let candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps))
+        .into_iter()
         .filter(|&(i, j)| {
             target[i] > 0.0
                 && target[j] > 0.0
@@ -446,6 +446,10 @@ impl ParityUnionFind {
     }
 }
 
+fn boxes_of(comps: &[Component]) -> Vec<Aabb> {
+    comps.iter().map(|c| (c.lo, c.hi)).collect()
+}
+
 fn bounds<I: FaceIndex>(mesh: &MeshView<'_, I>, faces: &[u32]) -> ([f64; 3], [f64; 3]) {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
@@ -474,12 +478,13 @@ fn nesting<I: FaceIndex>(
     let inside_box = |i: usize, j: usize| {
         (0..3).all(|k| comps[j].lo[k] <= comps[i].lo[k] && comps[i].hi[k] <= comps[j].hi[k])
     };
-    let candidates: Vec<(usize, usize)> = (0..n)
-        .flat_map(|i| (0..n).map(move |j| (i, j)))
-        .filter(|&(i, j)| {
-            i != j && inside_box(i, j) && comps[j].volume.abs() > comps[i].volume.abs()
-        })
+    // only boxes that meet can contain one another: a sweep finds them
+    let mut candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps))
+        .into_iter()
+        .flat_map(|(i, j)| [(i, j), (j, i)])
+        .filter(|&(i, j)| inside_box(i, j) && comps[j].volume.abs() > comps[i].volume.abs())
         .collect();
+    candidates.sort_unstable();
     let work: usize = candidates
         .iter()
         .map(|&(_, j)| 3 * comps[j].faces.len())
