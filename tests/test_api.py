@@ -209,3 +209,31 @@ def test_moments_check_the_surface_like_mass_properties():
     assert m[(0, 0, 0)] == 6.0
     # unchecked: the signed integral of the surface as given
     assert massprop.moments((v, f[:, ::-1]), 0, check=False)[(0, 0, 0)] == -6.0
+
+
+def test_results_compare_hash_and_sum_as_values():
+    v, f = box()
+    p, q = massprop.mass_properties((v, f)), massprop.mass_properties((v, f))
+    assert p == q and hash(p) == hash(q) and len({p, q}) == 1
+    assert p != massprop.mass_properties((v, f), density=2.0)
+    moved = massprop.mass_properties((v + [3.0, 0.0, 0.0], f))
+    total = sum([p, moved])
+    assert total == p + moved and total.mass == 2.0
+    assert total.center_of_mass[0] == pytest.approx(1.5, abs=1e-15)
+    with pytest.raises(ValueError, match="read-only"):
+        p.inertia[0, 0] = 1.0
+
+
+def test_errors_cross_a_process_pool_with_their_report():
+    import pickle
+
+    v, f = box()
+    with pytest.raises(massprop.MeshError) as err:
+        massprop.mass_properties((v, f[2:]))
+    back = pickle.loads(pickle.dumps(err.value))
+    assert type(back) is massprop.MeshError and str(back) == str(err.value)
+    assert back.report == err.value.report and back.report.boundary_edges == 4
+    assert back.remedies == err.value.remedies
+    e = pickle.loads(pickle.dumps(massprop.MeshFormatError("part.stl: truncated")))
+    assert isinstance(e, massprop.MassPropError) and str(e) == "part.stl: truncated"
+    assert type(e).__module__ == "massprop._core"

@@ -10,19 +10,19 @@ use pyo3::prelude::*;
 use crate::report::CheckReport;
 
 pyo3::create_exception!(
-    _core,
+    massprop._core,
     MassPropError,
     PyValueError,
     "Base of every massprop error (bad density, unit, mode or option)."
 );
 pyo3::create_exception!(
-    _core,
+    massprop._core,
     MeshError,
     MassPropError,
     "Bad mesh arrays, or a surface that does not bound a solid (see .report, .remedies)."
 );
 pyo3::create_exception!(
-    _core,
+    massprop._core,
     MeshFormatError,
     MassPropError,
     "An unreadable mesh file."

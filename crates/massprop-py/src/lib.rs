@@ -48,6 +48,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(parts::parts, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;
     m.add_function(wrap_pyfunction!(report::check, m)?)?;
+    m.add_function(wrap_pyfunction!(report::_check_report_from_dict, m)?)?;
     m.add_function(wrap_pyfunction!(primitives::equivalent_primitive, m)?)?;
     m.add_function(wrap_pyfunction!(moments::exponents, m)?)?;
     m.add_function(wrap_pyfunction!(surface::validate, m)?)?;

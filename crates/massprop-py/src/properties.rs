@@ -276,6 +276,38 @@ impl MassProperties {
     }
 
     /// The body made of both (disjoint, same frame): the parallel-axis theorem.
+    /// ``0 + p`` is ``p``, so ``sum(parts)`` is the body made of them.
+    fn __radd__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let py = slf.py();
+        if other.extract::<i64>().is_ok_and(|x| x == 0) {
+            return Ok(slf.clone().into_any().unbind());
+        }
+        slf.get().__add__(py, other)
+    }
+
+    /// Equal when every value is (the same body, units, warnings and parts).
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<MassProperties>()
+            .is_ok_and(|o| o.get().inner == self.inner)
+    }
+
+    /// A hash of the values `==` compares (mass, centre of mass, inertia, volume).
+    fn __hash__(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let p = &self.inner;
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        for x in [p.mass, p.volume, p.area, p.density]
+            .iter()
+            .chain(&p.center_of_mass)
+            .chain(p.inertia.iter().flatten())
+        {
+            // +0.0 and -0.0 are equal, so they hash alike
+            (x + 0.0).to_bits().hash(&mut h);
+        }
+        h.finish()
+    }
+
     fn __add__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         let Ok(other) = other.cast::<MassProperties>() else {
             return Ok(py.NotImplemented());

@@ -222,6 +222,72 @@ impl CheckReport {
             .cast::<CheckReport>()
             .is_ok_and(|o| o.get().inner == self.inner)
     }
+
+    /// Pickles as its dict (so an error carrying a report crosses a process pool).
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        let rebuild = py
+            .import("massprop._core")?
+            .getattr("_check_report_from_dict")?;
+        Ok((rebuild, (self.to_dict(py)?,)))
+    }
+}
+
+/// _check_report_from_dict(d) -> CheckReport: the report `to_dict` gave (unpickling).
+#[pyfunction]
+pub(crate) fn _check_report_from_dict(d: &Bound<'_, PyDict>) -> PyResult<CheckReport> {
+    fn get<'py, T: for<'a> FromPyObject<'a, 'py>>(d: &Bound<'py, PyDict>, k: &str) -> PyResult<T> {
+        match d.get_item(k)? {
+            Some(v) => v.extract().map_err(|_| {
+                pyo3::exceptions::PyValueError::new_err(format!(
+                    "CheckReport field '{k}' is malformed"
+                ))
+            }),
+            None => Err(pyo3::exceptions::PyKeyError::new_err(k.to_string())),
+        }
+    }
+    let edges = |k: &str| -> PyResult<Vec<[usize; 2]>> {
+        let v: Vec<Vec<usize>> = get(d, k)?;
+        v.into_iter()
+            .map(|e| {
+                <[usize; 2]>::try_from(e.as_slice()).map_err(|_| {
+                    pyo3::exceptions::PyValueError::new_err(format!(
+                        "'{k}' holds an edge of {} vertices",
+                        e.len()
+                    ))
+                })
+            })
+            .collect()
+    };
+    Ok(CheckReport {
+        inner: massprop::CheckReport {
+            vertices: get(d, "vertices")?,
+            faces: get(d, "faces")?,
+            welded_vertices: get(d, "welded_vertices")?,
+            watertight: get(d, "watertight")?,
+            closed: get(d, "closed")?,
+            consistently_oriented: get(d, "consistently_oriented")?,
+            outward: get(d, "outward")?,
+            manifold: get(d, "manifold")?,
+            boundary_edges: get(d, "boundary_edges")?,
+            nonmanifold_edges: get(d, "nonmanifold_edges")?,
+            nonmanifold_vertices: get(d, "nonmanifold_vertices")?,
+            inconsistent_edges: get(d, "inconsistent_edges")?,
+            unbalanced_edges: get(d, "unbalanced_edges")?,
+            odd_edges: get(d, "odd_edges")?,
+            degenerate_faces: get(d, "degenerate_faces")?,
+            components: get(d, "components")?,
+            unreferenced_vertices: get(d, "unreferenced_vertices")?,
+            signed_volume: get(d, "signed_volume")?,
+            boundary_edge_examples: edges("boundary_edge_examples")?,
+            nonmanifold_edge_examples: edges("nonmanifold_edge_examples")?,
+            inconsistent_edge_examples: edges("inconsistent_edge_examples")?,
+            unbalanced_edge_examples: edges("unbalanced_edge_examples")?,
+            degenerate_face_examples: get(d, "degenerate_face_examples")?,
+        },
+    })
 }
 
 /// check(vertices, faces, weld_tolerance=0.0) -> CheckReport.
