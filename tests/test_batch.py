@@ -250,3 +250,30 @@ def test_batch_takes_the_body_flags_of_every_computing_command(tmp_path):
         text=True,
     )
     assert bad.returncode == 2 and "mass must be positive and finite, got -1" in bad.stderr
+
+
+@pytest.mark.parametrize("ext", ["jsonl", "csv", "parquet"])
+def test_resume_after_a_file_changed_keeps_one_record_per_file(tmp_path, ext):
+    from massprop._results import read_results, write_batch
+
+    a, b = tmp_path / "a.obj", tmp_path / "b.obj"
+    v, f = box()
+    write_obj(a, v, f)
+    write_obj(b, v, f)
+    out = str(tmp_path / f"r.{ext}")
+    write_batch([str(a), str(b)], out, progress=False)
+    write_obj(b, 2.0 * v, f)  # b changes: size and content
+    os.utime(b, (time.time() + 5, time.time() + 5))
+    write_batch([str(a), str(b)], out, resume=True, progress=False)
+    records = read_results(out)
+    assert sorted(r["file"] for r in records) == [str(a), str(b)]
+    assert {r["file"]: r["volume"] for r in records}[str(b)] == 8.0
+    # the file itself holds one record per path, not only the reading
+    if ext == "jsonl":
+        assert len(open(out).read().splitlines()) == 2
+    elif ext == "csv":
+        assert len(open(out).read().splitlines()) == 3
+    else:
+        import pyarrow.parquet as pq
+
+        assert pq.read_table(out).num_rows == 2

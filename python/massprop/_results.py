@@ -112,6 +112,30 @@ class ResultsWriter:
                     self._csv.writeheader()
                     self._fh.flush()
 
+    def forget(self, files: set[str]) -> None:
+        """Drops the previous records of ``files`` (changed since, so done again): the
+        results keep one record per file."""
+        stale = [r for r in self.previous if r["file"] in files]
+        if not stale:
+            return
+        self.previous = [r for r in self.previous if r["file"] not in files]
+        if self.format == "parquet":
+            return  # the file is written whole at close, from self.previous
+        self._fh.close()
+        tmp = self.path + ".tmp"
+        with open(tmp, "w", encoding="utf-8", newline="") as fh:
+            if self.format == "csv":
+                out = csv.DictWriter(fh, fieldnames=self.names)
+                out.writeheader()
+                for rec in self.previous:
+                    out.writerow(_csv_row(normalized(rec, self.order)))
+            else:
+                fh.writelines(json.dumps(normalized(r, self.order)) + "\n" for r in self.previous)
+        os.replace(tmp, self.path)
+        self._fh = open(self.path, "a", encoding="utf-8", newline="")
+        if self.format == "csv":
+            self._csv = csv.DictWriter(self._fh, fieldnames=self.names)
+
     def _journal_path(self) -> str:
         return journal_path(self.path)
 
@@ -121,11 +145,7 @@ class ResultsWriter:
     def write(self, rec: dict[str, Any]) -> None:
         rec = normalized(rec, self.order)
         if self.format == "csv":
-            row = {
-                k: (json.dumps(v) if isinstance(v, list) else ("" if v is None else v))
-                for k, v in rec.items()
-            }
-            self._csv.writerow(row)
+            self._csv.writerow(_csv_row(rec))
         else:
             self._fh.write(json.dumps(rec) + "\n")
         self._fh.flush()
@@ -143,12 +163,21 @@ class ResultsWriter:
         # the previous file's rows were read at start; the journal holds this run's rows
         # and those of a crashed run before it, minus those already in the file
         done = {r["file"] for r in self.previous}
-        rows = self.previous + [r for r in new if r["file"] not in done]
+        newest = {r["file"]: r for r in new if r["file"] not in done}
+        rows = self.previous + list(newest.values())
         table = pa.Table.from_pylist(rows, schema=_arrow_schema(self.order))
         tmp = self.path + ".tmp"
         pq.write_table(table, tmp)
         os.replace(tmp, self.path)
         os.remove(journal)
+
+
+def _csv_row(rec: dict[str, Any]) -> dict[str, Any]:
+    """A record as CSV cells: lists as JSON, None as empty."""
+    return {
+        k: (json.dumps(v) if isinstance(v, list) else ("" if v is None else v))
+        for k, v in rec.items()
+    }
 
 
 def journal_path(path: str) -> str:
@@ -158,7 +187,7 @@ def journal_path(path: str) -> str:
 
 def read_results(path: str, order: Optional[int] = None) -> list[dict[str, Any]]:
     """Every record of a results file, typed (Parquet: the file and a leftover journal of
-    an interrupted run)."""
+    an interrupted run); one per file, the newest."""
     fmt = format_of(path)
     out: list[dict[str, Any]] = []
     if fmt == "parquet":
@@ -175,7 +204,11 @@ def read_results(path: str, order: Optional[int] = None) -> list[dict[str, Any]]
         names = [n for n, _ in columns(order)]
         rows = list(csv.DictReader(_complete_lines(path)))
         out += [_typed(r, order) for r in rows if len(r) == len(names)]
-    return out
+    # one record per file, the newest (a file redone after it changed), in first order
+    newest: dict[str, dict[str, Any]] = {}
+    for r in out:
+        newest[r["file"]] = r
+    return list(newest.values())
 
 
 def write_batch(
@@ -194,6 +227,7 @@ def write_batch(
     skip = {record_key(r) for r in writer.previous} if resume else None
     files = discover(paths)
     todo = [f for f in files if not skip or (f, *stat(f)) not in skip]
+    writer.forget(set(todo))
     bar = Progress(len(todo)) if progress else None
     counts: Counter[str] = Counter()
     try:
