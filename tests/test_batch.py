@@ -277,3 +277,32 @@ def test_resume_after_a_file_changed_keeps_one_record_per_file(tmp_path, ext):
         import pyarrow.parquet as pq
 
         assert pq.read_table(out).num_rows == 2
+
+
+def test_a_run_that_does_nothing_useful_says_so(tmp_path):
+    def cli(*args):
+        r = subprocess.run(
+            [sys.executable, "-m", "massprop", "batch", *map(str, args)],
+            capture_output=True,
+            text=True,
+        )
+        assert "Traceback" not in r.stderr
+        return r
+
+    v, f = box()
+    write_obj(tmp_path / "a.obj", v, f)
+    out = tmp_path / "r.jsonl"
+    # a pattern that matches nothing is refused, not a successful empty run
+    r = cli(tmp_path / "*.stl", "--out", out)
+    assert r.returncode == 1 and "matches no file" in r.stderr
+    # every file failing (a material without a unit) is exit 1, with the reason
+    r = cli(tmp_path / "a.obj", "--out", out, "--density", "steel", "--no-progress")
+    assert r.returncode == 1 and "none of the 1 files" in r.stderr and "unit" in r.stderr
+    # an existing results file is neither overwritten silently nor appended to
+    r = cli(tmp_path / "a.obj", "--out", out, "--no-progress")
+    assert r.returncode == 2 and "--resume continues it, --overwrite replaces it" in r.stderr
+    r = cli(tmp_path / "a.obj", "--out", out, "--no-progress", "--overwrite")
+    assert r.returncode == 0, r.stderr
+    # --no-progress still prints the closing summary
+    assert "1 files in" in r.stderr and "1 ok" in r.stderr
+    assert len(out.read_text().splitlines()) == 1

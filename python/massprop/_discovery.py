@@ -58,20 +58,28 @@ def discover(inputs: Sequence[str]) -> list[str]:
             seen.add(p)
             out.append(p)
 
+    empty = []
     for item in inputs:
         if "://" in item and not item.startswith("file://"):
             add(item)
         elif any(c in item for c in "*?["):
-            for p in sorted(glob.glob(item, recursive=True)):
-                if not os.path.isdir(p):
-                    add(p)
+            matched = [p for p in sorted(glob.glob(item, recursive=True)) if not os.path.isdir(p)]
+            if not matched:
+                empty.append(f"the pattern '{item}' matches no file")
+            for p in matched:
+                add(p)
         elif os.path.isdir(item):
             found = []
             for root, dirs, files in os.walk(item):
                 dirs.sort()
                 found += [os.path.join(root, f) for f in files if f.lower().endswith(exts)]
+            if not found:
+                empty.append(f"the folder '{item}' holds no mesh file ({', '.join(exts)})")
             for p in sorted(found):
                 add(p)
         else:
             add(item)
+    if empty:
+        # a typo in a pattern would otherwise be a run that did nothing, reported as done
+        raise MassPropError("; ".join(empty))
     return out

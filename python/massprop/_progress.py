@@ -12,10 +12,17 @@ from ._batch import STATUSES
 
 
 class Progress:
-    """Counts records by status and reports as they come."""
+    """Counts records by status and reports as they come (``live``), and at the end."""
 
-    def __init__(self, total: int, stream: Optional[TextIO] = None, every: float = 5.0) -> None:
+    def __init__(
+        self,
+        total: int,
+        stream: Optional[TextIO] = None,
+        every: float = 5.0,
+        live: bool = True,
+    ) -> None:
         self.total = total
+        self.live = live
         self.stream = stream if stream is not None else sys.stderr
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.every = 0.1 if self.tty else every
@@ -34,6 +41,8 @@ class Progress:
 
     def update(self, status: str) -> None:
         self.counts[status] += 1
+        if not self.live:
+            return
         now = time.monotonic()
         if now - self.last < self.every and sum(self.counts.values()) < self.total:
             return
@@ -51,7 +60,7 @@ class Progress:
         return f"{done} files in {took:.1f} s: {parts or 'nothing to do'}"
 
     def close(self) -> None:
-        if self.tty:
+        if self.tty and self.live:
             self.stream.write("\n")
         self.stream.write("massprop: " + self.summary() + "\n")
         self.stream.flush()

@@ -217,27 +217,28 @@ def write_batch(
     *,
     resume: bool = False,
     progress: bool = True,
+    summary: bool = False,
     **options: Any,
 ) -> Counter[str]:
     """Runs :func:`massprop.batch` and writes every record to ``out`` (.parquet, .jsonl or
     .csv) as it completes; returns the counts by status. With ``resume``, files already
     recorded (same path, size and modification time) are skipped and the rest appended.
-    An interruption (Ctrl-C) keeps every finished record."""
+    An interruption (Ctrl-C) keeps every finished record. ``progress`` prints a live line
+    and a closing summary on stderr, ``summary`` the summary alone."""
     writer = ResultsWriter(out, options.get("order"), resume=resume)
     skip = {record_key(r) for r in writer.previous} if resume else None
     files = discover(paths)
     todo = [f for f in files if not skip or (f, *stat(f)) not in skip]
     writer.forget(set(todo))
-    bar = Progress(len(todo)) if progress else None
+    bar = Progress(len(todo), live=progress)
     counts: Counter[str] = Counter()
     try:
         for rec in batch(todo, **options):
             writer.write(rec)
             counts[rec["status"]] += 1
-            if bar is not None:
-                bar.update(rec["status"])
+            bar.update(rec["status"])
     finally:
         writer.close()
-        if bar is not None:
+        if progress or summary:
             bar.close()
     return counts

@@ -4,11 +4,12 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Any
 
 from .._core import MassPropError
-from .._results import write_batch
+from .._results import read_results, write_batch
 from ._flags import add_body, fail, number, request, whole
 
 
@@ -17,8 +18,10 @@ def add(sub: Any) -> None:
         "batch",
         help="mass properties of many files into a results table (resumable, parallel, Dask)",
         description="One record per file (status ok, repaired, refused, error or timeout), "
-        "written as it completes. Exit 0 when the run completed (the statuses are in the "
-        "results), 1 when it could not run, 2 for a usage error.",
+        "written as it completes, then a summary on stderr. Exit 0 when the run completed "
+        "with at least one result (the statuses are in the results), 1 when it could not "
+        "run or no file gave a result, 2 for a usage error (an existing RESULTS without "
+        "--resume or --overwrite included).",
     )
     sp.add_argument("inputs", nargs="+", metavar="PATH_OR_GLOB", help="files, folders, globs, URLs")
     sp.add_argument("--out", required=True, metavar="RESULTS", help=".parquet, .jsonl or .csv")
@@ -30,6 +33,9 @@ def add(sub: Any) -> None:
         "instead of threads",
     )
     sp.add_argument("--resume", action="store_true", help="skip files already in RESULTS")
+    sp.add_argument(
+        "--overwrite", action="store_true", help="replace an existing RESULTS (else refused)"
+    )
     sp.add_argument("--timeout", type=number, default=60.0, metavar="S", help="seconds per file")
     sp.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask scheduler (tcp://...)")
     add_body(sp, material=True)
@@ -45,6 +51,14 @@ def run(args: argparse.Namespace) -> int:
     if not 0 < args.timeout < float("inf"):
         print(f"massprop: error: --timeout must be positive, got {args.timeout}", file=sys.stderr)
         return 2
+    if os.path.exists(args.out) and os.path.getsize(args.out) > 0:
+        if not (args.resume or args.overwrite):
+            print(
+                f"massprop: error: {args.out} already exists: --resume continues it, "
+                "--overwrite replaces it",
+                file=sys.stderr,
+            )
+            return 2
     client = None
     try:
         if args.scheduler:
@@ -63,6 +77,7 @@ def run(args: argparse.Namespace) -> int:
             args.out,
             resume=args.resume,
             progress=not args.no_progress,
+            summary=True,
             order=args.order,
             timeout=args.timeout,
             jobs=args.jobs,
@@ -76,6 +91,13 @@ def run(args: argparse.Namespace) -> int:
     finally:
         if client is not None:
             client.close()  # type: ignore[no-untyped-call]
-    if not counts and args.no_progress:
-        print("massprop: nothing to do", file=sys.stderr)
+    good = counts["ok"] + counts["repaired"]
+    if counts and not good:
+        first = next((r["error"] for r in read_results(args.out) if r.get("error")), None)
+        print(
+            f"massprop: error: none of the {sum(counts.values())} files gave mass properties "
+            f"(see {args.out}); the first error: {first}",
+            file=sys.stderr,
+        )
+        return 1
     return 0
