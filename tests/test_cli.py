@@ -252,3 +252,21 @@ def test_check_and_moments_take_the_policies(tmp_path):
     d = json.loads(r.stdout)
     assert d["moments"][0][3] > 0 and d["warnings"]
     run("check", bunny, "--weld-tolerance", "1e-9", check_code=1)
+
+
+def test_fit_and_props_write_axes_in_one_layout(tmp_path):
+    from conftest import rotation
+
+    v, f = box(size=(3, 2, 1))
+    r = rotation(3)
+    path = tmp_path / "turned.obj"
+    write_obj(path, v @ r.T, f)
+    props = json.loads(run("props", path, "--format", "json", check_code=0).stdout)
+    fit = json.loads(run("fit", path, "--shape", "box", "--format", "json", check_code=0).stdout)
+    # both are lists of axes: the box's i-th axis (sizes descending) is the body's i-th
+    # principal axis (moments ascending: the smallest about the longest edge), up to sign
+    axes, box_axes = np.array(props["principal_axes"]), np.array(fit["rotation"])
+    np.testing.assert_allclose(np.abs(box_axes @ axes.T).diagonal(), 1.0, atol=1e-12)
+    # a longest edge of 3 lies along the box's first axis: the body's x axis turned
+    np.testing.assert_allclose(np.abs(box_axes[0] @ r[:, 0]), 1.0, atol=1e-12)
+    assert "same layout as principal_axes" in fit["conventions"]["rotation"]

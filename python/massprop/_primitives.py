@@ -27,9 +27,17 @@ class _Primitive:
             "shape": self.shape,
             "match": self.match,
             "center": self.center.tolist(),
-            "rotation": self.rotation.tolist(),
+            # the list of the three axes, as `principal_axes` in the properties' dict
+            "rotation": self.rotation.T.tolist(),
             "mass": self.mass,
             "inertia": self.inertia.tolist(),
+            "conventions": {
+                "rotation": "the primitive's three axes, one list each (the columns of its "
+                "rotation matrix R, det +1), in the order of the dimensions; the same "
+                "layout as principal_axes",
+                "inertia": "about the primitive's centre, mesh axes; off-diagonal entries "
+                "are -integral(x y dm)",
+            },
         }
 
 

@@ -452,8 +452,8 @@ pub(crate) fn conventions(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     )?;
     d.set_item(
         "principal",
-        "moments ascending; axes are the columns of a rotation R, det +1, \
-         I = R diag(moments) R^T",
+        "moments ascending; principal_axes lists the three axes, one list each: the \
+         columns of a rotation R, det +1, I = R diag(moments) R^T",
     )?;
     Ok(d)
 }

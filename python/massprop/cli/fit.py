@@ -6,8 +6,6 @@ import argparse
 import json
 from typing import Any
 
-import numpy as np
-
 from .._mesh import Mesh
 from .._primitives import equivalent_box, equivalent_ellipsoid
 from .._props import mass_properties
@@ -55,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"  {dims:<11} {vec(doc.get('size') or doc.get('semi_axes'))}  {L}")
         print(f"  mass        {num(doc['mass'])} {M}")
         print("  axes (one per row, along the dimensions above):")
-        for axis in np.asarray(doc["rotation"]).T:
+        for axis in doc["rotation"]:
             print(f"    {vec(axis)}")
         if args.output:
             print(f"  written to {args.output}")
