@@ -15,6 +15,7 @@ pub mod ply;
 mod soup;
 #[cfg(feature = "stl")]
 pub mod stl;
+mod text;
 #[cfg(feature = "threemf")]
 pub mod threemf;
 

@@ -1,5 +1,6 @@
 //! Wavefront OBJ: `v` and `f` records (`f 1 2 3`, `1/2`, `1//3`, `1/2/3`, negative
-//! relative indices); polygons are fan-triangulated. Objects (`o`), groups (`g`) and
+//! relative indices, `\` continued lines; UTF-8 with or without a byte-order mark, or
+//! UTF-16); polygons are fan-triangulated. Objects (`o`), groups (`g`) and
 //! materials (`usemtl`) become [`Part`]s, named `object/group`, with ` [material]` added
 //! where one object or group has several materials (and named by the material alone in a
 //! file with materials but no objects or groups); faces are stored part by part, in
@@ -103,15 +104,14 @@ impl Parts {
 
 /// Parses an OBJ file's bytes; the error says what is wrong and on which line.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
-    let text = String::from_utf8_lossy(bytes);
+    let text = crate::io::text::decode(bytes);
     let mut mesh = Mesh::default();
     let mut n_vertices: i64 = 0;
     // the largest forward index and its line, checked once all vertices are known
     let mut max_ref: (i64, usize) = (0, 0);
     let mut poly: Vec<u32> = Vec::new();
     let mut parts = Parts::default();
-    for (i, line) in text.lines().enumerate() {
-        let lineno = i + 1;
+    for (lineno, line) in crate::io::text::logical_lines(&text) {
         let mut tok = line.split_whitespace();
         match tok.next() {
             Some("v") => {
@@ -243,6 +243,22 @@ mod tests {
             .unwrap()
             .parts
             .is_empty());
+    }
+
+    #[test]
+    fn a_byte_order_mark_utf16_and_continued_lines_are_read() {
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 \\\n 2\nf 1 2 4\n";
+        let want = parse(text.replace(" \\\n", "").as_bytes()).unwrap();
+        assert_eq!(want.vertices.len(), 12);
+        let mut bom = b"\xef\xbb\xbf".to_vec();
+        bom.extend(text.as_bytes());
+        let utf16: Vec<u8> = [0xff, 0xfe]
+            .into_iter()
+            .chain(text.encode_utf16().flat_map(|u| u.to_le_bytes()))
+            .collect();
+        for bytes in [text.as_bytes().to_vec(), bom, utf16] {
+            assert_eq!(parse(&bytes).unwrap(), want);
+        }
     }
 
     #[test]

@@ -37,18 +37,27 @@ impl<'a> Tokens<'a> {
 
 /// Parses an OFF file's bytes; the error says what is wrong and on which line.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
-    let text = std::str::from_utf8(bytes)
-        .map_err(|e| format!("OFF is text, but byte {} is not UTF-8", e.valid_up_to()))?;
+    let text = crate::io::text::decode(bytes);
     let mut t = Tokens {
         lines: text.lines().enumerate(),
         current: "".split_whitespace(),
         lineno: 0,
     };
     t.next_line().ok_or("empty file")?;
-    let magic = t.current.next().unwrap_or("");
-    if !magic.ends_with("OFF") {
+    let first = t.current.next().unwrap_or("");
+    // the keyword, and a vertex count written right after it (`OFF8 6 12`)
+    let (magic, glued) = match first.find("OFF") {
+        Some(at) => first.split_at(at + 3),
+        None => {
+            return Err(format!(
+                "line {}: not an OFF file (starts with '{first}')",
+                t.lineno
+            ))
+        }
+    };
+    if !glued.is_empty() && glued.parse::<usize>().is_err() {
         return Err(format!(
-            "line {}: not an OFF file (starts with '{magic}')",
+            "line {}: not an OFF file (starts with '{first}')",
             t.lineno
         ));
     }
@@ -62,11 +71,15 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
         return Err(format!("line {}: binary OFF is not supported", t.lineno));
     }
     // the counts may follow the keyword on the same line
-    if t.current.clone().next().is_none() {
-        t.next_line()
-            .ok_or("the file ends before the counts line")?;
-    }
-    let nv: usize = t.number("vertex count")?;
+    let nv: usize = if glued.is_empty() {
+        if t.current.clone().next().is_none() {
+            t.next_line()
+                .ok_or("the file ends before the counts line")?;
+        }
+        t.number("vertex count")?
+    } else {
+        glued.parse().unwrap_or(0)
+    };
     let nf: usize = t.number("face count")?;
     let mut mesh = Mesh::default();
     mesh.vertices.reserve(3 * nv.min(1 << 24));
@@ -144,6 +157,14 @@ mod tests {
         let m = parse(b"COFF 4 1 0\n0 0 0 255 0 0\n1 0 0 1 1 1\n1 1 0 0 0 0\n0 1 0 1 1 1\n4 0 1 2 3 255 0 0\n")
             .unwrap();
         assert_eq!(m.faces, vec![0, 1, 2, 0, 2, 3]);
+        // the vertex count glued to the keyword, a Latin-1 comment
+        let text = to_text(&b).replacen("OFF\n# written by massprop\n8 ", "OFF8 ", 1);
+        let mut bytes = b"# W\xfcrfel\n".to_vec();
+        bytes.extend(text.as_bytes());
+        assert_eq!(parse(&bytes).unwrap(), b);
+        assert!(parse(b"OFFx 8 6 0\n")
+            .unwrap_err()
+            .contains("not an OFF file"));
     }
 
     #[test]

@@ -265,8 +265,8 @@ fn parse_header(bytes: &[u8]) -> Result<Header, String> {
     if bytes.get(data_start) == Some(&b'\n') {
         data_start += 1;
     }
-    let text = std::str::from_utf8(&bytes[..end])
-        .map_err(|e| format!("the PLY header is not text (byte {})", e.valid_up_to()))?;
+    // comments may be Latin-1: only the keywords matter
+    let text = String::from_utf8_lossy(&bytes[..end]);
     let mut lines = text.lines().enumerate();
     match lines.next() {
         Some((_, l)) if l.trim() == "ply" => {}
@@ -477,15 +477,10 @@ impl Rows for AsciiRows<'_> {
         Ok(v)
     }
 
-    fn end_row(&mut self, element: &str, row: usize) -> Result<(), String> {
-        match self.tokens.next() {
-            None => Ok(()),
-            Some(t) => Err(format!(
-                "line {}: {element} {row} has more values than its properties ('{t}'): \
-                 does the header declare the right counts?",
-                self.lineno
-            )),
-        }
+    fn end_row(&mut self, _: &str, _: usize) -> Result<(), String> {
+        // values past the declared properties (an undeclared colour, say) are skipped,
+        // as other readers do; a row is one line
+        Ok(())
     }
 
     fn finish(&mut self) -> Result<(), String> {
@@ -656,6 +651,18 @@ mod tests {
             .map(|p| p.name)
             .collect();
         assert_eq!(names, ["body 4", "body 9"]);
+    }
+
+    #[test]
+    fn latin1_comments_and_rows_longer_than_declared_are_read() {
+        let mut text = b"ply\nformat ascii 1.0\ncomment W\xfcrfel\nelement vertex 3\n".to_vec();
+        text.extend(
+            b"property float x\nproperty float y\nproperty float z\nelement face 1\n\
+              property list uchar int vertex_indices\nend_header\n0 0 0 9 9\n1 0 0\n\
+              0 1 0\n3 0 1 2 255 0 0\n",
+        );
+        let m = parse(&text).unwrap();
+        assert_eq!((m.vertices.len(), m.faces.clone()), (9, vec![0, 1, 2]));
     }
 
     #[test]

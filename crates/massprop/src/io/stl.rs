@@ -20,9 +20,14 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
             return parse_binary(bytes, n as usize);
         }
     }
-    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(512)]);
-    if head.trim_start().starts_with("solid") && looks_textual(bytes) {
-        return parse_ascii(bytes);
+    let text = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+    let head = String::from_utf8_lossy(&text[..text.len().min(512)]);
+    let starts_solid = head
+        .trim_start()
+        .get(..5)
+        .is_some_and(|w| w.eq_ignore_ascii_case("solid"));
+    if starts_solid && looks_textual(text) {
+        return parse_ascii(text);
     }
     if bytes.len() < 84 {
         return Err(format!(
@@ -49,11 +54,19 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     })
 }
 
+/// Text as CAD programs write it: no control bytes but tabs and line ends in the first
+/// 4 KiB (non-ASCII names such as `Würfel`, in UTF-8 or Latin-1, are fine), NULs only as
+/// padding at the very end.
 fn looks_textual(bytes: &[u8]) -> bool {
-    bytes
-        .iter()
+    let body = trim_nuls(bytes);
+    body.iter()
         .take(4096)
-        .all(|&b| b == b'\n' || b == b'\r' || b == b'\t' || (32..127).contains(&b))
+        .all(|&b| b == b'\n' || b == b'\r' || b == b'\t' || b >= 32 && b != 127)
+}
+
+fn trim_nuls(bytes: &[u8]) -> &[u8] {
+    let end = bytes.iter().rposition(|&b| b != 0).map_or(0, |i| i + 1);
+    &bytes[..end]
 }
 
 fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
@@ -138,8 +151,8 @@ fn colour_parts(mesh: &mut Mesh, bytes: &[u8], n: usize) {
 }
 
 fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
-    let text = std::str::from_utf8(bytes)
-        .map_err(|e| format!("ASCII STL is not valid UTF-8 at byte {}", e.valid_up_to()))?;
+    // names may be Latin-1 or UTF-8: only the keywords and numbers matter
+    let text = String::from_utf8_lossy(trim_nuls(bytes));
     let mut w = Welder::with_capacity(text.len() / 200);
     let mut loop_pts: Vec<[f64; 3]> = Vec::new();
     let mut in_loop = false;
@@ -148,7 +161,8 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
         let lineno = i + 1;
         let mut tok = line.split_whitespace();
         let Some(word) = tok.next() else { continue };
-        match word {
+        let word = word.to_ascii_lowercase();
+        match word.as_str() {
             "solid" => {
                 let name = tok.collect::<Vec<_>>().join(" ");
                 let name = if name.is_empty() {
@@ -270,6 +284,27 @@ mod tests {
             e.contains("truncated binary STL") && e.contains("triangle 11"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn ascii_as_cad_programs_write_it() {
+        let facet = "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  \
+                     vertex 0 1 0\n endloop\nendfacet\n";
+        let plain = format!("solid part\n{facet}endsolid part\n");
+        let want = parse(plain.as_bytes()).unwrap();
+        let utf8 = format!("solid Würfel\n{facet}endsolid Würfel\n").into_bytes();
+        let mut latin1 = b"solid W\xfcrfel\n".to_vec();
+        latin1.extend(facet.as_bytes());
+        let mut bom = b"\xef\xbb\xbf".to_vec();
+        bom.extend(plain.as_bytes());
+        let upper = plain.to_uppercase().replace("SOLID PART", "SOLID part");
+        let mut padded = plain.clone().into_bytes();
+        padded.extend([0u8; 37]);
+        for bytes in [utf8, latin1, bom, upper.into_bytes(), padded] {
+            let m = parse(&bytes)
+                .unwrap_or_else(|e| panic!("{e}: {:?}", String::from_utf8_lossy(&bytes)));
+            assert_eq!((&m.vertices, &m.faces), (&want.vertices, &want.faces));
+        }
     }
 
     #[test]
