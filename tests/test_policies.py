@@ -204,3 +204,17 @@ def test_weld_tolerance_closes_a_cracked_mesh_without_moving_it():
     p = massprop.mass_properties(soup, weld_tolerance=1e-6)
     raw = massprop.mass_properties(soup, check=False)
     assert p.volume == raw.volume
+
+
+def test_a_cracked_cad_export_is_told_to_weld_not_to_close_holes():
+    v, f = box((10.0, 10.0, 10.0))
+    v = np.vstack([v, v[f[0, 0]] + 3e-12])
+    f = f.copy()
+    f[0, 0] = 8  # one face refers to a copy of its corner, 3e-12 away
+    with pytest.raises(massprop.MeshError) as err:
+        massprop.mass_properties((v, f))
+    assert err.value.remedies[0] == "weld_tolerance"
+    assert err.value.report.suggested_weld_tolerance == 1e-10
+    assert "--weld-tolerance D" in str(err.value) and "1e-10" in str(err.value)
+    p = massprop.mass_properties((v, f), weld_tolerance=1e-10)
+    assert p.volume == pytest.approx(1000.0, rel=1e-12)

@@ -36,6 +36,7 @@ fn spelling(r: Remedy) -> Option<String> {
         Remedy::Shell => "mode shell / --mode shell",
         Remedy::Hull => "hull / --hull",
         Remedy::DeclareUnit => "unit='mm' / --unit mm",
+        Remedy::WeldTolerance => "weld_tolerance=D / --weld-tolerance D",
         _ => return None,
     };
     Some(s.to_string())

@@ -120,6 +120,17 @@ impl CheckReport {
     fn unreferenced_vertices(&self) -> usize {
         self.inner.unreferenced_vertices
     }
+    /// When the holes are cracks (every boundary vertex has another far closer than the
+    /// mesh's size), the widest, mesh units; else None.
+    #[getter]
+    fn weld_gap(&self) -> Option<f64> {
+        self.inner.weld_gap
+    }
+    /// The weld tolerance that closes those cracks (a power of ten), or None.
+    #[getter]
+    fn suggested_weld_tolerance(&self) -> Option<f64> {
+        self.inner.suggested_weld_tolerance()
+    }
     /// The signed volume, mesh units³.
     #[getter]
     fn signed_volume(&self) -> f64 {
@@ -180,6 +191,8 @@ impl CheckReport {
         d.set_item("components", r.components)?;
         d.set_item("unreferenced_vertices", r.unreferenced_vertices)?;
         d.set_item("signed_volume", r.signed_volume)?;
+        d.set_item("weld_gap", r.weld_gap)?;
+        d.set_item("suggested_weld_tolerance", r.suggested_weld_tolerance())?;
         d.set_item("ok", r.ok())?;
         d.set_item("problems", r.problems())?;
         d.set_item("boundary_edge_examples", lists(&r.boundary_edge_examples))?;
@@ -281,6 +294,7 @@ pub(crate) fn _check_report_from_dict(d: &Bound<'_, PyDict>) -> PyResult<CheckRe
             components: get(d, "components")?,
             unreferenced_vertices: get(d, "unreferenced_vertices")?,
             signed_volume: get(d, "signed_volume")?,
+            weld_gap: get(d, "weld_gap")?,
             boundary_edge_examples: edges("boundary_edge_examples")?,
             nonmanifold_edge_examples: edges("nonmanifold_edge_examples")?,
             inconsistent_edge_examples: edges("inconsistent_edge_examples")?,

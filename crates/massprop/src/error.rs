@@ -84,6 +84,9 @@ pub enum Remedy {
     Hull,
     /// Say what length unit the mesh is in.
     DeclareUnit,
+    /// Weld vertices closer than the cracks are wide (see
+    /// [`CheckReport::suggested_weld_tolerance`]).
+    WeldTolerance,
 }
 
 impl Remedy {
@@ -95,6 +98,7 @@ impl Remedy {
             Remedy::Shell => "put the mass on the surface as a thin shell",
             Remedy::Hull => "use the convex hull",
             Remedy::DeclareUnit => "say what unit the mesh is in",
+            Remedy::WeldTolerance => "weld the cracks' vertices with the tolerance above",
         }
     }
 
@@ -106,6 +110,7 @@ impl Remedy {
             Remedy::Shell => "shell",
             Remedy::Hull => "hull",
             Remedy::DeclareUnit => "unit",
+            Remedy::WeldTolerance => "weld_tolerance",
         }
     }
 

@@ -422,3 +422,47 @@ fn flat_bodies_get_a_clear_answer() {
     let e = EquivalentPrimitive::fit(&p, Shape::Ellipsoid, Match::Mass).unwrap_err();
     assert!(e.to_string().contains("triangle inequality"), "{e}");
 }
+
+#[test]
+fn cracks_are_told_from_holes_and_the_weld_tolerance_that_closes_them_suggested() {
+    // a CAD export: the faces around one corner refer to a copy of it 3e-12 away
+    let b = box_mesh([5.0; 3], [10.0; 3]);
+    let mut cracked = b.clone();
+    let corner = cracked.faces[0] as usize;
+    let copy: Vec<f64> = (0..3).map(|k| b.vertices[3 * corner + k] + 3e-12).collect();
+    cracked.vertices.extend(copy);
+    let first = cracked
+        .faces
+        .iter()
+        .position(|&i| i as usize == corner)
+        .unwrap();
+    cracked.faces[first] = 8;
+    let e = MassProperties::from_mesh(&cracked.view(), 1.0).unwrap_err();
+    let Error::NotASolid {
+        ref report,
+        ref remedies,
+        ..
+    } = e
+    else {
+        panic!("{e:?}")
+    };
+    // the crack is 3e-12 √3 wide: twice that, rounded up to a power of ten
+    let gap = report.weld_gap.unwrap();
+    assert!((gap - 3e-12 * 3f64.sqrt()).abs() < 1e-15, "{report:?}");
+    assert_eq!(report.suggested_weld_tolerance(), Some(1e-10));
+    assert_eq!(remedies[0], Remedy::WeldTolerance);
+    assert!(e.to_string().contains("a weld tolerance of 1e-10"), "{e}");
+    let opts = massprop::SolidOptions {
+        weld_tolerance: 1e-10,
+        ..Default::default()
+    };
+    let (p, _) = MassProperties::from_mesh_with(&cracked.view(), 1.0, &opts).unwrap();
+    assert!((p.volume - 1000.0).abs() < 1e-9);
+    // a real hole: no such advice
+    let open = Mesh {
+        faces: b.faces[6..].to_vec(),
+        ..b.clone()
+    };
+    let r = massprop::surface::topology::check(&open.view());
+    assert_eq!(r.weld_gap, None);
+}

@@ -46,6 +46,11 @@ pub struct CheckReport {
     pub unreferenced_vertices: usize,
     /// The signed volume `Σ det / 6` about the local origin (mesh units³).
     pub signed_volume: f64,
+    /// When every boundary vertex has another boundary vertex far closer than the
+    /// mesh's size (the "holes" are cracks between vertices that should be one, as CAD
+    /// exports leave them), the largest such distance, mesh units: welding within a
+    /// little more closes them.
+    pub weld_gap: Option<f64>,
     /// A few boundary edges.
     pub boundary_edge_examples: Vec<[usize; 2]>,
     /// A few non-manifold edges.
@@ -91,6 +96,13 @@ impl CheckReport {
         )
     }
 
+    /// The weld tolerance that closes the cracks [`CheckReport::weld_gap`] found: the
+    /// power of ten above twice the gap.
+    pub fn suggested_weld_tolerance(&self) -> Option<f64> {
+        self.weld_gap
+            .map(|g| 10f64.powf((2.0 * g).log10().ceil()).max(f64::MIN_POSITIVE))
+    }
+
     /// Every edge has an even number of faces, so re-orienting faces can make the
     /// surface a closed cycle (it has no holes and no fins).
     pub fn orientable_to_closed(&self) -> bool {
@@ -111,6 +123,13 @@ impl CheckReport {
                 "{} boundary edges (edges with one face: the surface has holes), e.g. {}",
                 self.boundary_edges,
                 ex(&self.boundary_edge_examples)
+            ));
+        }
+        if let Some(gap) = self.weld_gap {
+            out.push(format!(
+                "the holes are cracks: every boundary vertex has another within {gap:e}; a \
+                 weld tolerance of {:e} would join them",
+                self.suggested_weld_tolerance().unwrap_or(gap)
             ));
         }
         if self.nonmanifold_edges > 0 {

@@ -280,6 +280,14 @@ fn check_volume(p: Prepared) -> Result<Prepared> {
 fn refusal(r: &CheckReport, after: Option<Remedy>) -> Error {
     let remedies = if r.boundary_edges == 0 {
         vec![Remedy::PerPart, Remedy::Shell, Remedy::Hull]
+    } else if r.weld_gap.is_some() {
+        // cracks, not holes: welding closes them without adding any surface
+        vec![
+            Remedy::WeldTolerance,
+            Remedy::CloseHoles,
+            Remedy::Shell,
+            Remedy::Hull,
+        ]
     } else {
         vec![Remedy::CloseHoles, Remedy::Shell, Remedy::Hull]
     };

@@ -85,6 +85,11 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
     let degenerate = faces.degenerate;
     let watertight = r.boundary.count == 0 && r.nonmanifold.count == 0 && m > 0;
     let closed = r.unbalanced.count == 0 && m > degenerate.len();
+    let weld_gap = if r.boundary.count > 0 {
+        crack_width(mesh, he)
+    } else {
+        None
+    };
     CheckReport {
         vertices: mesh.vertex_count(),
         faces: m,
@@ -104,6 +109,7 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
         components,
         unreferenced_vertices: faces.unreferenced,
         signed_volume,
+        weld_gap,
         boundary_edge_examples: r.boundary.examples,
         nonmanifold_edge_examples: r.nonmanifold.examples,
         inconsistent_edge_examples: r.inconsistent.examples,
@@ -208,6 +214,59 @@ fn bow_ties<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> usize {
         |_, _| {},
     );
     fans.iter().filter(|n| n.load(Relaxed) > 1).count()
+}
+
+/// Boundary edges this much closer than the mesh's half-diagonal count as a crack.
+const CRACK: f64 = 1e-6;
+
+/// The widest crack, when every boundary edge has a partner run the other way with
+/// both ends within `CRACK` of the mesh's size (so the "holes" are seams between
+/// vertices that should be one, see [`CheckReport::weld_gap`]); `None` when some
+/// boundary edge has none, so the holes are real. A hash grid of cells that size over
+/// the edges' midpoints finds each one's partners among the 27 cells around it.
+fn crack_width<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Option<f64> {
+    let reach = CRACK * crate::mesh::frame::half_diagonal(mesh);
+    if !(reach > 0.0 && reach.is_finite()) {
+        return None;
+    }
+    // each boundary edge as its face runs it: (from, to) positions
+    let edges: Vec<[[f64; 3]; 2]> = he
+        .groups(mesh)
+        .filter(|g| g.len() == 1)
+        .map(|g| {
+            let (f, k) = (g.face(0) as usize, g.corner(0) as usize);
+            let t = mesh.face(f);
+            [mesh.vertex(t[k]), mesh.vertex(t[(k + 1) % 3])]
+        })
+        .collect();
+    let cell = |e: &[[f64; 3]; 2]| {
+        std::array::from_fn::<i64, 3, _>(|k| (0.5 * (e[0][k] + e[1][k]) / reach).floor() as i64)
+    };
+    let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
+    for (i, e) in edges.iter().enumerate() {
+        grid.entry(cell(e)).or_default().push(i);
+    }
+    let dist = |p: [f64; 3], q: [f64; 3]| {
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    };
+    let mut widest: f64 = 0.0;
+    for (i, e) in edges.iter().enumerate() {
+        let c = cell(e);
+        let mut nearest = f64::INFINITY;
+        for d in 0..27i64 {
+            let at = [c[0] + d % 3 - 1, c[1] + d / 3 % 3 - 1, c[2] + d / 9 - 1];
+            for &j in grid.get(&at).into_iter().flatten().filter(|&&j| j != i) {
+                let o = &edges[j];
+                // the partner runs the other way: its end meets our start
+                nearest = nearest.min(dist(e[0], o[1]).max(dist(e[1], o[0])));
+            }
+        }
+        if nearest > reach {
+            return None;
+        }
+        widest = widest.max(nearest);
+    }
+    Some(widest)
 }
 
 /// What one parallel pass over the faces finds.
