@@ -270,3 +270,23 @@ def test_fit_and_props_write_axes_in_one_layout(tmp_path):
     # a longest edge of 3 lies along the box's first axis: the body's x axis turned
     np.testing.assert_allclose(np.abs(box_axes[0] @ r[:, 0]), 1.0, atol=1e-12)
     assert "same layout as principal_axes" in fit["conventions"]["rotation"]
+
+
+def test_standard_input_zips_and_unknown_files_get_clear_messages(tmp_path):
+    cow = (MESHES / "cow.obj").read_bytes()
+    r = subprocess.run(
+        [sys.executable, "-m", "massprop", "props", "-", "--format", "json"],
+        input=cow,
+        capture_output=True,
+    )
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["file"] == "-"
+    import zipfile
+
+    with zipfile.ZipFile(tmp_path / "notes.zip", "w") as z:
+        z.writestr("notes.txt", "not a model")
+    r = run("props", tmp_path / "notes.zip", check_code=1)
+    assert "read as 3MF, the zip-based mesh format, since the file is a zip package" in r.stderr
+    (tmp_path / "noise").write_bytes(bytes(range(256)) * 3)
+    r = run("props", tmp_path / "noise", check_code=1)
+    assert "the file has no extension, and its content is not recognisable" in r.stderr

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 from typing import Any, Optional, Union
 
 import numpy as np
@@ -161,8 +162,9 @@ def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     The content decides the format when it is recognisable (a PLY file named ``.stl`` is
     read as PLY), else the extension. Polygons are fan-triangulated; equal positions in
     an STL file are welded into shared vertices; glTF node and 3MF build transforms are
-    applied. OBJ objects and groups, STL solids, glTF nodes and 3MF build items become
-    :attr:`Mesh.parts`; glTF (metres) and 3MF (its ``unit``) set :attr:`Mesh.unit`.
+    applied. Parts (OBJ objects, groups and materials, PLY and STL colours, STL solids,
+    glTF nodes, 3MF objects) become :attr:`Mesh.parts`; glTF (metres) and 3MF (its
+    ``unit``) set :attr:`Mesh.unit`. ``"-"`` reads standard input.
 
     Raises
     ------
@@ -171,7 +173,11 @@ def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     MeshFormatError
         When it cannot be parsed; the message names the file, the problem and where.
     """
-    return _from_reader(*_core.load(os.fspath(path)))
+    name = os.fspath(path)
+    if name == "-":
+        # standard input: the content alone decides the format
+        return parse("-", sys.stdin.buffer.read())
+    return _from_reader(*_core.load(name))
 
 
 def parse(name: str, data: bytes) -> Mesh:

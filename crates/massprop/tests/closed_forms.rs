@@ -466,3 +466,26 @@ fn cracks_are_told_from_holes_and_the_weld_tolerance_that_closes_them_suggested(
     let r = massprop::surface::topology::check(&open.view());
     assert_eq!(r.weld_gap, None);
 }
+
+#[test]
+fn volumes_out_of_double_range_say_so_instead_of_flat() {
+    for (scale, word) in [(1e110, "overflows"), (1e-110, "underflows")] {
+        let b = box_mesh([0.0; 3], [scale; 3]);
+        for result in [
+            MassProperties::from_mesh(&b.view(), 1.0),
+            MassProperties::from_mesh_unchecked(&b.view(), 1.0),
+        ] {
+            let e = result.unwrap_err().to_string();
+            assert!(e.contains(word) && !e.contains("flat"), "{scale}: {e}");
+        }
+    }
+    // a cube 1e100 across is fine: its volume 1e300 is a double
+    let p = MassProperties::from_mesh(&box_mesh([0.0; 3], [1e100; 3]).view(), 1.0).unwrap();
+    assert!((p.volume / 1e300 - 1.0).abs() < 1e-14);
+    let bad = Mesh::from_points(&[[0.0; 3]; 3], &[[0, 1, 3]]);
+    let e = bad.try_view().unwrap_err().to_string();
+    assert!(
+        e.contains("there are only 3 vertices (valid indices: 0 to 2)"),
+        "{e}"
+    );
+}

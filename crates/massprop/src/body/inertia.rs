@@ -133,6 +133,10 @@ impl MassProperties {
         let sign = if flip { -1.0 } else { 1.0 };
         let values: Vec<Sum2> = low.moments.iter().map(|m| m.mul_f64(sign)).collect();
         let moments = Moments::from_parts(3, o, Region::Solid, values);
+        let size = frame::half_diagonal(mesh);
+        if let Some(why) = crate::surface::solid::out_of_range(moments.get(0, 0, 0), size) {
+            return Err(Error::InvalidMesh(why));
+        }
         let p = from_moments(&moments, low.area.value(), density, warnings)?;
         if p.volume <= 0.0 {
             return Err(Error::Topology(format!(

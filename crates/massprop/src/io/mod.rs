@@ -89,7 +89,8 @@ impl Format {
         if bytes.starts_with(b"PK\x03\x04") {
             return Some(Format::ThreeMf);
         }
-        let head = String::from_utf8_lossy(&bytes[..bytes.len().min(4096)]);
+        let text = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+        let head = String::from_utf8_lossy(&text[..text.len().min(4096)]);
         let first = head
             .lines()
             .map(str::trim)
@@ -98,7 +99,7 @@ impl Format {
         let word = first.split_whitespace().next().unwrap_or("");
         if word == "ply" {
             Some(Format::Ply)
-        } else if word == "solid" {
+        } else if word.eq_ignore_ascii_case("solid") {
             Some(Format::Stl)
         } else if word.ends_with("OFF") && word.len() <= 6 {
             Some(Format::Off)
@@ -129,15 +130,25 @@ pub fn parse(path: &str, bytes: &[u8]) -> Result<Mesh> {
     if bytes.is_empty() {
         return Err(fail("the file is empty".into()));
     }
-    let format = Format::sniff(bytes)
+    let sniffed = Format::sniff(bytes);
+    let format = sniffed
         .or_else(|| Format::from_extension(&ext))
         .ok_or_else(|| {
+            let named = if path == "-" {
+                "standard input has no file name to tell the format by".to_string()
+            } else if ext.is_empty() {
+                "the file has no extension".to_string()
+            } else {
+                format!("'.{ext}' is not a mesh format massprop reads")
+            };
             fail(format!(
-                "unknown mesh format '.{ext}', and the content is not recognisable as any \
-                 (readable: {})",
+                "{named}, and its content is not recognisable as a mesh (readable: {})",
                 supported_extensions().join(", ")
             ))
         })?;
+    // a zip is taken for 3MF, the one zip-based mesh format: say so when it fails
+    let zip_note = (sniffed == Some(Format::ThreeMf) && ext != "3mf")
+        .then_some("read as 3MF, the zip-based mesh format, since the file is a zip package: ");
     let mesh = match format {
         #[cfg(feature = "stl")]
         Format::Stl => stl::parse(bytes),
@@ -156,7 +167,7 @@ pub fn parse(path: &str, bytes: &[u8]) -> Result<Mesh> {
             "the {other:?} reader is not compiled in (cargo feature)"
         )),
     };
-    mesh.map_err(fail)
+    mesh.map_err(|reason| fail(format!("{}{reason}", zip_note.unwrap_or_default())))
 }
 
 /// The extensions [`load`] reads.

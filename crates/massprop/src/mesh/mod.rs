@@ -96,9 +96,16 @@ impl<'a, I: FaceIndex> MeshView<'a, I> {
         if !indices_below(faces, n) {
             for (k, &i) in faces.iter().enumerate() {
                 if !matches!(i.to_index(), Some(i) if i < n) {
+                    let valid = match n {
+                        0 => "there are no vertices".to_string(),
+                        1 => "there is 1 vertex (valid index: 0)".to_string(),
+                        n => format!(
+                            "there are only {n} vertices (valid indices: 0 to {})",
+                            n - 1
+                        ),
+                    };
                     return Err(Error::InvalidMesh(format!(
-                        "face {} refers to vertex {} but there are only {n} vertices \
-                         (valid indices are 0..{n})",
+                        "face {} refers to vertex {} but {valid}",
                         k / 3,
                         index_text(i)
                     )));

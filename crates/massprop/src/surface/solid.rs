@@ -172,7 +172,7 @@ fn apply<I: FaceIndex>(
             None if negate => closed.mesh.flipped(),
             None => closed.mesh,
         });
-        return check_volume(prepared);
+        return check_volume(prepared, crate::mesh::frame::half_diagonal(mesh));
     }
     if !r.orientable_to_closed() {
         return Err(refusal(r, None));
@@ -185,7 +185,7 @@ fn apply<I: FaceIndex>(
         p.negate = negate;
     }
     p.warnings.extend(touching(&p.report));
-    check_volume(prepared)
+    check_volume(prepared, crate::mesh::frame::half_diagonal(mesh))
 }
 
 /// The note that parts touch (non-manifold edges or vertices), if they do: the
@@ -263,11 +263,37 @@ fn oriented<I: FaceIndex>(
     Ok((Some(m), false))
 }
 
-fn check_volume(p: Prepared) -> Result<Prepared> {
+/// Why a volume is out of double precision's range for a mesh `half_diagonal` in size,
+/// if it is: its cube overflows (NaN or ±∞) or underflows to zero.
+pub(crate) fn out_of_range(volume: f64, half_diagonal: f64) -> Option<String> {
+    let across = 2.0 * half_diagonal;
+    if !volume.is_finite() || !across.powi(3).is_finite() {
+        return Some(format!(
+            "the volume overflows double precision: the mesh is {across:e} units across, and \
+             a volume past {:e} cannot be represented; scale the mesh down (a smaller unit \
+             of its numbers)",
+            f64::MAX
+        ));
+    }
+    if volume == 0.0 && across > 0.0 && across.powi(3) < 1e3 * f64::MIN_POSITIVE {
+        return Some(format!(
+            "the volume underflows double precision: the mesh is only {across:e} units \
+             across, so its volume is below {:e}; scale the mesh up (a larger unit of its \
+             numbers)",
+            f64::MIN_POSITIVE
+        ));
+    }
+    None
+}
+
+fn check_volume(p: Prepared, half_diagonal: f64) -> Result<Prepared> {
     let v = match &p.mesh {
         Some(m) => crate::kernels::moments::signed_volume(&m.try_view()?),
         None => p.report.signed_volume * if p.negate { -1.0 } else { 1.0 },
     };
+    if let Some(why) = out_of_range(v, half_diagonal) {
+        return Err(Error::InvalidMesh(why));
+    }
     if v.is_nan() || v <= 0.0 {
         return Err(Error::Topology(format!(
             "the mesh encloses zero volume ({v:e}): it is flat, or its faces cancel each other"
