@@ -38,7 +38,8 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     let version = doc["asset"]["version"].as_str().unwrap_or("");
     if !version.starts_with('2') {
         return Err(format!(
-            "not a glTF 2.0 asset (asset.version is '{version}'; glTF 1.0 is not supported)"
+            "not a glTF 2.0 asset (asset.version is '{}'; glTF 1.0 is not supported)",
+            crate::io::text::excerpt(version)
         ));
     }
     let buffers = load_buffers(&doc, bin, dir)?;
@@ -247,7 +248,7 @@ fn load_buffers(
 }
 
 fn short(uri: &str) -> String {
-    uri.chars().take(60).collect()
+    crate::io::text::excerpt(uri)
 }
 
 fn read_uri(uri: &str, dir: Option<&Path>) -> Result<Vec<u8>, String> {

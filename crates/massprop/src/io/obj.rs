@@ -5,6 +5,7 @@
 //! where one object or group has several materials (and named by the material alone in a
 //! file with materials but no objects or groups); faces are stored part by part, in
 //! order of first appearance. Other records are skipped.
+use crate::io::text::excerpt;
 use crate::mesh::Part;
 use crate::Mesh;
 
@@ -122,9 +123,12 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
                         .ok_or_else(|| format!("line {lineno}: 'v' needs 3 coordinates"))?;
                     *c = t
                         .parse::<f64>()
-                        .map_err(|_| format!("line {lineno}: '{t}' is not a number"))?;
+                        .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(t)))?;
                     if !c.is_finite() {
-                        return Err(format!("line {lineno}: non-finite coordinate '{t}'"));
+                        return Err(format!(
+                            "line {lineno}: non-finite coordinate '{}'",
+                            excerpt(t)
+                        ));
                     }
                 }
                 mesh.vertices.extend_from_slice(&p);
@@ -134,9 +138,9 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
                 poly.clear();
                 for t in tok {
                     let first = t.split('/').next().unwrap_or("");
-                    let k: i64 = first
-                        .parse()
-                        .map_err(|_| format!("line {lineno}: bad vertex reference '{t}'"))?;
+                    let k: i64 = first.parse().map_err(|_| {
+                        format!("line {lineno}: bad vertex reference '{}'", excerpt(t))
+                    })?;
                     let idx = match k {
                         0 => {
                             return Err(format!(
@@ -276,6 +280,16 @@ mod tests {
         let m = parse(text).unwrap();
         let names: Vec<_> = m.parts.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ["head", "grip [rubber]", "grip [foam]"]);
+    }
+
+    #[test]
+    fn a_huge_token_is_quoted_as_a_short_excerpt() {
+        let mut bytes = b"v 0 0 0\nv 1 0 0\nv ".to_vec();
+        bytes.extend(std::iter::repeat_n(b'9', 20_000_000));
+        bytes.extend(b"x 0 0\n");
+        let e = parse(&bytes).unwrap_err();
+        assert!(e.len() < 200, "{} bytes", e.len());
+        assert!(e.contains("(20000001 characters)"), "{e}");
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! `COFF`, `NOFF`, `CNOFF`, `STOFF`...), the counts `nv nf ne`, `nv` vertex lines, then
 //! `nf` polygons `k i1 ... ik` (extra values such as colours are ignored). `#` starts a
 //! comment. Polygons are fan-triangulated; indices start at 0.
+use crate::io::text::excerpt;
 use crate::Mesh;
 
 /// Numbers of an OFF file with the line each came from, comments removed.
@@ -30,8 +31,13 @@ impl<'a> Tokens<'a> {
             .current
             .next()
             .ok_or_else(|| format!("line {}: missing {what}", self.lineno))?;
-        t.parse()
-            .map_err(|_| format!("line {}: {what} '{t}' is not a valid number", self.lineno))
+        t.parse().map_err(|_| {
+            format!(
+                "line {}: {what} '{}' is not a valid number",
+                self.lineno,
+                excerpt(t)
+            )
+        })
     }
 }
 
@@ -50,15 +56,17 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
         Some(at) => first.split_at(at + 3),
         None => {
             return Err(format!(
-                "line {}: not an OFF file (starts with '{first}')",
-                t.lineno
+                "line {}: not an OFF file (starts with '{}')",
+                t.lineno,
+                excerpt(first)
             ))
         }
     };
     if !glued.is_empty() && glued.parse::<usize>().is_err() {
         return Err(format!(
-            "line {}: not an OFF file (starts with '{first}')",
-            t.lineno
+            "line {}: not an OFF file (starts with '{}')",
+            t.lineno,
+            excerpt(first)
         ));
     }
     if magic.contains("4") || magic.contains('n') {

@@ -6,6 +6,7 @@
 //! with an integer part id (`part`, `part_id`, `body`, `object`, `label`, `segment`,
 //! `material_index`...) a part per id, named `name value`.
 use crate::io::labels::{group_by_label, hex_colour};
+use crate::io::text::excerpt;
 use crate::Mesh;
 
 /// Integer face properties that say which part a face belongs to.
@@ -286,13 +287,21 @@ fn parse_header(bytes: &[u8]) -> Result<Header, String> {
                     "ascii" => Encoding::Ascii,
                     "binary_little_endian" => Encoding::Little,
                     "binary_big_endian" => Encoding::Big,
-                    other => return Err(format!("line {lineno}: unknown PLY format '{other}'")),
+                    other => {
+                        return Err(format!(
+                            "line {lineno}: unknown PLY format '{}'",
+                            excerpt(other)
+                        ))
+                    }
                 })
             }
             ["element", name, n] => {
-                let count = n
-                    .parse::<usize>()
-                    .map_err(|_| format!("line {lineno}: element count '{n}' is not a number"))?;
+                let count = n.parse::<usize>().map_err(|_| {
+                    format!(
+                        "line {lineno}: element count '{}' is not a number",
+                        excerpt(n)
+                    )
+                })?;
                 elements.push(Element {
                     name: name.to_string(),
                     count,
@@ -307,7 +316,10 @@ fn parse_header(bytes: &[u8]) -> Result<Header, String> {
                     return Err(format!("line {lineno}: unknown list types '{ct} {vt}'"));
                 };
                 if matches!(c, Scalar::F32 | Scalar::F64) {
-                    return Err(format!("line {lineno}: a list length cannot be '{ct}'"));
+                    return Err(format!(
+                        "line {lineno}: a list length cannot be '{}'",
+                        excerpt(ct)
+                    ));
                 }
                 el.properties.push(Property {
                     name: name.to_string(),
@@ -319,8 +331,10 @@ fn parse_header(bytes: &[u8]) -> Result<Header, String> {
                 let el = elements
                     .last_mut()
                     .ok_or(format!("line {lineno}: property before any element"))?;
-                let v = Scalar::parse(t)
-                    .ok_or(format!("line {lineno}: unknown property type '{t}'"))?;
+                let v = Scalar::parse(t).ok_or(format!(
+                    "line {lineno}: unknown property type '{}'",
+                    excerpt(t)
+                ))?;
                 el.properties.push(Property {
                     name: name.to_string(),
                     list: None,
@@ -330,7 +344,7 @@ fn parse_header(bytes: &[u8]) -> Result<Header, String> {
             _ => {
                 return Err(format!(
                     "line {lineno}: unexpected header line '{}'",
-                    line.chars().take(60).collect::<String>()
+                    excerpt(line)
                 ))
             }
         }
@@ -470,9 +484,12 @@ impl Rows for AsciiRows<'_> {
             .ok_or_else(|| format!("line {lineno}: {element} {row} has too few values"))?;
         let v: f64 = tok
             .parse()
-            .map_err(|_| format!("line {lineno}: '{tok}' is not a number"))?;
+            .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(tok)))?;
         if !matches!(t, Scalar::F32 | Scalar::F64) && v.fract() != 0.0 {
-            return Err(format!("line {lineno}: '{tok}' is not an integer"));
+            return Err(format!(
+                "line {lineno}: '{}' is not an integer",
+                excerpt(tok)
+            ));
         }
         Ok(v)
     }

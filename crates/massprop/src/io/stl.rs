@@ -10,6 +10,7 @@
 //! colour, named `#rrggbb` (and `(no colour)`), when the facets have two or more.
 use super::labels::{group_by_label, hex_colour};
 use super::Welder;
+use crate::io::text::excerpt;
 use crate::Mesh;
 
 /// Parses an STL file's bytes; the error says what is wrong and where.
@@ -188,9 +189,12 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
                         .ok_or_else(|| format!("line {lineno}: 'vertex' needs 3 coordinates"))?;
                     *c = t
                         .parse::<f64>()
-                        .map_err(|_| format!("line {lineno}: '{t}' is not a number"))?;
+                        .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(t)))?;
                     if !c.is_finite() {
-                        return Err(format!("line {lineno}: non-finite coordinate '{t}'"));
+                        return Err(format!(
+                            "line {lineno}: non-finite coordinate '{}'",
+                            excerpt(t)
+                        ));
                     }
                 }
                 loop_pts.push(p);
@@ -210,7 +214,7 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
             other => {
                 return Err(format!(
                     "line {lineno}: unexpected '{}' in ASCII STL",
-                    other.chars().take(40).collect::<String>()
+                    excerpt(other)
                 ));
             }
         }

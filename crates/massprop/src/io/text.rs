@@ -30,6 +30,25 @@ pub(crate) fn decode(bytes: &[u8]) -> Cow<'_, str> {
     String::from_utf8_lossy(bytes)
 }
 
+/// At most this many characters of a value read from a file are quoted in a message.
+const EXCERPT: usize = 40;
+
+/// A value read from a file as a message quotes it: at most [`EXCERPT`] characters,
+/// control and other unprintable characters escaped, and how long it really was when
+/// it was cut (a 50 MB token must not become a 50 MB message).
+pub(crate) fn excerpt(value: &str) -> String {
+    let mut out: String = value
+        .chars()
+        .take(EXCERPT)
+        .flat_map(char::escape_debug)
+        .collect();
+    let n = value.chars().count();
+    if n > EXCERPT {
+        out.push_str(&format!("… ({n} characters)"));
+    }
+    out
+}
+
 /// The lines of `text` with `\`-continued lines joined (OBJ), each with the number of
 /// its first line.
 pub(crate) fn logical_lines(text: &str) -> impl Iterator<Item = (usize, Cow<'_, str>)> {

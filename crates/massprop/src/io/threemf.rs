@@ -8,6 +8,7 @@
 //! Base materials (`<basematerials>`, given to an object by its `pid`/`pindex` and to a
 //! triangle by its `pid`/`p1`) split a build item whose triangles have several into
 //! parts named `object [material]`.
+use crate::io::text::excerpt;
 use std::collections::HashMap;
 use std::io::{Read, Seek};
 
@@ -223,7 +224,7 @@ fn parse_model(xml: &[u8]) -> Result<Model, String> {
                 .parse::<f64>()
                 .ok()
                 .filter(|x| x.is_finite())
-                .ok_or_else(|| at(format!("'{v}' is not a finite number")))
+                .ok_or_else(|| at(format!("'{}' is not a finite number", excerpt(&v))))
         };
         match ev {
             Event::Start(e) | Event::Empty(e) => match e.local_name().as_ref() {
@@ -320,7 +321,10 @@ fn transform(e: &BytesStart) -> Result<Affine, String> {
         .filter_map(|x| x.parse().ok())
         .collect();
     if v.len() != 12 || v.iter().any(|x| !x.is_finite()) {
-        return Err(format!("transform '{t}' is not 12 finite numbers"));
+        return Err(format!(
+            "transform '{}' is not 12 finite numbers",
+            excerpt(&t)
+        ));
     }
     Ok(std::array::from_fn(|r| {
         std::array::from_fn(|c| v[3 * r + c])
