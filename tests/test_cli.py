@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -290,3 +291,35 @@ def test_standard_input_zips_and_unknown_files_get_clear_messages(tmp_path):
     (tmp_path / "noise").write_bytes(bytes(range(256)) * 3)
     r = run("props", tmp_path / "noise", check_code=1)
     assert "the file has no extension, and its content is not recognisable" in r.stderr
+
+
+def test_no_traceback_for_empty_files_odd_names_or_missing_output_folders(tmp_path):
+    import struct
+
+    empty = tmp_path / "empty.stl"
+    empty.write_bytes(b"x" * 80 + struct.pack("<I", 0))
+    for cmd in (
+        ["view", empty, "-o", tmp_path / "e.png"],
+        ["report", empty, "-o", tmp_path / "e.html"],
+    ):
+        r = run(*cmd, check_code=1)
+        assert "0 triangles: there is no surface" in r.stderr
+    # a file name that is not UTF-8 (valid on Linux) is read and printed back as it is
+    odd = os.fsencode(tmp_path) + b"/c\xffw.obj"
+    with open(odd, "wb") as fh:
+        fh.write((MESHES / "cow.obj").read_bytes())
+    r = subprocess.run(
+        [sys.executable.encode(), b"-m", b"massprop", b"props", odd], capture_output=True
+    )
+    assert r.returncode == 0 and b"Traceback" not in r.stderr, r.stderr
+    assert r.stdout.startswith(odd)
+    # an output folder that does not exist is blamed, not the input
+    cow = MESHES / "cow.obj"
+    for cmd in (
+        ["view", cow, "-o", tmp_path / "no" / "x.png"],
+        ["report", cow, "-o", tmp_path / "no" / "x.html"],
+        ["fit", cow, "--shape", "box", "-o", tmp_path / "no" / "x.stl"],
+    ):
+        r = run(*cmd, check_code=1)
+        assert f"{tmp_path / 'no'}" in r.stderr and "its folder does not exist" in r.stderr
+        assert "cow.obj" not in r.stderr, r.stderr

@@ -221,6 +221,20 @@ def test_urdf_fill_computes_links_and_keeps_the_rest(tmp_path):
         "urdf-fill", urdf, "--material", "steel", "--package-path", f"parts={tmp_path}", "-o", out
     )
     assert "link 'empty': unchanged" in r.stderr
+    # an output folder that does not exist: the output is blamed, no traceback
+    missing = tmp_path / "no" / "filled.urdf"
+    bad = run(
+        "urdf-fill",
+        urdf,
+        "--material",
+        "steel",
+        "--package-path",
+        f"parts={tmp_path}",
+        "-o",
+        missing,
+        code=1,
+    )
+    assert f"{missing}: cannot write it: its folder does not exist" in bad.stderr
     text = out.read_text()
     assert without_inertials(text) == without_inertials(ROBOT)
     root = ET.fromstring(text)

@@ -437,6 +437,8 @@ def view(
     out : path, optional
         Also save as PNG.
     """
+    if len(as_arrays(mesh)[1]) == 0:
+        raise MeshError("the mesh has no faces: there is nothing to draw")
     failure = None
     if props is None:
         try:

@@ -27,9 +27,10 @@ fn loaded(py: Python<'_>, mesh: massprop::Mesh) -> PyResult<Loaded<'_>> {
 
 /// load(path) -> (vertices, faces, parts, unit): reads a mesh file.
 #[pyfunction]
-pub(crate) fn load<'py>(py: Python<'py>, path: &str) -> PyResult<Loaded<'py>> {
+pub(crate) fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Loaded<'_>> {
     crossing();
-    let mesh = py.detach(|| massprop::io::load(path)).map_err(to_py)?;
+    // a PathBuf takes any file name Python has, UTF-8 or not (surrogate escapes)
+    let mesh = py.detach(|| massprop::io::load(&path)).map_err(to_py)?;
     loaded(py, mesh)
 }
 

@@ -63,6 +63,11 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Runs the command line; returns the exit code."""
+    # file names need not be UTF-8 (Linux): print them back as the bytes they are
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            reconfigure(errors="surrogateescape")
     p, subcommands = parser()
     args = p.parse_args(argv)
     sp = subcommands[args.command]

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any, Callable, Optional
@@ -213,10 +214,20 @@ def validate(parser: argparse.ArgumentParser, **req: Any) -> None:
         parser.error(str(err))
 
 
-def fail(path: str, err: BaseException) -> None:
-    """One line on stderr: ``massprop: error: FILE: reason``."""
+def fail(path: str, err: BaseException, *, writing: bool = False) -> None:
+    """One line on stderr: ``massprop: error: FILE: reason``. ``writing``: ``path`` is an
+    output; an error of another file than ``path`` (the output being written while the
+    input is processed) is blamed on that file."""
     msg = str(err)
-    if isinstance(err, FileNotFoundError):
+    culprit = getattr(err, "filename", None) if isinstance(err, OSError) else None
+    if culprit is not None and os.fspath(culprit) != path:
+        path, writing = os.fspath(culprit), True
+    if writing and isinstance(err, OSError):
+        if not os.path.isdir(os.path.dirname(os.path.abspath(path))):
+            msg = "cannot write it: its folder does not exist"
+        else:
+            msg = f"cannot write it: {err.strerror or err}"
+    elif isinstance(err, FileNotFoundError):
         msg = "no such file"
     elif isinstance(err, OSError) and err.strerror:
         msg = err.strerror

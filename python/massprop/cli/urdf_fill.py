@@ -78,8 +78,12 @@ def run(args: argparse.Namespace) -> int:
         for w in r.properties.warnings if r.properties is not None else []:
             print(f"massprop: warning: link '{r.name}': {w}", file=sys.stderr)
     if args.output:
-        with open(args.output, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        try:
+            with open(args.output, "w", encoding="utf-8") as fh:
+                fh.write(text)
+        except OSError as err:
+            fail(args.output, err, writing=True)
+            return 1
     else:
         sys.stdout.write(text)
     return 0

@@ -22,13 +22,17 @@ pub mod threemf;
 /// Reads a mesh, choosing the reader by content, then by extension. A regular file is
 /// memory-mapped and parsed in place (no copy of its bytes); anything else (a pipe, a
 /// device) is read into memory.
-pub fn load(path: &str) -> Result<Mesh> {
+pub fn load(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
+    let real = path.as_ref();
+    // a file name need not be UTF-8 (Linux): it is read as it is, shown as best it can
+    let shown = real.to_string_lossy();
+    let path = shown.as_ref();
     let io_error = |e: std::io::Error| Error::Io {
         path: path.to_string(),
         reason: e.to_string(),
         not_found: e.kind() == std::io::ErrorKind::NotFound,
     };
-    let file = std::fs::File::open(path).map_err(io_error)?;
+    let file = std::fs::File::open(real).map_err(io_error)?;
     let meta = file.metadata().map_err(io_error)?;
     if meta.is_file() && meta.len() > 0 {
         // SAFETY: the map is read-only and dropped before returning; a file truncated
@@ -36,11 +40,11 @@ pub fn load(path: &str) -> Result<Mesh> {
         // (as for every reader that maps files).
         // `populate` maps every page in one call instead of one fault per 4 KiB page.
         let map = unsafe { memmap2::MmapOptions::new().populate().map(&file) }.map_err(io_error)?;
-        return parse(path, &map);
+        return parse_in(path, real, &map);
     }
     let mut bytes = Vec::new();
     std::io::Read::read_to_end(&mut &file, &mut bytes).map_err(io_error)?;
-    parse(path, &bytes)
+    parse_in(path, real, &bytes)
 }
 
 /// A format [`parse`] can read.
@@ -117,7 +121,12 @@ impl Format {
 /// recognisable (a `.stl` that is really PLY is read as PLY), else the extension does.
 /// External glTF buffers are looked up beside `path`.
 pub fn parse(path: &str, bytes: &[u8]) -> Result<Mesh> {
-    let p = std::path::Path::new(path);
+    parse_in(path, std::path::Path::new(path), bytes)
+}
+
+/// [`parse`] of a file shown as `path` in messages and found at `p` (its extension, and
+/// the folder external glTF buffers are in).
+fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Mesh> {
     let ext = p
         .extension()
         .and_then(|e| e.to_str())

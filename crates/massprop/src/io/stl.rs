@@ -100,6 +100,9 @@ fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
         faces,
         ..Mesh::default()
     };
+    if n == 0 {
+        return Err("a binary STL of 0 triangles: there is no surface".into());
+    }
     colour_parts(&mut mesh, bytes, n);
     Ok(mesh)
 }
@@ -226,6 +229,9 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
         return Err("ASCII STL without 'solid'".into());
     }
     let mut mesh = w.finish();
+    if mesh.faces.is_empty() {
+        return Err("an ASCII STL without facets: there is no surface".into());
+    }
     if solids.len() > 1 {
         let ends: Vec<usize> = solids
             .iter()
