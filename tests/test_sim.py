@@ -310,3 +310,40 @@ def test_the_bare_elements_load_in_the_simulators(tmp_path):
         assert mass == pytest.approx(p.mass, rel=1e-12)
         np.testing.assert_allclose(np.sort(diag), p.principal_moments, rtol=1e-12)
         assert_tensor(r @ np.diag(diag) @ r.T, p, rtol=1e-9)
+
+
+def test_urdf_fill_fills_what_it_can_and_says_what_it_left(tmp_path):
+    massprop.save(massprop.load(MESHES / "cow.obj"), tmp_path / "cow.stl")
+    urdf = tmp_path / "partial.urdf"
+    urdf.write_text(
+        """<?xml version="1.0"?>
+<robot name="r">
+  <link name="good"><collision><geometry>
+    <mesh filename="package:///cow.stl" scale="0.001 0.001 0.001"/></geometry></collision></link>
+  <link name="gone"><collision><geometry>
+    <mesh filename="missing.stl"/></geometry></collision></link>
+  <link name="kept"><inertial><mass value="2"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+</robot>
+"""
+    )
+    out = tmp_path / "filled.urdf"
+    r = run("urdf-fill", urdf, "--material", "steel", "-o", out, code=1)
+    # the missing mesh: one warning naming it once, the link left as it was
+    assert "link 'gone': left as it is" in r.stderr
+    assert r.stderr.count("missing.stl") == 1 and "no such file" in r.stderr
+    root = ET.fromstring(out.read_text())
+    links = {link.get("name"): link for link in root.findall("link")}
+    # package:/// is the URDF's own folder: the good link is filled
+    cow = massprop.mass_properties(
+        (
+            massprop.load(tmp_path / "cow.stl").vertices * 0.001,
+            massprop.load(tmp_path / "cow.stl").faces,
+        ),
+        density="steel",
+        unit="m",
+    )
+    mass = float(links["good"].find("inertial/mass").get("value"))
+    assert mass == pytest.approx(cow.mass, rel=1e-12)
+    assert links["gone"].find("inertial") is None
+    assert links["kept"].find("inertial/mass").get("value") == "2"

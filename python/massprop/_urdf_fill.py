@@ -32,6 +32,8 @@ class LinkResult:
     name: str
     properties: Optional[MassProperties]
     note: str
+    #: the link's meshes could not be used (the note says why)
+    failed: bool = False
 
 
 def rotation_rpy(rpy: tuple[float, float, float]) -> np.ndarray:
@@ -74,6 +76,9 @@ def resolve_mesh(filename: str, urdf_dir: str, packages: dict[str, str]) -> str:
     relative to the URDF."""
     if filename.startswith("package://"):
         name, _, rel = filename[len("package://") :].partition("/")
+        if name == "" and name not in packages:
+            # `package:///rel` names no package: the URDF's own folder (or --package-path =DIR)
+            return os.path.join(urdf_dir, rel)
         if name not in packages:
             raise MassPropError(
                 f"mesh '{filename}' is in package '{name}': say where it is with "
@@ -122,7 +127,10 @@ def link_properties(
                 placed = _placed(load(path), scale, xyz, rpy)
                 p = mass_properties(placed, density=density, unit="m", **policies)  # type: ignore[arg-type]
             except (MassPropError, OSError) as err:
-                raise MassPropError(f"link '{name}': {path}: {err}") from None
+                reason = "no such file" if isinstance(err, FileNotFoundError) else str(err)
+                # a reader's message already starts with the path
+                reason = reason.removeprefix(f"{path}: ")
+                raise MassPropError(f"{path}: {reason}") from None
             total = p if total is None else total + p
             used.append(os.path.basename(path))
         if total is not None:
@@ -180,7 +188,12 @@ def fill(
     spans = _link_spans(text)
     for link in root.findall("link"):
         name = link.get("name", "?")
-        props, note = link_properties(link, urdf_dir, packages or {}, density, **policies)
+        try:
+            props, note = link_properties(link, urdf_dir, packages or {}, density, **policies)
+        except MassPropError as err:
+            # one unusable link does not cost the others: it is left as it is
+            results.append(LinkResult(name, None, f"left as it is: {err}", failed=True))
+            continue
         if props is not None and mass_from_urdf:
             given = link.find("inertial/mass")
             value = given.get("value") if given is not None else None
@@ -189,8 +202,10 @@ def fill(
             else:
                 try:
                     props = props.with_mass(float(value))
-                except ValueError:
-                    raise MassPropError(f"link '{name}': mass '{value}' is not a number") from None
+                except (ValueError, MassPropError):
+                    note = f"left as it is: its <mass> '{value}' is not a positive number"
+                    results.append(LinkResult(name, None, note, failed=True))
+                    continue
                 note += f", mass {value} kept from the URDF"
         results.append(LinkResult(name, props, note))
         if props is None or name not in spans:
@@ -209,9 +224,11 @@ def fill(
         if old is not None:
             replacements.append((old.start(), old.end(), element))
         else:
+            # before the line of </link> when it stands on its own, else right before it
             close = text.rfind("\n", start, end)
-            at = close if close >= 0 else end
-            replacements.append((at, at, f"\n{indent}{element}"))
+            own_line = close >= 0 and text[close:end].strip() == ""
+            at = close if own_line else end
+            replacements.append((at, at, f"\n{indent}{element}" if own_line else element))
     for a, b, new in sorted(replacements, reverse=True):
         text = text[:a] + new + text[b:]
     return text, results

@@ -55,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
     packages = {}
     for item in args.package_path:
         name, sep, folder = item.partition("=")
-        if not sep or not name:
+        if not sep or not folder:
+            # NAME may be empty: `=DIR` is where `package:///...` meshes are
             print(f"massprop: error: --package-path wants NAME=DIR, got '{item}'", file=sys.stderr)
             return 2
         packages[name] = folder
@@ -73,6 +74,9 @@ def run(args: argparse.Namespace) -> int:
         fail(args.urdf, err)
         return 1
     for r in results:
+        if r.failed:
+            print(f"massprop: warning: link '{r.name}': {r.note}", file=sys.stderr)
+            continue
         what = f"mass {num(r.properties.mass)} kg" if r.properties is not None else "unchanged"
         print(f"massprop: link '{r.name}': {what} ({r.note})", file=sys.stderr)
         for w in r.properties.warnings if r.properties is not None else []:
@@ -86,4 +90,5 @@ def run(args: argparse.Namespace) -> int:
             return 1
     else:
         sys.stdout.write(text)
-    return 0
+    # the file is written with what could be filled; a link left out is still bad input
+    return 1 if any(r.failed for r in results) else 0
