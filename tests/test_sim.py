@@ -4,6 +4,7 @@ every MJCF, pybullet loads every URDF, and the numbers they hold are massprop's.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -347,3 +348,26 @@ def test_urdf_fill_fills_what_it_can_and_says_what_it_left(tmp_path):
     assert mass == pytest.approx(cow.mass, rel=1e-12)
     assert links["gone"].find("inertial") is None
     assert links["kept"].find("inertial/mass").get("value") == "2"
+
+
+def test_full_files_get_a_mesh_their_simulator_loads_beside_them(tmp_path):
+    src = tmp_path / "in"
+    src.mkdir()
+    ply = src / "hammer.ply"
+    ply.write_bytes((MESHES.parent / "assemblies" / "hammer.ply").read_bytes())
+    out = tmp_path / "out"
+    out.mkdir()
+    model = out / "hammer.xml"
+    r = run("props", ply, "--unit", "mm", "--format", "mjcf", "--full", "-o", model)
+    assert "MJCF loaders do not read .ply" in r.stderr
+    assert (out / "hammer.stl").is_file()
+    text = model.read_text()
+    assert 'file="hammer.stl"' in text  # relative to the model file
+    m = mujoco.MjModel.from_xml_path(str(model))  # loads from its own folder
+    assert m.body_mass[1] == pytest.approx(5500e-9 * 1.0, rel=1e-9)
+    # an STL input is referenced where it is, relative to the output
+    stl = out / "hammer.stl"
+    urdf = tmp_path / "robot.urdf"
+    run("props", stl, "--unit", "mm", "--format", "urdf", "--full", "-o", urdf)
+    mesh = ET.fromstring(urdf.read_text().split("\n", 1)[1]).find(".//mesh")
+    assert mesh.get("filename") == os.path.join("out", "hammer.stl")

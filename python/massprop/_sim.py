@@ -246,12 +246,15 @@ def sdf_document(
     link: str = "part",
     frame: str = "mesh",
     collision: str = "mesh",
+    keep_path: bool = False,
 ) -> str:
     """An SDFormat 1.9 model with one link using the mesh as visual and collision
     geometry (or the equivalent box, with the same inertia, for collision)."""
     if collision not in ("mesh", "box"):
         raise MassPropError(f"SDF collision must be 'mesh' or 'box', got {collision!r}")
-    uri = mesh_file if "://" in mesh_file else "file://" + os.path.abspath(mesh_file)
+    # a path relative to the SDF file is kept as it is; others become absolute file URIs
+    keep = keep_path or "://" in mesh_file
+    uri = mesh_file if keep else "file://" + os.path.abspath(mesh_file)
     mesh = f"<mesh><uri>{uri}</uri><scale>{_scale(p)}</scale></mesh>"
     if collision == "mesh":
         coll = f"        <geometry>{mesh}</geometry>"
@@ -278,6 +281,7 @@ def mjcf_document(
     body: str = "part",
     principal: bool = False,
     collision: str = "mesh",
+    keep_path: bool = False,
 ) -> str:
     """A MuJoCo model with the mesh as an asset and one free body carrying the inertial,
     a visual mesh geom, and a collision geom: the mesh, or the equivalent box or ellipsoid
@@ -286,7 +290,8 @@ def mjcf_document(
         raise MassPropError(
             f"MJCF collision must be 'mesh', 'box' or 'ellipsoid', got {collision!r}"
         )
-    path = os.path.abspath(mesh_file)
+    # MuJoCo resolves a relative path from the model file's folder
+    path = mesh_file if keep_path else os.path.abspath(mesh_file)
     if collision == "mesh":
         coll = f'      <geom name="collision" type="mesh" mesh={quoteattr(body)} group="3"/>'
     else:
@@ -320,8 +325,11 @@ def document(
     frame: str = "mesh",
     collision: str = "mesh",
     full: bool = False,
+    keep_path: bool = False,
 ) -> str:
-    """The inertial element, or with ``full`` the whole one-link file, in ``fmt``."""
+    """The inertial element, or with ``full`` the whole one-link file, in ``fmt``;
+    ``keep_path``: ``mesh_file`` is written as given (a path relative to the output
+    file), else SDF and MJCF get an absolute one."""
     if fmt not in FORMATS:
         raise MassPropError(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
     if not full:
@@ -335,5 +343,14 @@ def document(
     if fmt == "urdf":
         return urdf_document(p, mesh_file, link, frame, collision)
     if fmt == "sdf":
-        return sdf_document(p, mesh_file, link, frame, collision)
-    return mjcf_document(p, mesh_file, link, frame == "principal", collision)
+        return sdf_document(p, mesh_file, link, frame, collision, keep_path)
+    return mjcf_document(p, mesh_file, link, frame == "principal", collision, keep_path)
+
+
+#: The mesh formats each simulator's loader reads (URDF as ROS, Gazebo, PyBullet and
+#: Drake read it, SDF as Gazebo, MJCF as MuJoCo).
+SIMULATOR_MESHES = {
+    "urdf": (".stl", ".obj", ".dae"),
+    "sdf": (".stl", ".obj", ".dae"),
+    "mjcf": (".stl", ".obj", ".msh"),
+}

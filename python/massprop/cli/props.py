@@ -13,7 +13,8 @@ from .._core import MassPropError
 from .._mesh import load
 from .._parts import mass_properties_per_part
 from .._props import MassProperties, PartProperties, mass_properties
-from .._sim import document
+from .._sim import SIMULATOR_MESHES, document
+from ..formats import save
 from ._flags import add_body, add_format, fail, request
 from ._text import part_text, props_text
 
@@ -44,6 +45,13 @@ def add(sub: Any) -> None:
     )
     g.add_argument(
         "--full", action="store_true", help="a complete one-link file using the mesh as geometry"
+    )
+    g.add_argument(
+        "-o",
+        "--output",
+        metavar="OUT",
+        help="write the output here instead of stdout (for a robot file: one input, and "
+        "--full meshes are referenced from it)",
     )
     g.add_argument(
         "--collision",
@@ -104,21 +112,37 @@ def run(args: argparse.Namespace) -> int:
             )
         docs.append(doc)
         texts.append(text)
+    out = ""
     if args.format == "json":
         if docs:
-            print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
+            out = json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2) + "\n"
     elif texts:
-        print("\n\n".join(texts))
+        out = "\n\n".join(texts) + "\n"
+    if args.output is None:
+        print(out, end="")
+        return status
+    try:
+        with open(args.output, "w", encoding="utf-8") as fh:
+            fh.write(out)
+    except OSError as err:
+        fail(args.output, err, writing=True)
+        return 1
     return status
 
 
 def _robot(args: argparse.Namespace) -> int:
     """props --format urdf|sdf|mjcf: one element (or file) per input file; an
-    assembly's parts are listed in a comment above its one inertial."""
+    assembly's parts are listed in a comment above its one inertial. With ``--full``,
+    a mesh the simulator cannot load (PLY, glTF, 3MF, OFF) is written beside the output
+    as STL, and with ``--output`` the mesh is referenced relative to the output file."""
+    if args.output and len(args.files) > 1:
+        print("massprop: error: --output takes one input file", file=sys.stderr)
+        return 2
     status = 0
     for path in args.files:
         try:
-            p = mass_properties(load(path), **request(args), parts=args.per_part)
+            mesh = load(path)
+            p = mass_properties(mesh, **request(args), parts=args.per_part)
             if p.unit is None:
                 print(
                     f"massprop: warning: {path}: no --unit given; the mesh units are written "
@@ -127,19 +151,48 @@ def _robot(args: argparse.Namespace) -> int:
                 )
             link = args.link or os.path.splitext(os.path.basename(path))[0]
             frame = "principal" if (args.principal or args.frame == "principal") else "mesh"
-            print(
-                document(
-                    p,
-                    args.format,
-                    path,
-                    link=link,
-                    frame=frame,
-                    collision=args.collision,
-                    full=args.full,
-                ),
-                end="",
+            mesh_file, keep = (path, False) if not args.full else _loadable(args, path, mesh)
+            text = document(
+                p,
+                args.format,
+                mesh_file,
+                link=link,
+                frame=frame,
+                collision=args.collision,
+                full=args.full,
+                keep_path=keep,
             )
         except (MassPropError, OSError) as err:
             fail(path, err)
             status = 1
+            continue
+        if args.output:
+            try:
+                with open(args.output, "w", encoding="utf-8") as fh:
+                    fh.write(text)
+            except OSError as err:
+                fail(args.output, err, writing=True)
+                return 1
+        else:
+            print(text, end="")
     return status
+
+
+def _loadable(args: argparse.Namespace, path: str, mesh: Any) -> tuple[str, bool]:
+    """The mesh file a full robot file refers to, and whether that path is relative to
+    the output: the input when the simulator reads its format, else an STL copy written
+    beside the output (the working folder for standard output)."""
+    out_dir = os.path.dirname(os.path.abspath(args.output)) if args.output else os.getcwd()
+    target = os.path.abspath(path)
+    if os.path.splitext(path)[1].lower() not in SIMULATOR_MESHES[args.format]:
+        stem = os.path.splitext(os.path.basename(path))[0]
+        target = os.path.join(out_dir, stem + ".stl")
+        save(mesh, target)
+        print(
+            f"massprop: note: {path}: {args.format.upper()} loaders do not read "
+            f"{os.path.splitext(path)[1] or 'this format'}; wrote {target} for the robot file",
+            file=sys.stderr,
+        )
+    if args.output:
+        return os.path.relpath(target, out_dir), True
+    return (target if target != os.path.abspath(path) else path), False
