@@ -75,9 +75,9 @@ def make_folder(root) -> dict[str, str]:
         else:
             path.write_bytes(data)
         expect[str(path)] = "error"
-    hang = root / "zz-hangs.stl"
-    os.mkfifo(hang)  # opening it blocks until a writer comes: the reader never returns
-    expect[str(hang)] = "timeout"
+    pipe = root / "zz-pipe.stl"
+    os.mkfifo(pipe)  # opening it would block until a writer comes: refused, not read
+    expect[str(pipe)] = "error"
     return expect
 
 
@@ -306,3 +306,22 @@ def test_a_run_that_does_nothing_useful_says_so(tmp_path):
     # --no-progress still prints the closing summary
     assert "1 files in" in r.stderr and "1 ok" in r.stderr
     assert len(out.read_text().splitlines()) == 1
+
+
+def test_a_file_past_the_timeout_gets_a_timeout_record(tmp_path, monkeypatch):
+    import massprop._records as records
+
+    v, f = box()
+    write_obj(tmp_path / "slow.obj", v, f)
+    write_obj(tmp_path / "fast.obj", v, f)
+    real = records.read_mesh
+
+    def slow(path):
+        if path.endswith("slow.obj"):
+            time.sleep(3.0)
+        return real(path)
+
+    monkeypatch.setattr(records, "read_mesh", slow)
+    out = {r["file"]: r for r in massprop.batch([str(tmp_path)], jobs=2, timeout=0.5)}
+    assert out[str(tmp_path / "slow.obj")]["status"] == "timeout"
+    assert out[str(tmp_path / "fast.obj")]["status"] == "ok"

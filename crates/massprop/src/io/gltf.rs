@@ -69,6 +69,9 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     let materials = list(&doc, "materials");
     // each primitive's faces and its part (the node's, split by material)
     let (mut keyed, mut split): (Vec<(std::ops::Range<usize>, String)>, bool) = (Vec::new(), false);
+    one_parent_each(nodes, &roots)?;
+    let limit = crate::io::triangle_limit();
+    let mut expanded: u64 = 0;
     let mut stack: Vec<(usize, Mat4, usize)> =
         roots.into_iter().rev().map(|n| (n, IDENTITY, 0)).collect();
     while let Some((n, parent, depth)) = stack.pop() {
@@ -86,6 +89,14 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
             let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
             let start = mesh.faces.len() / 3;
             let mut used = Vec::new();
+            // count before expanding: nodes may place one mesh many times
+            expanded += list(&meshes[k], "primitives")
+                .iter()
+                .map(|prim| primitive_triangles(&doc, prim))
+                .sum::<u64>();
+            if expanded > limit {
+                return Err(crate::io::too_many_triangles(expanded, "the scene"));
+            }
             for (j, prim) in list(&meshes[k], "primitives").iter().enumerate() {
                 let what = format!("mesh {k} primitive {j}");
                 let before = mesh.faces.len() / 3;
@@ -147,6 +158,52 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         group_by_label(&mut mesh, &labels, |k| names[k as usize].clone());
     }
     Ok(mesh)
+}
+
+/// Refuses a node that is a child twice, or a child and a scene root: glTF nodes have
+/// one parent (section 3.5.3), and a node listed twice would be expanded twice per level.
+fn one_parent_each(nodes: &[Value], roots: &[usize]) -> Result<(), String> {
+    let mut parent: Vec<Option<String>> = vec![None; nodes.len()];
+    for &r in roots {
+        if let Some(p) = parent.get_mut(r) {
+            *p = Some("the scene".into());
+        }
+    }
+    for (n, node) in nodes.iter().enumerate() {
+        for child in indices(node.get("children"), &format!("node {n} children"))? {
+            let Some(slot) = parent.get_mut(child) else {
+                continue; // an index out of range is reported when it is walked
+            };
+            if let Some(first) = slot {
+                return Err(format!(
+                    "node {child} has two parents ({first} and node {n}): a glTF node has \
+                     one parent, so this file is invalid"
+                ));
+            }
+            *slot = Some(format!("node {n}"));
+        }
+    }
+    Ok(())
+}
+
+/// The triangles a primitive declares (its accessor counts), before reading it.
+fn primitive_triangles(doc: &Value, prim: &Value) -> u64 {
+    let accessors = list(doc, "accessors");
+    let count = |k: Option<&Value>| {
+        k.and_then(Value::as_u64)
+            .and_then(|k| accessors.get(k as usize))
+            .and_then(|a| a["count"].as_u64())
+            .unwrap_or(0)
+    };
+    let n = match prim.get("indices") {
+        Some(k) => count(Some(k)),
+        None => count(prim.get("attributes").and_then(|a| a.get("POSITION"))),
+    };
+    match prim.get("mode").and_then(Value::as_u64).unwrap_or(4) {
+        4 => n / 3,
+        5 | 6 => n.saturating_sub(2),
+        _ => 0,
+    }
 }
 
 /// The JSON and BIN chunks of a GLB container.
@@ -232,9 +289,8 @@ fn load_buffers(
             None => bin.map(<[u8]>::to_vec).ok_or_else(|| {
                 format!("buffer {k} refers to the GLB binary chunk, which is missing")
             })?,
-            Some(uri) => {
-                read_uri(uri, dir).map_err(|e| format!("buffer {k} ('{}'): {e}", short(uri)))?
-            }
+            Some(uri) => read_uri(uri, dir, length)
+                .map_err(|e| format!("buffer {k} ('{}'): {e}", short(uri)))?,
         };
         if data.len() < length {
             return Err(format!(
@@ -251,7 +307,9 @@ fn short(uri: &str) -> String {
     crate::io::text::excerpt(uri)
 }
 
-fn read_uri(uri: &str, dir: Option<&Path>) -> Result<Vec<u8>, String> {
+/// A buffer's bytes: a `data:` URI, or a regular file in the glTF's folder (or below
+/// it), at most `length` bytes of it, its size checked first.
+fn read_uri(uri: &str, dir: Option<&Path>, length: usize) -> Result<Vec<u8>, String> {
     if let Some(rest) = uri.strip_prefix("data:") {
         let (_, payload) = rest
             .split_once(";base64,")
@@ -264,8 +322,53 @@ fn read_uri(uri: &str, dir: Option<&Path>) -> Result<Vec<u8>, String> {
         return Err("remote buffers are not fetched; download the file first".into());
     }
     let name = percent_decode(uri);
+    if !inside_folder(Path::new(&name)) {
+        return Err(
+            "is outside the glTF's folder: buffers are read only from the glTF's \
+                    folder and the folders below it"
+                .into(),
+        );
+    }
     let path = dir.unwrap_or(Path::new(".")).join(&name);
-    std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+    let shown = || crate::io::text::excerpt(&path.display().to_string());
+    let cannot = |e: std::io::Error| format!("cannot read {}: {e}", shown());
+    let file = std::fs::File::open(&path).map_err(cannot)?;
+    let meta = file.metadata().map_err(cannot)?;
+    if !meta.is_file() {
+        return Err(format!("{} is not a regular file", shown()));
+    }
+    if meta.len() < length as u64 {
+        return Err(format!(
+            "{} has {} bytes but the buffer declares byteLength {length}",
+            shown(),
+            meta.len()
+        ));
+    }
+    let mut data = Vec::with_capacity(length);
+    std::io::Read::read_to_end(&mut std::io::Read::take(file, length as u64), &mut data)
+        .map_err(cannot)?;
+    Ok(data)
+}
+
+/// A relative path that stays in its folder: no root, no drive, and never more `..`
+/// than folders before it.
+fn inside_folder(p: &Path) -> bool {
+    use std::path::Component;
+    let mut depth = 0i64;
+    for c in p.components() {
+        match c {
+            Component::Normal(_) => depth += 1,
+            Component::CurDir => {}
+            Component::ParentDir => {
+                depth -= 1;
+                if depth < 0 {
+                    return false;
+                }
+            }
+            Component::RootDir | Component::Prefix(_) => return false,
+        }
+    }
+    true
 }
 
 fn percent_decode(s: &str) -> String {
@@ -403,9 +506,10 @@ fn add_primitive(
         }
         None => (0..n).map(|i| i as f64).collect(),
     };
-    if let Some(&bad) = idx.iter().find(|&&i| i >= n as f64) {
+    if let Some(at) = idx.iter().position(|&i| i >= n as f64) {
+        // the position in the accessor, never the value: a buffer may hold anything
         return Err(format!(
-            "{what}: index {bad} is past the end of its {n} positions"
+            "{what}: index number {at} is past the end of its {n} positions"
         ));
     }
     let idx: Vec<u32> = idx.iter().map(|&i| (base + i as usize) as u32).collect();

@@ -32,8 +32,18 @@ pub fn load(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
         reason: e.to_string(),
         not_found: e.kind() == std::io::ErrorKind::NotFound,
     };
+    // before opening: opening a FIFO blocks until a writer comes
+    let meta = std::fs::metadata(real).map_err(io_error)?;
+    if !meta.is_file() {
+        // a device (/dev/zero), a FIFO or a folder: reading it has no end, or no mesh
+        return Err(Error::Format {
+            path: path.to_string(),
+            reason: "not a regular file (a device, pipe or folder): massprop reads mesh \
+                     files only"
+                .into(),
+        });
+    }
     let file = std::fs::File::open(real).map_err(io_error)?;
-    let meta = file.metadata().map_err(io_error)?;
     if meta.is_file() && meta.len() > 0 {
         // SAFETY: the map is read-only and dropped before returning; a file truncated
         // or rewritten by another process while it is parsed is outside the contract
@@ -45,6 +55,29 @@ pub fn load(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
     let mut bytes = Vec::new();
     std::io::Read::read_to_end(&mut &file, &mut bytes).map_err(io_error)?;
     parse_in(path, real, &bytes)
+}
+
+/// The most triangles a file may expand to (3MF components and glTF nodes reuse
+/// meshes, so a small file can describe an exponential number), unless the
+/// `MASSPROP_MAX_TRIANGLES` environment variable says otherwise: 100 million, about
+/// 5 GB of mesh in memory.
+pub const MAX_TRIANGLES: u64 = 100_000_000;
+
+/// [`MAX_TRIANGLES`], or the `MASSPROP_MAX_TRIANGLES` environment variable's value.
+pub fn triangle_limit() -> u64 {
+    std::env::var("MASSPROP_MAX_TRIANGLES")
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(MAX_TRIANGLES)
+}
+
+/// The refusal of a file past [`triangle_limit`].
+pub(crate) fn too_many_triangles(n: u64, how: &str) -> String {
+    format!(
+        "{how} expands to {n} triangles, past the limit of {} (MASSPROP_MAX_TRIANGLES \
+         raises it): a file that reuses its meshes this much is refused before it is expanded",
+        triangle_limit()
+    )
 }
 
 /// A format [`parse`] can read.

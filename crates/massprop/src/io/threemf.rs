@@ -27,6 +27,10 @@ const IDENTITY: Affine = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.
 /// The most bytes a model part may inflate to (a guard against zip bombs).
 const MAX_MODEL_BYTES: u64 = 4 << 30;
 
+/// The most a model part may inflate, relative to its compressed size (at least 1 MiB
+/// of it): 3MF XML of numbers compresses 3 to 10 times, a bomb a thousand.
+const MAX_RATIO: u64 = 200;
+
 #[derive(Default)]
 struct Object {
     name: Option<String>,
@@ -58,6 +62,19 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     if build.is_empty() {
         return Err(format!("{name}: the <build> has no <item>"));
     }
+    // count before expanding: components may reuse an object many times per level
+    let mut memo = HashMap::new();
+    let mut expanded = 0u64;
+    for (id, _) in &build {
+        let n = triangles(&objects, *id, 0, &mut memo).map_err(|e| format!("{name}: {e}"))?;
+        expanded = expanded.saturating_add(n);
+    }
+    if expanded > crate::io::triangle_limit() {
+        return Err(format!(
+            "{name}: {}",
+            crate::io::too_many_triangles(expanded, "the build")
+        ));
+    }
     let mut placed = Placed {
         mesh: &mut mesh,
         objects: &objects,
@@ -85,6 +102,42 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     }
     name_parts(&mut mesh, &items, &material);
     Ok(mesh)
+}
+
+/// The triangles object `id` expands to, its components' included (saturating); an
+/// unknown object counts 0 here and is reported when placed. Components that lead back
+/// to an object being counted form a cycle: refused.
+fn triangles(
+    objects: &HashMap<u32, Object>,
+    id: u32,
+    depth: usize,
+    memo: &mut HashMap<u32, Option<u64>>,
+) -> Result<u64, String> {
+    if depth > 64 {
+        return Err("components nest more than 64 deep".into());
+    }
+    match memo.get(&id) {
+        Some(Some(n)) => return Ok(*n),
+        Some(None) => {
+            return Err(format!(
+                "the components of object {id} lead back to it (a cycle)"
+            ))
+        }
+        None => {}
+    }
+    let Some(o) = objects.get(&id) else {
+        return Ok(0);
+    };
+    if o.kind == "support" || o.kind == "other" {
+        return Ok(0);
+    }
+    memo.insert(id, None); // being counted
+    let mut n = (o.faces.len() / 3) as u64;
+    for (c, _) in &o.components {
+        n = n.saturating_add(triangles(objects, *c, depth + 1, memo)?);
+    }
+    memo.insert(id, Some(n));
+    Ok(n)
 }
 
 /// A part per build item, split by material where an item's triangles have several.
@@ -156,14 +209,18 @@ fn read_entry<R: Read + Seek>(zip: &mut zip::ZipArchive<R>, name: &str) -> Resul
     let mut f = zip
         .by_name(name)
         .map_err(|e| format!("cannot open '{name}' in the package: {e}"))?;
+    // a zip bomb inflates a little into a lot: stop at the size or the ratio cap
+    let cap = MAX_MODEL_BYTES.min(MAX_RATIO.saturating_mul(f.compressed_size().max(1 << 20)));
     let mut out = Vec::new();
     f.by_ref()
-        .take(MAX_MODEL_BYTES + 1)
+        .take(cap + 1)
         .read_to_end(&mut out)
         .map_err(|e| format!("cannot inflate '{name}': {e}"))?;
-    if out.len() as u64 > MAX_MODEL_BYTES {
+    if out.len() as u64 > cap {
         return Err(format!(
-            "'{name}' inflates to more than {MAX_MODEL_BYTES} bytes"
+            "'{name}' inflates past {cap} bytes from {} compressed (more than {MAX_RATIO} \
+             times, or past {MAX_MODEL_BYTES} bytes): refused as a zip bomb",
+            f.compressed_size()
         ));
     }
     Ok(out)
