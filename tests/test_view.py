@@ -215,3 +215,18 @@ def test_report_opens_in_headless_chromium(tmp_path, name):
 
     img = matplotlib.image.imread(shot)[..., :3]
     assert (img < 0.95).any(axis=-1).mean() > 0.05
+
+
+def test_long_thin_triangles_are_filled_by_their_pixels():
+    from massprop._render import Camera, rasterize
+
+    # one sliver across the whole picture, 2 pixels wide at its base
+    v = np.array([[0.0, 0.0, 0.0], [100.0, 1.0, 0.0], [0.0, 3.0, 0.0]])
+    f = np.array([[0, 1, 2]])
+    cam = Camera(np.eye(3), np.array([50.0, 1.5, 0.0]), 8.0, 900, 120)
+    img, depth = rasterize(v, f, cam)
+    covered = np.isfinite(depth).sum()
+    # the sliver's area in pixels: ½ · 100 · 3 · 8² = 9600; pixel centres inside it
+    # count that to within its perimeter
+    assert abs(covered - 9600) < 2 * (100 + 3) * 8
+    assert np.isfinite(depth[60, 60]) and not np.isfinite(depth[5, 5])

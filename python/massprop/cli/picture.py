@@ -16,8 +16,9 @@ def _size(text: str) -> tuple[int, int]:
         w, h = (int(x) for x in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{text}' is not WIDTHxHEIGHT, e.g. 900x700") from None
-    if not (64 <= w <= 8000 and 120 <= h <= 8000):
-        raise argparse.ArgumentTypeError(f"{w}x{h} is outside 64x120 .. 8000x8000")
+    # the picture's time and memory follow its pixels: 4096 x 4096 is about 5 s, 1 GB
+    if not (64 <= w <= 4096 and 120 <= h <= 4096):
+        raise argparse.ArgumentTypeError(f"{w}x{h} is outside 64x120 .. 4096x4096")
     return w, h
 
 
