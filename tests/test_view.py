@@ -215,6 +215,24 @@ def test_report_opens_in_headless_chromium(tmp_path, name):
 
     img = matplotlib.image.imread(shot)[..., :3]
     assert (img < 0.95).any(axis=-1).mean() > 0.05
+    # what a person sees of the 3D view alone (the rest hidden): the mesh's own colour,
+    # shaded (0.62, 0.70, 0.80) × light, through the overlay canvas above it
+    alone = tmp_path / "alone.html"
+    hide = "<style>body > :not(.row), .row > div:first-child, p { display: none }</style>"
+    alone.write_text(text.replace("</head>", hide + "</head>"))
+    view_shot = tmp_path / "view.png"
+    subprocess.run(
+        [*browser, f"--screenshot={view_shot}", "--window-size=700,700", alone.as_uri()],
+        capture_output=True,
+        timeout=120,
+    )
+    px = matplotlib.image.imread(view_shot)[..., :3].reshape(-1, 3)
+    r, g, b = px[:, 0], px[:, 1], px[:, 2]
+    # the mesh colour: blue-grey with r < g < b in the shader's ratios, not white
+    mesh = (b > 0.1) & (b < 0.95) & (np.abs(r / b - 0.62 / 0.80) < 0.05) & (
+        np.abs(g / b - 0.70 / 0.80) < 0.05
+    )
+    assert mesh.mean() > 0.05, mesh.mean()
 
 
 def test_long_thin_triangles_are_filled_by_their_pixels():

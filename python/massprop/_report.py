@@ -210,7 +210,7 @@ body {{ font-family: system-ui, sans-serif; margin: 1.5em; color: #222; max-widt
 table {{ border-collapse: collapse; }} th, td {{ border-bottom: 1px solid #ddd; padding: .3em .6em;
 text-align: left; vertical-align: top; }} td.num {{ font-family: monospace; }}
 .bad {{ color: #b00; }} .row {{ display: flex; gap: 1.5em; flex-wrap: wrap; }}
-canvas {{ border: 1px solid #ccc; cursor: grab; background: #fff; }}
+#view3d {{ border: 1px solid #ccc; cursor: grab; background: #fff; }}
 .snip {{ position: relative; }} .snip button {{ position: absolute; right: .4em; top: .4em; }}
 pre {{ background: #f6f6f6; padding: .8em; overflow-x: auto; font-size: 12px; }}
 </style></head><body>
@@ -356,6 +356,8 @@ let over = null;
 function overlayCanvas(R) {
   if (!over) { over = document.createElement("canvas"); over.width = canvas.width;
     over.height = canvas.height; over.style.position = "absolute"; over.style.pointerEvents = "none";
+    // transparent, and its border as wide as the view's, so the mesh shows through
+    over.style.background = "transparent"; over.style.border = "1px solid transparent";
     canvas.parentNode.style.position = "relative"; canvas.parentNode.insertBefore(over, canvas);
     over.style.left = canvas.offsetLeft + "px"; over.style.top = canvas.offsetTop + "px"; }
   const ctx = over.getContext("2d"); ctx.clearRect(0, 0, over.width, over.height); overlays2d(ctx, R);
