@@ -169,17 +169,22 @@ def test_killed_then_resumed_gives_the_same_set(folder, serial, tmp_path):
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
-        if out.exists() and out.read_bytes().count(b"\n") >= 60:
+        # each file writes a `started` line, then its record
+        lines = out.read_bytes().splitlines() if out.exists() else []
+        if sum(b'"status": "started"' not in line for line in lines) >= 60:
             break
         time.sleep(0.02)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     first = massprop.read_results(str(out), order=2)
-    assert 60 <= len(first) < len(serial)
+    # the file in flight when the run was killed is blamed: still `started`
+    finished = [r for r in first if r["status"] != "started"]
+    assert len(first) - len(finished) <= 1
+    assert 60 <= len(finished) < len(serial)
     r = subprocess.run([*cmd, "--resume"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "Traceback" not in r.stderr
-    assert f"{len(serial) - len(first)} files in" in r.stderr
+    assert f"{len(serial) - len(finished)} files in" in r.stderr
     assert by_file(massprop.read_results(str(out), order=2)) == serial
 
 
@@ -325,3 +330,24 @@ def test_a_file_past_the_timeout_gets_a_timeout_record(tmp_path, monkeypatch):
     out = {r["file"]: r for r in massprop.batch([str(tmp_path)], jobs=2, timeout=0.5)}
     assert out[str(tmp_path / "slow.obj")]["status"] == "timeout"
     assert out[str(tmp_path / "fast.obj")]["status"] == "ok"
+
+
+def test_a_run_that_died_blames_its_file_and_resume_retries_it_alone(tmp_path):
+    from massprop._records import started_record
+    from massprop._results import read_results, write_batch
+
+    v, f = box()
+    a, b = tmp_path / "a.obj", tmp_path / "b.obj"
+    write_obj(a, v, f)
+    write_obj(b, v, f)
+    out = tmp_path / "r.jsonl"
+    # what a run that died on a.obj leaves: b done, a only started
+    done = next(massprop.batch([str(b)]))
+    out.write_text(json.dumps(started_record(str(a))) + "\n" + json.dumps(done) + "\n")
+    assert {r["file"]: r["status"] for r in read_results(str(out))}[str(a)] == "started"
+    counts = write_batch([str(tmp_path)], str(out), resume=True, progress=False)
+    assert counts == {"ok": 1}  # a, retried in a process of its own; b skipped
+    records = read_results(str(out))
+    assert sorted((r["file"], r["status"]) for r in records) == [(str(a), "ok"), (str(b), "ok")]
+    # a finished run leaves one line per file (the `started` lines are gone)
+    assert len(out.read_text().splitlines()) == 2

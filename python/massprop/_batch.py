@@ -43,6 +43,7 @@ def batch(
     workers: str = "threads",
     client: Any = None,
     skip: Optional[set[tuple[str, int, float]]] = None,
+    announce: bool = False,
     **request: Any,
 ) -> Iterator[dict[str, Any]]:
     """Records of the mass properties of many files, as they complete.
@@ -71,6 +72,9 @@ def batch(
         Run on this Dask cluster instead: tasks are file paths, workers read the files.
     skip : set of (file, size, mtime), optional
         Files already done (``resume``).
+    announce : bool
+        Also yield a ``started`` record as each local file begins (what
+        :func:`write_batch` writes first, so a run that dies blames its file).
 
     Yields
     ------
@@ -99,6 +103,6 @@ def batch(
         return
     n = jobs or os.cpu_count() or 1
     if workers == "threads":
-        yield from threaded(n, options, files)
+        yield from threaded(n, options, files, announce)
     else:
-        yield from LocalPool(n, options).run(files)
+        yield from LocalPool(n, options).run(files, announce)

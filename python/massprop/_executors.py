@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from typing import Any, Optional
 
-from ._records import Options, failure_record, process_file, timeout_record
+from ._records import Options, failure_record, process_file, started_record, timeout_record
 
 
 def _worker(conn: Connection, options: Options) -> None:
@@ -56,7 +56,8 @@ class LocalPool:
         slot.conn.close()
         self.slots[self.slots.index(slot)] = self._spawn()
 
-    def run(self, paths: Iterable[str]) -> Iterator[dict[str, Any]]:
+    def run(self, paths: Iterable[str], announce: bool = False) -> Iterator[dict[str, Any]]:
+        """The records of ``paths`` (``announce``: a ``started`` record as each begins)."""
         todo = deque(paths)
         self.slots = [self._spawn() for _ in range(max(1, min(self.jobs, len(todo))))]
         try:
@@ -65,6 +66,8 @@ class LocalPool:
                     if s.path is None and todo:
                         s.path, s.started = todo.popleft(), time.monotonic()
                         s.conn.send(s.path)
+                        if announce:
+                            yield started_record(s.path)
                 busy = [s for s in self.slots if s.path is not None]
                 if not busy:
                     return
@@ -102,10 +105,13 @@ class LocalPool:
                     s.proc.join()
 
 
-def threaded(jobs: int, options: Options, paths: Iterable[str]) -> Iterator[dict[str, Any]]:
+def threaded(
+    jobs: int, options: Options, paths: Iterable[str], announce: bool = False
+) -> Iterator[dict[str, Any]]:
     """``jobs`` worker threads take files from a queue (the GIL is released while the
     core reads and integrates). A file past the timeout gets its record; its thread is
-    abandoned (it stops at its next file) and a fresh one takes its place."""
+    abandoned (it stops at its next file) and a fresh one takes its place. ``announce``:
+    also a ``started`` record as each file begins."""
     import queue
 
     todo: queue.Queue[str] = queue.Queue()
@@ -129,6 +135,8 @@ def threaded(jobs: int, options: Options, paths: Iterable[str]) -> Iterator[dict
                     running.pop(me, None)
                     return
                 running[me] = (path, time.monotonic())
+                if announce:
+                    done.put((me, started_record(path)))
             rec = process_file(path, options)
             with lock:
                 if me in abandoned:
@@ -166,7 +174,8 @@ def threaded(jobs: int, options: Options, paths: Iterable[str]) -> Iterator[dict
         with lock:
             if me in abandoned:
                 continue
-        remaining -= 1
+        if rec["status"] != "started":
+            remaining -= 1
         yield rec
 
 

@@ -204,6 +204,13 @@ def failure_record(path: str, status: str, error: str) -> dict[str, Any]:
     }
 
 
+def started_record(path: str) -> dict[str, Any]:
+    """The record written when a file's work begins: the newest record of a file whose
+    run died (a crash, a kill, memory exhausted) stays ``started``, so the file is blamed
+    and ``--resume`` retries it in a process of its own."""
+    return failure_record(path, "started", "")
+
+
 def timeout_record(path: str, options: Options) -> dict[str, Any]:
     return failure_record(
         path,

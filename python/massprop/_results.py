@@ -122,19 +122,23 @@ class ResultsWriter:
         if self.format == "parquet":
             return  # the file is written whole at close, from self.previous
         self._fh.close()
+        self._rewrite(self.previous)
+        self._fh = open(self.path, "a", encoding="utf-8", newline="")
+        if self.format == "csv":
+            self._csv = csv.DictWriter(self._fh, fieldnames=self.names)
+
+    def _rewrite(self, records: list[dict[str, Any]]) -> None:
+        """Replaces the (JSON Lines or CSV) file by ``records``, atomically."""
         tmp = self.path + ".tmp"
         with open(tmp, "w", encoding="utf-8", newline="") as fh:
             if self.format == "csv":
                 out = csv.DictWriter(fh, fieldnames=self.names)
                 out.writeheader()
-                for rec in self.previous:
+                for rec in records:
                     out.writerow(_csv_row(normalized(rec, self.order)))
             else:
-                fh.writelines(json.dumps(normalized(r, self.order)) + "\n" for r in self.previous)
+                fh.writelines(json.dumps(normalized(r, self.order)) + "\n" for r in records)
         os.replace(tmp, self.path)
-        self._fh = open(self.path, "a", encoding="utf-8", newline="")
-        if self.format == "csv":
-            self._csv = csv.DictWriter(self._fh, fieldnames=self.names)
 
     def _journal_path(self) -> str:
         return journal_path(self.path)
@@ -153,6 +157,8 @@ class ResultsWriter:
     def close(self) -> None:
         self._fh.close()
         if self.format != "parquet":
+            # a finished run leaves one record per file: its `started` lines go
+            self._rewrite(read_results(self.path, self.order))
             return
         import pyarrow as pa
         import pyarrow.parquet as pq
@@ -223,18 +229,30 @@ def write_batch(
     """Runs :func:`massprop.batch` and writes every record to ``out`` (.parquet, .jsonl or
     .csv) as it completes; returns the counts by status. With ``resume``, files already
     recorded (same path, size and modification time) are skipped and the rest appended.
-    An interruption (Ctrl-C) keeps every finished record. ``progress`` prints a live line
-    and a closing summary on stderr, ``summary`` the summary alone."""
+    An interruption (Ctrl-C) keeps every finished record. Each file gets a ``started``
+    record as its work begins, so a run that dies (memory exhausted, killed) blames its
+    file; ``resume`` retries such a file first, in a process of its own. ``progress``
+    prints a live line and a closing summary on stderr, ``summary`` the summary alone."""
     writer = ResultsWriter(out, options.get("order"), resume=resume)
-    skip = {record_key(r) for r in writer.previous} if resume else None
+    # a file whose newest record is `started` was being worked on when a run died
+    crashed = {r["file"] for r in writer.previous if r["status"] == "started"}
+    skip = {record_key(r) for r in writer.previous if r["status"] != "started"}
     files = discover(paths)
-    todo = [f for f in files if not skip or (f, *stat(f)) not in skip]
+    todo = [f for f in files if not resume or (f, *stat(f)) not in skip]
     writer.forget(set(todo))
     bar = Progress(len(todo), live=progress)
     counts: Counter[str] = Counter()
+    # those are retried first, one at a time, each in a process of its own: if one kills
+    # its worker again it gets an error record and the run goes on
+    retry = [f for f in todo if f in crashed]
+    isolated = {**options, "workers": "processes", "jobs": 1, "client": None}
+    runs = [batch(retry, announce=True, **isolated)] if retry else []
+    runs.append(batch([f for f in todo if f not in crashed], announce=True, **options))
     try:
-        for rec in batch(todo, **options):
+        for rec in (r for run in runs for r in run):
             writer.write(rec)
+            if rec["status"] == "started":
+                continue
             counts[rec["status"]] += 1
             bar.update(rec["status"])
     finally:
