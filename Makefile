@@ -7,7 +7,7 @@ PIP := $(PY) -m pip --disable-pip-version-check -q
 STAMP := $(VENV)/.deps-stamp
 TEST_STAMP := $(VENV)/.test-deps-stamp
 
-.PHONY: run test build lint rust-test py-test bench clean
+.PHONY: run test build lint rust-test py-test bench fuzz clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -52,6 +52,12 @@ bench: build $(TEST_STAMP)
 	$(PY) bench/batch.py
 	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
 	$(PY) bench/compare.py
+
+# the readers on random and mutated bytes for longer, under a 4 GiB address-space cap
+# (a reader that tried to allocate without bound fails here); FUZZ_CASES=N to set the
+# number of cases per reader test
+fuzz:
+	ulimit -v 4194304 && FUZZ_CASES=$${FUZZ_CASES:-20000} cargo test --release -p massprop --test readers --test hostile
 
 clean:
 	rm -rf target $(VENV)
