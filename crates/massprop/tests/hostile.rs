@@ -107,7 +107,7 @@ fn a_zip_bomb_is_refused_by_its_ratio() {
     let bomb = package(&xml, 201 << 20);
     assert!(bomb.len() < 2 << 20, "{} bytes", bomb.len());
     let e = threemf::parse(&bomb).unwrap_err();
-    assert!(e.contains("refused as a zip bomb"), "{e}");
+    assert!(e.contains("zip bomb"), "{e}");
 }
 
 #[test]

@@ -7,7 +7,9 @@
 //! declared unit. Objects of type `support` or `other` are not solids and are skipped.
 //! Base materials (`<basematerials>`, given to an object by its `pid`/`pindex` and to a
 //! triangle by its `pid`/`p1`) split a build item whose triangles have several into
-//! parts named `object [material]`.
+//! parts named `object [material]`. The model part is parsed as it streams from the
+//! inflater; a zip bomb is refused by its inflated size, its ratio to the compressed size
+//! and its longest run without a tag.
 use crate::io::text::excerpt;
 use std::collections::HashMap;
 use std::io::{Read, Seek};
@@ -52,9 +54,21 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes))
         .map_err(|e| format!("not a 3MF (zip) package: {e}"))?;
     let name = model_part_name(&mut zip)?;
-    let xml = read_entry(&mut zip, &name)?;
-    let (unit, objects, build, materials) =
-        parse_model(&xml).map_err(|e| format!("{name}: {e}"))?;
+    let (unit, objects, build, materials) = {
+        let entry = zip
+            .by_name(&name)
+            .map_err(|e| format!("cannot open '{name}' in the package: {e}"))?;
+        let cap = inflate_cap(entry.compressed_size());
+        let compressed = entry.compressed_size();
+        let lines = Lines::new(entry.take(cap + 1));
+        let seen = lines.total.clone();
+        let model = parse_model(std::io::BufReader::new(lines));
+        // past the cap the stream was cut: whatever the parser made of it, a bomb
+        if seen.get() > cap {
+            return Err(bomb(&name, cap, compressed));
+        }
+        model.map_err(|e| format!("{name}: {e}"))?
+    };
     let mut mesh = Mesh {
         unit: Some(unit),
         ..Mesh::default()
@@ -209,21 +223,98 @@ fn read_entry<R: Read + Seek>(zip: &mut zip::ZipArchive<R>, name: &str) -> Resul
     let mut f = zip
         .by_name(name)
         .map_err(|e| format!("cannot open '{name}' in the package: {e}"))?;
-    // a zip bomb inflates a little into a lot: stop at the size or the ratio cap
-    let cap = MAX_MODEL_BYTES.min(MAX_RATIO.saturating_mul(f.compressed_size().max(1 << 20)));
+    let cap = inflate_cap(f.compressed_size());
     let mut out = Vec::new();
     f.by_ref()
         .take(cap + 1)
         .read_to_end(&mut out)
         .map_err(|e| format!("cannot inflate '{name}': {e}"))?;
     if out.len() as u64 > cap {
-        return Err(format!(
-            "'{name}' inflates past {cap} bytes from {} compressed (more than {MAX_RATIO} \
-             times, or past {MAX_MODEL_BYTES} bytes): refused as a zip bomb",
-            f.compressed_size()
-        ));
+        return Err(bomb(name, cap, f.compressed_size()));
     }
     Ok(out)
+}
+
+/// A zip bomb inflates a little into a lot: the most a part of `compressed` bytes may
+/// inflate to.
+fn inflate_cap(compressed: u64) -> u64 {
+    MAX_MODEL_BYTES.min(MAX_RATIO.saturating_mul(compressed.max(1 << 20)))
+}
+
+fn bomb(name: &str, cap: u64, compressed: u64) -> String {
+    format!(
+        "'{name}' inflates past {cap} bytes from {compressed} compressed (more than \
+         {MAX_RATIO} times, or past {MAX_MODEL_BYTES} bytes): refused as a zip bomb"
+    )
+}
+
+/// The inflated model part as it streams to the XML parser, counting bytes and keeping
+/// where the lines of the last stretch start, so a message can name the line of an
+/// error without the whole part in memory.
+struct Lines<R> {
+    inner: R,
+    total: std::rc::Rc<std::cell::Cell<u64>>,
+    /// Lines before `recent`'s first entry, and the offsets of recent line ends.
+    before: u64,
+    recent: std::collections::VecDeque<u64>,
+    /// Bytes since the last `<` or `>`: a run of text the parser would buffer whole.
+    run: u64,
+}
+
+/// The longest text between two tags a model part may hold (3MF has none to speak of;
+/// a bomb of whitespace would otherwise be buffered whole by the parser).
+const MAX_TEXT_RUN: u64 = 16 << 20;
+
+/// Line ends remembered for messages (older ones are only counted).
+const RECENT_LINES: usize = 1 << 16;
+
+impl<R: Read> Lines<R> {
+    fn new(inner: R) -> Self {
+        Lines {
+            inner,
+            total: Default::default(),
+            before: 0,
+            recent: Default::default(),
+            run: 0,
+        }
+    }
+
+    /// `line N` of byte offset `pos`, or `byte N` when its line is no longer known.
+    fn place(&self, pos: u64) -> String {
+        match self.recent.front() {
+            Some(&first) if pos <= first && self.before > 0 => format!("byte {pos}"),
+            _ => {
+                let ends = self.recent.partition_point(|&e| e < pos) as u64;
+                format!("line {}", 1 + self.before + ends)
+            }
+        }
+    }
+}
+
+impl<R: Read> Read for Lines<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        let start = self.total.get();
+        self.run = match buf[..n].iter().rposition(|&b| b == b'<' || b == b'>') {
+            Some(i) => (n - 1 - i) as u64,
+            None => self.run + n as u64,
+        };
+        if self.run > MAX_TEXT_RUN {
+            return Err(std::io::Error::other(format!(
+                "more than {MAX_TEXT_RUN} bytes without any XML tag near byte {start} \
+                 (a zip bomb of padding?)"
+            )));
+        }
+        for (i, _) in buf[..n].iter().enumerate().filter(|(_, &b)| b == b'\n') {
+            if self.recent.len() == RECENT_LINES {
+                self.recent.pop_front();
+                self.before += 1;
+            }
+            self.recent.push_back(start + i as u64);
+        }
+        self.total.set(start + n as u64);
+        Ok(n)
+    }
 }
 
 fn attr(e: &BytesStart, key: &[u8]) -> Option<String> {
@@ -244,16 +335,10 @@ type Model = (
     Materials,
 );
 
-fn parse_model(xml: &[u8]) -> Result<Model, String> {
-    let text =
-        std::str::from_utf8(xml).map_err(|e| format!("not UTF-8 at byte {}", e.valid_up_to()))?;
-    let mut reader = quick_xml::Reader::from_str(text);
-    let line_at = |pos: u64| {
-        1 + text.as_bytes()[..(pos as usize).min(text.len())]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count()
-    };
+/// Parses a model part as it streams in (from the inflater, never whole in memory).
+fn parse_model<R: Read>(input: std::io::BufReader<Lines<R>>) -> Result<Model, String> {
+    let mut reader = quick_xml::Reader::from_reader(input);
+    let mut buf = Vec::new();
     let mut unit = LengthUnit::Mm;
     let mut objects: HashMap<u32, Object> = HashMap::new();
     let mut build = Vec::new();
@@ -262,13 +347,16 @@ fn parse_model(xml: &[u8]) -> Result<Model, String> {
     let mut group: Option<u32> = None;
     loop {
         let pos = reader.buffer_position();
-        let ev = reader.read_event().map_err(|e| {
-            format!(
-                "line {}: malformed XML: {e}",
-                line_at(reader.error_position())
-            )
-        })?;
-        let at = |what: String| format!("line {}: {what}", line_at(pos));
+        buf.clear();
+        let ev = match reader.read_event_into(&mut buf) {
+            Ok(ev) => ev,
+            Err(e) => {
+                let place = reader.get_ref().get_ref().place(reader.error_position());
+                return Err(format!("{place}: malformed XML: {e}"));
+            }
+        };
+        let place = reader.get_ref().get_ref().place(pos);
+        let at = |what: String| format!("{place}: {what}");
         let num = |e: &BytesStart, k: &[u8]| -> Result<f64, String> {
             let v = attr(e, k).ok_or_else(|| {
                 at(format!(
@@ -529,6 +617,10 @@ fn package(model: &str) -> Vec<u8> {
 mod tests {
     use super::*;
 
+    fn model_of(xml: &[u8]) -> Result<Model, String> {
+        parse_model(std::io::BufReader::new(Lines::new(xml)))
+    }
+
     #[test]
     fn round_trip_with_unit_and_transform() {
         let b = crate::mesh::shapes::box_mesh([0.5; 3], [1.0, 2.0, 4.0]);
@@ -593,12 +685,12 @@ mod tests {
         let mut zip = zip::ZipArchive::new(std::io::Cursor::new(&good[..])).unwrap();
         let xml = String::from_utf8(read_entry(&mut zip, "3D/3dmodel.model").unwrap()).unwrap();
         let bad = xml.replace("v3=\"2\"", "v3=\"99\"");
-        let e = parse_model(bad.as_bytes()).err().unwrap();
+        let e = model_of(bad.as_bytes()).err().unwrap();
         assert!(
             e.starts_with("line ") && e.contains("triangle vertex 99 is out of range"),
             "{e}"
         );
-        let e = parse_model(xml.replace("x=\"0.0\"", "x=\"abc\"").as_bytes())
+        let e = model_of(xml.replace("x=\"0.0\"", "x=\"abc\"").as_bytes())
             .err()
             .unwrap();
         assert!(e.contains("'abc' is not a finite number"), "{e}");
