@@ -329,6 +329,8 @@ def test_a_file_past_the_timeout_gets_a_timeout_record(tmp_path, monkeypatch):
     monkeypatch.setattr(records, "read_mesh", slow)
     out = {r["file"]: r for r in massprop.batch([str(tmp_path)], jobs=2, timeout=0.5)}
     assert out[str(tmp_path / "slow.obj")]["status"] == "timeout"
+    # it says what became of the work: a thread cannot be stopped, only left
+    assert "left to finish in the background" in out[str(tmp_path / "slow.obj")]["error"]
     assert out[str(tmp_path / "fast.obj")]["status"] == "ok"
 
 

@@ -91,7 +91,9 @@ class LocalPool:
                     elif time.monotonic() - s.started >= self.options.timeout:
                         path = s.path
                         self._replace(s)
-                        yield timeout_record(path or "", self.options)
+                        yield timeout_record(
+                            path or "", self.options, "its worker process was killed"
+                        )
         finally:
             for s in self.slots:
                 if s.path is None:
@@ -168,7 +170,12 @@ def threaded(
                     abandoned.add(t)
             for _, path in late:
                 remaining -= 1
-                yield timeout_record(path, options)
+                yield timeout_record(
+                    path,
+                    options,
+                    "its thread was left to finish in the background (--isolate kills "
+                    "such a file's process instead)",
+                )
                 spawn()
             continue
         with lock:
@@ -185,4 +192,8 @@ def dask_task(path: str, options: Options) -> dict[str, Any]:
     t = threading.Thread(target=lambda: box.append(process_file(path, options)), daemon=True)
     t.start()
     t.join(options.timeout)
-    return box[0] if box else timeout_record(path, options)
+    return (
+        box[0]
+        if box
+        else timeout_record(path, options, "the task stopped waiting; its thread may run on")
+    )

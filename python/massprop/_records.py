@@ -211,11 +211,13 @@ def started_record(path: str) -> dict[str, Any]:
     return failure_record(path, "started", "")
 
 
-def timeout_record(path: str, options: Options) -> dict[str, Any]:
+def timeout_record(path: str, options: Options, fate: str) -> dict[str, Any]:
+    """The record of a file past the timeout; ``fate`` says what became of its work (a
+    killed process, an abandoned thread), as it is."""
     return failure_record(
         path,
         "timeout",
-        f"no result after {options.timeout:g} s (a hostile or huge file?); its worker was stopped",
+        f"no result after {options.timeout:g} s (a hostile or huge file?); {fate}",
     )
 
 
