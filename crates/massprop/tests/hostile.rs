@@ -161,3 +161,23 @@ fn devices_are_not_read() {
     let e = io::load("/dev/zero").unwrap_err().to_string();
     assert!(e.contains("not a regular file"), "{e}");
 }
+
+#[test]
+fn a_gltf_declaring_more_triangles_than_the_limit_is_refused_before_reading() {
+    // one node, one primitive whose index accessor declares 3 billion indices
+    let json = r#"{"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"scene":0,
+        "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+        "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"}],
+        "bufferViews":[{"buffer":0,"byteLength":36}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+                     {"bufferView":0,"componentType":5125,"count":3000000000,"type":"SCALAR"}]}"#;
+    let t = std::time::Instant::now();
+    let e = io::parse("big.gltf", json.as_bytes())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("the scene expands to 1000000000 triangles"),
+        "{e}"
+    );
+    assert!(t.elapsed().as_secs_f64() < 1.0);
+}
