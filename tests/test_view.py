@@ -229,12 +229,10 @@ def test_report_opens_in_headless_chromium(tmp_path, name):
     px = matplotlib.image.imread(view_shot)[..., :3].reshape(-1, 3)
     r, g, b = px[:, 0], px[:, 1], px[:, 2]
     # the mesh colour: blue-grey with r < g < b in the shader's ratios, not white
-    mesh = (
-        (b > 0.1)
-        & (b < 0.95)
-        & (np.abs(r / b - 0.62 / 0.80) < 0.05)
-        & (np.abs(g / b - 0.70 / 0.80) < 0.05)
-    )
+    lit = (b > 0.1) & (b < 0.95)
+    rb = np.divide(r, b, out=np.zeros_like(r), where=lit)
+    gb = np.divide(g, b, out=np.zeros_like(g), where=lit)
+    mesh = lit & (np.abs(rb - 0.62 / 0.80) < 0.05) & (np.abs(gb - 0.70 / 0.80) < 0.05)
     assert mesh.mean() > 0.05, mesh.mean()
 
 
