@@ -237,6 +237,21 @@ def fail(path: str, err: BaseException, *, writing: bool = False) -> None:
     print(f"massprop: error: {path}: {msg}", file=sys.stderr)
 
 
+def emit(text: str, output: Optional[str]) -> bool:
+    """Writes ``text`` to ``output`` (standard output when None); False, after one error
+    line blaming the output, when it cannot be written."""
+    if output is None:
+        sys.stdout.write(text)
+        return True
+    try:
+        with open(output, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    except OSError as err:
+        fail(output, err, writing=True)
+        return False
+    return True
+
+
 def each(paths: Sequence[str], work: Callable[[str, Mesh], Any]) -> tuple[list[Any], int]:
     """Runs ``work`` on every file; a bad file costs one error line, not the run."""
     out, status = [], 0

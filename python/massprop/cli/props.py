@@ -15,7 +15,7 @@ from .._parts import mass_properties_per_part
 from .._props import MassProperties, PartProperties, mass_properties
 from .._sim import SIMULATOR_MESHES, document
 from ..formats import save
-from ._flags import add_body, add_format, fail, request
+from ._flags import add_body, add_format, emit, fail, request
 from ._text import part_text, props_text
 
 
@@ -118,16 +118,7 @@ def run(args: argparse.Namespace) -> int:
             out = json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2) + "\n"
     elif texts:
         out = "\n\n".join(texts) + "\n"
-    if args.output is None:
-        print(out, end="")
-        return status
-    try:
-        with open(args.output, "w", encoding="utf-8") as fh:
-            fh.write(out)
-    except OSError as err:
-        fail(args.output, err, writing=True)
-        return 1
-    return status
+    return status if emit(out, args.output) else 1
 
 
 def _robot(args: argparse.Namespace) -> int:
@@ -166,15 +157,8 @@ def _robot(args: argparse.Namespace) -> int:
             fail(path, err)
             status = 1
             continue
-        if args.output:
-            try:
-                with open(args.output, "w", encoding="utf-8") as fh:
-                    fh.write(text)
-            except OSError as err:
-                fail(args.output, err, writing=True)
-                return 1
-        else:
-            print(text, end="")
+        if not emit(text, args.output):
+            return 1
     return status
 
 

@@ -9,7 +9,7 @@ from typing import Any
 
 from .._core import MassPropError
 from .._urdf_fill import fill
-from ._flags import add_policies, density, fail
+from ._flags import add_policies, density, emit, fail
 from ._text import num
 
 
@@ -81,14 +81,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"massprop: link '{r.name}': {what} ({r.note})", file=sys.stderr)
         for w in r.properties.warnings if r.properties is not None else []:
             print(f"massprop: warning: link '{r.name}': {w}", file=sys.stderr)
-    if args.output:
-        try:
-            with open(args.output, "w", encoding="utf-8") as fh:
-                fh.write(text)
-        except OSError as err:
-            fail(args.output, err, writing=True)
-            return 1
-    else:
-        sys.stdout.write(text)
+    if not emit(text, args.output):
+        return 1
     # the file is written with what could be filled; a link left out is still bad input
     return 1 if any(r.failed for r in results) else 0
