@@ -3,7 +3,7 @@
 //! checked here: the `gltf` crate's own validation indexes arrays unchecked and panics
 //! on a malformed file (found by this crate's fuzz tests), so it is not used. The nodes
 //! of the default scene (or of every scene) are walked with their transforms composed
-//! in f64; each node with a mesh becomes a [`Part`] (one per material, named
+//! in f64; each node with a mesh becomes a [`crate::Part`] (one per material, named
 //! `node [material]`, when its primitives have several). Primitives of mode TRIANGLES,
 //! TRIANGLE_STRIP and TRIANGLE_FAN are read; points and lines have no area and are
 //! skipped. A transform with a negative determinant (a mirror) reverses the winding,
@@ -13,9 +13,8 @@ use std::path::Path;
 use base64::Engine;
 use serde_json::Value;
 
-use crate::io::labels::group_by_label;
+use crate::io::labels::parts_by_material;
 use crate::mesh::units::LengthUnit;
-use crate::mesh::Part;
 use crate::Mesh;
 
 type Mat4 = [[f64; 4]; 4];
@@ -67,8 +66,9 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     let nodes = list(&doc, "nodes");
     let meshes = list(&doc, "meshes");
     let materials = list(&doc, "materials");
-    // each primitive's faces and its part (the node's, split by material)
-    let (mut keyed, mut split): (Vec<(std::ops::Range<usize>, String)>, bool) = (Vec::new(), false);
+    // each node's faces and name, and each face's material
+    let mut items: Vec<(String, std::ops::Range<usize>)> = Vec::new();
+    let mut face_material: Vec<Option<String>> = Vec::new();
     one_parent_each(nodes, &roots)?;
     let limit = crate::io::triangle_limit();
     let mut expanded: u64 = 0;
@@ -88,7 +88,6 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         if let Some(k) = node.get("mesh") {
             let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
             let start = mesh.faces.len() / 3;
-            let mut used = Vec::new();
             // count before expanding: nodes may place one mesh many times
             expanded += list(&meshes[k], "primitives")
                 .iter()
@@ -99,7 +98,6 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
             }
             for (j, prim) in list(&meshes[k], "primitives").iter().enumerate() {
                 let what = format!("mesh {k} primitive {j}");
-                let before = mesh.faces.len() / 3;
                 add_primitive(&mut mesh, &doc, prim, &buffers, &world, &what)?;
                 let material = prim.get("material").and_then(|m| m.as_u64()).map(|m| {
                     materials
@@ -107,7 +105,7 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
                         .and_then(|x| x["name"].as_str())
                         .map_or_else(|| format!("material {m}"), str::to_string)
                 });
-                used.push((before..mesh.faces.len() / 3, material));
+                face_material.resize(mesh.faces.len() / 3, material);
             }
             let name = node["name"]
                 .as_str()
@@ -116,21 +114,7 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
                 .unwrap_or_else(|| format!("node {n}"));
             let end = mesh.faces.len() / 3;
             if end > start {
-                mesh.parts.push(Part {
-                    name: name.clone(),
-                    faces: start..end,
-                });
-            }
-            let mut distinct: Vec<&Option<String>> = used.iter().map(|(_, m)| m).collect();
-            distinct.sort();
-            distinct.dedup();
-            for (faces, material) in used.iter().filter(|(f, _)| !f.is_empty()) {
-                let key = match material {
-                    Some(m) if distinct.len() > 1 => format!("{name} [{m}]"),
-                    _ => name.clone(),
-                };
-                split |= distinct.len() > 1;
-                keyed.push((faces.clone(), key));
+                items.push((name, start..end));
             }
         }
         for child in indices(node.get("children"), &format!("node {n} children"))?
@@ -143,20 +127,7 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     if mesh.faces.is_empty() {
         return Err("no triangles in the scene's nodes".into());
     }
-    if split {
-        // a node whose primitives have several materials: a part per material
-        let mut names: Vec<String> = Vec::new();
-        let mut labels = vec![0u32; mesh.faces.len() / 3];
-        for (faces, key) in keyed {
-            let k = names.iter().position(|x| *x == key).unwrap_or_else(|| {
-                names.push(key);
-                names.len() - 1
-            });
-            labels[faces].fill(k as u32);
-        }
-        mesh.parts.clear();
-        group_by_label(&mut mesh, &labels, |k| names[k as usize].clone());
-    }
+    parts_by_material(&mut mesh, &items, &face_material);
     Ok(mesh)
 }
 

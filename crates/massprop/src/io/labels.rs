@@ -34,6 +34,51 @@ pub(crate) fn group_by_label(mesh: &mut Mesh, labels: &[u32], name: impl Fn(u32)
     }
 }
 
+/// A part per named face range (3MF build items, glTF nodes), each split by material
+/// where its faces have several (`name [material]`, faces of no material keep `name`;
+/// the split parts grouped as [`group_by_label`] does). `material` has one entry per
+/// triangle.
+pub(crate) fn parts_by_material(
+    mesh: &mut Mesh,
+    items: &[(String, std::ops::Range<usize>)],
+    material: &[Option<String>],
+) {
+    let several = |faces: &std::ops::Range<usize>| {
+        let mut used: Vec<&Option<String>> = material[faces.clone()].iter().collect();
+        used.sort();
+        used.dedup();
+        used.len() > 1
+    };
+    let split: Vec<bool> = items.iter().map(|(_, faces)| several(faces)).collect();
+    if !split.contains(&true) {
+        // no range is split: its faces are already together, one part each
+        mesh.parts = items
+            .iter()
+            .map(|(name, faces)| Part {
+                name: name.clone(),
+                faces: faces.clone(),
+            })
+            .collect();
+        return;
+    }
+    let mut keys: Vec<String> = Vec::new();
+    let mut labels = vec![0u32; mesh.faces.len() / 3];
+    for ((name, faces), &split) in items.iter().zip(&split) {
+        for f in faces.clone() {
+            let key = match &material[f] {
+                Some(m) if split => format!("{name} [{m}]"),
+                _ => name.clone(),
+            };
+            let k = keys.iter().position(|x| *x == key).unwrap_or_else(|| {
+                keys.push(key);
+                keys.len() - 1
+            });
+            labels[f] = k as u32;
+        }
+    }
+    group_by_label(mesh, &labels, |k| keys[k as usize].clone());
+}
+
 /// `#rrggbb` of an 8-bit colour.
 pub(crate) fn hex_colour(rgb: [u8; 3]) -> String {
     format!("#{:02x}{:02x}{:02x}", rgb[0], rgb[1], rgb[2])

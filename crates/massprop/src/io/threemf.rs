@@ -1,7 +1,7 @@
 //! 3MF (3D Manufacturing Format), core specification: a zip package whose model part
 //! (found through `_rels/.rels`, else the first `.model` file) holds `<object>`s with a
 //! `<mesh>` or `<components>`, and a `<build>` of `<item>`s. Every build item becomes a
-//! [`Part`], its object's meshes placed by the component and item transforms (3MF
+//! [`crate::Part`], its object's meshes placed by the component and item transforms (3MF
 //! transforms act on row vectors: `p' = [x y z 1] · M`, `M` given as 12 numbers
 //! `m00 m01 m02 m10 ... m32`). The model's `unit` (default millimetre) is kept as the
 //! declared unit. Objects of type `support` or `other` are not solids and are skipped.
@@ -16,9 +16,8 @@ use std::io::{Read, Seek};
 
 use quick_xml::events::{BytesStart, Event};
 
-use crate::io::labels::group_by_label;
+use crate::io::labels::parts_by_material;
 use crate::mesh::units::LengthUnit;
-use crate::mesh::Part;
 use crate::Mesh;
 
 /// A 3MF affine transform, rows `m[0..3]` linear, `m[3]` translation.
@@ -114,7 +113,7 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     if mesh.faces.is_empty() {
         return Err(format!("{name}: the build items have no triangles"));
     }
-    name_parts(&mut mesh, &items, &material);
+    parts_by_material(&mut mesh, &items, &material);
     Ok(mesh)
 }
 
@@ -152,44 +151,6 @@ fn triangles(
     }
     memo.insert(id, Some(n));
     Ok(n)
-}
-
-/// A part per build item, split by material where an item's triangles have several.
-fn name_parts(
-    mesh: &mut Mesh,
-    items: &[(String, std::ops::Range<usize>)],
-    material: &[Option<String>],
-) {
-    let mut keys: Vec<String> = Vec::new();
-    let mut labels = vec![0u32; mesh.faces.len() / 3];
-    for (name, faces) in items {
-        let mut used: Vec<&Option<String>> = material[faces.clone()].iter().collect();
-        used.sort();
-        used.dedup();
-        for f in faces.clone() {
-            let key = match (&material[f], used.len()) {
-                (Some(m), 2..) => format!("{name} [{m}]"),
-                _ => name.clone(),
-            };
-            let k = keys.iter().position(|x| *x == key).unwrap_or_else(|| {
-                keys.push(key);
-                keys.len() - 1
-            });
-            labels[f] = k as u32;
-        }
-    }
-    if keys.len() == items.len() {
-        // no item is split: its faces are already together
-        mesh.parts = items
-            .iter()
-            .map(|(name, faces)| Part {
-                name: name.clone(),
-                faces: faces.clone(),
-            })
-            .collect();
-    } else {
-        group_by_label(mesh, &labels, |k| keys[k as usize].clone());
-    }
 }
 
 fn model_part_name<R: Read + Seek>(zip: &mut zip::ZipArchive<R>) -> Result<String, String> {
