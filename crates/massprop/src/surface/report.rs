@@ -112,12 +112,7 @@ impl CheckReport {
     /// The problems as sentences, empty when the mesh is fine.
     pub fn problems(&self) -> Vec<String> {
         let mut out = Vec::new();
-        let ex = |v: &[[usize; 2]]| {
-            v.iter()
-                .map(|e| format!("{}-{}", e[0], e[1]))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
+        let ex = edge_list;
         if self.boundary_edges > 0 {
             out.push(format!(
                 "{} boundary edges (edges with one face: the surface has holes), e.g. {}",
@@ -168,4 +163,13 @@ impl CheckReport {
         }
         out
     }
+}
+
+/// Edge examples as messages write them: `a-b, c-d`.
+pub(crate) fn edge_list(edges: &[[usize; 2]]) -> String {
+    edges
+        .iter()
+        .map(|e| format!("{}-{}", e[0], e[1]))
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -191,12 +191,7 @@ fn apply<I: FaceIndex>(
 /// The note that parts touch (non-manifold edges or vertices), if they do: the
 /// surface is still closed and its parts are integrated together.
 pub(crate) fn touching(r: &CheckReport) -> Option<String> {
-    let ex = |v: &[[usize; 2]]| {
-        v.iter()
-            .map(|e| format!("{}-{}", e[0], e[1]))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
+    let ex = crate::surface::report::edge_list;
     match (r.nonmanifold_edges, r.nonmanifold_vertices) {
         (0, 0) => None,
         (0, v) => Some(format!(
