@@ -7,6 +7,7 @@
 //! Layer 1: the mesh types, their validation, units, welding and simple shapes.
 //! Imports `numeric` only.
 pub(crate) mod dedup;
+pub(crate) mod distinct;
 pub(crate) mod fasthash;
 pub mod frame;
 pub mod shapes;

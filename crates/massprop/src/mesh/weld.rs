@@ -19,6 +19,48 @@ pub fn weld_exact<I: FaceIndex>(mesh: &MeshView<'_, I>) -> (Vec<u32>, usize) {
     (map, distinct)
 }
 
+/// Which vertices the surface checks count as one: no map at all when every vertex
+/// already has its own position (the common case of an indexed mesh, found by
+/// [`crate::mesh::distinct::all_distinct`] without building one).
+pub(crate) struct Weld {
+    /// The representative of each vertex; `None`: each vertex is its own.
+    pub map: Option<Vec<u32>>,
+    /// Distinct representatives.
+    pub distinct: usize,
+}
+
+impl Weld {
+    /// The weld of `mesh` within `tolerance` (see [`weld`]).
+    pub(crate) fn of<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Self {
+        let exact = tolerance.is_nan() || tolerance <= 0.0; // as [`weld`] reads it
+        if exact && crate::mesh::distinct::all_distinct(mesh) {
+            return Weld {
+                map: None,
+                distinct: mesh.vertex_count(),
+            };
+        }
+        let (map, distinct) = weld(mesh, tolerance);
+        Weld {
+            map: Some(map),
+            distinct,
+        }
+    }
+
+    /// The representative of vertex `i`.
+    #[inline(always)]
+    pub(crate) fn of_vertex(&self, i: usize) -> u32 {
+        match &self.map {
+            Some(m) => m[i],
+            None => i as u32,
+        }
+    }
+
+    /// The map itself, built when each vertex is its own.
+    pub(crate) fn into_map(self, vertices: usize) -> Vec<u32> {
+        self.map.unwrap_or_else(|| (0..vertices as u32).collect())
+    }
+}
+
 /// The welding tolerance itself, or an error when it is not a finite length ≥ 0.
 pub fn validate_tolerance(tolerance: f64) -> Result<f64> {
     if tolerance.is_finite() && tolerance >= 0.0 {

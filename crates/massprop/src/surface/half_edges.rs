@@ -8,7 +8,7 @@
 //! map, once per half-edge when the table is sorted and once per edge when it is
 //! walked. That halves the largest allocation of a check (12 bytes per face instead of
 //! 24), so a check of 2 M triangles stays within 64 MiB.
-use crate::mesh::weld::weld;
+use crate::mesh::weld::Weld;
 use crate::mesh::{FaceIndex, MeshView};
 use std::ops::Range;
 use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
@@ -71,7 +71,13 @@ pub(crate) fn next_corner(slot: u32) -> u32 {
 
 impl HalfEdges {
     pub(crate) fn new<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> Self {
-        let (weld, distinct) = weld(mesh, tolerance);
+        Self::from_weld(mesh, Weld::of(mesh, tolerance))
+    }
+
+    /// The table of `mesh` welded by `weld`.
+    pub(crate) fn from_weld<I: FaceIndex>(mesh: &MeshView<'_, I>, weld: Weld) -> Self {
+        let distinct = weld.distinct;
+        let weld = weld.into_map(mesh.vertex_count());
         let m = mesh.face_count();
         assert!(
             m <= u32::MAX as usize / 3,
@@ -173,20 +179,7 @@ impl HalfEdges {
     /// The welded vertices cut into ranges of about equal numbers of half-edges,
     /// several per thread, in order: the pieces the parallel walks take.
     pub(crate) fn pieces(&self) -> Vec<Range<usize>> {
-        let (n, total) = (
-            self.start.len() - 1,
-            *self.start.last().unwrap_or(&0) as usize,
-        );
-        let count = (8 * crate::numeric::accumulate::threads()).clamp(1, n.max(1));
-        let mut cuts: Vec<usize> = (0..=count)
-            .map(|k| {
-                let target = (k * total / count) as u32;
-                self.start[..n].partition_point(|&s| s < target)
-            })
-            .collect();
-        cuts[count] = n;
-        cuts.dedup();
-        cuts.windows(2).map(|w| w[0]..w[1]).collect()
+        balanced_pieces(&self.start)
     }
 
     fn starts_group(&self, i: usize) -> bool {
@@ -248,6 +241,23 @@ impl HalfEdges {
         let i = mesh.faces()[3 * face as usize + corner as usize];
         self.weld[i.to_index().unwrap_or(0)]
     }
+}
+
+/// The buckets of a bucketed array (`start[v]..start[v + 1]` is bucket `v`, one more
+/// entry at the end) cut into ranges of about equal numbers of items, several per
+/// thread, in order.
+pub(crate) fn balanced_pieces(start: &[u32]) -> Vec<Range<usize>> {
+    let (n, total) = (start.len() - 1, *start.last().unwrap_or(&0) as usize);
+    let count = (8 * crate::numeric::accumulate::threads()).clamp(1, n.max(1));
+    let mut cuts: Vec<usize> = (0..=count)
+        .map(|k| {
+            let target = (k * total / count) as u32;
+            start[..n].partition_point(|&s| s < target)
+        })
+        .collect();
+    cuts[count] = n;
+    cuts.dedup();
+    cuts.windows(2).map(|w| w[0]..w[1]).collect()
 }
 
 /// Bits set in increasing order within `range`, gathered a word at a time: a word

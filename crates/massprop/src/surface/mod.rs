@@ -3,6 +3,7 @@
 //! the policies that chain them ([`solid::prepare`]). Imports `numeric`, `mesh` and
 //! `kernels`.
 pub(crate) mod boxes;
+pub(crate) mod clean;
 pub(crate) mod half_edges;
 pub mod holes;
 pub mod hull;

@@ -15,6 +15,7 @@
 //!
 //! A refusal is [`Error::NotASolid`]: the check report and the remedies.
 use crate::error::Remedy;
+use crate::mesh::weld::Weld;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::holes::close_holes;
@@ -90,8 +91,14 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         return Err(Error::InvalidMesh("the mesh has no faces".into()));
     }
     let tol = validate_tolerance(opts.weld_tolerance)?;
-    let edges = HalfEdges::new(mesh, tol);
-    let report = check_edges(mesh, &edges);
+    let weld = Weld::of(mesh, tol);
+    let (report, edges) = match crate::surface::clean::check_clean(mesh, &weld) {
+        Some(report) => (report, Edges::Later(weld)),
+        None => {
+            let edges = HalfEdges::from_weld(mesh, weld);
+            (check_edges(mesh, &edges), Edges::Built(edges))
+        }
+    };
     apply(mesh, opts, tol, edges, report.clone()).map_err(|e| match e {
         Error::Topology(reason) | Error::InvalidMesh(reason) => Error::Undefined {
             reason,
@@ -101,12 +108,28 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
     })
 }
 
+/// The half-edge table of the input, built only when a repair walks it (a clean
+/// surface is checked without one, see [`crate::surface::clean`]).
+enum Edges {
+    Built(HalfEdges),
+    Later(Weld),
+}
+
+impl Edges {
+    fn get<I: FaceIndex>(self, mesh: &MeshView<'_, I>) -> HalfEdges {
+        match self {
+            Edges::Built(edges) => edges,
+            Edges::Later(weld) => HalfEdges::from_weld(mesh, weld),
+        }
+    }
+}
+
 /// The policies, given the check of the input.
 fn apply<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     opts: &SolidOptions,
     tol: f64,
-    edges: HalfEdges,
+    edges: Edges,
     report: CheckReport,
 ) -> Result<Prepared> {
     let mut prepared = Prepared {
@@ -180,7 +203,7 @@ fn apply<I: FaceIndex>(
     let p = &mut prepared;
     if !(p.report.ok() && p.report.components == 1) {
         let report = p.report.clone();
-        let (fixed, negate) = oriented(mesh, &edges, &report, p)?;
+        let (fixed, negate) = oriented(mesh, &edges.get(mesh), &report, p)?;
         p.mesh = fixed;
         p.negate = negate;
     }

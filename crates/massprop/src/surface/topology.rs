@@ -6,6 +6,7 @@
 //! indexing. Welding never changes the geometry that is integrated.
 use std::collections::HashMap;
 
+use crate::mesh::weld::Weld;
 pub use crate::mesh::weld::{validate_tolerance, weld, weld_exact};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::map_range;
@@ -13,11 +14,10 @@ use crate::surface::half_edges::{next_corner, HalfEdges};
 use crate::surface::pairing::{balanced, pair_faces};
 pub use crate::surface::report::CheckReport;
 use crate::surface::union_find::UnionFind;
-
 use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
 
 /// At most this many examples of each problem are kept.
-const EXAMPLES: usize = 5;
+pub(crate) const EXAMPLES: usize = 5;
 
 /// Every boundary edge (an edge with one face, after welding within `tolerance`), as the
 /// pair of input vertices the face runs it from and to, in face order.
@@ -58,9 +58,12 @@ pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) ->
     (label, next.len())
 }
 
-/// Checks the surface, welding exactly equal positions. Cost: a hash of the vertices, a
-/// counting sort of the 3m half-edges (4 bytes each) and two union-finds, one after
-/// the other.
+/// Checks the surface, welding exactly equal positions. A clean surface (every edge
+/// run once each way, one fan of faces at every vertex) is checked from the corners at
+/// each vertex ([`crate::surface::clean`]: a hash of the vertices, a counting sort of
+/// the 3m corners, a union-find of the vertices); any other goes through the half-edge
+/// table (a counting sort of the 3m half-edges and two union-finds), which says what
+/// is wrong. Both give the same report.
 pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
     check_welded(mesh, 0.0)
 }
@@ -69,14 +72,16 @@ pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
 /// welds exactly equal positions only). Welding is for the topology only: the
 /// integrated geometry is never moved.
 pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> CheckReport {
-    check_edges(mesh, &HalfEdges::new(mesh, tolerance))
+    let weld = Weld::of(mesh, tolerance);
+    crate::surface::clean::check_clean(mesh, &weld)
+        .unwrap_or_else(|| check_edges(mesh, &HalfEdges::from_weld(mesh, weld)))
 }
 
 /// [`check_welded`] from the half-edges already built (so a caller that goes on to
 /// re-orient the mesh builds them once).
 pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> CheckReport {
     let m = mesh.face_count();
-    let faces = face_pass(mesh, &he.skipped);
+    let faces = face_pass(mesh, |f| he.skipped[f]);
     // two walks over the edges, so the face and the corner union-finds are never
     // allocated together (the check's peak memory)
     let signed_volume = faces.volume;
@@ -107,7 +112,7 @@ pub(crate) fn check_edges<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) 
         odd_edges: r.odd,
         degenerate_faces: degenerate.len(),
         components,
-        unreferenced_vertices: faces.unreferenced,
+        unreferenced_vertices: unreferenced_vertices(mesh),
         signed_volume,
         weld_gap,
         boundary_edge_examples: r.boundary.examples,
@@ -270,40 +275,33 @@ fn crack_width<I: FaceIndex>(mesh: &MeshView<'_, I>, he: &HalfEdges) -> Option<f
 }
 
 /// What one parallel pass over the faces finds.
-struct FacePass {
+pub(crate) struct FacePass {
     /// Faces of zero area or with a repeated welded vertex, in face order.
-    degenerate: Vec<usize>,
-    /// Vertices no face refers to.
-    unreferenced: usize,
+    pub degenerate: Vec<usize>,
     /// `Σ det / 6` about the local origin: the same sum, in the same order, as
     /// [`crate::kernels::moments::signed_volume`].
-    volume: f64,
+    pub volume: f64,
 }
 
-fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass {
-    use std::sync::atomic::AtomicBool;
-    let referenced: Vec<AtomicBool> = (0..mesh.vertex_count())
-        .map(|_| AtomicBool::new(false))
-        .collect();
+/// The degenerate faces (`skipped`, or of zero area) and the signed volume.
+pub(crate) fn face_pass<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    skipped: impl Fn(usize) -> bool + Sync + Send,
+) -> FacePass {
+    use crate::kernels::moments::{det3, relative_to};
+    use crate::numeric::accumulate::{reduce_chunks, Sum2};
     let o = crate::mesh::frame::local_origin(mesh);
-    let (degenerate, volume) = crate::numeric::accumulate::reduce_chunks(
+    let (degenerate, volume) = reduce_chunks(
         mesh.face_count(),
-        (Vec::new(), crate::numeric::accumulate::Sum2::default()),
+        (Vec::new(), Sum2::default()),
         |range| {
-            let (mut degenerate, mut volume) =
-                (Vec::new(), crate::numeric::accumulate::Sum2::default());
+            let (mut degenerate, mut volume) = (Vec::new(), Sum2::default());
             for f in range {
-                let corners = mesh.face(f);
-                corners
-                    .iter()
-                    .for_each(|&i| referenced[i].store(true, Relaxed));
-                let t = corners.map(|i| mesh.vertex(i));
-                if skipped[f] || zero_area(&t) {
+                let t = mesh.triangle(f);
+                if skipped(f) || zero_area(&t) {
                     degenerate.push(f);
                 }
-                volume.add(crate::kernels::moments::det3(
-                    &crate::kernels::moments::relative_to(&t, o),
-                ));
+                volume.add(det3(&relative_to(&t, o)));
             }
             (degenerate, volume)
         },
@@ -314,9 +312,17 @@ fn face_pass<I: FaceIndex>(mesh: &MeshView<'_, I>, skipped: &[bool]) -> FacePass
     );
     FacePass {
         degenerate,
-        unreferenced: referenced.iter().filter(|r| !r.load(Relaxed)).count(),
         volume: volume.value() / 6.0,
     }
+}
+
+/// Vertices no face refers to.
+pub(crate) fn unreferenced_vertices<I: FaceIndex>(mesh: &MeshView<'_, I>) -> usize {
+    let mut referenced = vec![false; mesh.vertex_count()];
+    for &i in mesh.faces() {
+        referenced[i.to_index().unwrap_or(0)] = true;
+    }
+    referenced.iter().filter(|&&r| !r).count()
 }
 
 #[derive(Default)]
