@@ -21,9 +21,8 @@ pub(crate) fn all_distinct<I: FaceIndex>(mesh: &MeshView<'_, I>) -> bool {
     let n = mesh.vertex_count();
     let hash = |i: usize| position_hash(mesh.vertex(i));
     if n <= CHUNK {
-        let mut keys: Vec<u64> = (0..n).map(hash).collect();
-        keys.sort_unstable();
-        return keys.windows(2).all(|w| w[0] != w[1]);
+        let keys: Vec<u64> = (0..n).map(hash).collect();
+        return unique(&keys, &mut Vec::new());
     }
     // a counting sort of the hashes by partition, each piece of the vertices counted
     // and then scattered on its own (the hashes computed twice rather than stored)
@@ -75,7 +74,7 @@ pub(crate) fn all_distinct<I: FaceIndex>(mesh: &MeshView<'_, I>) -> bool {
     .all(|ok| ok)
 }
 
-/// Vertices per piece of the parallel passes; up to this many, one sort.
+/// Vertices per piece of the parallel passes; up to this many, one table.
 const CHUNK: usize = 1 << 14;
 
 /// Whether the hashes of one partition are all different: an open-addressing table of

@@ -9,6 +9,12 @@
 /// to balance two to dozens of threads on meshes of 10⁴ faces and up.
 pub const CHUNK: usize = 4096;
 
+/// A reduction over fewer chunks than this runs on the calling thread: handing work to
+/// another core costs 50–120 µs on a virtual machine whose idle cores sleep (measured
+/// on this project's 2-vCPU Firecracker VM, see the README's speed section), more
+/// than half of three chunks' work. The chunks, and so the bits, are the same.
+pub const PARALLEL_CHUNKS: usize = 4;
+
 /// An exact pair `hi + lo` with `|lo| ≤ ulp(hi)/2`, the running sum of a compensated
 /// summation (a double-double number).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -115,11 +121,13 @@ impl Sum2 {
 /// on.
 pub(crate) fn for_each_mut<T: Send>(items: &mut [T], f: impl Fn(usize, &mut T) + Sync + Send) {
     #[cfg(feature = "parallel")]
-    {
+    if items.len() > 1 {
         use rayon::prelude::*;
         items.par_iter_mut().enumerate().for_each(|(i, t)| f(i, t));
+        return;
     }
-    #[cfg(not(feature = "parallel"))]
+    // one item on the calling thread: a hand-off to the pool costs more than most
+    // single pieces of work (see `PARALLEL_CHUNKS`)
     items.iter_mut().enumerate().for_each(|(i, t)| f(i, t));
 }
 
@@ -127,11 +135,11 @@ pub(crate) fn for_each_mut<T: Send>(items: &mut [T], f: impl Fn(usize, &mut T) +
 /// index order either way).
 pub(crate) fn map_range<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T> {
     #[cfg(feature = "parallel")]
-    {
+    if n > 1 {
         use rayon::prelude::*;
-        (0..n).into_par_iter().map(f).collect()
+        return (0..n).into_par_iter().map(f).collect();
     }
-    #[cfg(not(feature = "parallel"))]
+    // nothing to share: on the calling thread (see `for_each_mut`)
     (0..n).map(f).collect()
 }
 
@@ -156,7 +164,7 @@ where
     #[cfg(feature = "parallel")]
     let parts: Vec<T> = {
         use rayon::prelude::*;
-        if chunks > 1 {
+        if chunks >= PARALLEL_CHUNKS {
             (0..chunks)
                 .into_par_iter()
                 .map(|c| kernel(range(c)))

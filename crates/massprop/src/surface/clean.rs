@@ -20,7 +20,7 @@ use std::ops::Range;
 
 use crate::mesh::weld::Weld;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::numeric::accumulate::{for_each_mut, map_range, threads};
+use crate::numeric::accumulate::{for_each_mut, map_range, threads, CHUNK, PARALLEL_CHUNKS};
 use crate::surface::half_edges::balanced_pieces;
 use crate::surface::report::CheckReport;
 use crate::surface::topology::{face_pass, unreferenced_vertices, EXAMPLES};
@@ -40,8 +40,15 @@ pub(crate) fn check_clean<I: FaceIndex>(
     let corners = Corners::new(mesh, weld);
     let vertices_uf = UnionFind::new(mesh.vertex_count());
     let pieces = balanced_pieces(&corners.start);
+    let faces = mesh.faces();
+    let index = |s: u32| faces[s as usize].to_index().unwrap_or(0);
     let fans = map_range(pieces.len(), |k| {
-        corners.fans_in(mesh, weld, pieces[k].clone(), &vertices_uf)
+        let piece = pieces[k].clone();
+        // one loop per kind of weld, so the common one reads no map
+        match &weld.map {
+            None => corners.fans_in(|s| index(s) as u32, piece, &vertices_uf),
+            Some(map) => corners.fans_in(|s| map[index(s)], piece, &vertices_uf),
+        }
     });
     if !fans.into_iter().all(|ok| ok) {
         return None;
@@ -86,9 +93,6 @@ pub(crate) fn check_clean<I: FaceIndex>(
     })
 }
 
-/// Below this many faces the corners are bucketed on one thread.
-const SERIAL_FACES: usize = 1 << 15;
-
 /// At most this many ranges of corners are counted apart (each holds a count per
 /// vertex).
 const MAX_RANGES: usize = 4;
@@ -96,23 +100,23 @@ const MAX_RANGES: usize = 4;
 /// Vertices with at most this many corners are walked on the stack, by linear search.
 const SMALL: usize = 32;
 
-/// The corner at `slot`, at vertex `v`, as (from `p`, to `n`, slot); `None` when its
-/// face repeats a vertex.
+/// The corner at `slot`, at vertex `v`, as (from `p`, to `n`); `None` when its face
+/// repeats a vertex.
 #[inline(always)]
-fn corner(at: &impl Fn(u32) -> u32, v: u32, slot: u32) -> Option<(u32, u32, u32)> {
+fn corner(at: &impl Fn(u32) -> u32, v: u32, slot: u32) -> Option<(u32, u32)> {
     let (base, k) = (slot - slot % 3, slot % 3);
     let (n, p) = (at(base + (k + 1) % 3), at(base + (k + 2) % 3));
-    (n != v && p != v && n != p).then_some((p, n, slot))
+    (n != v && p != v && n != p).then_some((p, n))
 }
 
-/// Whether the corners at `v` (from `p`, to `n`, slot) form one fan: following each
+/// Whether the corners at `v` (from `p`, to `n`) form one fan: following each
 /// corner to `image(n)`, the corner whose edge comes in from its `n`, leads from the
 /// first corner through all of them and back. That map is then a permutation (each
 /// edge at `v` run once each way) with one cycle (no bow tie). Joins `v` to each
 /// larger neighbour in `vertices_uf`.
 #[inline(always)]
 fn one_fan(
-    corners: &[(u32, u32, u32)],
+    corners: &[(u32, u32)],
     v: u32,
     vertices_uf: &UnionFind,
     image: impl Fn(u32) -> Option<usize>,
@@ -149,7 +153,7 @@ impl Corners {
         // a counting sort, the corners cut into one range per thread (at most
         // `MAX_RANGES`, each with its own n counts), each range counted and then
         // placed after the ranges before it in every bucket
-        let ranges = if total < 3 * SERIAL_FACES {
+        let ranges = if total < 3 * PARALLEL_CHUNKS * CHUNK {
             1
         } else {
             threads().clamp(1, MAX_RANGES)
@@ -189,23 +193,21 @@ impl Corners {
     }
 
     /// Whether every vertex in `vertices` has one fan of corners (see [`one_fan`]),
-    /// joining the neighbours in `vertices_uf`.
-    fn fans_in<I: FaceIndex>(
+    /// joining the neighbours in `vertices_uf`; `at(slot)` is the welded vertex at a
+    /// corner.
+    fn fans_in(
         &self,
-        mesh: &MeshView<'_, I>,
-        weld: &Weld,
+        at: impl Fn(u32) -> u32,
         vertices: Range<usize>,
         vertices_uf: &UnionFind,
     ) -> bool {
-        let faces = mesh.faces();
-        let at = |s: u32| weld.of_vertex(faces[s as usize].to_index().unwrap_or(0));
-        let mut many = Vec::new();
+        // kept across vertices: a fresh array per vertex would be zeroed each time
+        let (mut few, mut many) = ([(0u32, 0u32); SMALL], Vec::new());
         for v in vertices {
             let slots = &self.slots[self.start[v] as usize..self.start[v + 1] as usize];
             let ok = if slots.is_empty() {
                 true // welded into another vertex, or unreferenced
             } else if slots.len() <= SMALL {
-                let mut few = [(0u32, 0u32, 0u32); SMALL];
                 for (c, s) in few.iter_mut().zip(slots) {
                     match corner(&at, v as u32, s.load(Relaxed)) {
                         Some(x) => *c = x,

@@ -248,7 +248,15 @@ impl HalfEdges {
 /// thread, in order.
 pub(crate) fn balanced_pieces(start: &[u32]) -> Vec<Range<usize>> {
     let (n, total) = (start.len() - 1, *start.last().unwrap_or(&0) as usize);
-    let count = (8 * crate::numeric::accumulate::threads()).clamp(1, n.max(1));
+    // small meshes in one piece, on the calling thread (see `PARALLEL_CHUNKS`)
+    let serial =
+        total < 3 * crate::numeric::accumulate::PARALLEL_CHUNKS * crate::numeric::accumulate::CHUNK;
+    let threads = if serial {
+        0
+    } else {
+        crate::numeric::accumulate::threads()
+    };
+    let count = (8 * threads).clamp(1, n.max(1));
     let mut cuts: Vec<usize> = (0..=count)
         .map(|k| {
             let target = (k * total / count) as u32;

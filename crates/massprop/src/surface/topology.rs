@@ -368,6 +368,7 @@ impl Report {
     }
 }
 
+#[inline(always)]
 fn zero_area(t: &[[f64; 3]; 3]) -> bool {
     crate::numeric::vector::triangle_normal(t[0], t[1], t[2]) == [0.0; 3]
 }
