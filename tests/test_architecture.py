@@ -32,6 +32,9 @@ def part():
 
 def test_loading_is_one_crossing_and_no_second_validation():
     assert counted(lambda: massprop.load(MESHES / "fandisk.obj")) == (1, 0)
+    # a path: read and computed in the core, one crossing, validated once
+    path = MESHES / "fandisk.obj"
+    assert counted(lambda: massprop.mass_properties(path, unit="mm")) == (1, 1)
 
 
 def test_each_user_call_is_one_crossing_and_one_validation(part):
@@ -71,7 +74,8 @@ def test_a_refusal_is_one_crossing_and_carries_its_report():
 def test_the_command_line_checks_flags_once_then_reads_and_computes_once_per_file(capsys):
     path = str(MESHES / "fandisk.obj")
     args = ["props", path, path, "--unit", "mm", "--mass", "2", "--format", "json"]
-    assert counted(lambda: main(args)) == (1 + 2 * 2, 2)
+    # the flags once, then each file read and computed in one crossing (no arrays)
+    assert counted(lambda: main(args)) == (1 + 2, 2)
     capsys.readouterr()
 
 
@@ -166,3 +170,22 @@ def test_batch_columns_are_read_from_the_result_types(part):
     assert set(record) <= names
     # "parts" is filled for assemblies only (densities per part)
     assert names - set(record) == {"file", "size", "mtime", "status", "error", "parts"}
+
+
+def test_printing_the_numbers_of_a_file_imports_no_numpy():
+    # `massprop props FILE` reads and computes in the core and prints plain numbers:
+    # starting it costs no numpy import (measured by `make bench`)
+    import subprocess
+    import sys
+
+    path = str(MESHES / "rocker-arm.obj")
+    code = (
+        "import sys\n"
+        "from massprop.cli import main\n"
+        f"for fmt in ('text', 'json'):\n"
+        f"    assert main(['props', {path!r}, '--format', fmt]) == 0\n"
+        "assert 'numpy' not in sys.modules, 'numpy was imported'\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert '"center_of_mass"' in r.stdout and "principal moments" in r.stdout

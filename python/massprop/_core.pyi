@@ -1,6 +1,7 @@
 """Type stubs of the compiled core (``massprop._core``). Use the functions of
 :mod:`massprop` instead: they accept meshes in every form and return these values."""
 
+import os
 from collections.abc import Sequence
 from typing import Any, Optional, Union, final
 
@@ -25,6 +26,7 @@ __all__ = [
     "boundary_edges",
     "check",
     "compute",
+    "compute_file",
     "convex_hull",
     "encode",
     "equivalent_primitive",
@@ -233,6 +235,9 @@ class EquivalentPrimitive:
 
 def compute(
     vertices: _F64, faces: _Faces, **request: Any
+) -> tuple[Optional[MassProperties], Optional[Moments], Optional[CheckReport], list[str]]: ...
+def compute_file(
+    path: Union[str, os.PathLike[str]], **request: Any
 ) -> tuple[Optional[MassProperties], Optional[Moments], Optional[CheckReport], list[str]]: ...
 def validate_request(**request: Any) -> None: ...
 def parts(vertices: _F64, faces: _Faces, **request: Any) -> list[_PartRow]: ...

@@ -16,16 +16,17 @@ import os
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Optional, Union, cast
-
-import numpy as np
+from typing import TYPE_CHECKING, Any, Optional, Union, cast
 
 from . import _core
 from ._core import CheckReport, MassPropError, MeshError
-from ._mesh import MeshLike, as_arrays
-from ._picture import Picture, draw
 from ._request import Density, request_of
-from ._sim import document
+
+# numpy, the arrays and the pictures are imported where they are used: a command that
+# only prints numbers (``massprop props FILE``) never loads them
+if TYPE_CHECKING:
+    from ._mesh import MeshLike
+    from ._picture import Picture
 
 __all__ = [
     "CheckReport",
@@ -133,6 +134,8 @@ class MassProperties(_core.MassProperties):
         ``full``, a robot with one link using ``mesh_file`` as visual and collision
         geometry (``collision="box"``: the equivalent box, same inertia). SI: give the
         mesh's unit when computing. Raises MassPropError for a tensor simulators reject."""
+        from ._sim import document
+
         return document(
             self, "urdf", mesh_file, link=link, frame=frame, collision=collision, full=full
         )
@@ -148,6 +151,8 @@ class MassProperties(_core.MassProperties):
     ) -> str:
         """The SDFormat ``<inertial>`` (``pose`` and the six entries, as :meth:`to_urdf`);
         with ``full``, an SDF 1.9 model with one link."""
+        from ._sim import document
+
         return document(
             self, "sdf", mesh_file, link=link, frame=frame, collision=collision, full=full
         )
@@ -165,6 +170,8 @@ class MassProperties(_core.MassProperties):
         ``principal`` the ``quat`` (w x y z) and ``diaginertia`` form. With ``full``, a
         MuJoCo model with the mesh asset and one free body (``collision`` "mesh", "box" or
         "ellipsoid": the equivalent primitive, same mass and principal moments)."""
+        from ._sim import document
+
         frame = "principal" if principal else "mesh"
         return document(
             self, "mjcf", mesh_file, link=body, frame=frame, collision=collision, full=full
@@ -236,6 +243,8 @@ def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
     (holes, fins, faces wound against their neighbours). Non-manifold edges and
     vertices, and zero-area faces, are reported but do not affect the integrals.
     """
+    from ._mesh import as_arrays
+
     v, f = as_arrays(mesh)
     return _core.check(v, f, float(weld_tolerance))
 
@@ -261,9 +270,11 @@ def mass_properties(
 
     Parameters
     ----------
-    mesh : Mesh, (vertices, faces) pair, or object with ``.vertices`` and ``.faces``
+    mesh : Mesh, (vertices, faces) pair, object with ``.vertices`` and ``.faces``, or path
         ``vertices`` (n, 3) float, ``faces`` (m, 3) int, wound counter-clockwise seen
-        from outside.
+        from outside. A path (``str`` or ``os.PathLike``) is read by the core with its
+        parts and declared unit, as :func:`massprop.load` reads it (``"-"``: standard
+        input), without making arrays.
     density : float, str, or dict of str to float or str, default 1.0
         ``M/L³``: a number, or a material name (``"steel"``, ``"aluminium"``, ``"PLA"``...
         see ``massprop.MATERIALS``, kg/m³, which needs a unit). Ignored when ``mass`` is
@@ -310,26 +321,34 @@ def mass_properties(
         For a bad density, mass, unit, mode or thickness (checked by the core, once,
         before the mesh is read).
     """
-    v, f = as_arrays(mesh)
-    props, _, _, _ = _core.compute(
-        v,
-        f,
-        **request_of(
-            mesh,
-            density=density,
-            mass=mass,
-            default=default,
-            parts=parts,
-            unit=unit,
-            mode=mode,
-            thickness=thickness,
-            areal_density=areal_density,
-            close_holes=close_holes,
-            hull=hull,
-            weld_tolerance=weld_tolerance,
-            check=check,
-        ),
+    path = os.fspath(mesh) if isinstance(mesh, (str, os.PathLike)) else None
+    if path == "-":
+        from ._mesh import load
+
+        mesh, path = load(path), None  # standard input, as load reads it
+    request = request_of(
+        None if path is not None else mesh,
+        density=density,
+        mass=mass,
+        default=default,
+        parts=parts,
+        unit=unit,
+        mode=mode,
+        thickness=thickness,
+        areal_density=areal_density,
+        close_holes=close_holes,
+        hull=hull,
+        weld_tolerance=weld_tolerance,
+        check=check,
     )
+    if path is not None:
+        # read by the core, its parts and unit with it: no array is made
+        props, _, _, _ = _core.compute_file(path, **request)
+        return cast(MassProperties, props)
+    from ._mesh import as_arrays
+
+    v, f = as_arrays(mesh)
+    props, _, _, _ = _core.compute(v, f, **request)
     return cast(MassProperties, props)
 
 
@@ -390,6 +409,10 @@ def moments_with_warnings(
     weld_tolerance: float = 0.0,
 ) -> tuple[dict[tuple[int, int, int], float], list[str]]:
     """As :func:`moments`, returning the warnings as strings instead of issuing them."""
+    import numpy as np
+
+    from ._mesh import as_arrays
+
     if not isinstance(order, (int, np.integer)) or isinstance(order, bool) or order < 0:
         raise MassPropError(f"order must be a non-negative integer, got {order!r}")
     v, f = as_arrays(mesh)
@@ -437,6 +460,9 @@ def view(
     out : path, optional
         Also save as PNG.
     """
+    from ._mesh import as_arrays
+    from ._picture import draw
+
     if len(as_arrays(mesh)[1]) == 0:
         raise MeshError("the mesh has no faces: there is nothing to draw")
     failure = None

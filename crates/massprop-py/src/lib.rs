@@ -44,6 +44,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<primitives::EquivalentPrimitive>()?;
     m.add_class::<part::Part>()?;
     m.add_function(wrap_pyfunction!(request::compute, m)?)?;
+    m.add_function(wrap_pyfunction!(request::compute_file, m)?)?;
     m.add_function(wrap_pyfunction!(request::validate_request, m)?)?;
     m.add_function(wrap_pyfunction!(parts::parts, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;

@@ -55,7 +55,7 @@ pub(crate) fn dicts<'py>(
     let out = PyList::empty(py);
     for p in parts {
         let d = match &p.properties {
-            Ok(q) => MassProperties::plain(py, q.clone())?.to_dict(py)?,
+            Ok(q) => MassProperties::plain(q.clone())?.to_dict(py)?,
             Err(e) => {
                 let d = PyDict::new(py);
                 d.set_item("error", e)?;

@@ -14,7 +14,8 @@ use crate::report::CheckReport;
 /// exporters); the base class until the package registers it.
 static RESULT_CLASS: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 
-/// The arrays of a result, made once.
+/// The arrays of a result, made on first use (so that a caller that only prints the
+/// numbers, such as the command line, never loads numpy), then shared.
 struct Arrays {
     center_of_mass: Py<PyAny>,
     inertia: Py<PyAny>,
@@ -29,33 +30,49 @@ struct Arrays {
 pub(crate) struct MassProperties {
     pub(crate) inner: massprop::MassProperties,
     check: Option<Py<CheckReport>>,
-    arrays: Arrays,
+    arrays: PyOnceLock<Arrays>,
 }
 
-impl MassProperties {
-    fn build(
-        py: Python<'_>,
-        inner: massprop::MassProperties,
-        check: Option<Py<CheckReport>>,
-    ) -> PyResult<Self> {
-        let p = &inner;
-        let arrays = Arrays {
+impl Arrays {
+    fn of(py: Python<'_>, p: &massprop::MassProperties) -> PyResult<Self> {
+        Ok(Arrays {
             center_of_mass: vec3(py, &p.center_of_mass)?,
             inertia: mat3(py, &p.inertia)?,
             principal_moments: vec3(py, &p.principal.moments)?,
             principal_axes: mat3(py, &p.principal.axes)?,
             central_third: vector(py, &p.central_third)?,
-        };
-        Ok(MassProperties {
-            inner,
-            check,
-            arrays,
         })
     }
 
+    fn clone_ref(&self, py: Python<'_>) -> Self {
+        Arrays {
+            center_of_mass: self.center_of_mass.clone_ref(py),
+            inertia: self.inertia.clone_ref(py),
+            principal_moments: self.principal_moments.clone_ref(py),
+            principal_axes: self.principal_axes.clone_ref(py),
+            central_third: self.central_third.clone_ref(py),
+        }
+    }
+}
+
+impl MassProperties {
+    fn build(inner: massprop::MassProperties, check: Option<Py<CheckReport>>) -> PyResult<Self> {
+        Ok(MassProperties {
+            inner,
+            check,
+            arrays: PyOnceLock::new(),
+        })
+    }
+
+    /// The arrays, made now if they were not yet.
+    fn arrays(&self, py: Python<'_>) -> PyResult<&Arrays> {
+        self.arrays
+            .get_or_try_init(py, || Arrays::of(py, &self.inner))
+    }
+
     /// A result of the base class, for a dict that is not handed out.
-    pub(crate) fn plain(py: Python<'_>, inner: massprop::MassProperties) -> PyResult<Self> {
-        Self::build(py, inner, None)
+    pub(crate) fn plain(inner: massprop::MassProperties) -> PyResult<Self> {
+        Self::build(inner, None)
     }
 
     /// A result as an instance of the registered class.
@@ -64,7 +81,7 @@ impl MassProperties {
         inner: massprop::MassProperties,
         check: Option<Py<CheckReport>>,
     ) -> PyResult<Py<PyAny>> {
-        let base = Bound::new(py, Self::build(py, inner, check)?)?;
+        let base = Bound::new(py, Self::build(inner, check)?)?;
         match RESULT_CLASS.get(py) {
             Some(cls) => Ok(cls.bind(py).call1((base,))?.unbind()),
             None => Ok(base.into_any().unbind()),
@@ -95,17 +112,14 @@ impl MassProperties {
     /// values and the same read-only arrays.
     #[new]
     fn py_new(py: Python<'_>, other: PyRef<'_, MassProperties>) -> Self {
-        let a = &other.arrays;
+        let arrays = PyOnceLock::new();
+        if let Some(a) = other.arrays.get(py) {
+            let _ = arrays.set(py, a.clone_ref(py));
+        }
         MassProperties {
             inner: other.inner.clone(),
             check: other.check.as_ref().map(|c| c.clone_ref(py)),
-            arrays: Arrays {
-                center_of_mass: a.center_of_mass.clone_ref(py),
-                inertia: a.inertia.clone_ref(py),
-                principal_moments: a.principal_moments.clone_ref(py),
-                principal_axes: a.principal_axes.clone_ref(py),
-                central_third: a.central_third.clone_ref(py),
-            },
+            arrays,
         }
     }
 
@@ -137,28 +151,28 @@ impl MassProperties {
     }
     /// (3,) float: mesh frame, ``L``.
     #[getter]
-    fn center_of_mass(&self, py: Python<'_>) -> Py<PyAny> {
-        self.arrays.center_of_mass.clone_ref(py)
+    fn center_of_mass(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(self.arrays(py)?.center_of_mass.clone_ref(py))
     }
     /// (3, 3) float: about the centre of mass, mesh axes, ``M·L²``; ``I[0, 1] = −∫ x y dm``.
     #[getter]
-    fn inertia(&self, py: Python<'_>) -> Py<PyAny> {
-        self.arrays.inertia.clone_ref(py)
+    fn inertia(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(self.arrays(py)?.inertia.clone_ref(py))
     }
     /// (3,) float: eigenvalues of ``inertia``, ascending.
     #[getter]
-    fn principal_moments(&self, py: Python<'_>) -> Py<PyAny> {
-        self.arrays.principal_moments.clone_ref(py)
+    fn principal_moments(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(self.arrays(py)?.principal_moments.clone_ref(py))
     }
     /// (3, 3) float: columns are the principal axes, a proper rotation.
     #[getter]
-    fn principal_axes(&self, py: Python<'_>) -> Py<PyAny> {
-        self.arrays.principal_axes.clone_ref(py)
+    fn principal_axes(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(self.arrays(py)?.principal_axes.clone_ref(py))
     }
     /// (10,) float: central third moments per unit density (xxx, xxy, ... zzz).
     #[getter]
-    fn central_third(&self, py: Python<'_>) -> Py<PyAny> {
-        self.arrays.central_third.clone_ref(py)
+    fn central_third(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(self.arrays(py)?.central_third.clone_ref(py))
     }
     /// (3,) float: ``sqrt(λ_k / mass)``, ``L``.
     #[getter]

@@ -1,7 +1,7 @@
 //! The one entry point every API function and command calls (`compute`), the request's
 //! keywords parsed once for it and for `validate_request`.
 use massprop::body::materials::Density;
-use massprop::body::request::{compute_arrays, About, Mode, Request};
+use massprop::body::request::{compute_arrays, compute_loaded, About, Mode, Request};
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -160,28 +160,58 @@ pub(crate) fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Reque
     Ok(req)
 }
 
+/// What `compute` and `compute_file` return: (MassProperties | None, Moments | None,
+/// CheckReport | None, warnings).
+type Computed = (
+    Option<Py<PyAny>>,
+    Option<Moments>,
+    Option<Py<CheckReport>>,
+    Vec<String>,
+);
+
 /// compute(vertices, faces, **request) -> (MassProperties | None, Moments | None,
 /// CheckReport | None, warnings): the one call behind every API function.
 #[pyfunction]
 #[pyo3(signature = (vertices, faces, **request))]
-#[allow(clippy::type_complexity)]
 pub(crate) fn compute<'py>(
     py: Python<'py>,
     vertices: PyReadonlyArray2<'py, f64>,
     faces: Faces<'py>,
     request: Option<&Bound<'py, PyDict>>,
-) -> PyResult<(
-    Option<Py<PyAny>>,
-    Option<Moments>,
-    Option<Py<CheckReport>>,
-    Vec<String>,
-)> {
+) -> PyResult<Computed> {
     crossing();
     let req = request_from(request)?;
     let out = with_arrays!(py, vertices, faces, |v, f| {
         crate::counters::validated();
         compute_arrays(v, f, &req)
     })?;
+    computed(py, out)
+}
+
+/// compute_file(path, **request) -> as `compute`, of the mesh in a file, read by the
+/// core so that no array crosses to Python (the command line prints numbers without
+/// numpy); the file's parts and declared unit stand in for the request's.
+#[pyfunction]
+#[pyo3(signature = (path, **request))]
+pub(crate) fn compute_file<'py>(
+    py: Python<'py>,
+    path: std::path::PathBuf,
+    request: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Computed> {
+    crossing();
+    let req = request_from(request)?;
+    let out = py
+        .detach(|| {
+            let mesh = massprop::io::load(&path)?;
+            crate::counters::validated();
+            compute_loaded(&mesh, &req)
+        })
+        .map_err(crate::errors::to_py)?;
+    computed(py, out)
+}
+
+/// The Python values of an outcome.
+fn computed(py: Python<'_>, out: massprop::Outcome) -> PyResult<Computed> {
     let report = out
         .report
         .map(|r| Py::new(py, CheckReport::from(r)))

@@ -12,13 +12,15 @@ import json
 import os
 import sys
 from collections.abc import Sequence
-from typing import Any, Callable, Optional
+from typing import TYPE_CHECKING, Any, Callable, Optional
 
 from .. import _core
 from .._core import MassPropError
-from .._mesh import Mesh, load
 from .._request import request_of
 from .._units import MODES, UNITS, material_density
+
+if TYPE_CHECKING:
+    from .._mesh import Mesh
 
 
 def number(text: str) -> float:
@@ -254,6 +256,8 @@ def emit(text: str, output: Optional[str]) -> bool:
 
 def each(paths: Sequence[str], work: Callable[[str, Mesh], Any]) -> tuple[list[Any], int]:
     """Runs ``work`` on every file; a bad file costs one error line, not the run."""
+    from .._mesh import load
+
     out, status = [], 0
     for path in paths:
         try:
@@ -265,6 +269,8 @@ def each(paths: Sequence[str], work: Callable[[str, Mesh], Any]) -> tuple[list[A
 
 
 def mesh_or_fail(path: str) -> Mesh | None:
+    from .._mesh import load
+
     try:
         return load(path)
     except (MassPropError, OSError) as err:

@@ -5,8 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from .._core import CheckReport
-from .._parts import PartProperties
-from .._props import MassProperties
+from .._props import MassProperties, PartProperties
 
 
 def num(x: float) -> str:
@@ -18,6 +17,8 @@ def vec(v: Any) -> str:
 
 
 def props_lines(p: MassProperties) -> list[str]:
+    # the figures as plain lists: printing them needs no numpy
+    d = p.to_dict()
     u, s = p.units(), p.unit_symbols()
     L, M, inertia = s["length"], s["mass"], u["inertia"]
     what = "convex hull of the vertices" if p.hull else p.mode
@@ -46,13 +47,13 @@ def props_lines(p: MassProperties) -> list[str]:
         lines.append(f"  density            {num(p.density)} {u['density']}")
     lines += [
         f"  mass               {num(p.mass)} {M}",
-        f"  centre of mass     {vec(p.center_of_mass)}  {L}",
+        f"  centre of mass     {vec(d['center_of_mass'])}  {L}",
         f"  inertia about the centre of mass, mesh axes, {inertia} (off-diagonal = -∫xy dm):",
-        *[f"    {vec(row)}" for row in p.inertia],
-        f"  principal moments  {vec(p.principal_moments)}  {inertia} (ascending)",
+        *[f"    {vec(row)}" for row in d["inertia"]],
+        f"  principal moments  {vec(d['principal_moments'])}  {inertia} (ascending)",
         "  principal axes (one per row, a right-handed frame):",
-        *[f"    {vec(axis)}" for axis in p.principal_axes.T],
-        f"  radii of gyration  {vec(p.radii_of_gyration)}  {L}",
+        *[f"    {vec(axis)}" for axis in d["principal_axes"]],
+        f"  radii of gyration  {vec(d['radii_of_gyration'])}  {L}",
     ]
     if any(p.repeated):
         lines.append(
@@ -83,7 +84,7 @@ def part_text(part: PartProperties) -> str:
     vol = f"volume {num(p.volume)} {u['volume']}, " if p.volume is not None else ""
     return (
         f"{head}: density {num(p.density)} {u['density']}, {vol}mass {num(p.mass)} {M}, "
-        f"centre of mass {' '.join(num(x) for x in p.center_of_mass)} {L}"
+        f"centre of mass {' '.join(num(x) for x in p.to_dict()['center_of_mass'])} {L}"
     )
 
 

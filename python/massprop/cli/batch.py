@@ -9,7 +9,6 @@ import sys
 from typing import Any
 
 from .._core import MassPropError
-from .._results import read_results, write_batch
 from ._flags import add_body, fail, number, request, whole
 
 
@@ -45,6 +44,8 @@ def add(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .._results import read_results, write_batch
+
     if args.jobs is not None and args.jobs < 1:
         print(f"massprop: error: --jobs must be at least 1, got {args.jobs}", file=sys.stderr)
         return 2

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .._mesh import Mesh
-from .._primitives import equivalent_box, equivalent_ellipsoid
 from .._props import mass_properties
-from ..formats import save
 from ._flags import add_body, add_format, each, request
 from ._text import num, vec
+
+if TYPE_CHECKING:
+    from .._mesh import Mesh
 
 
 def add(sub: Any) -> None:
@@ -26,6 +26,9 @@ def add(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .._primitives import equivalent_box, equivalent_ellipsoid
+    from ..formats import save
+
     symbols: dict[str, dict[str, str]] = {}
 
     def work(path: str, mesh: Mesh) -> dict[str, Any]:

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .._mesh import Mesh
 from .._props import moments_with_warnings
 from ._flags import add_format, add_policies, each, whole
+
+if TYPE_CHECKING:
+    from .._mesh import Mesh
 
 
 def add(sub: Any) -> None:

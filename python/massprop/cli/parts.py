@@ -7,7 +7,6 @@ import argparse
 import json
 from typing import Any
 
-from .._parts import mass_properties_per_part
 from .._units import UNITS
 from ._flags import add_format, add_policies, each
 from ._text import parts_text
@@ -26,6 +25,8 @@ def add(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .._parts import mass_properties_per_part
+
     options = {
         "unit": args.unit,
         "close_holes": args.close_holes,

@@ -10,11 +10,7 @@ import sys
 from typing import Any, Optional
 
 from .._core import MassPropError
-from .._mesh import load
-from .._parts import mass_properties_per_part
 from .._props import MassProperties, PartProperties, mass_properties
-from .._sim import SIMULATOR_MESHES, document
-from ..formats import save
 from ._flags import add_body, add_format, emit, fail, request
 from ._text import part_text, props_text
 
@@ -78,26 +74,24 @@ def run(args: argparse.Namespace) -> int:
     texts: list[str] = []
     status = 0
     for path in args.files:
-        try:
-            mesh = load(path)
-        except (MassPropError, OSError) as err:
-            fail(path, err)
-            status = 1
-            continue
         whole: Optional[MassProperties] = None
         parts: Optional[list[PartProperties]] = None
         try:
-            whole = mass_properties(mesh, **opts, parts=per_part)
+            # the file is read by the core: printing the numbers needs no arrays
+            whole = mass_properties(path, **opts, parts=per_part)
             parts = whole.parts if per_part else None
-        except MassPropError as err:
+        except (MassPropError, OSError) as err:
             fail(path, err)
             status = 1
             if not args.per_part:
                 continue
             try:
                 # the whole has no answer: each part on its own still may
-                parts = mass_properties_per_part(mesh, **opts)
-            except MassPropError:
+                from .._mesh import load
+                from .._parts import mass_properties_per_part
+
+                parts = mass_properties_per_part(load(path), **opts)
+            except (MassPropError, OSError):
                 continue
         doc: dict[str, Any] = {"file": path, **(whole.to_dict() if whole is not None else {})}
         text = props_text(path, whole) if whole is not None else f"{path}: whole not integrated"
@@ -129,6 +123,9 @@ def _robot(args: argparse.Namespace) -> int:
     if args.output and len(args.files) > 1:
         print("massprop: error: --output takes one input file", file=sys.stderr)
         return 2
+    from .._mesh import load
+    from .._sim import document
+
     status = 0
     for path in args.files:
         try:
@@ -166,6 +163,9 @@ def _loadable(args: argparse.Namespace, path: str, mesh: Any) -> tuple[str, bool
     """The mesh file a full robot file refers to, and whether that path is relative to
     the output: the input when the simulator reads its format, else an STL copy written
     beside the output (the working folder for standard output)."""
+    from .._sim import SIMULATOR_MESHES
+    from ..formats import save
+
     out_dir = os.path.dirname(os.path.abspath(args.output)) if args.output else os.getcwd()
     target = os.path.abspath(path)
     if os.path.splitext(path)[1].lower() not in SIMULATOR_MESHES[args.format]:

@@ -8,7 +8,6 @@ import sys
 from typing import Any
 
 from .._core import MassPropError
-from .._urdf_fill import fill
 from ._flags import add_policies, density, emit, fail
 from ._text import num
 
@@ -52,6 +51,8 @@ def checked(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .._urdf_fill import fill
+
     packages = {}
     for item in args.package_path:
         name, sep, folder = item.partition("=")

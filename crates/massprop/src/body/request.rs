@@ -26,7 +26,7 @@ use crate::kernels::moments::{Moments, Region};
 use crate::mesh::units::LengthUnit;
 use crate::mesh::units::UnitChoice;
 use crate::mesh::weld::validate_tolerance;
-use crate::mesh::{FaceIndex, MeshView};
+use crate::mesh::{FaceIndex, Mesh, MeshView};
 use crate::surface::report::CheckReport;
 use crate::surface::solid::{prepare, SolidOptions};
 use crate::surface::topology::check_welded;
@@ -248,6 +248,27 @@ pub fn compute_arrays<I: FaceIndex>(
 ) -> Result<Outcome> {
     let r = resolve(req)?;
     run(&MeshView::new(vertices, faces)?, req, &r)
+}
+
+/// As [`compute`], of a mesh read from a file: the file's parts and the unit it
+/// declares stand in for the request's when the request gives none (as they do when
+/// the mesh is handed over as arrays with its parts and unit).
+///
+/// ```
+/// use massprop::{body::request::compute_loaded, shapes::box_mesh, LengthUnit, Request};
+/// let mut part = box_mesh([0.0; 3], [10.0, 20.0, 30.0]); // millimetres, as a 3MF says
+/// part.unit = Some(LengthUnit::Mm);
+/// let out = compute_loaded(&part, &Request::default()).unwrap();
+/// let volume = out.properties.unwrap().volume;
+/// assert!((volume - 6e-6).abs() < 1e-20, "{volume}"); // m³
+/// ```
+pub fn compute_loaded(mesh: &Mesh, req: &Request) -> Result<Outcome> {
+    let mut req = req.clone();
+    if req.parts.names.is_empty() {
+        req.parts.names = mesh.parts.clone();
+    }
+    req.declared_unit = req.declared_unit.or(mesh.unit);
+    compute(&mesh.try_view()?, &req)
 }
 
 /// Each part of the mesh on its own (see [`crate::body::parts`]), as [`compute`]
