@@ -52,6 +52,7 @@ bench: build $(TEST_STAMP)
 	$(PY) bench/batch.py
 	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
 	$(PY) bench/compare.py
+	$(PY) bench/targets.py
 
 # the readers on random and mutated bytes for longer, under a 4 GiB address-space cap
 # (a reader that tried to allocate without bound fails here); FUZZ_CASES=N to set the

@@ -42,12 +42,20 @@ pub(crate) fn check_clean<I: FaceIndex>(
     let pieces = balanced_pieces(&corners.start);
     let faces = mesh.faces();
     let index = |s: u32| faces[s as usize].to_index().unwrap_or(0);
+    let alone = pieces.len() == 1; // on this thread (see `map_range`)
+    let join = |a: u32, b: u32| {
+        if alone {
+            vertices_uf.union_alone(a, b)
+        } else {
+            vertices_uf.union(a, b)
+        }
+    };
     let fans = map_range(pieces.len(), |k| {
         let piece = pieces[k].clone();
         // one loop per kind of weld, so the common one reads no map
         match &weld.map {
-            None => corners.fans_in(|s| index(s) as u32, piece, &vertices_uf),
-            Some(map) => corners.fans_in(|s| map[index(s)], piece, &vertices_uf),
+            None => corners.fans_in(|s| index(s) as u32, piece, &join),
+            Some(map) => corners.fans_in(|s| map[index(s)], piece, &join),
         }
     });
     if !fans.into_iter().all(|ok| ok) {
@@ -113,12 +121,12 @@ fn corner(at: &impl Fn(u32) -> u32, v: u32, slot: u32) -> Option<(u32, u32)> {
 /// corner to `image(n)`, the corner whose edge comes in from its `n`, leads from the
 /// first corner through all of them and back. That map is then a permutation (each
 /// edge at `v` run once each way) with one cycle (no bow tie). Joins `v` to each
-/// larger neighbour in `vertices_uf`.
+/// larger neighbour.
 #[inline(always)]
 fn one_fan(
     corners: &[(u32, u32)],
     v: u32,
-    vertices_uf: &UnionFind,
+    join: &impl Fn(u32, u32),
     image: impl Fn(u32) -> Option<usize>,
 ) -> bool {
     let mut i = 0;
@@ -128,7 +136,7 @@ fn one_fan(
             return false;
         };
         if n > v {
-            vertices_uf.union(v, n);
+            join(v, n);
         }
         if j == 0 {
             return step == corners.len();
@@ -193,13 +201,12 @@ impl Corners {
     }
 
     /// Whether every vertex in `vertices` has one fan of corners (see [`one_fan`]),
-    /// joining the neighbours in `vertices_uf`; `at(slot)` is the welded vertex at a
-    /// corner.
+    /// joining the neighbours; `at(slot)` is the welded vertex at a corner.
     fn fans_in(
         &self,
         at: impl Fn(u32) -> u32,
         vertices: Range<usize>,
-        vertices_uf: &UnionFind,
+        join: &impl Fn(u32, u32),
     ) -> bool {
         // kept across vertices: a fresh array per vertex would be zeroed each time
         let (mut few, mut many) = ([(0u32, 0u32); SMALL], Vec::new());
@@ -215,8 +222,14 @@ impl Corners {
                     }
                 }
                 let few = &few[..slots.len()];
-                one_fan(few, v as u32, vertices_uf, |n| {
-                    few.iter().position(|c| c.0 == n)
+                one_fan(few, v as u32, join, |n| {
+                    // every corner compared, no early exit: the match's place is
+                    // random, and a branch on it would be mispredicted at each step
+                    let last =
+                        few.iter()
+                            .enumerate()
+                            .fold(usize::MAX, |at, (i, c)| if c.0 == n { i } else { at });
+                    (last != usize::MAX).then_some(last)
                 })
             } else {
                 many.clear();
@@ -228,7 +241,7 @@ impl Corners {
                 }
                 many.sort_unstable_by_key(|c| c.0);
                 let sorted = &many;
-                one_fan(sorted, v as u32, vertices_uf, |n| {
+                one_fan(sorted, v as u32, join, |n| {
                     sorted.binary_search_by_key(&n, |c| c.0).ok()
                 })
             };

@@ -59,6 +59,18 @@ impl UnionFind {
         }
     }
 
+    /// [`UnionFind::union`] when no other thread is using the sets: the link is a
+    /// plain store, not a compare-and-swap (a locked instruction, which costs as much
+    /// as the rest of a union on a mesh that fits the caches). The sets come out the
+    /// same.
+    pub(crate) fn union_alone(&self, a: u32, b: u32) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            let (lo, hi) = if ra < rb { (ra, rb) } else { (rb, ra) };
+            self.0[hi as usize].store(lo, Relaxed);
+        }
+    }
+
     /// Whether `x` is the root of its set (once no union is running).
     pub(crate) fn is_root(&self, x: u32) -> bool {
         self.0[x as usize].load(Relaxed) == x
@@ -92,5 +104,11 @@ mod tests {
             assert_eq!(split.find(x), x % 2, "element {x}");
         }
         assert_eq!((0..n).filter(|&x| split.is_root(x)).count(), 2);
+        // the same unions by one thread alone, linking with plain stores
+        let alone = UnionFind::new(n as usize);
+        for i in 0..n - 2 {
+            alone.union_alone((i * 7919) % (n - 2), (i * 7919) % (n - 2) + 2);
+        }
+        assert!((0..n).all(|x| alone.find(x) == split.find(x)));
     }
 }
