@@ -278,8 +278,14 @@ def peak_memory(n: int, check: bool) -> float:
             "import numpy as np, massprop;"
             "kib = lambda key: int(next(line.split()[1] for line in open('/proc/self/status')"
             " if line.startswith(key)));"
+            # the API is imported on first use, and its first call on more than a few
+            # thousand faces starts the thread pool: both before the baseline, so the
+            # figure is the mesh's
+            "props = massprop.mass_properties;"
+            "warm = (np.random.default_rng(0).random((60000, 3)), np.arange(60000).reshape(-1, 3));"
+            "props(warm, check=False);"
             f"d = np.load({path!r}); v, f = d['v'], d['f']; base = kib('VmRSS:');"
-            f"massprop.mass_properties((v, f), check={check});"
+            f"props((v, f), check={check});"
             "print((kib('VmHWM:') - base) / 1024)"
         )
         r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
