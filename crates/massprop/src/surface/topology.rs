@@ -60,7 +60,7 @@ pub fn component_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) ->
 
 /// Checks the surface, welding exactly equal positions. A clean surface (every edge
 /// run once each way, one fan of faces at every vertex) is checked from the corners at
-/// each vertex ([`crate::surface::clean`]: a hash of the vertices, a counting sort of
+/// each vertex (`surface/clean.rs`: a hash of the vertices, a counting sort of
 /// the 3m corners, a union-find of the vertices); any other goes through the half-edge
 /// table (a counting sort of the 3m half-edges and two union-finds), which says what
 /// is wrong. Both give the same report.
