@@ -15,6 +15,12 @@ pub const CHUNK: usize = 4096;
 /// than half of three chunks' work. The chunks, and so the bits, are the same.
 pub const PARALLEL_CHUNKS: usize = 4;
 
+/// Whether a pass over `faces` faces is worth handing to other threads (see
+/// [`PARALLEL_CHUNKS`]): the one rule the reductions and the surface checks follow.
+pub(crate) fn worth_sharing(faces: usize) -> bool {
+    faces.div_ceil(CHUNK) >= PARALLEL_CHUNKS
+}
+
 /// An exact pair `hi + lo` with `|lo| ≤ ulp(hi)/2`, the running sum of a compensated
 /// summation (a double-double number).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -164,7 +170,7 @@ where
     #[cfg(feature = "parallel")]
     let parts: Vec<T> = {
         use rayon::prelude::*;
-        if chunks >= PARALLEL_CHUNKS {
+        if worth_sharing(n) {
             (0..chunks)
                 .into_par_iter()
                 .map(|c| kernel(range(c)))

@@ -248,13 +248,11 @@ impl HalfEdges {
 /// thread, in order.
 pub(crate) fn balanced_pieces(start: &[u32]) -> Vec<Range<usize>> {
     let (n, total) = (start.len() - 1, *start.last().unwrap_or(&0) as usize);
-    // small meshes in one piece, on the calling thread (see `PARALLEL_CHUNKS`)
-    let serial =
-        total < 3 * crate::numeric::accumulate::PARALLEL_CHUNKS * crate::numeric::accumulate::CHUNK;
-    let threads = if serial {
-        0
-    } else {
+    // a small mesh (three items a face) in one piece, on the calling thread
+    let threads = if crate::numeric::accumulate::worth_sharing(total / 3) {
         crate::numeric::accumulate::threads()
+    } else {
+        0
     };
     let count = (8 * threads).clamp(1, n.max(1));
     let mut cuts: Vec<usize> = (0..=count)
