@@ -425,10 +425,7 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
 
 /// Whether two closed, outward surfaces enclose volume in common.
 fn surfaces_overlap(a: &Mesh, b: &Mesh) -> bool {
-    let mut both = a.clone();
-    let base = (both.vertices.len() / 3) as u32;
-    both.vertices.extend(&b.vertices);
-    both.faces.extend(b.faces.iter().map(|k| k + base));
+    let both = Mesh::joined(&[a, b]);
     let Ok(v) = both.try_view() else {
         return false;
     };

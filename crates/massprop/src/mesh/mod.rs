@@ -323,6 +323,18 @@ impl Mesh {
         }
     }
 
+    /// The meshes one after the other as one mesh, each one's faces renumbered past the
+    /// vertices before it (no parts, no unit).
+    pub(crate) fn joined(meshes: &[&Mesh]) -> Mesh {
+        let mut all = Mesh::default();
+        for m in meshes {
+            let base = (all.vertices.len() / 3) as u32;
+            all.vertices.extend(&m.vertices);
+            all.faces.extend(m.faces.iter().map(|i| i + base));
+        }
+        all
+    }
+
     /// The same surface with every face wound the other way (inside out).
     pub fn flipped(&self) -> Mesh {
         let faces = self

@@ -60,3 +60,18 @@ pub fn uv_sphere(rings: usize, segments: usize) -> Mesh {
     }
     Mesh::from_points(&pts, &tris)
 }
+
+/// The mesh with every face given its own three vertices, as STL stores it.
+#[cfg(test)]
+pub(crate) fn soup(mesh: &Mesh) -> Mesh {
+    let view = mesh.view();
+    Mesh {
+        vertices: mesh
+            .faces
+            .iter()
+            .flat_map(|&i| view.vertex(i as usize))
+            .collect(),
+        faces: (0..mesh.faces.len() as u32).collect(),
+        ..Mesh::default()
+    }
+}

@@ -2,25 +2,27 @@
 //!
 //! The full check ([`crate::surface::topology`]) sorts the half-edges into one group
 //! per edge, then walks the groups to classify each edge and to join faces into
-//! components and corners into fans. On a closed, consistently oriented surface, what
-//! nearly every call is given, all of that follows from the corners at each vertex
-//! alone. A face's corner at `v` runs one edge out of `v`, to `n`, and one into it,
-//! from `p`; map each corner to the corner at `v` whose edge comes in from its `n`.
-//! Every edge at `v` is run exactly once each way exactly when that map is a
-//! permutation of the corners at `v`, and its cycles are the fans at `v`: the two
-//! faces of edge `v–n` are a corner and its image, joined there once per edge.
+//! components and corners into fans. On a closed, consistently oriented surface with
+//! one fan of faces at every vertex, what nearly every call is given, all of that
+//! follows from the corners at each vertex alone. A face's corner at `v` runs one edge
+//! out of `v`, to `n`, and one into it, from `p`; map each corner to the corner at `v`
+//! whose edge comes in from its `n`. Every edge at `v` is run exactly once each way
+//! exactly when that map is a permutation of the corners at `v`, and its cycles are
+//! the fans at `v`: one cycle through all the corners is one fan.
 //!
 //! So the corners are bucketed by vertex (one counting sort of `3m` numbers, half the
-//! work of the edge table's), each bucket is tested on its own on all threads, and
-//! faces are joined into components across each edge once. When a bucket fails (an
-//! edge with one face, or three, or two run the same way) or a face repeats a vertex,
-//! [`check_clean`] gives up and the caller runs the full check, which says what is
-//! wrong. When it answers, its report is the full check's, field for field.
+//! work of the edge table's), each bucket is walked on its own on all threads, and each
+//! vertex is joined to its neighbours in a union-find of the vertices: with one fan at
+//! every vertex, its components are the faces' components. When a bucket fails (an
+//! edge with one face, or three, or two run the same way, or a vertex where fans meet)
+//! or a face repeats a vertex, [`check_clean`] gives up and the caller runs the full
+//! check, which says what is wrong. When it answers, its report is the full check's,
+//! field for field.
 use std::ops::Range;
 
 use crate::mesh::weld::Weld;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::numeric::accumulate::{for_each_mut, map_range, threads, CHUNK, PARALLEL_CHUNKS};
+use crate::numeric::accumulate::{for_each_mut, map_range, threads, worth_sharing};
 use crate::surface::half_edges::balanced_pieces;
 use crate::surface::report::CheckReport;
 use crate::surface::topology::{face_pass, unreferenced_vertices, EXAMPLES};
@@ -28,7 +30,8 @@ use crate::surface::union_find::UnionFind;
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// The report of [`crate::surface::topology::check_welded`] when the surface welded by
-/// `weld` runs every edge once each way and no face repeats a vertex; `None` otherwise.
+/// `weld` runs every edge once each way, has one fan of faces at every vertex and no
+/// face that repeats a vertex; `None` otherwise.
 pub(crate) fn check_clean<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     weld: &Weld,
@@ -161,10 +164,10 @@ impl Corners {
         // a counting sort, the corners cut into one range per thread (at most
         // `MAX_RANGES`, each with its own n counts), each range counted and then
         // placed after the ranges before it in every bucket
-        let ranges = if total < 3 * PARALLEL_CHUNKS * CHUNK {
-            1
-        } else {
+        let ranges = if worth_sharing(mesh.face_count()) {
             threads().clamp(1, MAX_RANGES)
+        } else {
+            1
         };
         let range = |t: usize| t * total / ranges..(t + 1) * total / ranges;
         let mut cursors: Vec<Vec<u32>> = map_range(ranges, |t| {
@@ -256,7 +259,7 @@ impl Corners {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::shapes::{box_mesh, uv_sphere};
+    use crate::mesh::shapes::{box_mesh, soup, uv_sphere};
     use crate::surface::half_edges::HalfEdges;
     use crate::surface::topology::check_edges;
     use crate::Mesh;
@@ -267,16 +270,6 @@ mod tests {
         let clean = check_clean(&v, &Weld::of(&v, 0.0));
         let full = check_edges(&v, &HalfEdges::from_weld(&v, Weld::of(&v, 0.0)));
         (clean, full)
-    }
-
-    fn joined(meshes: &[Mesh]) -> Mesh {
-        let mut all = Mesh::default();
-        for m in meshes {
-            let base = (all.vertices.len() / 3) as u32;
-            all.vertices.extend(&m.vertices);
-            all.faces.extend(m.faces.iter().map(|i| i + base));
-        }
-        all
     }
 
     /// A unit box whose edge 0–1 carries a zero-area face: the face (0, 1) was split
@@ -303,15 +296,6 @@ mod tests {
     #[test]
     fn clean_surfaces_get_the_full_checks_report() {
         let b = box_mesh([0.0; 3], [1.0; 3]);
-        let soup = Mesh {
-            vertices: b
-                .faces
-                .iter()
-                .flat_map(|&i| b.view().vertex(i as usize))
-                .collect(),
-            faces: (0..36).collect(),
-            ..Mesh::default()
-        };
         let far = box_mesh([5.0, 0.0, 0.0], [1.0; 3]);
         let cavity = box_mesh([0.0; 3], [0.5; 3]).flipped();
         let mut spare = uv_sphere(12, 24);
@@ -319,10 +303,10 @@ mod tests {
         for (name, mesh, components, degenerate) in [
             ("box", b.clone(), 1, 0),
             ("inside-out box", b.flipped(), 1, 0),
-            ("soup", soup, 1, 0),
+            ("soup", soup(&b), 1, 0),
             ("sphere", uv_sphere(40, 80), 1, 0),
-            ("two boxes", joined(&[b.clone(), far]), 2, 0),
-            ("box with a cavity", joined(&[b.clone(), cavity]), 2, 0),
+            ("two boxes", Mesh::joined(&[&b, &far]), 2, 0),
+            ("box with a cavity", Mesh::joined(&[&b, &cavity]), 2, 0),
             ("sphere and a spare vertex", spare, 1, 0),
             ("box with a sliver", box_with_a_sliver(), 1, 1),
         ] {
@@ -358,8 +342,8 @@ mod tests {
             ("a face turned", turned),
             ("a face doubled both ways", doubled),
             ("a face repeating a vertex", repeated),
-            ("two boxes at a corner", joined(&[b.clone(), corner])),
-            ("two boxes along an edge", joined(&[b.clone(), edge])),
+            ("two boxes at a corner", Mesh::joined(&[&b, &corner])),
+            ("two boxes along an edge", Mesh::joined(&[&b, &edge])),
             ("empty", Mesh::default()),
         ] {
             let (clean, full) = both(&mesh);
@@ -429,7 +413,8 @@ mod tests {
         // large enough for the parallel counting sort and the partitioned weld test
         let b = box_mesh([0.0; 3], [1.0; 3]);
         let sphere = uv_sphere(150, 160);
-        let big = joined(&[sphere.clone(), b.map_vertices(|p| [p[0] + 3.0, p[1], p[2]])]);
+        let moved = b.map_vertices(|p| [p[0] + 3.0, p[1], p[2]]);
+        let big = Mesh::joined(&[&sphere, &moved]);
         let mut pinched = big.clone();
         pinched.faces.swap(3000, 3001);
         let run = |mesh: &Mesh, threads: usize| {

@@ -376,7 +376,7 @@ fn zero_area(t: &[[f64; 3]; 3]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::shapes::box_mesh;
+    use crate::mesh::shapes::{box_mesh, soup};
     use crate::Mesh;
 
     #[test]
@@ -433,24 +433,12 @@ mod tests {
     fn split_vertices_are_welded_and_bow_ties_found() {
         // Every face with its own three vertices, as in STL.
         let b = box_mesh([0.0; 3], [1.0, 1.0, 1.0]);
-        let soup = Mesh {
-            vertices: b
-                .faces
-                .iter()
-                .flat_map(|&i| b.view().vertex(i as usize))
-                .collect(),
-            faces: (0..36).collect(),
-            ..Mesh::default()
-        };
-        let r = check(&soup.view());
+        let r = check(&soup(&b).view());
         assert!(r.ok() && r.manifold);
         assert_eq!(r.welded_vertices, 8);
         // Two cubes sharing one corner: closed, but that corner is a bow tie.
         let c = b.map_vertices(|p| [p[0] + 1.0, p[1] + 1.0, p[2] + 1.0]);
-        let mut two = b.clone();
-        two.vertices.extend(&c.vertices);
-        two.faces.extend(c.faces.iter().map(|i| i + 8));
-        let r = check(&two.view());
+        let r = check(&Mesh::joined(&[&b, &c]).view());
         assert!(r.ok() && !r.manifold);
         assert_eq!((r.components, r.nonmanifold_vertices), (2, 1));
     }
