@@ -54,25 +54,27 @@ def density(text: str) -> Any:
         return text
 
 
+def _named(text: str, value: Callable[[str], Any], spelled: str) -> tuple[Optional[str], Any]:
+    """``VALUE`` (the body's) or ``NAME=VALUE`` (part NAME's), the value read by
+    ``value``; ``spelled`` is how the usage writes the pair."""
+    name, eq, given = text.rpartition("=")
+    if not eq:
+        return None, value(text)
+    if not name:
+        raise argparse.ArgumentTypeError(f"'{text}': {spelled} needs a part name")
+    return name, value(given)
+
+
 def named_density(text: str) -> tuple[Optional[str], Any]:
     """``VALUE`` (the body's density) or ``NAME=VALUE`` (part NAME's): a number or a
     material."""
-    name, eq, value = text.rpartition("=")
-    if not eq:
-        return None, density(text)
-    if not name:
-        raise argparse.ArgumentTypeError(f"'{text}': NAME=VALUE needs a part name")
-    return name, density(value)
+    return _named(text, density, "NAME=VALUE")
 
 
 def named_mass(text: str) -> tuple[Optional[str], float]:
     """``KG`` (the body's mass) or ``NAME=KG`` (part NAME's)."""
-    name, eq, value = text.rpartition("=")
-    if not eq:
-        return None, number(text)
-    if not name:
-        raise argparse.ArgumentTypeError(f"'{text}': NAME=KG needs a part name")
-    return name, number(value)
+    name, kg = _named(text, number, "NAME=KG")
+    return name, float(kg)
 
 
 def density_file(path: str) -> dict[str, Any]:

@@ -647,13 +647,11 @@ mod tests {
                     property float z\nelement face 2\nproperty list uchar int vertex_indices\n\
                     property float red\nproperty float green\nproperty float blue\nend_header\n\
                     0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 0.5 0\n3 0 2 1 0 0 1\n";
-        let names: Vec<_> = parse(text.as_bytes())
-            .unwrap()
-            .parts
-            .into_iter()
-            .map(|p| p.name)
-            .collect();
-        assert_eq!(names, ["#ff8000", "#0000ff"]);
+        let names = |text: &str| -> Vec<String> {
+            let parts = parse(text.as_bytes()).unwrap().parts;
+            parts.into_iter().map(|p| p.name).collect()
+        };
+        assert_eq!(names(text), ["#ff8000", "#0000ff"]);
         let text = text
             .replace(
                 "property float red\nproperty float green\nproperty float blue",
@@ -661,13 +659,7 @@ mod tests {
             )
             .replace("1 0.5 0\n", "4\n")
             .replace("0 0 1\n", "9\n");
-        let names: Vec<_> = parse(text.as_bytes())
-            .unwrap()
-            .parts
-            .into_iter()
-            .map(|p| p.name)
-            .collect();
-        assert_eq!(names, ["body 4", "body 9"]);
+        assert_eq!(names(&text), ["body 4", "body 9"]);
     }
 
     #[test]
