@@ -189,3 +189,21 @@ def test_printing_the_numbers_of_a_file_imports_no_numpy():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert '"center_of_mass"' in r.stdout and "principal moments" in r.stdout
+
+
+def test_every_public_name_resolves_and_is_listed():
+    # the package imports its names on first use: `__all__`, the lazy table and the
+    # typing imports list them apart, so a name left out of one fails here
+    import subprocess
+    import sys
+
+    code = (
+        "import massprop\n"
+        "missing = [n for n in massprop.__all__ if getattr(massprop, n, None) is None]\n"
+        "assert not missing, missing\n"
+        "extra = set(massprop._WHERE) - set(massprop.__all__)\n"
+        "assert not extra, extra\n"
+        "assert set(massprop.__all__) <= set(dir(massprop))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
