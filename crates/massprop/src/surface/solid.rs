@@ -15,14 +15,15 @@
 //!
 //! A refusal is [`Error::NotASolid`]: the check report and the remedies.
 use crate::error::Remedy;
-use crate::mesh::weld::Weld;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::holes::close_holes;
 use crate::surface::hull::convex_hull;
 use crate::surface::orient::orient;
 use crate::surface::pairing::unbalanced_after;
-use crate::surface::topology::{check_edges, validate_tolerance, CheckReport};
+use crate::surface::topology::{
+    check_edges, check_keeping_edges, validate_tolerance, CheckReport, Edges,
+};
 use crate::{Error, Mesh, Result};
 
 /// How a mesh that is not a perfect closed outward surface is handled.
@@ -91,14 +92,7 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         return Err(Error::InvalidMesh("the mesh has no faces".into()));
     }
     let tol = validate_tolerance(opts.weld_tolerance)?;
-    let weld = Weld::of(mesh, tol);
-    let (report, edges) = match crate::surface::clean::check_clean(mesh, &weld) {
-        Some(report) => (report, Edges::Later(weld)),
-        None => {
-            let edges = HalfEdges::from_weld(mesh, weld);
-            (check_edges(mesh, &edges), Edges::Built(edges))
-        }
-    };
+    let (report, edges) = check_keeping_edges(mesh, tol);
     apply(mesh, opts, tol, edges, report.clone()).map_err(|e| match e {
         Error::Topology(reason) | Error::InvalidMesh(reason) => Error::Undefined {
             reason,
@@ -106,22 +100,6 @@ pub fn prepare<I: FaceIndex>(mesh: &MeshView<'_, I>, opts: &SolidOptions) -> Res
         },
         other => other,
     })
-}
-
-/// The half-edge table of the input, built only when a repair walks it (a clean
-/// surface is checked without one, see [`crate::surface::clean`]).
-enum Edges {
-    Built(HalfEdges),
-    Later(Weld),
-}
-
-impl Edges {
-    fn get<I: FaceIndex>(self, mesh: &MeshView<'_, I>) -> HalfEdges {
-        match self {
-            Edges::Built(edges) => edges,
-            Edges::Later(weld) => HalfEdges::from_weld(mesh, weld),
-        }
-    }
 }
 
 /// The policies, given the check of the input.

@@ -72,9 +72,40 @@ pub fn check<I: FaceIndex>(mesh: &MeshView<'_, I>) -> CheckReport {
 /// welds exactly equal positions only). Welding is for the topology only: the
 /// integrated geometry is never moved.
 pub fn check_welded<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> CheckReport {
+    check_keeping_edges(mesh, tolerance).0
+}
+
+/// The half-edge table of a checked mesh: built when the full check ran, else built
+/// only if a repair walks it (a clean surface is checked without one).
+pub(crate) enum Edges {
+    Built(HalfEdges),
+    Later(Weld),
+}
+
+impl Edges {
+    /// The table, built now if the check did not need it.
+    pub(crate) fn get<I: FaceIndex>(self, mesh: &MeshView<'_, I>) -> HalfEdges {
+        match self {
+            Edges::Built(edges) => edges,
+            Edges::Later(weld) => HalfEdges::from_weld(mesh, weld),
+        }
+    }
+}
+
+/// [`check_welded`], keeping what it built for the repairs: the clean check first
+/// ([`crate::surface::clean`]), the half-edge table when that gives up.
+pub(crate) fn check_keeping_edges<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    tolerance: f64,
+) -> (CheckReport, Edges) {
     let weld = Weld::of(mesh, tolerance);
-    crate::surface::clean::check_clean(mesh, &weld)
-        .unwrap_or_else(|| check_edges(mesh, &HalfEdges::from_weld(mesh, weld)))
+    match crate::surface::clean::check_clean(mesh, &weld) {
+        Some(report) => (report, Edges::Later(weld)),
+        None => {
+            let edges = HalfEdges::from_weld(mesh, weld);
+            (check_edges(mesh, &edges), Edges::Built(edges))
+        }
+    }
 }
 
 /// [`check_welded`] from the half-edges already built (so a caller that goes on to
