@@ -2,7 +2,7 @@
 //! random or mutated, makes a reader panic. Inputs that once crashed or that the issue
 //! names (truncated STL, lying PLY header, OBJ index 0, glTF without its buffer) live in
 //! `tests/corpus/`, each with the message it must produce in `tests/corpus/expected.txt`.
-use massprop::io::{self, gltf, obj, off, ply, stl, threemf};
+use massprop::io::{self, collada, gltf, obj, off, ply, stl, threemf};
 use massprop::shapes::uv_sphere;
 use massprop::{LengthUnit, MassProperties, Mesh};
 use proptest::prelude::*;
@@ -23,6 +23,7 @@ fn every_encoding(m: &Mesh) -> Vec<(&'static str, Vec<u8>)> {
         ("a.off", off::to_text(m).into_bytes()),
         ("a.glb", gltf::to_glb(m, None)),
         ("a.3mf", threemf::to_bytes(m, LengthUnit::M, None)),
+        ("a.dae", collada::to_text(m).into_bytes()),
     ]
 }
 
@@ -86,7 +87,7 @@ fn the_corpus_of_bad_files_gives_its_messages() {
 
 fn all_parsers(bytes: &[u8]) {
     for name in [
-        "x.stl", "x.obj", "x.ply", "x.off", "x.glb", "x.gltf", "x.3mf", "x.bin",
+        "x.stl", "x.obj", "x.ply", "x.off", "x.glb", "x.gltf", "x.3mf", "x.dae", "x.bin",
     ] {
         let _ = io::parse(name, bytes);
     }
@@ -96,6 +97,8 @@ fn all_parsers(bytes: &[u8]) {
     let _ = off::parse(bytes);
     let _ = gltf::parse(bytes, None);
     let _ = threemf::parse(bytes);
+    let _ = collada::parse(bytes);
+    let _ = collada::parse_with(bytes, collada::UpAxis::ToZ);
 }
 
 /// 256 cases per run in `make test`; `FUZZ_CASES=100000 cargo test --test readers` to
@@ -117,7 +120,7 @@ proptest! {
 
     #[test]
     fn mutated_files_never_panic(
-        which in 0usize..8, edits in prop::collection::vec((any::<prop::sample::Index>(), any::<u8>()), 1..8),
+        which in 0usize..9, edits in prop::collection::vec((any::<prop::sample::Index>(), any::<u8>()), 1..8),
         cut in any::<prop::sample::Index>(), truncate in any::<bool>()
     ) {
         let m = uv_sphere(3, 4);

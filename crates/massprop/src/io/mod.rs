@@ -2,6 +2,8 @@
 //! input: every problem is an [`Error::Format`] naming the file, what is wrong, and where.
 use crate::{Error, Mesh, Result};
 
+#[cfg(feature = "collada")]
+pub mod collada;
 #[cfg(feature = "gltf")]
 pub mod gltf;
 mod labels;
@@ -95,6 +97,8 @@ pub enum Format {
     Gltf,
     /// 3D Manufacturing Format.
     ThreeMf,
+    /// COLLADA (`.dae`).
+    Collada,
 }
 
 impl Format {
@@ -107,6 +111,7 @@ impl Format {
             "off" => Format::Off,
             "gltf" | "glb" => Format::Gltf,
             "3mf" => Format::ThreeMf,
+            "dae" => Format::Collada,
             _ => return None,
         })
     }
@@ -140,6 +145,8 @@ impl Format {
             Some(Format::Stl)
         } else if word.ends_with("OFF") && word.len() <= 6 {
             Some(Format::Off)
+        } else if first.starts_with('<') && head.contains("<COLLADA") {
+            Some(Format::Collada)
         } else if first.starts_with('{') && head.contains("\"asset\"") {
             Some(Format::Gltf)
         } else if ["v", "f", "o", "g", "vn", "vt", "mtllib", "usemtl", "s"].contains(&word) {
@@ -204,6 +211,8 @@ fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Mesh> {
         Format::Gltf => gltf::parse(bytes, p.parent()),
         #[cfg(feature = "threemf")]
         Format::ThreeMf => threemf::parse(bytes),
+        #[cfg(feature = "collada")]
+        Format::Collada => collada::parse(bytes),
         #[allow(unreachable_patterns)]
         other => Err(format!(
             "the {other:?} reader is not compiled in (cargo feature)"
@@ -222,20 +231,22 @@ pub fn supported_extensions() -> Vec<&'static str> {
         (cfg!(feature = "gltf"), ".gltf"),
         (cfg!(feature = "gltf"), ".glb"),
         (cfg!(feature = "threemf"), ".3mf"),
+        (cfg!(feature = "collada"), ".dae"),
     ];
     all.into_iter().filter(|a| a.0).map(|a| a.1).collect()
 }
 
-/// The mesh writers, by extension: binary STL, OBJ, ASCII PLY, OFF, GLB and 3MF
+/// The mesh writers, by extension: binary STL, OBJ, ASCII PLY, OFF, GLB, 3MF and COLLADA
 /// (metres). Coordinates are written to round-trip exactly where the format allows
 /// (STL and glTF store float32).
-const WRITERS: [(&str, bool); 6] = [
+const WRITERS: [(&str, bool); 7] = [
     (".stl", cfg!(feature = "stl")),
     (".obj", cfg!(feature = "obj")),
     (".ply", cfg!(feature = "ply")),
     (".off", cfg!(feature = "off")),
     (".glb", cfg!(feature = "gltf")),
     (".3mf", cfg!(feature = "threemf")),
+    (".dae", cfg!(feature = "collada")),
 ];
 
 /// The extensions [`encode`] writes.
@@ -264,6 +275,8 @@ pub fn encode(mesh: &Mesh, path: &str) -> Result<Vec<u8>> {
         ".glb" => gltf::to_glb(mesh, None),
         #[cfg(feature = "threemf")]
         ".3mf" => threemf::to_bytes(mesh, crate::LengthUnit::M, None),
+        #[cfg(feature = "collada")]
+        ".dae" => collada::to_text(mesh).into_bytes(),
         _ => {
             return Err(Error::InvalidArgument(format!(
                 "{path}: cannot write '{ext}' files (use {})",

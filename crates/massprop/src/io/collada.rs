@@ -1,0 +1,1122 @@
+//! COLLADA 1.4 / 1.5 (`.dae`), the format most robot descriptions ship their meshes in.
+//!
+//! The geometry of `<library_geometries>` (`<triangles>`, `<polylist>`, `<polygons>`,
+//! `<trifans>` and `<tristrips>`; polygons fanned into triangles), placed by the node tree
+//! of the scene's `<visual_scene>` (`<matrix>`, `<translate>`, `<rotate>`, `<scale>`
+//! composed in document order, `<instance_geometry>`, `<instance_node>` of
+//! `<library_nodes>`, `<instance_controller>` of a skin with its bind-shape matrix), in
+//! f64. Each instanced geometry becomes a [`crate::Part`] named after its node, split by
+//! material where its primitives have several. `<lines>` and `<linestrips>` bound no
+//! solid and are skipped.
+//!
+//! **Units and axes.** `<asset><unit meter>` is kept as the declared unit when it is one
+//! massprop names (metre, centimetre, millimetre, inch, foot...), else the coordinates
+//! are scaled to metres. `<up_axis>` is read but, by default, not applied: the
+//! coordinates stay in the file's own axes, which is how RViz, Gazebo and MoveIt place a
+//! robot's meshes (they drop the root transform an importer adds for `Y_UP`), so a robot
+//! link's inertia comes out in the frame those tools draw it in. [`parse_with`] and
+//! [`UpAxis::ToZ`] give the specification's reading, rotated so that the file's up axis
+//! is +z.
+use std::collections::HashMap;
+
+use quick_xml::events::Event;
+
+use crate::io::labels::parts_by_material;
+use crate::io::text::excerpt;
+use crate::mesh::units::LengthUnit;
+use crate::Mesh;
+
+/// What the reader does with `<up_axis>`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum UpAxis {
+    /// Keep the file's axes (RViz, Gazebo, MoveIt).
+    #[default]
+    AsStored,
+    /// Rotate so that the declared up axis becomes +z (the specification's reading
+    /// for a z-up application: `Y_UP` turns about +x by 90°, `X_UP` about +y by -90°).
+    ToZ,
+}
+
+/// A column-vector affine transform: `p' = m · [p 1]`, rows of four.
+type Affine = [[f64; 4]; 3];
+
+const IDENTITY: Affine = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+];
+
+/// The deepest node tree (or chain of `<instance_node>`s) that is followed.
+const MAX_DEPTH: usize = 256;
+
+/// Parses a COLLADA document, keeping the file's axes (see the module docs).
+pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
+    parse_with(bytes, UpAxis::AsStored)
+}
+
+/// Parses a COLLADA document, with `<up_axis>` handled as `up` says.
+///
+/// ```
+/// let dae = br#"<COLLADA><asset><unit meter="0.001"/><up_axis>Y_UP</up_axis></asset>
+///   <library_geometries><geometry id="g"><mesh>
+///     <source id="p"><float_array id="a" count="9">0 0 0 1 0 0 0 1 0</float_array>
+///       <technique_common><accessor source="#a" count="3" stride="3"/></technique_common>
+///     </source>
+///     <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+///     <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+///   </mesh></geometry></library_geometries></COLLADA>"#;
+/// use massprop::io::collada::{parse_with, UpAxis};
+/// let kept = parse_with(dae, UpAxis::AsStored).unwrap();
+/// assert_eq!(kept.unit, Some(massprop::LengthUnit::Mm));
+/// assert_eq!(&kept.vertices[6..9], &[0.0, 1.0, 0.0]);
+/// let turned = parse_with(dae, UpAxis::ToZ).unwrap();
+/// assert_eq!(&turned.vertices[6..9], &[0.0, 0.0, 1.0]); // +y up became +z
+/// ```
+pub fn parse_with(bytes: &[u8], up: UpAxis) -> Result<Mesh, String> {
+    let text = crate::io::text::decode(bytes);
+    let doc = Doc::parse(&text)?;
+    let root = doc.root;
+    if !doc.is(root, "COLLADA") {
+        return Err(format!(
+            "the root element is <{}>, not <COLLADA>",
+            excerpt(&doc.nodes[root].name)
+        ));
+    }
+    let ids = doc.ids();
+    let (unit, scale) = unit_of(&doc, root)?;
+    let mut top = IDENTITY;
+    for (r, row) in top.iter_mut().enumerate() {
+        row[r] = scale;
+    }
+    if up == UpAxis::ToZ {
+        top = mul(&up_rotation(&doc, root)?, &top);
+    }
+    let mut out = Placer {
+        doc: &doc,
+        ids: &ids,
+        mesh: Mesh {
+            unit: Some(unit),
+            ..Mesh::default()
+        },
+        material: Vec::new(),
+        items: Vec::new(),
+        triangles: 0,
+        read: HashMap::new(),
+    };
+    match scene_root(&doc, root, &ids)? {
+        Some(scene) => {
+            // count before expanding: <instance_node> may reuse a node many times per level
+            let mut memo = HashMap::new();
+            let mut total = 0u64;
+            for node in doc.children(scene, "node") {
+                total = total.saturating_add(out.count(node, 0, &mut memo)?);
+            }
+            if total > crate::io::triangle_limit() {
+                return Err(crate::io::too_many_triangles(total, "the scene"));
+            }
+            for node in doc.children(scene, "node") {
+                out.node(node, &top, 0)?;
+            }
+        }
+        // no scene: every geometry where it was modelled
+        None => {
+            for lib in doc.children(root, "library_geometries") {
+                for g in doc.children(lib, "geometry") {
+                    let name = doc
+                        .attr(g, "name")
+                        .or(doc.attr(g, "id"))
+                        .unwrap_or("geometry");
+                    out.geometry(g, name, &top, &HashMap::new())?;
+                }
+            }
+        }
+    }
+    if out.mesh.faces.is_empty() {
+        return Err("the document has no triangles (no instanced <triangles>, \
+                    <polylist> or <polygons> with faces)"
+            .into());
+    }
+    let items = std::mem::take(&mut out.items);
+    let material = std::mem::take(&mut out.material);
+    let mut mesh = out.mesh;
+    parts_by_material(&mut mesh, &items, &material);
+    Ok(mesh)
+}
+
+/// The declared unit, and the factor to metres when it is not one massprop names.
+fn unit_of(doc: &Doc, root: usize) -> Result<(LengthUnit, f64), String> {
+    let Some(asset) = doc.child(root, "asset") else {
+        return Ok((LengthUnit::M, 1.0));
+    };
+    let Some(unit) = doc.child(asset, "unit") else {
+        return Ok((LengthUnit::M, 1.0));
+    };
+    let meter = doc.attr(unit, "meter").unwrap_or("1");
+    let m: f64 = meter
+        .trim()
+        .parse()
+        .ok()
+        .filter(|m: &f64| m.is_finite() && *m > 0.0)
+        .ok_or_else(|| format!("<unit meter='{}'> is not a positive number", excerpt(meter)))?;
+    // 0.0254 written as 0.025400 or 2.54e-2 is still the inch
+    match LengthUnit::ALL
+        .iter()
+        .find(|u| (u.metres() - m).abs() <= 1e-12 * m)
+    {
+        Some(u) => Ok((*u, 1.0)),
+        None => Ok((LengthUnit::M, m)),
+    }
+}
+
+fn up_rotation(doc: &Doc, root: usize) -> Result<Affine, String> {
+    let axis = doc
+        .child(root, "asset")
+        .and_then(|a| doc.child(a, "up_axis"))
+        .map(|u| doc.nodes[u].text.trim().to_string())
+        .unwrap_or_else(|| "Y_UP".into());
+    Ok(match axis.as_str() {
+        "Z_UP" => IDENTITY,
+        // +y → +z, +z → -y
+        "Y_UP" => [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, -1.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+        ],
+        // +x → +z, +z → -x
+        "X_UP" => [
+            [0.0, 0.0, -1.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0, 0.0],
+        ],
+        other => {
+            return Err(format!(
+                "<up_axis> '{}' is not X_UP, Y_UP or Z_UP",
+                excerpt(other)
+            ))
+        }
+    })
+}
+
+/// The `<visual_scene>` the `<scene>` instances, else the first one.
+fn scene_root(doc: &Doc, root: usize, ids: &HashMap<&str, usize>) -> Result<Option<usize>, String> {
+    if let Some(url) = doc
+        .child(root, "scene")
+        .and_then(|s| doc.child(s, "instance_visual_scene"))
+        .and_then(|i| doc.attr(i, "url"))
+    {
+        return Ok(Some(doc.target(ids, url, "visual_scene")?));
+    }
+    Ok(doc
+        .children(root, "library_visual_scenes")
+        .flat_map(|l| doc.children(l, "visual_scene"))
+        .next())
+}
+
+/// Places the scene's geometry into one mesh.
+struct Placer<'d> {
+    doc: &'d Doc,
+    ids: &'d HashMap<&'d str, usize>,
+    mesh: Mesh,
+    /// Each triangle's material name, if it has one.
+    material: Vec<Option<String>>,
+    /// A part per instanced geometry.
+    items: Vec<(String, std::ops::Range<usize>)>,
+    /// Triangles placed so far, for the expansion limit.
+    triangles: u64,
+    /// Per geometry, its triangles as position indices, read once.
+    read: HashMap<usize, std::rc::Rc<Vec<Polys>>>,
+}
+
+/// A primitive's triangles (indices into its positions) and its material symbol.
+struct Polys {
+    positions: std::rc::Rc<Vec<[f64; 3]>>,
+    triangles: Vec<[u32; 3]>,
+    material: Option<String>,
+}
+
+impl Placer<'_> {
+    /// The triangles a node expands to (saturating), its instances' included; a node
+    /// reached again while it is being counted is a cycle.
+    fn count(
+        &mut self,
+        node: usize,
+        depth: usize,
+        memo: &mut HashMap<usize, Option<u64>>,
+    ) -> Result<u64, String> {
+        if depth > MAX_DEPTH {
+            return Err(format!("the nodes nest more than {MAX_DEPTH} deep"));
+        }
+        match memo.get(&node) {
+            Some(Some(n)) => return Ok(*n),
+            Some(None) => {
+                let name = self
+                    .doc
+                    .attr(node, "id")
+                    .or(self.doc.attr(node, "name"))
+                    .unwrap_or("?");
+                return Err(format!(
+                    "node '{}' instances itself through <instance_node> (a cycle)",
+                    excerpt(name)
+                ));
+            }
+            None => {}
+        }
+        memo.insert(node, None);
+        let doc = self.doc;
+        let mut n = 0u64;
+        for &c in &doc.nodes[node].children {
+            let url = doc.attr(c, "url").unwrap_or("");
+            let more = match doc.nodes[c].name.as_str() {
+                "node" => self.count(c, depth + 1, memo)?,
+                "instance_node" => {
+                    let target = doc.target(self.ids, url, "node")?;
+                    self.count(target, depth + 1, memo)?
+                }
+                "instance_geometry" => {
+                    let g = doc.target(self.ids, url, "geometry")?;
+                    self.primitives(g)?
+                        .iter()
+                        .map(|p| p.triangles.len() as u64)
+                        .sum()
+                }
+                "instance_controller" => match skin_geometry(doc, self.ids, url)? {
+                    Some((g, _)) => self
+                        .primitives(g)?
+                        .iter()
+                        .map(|p| p.triangles.len() as u64)
+                        .sum(),
+                    None => 0,
+                },
+                _ => 0,
+            };
+            n = n.saturating_add(more);
+        }
+        memo.insert(node, Some(n));
+        Ok(n)
+    }
+
+    /// A geometry's primitives, read once.
+    fn primitives(&mut self, g: usize) -> Result<std::rc::Rc<Vec<Polys>>, String> {
+        if let Some(p) = self.read.get(&g) {
+            return Ok(p.clone());
+        }
+        let id = self.doc.attr(g, "id").unwrap_or("?");
+        let p = std::rc::Rc::new(
+            read_geometry(self.doc, self.ids, g)
+                .map_err(|e| format!("geometry '{}': {e}", excerpt(id)))?,
+        );
+        self.read.insert(g, p.clone());
+        Ok(p)
+    }
+
+    fn node(&mut self, node: usize, parent: &Affine, depth: usize) -> Result<(), String> {
+        if depth > MAX_DEPTH {
+            return Err(format!(
+                "the nodes nest more than {MAX_DEPTH} deep (or <instance_node>s form a cycle)"
+            ));
+        }
+        let doc = self.doc;
+        let mut t = *parent;
+        let name = doc
+            .attr(node, "name")
+            .or(doc.attr(node, "id"))
+            .unwrap_or("node")
+            .to_string();
+        for &c in &doc.nodes[node].children {
+            let step = match doc.nodes[c].name.as_str() {
+                "matrix" => Some(matrix(doc, c)?),
+                "translate" => {
+                    let [x, y, z] = numbers::<3>(doc, c)?;
+                    Some([[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, y], [0.0, 0.0, 1.0, z]])
+                }
+                "scale" => {
+                    let [x, y, z] = numbers::<3>(doc, c)?;
+                    Some([[x, 0.0, 0.0, 0.0], [0.0, y, 0.0, 0.0], [0.0, 0.0, z, 0.0]])
+                }
+                "rotate" => Some(rotation(numbers::<4>(doc, c)?)?),
+                "lookat" | "skew" => {
+                    return Err(format!(
+                        "node '{}': <{}> transforms are not read",
+                        excerpt(&name),
+                        doc.nodes[c].name
+                    ))
+                }
+                _ => None,
+            };
+            if let Some(s) = step {
+                t = mul(&t, &s);
+            }
+        }
+        for &c in &doc.nodes[node].children {
+            match doc.nodes[c].name.as_str() {
+                "node" => self.node(c, &t, depth + 1)?,
+                "instance_node" => {
+                    let url = doc.attr(c, "url").unwrap_or("");
+                    let target = doc.target(self.ids, url, "node")?;
+                    self.node(target, &t, depth + 1)?;
+                }
+                "instance_geometry" => {
+                    let url = doc.attr(c, "url").unwrap_or("");
+                    let g = doc.target(self.ids, url, "geometry")?;
+                    self.geometry(g, &name, &t, &bound_materials(doc, c))?;
+                }
+                "instance_controller" => {
+                    let url = doc.attr(c, "url").unwrap_or("");
+                    if let Some((g, bind)) = skin_geometry(doc, self.ids, url)? {
+                        self.geometry(g, &name, &mul(&t, &bind), &bound_materials(doc, c))?;
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    fn geometry(
+        &mut self,
+        g: usize,
+        name: &str,
+        t: &Affine,
+        materials: &HashMap<String, String>,
+    ) -> Result<(), String> {
+        let polys = self.primitives(g)?;
+        let n: u64 = polys.iter().map(|p| p.triangles.len() as u64).sum();
+        self.triangles = self.triangles.saturating_add(n);
+        if self.triangles > crate::io::triangle_limit() {
+            return Err(crate::io::too_many_triangles(self.triangles, "the scene"));
+        }
+        let start = self.mesh.faces.len() / 3;
+        // a mirroring transform turns the faces inside out: wind them back
+        let flip = det3(t) < 0.0;
+        for p in polys.iter() {
+            let base = (self.mesh.vertices.len() / 3) as u32;
+            for q in p.positions.iter() {
+                let r = apply(t, *q);
+                self.mesh.vertices.extend_from_slice(&r);
+            }
+            let symbol = p
+                .material
+                .as_ref()
+                .map(|s| materials.get(s).cloned().unwrap_or_else(|| s.clone()));
+            for tri in &p.triangles {
+                let [a, b, c] = tri.map(|i| base + i);
+                let face = if flip { [a, c, b] } else { [a, b, c] };
+                self.mesh.faces.extend_from_slice(&face);
+                self.material.push(symbol.clone());
+            }
+        }
+        let end = self.mesh.faces.len() / 3;
+        if end > start {
+            self.items.push((name.to_string(), start..end));
+        }
+        Ok(())
+    }
+}
+
+/// The geometry a controller's `<skin>` deforms, and its bind-shape matrix (`None` for
+/// a morph, which has no geometry of its own to place).
+fn skin_geometry(
+    doc: &Doc,
+    ids: &HashMap<&str, usize>,
+    url: &str,
+) -> Result<Option<(usize, Affine)>, String> {
+    let ctrl = doc.target(ids, url, "controller")?;
+    let Some(skin) = doc.child(ctrl, "skin") else {
+        return Ok(None);
+    };
+    let g = doc.target(ids, doc.attr(skin, "source").unwrap_or(""), "geometry")?;
+    let bind = match doc.child(skin, "bind_shape_matrix") {
+        Some(b) => matrix(doc, b)?,
+        None => IDENTITY,
+    };
+    Ok(Some((g, bind)))
+}
+
+/// `<bind_material>`'s symbols → the names of the materials they stand for.
+fn bound_materials(doc: &Doc, instance: usize) -> HashMap<String, String> {
+    let mut out = HashMap::new();
+    let Some(bind) = doc.child(instance, "bind_material") else {
+        return out;
+    };
+    for tc in doc.children(bind, "technique_common") {
+        for im in doc.children(tc, "instance_material") {
+            if let (Some(sym), Some(target)) = (doc.attr(im, "symbol"), doc.attr(im, "target")) {
+                out.insert(sym.to_string(), target.trim_start_matches('#').to_string());
+            }
+        }
+    }
+    out
+}
+
+/// A geometry's primitives, each with its positions and triangles.
+fn read_geometry(doc: &Doc, ids: &HashMap<&str, usize>, g: usize) -> Result<Vec<Polys>, String> {
+    let Some(mesh) = doc.child(g, "mesh") else {
+        // <convex_mesh>, <spline>, <brep>: not a triangle mesh
+        return Ok(Vec::new());
+    };
+    let mut out = Vec::new();
+    for &c in &doc.nodes[mesh].children {
+        let kind = doc.nodes[c].name.as_str();
+        if !["triangles", "polylist", "polygons", "trifans", "tristrips"].contains(&kind) {
+            continue;
+        }
+        let (vertex_offset, stride, source) = inputs(doc, ids, c)?;
+        let positions = std::rc::Rc::new(positions(doc, ids, source)?);
+        let n = positions.len();
+        let index = |k: usize, p: &[u64]| -> Result<u32, String> {
+            let i = p
+                .get(k * stride + vertex_offset)
+                .copied()
+                .ok_or_else(|| format!("<{kind}>: <p> ends in the middle of a vertex"))?;
+            if i as usize >= n {
+                return Err(format!(
+                    "<{kind}>: vertex index {i} is past the {n} positions"
+                ));
+            }
+            Ok(i as u32)
+        };
+        let mut triangles = Vec::new();
+        let mut fan = |p: &[u64], from: usize, count: usize| -> Result<(), String> {
+            for k in 1..count.saturating_sub(1) {
+                triangles.push([
+                    index(from, p)?,
+                    index(from + k, p)?,
+                    index(from + k + 1, p)?,
+                ]);
+            }
+            Ok(())
+        };
+        match kind {
+            "triangles" => {
+                let p = indices(doc, doc.child(c, "p"))?;
+                let count = p.len() / stride / 3;
+                for t in 0..count {
+                    fan(&p, 3 * t, 3)?;
+                }
+            }
+            "polylist" => {
+                let p = indices(doc, doc.child(c, "p"))?;
+                let counts = indices(doc, doc.child(c, "vcount"))?;
+                let mut at = 0usize;
+                for &k in &counts {
+                    let k = usize::try_from(k).unwrap_or(usize::MAX);
+                    if at.saturating_add(k).saturating_mul(stride) > p.len() {
+                        return Err(
+                            "<polylist>: <vcount> asks for more vertices than <p> has".into()
+                        );
+                    }
+                    fan(&p, at, k)?;
+                    at += k;
+                }
+            }
+            "polygons" | "trifans" => {
+                if doc.child(c, "ph").is_some() {
+                    return Err("<polygons> with holes (<ph>) are not read".into());
+                }
+                for pe in doc.children(c, "p") {
+                    let p = indices(doc, Some(pe))?;
+                    fan(&p, 0, p.len() / stride)?;
+                }
+            }
+            _ => {
+                // tristrips: every other triangle is wound the other way
+                for pe in doc.children(c, "p") {
+                    let p = indices(doc, Some(pe))?;
+                    for k in 0..(p.len() / stride).saturating_sub(2) {
+                        let (a, b) = if k % 2 == 0 { (k, k + 1) } else { (k + 1, k) };
+                        triangles.push([index(a, &p)?, index(b, &p)?, index(k + 2, &p)?]);
+                    }
+                }
+            }
+        }
+        out.push(Polys {
+            positions,
+            triangles,
+            material: doc.attr(c, "material").map(str::to_string),
+        });
+    }
+    Ok(out)
+}
+
+/// The primitive's VERTEX input: its offset, the number of indices per vertex, and the
+/// `<source>` holding the positions.
+fn inputs(
+    doc: &Doc,
+    ids: &HashMap<&str, usize>,
+    prim: usize,
+) -> Result<(usize, usize, usize), String> {
+    let kind = &doc.nodes[prim].name;
+    let mut stride = 0usize;
+    let mut vertex = None;
+    for i in doc.children(prim, "input") {
+        let offset: usize = doc
+            .attr(i, "offset")
+            .unwrap_or("0")
+            .trim()
+            .parse()
+            .ok()
+            .filter(|o| *o < 64)
+            .ok_or_else(|| format!("<{kind}>: an <input> offset is not a small whole number"))?;
+        stride = stride.max(offset + 1);
+        if doc.attr(i, "semantic") == Some("VERTEX") {
+            vertex = Some((offset, doc.attr(i, "source").unwrap_or("")));
+        }
+    }
+    let (offset, url) = vertex.ok_or_else(|| format!("<{kind}> has no VERTEX <input>"))?;
+    let target = doc.target_any(ids, url)?;
+    // VERTEX names a <vertices>, whose POSITION input names the <source>
+    let source = if doc.is(target, "vertices") {
+        let pos = doc
+            .children(target, "input")
+            .find(|&i| doc.attr(i, "semantic") == Some("POSITION"))
+            .ok_or_else(|| "<vertices> has no POSITION <input>".to_string())?;
+        doc.target(ids, doc.attr(pos, "source").unwrap_or(""), "source")?
+    } else if doc.is(target, "source") {
+        target
+    } else {
+        return Err(format!(
+            "VERTEX input '{}' names neither <vertices> nor <source>",
+            excerpt(url)
+        ));
+    };
+    Ok((offset, stride, source))
+}
+
+/// The points of a `<source>`: its `<float_array>` read through its accessor.
+fn positions(
+    doc: &Doc,
+    ids: &HashMap<&str, usize>,
+    source: usize,
+) -> Result<Vec<[f64; 3]>, String> {
+    let sid = doc.attr(source, "id").unwrap_or("?");
+    let accessor = doc
+        .child(source, "technique_common")
+        .and_then(|t| doc.child(t, "accessor"))
+        .ok_or_else(|| format!("source '{}' has no <accessor>", excerpt(sid)))?;
+    let array = match doc.attr(accessor, "source") {
+        Some(url) => doc.target(ids, url, "float_array")?,
+        None => doc
+            .child(source, "float_array")
+            .ok_or_else(|| format!("source '{}' has no <float_array>", excerpt(sid)))?,
+    };
+    let values = floats(doc, array)?;
+    let whole = |name: &str, default: usize| -> Result<usize, String> {
+        match doc.attr(accessor, name) {
+            None => Ok(default),
+            Some(v) => v.trim().parse().map_err(|_| {
+                format!(
+                    "source '{}': accessor {name} '{}' is not a whole number",
+                    excerpt(sid),
+                    excerpt(v)
+                )
+            }),
+        }
+    };
+    let stride = whole("stride", 1)?;
+    let offset = whole("offset", 0)?;
+    let count = whole("count", 0)?;
+    if stride < 3 {
+        return Err(format!(
+            "source '{}': positions with stride {stride} (fewer than x, y, z)",
+            excerpt(sid)
+        ));
+    }
+    let fit = values.len().saturating_sub(offset) / stride;
+    if count > fit {
+        return Err(format!(
+            "source '{}': the accessor reads {count} points but the array holds {} numbers",
+            excerpt(sid),
+            values.len()
+        ));
+    }
+    Ok((0..count)
+        .map(|k| {
+            let at = offset + k * stride;
+            [values[at], values[at + 1], values[at + 2]]
+        })
+        .collect())
+}
+
+fn floats(doc: &Doc, e: usize) -> Result<Vec<f64>, String> {
+    doc.nodes[e]
+        .text
+        .split_ascii_whitespace()
+        .map(|w| {
+            w.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("'{}' is not a finite number", excerpt(w)))
+        })
+        .collect()
+}
+
+fn indices(doc: &Doc, e: Option<usize>) -> Result<Vec<u64>, String> {
+    let Some(e) = e else {
+        return Ok(Vec::new());
+    };
+    doc.nodes[e]
+        .text
+        .split_ascii_whitespace()
+        .map(|w| {
+            w.parse::<u64>()
+                .map_err(|_| format!("index '{}' is not a whole number", excerpt(w)))
+        })
+        .collect()
+}
+
+fn numbers<const N: usize>(doc: &Doc, e: usize) -> Result<[f64; N], String> {
+    let v = floats(doc, e)?;
+    v.try_into()
+        .map_err(|v: Vec<f64>| format!("<{}> has {} numbers, not {N}", doc.nodes[e].name, v.len()))
+}
+
+/// A `<matrix>` (or `<bind_shape_matrix>`): 16 numbers, row by row, the last row 0 0 0 1.
+fn matrix(doc: &Doc, e: usize) -> Result<Affine, String> {
+    let m = numbers::<16>(doc, e)?;
+    if m[12..] != [0.0, 0.0, 0.0, 1.0] {
+        return Err(format!(
+            "<{}>: a projective last row is not read",
+            doc.nodes[e].name
+        ));
+    }
+    Ok([
+        [m[0], m[1], m[2], m[3]],
+        [m[4], m[5], m[6], m[7]],
+        [m[8], m[9], m[10], m[11]],
+    ])
+}
+
+/// `<rotate>`: axis x y z, angle in degrees.
+fn rotation([x, y, z, degrees]: [f64; 4]) -> Result<Affine, String> {
+    let n = (x * x + y * y + z * z).sqrt();
+    if n == 0.0 {
+        if degrees == 0.0 {
+            return Ok(IDENTITY);
+        }
+        return Err("<rotate> about a zero axis".into());
+    }
+    let (x, y, z) = (x / n, y / n, z / n);
+    let (s, c) = degrees.to_radians().sin_cos();
+    let t = 1.0 - c;
+    Ok([
+        [t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0.0],
+        [t * x * y + s * z, t * y * y + c, t * y * z - s * x, 0.0],
+        [t * x * z - s * y, t * y * z + s * x, t * z * z + c, 0.0],
+    ])
+}
+
+fn mul(a: &Affine, b: &Affine) -> Affine {
+    let mut out = [[0.0; 4]; 3];
+    for r in 0..3 {
+        for c in 0..4 {
+            out[r][c] =
+                (0..3).map(|k| a[r][k] * b[k][c]).sum::<f64>() + if c == 3 { a[r][3] } else { 0.0 };
+        }
+    }
+    out
+}
+
+fn apply(m: &Affine, p: [f64; 3]) -> [f64; 3] {
+    let row = |r: &[f64; 4]| r[0] * p[0] + r[1] * p[1] + r[2] * p[2] + r[3];
+    [row(&m[0]), row(&m[1]), row(&m[2])]
+}
+
+fn det3(m: &Affine) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+/// The mesh as a COLLADA 1.4.1 document: a `<geometry>` and a `<node>` per part (the
+/// whole mesh when it has none), coordinates written to round-trip exactly, the
+/// declared unit (metre when none) in `<unit meter>`, `Z_UP`.
+pub fn to_text(mesh: &Mesh) -> String {
+    use std::fmt::Write;
+    let unit = mesh.unit.unwrap_or(LengthUnit::M);
+    let whole = [crate::Part {
+        name: "mesh".into(),
+        faces: 0..mesh.faces.len() / 3,
+    }];
+    let parts = if mesh.parts.is_empty() {
+        &whole[..]
+    } else {
+        &mesh.parts[..]
+    };
+    let mut geometries = String::new();
+    let mut nodes = String::new();
+    for (k, part) in parts.iter().enumerate() {
+        let faces = &mesh.faces[3 * part.faces.start..3 * part.faces.end];
+        // the part's own vertices, in order of first use
+        let mut local = HashMap::new();
+        let mut points = String::new();
+        let mut p = String::new();
+        for &v in faces {
+            let next = local.len();
+            let i = *local.entry(v).or_insert_with(|| {
+                let q = &mesh.vertices[3 * v as usize..3 * v as usize + 3];
+                let _ = write!(points, "{:?} {:?} {:?} ", q[0], q[1], q[2]);
+                next
+            });
+            let _ = write!(p, "{i} ");
+        }
+        let name = xml_escape(&part.name);
+        let n = local.len();
+        let _ = write!(
+            geometries,
+            "  <geometry id=\"g{k}\" name=\"{name}\"><mesh>\n   <source id=\"g{k}-p\"><float_array \
+             id=\"g{k}-a\" count=\"{}\">{}</float_array>\n    <technique_common><accessor \
+             source=\"#g{k}-a\" count=\"{n}\" stride=\"3\"><param name=\"X\" type=\"float\"/><param \
+             name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common>\n   \
+             </source>\n   <vertices id=\"g{k}-v\"><input semantic=\"POSITION\" source=\"#g{k}-p\"/></vertices>\n   \
+             <triangles count=\"{}\"><input semantic=\"VERTEX\" source=\"#g{k}-v\" offset=\"0\"/><p>{}</p></triangles>\n  \
+             </mesh></geometry>\n",
+            3 * n,
+            points.trim_end(),
+            faces.len() / 3,
+            p.trim_end()
+        );
+        let _ = writeln!(
+            nodes,
+            "   <node id=\"n{k}\" name=\"{name}\"><instance_geometry url=\"#g{k}\"/></node>"
+        );
+    }
+    format!(
+        "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" \
+         version=\"1.4.1\">\n <asset><contributor><authoring_tool>massprop</authoring_tool></contributor>\
+         <unit name=\"{}\" meter=\"{:?}\"/><up_axis>Z_UP</up_axis></asset>\n <library_geometries>\n{geometries} \
+         </library_geometries>\n <library_visual_scenes><visual_scene id=\"scene\">\n{nodes} \
+         </visual_scene></library_visual_scenes>\n <scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n",
+        unit.symbol(),
+        unit.metres()
+    )
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A small element tree of the document (names without namespace prefix).
+struct Doc {
+    nodes: Vec<Element>,
+    root: usize,
+}
+
+struct Element {
+    name: String,
+    attrs: Vec<(String, String)>,
+    text: String,
+    children: Vec<usize>,
+}
+
+impl Doc {
+    fn parse(text: &str) -> Result<Doc, String> {
+        let mut reader = quick_xml::Reader::from_str(text);
+        let mut nodes: Vec<Element> = Vec::new();
+        let mut stack: Vec<usize> = Vec::new();
+        let mut root = None;
+        let open = |e: &quick_xml::events::BytesStart,
+                    nodes: &mut Vec<Element>|
+         -> Result<usize, String> {
+            let name = String::from_utf8_lossy(e.local_name().as_ref()).into_owned();
+            let mut attrs = Vec::new();
+            for a in e.attributes() {
+                let a = a.map_err(|err| format!("bad attribute in <{}>: {err}", excerpt(&name)))?;
+                let value = a
+                    .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                    .map_err(|err| format!("bad attribute value in <{}>: {err}", excerpt(&name)))?;
+                attrs.push((
+                    String::from_utf8_lossy(a.key.local_name().as_ref()).into_owned(),
+                    value.into_owned(),
+                ));
+            }
+            nodes.push(Element {
+                name,
+                attrs,
+                text: String::new(),
+                children: Vec::new(),
+            });
+            Ok(nodes.len() - 1)
+        };
+        loop {
+            let at = reader.buffer_position();
+            let event = reader
+                .read_event()
+                .map_err(|e| format!("not well-formed XML near byte {at}: {e}"))?;
+            match event {
+                Event::Start(e) | Event::Empty(e) if stack.is_empty() && root.is_some() => {
+                    let _ = e;
+                    return Err("more than one root element".into());
+                }
+                Event::Start(e) => {
+                    if stack.len() > 4 * MAX_DEPTH {
+                        return Err(format!("elements nest more than {} deep", 4 * MAX_DEPTH));
+                    }
+                    let k = open(&e, &mut nodes)?;
+                    attach(&mut nodes, &stack, k, &mut root);
+                    stack.push(k);
+                }
+                Event::Empty(e) => {
+                    let k = open(&e, &mut nodes)?;
+                    attach(&mut nodes, &stack, k, &mut root);
+                }
+                Event::End(_) => {
+                    stack.pop();
+                }
+                Event::Text(t) => {
+                    if let Some(&top) = stack.last() {
+                        let s = t.decode().map_err(|e| format!("bad text: {e}"))?;
+                        nodes[top].text.push_str(&s);
+                    }
+                }
+                Event::CData(t) => {
+                    if let Some(&top) = stack.last() {
+                        nodes[top].text.push_str(&String::from_utf8_lossy(&t));
+                    }
+                }
+                Event::Eof => break,
+                _ => {}
+            }
+        }
+        if !stack.is_empty() {
+            return Err("the document ends inside an element (truncated?)".into());
+        }
+        let root = root.ok_or_else(|| "not XML: no root element".to_string())?;
+        Ok(Doc { nodes, root })
+    }
+
+    fn is(&self, e: usize, name: &str) -> bool {
+        self.nodes[e].name == name
+    }
+
+    fn attr(&self, e: usize, name: &str) -> Option<&str> {
+        self.nodes[e]
+            .attrs
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
+    }
+
+    fn children<'a>(&'a self, e: usize, name: &'a str) -> impl Iterator<Item = usize> + 'a {
+        self.nodes[e]
+            .children
+            .iter()
+            .copied()
+            .filter(move |&c| self.nodes[c].name == name)
+    }
+
+    fn child(&self, e: usize, name: &str) -> Option<usize> {
+        self.children(e, name).next()
+    }
+
+    /// Every element by its `id`.
+    fn ids(&self) -> HashMap<&str, usize> {
+        let mut out = HashMap::new();
+        for (k, n) in self.nodes.iter().enumerate() {
+            if let Some((_, id)) = n.attrs.iter().find(|(a, _)| a == "id") {
+                out.entry(id.as_str()).or_insert(k);
+            }
+        }
+        out
+    }
+
+    /// The element a `#id` URL points to.
+    fn target_any(&self, ids: &HashMap<&str, usize>, url: &str) -> Result<usize, String> {
+        let Some(id) = url.strip_prefix('#') else {
+            return Err(format!(
+                "reference '{}' is not to this document ('#id'): external references are not read",
+                excerpt(url)
+            ));
+        };
+        ids.get(id)
+            .copied()
+            .ok_or_else(|| format!("reference '{}' names no element", excerpt(url)))
+    }
+
+    /// [`Doc::target_any`], which must be a `<kind>`.
+    fn target(&self, ids: &HashMap<&str, usize>, url: &str, kind: &str) -> Result<usize, String> {
+        let t = self.target_any(ids, url)?;
+        if !self.is(t, kind) {
+            return Err(format!(
+                "reference '{}' names a <{}>, not a <{kind}>",
+                excerpt(url),
+                self.nodes[t].name
+            ));
+        }
+        Ok(t)
+    }
+}
+
+fn attach(nodes: &mut [Element], stack: &[usize], k: usize, root: &mut Option<usize>) {
+    match stack.last() {
+        Some(&parent) => nodes[parent].children.push(k),
+        None => *root = Some(k),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A unit cube's 8 corners and 6 quads, as a polylist.
+    fn cube(extra_node: &str, unit: &str) -> String {
+        format!(
+            r##"<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+ <asset>{unit}<up_axis>Z_UP</up_axis></asset>
+ <library_geometries><geometry id="cube" name="cube"><mesh>
+  <source id="pos"><float_array id="pos-a" count="24">0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1</float_array>
+   <technique_common><accessor source="#pos-a" count="8" stride="3">
+    <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+   </accessor></technique_common></source>
+  <source id="nrm"><float_array id="nrm-a" count="3">0 0 1</float_array>
+   <technique_common><accessor source="#nrm-a" count="1" stride="3"/></technique_common></source>
+  <vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
+  <polylist count="6" material="steel">
+   <input semantic="VERTEX" source="#verts" offset="0"/>
+   <input semantic="NORMAL" source="#nrm" offset="1"/>
+   <vcount>4 4 4 4 4 4</vcount>
+   <p>0 0 3 0 2 0 1 0  4 0 5 0 6 0 7 0  0 0 1 0 5 0 4 0  1 0 2 0 6 0 5 0  2 0 3 0 7 0 6 0  3 0 0 0 4 0 7 0</p>
+  </polylist>
+ </mesh></geometry></library_geometries>
+ <library_nodes><node id="lib-cube" name="lib-cube"><instance_geometry url="#cube"/></node></library_nodes>
+ <library_visual_scenes><visual_scene id="scene">
+  <node name="a"><translate>10 0 0</translate><instance_geometry url="#cube"/></node>
+  {extra_node}
+ </visual_scene></library_visual_scenes>
+ <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>"##
+        )
+    }
+
+    fn signed_volume(v: crate::MeshView<'_>) -> f64 {
+        (0..v.face_count())
+            .map(|f| {
+                let [a, b, c] = v.triangle(f);
+                let cross = [
+                    b[1] * c[2] - b[2] * c[1],
+                    b[2] * c[0] - b[0] * c[2],
+                    b[0] * c[1] - b[1] * c[0],
+                ];
+                (a[0] * cross[0] + a[1] * cross[1] + a[2] * cross[2]) / 6.0
+            })
+            .sum()
+    }
+
+    fn volume(m: &Mesh) -> f64 {
+        signed_volume(m.view())
+    }
+
+    #[test]
+    fn what_is_written_reads_back_bit_for_bit_with_its_parts() {
+        let mut m = crate::shapes::uv_sphere(5, 7).map_vertices(|p| p.map(|c| c * 0.1 + 1e-3));
+        let n = m.faces.len() / 3;
+        m.parts = vec![
+            crate::Part {
+                name: "top & <cap>".into(),
+                faces: 0..n / 2,
+            },
+            crate::Part {
+                name: "rest".into(),
+                faces: n / 2..n,
+            },
+        ];
+        m.unit = Some(LengthUnit::In);
+        let back = parse(to_text(&m).as_bytes()).unwrap();
+        assert_eq!(back.unit, Some(LengthUnit::In));
+        assert_eq!(back.parts.len(), 2);
+        assert_eq!(back.parts[0].name, "top & <cap>");
+        assert_eq!(back.parts[1].faces, n / 2..n);
+        for f in 0..n {
+            assert_eq!(back.view().triangle(f), m.view().triangle(f));
+        }
+    }
+
+    #[test]
+    fn a_polylist_cube_is_placed_by_its_node() {
+        let m = parse(cube("", "").as_bytes()).unwrap();
+        assert_eq!(m.faces.len() / 3, 12);
+        assert!((volume(&m) - 1.0).abs() < 1e-14);
+        let xs: Vec<f64> = m.vertices.chunks(3).map(|p| p[0]).collect();
+        assert!(xs.iter().all(|&x| x == 10.0 || x == 11.0));
+        assert_eq!(m.parts.len(), 1);
+        assert_eq!(m.parts[0].name, "a");
+        assert_eq!(m.unit, Some(LengthUnit::M));
+    }
+
+    #[test]
+    fn nodes_compose_in_document_order_and_mirrors_keep_the_outside_out() {
+        // rotate 90° about z, then scale x by -2: a mirrored, stretched cube of volume 2
+        let extra = r##"<node name="b"><rotate>0 0 1 90</rotate><scale>-2 1 1</scale>
+            <instance_node url="#lib-cube"/></node>"##;
+        let m = parse(cube(extra, "").as_bytes()).unwrap();
+        assert_eq!(m.parts.len(), 2);
+        let b = m.part_view(&m.parts[1]).unwrap();
+        let vol = signed_volume(b);
+        assert!((vol - 2.0).abs() < 1e-15, "{vol}");
+        // p = R · S · p0: (1, 0, 0) → S → (-2, 0, 0) → R → (0, -2, 0)
+        let corners: Vec<[f64; 3]> = (0..b.face_count()).flat_map(|f| b.triangle(f)).collect();
+        let lo = [0, 1, 2].map(|k| corners.iter().map(|p| p[k]).fold(f64::MAX, f64::min));
+        let hi = [0, 1, 2].map(|k| corners.iter().map(|p| p[k]).fold(f64::MIN, f64::max));
+        assert!(
+            (lo[1] + 2.0).abs() < 1e-15 && hi[1].abs() < 1e-15,
+            "{lo:?} {hi:?}"
+        );
+        // (0, 1, 0) → S → (0, 1, 0) → R → (-1, 0, 0)
+        assert!(
+            (lo[0] + 1.0).abs() < 1e-15 && hi[0].abs() < 1e-15,
+            "{lo:?} {hi:?}"
+        );
+    }
+
+    #[test]
+    fn the_unit_is_declared_or_applied() {
+        let mm = parse(cube("", r#"<unit name="millimeter" meter="0.001"/>"#).as_bytes()).unwrap();
+        assert_eq!(mm.unit, Some(LengthUnit::Mm));
+        assert!((volume(&mm) - 1.0).abs() < 1e-14);
+        let odd = parse(cube("", r#"<unit name="span" meter="0.5"/>"#).as_bytes()).unwrap();
+        assert_eq!(odd.unit, Some(LengthUnit::M));
+        assert!((volume(&odd) - 0.125).abs() < 1e-15);
+    }
+
+    #[test]
+    fn cycles_and_bad_references_are_refused_with_a_reason() {
+        let cyc = cube(
+            r##"<node id="loop" name="loop"><instance_node url="#loop"/></node>"##,
+            "",
+        );
+        assert!(parse(cyc.as_bytes()).unwrap_err().contains("cycle"));
+        let bad = cube("", "").replace("#verts", "#nowhere");
+        assert!(parse(bad.as_bytes())
+            .unwrap_err()
+            .contains("names no element"));
+        let past = cube("", "").replace("3 0 7 0 6 0", "3 0 7 0 9 0");
+        assert!(parse(past.as_bytes())
+            .unwrap_err()
+            .contains("past the 8 positions"));
+        let cut = &cube("", "")[..900];
+        assert!(parse(cut.as_bytes()).is_err());
+        assert!(parse(b"<robot/>").unwrap_err().contains("not <COLLADA>"));
+    }
+
+    #[test]
+    fn triangles_strips_fans_and_polygons_all_close_the_cube() {
+        let tris = "<triangles count=\"12\"><input semantic=\"VERTEX\" source=\"#verts\" offset=\"0\"/>\
+            <p>0 3 2 0 2 1 4 5 6 4 6 7 0 1 5 0 5 4 1 2 6 1 6 5 2 3 7 2 7 6 3 0 4 3 4 7</p></triangles>";
+        let polys = "<polygons count=\"6\"><input semantic=\"VERTEX\" source=\"#verts\" offset=\"0\"/>\
+            <p>0 3 2 1</p><p>4 5 6 7</p><p>0 1 5 4</p><p>1 2 6 5</p><p>2 3 7 6</p><p>3 0 4 7</p></polygons>";
+        // strips: 0 3 1 2 → (0 3 1) (1 3 2) wound alternately = the bottom quad
+        let strips = "<tristrips count=\"6\"><input semantic=\"VERTEX\" source=\"#verts\" offset=\"0\"/>\
+            <p>0 3 1 2</p><p>4 5 7 6</p><p>0 1 4 5</p><p>1 2 5 6</p><p>2 3 6 7</p><p>3 0 7 4</p></tristrips>";
+        for prim in [tris, polys, strips] {
+            let doc = cube("", "");
+            let start = doc.find("<polylist").unwrap();
+            let end = doc.find("</polylist>").unwrap() + "</polylist>".len();
+            let m = parse(format!("{}{prim}{}", &doc[..start], &doc[end..]).as_bytes()).unwrap();
+            assert_eq!(m.faces.len() / 3, 12, "{prim}");
+            assert!((volume(&m) - 1.0).abs() < 1e-14, "{prim}");
+        }
+    }
+}
