@@ -16,8 +16,8 @@ import pytest
 from conftest import MESHES, box
 
 import massprop
+from massprop._robot.model import rpy_matrix
 from massprop._sim import quat_from_matrix, rpy_from_matrix
-from massprop._urdf_fill import rotation_rpy
 
 CLOSED = ["cow", "fandisk", "rocker-arm"]
 
@@ -123,7 +123,7 @@ def test_urdf_and_sdf_numbers_round_trip_and_follow_the_schema(tmp_path):
     inertial = doc.find("model/link/inertial")
     pose = [float(x) for x in inertial.find("pose").text.split()]
     assert len(pose) == 6 and pose[:3] == p.center_of_mass.tolist()
-    r = rotation_rpy(tuple(pose[3:]))
+    r = rpy_matrix(*pose[3:])
     entries = {e.tag: float(e.text) for e in inertial.find("inertia")}
     assert set(entries) == {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}
     d = np.diag([entries["ixx"], entries["iyy"], entries["izz"]])
@@ -136,7 +136,7 @@ def test_rotation_conversions_invert_each_other():
     for seed in range(20):
         q, _ = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
         q *= np.sign(np.linalg.det(q))
-        np.testing.assert_allclose(rotation_rpy(rpy_from_matrix(q)), q, atol=1e-12)
+        np.testing.assert_allclose(rpy_matrix(*rpy_from_matrix(q)), q, atol=1e-12)
         np.testing.assert_allclose(quat_matrix(*quat_from_matrix(q)), q, atol=1e-12)
 
 
@@ -244,7 +244,7 @@ def test_urdf_fill_computes_links_and_keeps_the_rest(tmp_path):
     # base: the cow in mm, placed by the collision origin; compare with the numbers
     # computed from the mesh moved the same way
     cow = massprop.load(tmp_path / "meshes" / "cow.stl")
-    R = rotation_rpy((0.3, -0.2, 1.1))
+    R = rpy_matrix(0.3, -0.2, 1.1)
     moved = (cow.vertices * 0.001 @ R.T + [0.1, -0.2, 0.05], cow.faces)
     ref = massprop.mass_properties(moved, density="steel", unit="m")
     el = links["base"].find("inertial")

@@ -1,6 +1,6 @@
 """The ``massprop`` command: ``props``, ``parts``, ``moments``, ``fit``, ``check``, ``view``,
-``report``, ``batch`` and ``urdf-fill``, one module each; the flags they share are in
-``_flags`` and the text they print in ``_text``.
+``report``, ``batch``, ``doctor`` and ``fill`` (``urdf-fill``), one module each; the flags
+they share are in ``_flags`` and the text they print in ``_text``.
 
 Units: with ``--unit`` (or a unit the file declares: glTF, 3MF) every figure is SI
 (m, kg, kg*m^2) and ``--density`` is kg/m^3; otherwise figures are in mesh units.
@@ -20,7 +20,7 @@ from typing import Any, Optional
 from .. import __version__
 from .._core import MassPropError
 from .._units import MATERIALS, UNITS
-from . import batch, check, fit, moments, parts, picture, props, urdf_fill
+from . import batch, check, doctor, fill, fit, moments, parts, picture, props, urdf_fill
 from ._flags import request, validate
 
 EPILOG = (
@@ -30,7 +30,7 @@ EPILOG = (
 )
 
 #: The subcommands, in the order ``--help`` lists them.
-COMMANDS = (props, parts, moments, fit, picture, batch, urdf_fill, check)
+COMMANDS = (props, parts, moments, fit, picture, batch, doctor, fill, urdf_fill, check)
 
 
 def parser() -> tuple[argparse.ArgumentParser, dict[str, argparse.ArgumentParser]]:
@@ -51,6 +51,10 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
     """The request keywords of the command's flags, for the core to validate."""
     if args.command == "urdf-fill":
         return urdf_fill.checked(args)
+    if args.command == "doctor":
+        return doctor.checked(args)
+    if args.command == "fill":
+        return fill.checked(args)
     if args.body:
         out = request(args)
     else:

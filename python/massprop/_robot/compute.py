@@ -1,0 +1,143 @@
+"""A link's inertial computed from its geometry: meshes integrated exactly by massprop
+(read in any format it reads, with the file's declared unit, the model's scale and
+pose), primitives in closed form (:mod:`.rigid`), all added up in the link frame."""
+
+from __future__ import annotations
+
+import os
+from typing import Optional, Union
+
+import numpy as np
+
+from .._core import MassPropError
+from .model import Link, Shape
+from .rigid import Rigid, box, capsule, cylinder, ellipsoid, sphere
+
+Density = Union[float, str]
+
+
+class Geometry:
+    """Computes links' inertials, each mesh file read once.
+
+    density : float or str, optional
+        kg/m³ or a material name for every shape; ``None``: each shape's own (the
+        model's ``<density>`` / MJCF ``density``), else water (1000).
+    policies : the keywords of :func:`massprop.mass_properties` for meshes that are not
+        closed (``close_holes``, ``hull``, ``weld_tolerance``).
+    """
+
+    def __init__(self, density: Optional[Density] = None, **policies: object) -> None:
+        self.density = density
+        self.policies = policies
+        self._meshes: dict[str, object] = {}
+
+    def link(
+        self, link: Link, source: str = "collision", everything: bool = False
+    ) -> Optional[Rigid]:
+        """The inertial of ``link``'s ``source`` geometry (``collision`` falls back to
+        ``visual`` when the link has none), or of every shape with ``everything`` (what
+        MuJoCo counts); ``None`` when it has no geometry. Raises MassPropError when a
+        shape cannot be integrated (the message names its file)."""
+        if everything:
+            shapes, used = link.shapes, "every geom"
+        else:
+            shapes = [s for s in link.shapes if s.role == source]
+            used = f"{source} geometry"
+            if not shapes and source == "collision":
+                shapes = [s for s in link.shapes if s.role == "visual"]
+                used = "visual geometry (the link has no collision geometry)"
+        total: Optional[Rigid] = None
+        names = []
+        for s in shapes:
+            r = self.shape(s)
+            if r is None:
+                continue
+            total = r if total is None else total + r
+            names.append(os.path.basename(s.mesh) if s.mesh else s.kind)
+        if total is not None:
+            total.source = f"{used}: {', '.join(names)}"
+        return total
+
+    def shape(self, s: Shape) -> Optional[Rigid]:
+        """One shape's inertial in the link frame (``None``: it weighs nothing)."""
+        if s.mass == 0 or (s.mass is None and s.density == 0 and self.density is None):
+            return None
+        d = (
+            self.density
+            if self.density is not None
+            else (s.density if s.density is not None else 1000.0)
+        )
+        if s.kind == "mesh":
+            r = self._mesh(s, d)
+        else:
+            rho = _number(d)
+            r = _primitive(s, rho)
+        if s.mass is not None:
+            r = r.with_mass(s.mass)
+        return r.moved(s.rotation, s.translation)
+
+    def _mesh(self, s: Shape, density: Density) -> Rigid:
+        from .._mesh import Mesh, load
+        from .._props import mass_properties
+
+        path = s.mesh or ""
+        try:
+            mesh = self._meshes.get(path)
+            if mesh is None:
+                mesh = self._meshes[path] = load(path)
+            assert isinstance(mesh, Mesh)
+            k = _unit_metres(mesh.unit)
+            scale = np.asarray(s.scale, dtype=float) * k
+            faces = mesh.faces if np.prod(np.sign(scale)) > 0 else mesh.faces[:, ::-1]
+            placed = Mesh(mesh.vertices * scale, faces)
+            options = dict(self.policies)
+            if s.inertia == "convex":
+                options["hull"] = True
+            if s.inertia == "shell":
+                options["mode"] = "shell"
+                options["areal_density"] = _number(density)
+                p = mass_properties(placed, unit="m", **options)  # type: ignore[arg-type]
+            else:
+                p = mass_properties(placed, density=density, unit="m", **options)  # type: ignore[arg-type]
+        except (MassPropError, OSError) as err:
+            reason = "no such file" if isinstance(err, FileNotFoundError) else str(err)
+            raise MassPropError(f"{path}: {reason.removeprefix(f'{path}: ')}") from None
+        out = Rigid(
+            p.mass,
+            np.asarray(p.center_of_mass),
+            np.asarray(p.inertia),
+            p.volume,
+            os.path.basename(path),
+        )
+        out.notes.extend(p.warnings)
+        return out
+
+
+def _primitive(s: Shape, rho: float) -> Rigid:
+    """A primitive shape's inertial in its own frame, in closed form."""
+    z = s.size
+    if s.kind == "box":
+        return box((z[0], z[1], z[2]), rho)
+    if s.kind == "cylinder":
+        return cylinder(z[0], z[1], rho)
+    if s.kind == "capsule":
+        return capsule(z[0], z[1], rho)
+    if s.kind == "sphere":
+        return sphere(z[0], rho)
+    return ellipsoid((z[0], z[1], z[2]), rho)
+
+
+def _unit_metres(unit: Optional[str]) -> float:
+    if unit is None:
+        return 1.0
+    from .. import _core
+
+    return _core.unit(unit)[1]
+
+
+def _number(d: Density) -> float:
+    if isinstance(d, str):
+        from .._core import material_density
+
+        return material_density(d)
+    return float(d)

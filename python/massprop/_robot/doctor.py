@@ -1,0 +1,217 @@
+"""``massprop doctor``: every link's authored inertial beside the one computed from its
+geometry, each simulator's verdict, and the likely causes of what is wrong."""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from .._core import MassPropError
+from . import mjcf, sdf, urdf
+from .causes import Cause, diagnose, mirror_mismatches
+from .compute import Density, Geometry
+from .model import Link, Model
+from .rigid import Rigid
+from .rules import Options, Verdict, physically_valid, verdicts
+
+KINDS = {"robot": "urdf", "sdf": "sdf", "mujoco": "mjcf"}
+
+
+def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
+    """A URDF, SDFormat or MJCF file, told apart by its root element."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+    except UnicodeDecodeError:
+        raise MassPropError(f"{path}: not a text file (a robot description is XML)") from None
+    except OSError as err:
+        raise MassPropError(f"{path}: {err.strerror or err}") from None
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as err:
+        raise MassPropError(f"{path}: not valid XML: {err}") from None
+    kind = KINDS.get(root.tag)
+    if kind is None:
+        raise MassPropError(
+            f"{path}: the root element is <{root.tag}>: not a URDF (<robot>), SDFormat (<sdf>) or MJCF (<mujoco>) model"
+        )
+    reader = {"urdf": urdf.read, "sdf": sdf.read, "mjcf": mjcf.read}[kind]
+    try:
+        return reader(path, text, root, packages or {})
+    except MassPropError as err:
+        raise MassPropError(f"{path}: {err}") from None
+
+
+def options(model: Model) -> Options:
+    """MuJoCo's compiler settings the model carries (MJCF, or a URDF's <mujoco>)."""
+    o = Options()
+    for c in model.root.iter("compiler"):
+        o.balanceinertia = c.get("balanceinertia", "false") == "true" or o.balanceinertia
+        o.boundmass = float(c.get("boundmass", o.boundmass))
+        o.boundinertia = float(c.get("boundinertia", o.boundinertia))
+    return o
+
+
+@dataclass
+class LinkReport:
+    """One link's examination."""
+
+    link: Link
+    computed: Optional[Rigid]
+    valid: bool
+    consistent: bool
+    causes: list[Cause]
+    simulators: dict[str, Verdict]
+    notes: list[str] = field(default_factory=list)
+    #: the computation failed (the notes say why)
+    failed: bool = False
+
+    @property
+    def ok(self) -> bool:
+        return self.valid and self.consistent
+
+    def to_dict(self) -> dict[str, Any]:
+        a = self.link.authored
+        authored = None
+        if a is not None:
+            authored = a.rigid.to_dict()
+            del authored["volume"], authored["source"]
+            authored["written"] = {
+                "layout": a.layout,
+                "numbers": list(a.numbers),
+                "frame_rotation": [[float(x) for x in row] for row in a.rotation],
+            }
+        return {
+            "link": self.link.name,
+            "authored": authored,
+            "computed": self.computed.to_dict() if self.computed is not None else None,
+            "valid": self.valid,
+            "consistent": self.consistent,
+            "causes": [c.to_dict() for c in self.causes],
+            "simulators": {k: v.action for k, v in self.simulators.items()},
+            "why": {k: v.why for k, v in self.simulators.items() if v.why},
+            "notes": self.link.notes + self.notes,
+        }
+
+
+@dataclass
+class Report:
+    """The whole model's examination."""
+
+    model: Model
+    links: list[LinkReport]
+    mass_from_model: bool
+    source: str
+
+    @property
+    def ok(self) -> bool:
+        return all(r.ok for r in self.links)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "model": self.model.path,
+            "format": self.model.kind,
+            "mass": "from the model" if self.mass_from_model else "from the density",
+            "geometry": self.source,
+            "links": [r.to_dict() for r in self.links],
+        }
+
+
+def examine(
+    model: Model,
+    *,
+    density: Optional[Density] = None,
+    mass_from_model: Optional[bool] = None,
+    source: str = "collision",
+    **policies: object,
+) -> Report:
+    """Examines every link. Without ``density``, masses are the model's own
+    (``mass_from_model``): only the centre of mass and the tensor are compared, and a
+    mass is judged by the density it implies."""
+    by_mass = density is None if mass_from_model is None else mass_from_model
+    geometry = Geometry(density, **policies)
+    # MJCF bodies weigh by their own densities unless one is given
+    reports = []
+    computed: dict[str, Rigid] = {}
+    opts = options(model)
+    for link in model.links:
+        notes: list[str] = []
+        failed = False
+        try:
+            c = geometry.link(link, source)
+            visual = (
+                geometry.link(link, "visual")
+                if source == "collision" and _has(link, "visual") and _has(link, "collision")
+                else None
+            )
+            everything = (
+                geometry.link(link, everything=True)
+                if model.kind == "mjcf" and link.from_geoms
+                else None
+            )
+        except MassPropError as err:
+            c = visual = everything = None
+            notes.append(f"not computed: {err}")
+            failed = True
+        if c is not None:
+            computed[link.name] = c
+            notes.extend(c.notes)
+            a = link.authored
+            if by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
+                k = a.rigid.mass / c.mass
+                c = c.with_mass(a.rigid.mass)
+                c.source = computed[link.name].source
+                if visual is not None and visual.mass > 0:
+                    visual = visual.with_mass(a.rigid.mass)
+                del k
+        sims = verdicts(link, model.kind, opts)
+        if link.authored is not None:
+            valid, why = physically_valid(link.authored.rigid.mass, link.authored.rigid.inertia)
+            if (
+                not valid
+                and not link.moving
+                and link.authored.rigid.mass == 0
+                and not np.any(link.authored.rigid.inertia)
+            ):
+                valid = True  # a massless fixed frame (a URDF "world" or sensor link)
+            if why and not valid:
+                notes.append(f"invalid: {why}")
+        else:
+            valid = (
+                model.kind == "mjcf" and link.from_geoms or (not link.moving and not link.shapes)
+            )
+        consistent, causes = diagnose(
+            link, c, with_mass=not by_mass, visual=visual, everything=everything, kind=model.kind
+        )
+        if failed:
+            consistent = False
+        reports.append(
+            LinkReport(
+                link,
+                c,
+                valid and all(v.action != "reject" for v in sims.values()),
+                consistent,
+                causes,
+                sims,
+                notes,
+                failed,
+            )
+        )
+    twins = mirror_mismatches(model.links, computed)
+    for r in reports:
+        if r.link.name in twins:
+            r.causes.append(twins[r.link.name])
+            r.consistent = False
+    return Report(model, reports, by_mass, source)
+
+
+def _has(link: Link, role: str) -> bool:
+    return any(s.role == role for s in link.shapes)
+
+
+def short(path: str) -> str:
+    return os.path.relpath(path) if not os.path.isabs(path) else path

@@ -1,0 +1,64 @@
+"""The doctor's report as text."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .doctor import LinkReport, Report
+from .rigid import Rigid
+from .rules import moments
+
+
+def _v(x: np.ndarray) -> str:
+    return "(" + ", ".join(f"{float(c):.6g}" for c in x) + ")"
+
+
+def _rigid(r: Rigid) -> str:
+    return f"mass {r.mass:.6g} kg, centre of mass {_v(r.com)} m, principal moments {_v(moments(r.inertia))} kg·m²"
+
+
+def _link(r: LinkReport) -> list[str]:
+    state = (
+        "ok"
+        if r.ok
+        else ", ".join(
+            w for w, bad in (("INVALID", not r.valid), ("INCONSISTENT", not r.consistent)) if bad
+        )
+    )
+    lines = [f"link '{r.link.name}': {state}"]
+    a = r.link.authored
+    lines.append(f"  authored   {_rigid(a.rigid) if a is not None else 'none'}")
+    if r.computed is not None:
+        lines.append(f"  computed   {_rigid(r.computed)}")
+        lines.append(f"             from {r.computed.source}")
+    sims = " · ".join(f"{k} {v.action}" for k, v in r.simulators.items())
+    lines.append(f"  simulators {sims}")
+    for k, v in r.simulators.items():
+        if v.action != "accept" and v.why:
+            lines.append(f"    {k}: {v.why}")
+    for c in r.causes:
+        lines.append(f"  cause {c.cause}: {c.evidence}")
+    for n in r.link.notes + r.notes:
+        lines.append(f"  note: {n}")
+    return lines
+
+
+def render(report: Report) -> str:
+    """The report, a paragraph per link that is not right and a line per link that is."""
+    m = report.model
+    mass = "masses from the model" if report.mass_from_model else "masses from the density"
+    out = [
+        f"{m.path}: {m.kind.upper()}, {len(report.links)} links; {mass}; computed from {report.source} geometry"
+    ]
+    for r in report.links:
+        out.extend(_link(r) if not r.ok else [f"link '{r.link.name}': ok"])
+    bad = [r for r in report.links if not r.ok]
+    invalid = sum(not r.valid for r in report.links)
+    inconsistent = sum(not r.consistent for r in report.links)
+    if bad:
+        out.append(
+            f"{len(bad)} of {len(report.links)} links need attention: {invalid} invalid, {inconsistent} inconsistent with their geometry"
+        )
+    else:
+        out.append(f"all {len(report.links)} links are valid and consistent with their geometry")
+    return "\n".join(out) + "\n"

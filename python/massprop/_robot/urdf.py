@@ -1,0 +1,104 @@
+"""URDF (http://wiki.ros.org/urdf/XML/link): ``<link>``s with ``<inertial>`` (``origin
+xyz rpy`` of the inertial frame, ``mass value``, ``inertia ixx ixy ixz iyy iyz izz`` in
+that frame's axes, products as tensor entries) and ``<collision>`` / ``<visual>``
+geometry (``box size``, ``cylinder radius length``, ``sphere radius``, ``capsule``,
+``mesh filename scale``), each placed by its ``origin``. A link is moving when a
+non-fixed joint has it as child."""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from typing import Optional
+
+import numpy as np
+
+from .._core import MassPropError
+from .model import Authored, Link, Model, Shape, numbers, rpy_matrix, tensor
+from .paths import resolve
+from .rigid import Rigid
+
+
+def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Model:
+    """The model of a URDF document already parsed."""
+    base = os.path.dirname(os.path.abspath(path))
+    moving = set()
+    for j in root.iter("joint"):
+        child = j.find("child")
+        if child is not None and j.get("type") != "fixed":
+            moving.add(child.get("link"))
+    links = []
+    for e in root.findall("link"):
+        name = e.get("name", "?")
+        link = Link(name, e, _inertial(e, name))
+        link.moving = name in moving
+        for role in ("collision", "visual"):
+            for g in e.findall(role):
+                try:
+                    shape = _shape(g, role, name, base, packages)
+                except MassPropError as err:
+                    link.notes.append(f"{role} geometry left out: {err}")
+                    continue
+                if shape is not None:
+                    link.shapes.append(shape)
+        links.append(link)
+    return Model(path, "urdf", text, root, links, packages)
+
+
+def origin(e: Optional[ET.Element], what: str) -> tuple[np.ndarray, np.ndarray, bool]:
+    """An ``<origin xyz rpy>``: rotation, translation, and whether it rotates."""
+    if e is None:
+        return np.eye(3), np.zeros(3), False
+    xyz = numbers(e.get("xyz"), 3, f"{what} origin xyz", 0.0)
+    rpy = numbers(e.get("rpy"), 3, f"{what} origin rpy", 0.0)
+    return rpy_matrix(*rpy), np.array(xyz), any(a != 0 for a in rpy)
+
+
+def _inertial(link: ET.Element, name: str) -> Optional[Authored]:
+    e = link.find("inertial")
+    if e is None:
+        return None
+    what = f"link '{name}' inertial"
+    rot, com, rotated = origin(e.find("origin"), what)
+    m = e.find("mass")
+    mass = numbers(m.get("value") if m is not None else None, 1, f"{what} mass", 0.0)[0]
+    i = e.find("inertia")
+    keys = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+    six = tuple(
+        numbers(i.get(k) if i is not None else None, 1, f"{what} {k}", 0.0)[0] for k in keys
+    )
+    written = tensor(*six)
+    rigid = Rigid(mass, com, rot @ written @ rot.T, None, "the URDF")
+    return Authored(rigid, written, six, "urdf", rot, rotated, e)
+
+
+def _shape(
+    g: ET.Element, role: str, name: str, base: str, packages: dict[str, str]
+) -> Optional[Shape]:
+    what = f"link '{name}' {role}"
+    rot, xyz, _ = origin(g.find("origin"), what)
+    geometry = g.find("geometry")
+    if geometry is None or len(geometry) == 0:
+        return None
+    s = geometry[0]
+    kind = s.tag
+    if kind == "mesh":
+        uri = s.get("filename")
+        if not uri:
+            raise MassPropError(f"{what}: <mesh> has no filename")
+        sc = s.get("scale")
+        scale = (
+            numbers(sc, 3, f"{what} mesh scale")
+            if sc and len(sc.split()) == 3
+            else (numbers(sc, 1, f"{what} mesh scale", 1.0) * 3)
+        )
+        return Shape("mesh", role, rot, xyz, mesh=resolve(uri, base, packages), scale=scale)  # type: ignore[arg-type]
+    if kind == "box":
+        return Shape("box", role, rot, xyz, numbers(s.get("size"), 3, f"{what} box size"))
+    if kind in ("cylinder", "capsule"):
+        r = numbers(s.get("radius"), 1, f"{what} {kind} radius")[0]
+        h = numbers(s.get("length"), 1, f"{what} {kind} length")[0]
+        return Shape(kind, role, rot, xyz, (r, h))
+    if kind == "sphere":
+        return Shape("sphere", role, rot, xyz, numbers(s.get("radius"), 1, f"{what} sphere radius"))
+    raise MassPropError(f"{what}: <{kind}> geometry is not read")

@@ -1,0 +1,134 @@
+"""``massprop doctor``: audit every inertial of a URDF, SDFormat or MJCF model against
+its geometry and each simulator's rules; ``--fix OUT`` writes the model repaired.
+
+Exit codes: 0 every link valid and consistent; 1 something is wrong (or a file could not
+be read); 2 usage."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from .._core import MassPropError
+from ._flags import add_policies, density, emit, fail
+
+
+def add(sub: Any) -> None:
+    sp = sub.add_parser(
+        "doctor",
+        help="audit the inertials of a URDF, SDF or MJCF model (and fix them)",
+        description="Each link's authored inertial beside the one computed from its geometry, "
+        "each simulator's verdict (MuJoCo, Drake, Bullet, PhysX, Gazebo) and the likely cause "
+        "of what is wrong. Exit 0: all valid and consistent; 1: something is wrong; 2: usage.",
+    )
+    sp.add_argument("model", metavar="MODEL")
+    add_model_flags(sp)
+    sp.add_argument("--format", choices=("text", "json"), default="text")
+    sp.add_argument(
+        "--fix", metavar="OUT", help="write the model with every wrong inertial replaced"
+    )
+    sp.add_argument(
+        "--minimal",
+        action="store_true",
+        help="with --fix: only make invalid tensors valid, by the smallest change of their "
+        "principal moments, keeping mass, centre of mass and axes",
+    )
+    add_policies(sp)
+    sp.set_defaults(run=run, body=False)
+
+
+def add_model_flags(sp: argparse.ArgumentParser) -> None:
+    """The flags doctor and fill share."""
+    sp.add_argument(
+        "--package-path",
+        action="append",
+        default=[],
+        metavar="NAME=DIR",
+        help="where package://NAME/ (or model://NAME/) meshes are (repeatable)",
+    )
+    sp.add_argument(
+        "--from",
+        dest="source",
+        choices=("collision", "visual"),
+        default="collision",
+        help="the geometry to compute from (default collision; visual when a link has none)",
+    )
+    g = sp.add_mutually_exclusive_group()
+    g.add_argument("--density", type=density, help="kg/m^3 or a material, for every link")
+    g.add_argument("--material", type=density, help="a material name (same as --density NAME)")
+    g.add_argument(
+        "--mass-from-model",
+        action="store_true",
+        help="keep each link's mass from the model (the default of doctor without --density)",
+    )
+
+
+def packages(items: list[str]) -> dict[str, str]:
+    """--package-path NAME=DIR pairs; raises ValueError on a bad one."""
+    out = {}
+    for item in items:
+        name, sep, folder = item.partition("=")
+        if not sep or not folder:
+            raise ValueError(f"--package-path wants NAME=DIR, got '{item}'")
+        out[name] = folder
+    return out
+
+
+def checked(args: argparse.Namespace) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "unit": "m",
+        "close_holes": args.close_holes,
+        "hull": args.hull,
+        "weld_tolerance": args.weld_tolerance,
+    }
+    d = args.material or args.density
+    if d is not None:
+        out["density"] = d
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from .._robot.doctor import examine, read_model
+    from .._robot.text import render
+
+    if args.minimal and not args.fix:
+        print("massprop: error: --minimal goes with --fix OUT", file=sys.stderr)
+        return 2
+    try:
+        pk = packages(args.package_path)
+    except ValueError as err:
+        print(f"massprop: error: {err}", file=sys.stderr)
+        return 2
+    try:
+        model = read_model(args.model, pk)
+        report = examine(
+            model,
+            density=args.material or args.density,
+            mass_from_model=True if args.mass_from_model else None,
+            source=args.source,
+            close_holes=args.close_holes,
+            hull=args.hull,
+            weld_tolerance=args.weld_tolerance,
+        )
+    except (MassPropError, OSError) as err:
+        fail(args.model, err)
+        return 1
+    if args.format == "json":
+        sys.stdout.write(json.dumps(report.to_dict(), indent=1) + "\n")
+    else:
+        sys.stdout.write(render(report))
+    if args.fix:
+        from .._robot.fix import repaired
+
+        try:
+            text, notes = repaired(report, minimal=args.minimal)
+        except MassPropError as err:
+            fail(args.model, err)
+            return 1
+        for n in notes:
+            print(f"massprop: {n}", file=sys.stderr)
+        if not emit(text, args.fix):
+            return 1
+    return 0 if report.ok else 1
