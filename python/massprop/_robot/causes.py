@@ -97,75 +97,91 @@ def diagnose(
     computed: Optional[Rigid],
     *,
     with_mass: bool,
-    visual: Optional[Rigid] = None,
+    other: Optional[Rigid] = None,
     everything: Optional[Rigid] = None,
     kind: str = "urdf",
-) -> tuple[bool, list[Cause]]:
-    """Whether ``link``'s authored inertial agrees with ``computed``, and the likely
-    causes when it does not."""
+) -> tuple[bool, list[Cause], list[str]]:
+    """Whether ``link``'s authored inertial agrees with ``computed``, the likely causes
+    when it does not, and notes. ``other`` is the link's other geometry (visual when
+    computed from collision): an authored inertial that matches it is consistent (the
+    collision meshes are often simplified); ``everything`` is all of it at once."""
     a = link.authored
     if a is None:
         if kind == "mjcf" and link.from_geoms:
-            return _geoms_counted(link, computed, everything)
+            ok, causes = _geoms_counted(link, computed, everything)
+            return ok, causes, []
+        if kind == "sdf" and link.from_geoms:
+            return True, [], []
         if computed is None and not link.moving:
-            return True, []
+            return True, [], []
         what = (
             f"computed mass {computed.mass:.6g} kg"
             if computed is not None
             else "no geometry to compute it from"
         )
-        return False, [
-            Cause(
-                "missing",
-                f"no inertial ({what}): PyBullet takes mass 1 and inertia diag(1, 1, 1), Drake mass 0, MuJoCo computes one from the collision geoms",
-            )
-        ]
+        return (
+            False,
+            [
+                Cause(
+                    "missing",
+                    f"no inertial ({what}): PyBullet takes mass 1 and inertia diag(1, 1, 1), Drake mass 0, MuJoCo computes one from the collision geoms",
+                )
+            ],
+            [],
+        )
     causes = []
     place = _placeholder(a, computed)
     if place:
-        causes.append(place)
+        return False, [place], []
     if computed is None or computed.mass <= 0:
-        return not causes, causes
-    length = _scale(computed)
-    got = written_of(a)
-    want = expected(a, computed)
-    base = distance(got, want, length, with_mass)
+        return True, [], []
     implied = _implied_density(a, computed)
     if implied:
         causes.append(implied)
-    if base <= 1 and not causes:
-        return True, []
-    if base > 1:
-        for name, predict, say in _mistakes(a, computed):
-            p = predict()
-            if p is None:
-                continue
-            d = distance(got, p, length, with_mass)
-            if d <= MATCH and d < base / 3:
-                causes.append(Cause(name, say(p)))
-        if visual is not None and not any(c.cause == "visual_counted" for c in causes):
-            dv = distance(got, expected(a, visual), _scale(visual), with_mass)
-            if dv <= 1 and dv < base / 3:
-                causes.append(
-                    Cause(
-                        "visual_counted",
-                        f"the authored inertial matches the visual geometry (mass {visual.mass:.6g} kg, tensor within {dv * TOLERANCE['inertia']:.0%}) and not the collision geometry it should come from ({computed.source})",
-                    )
-                )
-        if with_mass and not any(c.cause in ("unit_factor", "visual_counted") for c in causes):
-            dens = _density(a, computed, length)
-            if dens:
-                causes.append(dens)
-    return False, _dedupe(causes)
+    length = _scale(computed)
+    got = written_of(a)
+    base = distance(got, expected(a, computed), length, with_mass)
+    if base <= 1:
+        return not causes, causes, []
+    counted = math.inf
+    if everything is not None and everything.mass > 0:
+        counted = distance(got, expected(a, everything), _scale(everything), with_mass)
+    if other is not None and other.mass > 0:
+        d = distance(got, expected(a, other), _scale(other), with_mass)
+        if d <= 1 and not (counted <= MATCH and counted < d):
+            note = f"the authored inertial matches the link's {other.source} (within the tolerances), not its {computed.source}: the latter is likely simplified (convex hulls)"
+            return not causes, causes, [note]
+    for name, predict, say in _mistakes(a, computed):
+        p = predict()
+        if p is None:
+            continue
+        d = distance(got, p, length, with_mass)
+        if d <= MATCH and d < base / 3:
+            causes.append(Cause(name, say(p)))
+    if counted <= MATCH and counted < base / 3:
+        causes.append(
+            Cause(
+                "visual_counted",
+                f"the authored inertial is that of the collision and the visual geometry together (within {counted * TOLERANCE['inertia']:.0%}): the visual meshes were counted as mass too",
+            )
+        )
+    if with_mass and not any(c.cause in ("unit_factor", "visual_counted") for c in causes):
+        dens = _density(a, computed, length)
+        if dens:
+            causes.append(dens)
+    return False, _dedupe(causes), []
 
 
 def _dedupe(causes: list[Cause]) -> list[Cause]:
-    seen, out = set(), []
+    """One entry per cause, its pieces of evidence joined."""
+    out: dict[str, Cause] = {}
     for c in causes:
-        if c.cause not in seen:
-            seen.add(c.cause)
-            out.append(c)
-    return out
+        if c.cause in out:
+            if c.evidence not in out[c.cause].evidence:
+                out[c.cause].evidence += f"; {c.evidence}"
+        else:
+            out[c.cause] = Cause(c.cause, c.evidence)
+    return list(out.values())
 
 
 def _ratio(got: float, want: float) -> str:
@@ -359,8 +375,9 @@ def _placeholder(a: Authored, c: Optional[Rigid]) -> Optional[Cause]:
     )
 
 
-#: the densities of real solids (kg/m³): foams to tungsten
-PLAUSIBLE = (20.0, 25000.0)
+#: the densities of solids (kg/m³): aerogels to osmium; a hollow part modelled as solid
+#: weighs less than its material, but not a thousand times less
+PLAUSIBLE = (1.0, 25000.0)
 
 
 def _implied_density(a: Authored, c: Rigid) -> Optional[Cause]:
@@ -449,9 +466,11 @@ def twin_name(name: str) -> Optional[str]:
     return None
 
 
-def mirror_mismatches(links: list[Link], computed: dict[str, Rigid]) -> dict[str, Cause]:
+def mirror_mismatches(
+    links: list[Link], computed: dict[str, Rigid]
+) -> dict[str, tuple[str, Cause]]:
     """Twins whose geometry mirrors (equal computed mass and principal moments) but
-    whose authored inertials do not."""
+    whose authored inertials do not: link → (its twin, the cause)."""
     by_name = {lk.name: lk for lk in links}
     out = {}
     for lk in links:
@@ -476,6 +495,6 @@ def mirror_mismatches(links: list[Link], computed: dict[str, Rigid]) -> dict[str
                 f"'{lk.name}' and '{twin}' mirror each other (computed principal moments per kg {_fmt(la)} and {_fmt(lb)}), "
                 f"but their authored inertials differ: mass {ma:.6g} vs {mb:.6g} kg, principal moments {_fmt(pa)} vs {_fmt(pb)}"
             )
-            out[lk.name] = Cause("mirror_mismatch", ev)
-            out[twin] = Cause("mirror_mismatch", ev)
+            out[lk.name] = (twin, Cause("mirror_mismatch", ev))
+            out[twin] = (lk.name, Cause("mirror_mismatch", ev))
     return out

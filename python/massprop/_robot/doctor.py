@@ -139,74 +139,78 @@ def examine(
     computed: dict[str, Rigid] = {}
     opts = options(model)
     for link in model.links:
-        notes: list[str] = []
-        failed = False
-        try:
-            c = geometry.link(link, source)
-            visual = (
-                geometry.link(link, "visual")
-                if source == "collision" and _has(link, "visual") and _has(link, "collision")
-                else None
-            )
-            everything = (
-                geometry.link(link, everything=True)
-                if model.kind == "mjcf" and link.from_geoms
-                else None
-            )
-        except MassPropError as err:
-            c = visual = everything = None
-            notes.append(f"not computed: {err}")
-            failed = True
+        r, c = _examine_link(model, link, geometry, source, by_mass, opts)
         if c is not None:
             computed[link.name] = c
-            notes.extend(c.notes)
-            a = link.authored
-            if by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
-                k = a.rigid.mass / c.mass
-                c = c.with_mass(a.rigid.mass)
-                c.source = computed[link.name].source
-                if visual is not None and visual.mass > 0:
-                    visual = visual.with_mass(a.rigid.mass)
-                del k
-        sims = verdicts(link, model.kind, opts)
-        if link.authored is not None:
-            valid, why = physically_valid(link.authored.rigid.mass, link.authored.rigid.inertia)
-            if (
-                not valid
-                and not link.moving
-                and link.authored.rigid.mass == 0
-                and not np.any(link.authored.rigid.inertia)
-            ):
-                valid = True  # a massless fixed frame (a URDF "world" or sensor link)
-            if why and not valid:
-                notes.append(f"invalid: {why}")
-        else:
-            valid = (
-                model.kind == "mjcf" and link.from_geoms or (not link.moving and not link.shapes)
-            )
-        consistent, causes = diagnose(
-            link, c, with_mass=not by_mass, visual=visual, everything=everything, kind=model.kind
-        )
-        if failed:
-            consistent = False
-        reports.append(
-            LinkReport(
-                link,
-                c,
-                valid and all(v.action != "reject" for v in sims.values()),
-                consistent,
-                causes,
-                sims,
-                notes,
-                failed,
-            )
-        )
+        reports.append(r)
+    # twins that disagree: when one of them already disagrees with its geometry, it is
+    # the culprit; when neither does, the difference is only seen between them
     twins = mirror_mismatches(model.links, computed)
-    for r in reports:
-        if r.link.name in twins:
-            r.causes.append(twins[r.link.name])
-            r.consistent = False
+    by_name = {r.link.name: r for r in reports}
+    ok = {r.link.name: r.ok for r in reports}
+    for name, (twin, cause) in twins.items():
+        if ok[twin] or not ok[name]:
+            by_name[name].causes.append(cause)
+            by_name[name].consistent = False
     return Report(model, reports, by_mass, source)
+
+
+def _examine_link(
+    model: Model, link: Link, geometry: Geometry, source: str, by_mass: bool, opts: Options
+) -> tuple[LinkReport, Optional[Rigid]]:
+    """One link's report, and its computed inertial at the density (for the twins)."""
+    notes: list[str] = []
+    failed = False
+    try:
+        c = geometry.link(link, source)
+    except MassPropError as err:
+        c = None
+        notes.append(f"not computed: {err}")
+        failed = True
+    # the other geometry and all of it only serve as evidence: unreadable, it is noted
+    other = everything = None
+    if c is not None:
+        try:
+            role = "visual" if source == "collision" else "collision"
+            if _has(link, "visual") and _has(link, "collision"):
+                other = geometry.link(link, role)
+                everything = geometry.link(link, everything=True)
+            elif model.kind == "mjcf" and link.from_geoms:
+                everything = geometry.link(link, everything=True)
+        except MassPropError as err:
+            notes.append(f"the {role} geometry was not read (it only serves as evidence): {err}")
+    at_density = c
+    a = link.authored
+    if c is not None:
+        notes.extend(c.notes)
+        if by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
+            c, other, everything = (_same_mass(x, a.rigid.mass) for x in (c, other, everything))
+    sims = verdicts(link, model.kind, opts)
+    if a is not None:
+        valid, why = physically_valid(a.rigid.mass, a.rigid.inertia)
+        if not valid and not link.moving and a.rigid.mass == 0 and not np.any(a.rigid.inertia):
+            valid = True  # a massless fixed frame (a URDF "world" or sensor link)
+        if not valid:
+            notes.append(f"invalid: {why}")
+    else:
+        valid = (model.kind in ("mjcf", "sdf") and link.from_geoms) or (
+            not link.moving and not link.shapes
+        )
+    consistent, causes, said = diagnose(
+        link, c, with_mass=not by_mass, other=other, everything=everything, kind=model.kind
+    )
+    notes.extend(said)
+    valid = valid and all(v.action != "reject" for v in sims.values())
+    report = LinkReport(link, c, valid, consistent and not failed, causes, sims, notes, failed)
+    return report, at_density
+
+
+def _same_mass(r: Optional[Rigid], mass: float) -> Optional[Rigid]:
+    if r is None or r.mass <= 0:
+        return r
+    out = r.with_mass(mass)
+    out.source = r.source
+    return out
 
 
 def _has(link: Link, role: str) -> bool:

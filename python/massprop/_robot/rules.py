@@ -101,6 +101,15 @@ def verdicts(link: Link, kind: str, options: Optional[Options] = None) -> dict[s
 
 
 def _missing(link: Link, kind: str) -> dict[str, Verdict]:
+    if kind == "sdf" and link.from_geoms:
+        auto = Verdict(
+            "alter",
+            '<inertial auto="true">: only libsdformat 14+ (Gazebo Harmonic) computes it from the collisions',
+        )
+        gz = Verdict(
+            "accept", '<inertial auto="true">: computed from the collisions and their densities'
+        )
+        return {"mujoco": auto, "drake": auto, "bullet": auto, "physx": auto, "gazebo": gz}
     if kind == "mjcf" and link.from_geoms:
         mj = Verdict("accept", "no <inertial>: MuJoCo computes it from the body's geoms")
     elif kind == "mjcf":

@@ -43,6 +43,8 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
             inertial = e.find("inertial")
             if inertial is not None and inertial.get("auto") in ("true", "1"):
                 link.from_geoms = True
+            # 1.11: the inertial's <density> is the default of the link's collisions
+            default = inertial.findtext("density") if inertial is not None else None
             for role in ("collision", "visual"):
                 for g in e.findall(role):
                     try:
@@ -51,6 +53,10 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
                         link.notes.append(f"{role} '{g.get('name', '?')}' left out: {err}")
                         continue
                     if shape is not None:
+                        if shape.density is None and default:
+                            shape.density = numbers(default, 1, f"link '{name}' inertial density")[
+                                0
+                            ]
                         link.shapes.append(shape)
             links.append(link)
     return Model(path, "sdf", text, root, links, packages)
