@@ -6,7 +6,9 @@ with the computed numbers."""
 
 from __future__ import annotations
 
+import contextlib
 import json
+import logging
 import shutil
 import subprocess
 import sys
@@ -408,9 +410,17 @@ def test_verdicts_are_what_the_simulators_do(capsys, tmp_path, case):
     from pydrake.multibody.plant import MultibodyPlant
 
     plant = MultibodyPlant(0.0)
-    import logging
+    with drake_warnings() as records:
+        drake_parser.Parser(plant).AddModels(str(urdf))
+    warned = any("inertia" in r.lower() or "mass" in r.lower() for r in records)
+    if spec is not None:
+        assert ours["drake"] == ("alter" if warned else "accept"), (case, records)
 
-    records = []
+
+@contextlib.contextmanager
+def drake_warnings():
+    """The messages Drake logs meanwhile."""
+    records: list[str] = []
 
     class Keep(logging.Handler):
         def emit(self, record):
@@ -419,12 +429,9 @@ def test_verdicts_are_what_the_simulators_do(capsys, tmp_path, case):
     handler = Keep()
     logging.getLogger("drake").addHandler(handler)
     try:
-        drake_parser.Parser(plant).AddModels(str(urdf))
+        yield records
     finally:
         logging.getLogger("drake").removeHandler(handler)
-    warned = any("inertia" in r.lower() or "mass" in r.lower() for r in records)
-    if spec is not None:
-        assert ours["drake"] == ("alter" if warned else "accept"), (case, records)
 
 
 # --- --fix ------------------------------------------------------------------------------
@@ -537,6 +544,19 @@ def test_fix_minimal_makes_an_invalid_tensor_valid_and_keeps_the_rest(capsys, tm
     np.testing.assert_allclose(np.abs(v.T @ v0), np.eye(3), atol=1e-9)
     m = mujoco.MjModel.from_xml_path(str(fixed))
     assert m.body("l").mass[0] == 2.0
+    np.testing.assert_allclose(np.sort(m.body("l").inertia), lam, rtol=1e-12)
+    # Drake, which warned about and replaced the broken tensor, takes the fixed one as is
+    parsing = pytest.importorskip("pydrake.multibody.parsing")
+    from pydrake.multibody.plant import MultibodyPlant
+
+    for path, warned in ((urdf, True), (fixed, False)):
+        plant = MultibodyPlant(0.0)
+        with drake_warnings() as records:
+            parsing.Parser(plant).AddModels(str(path))
+        assert any("inertia" in r for r in records) == warned, records
+    plant.Finalize()
+    got = plant.GetBodyByName("l").default_rotational_inertia().CopyToFullMatrix3()
+    np.testing.assert_allclose(got, t, rtol=0, atol=1e-15)
     # everything but the <inertia> tag is byte for byte the same
     a, b = urdf.read_text(), fixed.read_text()
     start = a.index("<inertia ")
@@ -584,3 +604,69 @@ def test_json_has_the_documented_keys(capsys):
     assert set(r["simulators"]) == {"mujoco", "drake", "bullet", "physx", "gazebo"}
     assert set(r["simulators"].values()) <= {"accept", "reject", "alter"}
     assert set(r["authored"]) >= {"mass", "center_of_mass", "inertia"}
+
+
+# --- the MJCF reader against MuJoCo's own compiler ---------------------------------------
+
+MJCF_GEOMS = """<mujoco>
+  <compiler angle="degree" eulerseq="zyx" meshdir="{meshdir}"/>
+  <asset><mesh name="arm" file="link2.stl" scale="0.001 0.0012 0.001" inertia="exact"/></asset>
+  <default>
+    <geom density="2700"/>
+    <default class="heavy"><geom density="7850"/>
+      <default class="heavier"><geom type="box" size="0.01 0.02 0.03"/></default>
+    </default>
+  </default>
+  <worldbody>
+    <body name="prims" pos="0.1 0 0" euler="10 20 30">
+      <freejoint/>
+      <geom type="box" size="0.02 0.03 0.04" pos="0.01 0.02 0.03" euler="15 -25 40"/>
+      <geom type="sphere" size="0.015" pos="-0.03 0 0"/>
+      <geom type="capsule" fromto="0 0 0 0.05 0.04 0.03" size="0.01"/>
+      <geom type="cylinder" size="0.012 0.02" pos="0 -0.04 0" axisangle="1 1 0 35"/>
+      <geom type="ellipsoid" size="0.01 0.02 0.015" pos="0 0 0.05" xyaxes="0 1 0 -1 0 1"/>
+      <geom class="heavier" pos="0.03 0.03 -0.02" zaxis="1 2 3"/>
+      <geom type="capsule" size="0.008 0.03" quat="0.9 0.1 0.3 -0.2" mass="0.05"/>
+    </body>
+    <body name="classes" childclass="heavy">
+      <joint type="hinge"/>
+      <geom type="cylinder" fromto="0 0 0 0 0.1 0" size="0.01"/>
+      <geom class="heavier"/>
+      <geom type="mesh" mesh="arm" pos="0.02 0 0" euler="0 90 0"/>
+    </body>
+  </worldbody>
+</mujoco>"""
+
+
+def test_the_mjcf_reader_weighs_geoms_as_mujoco_does(tmp_path):
+    """Bodies without <inertial>: MuJoCo computes them from their geoms; massprop's
+    reading of the same MJCF (orientations, fromto, classes, densities, mesh scale) must
+    give the same mass, centre of mass and tensor. (The mesh asks for MuJoCo's exact
+    inertia: its default, "legacy", adds |volume| of pyramids from a centre and so
+    overcounts this non-convex link 2.8 times.)"""
+    from massprop._robot.compute import Geometry
+    from massprop._robot.doctor import read_model
+
+    xml = tmp_path / "geoms.xml"
+    xml.write_text(MJCF_GEOMS.format(meshdir=OMX / "assets"))
+    m = mujoco.MjModel.from_xml_path(str(xml))
+    model = read_model(str(xml))
+    geometry = Geometry()
+    for link in model.links:
+        ours = geometry.link(link, everything=True)
+        b = m.body(link.name)
+        # MuJoCo keeps mesh vertices in float32: 1e-7 where a mesh weighs, else doubles
+        meshed = any(s.kind == "mesh" for s in link.shapes)
+        assert ours.mass == pytest.approx(b.mass[0], rel=1e-7 if meshed else 1e-12), link.name
+        np.testing.assert_allclose(ours.com, b.ipos, rtol=0, atol=1e-9 if meshed else 1e-14)
+        w, x, y, z = b.iquat
+        r = np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+            ]
+        )
+        theirs = r @ np.diag(b.inertia) @ r.T
+        tol = 1e-6 if meshed else 1e-9
+        np.testing.assert_allclose(ours.inertia, theirs, rtol=0, atol=tol * np.abs(theirs).max())

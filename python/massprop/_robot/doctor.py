@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import os
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Optional
 
 import numpy as np
@@ -179,6 +179,8 @@ def _examine_link(
                 everything = geometry.link(link, everything=True)
         except MassPropError as err:
             notes.append(f"the {role} geometry was not read (it only serves as evidence): {err}")
+    if c is not None and model.kind == "mjcf" and link.from_geoms:
+        notes.extend(_legacy_meshes(link, geometry))
     at_density = c
     a = link.authored
     if c is not None:
@@ -203,6 +205,33 @@ def _examine_link(
     valid = valid and all(v.action != "reject" for v in sims.values())
     report = LinkReport(link, c, valid, consistent and not failed, causes, sims, notes, failed)
     return report, at_density
+
+
+def _legacy_meshes(link: Link, geometry: Geometry) -> list[str]:
+    """MuJoCo weighs a mesh geom by its "legacy" inertia unless told otherwise: the
+    |volume| of pyramids from a centre, which overcounts a non-convex mesh. Said when the
+    mesh is not convex (its hull is larger), since MuJoCo's number then is not this."""
+    out = []
+    for s in link.shapes:
+        if s.kind != "mesh" or s.inertia != "legacy" or s.mass == 0 or s.density == 0:
+            continue
+        try:
+            solid = geometry.shape(s)
+            hull = geometry.shape(replace(s, inertia="convex"))
+        except MassPropError:
+            continue
+        if (
+            solid is not None
+            and hull is not None
+            and solid.volume
+            and hull.volume
+            and hull.volume > 1.001 * solid.volume
+        ):
+            name = os.path.basename(s.mesh or "")
+            out.append(
+                f'MuJoCo weighs {name} by its default "legacy" mesh inertia, which overcounts a non-convex mesh (its volume is {solid.volume:.6g} m³, its hull\'s {hull.volume:.6g} m³): give the <mesh> inertia="exact"'
+            )
+    return out
 
 
 def _same_mass(r: Optional[Rigid], mass: float) -> Optional[Rigid]:
