@@ -110,7 +110,7 @@ def diagnose(
         if kind == "mjcf" and link.from_geoms:
             ok, causes = _geoms_counted(link, computed, everything)
             return ok, causes, []
-        if kind == "sdf" and link.from_geoms:
+        if kind in ("sdf", "usd") and link.from_geoms:
             return True, [], []
         if computed is None and not link.moving:
             return True, [], []

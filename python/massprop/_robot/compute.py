@@ -5,13 +5,16 @@ pose), primitives in closed form (:mod:`.rigid`), all added up in the link frame
 from __future__ import annotations
 
 import os
-from typing import Optional, Union
+from typing import TYPE_CHECKING, Optional, Union
 
 import numpy as np
 
 from .._core import MassPropError
 from .model import Link, Shape
 from .rigid import Rigid, box, capsule, cylinder, ellipsoid, sphere
+
+if TYPE_CHECKING:
+    from .._mesh import Mesh
 
 Density = Union[float, str]
 
@@ -29,7 +32,7 @@ class Geometry:
     def __init__(self, density: Optional[Density] = None, **policies: object) -> None:
         self.density = density
         self.policies = policies
-        self._meshes: dict[str, object] = {}
+        self._meshes: dict[str, Mesh] = {}
 
     def link(
         self, link: Link, source: str = "collision", everything: bool = False
@@ -82,10 +85,12 @@ class Geometry:
 
         path = s.mesh or ""
         try:
-            mesh = self._meshes.get(path)
-            if mesh is None:
-                mesh = self._meshes[path] = load(path)
-            assert isinstance(mesh, Mesh)
+            if s.arrays is not None:
+                mesh = Mesh(*s.arrays)
+            else:
+                if path not in self._meshes:
+                    self._meshes[path] = load(path)
+                mesh = self._meshes[path]
             k = _unit_metres(mesh.unit)
             scale = np.asarray(s.scale, dtype=float) * k
             faces = mesh.faces if np.prod(np.sign(scale)) > 0 else mesh.faces[:, ::-1]

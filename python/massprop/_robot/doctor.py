@@ -22,7 +22,11 @@ KINDS = {"robot": "urdf", "sdf": "sdf", "mujoco": "mjcf"}
 
 
 def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
-    """A URDF, SDFormat or MJCF file, told apart by its root element."""
+    """A URDF, SDFormat or MJCF file, told apart by its root element, or a USD stage."""
+    from . import usd
+
+    if path.lower().endswith(usd.EXTENSIONS):
+        return usd.read(path)
     try:
         with open(path, encoding="utf-8") as fh:
             text = fh.read()
@@ -49,6 +53,8 @@ def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
 def options(model: Model) -> Options:
     """MuJoCo's compiler settings the model carries (MJCF, or a URDF's <mujoco>)."""
     o = Options()
+    if model.root is None:
+        return o
     for c in model.root.iter("compiler"):
         o.balanceinertia = c.get("balanceinertia", "false") == "true" or o.balanceinertia
         o.boundmass = float(c.get("boundmass", o.boundmass))
@@ -195,7 +201,7 @@ def _examine_link(
         if not valid:
             notes.append(f"invalid: {why}")
     else:
-        valid = (model.kind in ("mjcf", "sdf") and link.from_geoms) or (
+        valid = (model.kind in ("mjcf", "sdf", "usd") and link.from_geoms) or (
             not link.moving and not link.shapes
         )
     consistent, causes, said = diagnose(

@@ -3,20 +3,28 @@ link's inertial computed from its geometry."""
 
 from __future__ import annotations
 
-from typing import Optional
+from typing import Optional, Union
 
 from .doctor import Report
 from .model import Model
 from .rigid import Rigid
 from .rules import physically_valid
+from .usd import UsdEditor
 from .write import Editor, nearest_valid
 
+Edits = Union[Editor, UsdEditor]
 
-def repaired(report: Report, *, minimal: bool = False) -> tuple[str, list[str]]:
-    """The model's text with every link that is not right replaced by its computed
-    inertial (``minimal``: every invalid tensor moved to the nearest valid one), and a
-    note per change."""
-    editor = Editor(report.model)
+
+def editor_of(model: Model) -> Edits:
+    """The editor of the model's format: XML text edits, or a USD stage's MassAPI."""
+    return UsdEditor(model) if model.kind == "usd" else Editor(model)
+
+
+def repaired(report: Report, *, minimal: bool = False) -> tuple[Edits, list[str]]:
+    """The model with every link that is not right replaced by its computed inertial
+    (``minimal``: every invalid tensor moved to the nearest valid one), and a note per
+    change; ``save`` the editor to write it."""
+    editor = editor_of(report.model)
     notes = []
     for r in report.links:
         name = r.link.name
@@ -38,7 +46,7 @@ def repaired(report: Report, *, minimal: bool = False) -> tuple[str, list[str]]:
             )
             continue
         if r.computed is None:
-            if not (r.link.from_geoms and report.model.kind == "mjcf"):
+            if not (r.link.from_geoms and report.model.kind in ("mjcf", "sdf", "usd")):
                 notes.append(f"link '{name}': left as it is (no geometry to compute it from)")
             continue
         if report.model.kind == "mjcf" and r.link.from_geoms:
@@ -54,17 +62,17 @@ def repaired(report: Report, *, minimal: bool = False) -> tuple[str, list[str]]:
             continue
         editor.replace(r.link, r.computed)
         notes.append(f"link '{name}': inertial replaced by the computed one ({r.computed.source})")
-    return editor.text(), notes
+    return editor, notes
 
 
-def filled(model: Model, computed: dict[str, Optional[Rigid]]) -> str:
+def filled(model: Model, computed: dict[str, Optional[Rigid]]) -> Edits:
     """The model with every link that has a computed inertial given it."""
-    editor = Editor(model)
+    editor = editor_of(model)
     for link in model.links:
         r = computed.get(link.name)
         if r is not None:
             editor.replace(link, r)
-    return editor.text()
+    return editor
 
 
 def fill(
@@ -74,9 +82,10 @@ def fill(
     mass_from_model: bool = False,
     source: str = "collision",
     **policies: object,
-) -> tuple[str, list[tuple[str, Optional[Rigid], str, bool]]]:
+) -> tuple[Edits, list[tuple[str, Optional[Rigid], str, bool]]]:
     """``massprop fill``: every link with geometry gets the inertial computed from it.
-    Returns the text and, per link, (name, inertial or None, note, failed)."""
+    Returns the editor (``save`` writes it) and, per link, (name, inertial or None,
+    note, failed)."""
     from .._core import MassPropError
     from .compute import Geometry
 

@@ -6,9 +6,8 @@ columns are the rotated frame's axes in the link frame."""
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 
@@ -37,7 +36,7 @@ class Authored:
     rotation: np.ndarray
     #: the file gave the inertial frame a rotation (URDF/SDF rpy, MJCF quat/euler...)
     rotated: bool
-    element: Optional[ET.Element] = None
+    element: Any = None
 
 
 @dataclass
@@ -59,6 +58,8 @@ class Shape:
     mass: Optional[float] = None
     #: MJCF mesh inertia: "exact", "convex", "legacy" or "shell"
     inertia: str = "exact"
+    #: a mesh given in the model itself (USD): vertices (n, 3) in metres, faces (m, 3)
+    arrays: Optional[tuple[np.ndarray, np.ndarray]] = None
 
 
 @dataclass
@@ -66,7 +67,8 @@ class Link:
     """A link (MJCF: a body). ``moving``: it has a joint (a simulator needs its mass)."""
 
     name: str
-    element: ET.Element
+    #: its element (XML formats) or prim path (USD)
+    element: Any
     authored: Optional[Authored]
     shapes: list[Shape] = field(default_factory=list)
     moving: bool = True
@@ -78,15 +80,18 @@ class Link:
 
 @dataclass
 class Model:
-    """A parsed model: ``kind`` is ``urdf``, ``sdf`` or ``mjcf``."""
+    """A parsed model: ``kind`` is ``urdf``, ``sdf``, ``mjcf`` or ``usd``."""
 
     path: str
     kind: str
     text: str
-    root: ET.Element
+    #: the XML root (USD: None, the stage is in ``stage``)
+    root: Any
     links: list[Link]
     #: where mesh files are (``package://NAME`` → folder)
     packages: dict[str, str] = field(default_factory=dict)
+    #: the opened USD stage
+    stage: Any = None
 
 
 def rpy_matrix(r: float, p: float, y: float) -> np.ndarray:

@@ -101,6 +101,13 @@ def verdicts(link: Link, kind: str, options: Optional[Options] = None) -> dict[s
 
 
 def _missing(link: Link, kind: str) -> dict[str, Verdict]:
+    if kind == "usd" and link.from_geoms:
+        # UsdPhysics: a mass that is not authored is computed from the colliders
+        usd = Verdict(
+            "accept",
+            "no physics:mass: computed from the colliders and their densities (UsdPhysics)",
+        )
+        return {s: usd for s in SIMULATORS}
     if kind == "sdf" and link.from_geoms:
         auto = Verdict(
             "alter",

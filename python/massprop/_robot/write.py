@@ -10,6 +10,8 @@ inertial frame."""
 from __future__ import annotations
 
 import re
+import sys
+from typing import Optional
 
 import numpy as np
 
@@ -130,6 +132,15 @@ class Editor:
             else:
                 tag = _set_attr(tag, "diaginertia", _join(np.diag(w)))
             self.edits.append((s.start, s.tag_end, tag))
+
+    def save(self, out: Optional[str]) -> None:
+        """Writes the edited text to ``out`` (standard output when None); raises OSError."""
+        text = self.text()
+        if out is None:
+            sys.stdout.write(text)
+            return
+        with open(out, "w", encoding="utf-8") as fh:
+            fh.write(text)
 
     def text(self) -> str:
         out = self.model.text

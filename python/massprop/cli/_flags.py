@@ -241,6 +241,17 @@ def fail(path: str, err: BaseException, *, writing: bool = False) -> None:
     print(f"massprop: error: {path}: {msg}", file=sys.stderr)
 
 
+def save(editor: Any, output: Optional[str]) -> bool:
+    """Writes an edited model (``editor.save``) to ``output`` (standard output when None);
+    False, after one error line blaming the output, when it cannot be written."""
+    try:
+        editor.save(output)
+    except (OSError, MassPropError) as err:
+        fail(output or "-", err, writing=True)
+        return False
+    return True
+
+
 def emit(text: str, output: Optional[str]) -> bool:
     """Writes ``text`` to ``output`` (standard output when None); False, after one error
     line blaming the output, when it cannot be written."""

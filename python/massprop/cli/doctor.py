@@ -12,7 +12,7 @@ import sys
 from typing import Any
 
 from .._core import MassPropError
-from ._flags import add_policies, density, emit, fail
+from ._flags import add_policies, density, fail, save
 
 
 def add(sub: Any) -> None:
@@ -123,12 +123,12 @@ def run(args: argparse.Namespace) -> int:
         from .._robot.fix import repaired
 
         try:
-            text, notes = repaired(report, minimal=args.minimal)
+            editor, notes = repaired(report, minimal=args.minimal)
         except MassPropError as err:
             fail(args.model, err)
             return 1
         for n in notes:
             print(f"massprop: {n}", file=sys.stderr)
-        if not emit(text, args.fix):
+        if not save(editor, args.fix):
             return 1
     return 0 if report.ok else 1

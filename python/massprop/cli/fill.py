@@ -8,7 +8,7 @@ import sys
 from typing import Any
 
 from .._core import MassPropError
-from ._flags import add_policies, emit, fail
+from ._flags import add_policies, fail, save
 from ._text import num
 from .doctor import add_model_flags, packages
 
@@ -46,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
         return 2
     try:
         model = read_model(args.model, pk)
-        text, results = fill(
+        editor, results = fill(
             model,
             density=args.material or args.density or 1000.0,
             mass_from_model=args.mass_from_model,
@@ -66,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"massprop: link '{name}': {what} ({note})", file=sys.stderr)
         for w in r.notes if r is not None else []:
             print(f"massprop: warning: link '{name}': {w}", file=sys.stderr)
-    if not emit(text, args.output):
+    if not save(editor, args.output):
         return 1
     # the file is written with what could be filled; a link left out is still bad input
     return 1 if any(f for *_, f in results) else 0
