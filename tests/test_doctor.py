@@ -192,6 +192,30 @@ def test_layout_swap_mjcf_order_in_urdf_slots(capsys, r2d2):
     assert "left_gripper" in flagged(rep) and "layout_swap" in causes(rep, "left_gripper")
 
 
+def test_layout_swap_row_major_read_as_the_upper_triangle(capsys, r2d2):
+    def rows(e):
+        i, (xx, xy, xz, yy, yz, zz) = urdf_six(e)
+        # the matrix row by row, its first six entries: xx xy xz yx yy yz
+        set_six(i, [xx, xy, xz, xy, yy, yz])
+
+    rep = plant_urdf(capsys, r2d2, "left_tip", rows)
+    assert "left_tip" in flagged(rep) and "layout_swap" in causes(rep, "left_tip")
+    assert "row by row" in " ".join(c["evidence"] for c in links(rep)["left_tip"]["causes"])
+
+
+def test_unit_factor_lengths_in_millimetres(capsys, r2d2):
+    def millimetres(e):
+        o = e.find("inertial/origin")
+        o.set("xyz", " ".join(repr(float(x) * 1e3) for x in o.get("xyz").split()))
+        i, six = urdf_six(e)
+        set_six(i, [x * 1e6 for x in six])
+
+    rep = plant_urdf(capsys, r2d2, "left_tip", millimetres)
+    assert flagged(rep) == {"left_tip"} and "unit_factor" in causes(rep, "left_tip")
+    ev = " ".join(c["evidence"] for c in links(rep)["left_tip"]["causes"])
+    assert "centre of mass ×1e+3" in ev and "inertia ×1e+6" in ev
+
+
 def test_product_sign_flipped(capsys, r2d2):
     def flip(e):
         i, (xx, xy, xz, yy, yz, zz) = urdf_six(e)

@@ -49,6 +49,11 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     """The model of an MJCF document already parsed."""
     del packages  # MJCF names its files by path
     base = os.path.dirname(os.path.abspath(path))
+    for inc in root.iter("include"):
+        # the included file's bodies would have no place in this file's text to fix
+        raise MassPropError(
+            f'<include file="{inc.get("file", "")}"> is not followed: run massprop doctor on the included file'
+        )
     comp = _compiler(root, base)
     defaults = _defaults(root)
     meshes = _meshes(root, comp, defaults)
@@ -169,7 +174,14 @@ class _Reader:
         link = Link(name, e, None)
         link.moving = e.find("joint") is not None or e.find("freejoint") is not None
         inertial = e.find("inertial")
-        if inertial is not None:
+        if self.comp.inertiafromgeom == "true":
+            # MuJoCo ignores every <inertial> and weighs the geoms
+            link.from_geoms = True
+            if inertial is not None:
+                link.notes.append(
+                    '<compiler inertiafromgeom="true">: MuJoCo ignores this <inertial> and weighs the geoms'
+                )
+        elif inertial is not None:
             link.authored = self.inertial(inertial, name)
         elif self.comp.inertiafromgeom != "false":
             link.from_geoms = True

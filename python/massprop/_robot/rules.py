@@ -172,7 +172,7 @@ def _mujoco(link: Link, m: float, lam: np.ndarray, o: Options) -> Verdict:
             )
         return Verdict(
             "reject",
-            f"inertia must satisfy A + B >= C ({lam[0]:.6g} + {lam[1]:.6g} < {lam[2]:.6g}); use 'balanceinertia' to fix",
+            f"inertia must satisfy A + B >= C ({lam[0]:.6g} + {lam[1]:.6g} < {lam[2]:.6g}); use 'balanceinertia' to fix (it would set all three to {lam.mean():.6g})",
         )
     if link.moving and (m < o.boundmass or lam[0] < o.boundinertia):
         return Verdict("alter", "boundmass / boundinertia raise the mass or the smallest moment")

@@ -57,14 +57,14 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
 /// Parses a COLLADA document, with `<up_axis>` handled as `up` says.
 ///
 /// ```
-/// let dae = br#"<COLLADA><asset><unit meter="0.001"/><up_axis>Y_UP</up_axis></asset>
+/// let dae = br##"<COLLADA><asset><unit meter="0.001"/><up_axis>Y_UP</up_axis></asset>
 ///   <library_geometries><geometry id="g"><mesh>
 ///     <source id="p"><float_array id="a" count="9">0 0 0 1 0 0 0 1 0</float_array>
 ///       <technique_common><accessor source="#a" count="3" stride="3"/></technique_common>
 ///     </source>
 ///     <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
 ///     <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
-///   </mesh></geometry></library_geometries></COLLADA>"#;
+///   </mesh></geometry></library_geometries></COLLADA>"##;
 /// use massprop::io::collada::{parse_with, UpAxis};
 /// let kept = parse_with(dae, UpAxis::AsStored).unwrap();
 /// assert_eq!(kept.unit, Some(massprop::LengthUnit::Mm));
