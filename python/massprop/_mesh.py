@@ -157,14 +157,17 @@ def convex_hull(mesh: MeshLike) -> Mesh:
 
 def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     """Reads a mesh file: STL (binary or ASCII, several solids), OBJ, PLY (ASCII or
-    binary), OFF, glTF 2.0 (``.gltf`` with its buffers, or ``.glb``) or 3MF.
+    binary), OFF, glTF 2.0 (``.gltf`` with its buffers, or ``.glb``), 3MF or COLLADA
+    (``.dae``).
 
     The content decides the format when it is recognisable (a PLY file named ``.stl`` is
     read as PLY), else the extension. Polygons are fan-triangulated; equal positions in
-    an STL file are welded into shared vertices; glTF node and 3MF build transforms are
-    applied. Parts (OBJ objects, groups and materials, PLY and STL colours, STL solids,
-    glTF nodes, 3MF objects) become :attr:`Mesh.parts`; glTF (metres) and 3MF (its
-    ``unit``) set :attr:`Mesh.unit`. ``"-"`` reads standard input.
+    an STL file are welded into shared vertices; glTF node, 3MF build and COLLADA node
+    transforms are applied (COLLADA's ``up_axis`` is not: the file's axes are kept, as
+    RViz and Gazebo keep them). Parts (OBJ objects, groups and materials, PLY and STL
+    colours, STL solids, glTF nodes, 3MF objects, COLLADA nodes) become
+    :attr:`Mesh.parts`; glTF (metres), 3MF (its ``unit``) and COLLADA (``<unit meter>``)
+    set :attr:`Mesh.unit`. ``"-"`` reads standard input.
 
     Raises
     ------
