@@ -620,6 +620,19 @@ def test_bad_input_and_usage(tmp_path):
     assert run("doctor", tmp_path / "none.urdf").returncode == 1
 
 
+def test_includes_are_refused_with_what_to_do(tmp_path, capsys):
+    sdf = tmp_path / "world.sdf"
+    sdf.write_text(
+        "<sdf version='1.9'><world name='w'><include><uri>model://arm</uri></include></world></sdf>"
+    )
+    mjcf = tmp_path / "scene.xml"
+    mjcf.write_text("<mujoco><include file='arm.xml'/><worldbody/></mujoco>")
+    for path, what in ((sdf, "model://arm"), (mjcf, "arm.xml")):
+        assert main(["doctor", str(path)]) == 1
+        err = capsys.readouterr().err
+        assert what in err and "run massprop doctor on the included" in err and str(path) in err
+
+
 def test_json_has_the_documented_keys(capsys):
     rep, _, _ = doctor(capsys, SDF / "inertial_stats.sdf")
     assert set(rep) >= {"model", "links"}

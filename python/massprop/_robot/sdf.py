@@ -26,6 +26,11 @@ from .rigid import Rigid
 def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Model:
     """The model of an SDFormat document already parsed."""
     base = os.path.dirname(os.path.abspath(path))
+    for inc in root.iter("include"):
+        # an included model's links would have no place in this file's text to fix
+        raise MassPropError(
+            f"<include> of '{(inc.findtext('uri') or '').strip()}' is not followed: run massprop doctor on the included model"
+        )
     links: list[Link] = []
     for model in root.iter("model"):
         moving = set()
