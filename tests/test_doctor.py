@@ -9,6 +9,8 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
+import os
+import re
 import shutil
 import subprocess
 import sys
@@ -840,3 +842,58 @@ def test_usd_stages_are_doctored_fixed_and_filled(capsys, tmp_path):
         and "pip install 'massprop[usd]'" in r.stderr
         and "Traceback" not in r.stderr
     )
+
+
+# --- hostile model files ------------------------------------------------------------------
+
+MODELS = [
+    (R2D2 / "urdf" / "07-physics.urdf", ["--package-path", f"urdf_tutorial={R2D2}"]),
+    (OMX / "open_manipulator_x.xml", []),
+    (SDF / "inertial_stats_auto.sdf", []),
+]
+
+
+@pytest.mark.parametrize("which", range(len(MODELS)))
+def test_mutated_models_never_crash(tmp_path, capsys, which):
+    """Numbers, names and tags mangled at random: the doctor reports or refuses (exit 0
+    or 1, a message naming the file), never raises."""
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    source, flags = MODELS[which]
+    text = source.read_text()
+    folder = tmp_path / "m"
+    shutil.copytree(source.parent, folder, dirs_exist_ok=True)
+    target = folder / source.name
+    junk = st.sampled_from(["nan", "-1", "1e999", "", "x", "0", "<", '"', "1 2", "-0", "1e-320"])
+
+    # the values, where the numbers are: attribute values and element texts
+    values = [m.span(1) for m in re.finditer(r'="([^"]*)"', text)]
+    values += [m.span(1) for m in re.finditer(r">([^<]+)<", text)]
+
+    @settings(
+        max_examples=int(os.environ.get("DOCTOR_CASES", "60")),
+        deadline=None,
+        suppress_health_check=list(HealthCheck),
+    )
+    @given(
+        edits=st.lists(
+            st.tuples(st.integers(0, len(text) - 1), st.integers(0, 12), junk), max_size=3
+        ),
+        swaps=st.lists(st.tuples(st.integers(0, len(values) - 1), junk), min_size=1, max_size=4),
+    )
+    def run(edits, swaps):
+        spans = {(values[k][0], values[k][1], new) for k, new in swaps}
+        spans |= {(at, at + cut, new) for at, cut, new in edits}
+        t = text
+        for a, b, new in sorted(spans, reverse=True):
+            t = t[:a] + new + t[b:]
+        target.write_text(t)
+        for extra in ([], ["--fix", str(tmp_path / "out.xml")]):
+            code = main(["doctor", str(target), *flags, *extra])
+            err = capsys.readouterr().err
+            assert code in (0, 1), err
+            for line in err.splitlines():
+                assert line.startswith("massprop: "), line
+
+    run()

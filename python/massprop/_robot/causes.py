@@ -363,7 +363,8 @@ def _placeholder(a: Authored, c: Optional[Rigid]) -> Optional[Cause]:
     if c is not None and c.mass > 0:
         lam = moments(c.inertia)
         ratio = lam[2] / lam[0] if lam[0] > 0 else math.inf
-        scale = float(d[0]) / (float(np.trace(c.inertia)) / 3 * a.rigid.mass / c.mass)
+        expected_moment = float(np.trace(c.inertia)) / 3 * a.rigid.mass / c.mass
+        scale = float(d[0]) / expected_moment if expected_moment > 0 else math.inf
         if ratio < 1.2 and 0.7 < scale < 1.4:
             return None  # a ball-like part whose inertia really is that
         return Cause(

@@ -14,7 +14,7 @@ from .._core import MassPropError
 from . import mjcf, sdf, urdf
 from .causes import Cause, diagnose, mirror_mismatches
 from .compute import Density, Geometry
-from .model import Link, Model
+from .model import Link, Model, numbers
 from .rigid import Rigid
 from .rules import Options, Verdict, physically_valid, verdicts
 
@@ -57,8 +57,10 @@ def options(model: Model) -> Options:
         return o
     for c in model.root.iter("compiler"):
         o.balanceinertia = c.get("balanceinertia", "false") == "true" or o.balanceinertia
-        o.boundmass = float(c.get("boundmass", o.boundmass))
-        o.boundinertia = float(c.get("boundinertia", o.boundinertia))
+        o.boundmass = numbers(c.get("boundmass"), 1, "<compiler boundmass>", o.boundmass)[0]
+        o.boundinertia = numbers(
+            c.get("boundinertia"), 1, "<compiler boundinertia>", o.boundinertia
+        )[0]
     return o
 
 

@@ -140,6 +140,15 @@ class _Reader:
 
     def orientation(self, a: dict[str, str], what: str) -> tuple[np.ndarray, bool]:
         """The rotation an element's quat / axisangle / euler / xyaxes / zaxis gives."""
+        try:
+            r, rotated = self._orientation(a, what)
+        except (ValueError, ZeroDivisionError) as err:
+            raise MassPropError(f"{what}: {err}") from None
+        if not np.all(np.isfinite(r)):
+            raise MassPropError(f"{what}: its orientation has a zero vector")
+        return r, rotated
+
+    def _orientation(self, a: dict[str, str], what: str) -> tuple[np.ndarray, bool]:
         k = 1.0 if not self.comp.degrees else math.pi / 180
         if "quat" in a:
             q = numbers(a["quat"], 4, f"{what} quat")
@@ -225,7 +234,7 @@ class _Reader:
         rot, _ = self.orientation(a, what)
         pos = np.array(numbers(a.get("pos"), 3, f"{what} pos", 0.0))
         size = a.get("size", "")
-        sizes = tuple(float(x) for x in size.split()) if size.strip() else ()
+        sizes = numbers(size, len(size.split()), f"{what} size") if size.strip() else ()
         if "fromto" in a and kind in ("capsule", "cylinder", "box", "ellipsoid"):
             ends = np.array(numbers(a["fromto"], 6, f"{what} fromto"))
             p0, p1 = ends[:3], ends[3:]

@@ -76,7 +76,10 @@ def pose(e: Optional[ET.Element], what: str, frame: str) -> tuple[np.ndarray, np
         raise MassPropError(f"{what} pose relative_to '{rel}' is not read (only the link's frame)")
     if e.get("rotation_format") == "quat_xyzw":
         x, y, z, qx, qy, qz, qw = numbers(e.text, 7, f"{what} pose")
-        r = quat_matrix(qw, qx, qy, qz)
+        try:
+            r = quat_matrix(qw, qx, qy, qz)
+        except ValueError as err:
+            raise MassPropError(f"{what} pose: {err}") from None
         return r, np.array([x, y, z]), not np.allclose(r, np.eye(3), atol=0)
     x, y, z, roll, pitch, yaw = numbers(e.text, 6, f"{what} pose", 0.0)
     if e.get("degrees") in ("true", "1"):
