@@ -897,3 +897,21 @@ def test_mutated_models_never_crash(tmp_path, capsys, which):
                 assert line.startswith("massprop: "), line
 
     run()
+
+
+def test_from_visual_and_the_other_geometry_note(capsys, r2d2):
+    """base_link's collision cylinder made thinner than its visual one: computed from
+    the visual geometry its inertial is right; computed from the collision geometry it
+    still is consistent (it matches the visual geometry), with a note saying so."""
+    filled, pk = r2d2
+    path = edit(
+        filled, "base_link", lambda e: e.find("collision/geometry/cylinder").set("radius", "0.1")
+    )
+    rep, code, _ = doctor(capsys, path, "--package-path", pk, "--from", "visual")
+    assert (
+        code == 0 and links(rep)["base_link"]["computed"]["source"] == "visual geometry: cylinder"
+    )
+    rep, code, _ = doctor(capsys, path, "--package-path", pk)
+    base = links(rep)["base_link"]
+    assert code == 0 and base["computed"]["source"] == "collision geometry: cylinder"
+    assert any("matches the link's visual geometry" in n for n in base["notes"]), base["notes"]
