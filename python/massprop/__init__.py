@@ -23,6 +23,10 @@ _WHERE = {
     "PartProperties": "_parts",
     "mass_properties_per_part": "_parts",
     "split_parts": "_parts",
+    "Gradients": "_gradients",
+    "gradients": "_gradients",
+    "Motions": "_gradients",
+    "vjp": "_gradients",
     "Picture": "_picture",
     "EquivalentBox": "_primitives",
     "EquivalentEllipsoid": "_primitives",
@@ -42,6 +46,7 @@ _WHERE = {
 
 if TYPE_CHECKING:
     from ._batch import batch
+    from ._gradients import Gradients, Motions, gradients, vjp
     from ._mesh import Mesh, convex_hull, load
     from ._parts import PartProperties, mass_properties_per_part, split_parts
     from ._picture import Picture
@@ -80,10 +85,12 @@ __all__ = [
     "CheckReport",
     "EquivalentBox",
     "EquivalentEllipsoid",
+    "Gradients",
     "MATERIALS",
     "MassPropError",
     "MassProperties",
     "Mesh",
+    "Motions",
     "Part",
     "PartProperties",
     "Picture",
@@ -95,6 +102,7 @@ __all__ = [
     "convex_hull",
     "equivalent_box",
     "equivalent_ellipsoid",
+    "gradients",
     "load",
     "mass_properties",
     "mass_properties_per_part",
@@ -104,5 +112,6 @@ __all__ = [
     "simd_path",
     "split_parts",
     "view",
+    "vjp",
     "write_batch",
 ]

@@ -31,6 +31,7 @@ __all__ = [
     "encode",
     "equivalent_primitive",
     "exponents",
+    "gradients",
     "load",
     "material_density",
     "materials",
@@ -43,6 +44,7 @@ __all__ = [
     "units",
     "validate",
     "validate_request",
+    "vjp",
     "writable_extensions",
 ]
 
@@ -256,6 +258,23 @@ def boundary_edges(
     vertices: _F64, faces: _Faces, weld_tolerance: float = 0.0
 ) -> npt.NDArray[np.uint32]: ...
 def convex_hull(vertices: _F64, faces: _Faces) -> tuple[_F64, npt.NDArray[np.uint32]]: ...
+def gradients(
+    vertices: _F64, faces: _Faces, density: float
+) -> tuple[
+    tuple[_F64, _F64, _F64, _F64, _F64],
+    tuple[float, _F64],
+    tuple[float, _F64, _F64],
+    tuple[_F64, _F64],
+]: ...
+def vjp(
+    vertices: _F64,
+    faces: _Faces,
+    density: float,
+    d_volume: float,
+    d_mass: float,
+    d_center_of_mass: list[float],
+    d_inertia: list[list[float]],
+) -> _F64: ...
 def load(path: str) -> tuple[_F64, npt.NDArray[np.uint32], list[Part], str | None]: ...
 def parse(
     name: str, data: bytes

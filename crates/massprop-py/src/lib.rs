@@ -13,6 +13,7 @@ use pyo3::prelude::*;
 mod arrays;
 mod counters;
 mod errors;
+mod gradients;
 mod io;
 mod moments;
 mod part;
@@ -52,6 +53,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(report::_check_report_from_dict, m)?)?;
     m.add_function(wrap_pyfunction!(primitives::equivalent_primitive, m)?)?;
     m.add_function(wrap_pyfunction!(moments::exponents, m)?)?;
+    m.add_function(wrap_pyfunction!(gradients::gradients, m)?)?;
+    m.add_function(wrap_pyfunction!(gradients::vjp, m)?)?;
     m.add_function(wrap_pyfunction!(surface::validate, m)?)?;
     m.add_function(wrap_pyfunction!(surface::body_labels, m)?)?;
     m.add_function(wrap_pyfunction!(surface::boundary_edges, m)?)?;
