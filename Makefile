@@ -51,6 +51,7 @@ bench: build $(TEST_STAMP)
 	cargo bench -p massprop
 	$(PY) bench/precision.py
 	$(PY) bench/batch.py
+	$(PY) bench/gradients.py
 	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
 	$(PY) bench/compare.py
 	$(PY) bench/targets.py

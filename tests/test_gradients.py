@@ -139,3 +139,19 @@ def test_principal_moments_and_motions_against_differences(cow):
             m.rotation_center_of_mass[k], dc, rtol=0, atol=1e-7 * np.abs(p.center_of_mass).max()
         )
         np.testing.assert_allclose(m.rotation_inertia[k], di, rtol=0, atol=1e-6 * lam.max())
+
+
+def test_the_stand_example_converges():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "examples" / "stand.py"
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    distances = [
+        float(line.split("distance ")[1].split()[0]) for line in lines if "distance" in line
+    ]
+    # the objective falls at every step, to within 1e-9 of the feet's middle
+    assert all(b < a for a, b in zip(distances, distances[1:])) and distances[-1] < 1e-9

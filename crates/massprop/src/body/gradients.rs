@@ -85,12 +85,9 @@ struct Totals {
     m2: [[f64; 3]; 3],
 }
 
-/// One face's integrals and their derivatives with respect to its three corners:
+/// The derivatives of one face's integrals with respect to its three corners:
 /// `dv[p][k]`, `dm1[p][k][i]`, `dm2[p][k][i][j]`.
 struct FaceTerms {
-    v: f64,
-    m1: [f64; 3],
-    m2: [[f64; 3]; 3],
     dv: [[f64; 3]; 3],
     dm1: [[[f64; 3]; 3]; 3],
     dm2: [[[[f64; 3]; 3]; 3]; 3],
@@ -111,18 +108,10 @@ fn face_terms(p: [[f64; 3]; 3]) -> FaceTerms {
     let q = |i: usize, j: usize| s[i] * s[j] + (0..3).map(|c| p[c][i] * p[c][j]).sum::<f64>();
     let delta = |a: usize, b: usize| if a == b { 1.0 } else { 0.0 };
     let mut t = FaceTerms {
-        v: d / 6.0,
-        m1: [0, 1, 2].map(|i| d * s[i] / 24.0),
-        m2: [[0.0; 3]; 3],
         dv: [[0.0; 3]; 3],
         dm1: [[[0.0; 3]; 3]; 3],
         dm2: [[[[0.0; 3]; 3]; 3]; 3],
     };
-    for i in 0..3 {
-        for j in 0..3 {
-            t.m2[i][j] = d * q(i, j) / 120.0;
-        }
-    }
     for c in 0..3 {
         for k in 0..3 {
             let gd = g[c][k];
@@ -158,12 +147,15 @@ fn totals<I: FaceIndex>(mesh: &MeshView<'_, I>, o: [f64; 3]) -> Result<Totals> {
         m2: [[0.0; 3]; 3],
     };
     for f in 0..mesh.face_count() {
-        let ft = face_terms(corners(mesh, f, o));
-        t.v += ft.v;
+        let p = corners(mesh, f, o);
+        let d = (0..3).map(|k| p[0][k] * cross(p[1], p[2])[k]).sum::<f64>();
+        let s = [0, 1, 2].map(|i| p[0][i] + p[1][i] + p[2][i]);
+        t.v += d / 6.0;
         for i in 0..3 {
-            t.m1[i] += ft.m1[i];
+            t.m1[i] += d * s[i] / 24.0;
             for j in 0..3 {
-                t.m2[i][j] += ft.m2[i][j];
+                let q = s[i] * s[j] + p[0][i] * p[0][j] + p[1][i] * p[1][j] + p[2][i] * p[2][j];
+                t.m2[i][j] += d * q / 120.0;
             }
         }
     }
@@ -352,23 +344,34 @@ pub fn vjp<I: FaceIndex>(
     // Σ = M₂ − M₁ M₁ᵀ / V: ∂⟨K,Σ⟩/∂M₂ = K, /∂M₁ = −2 K c, /∂V = cᵀ K c
     let kc = [0, 1, 2].map(|a| (0..3).map(|b| k[a][b] * c[b]).sum::<f64>());
     let ckc = (0..3).map(|a| c[a] * kc[a]).sum::<f64>();
-    let w_m2 = k;
-    let w_m1 = [0, 1, 2].map(|i| w.center_of_mass[i] / t.v - 2.0 * kc[i]);
+    let w2 = k; // symmetric
+    let w1 = [0, 1, 2].map(|i| w.center_of_mass[i] / t.v - 2.0 * kc[i]);
     let cm = (0..3).map(|i| w.center_of_mass[i] * c[i]).sum::<f64>() / t.v;
-    let w_v = w.volume + density * w.mass + ckc - cm;
+    let w0 = w.volume + density * w.mass + ckc - cm;
+    let quad = |x: [f64; 3], y: [f64; 3]| -> f64 {
+        (0..3)
+            .map(|a| x[a] * (0..3).map(|b| w2[a][b] * y[b]).sum::<f64>())
+            .sum()
+    };
+    let apply =
+        |x: [f64; 3]| -> [f64; 3] { [0, 1, 2].map(|a| (0..3).map(|b| w2[a][b] * x[b]).sum()) };
+    // the loss per face is w0 d/6 + w1·S d/24 + ⟨W, Q⟩ d/120 with ⟨W, Q⟩ = SᵀWS + Σ pᵀWp,
+    // so its gradient at corner p is ∂d/∂p · α + d (w1/24 + W (S + p)/60)
     let mut out = vec![[0.0; 3]; mesh.vertex_count()];
     for f in 0..mesh.face_count() {
-        let ft = face_terms(corners(mesh, f, o));
+        let p = corners(mesh, f, o);
+        let g = [cross(p[1], p[2]), cross(p[2], p[0]), cross(p[0], p[1])];
+        let d = (0..3).map(|kk| p[0][kk] * g[0][kk]).sum::<f64>();
+        let s = [0, 1, 2].map(|i| p[0][i] + p[1][i] + p[2][i]);
+        let ws = apply(s);
+        let alpha = w0 / 6.0
+            + (0..3).map(|i| w1[i] * s[i]).sum::<f64>() / 24.0
+            + (quad(s, s) + quad(p[0], p[0]) + quad(p[1], p[1]) + quad(p[2], p[2])) / 120.0;
         for (corner, &v) in mesh.face(f).iter().enumerate() {
+            let wp = apply(p[corner]);
             for kk in 0..3 {
-                let mut g = w_v * ft.dv[corner][kk];
-                for i in 0..3 {
-                    g += w_m1[i] * ft.dm1[corner][kk][i];
-                    for j in 0..3 {
-                        g += w_m2[i][j] * ft.dm2[corner][kk][i][j];
-                    }
-                }
-                out[v][kk] += g;
+                out[v][kk] +=
+                    g[corner][kk] * alpha + d * (w1[kk] / 24.0 + (ws[kk] + wp[kk]) / 60.0);
             }
         }
     }
