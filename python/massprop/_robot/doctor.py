@@ -175,6 +175,11 @@ def _examine_link(
         c = None
         notes.append(f"not computed: {err}")
         failed = True
+    if c is not None and not finite(c):
+        notes.append(
+            "not computed: its geometry gives numbers too large for a float (sizes or scales out of range?)"
+        )
+        c, failed = None, True
     # the other geometry and all of it only serve as evidence: unreadable, it is noted
     other = everything = None
     if c is not None:
@@ -240,6 +245,13 @@ def _legacy_meshes(link: Link, geometry: Geometry) -> list[str]:
                 f'MuJoCo weighs {name} by its default "legacy" mesh inertia, which overcounts a non-convex mesh (its volume is {solid.volume:.6g} m³, its hull\'s {hull.volume:.6g} m³): give the <mesh> inertia="exact"'
             )
     return out
+
+
+def finite(r: Rigid) -> bool:
+    """Every number of the inertial is finite (a geometry out of float range is not)."""
+    return bool(
+        np.isfinite(r.mass) and np.all(np.isfinite(r.com)) and np.all(np.isfinite(r.inertia))
+    )
 
 
 def _same_mass(r: Optional[Rigid], mass: float) -> Optional[Rigid]:

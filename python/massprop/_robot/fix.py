@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Optional, Union
 
-from .doctor import Report
+from .doctor import Report, finite
 from .model import Model
 from .rigid import Rigid
 from .rules import physically_valid
@@ -105,6 +105,10 @@ def fill(
             continue
         if r is None:
             results.append((link.name, None, "no geometry; left as it is", False))
+            continue
+        if not finite(r):
+            note = "left as it is: its geometry gives numbers too large for a float (sizes or scales out of range?)"
+            results.append((link.name, None, note, True))
             continue
         note = r.source
         a = link.authored
