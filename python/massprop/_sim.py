@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import math
 import os
-from typing import Optional
+from collections.abc import Sequence
+from typing import Optional, Union
 
 import numpy as np
 
@@ -30,6 +31,9 @@ def quoteattr(value: str) -> str:
 
 
 FORMATS = ("urdf", "sdf", "mjcf")
+
+#: three numbers: a sequence or a (3,) array
+Vector = Union[Sequence[float], np.ndarray]
 FRAMES = ("mesh", "principal")
 
 
@@ -135,24 +139,21 @@ def _notes(p: MassProperties) -> str:
     return _unit_note(p) + _parts_note(p)
 
 
-def urdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
-    """The URDF ``<inertial>`` element (http://wiki.ros.org/urdf/XML/link)."""
-    require_valid(p)
-    i, rpy = _frame(p, frame)
+def urdf_element(mass: float, com: Vector, i: np.ndarray, rpy: Vector, indent: str = "") -> str:
+    """The URDF ``<inertial>`` element of these numbers: ``i`` the tensor in the axes
+    ``rpy`` turns the link frame to, about the centre of mass ``com``."""
     return (
         f"{indent}<inertial>\n"
-        f'{indent}  <origin xyz="{_join(p.center_of_mass)}" rpy="{_join(rpy)}"/>\n'
-        f'{indent}  <mass value="{_n(p.mass)}"/>\n'
+        f'{indent}  <origin xyz="{_join(com)}" rpy="{_join(rpy)}"/>\n'
+        f'{indent}  <mass value="{_n(mass)}"/>\n'
         f'{indent}  <inertia ixx="{_n(i[0, 0])}" ixy="{_n(i[0, 1])}" ixz="{_n(i[0, 2])}" '
         f'iyy="{_n(i[1, 1])}" iyz="{_n(i[1, 2])}" izz="{_n(i[2, 2])}"/>\n'
         f"{indent}</inertial>"
     )
 
 
-def sdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
-    """The SDFormat ``<inertial>`` element (http://sdformat.org/spec?elem=link)."""
-    require_valid(p)
-    i, rpy = _frame(p, frame)
+def sdf_element(mass: float, com: Vector, i: np.ndarray, rpy: Vector, indent: str = "") -> str:
+    """The SDFormat ``<inertial>`` element of these numbers (as :func:`urdf_element`)."""
     rows = [
         ("ixx", i[0, 0]),
         ("ixy", i[0, 1]),
@@ -164,11 +165,32 @@ def sdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> st
     body = "\n".join(f"{indent}    <{k}>{_n(v)}</{k}>" for k, v in rows)
     return (
         f"{indent}<inertial>\n"
-        f"{indent}  <pose>{_join(p.center_of_mass)} {_join(rpy)}</pose>\n"
-        f"{indent}  <mass>{_n(p.mass)}</mass>\n"
+        f"{indent}  <pose>{_join(com)} {_join(rpy)}</pose>\n"
+        f"{indent}  <mass>{_n(mass)}</mass>\n"
         f"{indent}  <inertia>\n{body}\n{indent}  </inertia>\n"
         f"{indent}</inertial>"
     )
+
+
+def mjcf_element(mass: float, com: Vector, i: np.ndarray, indent: str = "") -> str:
+    """The MJCF ``<inertial>`` element with ``fullinertia="ixx iyy izz ixy ixz iyz"`` (the
+    tensor in the body axes)."""
+    full = _join([i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2]])
+    return f'{indent}<inertial pos="{_join(com)}" mass="{_n(mass)}" fullinertia="{full}"/>'
+
+
+def urdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
+    """The URDF ``<inertial>`` element (http://wiki.ros.org/urdf/XML/link)."""
+    require_valid(p)
+    i, rpy = _frame(p, frame)
+    return urdf_element(p.mass, p.center_of_mass, i, rpy, indent)
+
+
+def sdf_inertial(p: MassProperties, frame: str = "mesh", indent: str = "") -> str:
+    """The SDFormat ``<inertial>`` element (http://sdformat.org/spec?elem=link)."""
+    require_valid(p)
+    i, rpy = _frame(p, frame)
+    return sdf_element(p.mass, p.center_of_mass, i, rpy, indent)
 
 
 def mjcf_inertial(p: MassProperties, principal: bool = False, indent: str = "") -> str:
@@ -176,16 +198,13 @@ def mjcf_inertial(p: MassProperties, principal: bool = False, indent: str = "") 
     body/inertial): ``fullinertia="ixx iyy izz ixy ixz iyz"``, or with ``principal`` the
     principal frame's ``quat`` (w x y z) and ``diaginertia``."""
     require_valid(p)
-    pos = _join(p.center_of_mass)
     if principal:
         q = quat_from_matrix(p.principal_axes)
         return (
-            f'{indent}<inertial pos="{pos}" quat="{_join(q)}" mass="{_n(p.mass)}" '
-            f'diaginertia="{_join(p.principal_moments)}"/>'
+            f'{indent}<inertial pos="{_join(p.center_of_mass)}" quat="{_join(q)}" '
+            f'mass="{_n(p.mass)}" diaginertia="{_join(p.principal_moments)}"/>'
         )
-    i = p.inertia
-    full = _join([i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2]])
-    return f'{indent}<inertial pos="{pos}" mass="{_n(p.mass)}" fullinertia="{full}"/>'
+    return mjcf_element(p.mass, p.center_of_mass, p.inertia, indent)
 
 
 def _collision_primitive(p: MassProperties, shape: str):  # type: ignore[no-untyped-def]

@@ -16,40 +16,20 @@ from typing import Optional
 import numpy as np
 
 from .._core import MassPropError
-from .._sim import _join, _n
+from .._sim import _join, _n, mjcf_element, sdf_element, urdf_element
 from .model import Link, Model
 from .rigid import Rigid
 from .xmlspan import Span, indent_at, locate
 
 
 def element(kind: str, r: Rigid, indent: str) -> str:
-    """The inertial element of ``r`` (tensor in the link axes, no rotation)."""
-    i = r.inertia
+    """The inertial element of ``r`` (tensor in the link axes, no rotation), its first
+    line not indented (it takes the place of an element already indented)."""
     if kind == "urdf":
-        return (
-            f'<inertial>\n{indent}  <origin xyz="{_join(r.com)}" rpy="0 0 0"/>\n'
-            f'{indent}  <mass value="{_n(r.mass)}"/>\n'
-            f'{indent}  <inertia ixx="{_n(i[0, 0])}" ixy="{_n(i[0, 1])}" ixz="{_n(i[0, 2])}" '
-            f'iyy="{_n(i[1, 1])}" iyz="{_n(i[1, 2])}" izz="{_n(i[2, 2])}"/>\n{indent}</inertial>'
-        )
+        return urdf_element(r.mass, r.com, r.inertia, (0.0, 0.0, 0.0), indent).lstrip()
     if kind == "sdf":
-        rows = "".join(
-            f"{indent}    <{k}>{_n(v)}</{k}>\n"
-            for k, v in (
-                ("ixx", i[0, 0]),
-                ("ixy", i[0, 1]),
-                ("ixz", i[0, 2]),
-                ("iyy", i[1, 1]),
-                ("iyz", i[1, 2]),
-                ("izz", i[2, 2]),
-            )
-        )
-        return (
-            f"<inertial>\n{indent}  <pose>{_join(r.com)} 0 0 0</pose>\n{indent}  <mass>{_n(r.mass)}</mass>\n"
-            f"{indent}  <inertia>\n{rows}{indent}  </inertia>\n{indent}</inertial>"
-        )
-    six = (i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2])
-    return f'<inertial pos="{_join(r.com)}" mass="{_n(r.mass)}" fullinertia="{_join(six)}"/>'
+        return sdf_element(r.mass, r.com, r.inertia, (0.0, 0.0, 0.0), indent).lstrip()
+    return mjcf_element(r.mass, r.com, r.inertia)
 
 
 class Editor:
