@@ -32,7 +32,6 @@ from .model import (
     quat_matrix,
     tensor,
 )
-from .rigid import Rigid
 
 
 @dataclass
@@ -218,8 +217,7 @@ class _Reader:
         else:
             six = numbers(e.get("diaginertia"), 3, f"{what} diaginertia")
             written, layout = np.diag(six).astype(float), "mjcf-diag"
-        rigid = Rigid(mass, com, rot @ written @ rot.T, None, "the MJCF")
-        return Authored(rigid, written, six, layout, rot, rotated, e)
+        return Authored.of(mass, com, written, six, layout, rot, rotated, e, "the MJCF")
 
     def geom(self, g: ET.Element, cls: str, body: str) -> Optional[Shape]:
         a = _attrs(g, "geom", cls, self.defaults)

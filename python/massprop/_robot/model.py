@@ -38,6 +38,24 @@ class Authored:
     rotated: bool
     element: Any = None
 
+    @classmethod
+    def of(
+        cls,
+        mass: float,
+        com: np.ndarray,
+        written: np.ndarray,
+        numbers: tuple[float, ...],
+        layout: str,
+        rotation: np.ndarray,
+        rotated: bool,
+        element: Any,
+        source: str,
+    ) -> Authored:
+        """The inertial a file writes, with what a simulator takes from it: the tensor
+        turned from the inertial frame into the link axes (``R W Rᵀ``)."""
+        rigid = Rigid(mass, com, rotation @ written @ rotation.T, None, source)
+        return cls(rigid, written, numbers, layout, rotation, rotated, element)
+
 
 @dataclass
 class Shape:

@@ -20,7 +20,6 @@ import numpy as np
 from .._core import MassPropError
 from .model import Authored, Link, Model, Shape, numbers, quat_matrix, rpy_matrix, tensor
 from .paths import resolve
-from .rigid import Rigid
 
 
 def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Model:
@@ -106,8 +105,7 @@ def _inertial(link: ET.Element, name: str) -> Optional[Authored]:
     defaults = (1.0, 0.0, 0.0, 1.0, 0.0, 1.0)
     six = tuple(_value(e, f"inertia/{k}", f"{what} {k}", d) for k, d in zip(keys, defaults))
     written = tensor(*six)
-    rigid = Rigid(mass, com, rot @ written @ rot.T, None, "the SDF")
-    return Authored(rigid, written, six, "sdf", rot, rotated, e)
+    return Authored.of(mass, com, written, six, "sdf", rot, rotated, e, "the SDF")
 
 
 def _shape(

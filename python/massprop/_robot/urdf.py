@@ -16,7 +16,6 @@ import numpy as np
 from .._core import MassPropError
 from .model import Authored, Link, Model, Shape, numbers, rpy_matrix, tensor
 from .paths import resolve
-from .rigid import Rigid
 
 
 def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Model:
@@ -68,8 +67,7 @@ def _inertial(link: ET.Element, name: str) -> Optional[Authored]:
         numbers(i.get(k) if i is not None else None, 1, f"{what} {k}", 0.0)[0] for k in keys
     )
     written = tensor(*six)
-    rigid = Rigid(mass, com, rot @ written @ rot.T, None, "the URDF")
-    return Authored(rigid, written, six, "urdf", rot, rotated, e)
+    return Authored.of(mass, com, written, six, "urdf", rot, rotated, e, "the URDF")
 
 
 def _shape(

@@ -110,11 +110,10 @@ def _authored(body: Any, metres: float, kilograms: float) -> Optional[Authored]:
         q = axes_attr.Get()
         rot = quat_matrix(q.GetReal(), *q.GetImaginary())
     written = np.diag(diag)
-    rigid = Rigid(mass, com, rot @ written @ rot.T, None, "the USD MassAPI")
     rotated = not np.allclose(rot, np.eye(3), rtol=0, atol=0)
-    return Authored(
-        rigid, written, tuple(float(x) for x in diag), "usd", rot, rotated, str(body.GetPath())
-    )
+    six = tuple(float(x) for x in diag)
+    path = str(body.GetPath())
+    return Authored.of(mass, com, written, six, "usd", rot, rotated, path, "the USD MassAPI")
 
 
 def _under(body: Any, UsdPhysics: Any) -> list[Any]:
