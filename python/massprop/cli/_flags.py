@@ -130,6 +130,15 @@ def add_policies(sp: argparse.ArgumentParser) -> None:
     )
 
 
+def policies(args: argparse.Namespace) -> dict[str, Any]:
+    """The keywords the policy flags (:func:`add_policies`) give."""
+    return {
+        "close_holes": args.close_holes,
+        "hull": args.hull,
+        "weld_tolerance": args.weld_tolerance,
+    }
+
+
 def add_body(sp: argparse.ArgumentParser, *, material: bool = False) -> None:
     """The flags of what the body is: density or mass (or, with ``material``, a
     --material alias), unit, mode, shell thickness or areal density, and the policies."""
@@ -204,9 +213,7 @@ def request(args: argparse.Namespace) -> dict[str, Any]:
         "mode": args.mode,
         "thickness": args.thickness,
         "areal_density": args.areal_density,
-        "close_holes": args.close_holes,
-        "hull": args.hull,
-        "weld_tolerance": args.weld_tolerance,
+        **policies(args),
     }
 
 

@@ -12,7 +12,7 @@ import sys
 from typing import Any
 
 from .._core import MassPropError
-from ._flags import add_policies, density, fail, save
+from ._flags import add_policies, density, fail, policies, save
 
 
 def add(sub: Any) -> None:
@@ -79,9 +79,7 @@ def packages(items: list[str]) -> dict[str, str]:
 def checked(args: argparse.Namespace) -> dict[str, Any]:
     out: dict[str, Any] = {
         "unit": "m",
-        "close_holes": args.close_holes,
-        "hull": args.hull,
-        "weld_tolerance": args.weld_tolerance,
+        **policies(args),
     }
     d = args.material or args.density
     if d is not None:
@@ -108,9 +106,7 @@ def run(args: argparse.Namespace) -> int:
             density=args.material or args.density,
             mass_from_model=True if args.mass_from_model else None,
             source=args.source,
-            close_holes=args.close_holes,
-            hull=args.hull,
-            weld_tolerance=args.weld_tolerance,
+            **policies(args),
         )
     except (MassPropError, OSError) as err:
         fail(args.model, err)

@@ -8,7 +8,7 @@ import sys
 from typing import Any
 
 from .._core import MassPropError
-from ._flags import add_policies, fail, save
+from ._flags import add_policies, fail, policies, save
 from ._text import num
 from .doctor import add_model_flags, packages
 
@@ -29,9 +29,7 @@ def checked(args: argparse.Namespace) -> dict[str, Any]:
     return {
         "density": args.material or args.density or 1000.0,
         "unit": "m",
-        "close_holes": args.close_holes,
-        "hull": args.hull,
-        "weld_tolerance": args.weld_tolerance,
+        **policies(args),
     }
 
 
@@ -51,9 +49,7 @@ def run(args: argparse.Namespace) -> int:
             density=args.material or args.density or 1000.0,
             mass_from_model=args.mass_from_model,
             source=args.source,
-            close_holes=args.close_holes,
-            hull=args.hull,
-            weld_tolerance=args.weld_tolerance,
+            **policies(args),
         )
     except (MassPropError, OSError) as err:
         fail(args.model, err)
