@@ -96,6 +96,29 @@ def set_six(i, six):
         i.set(k, repr(float(v)))
 
 
+def scaled(mass=1.0, tensor=1.0):
+    """A plant: the link's mass and inertia multiplied by these factors."""
+
+    def change(e):
+        m = e.find("inertial/mass")
+        m.set("value", repr(float(m.get("value")) * mass))
+        i, six = urdf_six(e)
+        set_six(i, [x * tensor for x in six])
+
+    return change
+
+
+def rewritten(order, signs=(1, 1, 1, 1, 1, 1)):
+    """A plant: the six numbers (ixx ixy ixz iyy iyz izz) rewritten as
+    ``signs[k] * six[order[k]]``."""
+
+    def change(e):
+        i, six = urdf_six(e)
+        set_six(i, [s * six[k] for k, s in zip(order, signs)])
+
+    return change
+
+
 # --- the real models as they are -------------------------------------------------------
 
 
@@ -167,13 +190,7 @@ def plant_urdf(capsys, r2d2, link, change, *extra):
 
 
 def test_unit_factor_mass_in_grams_inertia_in_g_mm2(capsys, r2d2):
-    def grams(e):
-        m = e.find("inertial/mass")
-        m.set("value", repr(float(m.get("value")) * 1e3))
-        i, six = urdf_six(e)
-        set_six(i, [x * 1e9 for x in six])
-
-    rep = plant_urdf(capsys, r2d2, "left_gripper", grams)
+    rep = plant_urdf(capsys, r2d2, "left_gripper", scaled(mass=1e3, tensor=1e9))
     assert flagged(rep) == {"left_gripper"}
     ev = " ".join(c["evidence"] for c in links(rep)["left_gripper"]["causes"])
     # the density the mass implies, and the tensor a million times the computed one for
@@ -186,21 +203,14 @@ def test_unit_factor_mass_in_grams_inertia_in_g_mm2(capsys, r2d2):
 
 
 def test_layout_swap_mjcf_order_in_urdf_slots(capsys, r2d2):
-    def swap(e):
-        i, (xx, xy, xz, yy, yz, zz) = urdf_six(e)
-        set_six(i, [xx, yy, zz, xy, xz, yz])
-
-    rep = plant_urdf(capsys, r2d2, "left_gripper", swap)
+    # ixx iyy izz ixy ixz iyz in the slots of ixx ixy ixz iyy iyz izz
+    rep = plant_urdf(capsys, r2d2, "left_gripper", rewritten((0, 3, 5, 1, 2, 4)))
     assert "left_gripper" in flagged(rep) and "layout_swap" in causes(rep, "left_gripper")
 
 
 def test_layout_swap_row_major_read_as_the_upper_triangle(capsys, r2d2):
-    def rows(e):
-        i, (xx, xy, xz, yy, yz, zz) = urdf_six(e)
-        # the matrix row by row, its first six entries: xx xy xz yx yy yz
-        set_six(i, [xx, xy, xz, xy, yy, yz])
-
-    rep = plant_urdf(capsys, r2d2, "left_tip", rows)
+    # the matrix row by row, its first six entries: xx xy xz yx yy yz
+    rep = plant_urdf(capsys, r2d2, "left_tip", rewritten((0, 1, 2, 1, 3, 4)))
     assert "left_tip" in flagged(rep) and "layout_swap" in causes(rep, "left_tip")
     assert "row by row" in " ".join(c["evidence"] for c in links(rep)["left_tip"]["causes"])
 
@@ -219,11 +229,8 @@ def test_unit_factor_lengths_in_millimetres(capsys, r2d2):
 
 
 def test_product_sign_flipped(capsys, r2d2):
-    def flip(e):
-        i, (xx, xy, xz, yy, yz, zz) = urdf_six(e)
-        set_six(i, [xx, -xy, -xz, yy, -yz, zz])
-
     # the tip's products of inertia are a third of its largest moment
+    flip = rewritten(range(6), (1, -1, -1, 1, -1, 1))
     rep = plant_urdf(capsys, r2d2, "left_tip", flip)
     assert "left_tip" in flagged(rep) and "product_sign" in causes(rep, "left_tip")
 
@@ -251,21 +258,13 @@ def test_tensor_about_the_link_origin(capsys, r2d2):
 
 
 def test_principal_moments_in_the_wrong_axis_order(capsys, r2d2):
-    def permute(e):
-        i, (xx, xy, xz, yy, yz, zz) = urdf_six(e)
-        set_six(i, [yy, xy, xz, zz, yz, xx])
-
-    rep = plant_urdf(capsys, r2d2, "right_base", permute)
+    # the diagonal (xx, yy, zz) written as (yy, zz, xx)
+    rep = plant_urdf(capsys, r2d2, "right_base", rewritten((3, 1, 2, 5, 4, 0)))
     assert flagged(rep) == {"right_base"} and "axis_order" in causes(rep, "right_base")
 
 
 def test_mirrored_twins_that_disagree(capsys, r2d2):
-    def heavier(e):
-        m = e.find("inertial/mass")
-        m.set("value", repr(float(m.get("value")) * 1.3))
-        i, six = urdf_six(e)
-        set_six(i, [x * 1.3 for x in six])
-
+    heavier = scaled(mass=1.3, tensor=1.3)
     # masses from the model: each finger agrees with its own mesh, only the pair shows it
     rep = plant_urdf(capsys, r2d2, "right_gripper", heavier)
     assert flagged(rep) == {"left_gripper", "right_gripper"}
@@ -314,14 +313,8 @@ def test_visual_geometry_counted_as_mass(capsys, r2d2, tmp_path):
 
 
 def test_density_of_another_material(capsys, r2d2):
-    def steel(e):
-        k = 7850.0 / 2700.0
-        m = e.find("inertial/mass")
-        m.set("value", repr(float(m.get("value")) * k))
-        i, six = urdf_six(e)
-        set_six(i, [x * k for x in six])
-
-    rep = plant_urdf(capsys, r2d2, "head", steel, "--material", "aluminium")
+    k = 7850.0 / 2700.0  # steel's density over aluminium's
+    rep = plant_urdf(capsys, r2d2, "head", scaled(mass=k, tensor=k), "--material", "aluminium")
     assert flagged(rep) == {"head"} and causes(rep, "head") == {"density"}
     assert "steel" in links(rep)["head"]["causes"][0]["evidence"]
 
@@ -466,11 +459,7 @@ def drake_warnings():
 def test_fix_writes_the_computed_inertials_and_the_simulators_load_them(capsys, r2d2, tmp_path):
     filled, pk = r2d2
 
-    def grams(e):
-        m = e.find("inertial/mass")
-        m.set("value", repr(float(m.get("value")) * 1e3))
-
-    broken = edit(filled, "left_tip", grams)
+    broken = edit(filled, "left_tip", scaled(mass=1e3))
     fixed = tmp_path / "fixed.urdf"
     code = main(
         [
