@@ -5,6 +5,7 @@ pose), primitives in closed form (:mod:`.rigid`), all added up in the link frame
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 from typing import TYPE_CHECKING, Optional, Union
 
 import numpy as np
@@ -33,6 +34,9 @@ class Geometry:
         self.density = density
         self.policies = policies
         self._meshes: dict[str, Mesh] = {}
+        # each shape integrated once: the doctor asks for a link's collision geometry,
+        # its visual geometry and all of it, which share their shapes
+        self._done: dict[int, tuple[Shape, Optional[Rigid]]] = {}
 
     def link(
         self, link: Link, source: str = "collision", everything: bool = False
@@ -55,14 +59,23 @@ class Geometry:
             r = self.shape(s)
             if r is None:
                 continue
-            total = r if total is None else total + r
+            total = replace(r, notes=list(r.notes)) if total is None else total + r
             names.append(os.path.basename(s.mesh) if s.mesh else s.kind)
         if total is not None:
             total.source = f"{used}: {', '.join(names)}"
         return total
 
     def shape(self, s: Shape) -> Optional[Rigid]:
-        """One shape's inertial in the link frame (``None``: it weighs nothing)."""
+        """One shape's inertial in the link frame (``None``: it weighs nothing); the
+        result is shared: do not change it."""
+        done = self._done.get(id(s))
+        if done is not None and done[0] is s:
+            return done[1]
+        r = self._integrate(s)
+        self._done[id(s)] = (s, r)
+        return r
+
+    def _integrate(self, s: Shape) -> Optional[Rigid]:
         if s.mass == 0 or (s.mass is None and s.density == 0 and self.density is None):
             return None
         d = (
