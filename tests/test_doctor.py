@@ -22,6 +22,7 @@ import numpy as np
 import pybullet
 import pytest
 
+from massprop._robot.causes import CAUSES
 from massprop.cli import main
 
 ROBOTS = Path(__file__).resolve().parent.parent / "data" / "robots"
@@ -46,7 +47,9 @@ def flagged(report):
 
 
 def causes(report, name):
-    return {c["cause"] for c in links(report)[name]["causes"]}
+    found = {c["cause"] for c in links(report)[name]["causes"]}
+    assert found <= set(CAUSES), found  # only the documented IDs
+    return found
 
 
 @pytest.fixture()

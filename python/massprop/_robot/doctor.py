@@ -264,7 +264,3 @@ def _same_mass(r: Optional[Rigid], mass: float) -> Optional[Rigid]:
 
 def _has(link: Link, role: str) -> bool:
     return any(s.role == role for s in link.shapes)
-
-
-def short(path: str) -> str:
-    return os.path.relpath(path) if not os.path.isabs(path) else path
