@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any, Optional, Union
 import numpy as np
 
 from . import _core
+from ._units import density_value
 
 if TYPE_CHECKING:
     from ._mesh import MeshLike
@@ -87,12 +88,6 @@ class Gradients:
     motions: Motions
 
 
-def _density(density: Union[float, str]) -> float:
-    if isinstance(density, str):
-        return _core.material_density(density)
-    return float(density)
-
-
 def gradients(mesh: MeshLike, *, density: Union[float, str] = 1.0) -> Gradients:
     """The Jacobians of volume, mass, centre of mass and inertia (about the centre of
     mass) with respect to every vertex coordinate.
@@ -112,7 +107,7 @@ def gradients(mesh: MeshLike, *, density: Union[float, str] = 1.0) -> Gradients:
 
     v, f = as_arrays(mesh)
     (vol, mass, com, inertia, principal), (dm, di), (sv, sc, si), (rc, ri) = _core.gradients(
-        v, f, _density(density)
+        v, f, density_value(density)
     )
     return Gradients(vol, mass, com, inertia, principal, Motions(dm, di, sv, sc, si, rc, ri))
 
@@ -140,6 +135,6 @@ def vjp(
             f"got {c.shape} and {i.shape}"
         )
     out: np.ndarray = _core.vjp(
-        v, f, _density(density), float(d_volume), float(d_mass), c.tolist(), i.tolist()
+        v, f, density_value(density), float(d_volume), float(d_mass), c.tolist(), i.tolist()
     )
     return out

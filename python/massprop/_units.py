@@ -8,6 +8,8 @@ print settings vary by a few per cent, so pass a number when it matters.
 
 from __future__ import annotations
 
+from typing import Union
+
 from . import _core
 
 #: Nominal densities, kg/m³ (``docs/materials.md`` has the table with sources).
@@ -27,3 +29,8 @@ def material_density(name: str) -> float:
     """The density of a named material, kg/m³ (case, spaces and underscores ignored);
     :class:`MassPropError` naming the known materials otherwise."""
     return _core.material_density(name)
+
+
+def density_value(density: Union[float, str]) -> float:
+    """A density given as a number or as a material's name (kg/m³), as a number."""
+    return material_density(density) if isinstance(density, str) else float(density)

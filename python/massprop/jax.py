@@ -19,8 +19,9 @@ from typing import Any, Union
 import numpy as np
 
 from . import _core
-from ._gradients import _density, vjp
+from ._gradients import vjp
 from ._props import mass_properties as _mass_properties
+from ._units import density_value
 
 try:
     import jax
@@ -55,7 +56,7 @@ def mass_properties(vertices: Any, faces: Any, density: Union[float, str] = 1.0)
             'massprop.jax works in float64: call jax.config.update("jax_enable_x64", True) first'
         )
     f = np.ascontiguousarray(np.asarray(faces, dtype=np.int64))
-    rho = _density(density)
+    rho = density_value(density)
 
     def host_forward(v: np.ndarray) -> tuple[np.ndarray, ...]:
         p = _mass_properties((np.asarray(v, dtype=np.float64), f), density=rho, check=False)

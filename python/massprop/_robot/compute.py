@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Optional, Union
 import numpy as np
 
 from .._core import MassPropError
+from .._units import density_value
 from .model import Link, Shape
 from .rigid import Rigid, box, capsule, cylinder, ellipsoid, sphere
 
@@ -86,7 +87,7 @@ class Geometry:
         if s.kind == "mesh":
             r = self._mesh(s, d)
         else:
-            rho = _number(d)
+            rho = density_value(d)
             r = _primitive(s, rho)
         if s.mass is not None:
             r = r.with_mass(s.mass)
@@ -113,7 +114,7 @@ class Geometry:
                 options["hull"] = True
             if s.inertia == "shell":
                 options["mode"] = "shell"
-                options["areal_density"] = _number(density)
+                options["areal_density"] = density_value(density)
                 p = mass_properties(placed, unit="m", **options)  # type: ignore[arg-type]
             else:
                 p = mass_properties(placed, density=density, unit="m", **options)  # type: ignore[arg-type]
@@ -151,11 +152,3 @@ def _unit_metres(unit: Optional[str]) -> float:
     from .. import _core
 
     return _core.unit(unit)[1]
-
-
-def _number(d: Density) -> float:
-    if isinstance(d, str):
-        from .._core import material_density
-
-        return material_density(d)
-    return float(d)
