@@ -56,6 +56,62 @@ def lumpy(n: int = 12, seed: int = 0):
     return v, f
 
 
+def sheet(profile, thickness: float, width: float, slices: int = 6):
+    """Sheet metal: a wall of ``thickness`` bent along the 2-D polyline ``profile``
+    (mitred at the corners), extruded over ``width`` along z in ``slices`` slices (the big
+    faces split, as CAD exporters do). Closed and outward; its volume is the profile's
+    length × thickness × width."""
+    pts = np.asarray(profile, dtype=float)
+    m = len(pts)
+    d = np.diff(pts, axis=0)
+    d /= np.linalg.norm(d, axis=1)[:, None]
+    normals = np.stack([-d[:, 1], d[:, 0]], 1)
+    n = np.empty((m, 2))
+    n[0], n[-1] = normals[0], normals[-1]
+    for i in range(1, m - 1):
+        s = normals[i - 1] + normals[i]
+        s /= np.linalg.norm(s)
+        n[i] = s / np.dot(s, normals[i])
+    ring = np.concatenate([pts + 0.5 * thickness * n, (pts - 0.5 * thickness * n)[::-1]])
+    k = len(ring)
+    v = np.array([[x, y, z] for z in np.linspace(0.0, width, slices + 1) for x, y in ring])
+
+    def at(s: int, i: int) -> int:
+        return s * k + i % k
+
+    f = []
+    for s in range(slices):
+        for i in range(k):
+            a, b, c, e = at(s, i), at(s, i + 1), at(s + 1, i + 1), at(s + 1, i)
+            f += [[a, e, c], [a, c, b]]
+    for s, outward in ((0, True), (slices, False)):
+        for i in range(m - 1):
+            o0, o1, i0, i1 = at(s, i), at(s, i + 1), at(s, k - 1 - i), at(s, k - 2 - i)
+            for t in ([o0, o1, i1], [o0, i1, i0]):
+                f.append(t if outward else t[::-1])
+    return v, np.array(f)
+
+
+def bracket(thickness: float = 0.3, bend_segments: int = 8):
+    """An L bracket of sheet metal (flanges 60 and 35, a 90° bend of inner radius
+    2 × thickness), 40 wide: thin walls, ``Σ|det|`` tens of times the volume."""
+    r = 2.0 * thickness
+    pts = [(0.0, 0.0), (60.0, 0.0)]
+    for k in range(1, bend_segments + 1):
+        a = -np.pi / 2 + k * (np.pi / 2) / bend_segments
+        pts.append((60.0 + r * np.cos(a), r + r * np.sin(a)))
+    pts.append((60.0 + r, 35.0))
+    return sheet(pts, thickness, 40.0, slices=12)
+
+
+def hollow(v, f, wall: float):
+    """The thin shell of a star-shaped solid: the surface and a copy shrunk towards its
+    centroid by ``wall`` (as a fraction of the size), turned inside out."""
+    c = v.mean(axis=0)
+    inner = c + (v - c) * (1.0 - wall)
+    return np.concatenate([v, inner]), np.concatenate([f, f[:, ::-1] + len(v)])
+
+
 def _icosphere(subdivisions: int):
     """A UV sphere with `subdivisions` rings (closed, outward)."""
     rings, seg = max(subdivisions, 3), 2 * max(subdivisions, 3)

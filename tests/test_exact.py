@@ -6,7 +6,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from conftest import MESHES, box, lumpy, rotation, tetrahedron
+from conftest import MESHES, box, bracket, hollow, lumpy, rotation, tetrahedron
 from oracle import exact_mass_properties, exact_moments
 
 import massprop
@@ -123,3 +123,60 @@ def test_every_kernel_path_gives_the_same_bits_and_the_exact_answer():
     e = exact_mass_properties(v, f)
     volume = ast.literal_eval(first[0])[0]
     assert _rel(volume, e["volume"], volume) <= 1e-15
+
+
+THIN = {
+    # sheet metal: Σ|det| over the faces is 40× (0.3) and 200× (0.05) the volume
+    "bracket 0.3": lambda: bracket(0.3),
+    "bracket 0.05": lambda: bracket(0.05),
+    # the thin shell of a solid: 2 % walls
+    "hollow": lambda: hollow(*lumpy(8, 3), 0.02),
+}
+
+
+def _thin(name: str, far: float, seed: int):
+    v, f = THIN[name]()
+    size = 0.5 * np.linalg.norm(v.max(0) - v.min(0))
+    w = v @ rotation(seed).T + far * size * np.array([0.6, -0.48, 0.64])
+    return w, f, size
+
+
+@pytest.mark.parametrize("far", [0.0, 1e3, 1e8])
+@pytest.mark.parametrize("name", sorted(THIN))
+def test_thin_parts_keep_the_volume_promise(name, far):
+    """Thin walls: each face's determinant is many times the volume, so half an ulp of
+    each (a rounded determinant, a rounded shift, a plain block sum) would add up past
+    1e-15; the volume keeps each determinant's low part and sums about an exact origin."""
+    for seed in (1, 2, 3):
+        w, f, _ = _thin(name, far, seed)
+        p = massprop.mass_properties((w, f))
+        e = exact_mass_properties(w, f)
+        assert _rel(p.volume, e["volume"], float(e["volume"])) <= 1e-15
+
+
+# The first and second moments still take each face's determinant rounded once and sum
+# 16 faces in plain double before compensating: on the thinnest walls their error
+# passes 1e-15 (measured 1.3e-15 in the centre, 1.0e-15 to 5.2e-15 in the tensor).
+# The error bounds report it; strict, so that a fix shows here.
+_THIN_GAP = pytest.mark.xfail(strict=True, reason="moments of order 1-2 on thin walls: issue 19")
+
+
+@pytest.mark.parametrize(
+    "name,far",
+    [
+        (n, x)
+        if (n, x) in {("bracket 0.3", 0.0), ("hollow", 0.0), ("hollow", 1e3), ("hollow", 1e8)}
+        else pytest.param(n, x, marks=_THIN_GAP)
+        for n in sorted(THIN)
+        for x in (0.0, 1e3, 1e8)
+    ],
+)
+def test_thin_parts_centre_and_inertia(name, far):
+    for seed in (1, 2, 3):
+        w, f, size = _thin(name, far, seed)
+        p = massprop.mass_properties((w, f))
+        e = exact_mass_properties(w, f)
+        scale = max(size, float(np.linalg.norm(p.center_of_mass)))
+        for k in range(3):
+            assert _rel(p.center_of_mass[k], e["center"][k], scale) <= 1e-15
+        assert _tensor_error(p.inertia, e["inertia"]) <= 1e-15

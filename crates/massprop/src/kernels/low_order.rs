@@ -15,6 +15,7 @@
 //! and on every path.
 use crate::kernels::monomials::factorial;
 use crate::kernels::simd::{dispatch, two_sum, Dekker, Fused, Isa, Products, LANES, V};
+use crate::mesh::frame::exact_origin;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::{reduce_chunks, Sum2};
 
@@ -25,9 +26,11 @@ pub(crate) struct LowSums {
     pub moments: [Sum2; 20],
 }
 
-/// Quantities summed: the 20 moments of orders 0..3 (graded order), then the area.
-const SUMS: usize = 21;
+/// Quantities summed: the 20 moments of orders 0..3 (graded order), the area, then
+/// the low part of the volume (see [`triangle`]).
+const SUMS: usize = 22;
 const AREA: usize = 20;
+const VOLUME_LO: usize = 21;
 
 /// The moments of orders 0..3 (scaled by `α!/(n+3)!`, so they are the integrals) and
 /// the area, about the local origin `o`, on the active path.
@@ -42,10 +45,13 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
     o: [f64; 3],
 ) -> LowSums {
     let isa = isa.or_portable();
-    let sums = reduce_chunks(
+    // the volume about an origin the shift to is exact (see `exact_origin`)
+    let exact = exact_origin(mesh);
+    let split = exact != o;
+    let mut sums = reduce_chunks(
         mesh.face_count(),
         [Sum2::default(); SUMS],
-        |range| chunk_on(isa, mesh, range, o),
+        |range| chunk_on(isa, mesh, range, [o, exact], split),
         |total, part| {
             for (t, p) in total.iter_mut().zip(part) {
                 t.merge(p);
@@ -56,6 +62,7 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
         area: sums[AREA].mul_f64(0.5),
         moments: [Sum2::default(); 20],
     };
+    sums[0].merge(sums[VOLUME_LO]);
     for (i, m) in out.moments.iter_mut().enumerate() {
         let degree = match i {
             0 => 0,
@@ -63,7 +70,9 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
             4..=9 => 2,
             _ => 3,
         };
-        *m = sums[i].mul_f64(1.0 / factorial(degree + 3));
+        // divided in double-double: 1/6, 1/24, ... are not floats, and their rounding
+        // alone would cost the volume an ulp
+        *m = sums[i] / Sum2::new(factorial(degree + 3));
     }
     out
 }
@@ -74,15 +83,29 @@ dispatch! {
     fn chunk_on<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         range: std::ops::Range<usize>,
-        o: [f64; 3],
+        o: [[f64; 3]; 2],
+        split: bool,
     ) -> [Sum2; SUMS] {
-        avx512 => chunk::<I, Fused, 8>(mesh, range, o),
-        avx2 => chunk::<I, Fused, 4>(mesh, range, o),
+        avx512 => if split {
+            chunk::<I, Fused, 8, true>(mesh, range, o)
+        } else {
+            chunk::<I, Fused, 8, false>(mesh, range, o)
+        },
+        avx2 => if split {
+            chunk::<I, Fused, 4, true>(mesh, range, o)
+        } else {
+            chunk::<I, Fused, 4, false>(mesh, range, o)
+        },
         portable => {
             #[cfg(target_arch = "aarch64")]
-            return chunk::<I, Fused, 2>(mesh, range, o);
+            type P = Fused;
             #[cfg(not(target_arch = "aarch64"))]
-            chunk::<I, Dekker, 2>(mesh, range, o)
+            type P = Dekker;
+            if split {
+                chunk::<I, P, 2, true>(mesh, range, o)
+            } else {
+                chunk::<I, P, 2, false>(mesh, range, o)
+            }
         },
     }
 }
@@ -153,15 +176,16 @@ pub(crate) fn twice_area<const W: usize>(v: &[[V<W>; 3]; 3]) -> V<W> {
     (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
-/// The chunk's sums. The [`LANES`] lanes are run as `LANES / W` slices of `W`, the
+/// The chunk's sums, the moments about `o[0]` and, when `SPLIT`, the volume about
+/// `o[1]` (else about `o[0]` too, the two being equal). The [`LANES`] lanes are run as `LANES / W` slices of `W`, the
 /// vector width of the path (8 on AVX-512, 4 on AVX2, 2 on SSE2 and NEON): each lane
 /// still integrates the same faces in the same order, so the bits do not depend on
 /// `W`, while the working set of one slice fits the path's registers.
 #[inline(always)]
-fn chunk<I: FaceIndex, P: Products, const W: usize>(
+fn chunk<I: FaceIndex, P: Products, const W: usize, const SPLIT: bool>(
     mesh: &MeshView<'_, I>,
     range: std::ops::Range<usize>,
-    o: [f64; 3],
+    o: [[f64; 3]; 2],
 ) -> [Sum2; SUMS] {
     const { assert!(LANES.is_multiple_of(W) && LANES / W <= 4) };
     let slices = LANES / W;
@@ -175,7 +199,15 @@ fn chunk<I: FaceIndex, P: Products, const W: usize>(
             for (h, block) in block.iter_mut().enumerate().take(slices) {
                 let first = f + h * W;
                 let n = count.saturating_sub(h * W).min(W);
-                triangle::<P, W>(&corners(mesh, first, n, o), block);
+                let v = corners(mesh, first, n, o[0]);
+                let det = if SPLIT {
+                    let [a, b, c] = corners(mesh, first, n, o[1]);
+                    det3::<P, W>(a, b, c)
+                } else {
+                    let [a, b, c] = v;
+                    det3::<P, W>(a, b, c)
+                };
+                triangle::<P, W, SPLIT>(&v, det, block);
             }
             f += count;
         }
@@ -288,15 +320,30 @@ fn pairs<const W: usize>(v: [V<W>; 3]) -> [V<W>; 6] {
 }
 
 /// Adds each lane's triangle's terms to the plain block sums `acc`, in [`SUMS`] order.
+/// `volume_det` is the double-double determinant of the triangle about the volume's
+/// origin: when `SPLIT` another origin than the corners `v`'s (see [`chunk`]).
 #[inline(always)]
-fn triangle<P: Products, const W: usize>(v: &[[V<W>; 3]; 3], acc: &mut [V<W>; SUMS]) {
+fn triangle<P: Products, const W: usize, const SPLIT: bool>(
+    v: &[[V<W>; 3]; 3],
+    volume_det: (V<W>, V<W>),
+    acc: &mut [V<W>; SUMS],
+) {
     let [a, b, c] = *v;
-    // the double-double determinant, rounded once: right to half an ulp however much
-    // its terms cancel (thin bodies, long slivers)
-    let det = {
+    // the double-double determinant: right to about u² however much its terms cancel
+    // (thin bodies, long slivers). The volume keeps both parts, summed with TwoSum face
+    // by face: a thin part's faces have determinants many times its volume, and half an
+    // ulp of each (rounding it, or a plain block sum) would add up to more than an ulp
+    // of the volume. The higher moments take it rounded once.
+    let (det_hi, det_lo) = volume_det;
+    let det = if SPLIT {
         let (hi, lo) = det3::<P, W>(a, b, c);
         hi + lo
+    } else {
+        det_hi + det_lo
     };
+    let (s0, e0) = two_sum(acc[0], det_hi);
+    acc[0] = s0;
+    acc[VOLUME_LO] = acc[VOLUME_LO] + (e0 + det_lo);
     acc[AREA] = acc[AREA] + twice_area(v);
 
     let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
@@ -306,7 +353,6 @@ fn triangle<P: Products, const W: usize>(v: &[[V<W>; 3]; 3], acc: &mut [V<W>; SU
         q[k] = aa[k] + bb[k] + cc[k];
     }
 
-    acc[0] = acc[0] + det;
     for k in 0..3 {
         acc[1 + k] = acc[1 + k] + det * s[k];
     }

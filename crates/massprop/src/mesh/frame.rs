@@ -20,6 +20,39 @@ pub fn local_origin<I: FaceIndex>(mesh: &MeshView<'_, I>) -> [f64; 3] {
     })
 }
 
+/// An origin about which `v − o` is exact for every vertex, per axis: the centre of
+/// the bounding box when the body lies on one side of zero within a factor 2.5 of its
+/// near end (`0 < lo ≤ hi ≤ 2.5 lo`, or the mirror: every coordinate is then within a
+/// factor 2 of the centre, Sterbenz's lemma), else zero (`v − 0 = v`).
+///
+/// The volume is summed about it: the volume of a closed surface does not depend on
+/// the origin, and a rounded shift would move each vertex by up to half an ulp of
+/// `v − o`, which costs a thin part's volume many ulps (its faces' determinants are many
+/// times its volume). The other moments stay about [`local_origin`], where the
+/// coordinates are smallest.
+pub fn exact_origin<I: FaceIndex>(mesh: &MeshView<'_, I>) -> [f64; 3] {
+    let (lo, hi) = mesh.bounds();
+    std::array::from_fn(|k| exact_origin_on_axis(lo[k], hi[k]))
+}
+
+/// [`exact_origin`] on one axis, for coordinates in `[lo, hi]`.
+pub fn exact_origin_on_axis(lo: f64, hi: f64) -> f64 {
+    let (near, far) = if lo.is_nan() || hi.is_nan() || lo > hi {
+        return 0.0; // no vertices (or not numbers)
+    } else if lo > 0.0 {
+        (lo, hi)
+    } else if hi < 0.0 {
+        (-hi, -lo)
+    } else {
+        return 0.0;
+    };
+    if far <= 2.5 * near {
+        lo + 0.5 * (hi - lo)
+    } else {
+        0.0
+    }
+}
+
 /// Half the diagonal of the bounding box: the length scale `L` of the body.
 pub fn half_diagonal<I: FaceIndex>(mesh: &MeshView<'_, I>) -> f64 {
     let (lo, hi) = mesh.bounds();
