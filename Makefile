@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml
 # batch runs, matplotlib for pictures and Chromium for the HTML report are test
 # dependencies
 $(TEST_STAMP): $(STAMP) pyproject.toml
-	$(PIP) install "pytest>=7" "hypothesis>=6" "mujoco>=3.2" "pybullet>=3.2" "drake>=1.30" "usd-core>=24.5" "jax>=0.4.30" \
+	$(PIP) install "pytest>=7" "hypothesis>=6" "mpmath>=1.3" "mujoco>=3.2" "pybullet>=3.2" "drake>=1.30" "usd-core>=24.5" "jax>=0.4.30" \
 		"dask[distributed]>=2024.1" "pyarrow>=14" "matplotlib>=3.6"
 	bash tools/ensure-chromium.sh
 	touch $(TEST_STAMP)

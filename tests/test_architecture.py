@@ -162,7 +162,9 @@ def test_batch_columns_are_read_from_the_result_types(part):
     # so renaming a field of a result fails here, not silently in a results file
     from massprop._records import CHECK_FIELDS, REPAIR_FIELDS, _check_fields, _props_fields
 
-    mesh, p = part
+    mesh, _ = part
+    # as the batch computes it: with the error bounds, whose columns are checked too
+    p = massprop.mass_properties(mesh, unit="mm", mass=2.0, error_bounds=True)
     assert all(isinstance(getattr(p.check, name), (int, bool)) for name in CHECK_FIELDS)
     assert set(REPAIR_FIELDS) <= set(p.repairs)
     record = {**_check_fields(p.check), **_props_fields(p)}

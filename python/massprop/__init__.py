@@ -33,6 +33,7 @@ _WHERE = {
     "equivalent_box": "_primitives",
     "equivalent_ellipsoid": "_primitives",
     "CheckReport": "_props",
+    "ErrorBounds": "_props",
     "MassProperties": "_props",
     "check": "_props",
     "mass_properties": "_props",
@@ -56,7 +57,15 @@ if TYPE_CHECKING:
         equivalent_box,
         equivalent_ellipsoid,
     )
-    from ._props import CheckReport, MassProperties, check, mass_properties, moments, view
+    from ._props import (
+        CheckReport,
+        ErrorBounds,
+        MassProperties,
+        check,
+        mass_properties,
+        moments,
+        view,
+    )
     from ._results import read_results, write_batch
     from ._units import MATERIALS
     from .formats import save
@@ -85,6 +94,7 @@ __all__ = [
     "CheckReport",
     "EquivalentBox",
     "EquivalentEllipsoid",
+    "ErrorBounds",
     "Gradients",
     "MATERIALS",
     "MassPropError",

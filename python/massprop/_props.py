@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Optional, Union, cast
 
 from . import _core
-from ._core import CheckReport, MassPropError, MeshError
+from ._core import CheckReport, ErrorBounds, MassPropError, MeshError
 from ._request import Density, request_of
 
 # numpy, the arrays and the pictures are imported where they are used: a command that
@@ -30,6 +30,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "CheckReport",
+    "ErrorBounds",
     "MassProperties",
     "PartProperties",
     "check",
@@ -94,6 +95,13 @@ class MassProperties(_core.MassProperties):
         yzz, zzz), ``L⁶`` (``L⁵`` for a shell).
     check : CheckReport or None
         The surface check the computation ran (None with ``check=False``).
+    error_bounds : ErrorBounds or None
+        With ``error_bounds=True``, certified bounds on ``|returned − exact|`` for the
+        vertices given, in the same units: ``volume`` and ``mass`` (float),
+        ``center_of_mass`` (3,), ``inertia`` (3, 3), ``principal_moments`` (3,) and
+        ``principal_axes`` (3,), an angle in radians per axis, ``inf`` for a repeated
+        moment (``docs/error-bounds.md``). None otherwise, for a shell, for an
+        assembly of several densities, and after ``with_density``/``with_mass``.
     parts : list of PartProperties
         An assembly's parts, each integrated on its own with its own density (empty
         unless densities per part or ``parts=True`` were given).
@@ -264,6 +272,7 @@ def mass_properties(
     hull: bool = False,
     weld_tolerance: float = 0.0,
     check: bool = True,
+    error_bounds: bool = False,
 ) -> MassProperties:
     """Mass properties of the homogeneous solid bounded by a triangle mesh, or of its
     surface as a thin shell.
@@ -309,6 +318,12 @@ def mass_properties(
     check : bool, default True
         Check the surface first (re-orienting an inside-out or inconsistently wound
         closed mesh with a warning, refusing an open one). ``False`` integrates as given.
+    error_bounds : bool, default False
+        Also certify the results of a solid: ``props.error_bounds`` (an
+        :class:`ErrorBounds`) bounds ``|returned − exact|`` for the vertices given, for
+        the volume, mass, centre of mass, inertia, principal moments and axes
+        (``docs/error-bounds.md``). It costs one more pass over the faces in
+        double-double. Not for shells or assemblies of several densities (None there).
 
     Raises
     ------
@@ -340,6 +355,7 @@ def mass_properties(
         hull=hull,
         weld_tolerance=weld_tolerance,
         check=check,
+        error_bounds=error_bounds,
     )
     if path is not None:
         # read by the core, its parts and unit with it: no array is made

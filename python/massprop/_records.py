@@ -52,6 +52,17 @@ def moment_columns(order: Optional[int]) -> list[str]:
     return [f"m_{p}_{q}_{r}" for p, q, r in _core.exponents(order)]
 
 
+#: The fields with a certified error bound (``<field>_error_bound``, same unit; the
+#: axes' bound is an angle in radians, empty when the moment is repeated).
+BOUNDED = (
+    ["volume", "mass"]
+    + [f"com_{a}" for a in AXES]
+    + [f"i{a}{b}" for a, b in ("xx", "yy", "zz", "xy", "xz", "yz")]
+    + [f"principal_{k}" for k in (1, 2, 3)]
+    + [f"axis_{k}" for k in (1, 2, 3)]
+)
+
+
 def columns(order: Optional[int] = None) -> list[tuple[str, str]]:
     """Every record field and its type (str, float, int, bool, list)."""
     cols = [
@@ -85,6 +96,7 @@ def columns(order: Optional[int] = None) -> list[tuple[str, str]]:
     cols += [(f"axis_{k}_{a}", "float") for k in (1, 2, 3) for a in AXES]
     cols += [(f"radius_{k}", "float") for k in (1, 2, 3)]
     cols += [("positive_definite", "bool"), ("triangle_inequality", "bool")]
+    cols += [(f"{c}_error_bound", "float") for c in BOUNDED]
     cols += [(r, "float" if r == "area_added" else "int") for r in REPAIR_FIELDS]
     cols += [(m, "float") for m in moment_columns(order)]
     cols += [("parts", "str")]
@@ -117,7 +129,9 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
         moments = {"order": options.order, "about": "centroid"}
     try:
         p, m, report, _ = _core.compute(
-            mesh.vertices, mesh.faces, **request_of(mesh, **options.request, **moments)
+            mesh.vertices,
+            mesh.faces,
+            **request_of(mesh, **options.request, error_bounds=True, **moments),
         )
     except MassPropError as err:
         # a refusal carries the check that found the problem
@@ -173,9 +187,29 @@ def _props_fields(p: Any) -> dict[str, Any]:
             d[f"axis_{k + 1}_{a}"] = float(p.principal_axes[j, k])
     for r in REPAIR_FIELDS:
         d[r] = p.repairs.get(r)
+    d.update(_bound_fields(p.error_bounds))
     if p._parts:
         d["parts"] = json.dumps([part_summary(row) for row in p._parts])
     return {k: (float(v) if hasattr(v, "dtype") else v) for k, v in d.items()}
+
+
+def _bound_fields(b: Any) -> dict[str, Any]:
+    """The ``<field>_error_bound`` columns of a result's bounds (None: all empty)."""
+    if b is None:
+        return {}
+    out: dict[str, Any] = {"volume_error_bound": b.volume, "mass_error_bound": b.mass}
+    for k, a in enumerate(AXES):
+        out[f"com_{a}_error_bound"] = float(b.center_of_mass[k])
+    i = b.inertia
+    for (r, c), name in zip(
+        [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)], ("xx", "yy", "zz", "xy", "xz", "yz")
+    ):
+        out[f"i{name}_error_bound"] = float(i[r, c])
+    for k in range(3):
+        out[f"principal_{k + 1}_error_bound"] = float(b.principal_moments[k])
+        angle = float(b.principal_axes[k])
+        out[f"axis_{k + 1}_error_bound"] = angle if angle != float("inf") else None
+    return out
 
 
 def part_summary(row: Any) -> dict[str, Any]:

@@ -27,6 +27,7 @@ def request_of(
     hull: bool = False,
     weld_tolerance: float = 0.0,
     check: bool = True,
+    error_bounds: bool = False,
     **core: Any,
 ) -> dict[str, Any]:
     """The core's keywords for :func:`mass_properties`' options on ``mesh`` (None: a
@@ -41,6 +42,7 @@ def request_of(
         "thickness": thickness,
         "areal_density": areal_density,
         "check": check,
+        "error_bounds": bool(error_bounds),
         "close_holes": close_holes,
         "hull": hull,
         "weld_tolerance": float(weld_tolerance),

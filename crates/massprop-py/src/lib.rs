@@ -11,6 +11,7 @@
 use pyo3::prelude::*;
 
 mod arrays;
+mod bounds;
 mod counters;
 mod errors;
 mod gradients;
@@ -40,6 +41,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MeshFormatError", py.get_type::<errors::MeshFormatError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<properties::MassProperties>()?;
+    m.add_class::<bounds::ErrorBounds>()?;
     m.add_class::<report::CheckReport>()?;
     m.add_class::<moments::Moments>()?;
     m.add_class::<primitives::EquivalentPrimitive>()?;

@@ -134,6 +134,14 @@ impl MassProperties {
     fn volume(&self) -> Option<f64> {
         (!self.shell() || self.inner.volume > 0.0).then_some(self.inner.volume)
     }
+    /// Certified bounds on the error of each result (``massprop.ErrorBounds``), when
+    /// they were asked for and the body is one solid; else None.
+    #[getter]
+    fn error_bounds(&self) -> Option<crate::bounds::ErrorBounds> {
+        self.inner
+            .error_bounds
+            .map(|inner| crate::bounds::ErrorBounds { inner })
+    }
     /// Surface area, ``L²``.
     #[getter]
     fn area(&self) -> f64 {
@@ -409,6 +417,9 @@ impl MassProperties {
         d.set_item("conventions", conventions(py)?)?;
         if let Some(t) = p.thickness {
             d.set_item("thickness", t)?;
+        }
+        if let Some(b) = &p.error_bounds {
+            crate::bounds::set_items(&d, b)?;
         }
         if !p.parts.is_empty() {
             d.set_item("parts", crate::parts::dicts(py, &p.parts)?)?;

@@ -137,6 +137,7 @@ pub(crate) fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Reque
             "thickness" => req.thickness = Some(value(&key, &v)?),
             "areal_density" => req.areal_density = Some(value(&key, &v)?),
             "check" => req.check = value(&key, &v)?,
+            "error_bounds" => req.error_bounds = value(&key, &v)?,
             "close_holes" => req.solid.close_holes = value(&key, &v)?,
             "hull" => req.solid.hull = value(&key, &v)?,
             "weld_tolerance" => req.solid.weld_tolerance = value(&key, &v)?,

@@ -61,6 +61,7 @@ pub mod mesh;
 pub mod numeric;
 pub mod surface;
 
+pub use body::error_bounds::ErrorBounds;
 pub use body::inertia::MassProperties;
 pub use body::primitives::{EquivalentPrimitive, Match, Shape};
 pub use body::principal::{PrincipalFrame, SignRule, Validity};

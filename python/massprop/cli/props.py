@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
         parts: Optional[list[PartProperties]] = None
         try:
             # the file is read by the core: printing the numbers needs no arrays
-            whole = mass_properties(path, **opts, parts=per_part)
+            whole = mass_properties(path, **opts, parts=per_part, error_bounds=True)
             parts = whole.parts if per_part else None
         except (MassPropError, OSError) as err:
             fail(path, err)

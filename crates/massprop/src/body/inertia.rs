@@ -8,6 +8,7 @@
 //! ```
 //!
 //! in the axes of the mesh. Units: mass = density × length³, inertia = mass × length².
+use crate::body::error_bounds::ErrorBounds;
 use crate::body::parts::PartProperties;
 use crate::body::principal::{principal_frame, PrincipalFrame, Validity};
 use crate::kernels::moments::{low_order_sums, Moments, Region};
@@ -55,6 +56,10 @@ pub struct MassProperties {
     /// The parts of an assembly, each on its own, when they were asked for (see
     /// [`crate::body::parts`]); empty otherwise.
     pub parts: Vec<PartProperties>,
+    /// Certified bounds on the error of each result against the exact value for the
+    /// vertices given, when they were asked for ([`crate::Request::error_bounds`]) and
+    /// the body is one solid; any later change of unit, density or mass drops them.
+    pub error_bounds: Option<ErrorBounds>,
 }
 
 impl MassProperties {
@@ -182,6 +187,7 @@ impl MassProperties {
         };
         let inertia_f = mass_f * s2;
         let mut p = self.clone();
+        p.error_bounds = None;
         p.volume *= s3;
         p.area *= s2;
         p.mass *= mass_f;
@@ -204,6 +210,7 @@ impl MassProperties {
     /// thickness. The mass stays on the surface, so nothing else changes.
     pub fn with_thickness(&self, thickness: f64) -> Self {
         let mut p = self.clone();
+        p.error_bounds = None;
         p.thickness = Some(thickness);
         p.volume = self.area * thickness;
         p
@@ -216,6 +223,7 @@ impl MassProperties {
     /// result was reached.
     pub fn with_fresh_frame(&self) -> Self {
         let mut p = self.clone();
+        p.error_bounds = None;
         let measure = self.measure();
         p.principal = principal_frame(
             self.inertia,
@@ -230,6 +238,7 @@ impl MassProperties {
     pub fn scaled_density(&self, density: f64) -> Self {
         let f = density / self.density;
         let mut p = self.clone();
+        p.error_bounds = None;
         p.density = density;
         p.mass = density * self.measure();
         p.inertia = self.inertia.map(|r| r.map(|x| x * f));
@@ -398,5 +407,6 @@ pub(crate) fn from_parts(
         thickness: None,
         unit: None,
         parts: Vec::new(),
+        error_bounds: None,
     }
 }

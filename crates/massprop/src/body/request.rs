@@ -19,6 +19,7 @@
 //! assert!((p.mass - 1e-3).abs() < 1e-18); // 1 cm³ of water: 1 g, in kg
 //! assert!(out.report.unwrap().ok());
 //! ```
+use crate::body::error_bounds::Reference;
 use crate::body::inertia::{overlaps_by_component, MassProperties};
 use crate::body::materials::Density;
 use crate::body::parts::{integrate_parts, PartProperties, PartRequest};
@@ -27,6 +28,7 @@ use crate::mesh::units::LengthUnit;
 use crate::mesh::units::UnitChoice;
 use crate::mesh::weld::validate_tolerance;
 use crate::mesh::{FaceIndex, Mesh, MeshView};
+use crate::numeric::accumulate::Sum2;
 use crate::surface::report::CheckReport;
 use crate::surface::solid::{prepare, SolidOptions};
 use crate::surface::topology::check_welded;
@@ -113,6 +115,10 @@ pub struct Request {
     /// The mesh's parts and their densities (see [`crate::body::parts`]); inactive by
     /// default.
     pub parts: PartRequest,
+    /// Also certify the properties of a solid ([`MassProperties::error_bounds`]): one
+    /// more pass over the faces in double-double. Not for shells or assemblies of
+    /// several densities.
+    pub error_bounds: bool,
 }
 
 impl Default for Request {
@@ -131,6 +137,7 @@ impl Default for Request {
             order: None,
             about: About::Origin,
             parts: PartRequest::default(),
+            error_bounds: false,
         }
     }
 }
@@ -287,6 +294,8 @@ pub fn compute_parts<I: FaceIndex>(
 /// The geometry per unit density in mesh units, as the request's mode and policies say.
 struct Geometry {
     props: Option<MassProperties>,
+    /// The reference integrals the error bounds compare with, when asked for.
+    reference: Option<Reference>,
     moments: Option<Moments>,
     report: Option<CheckReport>,
     warnings: Vec<String>,
@@ -382,6 +391,8 @@ fn as_given<I: FaceIndex>(
         }
     });
     Ok(Geometry {
+        reference: (req.error_bounds && !shell && req.properties)
+            .then(|| Reference::of(mesh, false)),
         report: shell.then(|| check_welded(mesh, req.solid.weld_tolerance)),
         props: props.transpose()?,
         moments: req
@@ -417,9 +428,15 @@ fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geome
             Some(if prep.negate { m.flipped() } else { m })
         }
     };
+    let reference = match (req.error_bounds && req.properties, &prep.mesh) {
+        (false, _) => None,
+        (true, Some(fixed)) => Some(Reference::of(&fixed.try_view()?, false)),
+        (true, None) => Some(Reference::of(mesh, prep.negate)),
+    };
     let mut warnings = prep.warnings;
     warnings.extend(overlaps);
     Ok(Geometry {
+        reference,
         props,
         moments,
         report: Some(prep.report),
@@ -429,7 +446,11 @@ fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geome
 
 /// Units, density or mass applied last, and the moments moved to their point.
 fn finish(g: Geometry, req: &Request, r: &Resolved) -> Result<Outcome> {
-    let properties = g.props.map(|p| in_result_units(p, req, r)).transpose()?;
+    let mut properties = g.props.map(|p| in_result_units(p, req, r)).transpose()?;
+    if let (Some(p), Some(reference)) = (properties.as_mut(), &g.reference) {
+        let scale = r.unit.map_or(Sum2::new(1.0), |u| u.unit.metres_exact());
+        p.error_bounds = reference.bounds(p, scale, req.mass);
+    }
     let moments = g
         .moments
         .map(|m| match req.about {

@@ -3,6 +3,7 @@
 //! The core integrates in mesh units; a declared unit lets results be reported in SI
 //! (m, kg, kg·m²) by scaling them afterwards (see [`crate::MassProperties::scaled`]),
 //! so the integrated geometry is never rounded by a unit conversion.
+use crate::numeric::accumulate::Sum2;
 use crate::{Error, Result};
 
 /// A length unit.
@@ -47,6 +48,20 @@ impl LengthUnit {
             LengthUnit::In => 0.0254,
             LengthUnit::Ft => 0.3048,
         }
+    }
+
+    /// The size of the unit in metres exactly, as a double-double (`metres` rounds
+    /// 1/1000 and 0.0254 to the nearest float; the error bounds need the exact ratio).
+    pub fn metres_exact(self) -> Sum2 {
+        let (num, den) = match self {
+            LengthUnit::M => (1.0, 1.0),
+            LengthUnit::Cm => (1.0, 100.0),
+            LengthUnit::Mm => (1.0, 1000.0),
+            LengthUnit::Um => (1.0, 1e6),
+            LengthUnit::In => (254.0, 10000.0),
+            LengthUnit::Ft => (3048.0, 10000.0),
+        };
+        Sum2::new(num) / Sum2::new(den)
     }
 
     /// The short symbol (`m`, `cm`, `mm`, `um`, `in`, `ft`), as `--unit` takes it.

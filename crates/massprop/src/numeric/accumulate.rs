@@ -41,7 +41,6 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 
 /// `a · b` as `(p, e)` with `p + e` exactly the product (Dekker's TwoProduct with
 /// Veltkamp's split). Scalar: the reference the vector kernels are tested against.
-#[cfg(test)]
 #[inline(always)]
 pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
     const SPLIT: f64 = 134_217_729.0; // 2^27 + 1
@@ -60,8 +59,7 @@ pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
 /// `a · (b × c)` as a double-double: the six triple products are formed exactly to
 /// second order, so the result is right to ~1 ulp however much the terms cancel (thin
 /// bodies far from the local origin, long slivers). Scalar: the reference the vector
-/// kernels are tested against.
-#[cfg(test)]
+/// kernels are tested against, and the error bounds' reference pass.
 #[inline(always)]
 pub(crate) fn det3_dd(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> Sum2 {
     let mut s = Sum2::default();

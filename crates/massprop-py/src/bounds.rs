@@ -1,0 +1,84 @@
+//! Certified error bounds as a frozen Python value around the core's.
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::arrays::{mat3, vec3};
+
+/// Bounds on ``|returned − exact|`` for each result of a solid, in the result's units
+/// (see ``massprop.ErrorBounds``).
+#[pyclass(frozen, module = "massprop._core", name = "ErrorBounds")]
+pub(crate) struct ErrorBounds {
+    pub(crate) inner: massprop::ErrorBounds,
+}
+
+#[pymethods]
+impl ErrorBounds {
+    /// Volume, ``L³``.
+    #[getter]
+    fn volume(&self) -> f64 {
+        self.inner.volume
+    }
+    /// Mass, ``M``.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass
+    }
+    /// (3,) float: each coordinate of the centre of mass, ``L``.
+    #[getter]
+    fn center_of_mass(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        vec3(py, &self.inner.center_of_mass)
+    }
+    /// (3, 3) float: each entry of the inertia tensor about the centre of mass, ``M·L²``.
+    #[getter]
+    fn inertia(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        mat3(py, &self.inner.inertia)
+    }
+    /// (3,) float: each principal moment, ascending as returned, ``M·L²``.
+    #[getter]
+    fn principal_moments(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        vec3(py, &self.inner.principal_moments)
+    }
+    /// (3,) float: the angle between each returned principal axis and the exact one,
+    /// radians; ``inf`` where the moment is not separated from the others.
+    #[getter]
+    fn principal_axes(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        vec3(py, &self.inner.principal_axes)
+    }
+
+    fn __repr__(&self) -> String {
+        let b = &self.inner;
+        format!(
+            "ErrorBounds(volume={:.3e}, mass={:.3e}, center_of_mass={:.3e}, inertia={:.3e}, \
+             principal_moments={:.3e}, principal_axes={:.3e})",
+            b.volume,
+            b.mass,
+            b.center_of_mass.iter().fold(0.0f64, |m, x| m.max(*x)),
+            b.inertia.iter().flatten().fold(0.0f64, |m, x| m.max(*x)),
+            b.principal_moments.iter().fold(0.0f64, |m, x| m.max(*x)),
+            b.principal_axes.iter().fold(0.0f64, |m, x| m.max(*x)),
+        )
+    }
+}
+
+/// The JSON keys of the bounds (``volume_error_bound``, ...) set into a result's dict.
+pub(crate) fn set_items(d: &Bound<'_, PyDict>, b: &massprop::ErrorBounds) -> PyResult<()> {
+    d.set_item("volume_error_bound", b.volume)?;
+    d.set_item("mass_error_bound", b.mass)?;
+    d.set_item("center_of_mass_error_bound", b.center_of_mass.to_vec())?;
+    d.set_item(
+        "inertia_error_bound",
+        b.inertia.map(|r| r.to_vec()).to_vec(),
+    )?;
+    d.set_item(
+        "principal_moments_error_bound",
+        b.principal_moments.to_vec(),
+    )?;
+    // JSON has no infinity: an undefined axis is null
+    let axes: Vec<Option<f64>> = b
+        .principal_axes
+        .iter()
+        .map(|&x| x.is_finite().then_some(x))
+        .collect();
+    d.set_item("principal_axes_error_bound", axes)?;
+    Ok(())
+}
