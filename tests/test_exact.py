@@ -154,24 +154,12 @@ def test_thin_parts_keep_the_volume_promise(name, far):
         assert _rel(p.volume, e["volume"], float(e["volume"])) <= 1e-15
 
 
-# The first and second moments still take each face's determinant rounded once and sum
-# 16 faces in plain double before compensating: on the thinnest walls their error
-# passes 1e-15 (measured 1.3e-15 in the centre, 1.0e-15 to 5.2e-15 in the tensor).
-# The error bounds report it; strict, so that a fix shows here.
-_THIN_GAP = pytest.mark.xfail(strict=True, reason="moments of order 1-2 on thin walls: issue 19")
-
-
-@pytest.mark.parametrize(
-    "name,far",
-    [
-        (n, x)
-        if (n, x) in {("bracket 0.3", 0.0), ("hollow", 0.0), ("hollow", 1e3), ("hollow", 1e8)}
-        else pytest.param(n, x, marks=_THIN_GAP)
-        for n in sorted(THIN)
-        for x in (0.0, 1e3, 1e8)
-    ],
-)
+@pytest.mark.parametrize("far", [0.0, 1e3, 1e8])
+@pytest.mark.parametrize("name", sorted(THIN))
 def test_thin_parts_centre_and_inertia(name, far):
+    """The plain-double terms of the first and second moments would lose as many digits
+    as the determinants cancel: a body whose Σ|det| is far above its volume has them
+    integrated again in double-double."""
     for seed in (1, 2, 3):
         w, f, size = _thin(name, far, seed)
         p = massprop.mass_properties((w, f))

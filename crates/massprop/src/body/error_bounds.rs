@@ -117,6 +117,34 @@ impl Reference {
         }
     }
 
+    /// The volume, first and second moments (graded order: 1, x, y, z, xx, xy, xz,
+    /// yy, yz, zz) about `o`, shifted from the exact origin in double-double.
+    pub fn moments_about(&self, o: [f64; 3]) -> [Sum2; 10] {
+        let d: [Sum2; 3] = std::array::from_fn(|k| {
+            let mut x = Sum2::new(self.origin[k]);
+            x.add(-o[k]);
+            x.normalized()
+        });
+        let m1: [Sum2; 3] = std::array::from_fn(|k| {
+            let mut x = self.m1[k];
+            x.merge(d[k] * self.m0);
+            x.normalized()
+        });
+        let mut out = [Sum2::default(); 10];
+        out[0] = self.m0;
+        out[1..4].copy_from_slice(&m1);
+        for (j, &(p, q)) in PAIRS.iter().enumerate() {
+            // ∫ (y + d_p)(y + d_q) = m2 + d_p m1_q + d_q m1_p + d_p d_q m0, with the m1
+            // about the exact origin
+            let mut x = self.m2[j];
+            x.merge(d[p] * self.m1[q]);
+            x.merge(d[q] * self.m1[p]);
+            x.merge(d[p] * d[q] * self.m0);
+            out[4 + j] = x.normalized();
+        }
+        out
+    }
+
     /// The bounds of `p`, the properties of this solid in result units: lengths
     /// multiplied by `scale` (exact, as a double-double: 1/1000 for millimetres), and
     /// the density `p.density`, or `mass / volume` when the mass was given. `None` for

@@ -8,7 +8,7 @@
 //! ```
 //!
 //! in the axes of the mesh. Units: mass = density × length³, inertia = mass × length².
-use crate::body::error_bounds::ErrorBounds;
+use crate::body::error_bounds::{ErrorBounds, Reference};
 use crate::body::parts::PartProperties;
 use crate::body::principal::{principal_frame, PrincipalFrame, Validity};
 use crate::kernels::moments::{low_order_sums, Moments, Region};
@@ -136,7 +136,16 @@ impl MassProperties {
         let o = frame::local_origin(mesh);
         let low = low_order_sums(mesh, o);
         let sign = if flip { -1.0 } else { 1.0 };
-        let values: Vec<Sum2> = low.moments.iter().map(|m| m.mul_f64(sign)).collect();
+        let mut values: Vec<Sum2> = low.moments.iter().map(|m| m.mul_f64(sign)).collect();
+        if low.abs_volume > ILL_CONDITIONED * low.moments[0].value().abs() {
+            // thin walls: the faces' determinants cancel, and the terms of the first and
+            // second moments, each rounded in plain double, would lose as many digits;
+            // they are integrated again in double-double
+            let accurate = Reference::of(mesh, false).moments_about(o);
+            for (v, m) in values.iter_mut().zip(accurate) {
+                *v = m.mul_f64(sign);
+            }
+        }
         let moments = Moments::from_parts(3, o, Region::Solid, values);
         let size = frame::half_diagonal(mesh);
         if let Some(why) = crate::surface::solid::out_of_range(moments.get(0, 0, 0), size) {
@@ -297,6 +306,13 @@ pub(crate) fn shift_inertia(
         })
     })
 }
+
+/// `Σ |det| / |Σ det|` above which the moments of order 1 and 2 are integrated again
+/// in double-double. A closed body star-shaped about its bounding-box centre has 1,
+/// typical parts a few; sheet metal and thin shells tens to hundreds, where the
+/// plain-double terms of the kernel pass 1e-15 of the centre and tensor
+/// (`tests/test_exact.py`, thin parts).
+const ILL_CONDITIONED: f64 = 8.0;
 
 fn validate_density(density: f64) -> Result<()> {
     Error::check_positive("density", density).map(|_| ())

@@ -24,13 +24,18 @@ use crate::numeric::accumulate::{reduce_chunks, Sum2};
 pub(crate) struct LowSums {
     pub area: Sum2,
     pub moments: [Sum2; 20],
+    /// `Σ |det| / 6`, the volume's condition: far above the volume, the faces'
+    /// determinants cancel (thin walls) and the plain-double terms of the higher
+    /// moments lose digits in proportion (see `MassProperties::integrate`).
+    pub abs_volume: f64,
 }
 
-/// Quantities summed: the 20 moments of orders 0..3 (graded order), the area, then
-/// the low part of the volume (see [`triangle`]).
-const SUMS: usize = 22;
+/// Quantities summed: the 20 moments of orders 0..3 (graded order), the area, the low
+/// part of the volume (see [`triangle`]), then `Σ |det|`.
+const SUMS: usize = 23;
 const AREA: usize = 20;
 const VOLUME_LO: usize = 21;
+const ABS_VOLUME: usize = 22;
 
 /// The moments of orders 0..3 (scaled by `α!/(n+3)!`, so they are the integrals) and
 /// the area, about the local origin `o`, on the active path.
@@ -61,6 +66,7 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
     let mut out = LowSums {
         area: sums[AREA].mul_f64(0.5),
         moments: [Sum2::default(); 20],
+        abs_volume: sums[ABS_VOLUME].value() / 6.0,
     };
     sums[0].merge(sums[VOLUME_LO]);
     for (i, m) in out.moments.iter_mut().enumerate() {
@@ -344,6 +350,7 @@ fn triangle<P: Products, const W: usize, const SPLIT: bool>(
     let (s0, e0) = two_sum(acc[0], det_hi);
     acc[0] = s0;
     acc[VOLUME_LO] = acc[VOLUME_LO] + (e0 + det_lo);
+    acc[ABS_VOLUME] = acc[ABS_VOLUME] + det_hi.abs();
     acc[AREA] = acc[AREA] + twice_area(v);
 
     let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];

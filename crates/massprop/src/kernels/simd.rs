@@ -198,6 +198,16 @@ impl<const N: usize> V<N> {
         V([x; N])
     }
 
+    /// Lane-wise absolute value.
+    #[inline(always)]
+    pub fn abs(self) -> V<N> {
+        let mut r = self;
+        for l in 0..N {
+            r.0[l] = self.0[l].abs();
+        }
+        r
+    }
+
     /// Lane-wise square root.
     #[inline(always)]
     pub fn sqrt(self) -> V<N> {
