@@ -15,11 +15,12 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 # the simulators that check the URDF and MJCF output and the doctor's verdicts (MuJoCo,
-# PyBullet, Drake), pxr for USD stages, JAX for massprop.jax, the Dask and Parquet of
+# PyBullet, Drake), pxr for USD stages, JAX and PyTorch for massprop.jax and massprop.torch,
+# mpmath for the exact eigenproblem of the error-bound tests, the Dask and Parquet of
 # batch runs, matplotlib for pictures and Chromium for the HTML report are test
 # dependencies
 $(TEST_STAMP): $(STAMP) pyproject.toml
-	$(PIP) install "pytest>=7" "hypothesis>=6" "mpmath>=1.3" "mujoco>=3.2" "pybullet>=3.2" "drake>=1.30" "usd-core>=24.5" "jax>=0.4.30" \
+	$(PIP) install "pytest>=7" "hypothesis>=6" "mpmath>=1.3" "mujoco>=3.2" "pybullet>=3.2" "drake>=1.30" "usd-core>=24.5" "jax>=0.4.30" "torch>=2.2" \
 		"dask[distributed]>=2024.1" "pyarrow>=14" "matplotlib>=3.6"
 	bash tools/ensure-chromium.sh
 	touch $(TEST_STAMP)
