@@ -54,6 +54,7 @@ bench: build $(TEST_STAMP)
 	$(PY) bench/precision.py
 	$(PY) bench/batch.py
 	$(PY) bench/gradients.py
+	$(PY) bench/error_bounds.py
 	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
 	$(PY) bench/compare.py
 	$(PY) bench/targets.py

@@ -21,7 +21,9 @@ import massprop
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def exact(v: np.ndarray, f: np.ndarray) -> tuple[Fraction, list[Fraction], np.ndarray]:
+def exact_fractions(
+    v: np.ndarray, f: np.ndarray
+) -> tuple[Fraction, list[Fraction], list[list[Fraction]]]:
     """Exact volume, centre and central inertia per unit density, in Python integers:
     every float is m·2^e, so scaling by one power of two makes all coordinates integers."""
     ratios = [float(x).as_integer_ratio() for x in v.reshape(-1)]
@@ -47,10 +49,14 @@ def exact(v: np.ndarray, f: np.ndarray) -> tuple[Fraction, list[Fraction], np.nd
     c = [x / m0 for x in m1]
     mu = [[m2[p][q] - m1[p] * m1[q] / m0 for q in range(3)] for p in range(3)]
     tr = mu[0][0] + mu[1][1] + mu[2][2]
-    inertia = np.array(
-        [[float(tr - mu[i][i]) if i == j else float(-mu[i][j]) for j in range(3)] for i in range(3)]
-    )
+    inertia = [[tr - mu[i][i] if i == j else -mu[i][j] for j in range(3)] for i in range(3)]
     return m0, c, inertia
+
+
+def exact(v: np.ndarray, f: np.ndarray) -> tuple[Fraction, list[Fraction], np.ndarray]:
+    """:func:`exact_fractions` with the tensor rounded to floats."""
+    m0, c, inertia = exact_fractions(v, f)
+    return m0, c, np.array([[float(x) for x in row] for row in inertia])
 
 
 def seed_formulas(
