@@ -84,15 +84,16 @@ def main() -> int:
             }
             cells = [f"{bound[k]:.1e} / {got[k]:.1e}" for k in keys]
             print(f"| {name} | {len(f)} | {far:.0e} L | " + " | ".join(cells) + " |")
-        plain = timed(lambda: massprop.mass_properties((v0, f)))
-        bounded = timed(lambda: massprop.mass_properties((v0, f), error_bounds=True))
+        plain = timed(lambda v0=v0, f=f: massprop.mass_properties((v0, f)))
+        bounded = timed(lambda v0=v0, f=f: massprop.mass_properties((v0, f), error_bounds=True))
         cost.append((name, len(f), plain, bounded))
     print()
     print("| mesh | faces | mass_properties | with error_bounds=True | ratio |")
     print("| --- | ---: | ---: | ---: | ---: |")
     for name, n, plain, bounded in cost:
         print(
-            f"| {name} | {n} | {plain * 1e3:.2f} ms | {bounded * 1e3:.2f} ms | {bounded / plain:.1f}× |"
+            f"| {name} | {n} | {plain * 1e3:.2f} ms | {bounded * 1e3:.2f} ms "
+            f"| {bounded / plain:.1f}× |"
         )
     return 0
 

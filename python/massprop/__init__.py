@@ -34,6 +34,7 @@ _WHERE = {
     "equivalent_ellipsoid": "_primitives",
     "CheckReport": "_props",
     "ErrorBounds": "_props",
+    "InputSensitivity": "_props",
     "MassProperties": "_props",
     "check": "_props",
     "mass_properties": "_props",
@@ -60,6 +61,7 @@ if TYPE_CHECKING:
     from ._props import (
         CheckReport,
         ErrorBounds,
+        InputSensitivity,
         MassProperties,
         check,
         mass_properties,
@@ -96,6 +98,7 @@ __all__ = [
     "EquivalentEllipsoid",
     "ErrorBounds",
     "Gradients",
+    "InputSensitivity",
     "MATERIALS",
     "MassPropError",
     "MassProperties",

@@ -57,6 +57,9 @@ class Mesh:
         Named face ranges (as read from a file).
     unit : str, optional
         The length unit the file declares (``"m"`` for glTF, the 3MF model's unit).
+    storage : {"float32", "float64", "text"}, optional
+        How the file stored the coordinates (set by :func:`load`): the precision
+        ``input_sensitivity=True`` measures the results against.
 
     Raises
     ------
@@ -64,7 +67,7 @@ class Mesh:
         For a wrong shape, an index out of range or a non-finite coordinate.
     """
 
-    __slots__ = ("_vertices", "_faces", "parts", "unit")
+    __slots__ = ("_vertices", "_faces", "parts", "unit", "storage")
 
     def __init__(
         self,
@@ -73,12 +76,14 @@ class Mesh:
         *,
         parts: Optional[list[Part]] = None,
         unit: Optional[str] = None,
+        storage: Optional[str] = None,
     ) -> None:
         self._vertices = _vertices(vertices)
         self._faces = _faces(faces)
         _core.validate(self._vertices, self._faces)
         self.parts: list[Part] = list(parts or [])
         self.unit: Optional[str] = unit
+        self.storage: Optional[str] = storage
         for p in self.parts:
             if not 0 <= p.start <= p.end <= len(self._faces):
                 raise MeshError(
@@ -94,12 +99,13 @@ class Mesh:
         *,
         parts: Optional[list[Part]] = None,
         unit: Optional[str] = None,
+        storage: Optional[str] = None,
     ) -> Mesh:
         """A mesh of arrays the core made (a reader, the hull, a primitive): valid by
         construction, so not validated again."""
         m = cls.__new__(cls)
         m._vertices, m._faces = vertices, faces
-        m.parts, m.unit = list(parts or []), unit
+        m.parts, m.unit, m.storage = list(parts or []), unit, storage
         return m
 
     @property
@@ -114,7 +120,7 @@ class Mesh:
 
     def submesh(self, faces: Any) -> Mesh:
         """The mesh of the given faces (a slice or an index array), sharing the vertices."""
-        return Mesh(self._vertices, self._faces[faces], unit=self.unit)
+        return Mesh(self._vertices, self._faces[faces], unit=self.unit, storage=self.storage)
 
     def __repr__(self) -> str:
         extra = f", {len(self.parts)} parts" if self.parts else ""
@@ -189,6 +195,8 @@ def parse(name: str, data: bytes) -> Mesh:
     return _from_reader(*_core.parse(name, data))
 
 
-def _from_reader(v: Any, f: Any, parts: list[Part], unit: Optional[str]) -> Mesh:
+def _from_reader(
+    v: Any, f: Any, parts: list[Part], unit: Optional[str], storage: Optional[str]
+) -> Mesh:
     """The Mesh of what a core reader returned."""
-    return Mesh._of_core(v, f, parts=parts, unit=unit)
+    return Mesh._of_core(v, f, parts=parts, unit=unit, storage=storage)

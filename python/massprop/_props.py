@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Optional, Union, cast
 
 from . import _core
-from ._core import CheckReport, ErrorBounds, MassPropError, MeshError
+from ._core import CheckReport, ErrorBounds, InputSensitivity, MassPropError, MeshError
 from ._request import Density, request_of
 
 # numpy, the arrays and the pictures are imported where they are used: a command that
@@ -31,6 +31,7 @@ if TYPE_CHECKING:
 __all__ = [
     "CheckReport",
     "ErrorBounds",
+    "InputSensitivity",
     "MassProperties",
     "PartProperties",
     "check",
@@ -102,6 +103,10 @@ class MassProperties(_core.MassProperties):
         ``principal_axes`` (3,), an angle in radians per axis, ``inf`` for a repeated
         moment (``docs/error-bounds.md``). None otherwise, for a shell, for an
         assembly of several densities, and after ``with_density``/``with_mass``.
+    input_sensitivity : InputSensitivity or None
+        With ``input_sensitivity=...``, how far each result can move when the
+        coordinates are uncertain by the precision they were stored with (same units;
+        ``coordinate`` is the largest coordinate uncertainty). None otherwise.
     parts : list of PartProperties
         An assembly's parts, each integrated on its own with its own density (empty
         unless densities per part or ``parts=True`` were given).
@@ -273,6 +278,7 @@ def mass_properties(
     weld_tolerance: float = 0.0,
     check: bool = True,
     error_bounds: bool = False,
+    input_sensitivity: Union[bool, float, str] = False,
 ) -> MassProperties:
     """Mass properties of the homogeneous solid bounded by a triangle mesh, or of its
     surface as a thin shell.
@@ -324,6 +330,13 @@ def mass_properties(
         the volume, mass, centre of mass, inertia, principal moments and axes
         (``docs/error-bounds.md``). It costs one more pass over the faces in
         double-double. Not for shells or assemblies of several densities (None there).
+    input_sensitivity : bool, float or {"float32", "float64", "text"}, default False
+        Also measure how far each result can move when every coordinate is uncertain by
+        the precision it was stored with: ``props.input_sensitivity`` (an
+        :class:`InputSensitivity`), first order from the exact derivatives. ``True``
+        takes the file's storage (a binary STL or glTF stores float32, a text format the
+        digits it printed; known for a path or a :func:`load` ed mesh); a storage name
+        applies that one; a number is one uncertainty for every coordinate (``L``).
 
     Raises
     ------
@@ -356,6 +369,7 @@ def mass_properties(
         weld_tolerance=weld_tolerance,
         check=check,
         error_bounds=error_bounds,
+        input_sensitivity=input_sensitivity,
     )
     if path is not None:
         # read by the core, its parts and unit with it: no array is made

@@ -28,6 +28,7 @@ def request_of(
     weld_tolerance: float = 0.0,
     check: bool = True,
     error_bounds: bool = False,
+    input_sensitivity: Union[bool, float, str] = False,
     **core: Any,
 ) -> dict[str, Any]:
     """The core's keywords for :func:`mass_properties`' options on ``mesh`` (None: a
@@ -37,12 +38,14 @@ def request_of(
         **core,
         "unit": None if unit is None else str(unit),
         "declared_unit": getattr(mesh, "unit", None),
+        "declared_storage": getattr(mesh, "storage", None),
         **body_request(mesh, density, mass, default, parts),
         "mode": str(mode),
         "thickness": thickness,
         "areal_density": areal_density,
         "check": check,
         "error_bounds": bool(error_bounds),
+        "input_sensitivity": input_sensitivity,
         "close_holes": close_holes,
         "hull": hull,
         "weld_tolerance": float(weld_tolerance),

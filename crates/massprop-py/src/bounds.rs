@@ -82,3 +82,87 @@ pub(crate) fn set_items(d: &Bound<'_, PyDict>, b: &massprop::ErrorBounds) -> PyR
     d.set_item("principal_axes_error_bound", axes)?;
     Ok(())
 }
+
+/// How far each result can move when every coordinate is uncertain by the precision the
+/// file stored it with (see ``massprop.InputSensitivity``).
+#[pyclass(frozen, module = "massprop._core", name = "InputSensitivity")]
+pub(crate) struct InputSensitivity {
+    pub(crate) inner: massprop::body::sensitivity::InputSensitivity,
+}
+
+#[pymethods]
+impl InputSensitivity {
+    /// Volume, ``L³``.
+    #[getter]
+    fn volume(&self) -> f64 {
+        self.inner.volume
+    }
+    /// Mass, ``M`` (0 when the mass was given).
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass
+    }
+    /// (3,) float: each coordinate of the centre of mass, ``L``.
+    #[getter]
+    fn center_of_mass(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        vec3(py, &self.inner.center_of_mass)
+    }
+    /// (3, 3) float: each entry of the inertia tensor, ``M·L²``.
+    #[getter]
+    fn inertia(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        mat3(py, &self.inner.inertia)
+    }
+    /// (3,) float: each principal moment, ``M·L²``.
+    #[getter]
+    fn principal_moments(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        vec3(py, &self.inner.principal_moments)
+    }
+    /// The largest uncertainty of a coordinate, ``L``.
+    #[getter]
+    fn coordinate(&self) -> f64 {
+        self.inner.coordinate
+    }
+    /// How the coordinates were stored (``"float32"``, ``"float64"``, ``"text"``), or
+    /// None for an uncertainty given as a number.
+    #[getter]
+    fn storage(&self) -> Option<&'static str> {
+        self.inner.storage.map(|s| s.name())
+    }
+
+    fn __repr__(&self) -> String {
+        let s = &self.inner;
+        format!(
+            "InputSensitivity(coordinate={:.3e}, volume={:.3e}, mass={:.3e}, \
+             center_of_mass={:.3e}, inertia={:.3e})",
+            s.coordinate,
+            s.volume,
+            s.mass,
+            s.center_of_mass.iter().fold(0.0f64, |m, x| m.max(*x)),
+            s.inertia.iter().flatten().fold(0.0f64, |m, x| m.max(*x)),
+        )
+    }
+}
+
+/// The JSON keys of the input sensitivity (``volume_input_sensitivity``, ...).
+pub(crate) fn set_sensitivity_items(
+    d: &Bound<'_, PyDict>,
+    s: &massprop::body::sensitivity::InputSensitivity,
+) -> PyResult<()> {
+    d.set_item("coordinate_precision", s.coordinate)?;
+    d.set_item("coordinate_storage", s.storage.map(|x| x.name()))?;
+    d.set_item("volume_input_sensitivity", s.volume)?;
+    d.set_item("mass_input_sensitivity", s.mass)?;
+    d.set_item(
+        "center_of_mass_input_sensitivity",
+        s.center_of_mass.to_vec(),
+    )?;
+    d.set_item(
+        "inertia_input_sensitivity",
+        s.inertia.map(|r| r.to_vec()).to_vec(),
+    )?;
+    d.set_item(
+        "principal_moments_input_sensitivity",
+        s.principal_moments.to_vec(),
+    )?;
+    Ok(())
+}

@@ -10,22 +10,25 @@ use crate::errors::to_py;
 use crate::part::Part;
 
 /// What a reader returns: vertices (n, 3) float64, faces (m, 3) uint32, the parts,
-/// the declared unit's symbol or None.
+/// the declared unit's symbol or None, how the coordinates were stored (`float32`,
+/// `float64`, `text`).
 type Loaded<'py> = (
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
     Vec<Part>,
+    Option<&'static str>,
     Option<&'static str>,
 );
 
 fn loaded(py: Python<'_>, mesh: massprop::Mesh) -> PyResult<Loaded<'_>> {
     let parts = mesh.parts.iter().map(Part::from).collect();
     let unit = mesh.unit.map(|u| u.symbol());
+    let storage = mesh.storage.map(|s| s.name());
     let (v, f) = mesh_arrays(py, mesh)?;
-    Ok((v, f, parts, unit))
+    Ok((v, f, parts, unit, storage))
 }
 
-/// load(path) -> (vertices, faces, parts, unit): reads a mesh file.
+/// load(path) -> (vertices, faces, parts, unit, storage): reads a mesh file.
 #[pyfunction]
 pub(crate) fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Loaded<'_>> {
     crossing();

@@ -42,6 +42,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<properties::MassProperties>()?;
     m.add_class::<bounds::ErrorBounds>()?;
+    m.add_class::<bounds::InputSensitivity>()?;
     m.add_class::<report::CheckReport>()?;
     m.add_class::<moments::Moments>()?;
     m.add_class::<primitives::EquivalentPrimitive>()?;

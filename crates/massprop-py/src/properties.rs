@@ -142,6 +142,14 @@ impl MassProperties {
             .error_bounds
             .map(|inner| crate::bounds::ErrorBounds { inner })
     }
+    /// How far each result can move with the coordinates uncertain by the precision
+    /// they were stored with (``massprop.InputSensitivity``), when it was asked for.
+    #[getter]
+    fn input_sensitivity(&self) -> Option<crate::bounds::InputSensitivity> {
+        self.inner
+            .input_sensitivity
+            .map(|inner| crate::bounds::InputSensitivity { inner })
+    }
     /// Surface area, ``L²``.
     #[getter]
     fn area(&self) -> f64 {
@@ -420,6 +428,9 @@ impl MassProperties {
         }
         if let Some(b) = &p.error_bounds {
             crate::bounds::set_items(&d, b)?;
+        }
+        if let Some(s) = &p.input_sensitivity {
+            crate::bounds::set_sensitivity_items(&d, s)?;
         }
         if !p.parts.is_empty() {
             d.set_item("parts", crate::parts::dicts(py, &p.parts)?)?;

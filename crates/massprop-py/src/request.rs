@@ -1,7 +1,10 @@
 //! The one entry point every API function and command calls (`compute`), the request's
 //! keywords parsed once for it and for `validate_request`.
 use massprop::body::materials::Density;
-use massprop::body::request::{compute_arrays, compute_loaded, About, Mode, Request};
+use massprop::body::request::{
+    compute_arrays, compute_loaded, About, InputPrecision, Mode, Request,
+};
+use massprop::mesh::storage::Storage;
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -45,6 +48,23 @@ fn about_arg(ob: &Bound<'_, PyAny>) -> PyResult<About> {
             "about point must be 3 finite numbers, got {p:?}"
         ))),
     }
+}
+
+/// `input_sensitivity=`: True (the file's storage), False, "float32" / "float64" /
+/// "text", or an uncertainty in mesh units.
+fn precision_arg(ob: &Bound<'_, PyAny>) -> PyResult<Option<InputPrecision>> {
+    const USAGE: &str = "input_sensitivity must be True, False, 'float32', 'float64', 'text' \
+                         or an uncertainty in mesh units";
+    if let Ok(b) = ob.cast::<pyo3::types::PyBool>() {
+        return Ok(b.is_true().then_some(InputPrecision::Stored));
+    }
+    if let Ok(name) = ob.extract::<String>() {
+        return Storage::parse(&name)
+            .map(|s| Some(InputPrecision::Storage(s)))
+            .ok_or_else(|| bad_argument(format!("{USAGE}, got '{name}'")));
+    }
+    let d: f64 = ob.extract().map_err(|_| bad_argument(USAGE))?;
+    Ok(Some(InputPrecision::Absolute(d)))
 }
 
 /// A mapping from part names to values, in its own order.
@@ -138,6 +158,13 @@ pub(crate) fn request_from(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Reque
             "areal_density" => req.areal_density = Some(value(&key, &v)?),
             "check" => req.check = value(&key, &v)?,
             "error_bounds" => req.error_bounds = value(&key, &v)?,
+            "input_sensitivity" => req.input_precision = precision_arg(&v)?,
+            "declared_storage" => {
+                let name: String = value(&key, &v)?;
+                req.declared_storage = Some(Storage::parse(&name).ok_or_else(|| {
+                    bad_argument(format!("declared_storage: unknown storage '{name}'"))
+                })?)
+            }
             "close_holes" => req.solid.close_holes = value(&key, &v)?,
             "hull" => req.solid.hull = value(&key, &v)?,
             "weld_tolerance" => req.solid.weld_tolerance = value(&key, &v)?,

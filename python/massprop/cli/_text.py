@@ -6,6 +6,7 @@ from typing import Any
 
 from .._core import CheckReport
 from .._props import MassProperties, PartProperties
+from ._digits import Uncertainty, meaningful, note
 
 
 def num(x: float) -> str:
@@ -16,10 +17,27 @@ def vec(v: Any) -> str:
     return "  ".join(f"{x:>19.12g}" for x in v)
 
 
-def props_lines(p: MassProperties) -> list[str]:
+def spaced(v: Any, uncertainty: float) -> str:
+    """:func:`vec` with every entry to the decimal place of one uncertainty."""
+    return "  ".join(f"{meaningful(x, uncertainty):>19}" for x in v)
+
+
+def props_lines(p: MassProperties, digits: bool = False) -> list[str]:
+    """The report's lines; ``digits``: each figure to the decimal place of its
+    uncertainty (``--digits``, see ``_digits``)."""
     # the figures as plain lists: printing them needs no numpy
     d = p.to_dict()
     u, s = p.units(), p.unit_symbols()
+    err = Uncertainty(p) if digits else None
+
+    def fig(x: float, name: str, index: Any = ()) -> str:
+        return num(x) if err is None else meaningful(x, err.of(name, index))
+
+    def figs(values: Any, name: str, row: Any = None) -> str:
+        return "  ".join(
+            f"{fig(x, name, k if row is None else (row, k)):>19}" for k, x in enumerate(values)
+        )
+
     L, M, inertia = s["length"], s["mass"], u["inertia"]
     what = "convex hull of the vertices" if p.hull else p.mode
     if p.input_unit is not None:
@@ -30,7 +48,7 @@ def props_lines(p: MassProperties) -> list[str]:
     lines = [f"  body               {what}{unit_note}"]
     if p.volume is not None:
         label = "material volume" if p.mode == "shell" else "volume"
-        lines.append(f"  {label:<18} {num(p.volume)} {u['volume']}")
+        lines.append(f"  {label:<18} {fig(p.volume, 'volume')} {u['volume']}")
     lines += [
         f"  surface area       {num(p.area)} {u['area']}",
     ]
@@ -46,14 +64,27 @@ def props_lines(p: MassProperties) -> list[str]:
     else:
         lines.append(f"  density            {num(p.density)} {u['density']}")
     lines += [
-        f"  mass               {num(p.mass)} {M}",
-        f"  centre of mass     {vec(d['center_of_mass'])}  {L}",
+        f"  mass               {fig(p.mass, 'mass')} {M}",
+        f"  centre of mass     {figs(d['center_of_mass'], 'center_of_mass')}  {L}",
         f"  inertia about the centre of mass, mesh axes, {inertia} (off-diagonal = -∫xy dm):",
-        *[f"    {vec(row)}" for row in d["inertia"]],
-        f"  principal moments  {vec(d['principal_moments'])}  {inertia} (ascending)",
+        *[f"    {figs(row, 'inertia', i)}" for i, row in enumerate(d["inertia"])],
+        f"  principal moments  {figs(d['principal_moments'], 'principal_moments')}  {inertia} "
+        "(ascending)",
         "  principal axes (one per row, a right-handed frame):",
-        *[f"    {vec(axis)}" for axis in d["principal_axes"]],
-        f"  radii of gyration  {vec(d['radii_of_gyration'])}  {L}",
+        *[
+            f"    {vec(axis) if err is None else spaced(axis, err.axis(p, k))}"
+            for k, axis in enumerate(d["principal_axes"])
+        ],
+        "  radii of gyration  "
+        + (
+            vec(d["radii_of_gyration"])
+            if err is None
+            else "  ".join(
+                f"{meaningful(r, err.radius(p, k)):>19}"
+                for k, r in enumerate(d["radii_of_gyration"])
+            )
+        )
+        + f"  {L}",
     ]
     if any(p.repeated):
         lines.append(
@@ -65,12 +96,15 @@ def props_lines(p: MassProperties) -> list[str]:
     return lines
 
 
-def props_text(path: str, p: MassProperties) -> str:
+def props_text(path: str, p: MassProperties, digits: bool = False) -> str:
     c = p.check
     state = ""
     if c is not None:
         state = f" ({c.vertices} vertices, {c.faces} faces, {c.components} component(s))"
-    return "\n".join([f"{path}{state}", *props_lines(p)])
+    lines = [f"{path}{state}", *props_lines(p, digits)]
+    if digits:
+        lines += note(p)
+    return "\n".join(lines)
 
 
 def part_text(part: PartProperties) -> str:

@@ -25,6 +25,14 @@ def add(sub: Any) -> None:
         help="also list each part (OBJ object/material, PLY or STL colour, glTF node, 3MF "
         "object, STL solid) or solid body, each integrated on its own",
     )
+    sp.add_argument(
+        "--digits",
+        action="store_true",
+        help="print each number only to the digits that are meaningful: to the decimal place "
+        "of the larger of its certified error bound and of how far the file's own precision "
+        "(float32 in binary STL and glTF, the printed digits of text formats) can move it; "
+        "JSON gains the *_input_sensitivity keys",
+    )
     add_format(sp, ("urdf", "sdf", "mjcf"))
     g = sp.add_argument_group("robot description output (--format urdf|sdf|mjcf)")
     g.add_argument(
@@ -70,6 +78,8 @@ def run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 2
+    # the input sensitivity is measured on the surface as stored, not on a repaired one
+    sensitive = bool(getattr(args, "digits", False)) and not (opts["close_holes"] or opts["hull"])
     docs: list[dict[str, Any]] = []
     texts: list[str] = []
     status = 0
@@ -78,7 +88,9 @@ def run(args: argparse.Namespace) -> int:
         parts: Optional[list[PartProperties]] = None
         try:
             # the file is read by the core: printing the numbers needs no arrays
-            whole = mass_properties(path, **opts, parts=per_part, error_bounds=True)
+            whole = mass_properties(
+                path, **opts, parts=per_part, error_bounds=True, input_sensitivity=sensitive
+            )
             parts = whole.parts if per_part else None
         except (MassPropError, OSError) as err:
             fail(path, err)
@@ -94,7 +106,11 @@ def run(args: argparse.Namespace) -> int:
             except (MassPropError, OSError):
                 continue
         doc: dict[str, Any] = {"file": path, **(whole.to_dict() if whole is not None else {})}
-        text = props_text(path, whole) if whole is not None else f"{path}: whole not integrated"
+        text = (
+            props_text(path, whole, bool(args.digits))
+            if whole is not None
+            else f"{path}: whole not integrated"
+        )
         if parts is not None:
             doc["parts"] = [p.to_dict() for p in parts]
             text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)

@@ -11,6 +11,7 @@
 use crate::body::error_bounds::{ErrorBounds, Reference};
 use crate::body::parts::PartProperties;
 use crate::body::principal::{principal_frame, PrincipalFrame, Validity};
+use crate::body::sensitivity::InputSensitivity;
 use crate::kernels::moments::{low_order_sums, Moments, Region};
 use crate::mesh::frame;
 use crate::mesh::units::UnitChoice;
@@ -60,6 +61,10 @@ pub struct MassProperties {
     /// vertices given, when they were asked for ([`crate::Request::error_bounds`]) and
     /// the body is one solid; any later change of unit, density or mass drops them.
     pub error_bounds: Option<ErrorBounds>,
+    /// How far each result can move when the coordinates are uncertain by the
+    /// precision they were stored with, when it was asked for
+    /// ([`crate::Request::input_precision`]); dropped like the error bounds.
+    pub input_sensitivity: Option<InputSensitivity>,
 }
 
 impl MassProperties {
@@ -197,6 +202,7 @@ impl MassProperties {
         let inertia_f = mass_f * s2;
         let mut p = self.clone();
         p.error_bounds = None;
+        p.input_sensitivity = None;
         p.volume *= s3;
         p.area *= s2;
         p.mass *= mass_f;
@@ -220,6 +226,7 @@ impl MassProperties {
     pub fn with_thickness(&self, thickness: f64) -> Self {
         let mut p = self.clone();
         p.error_bounds = None;
+        p.input_sensitivity = None;
         p.thickness = Some(thickness);
         p.volume = self.area * thickness;
         p
@@ -233,6 +240,7 @@ impl MassProperties {
     pub fn with_fresh_frame(&self) -> Self {
         let mut p = self.clone();
         p.error_bounds = None;
+        p.input_sensitivity = None;
         let measure = self.measure();
         p.principal = principal_frame(
             self.inertia,
@@ -248,6 +256,7 @@ impl MassProperties {
         let f = density / self.density;
         let mut p = self.clone();
         p.error_bounds = None;
+        p.input_sensitivity = None;
         p.density = density;
         p.mass = density * self.measure();
         p.inertia = self.inertia.map(|r| r.map(|x| x * f));
@@ -424,5 +433,6 @@ pub(crate) fn from_parts(
         unit: None,
         parts: Vec::new(),
         error_bounds: None,
+        input_sensitivity: None,
     }
 }

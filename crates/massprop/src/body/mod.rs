@@ -10,3 +10,4 @@ pub mod parts;
 pub mod primitives;
 pub mod principal;
 pub mod request;
+pub mod sensitivity;

@@ -23,7 +23,9 @@ use crate::body::error_bounds::Reference;
 use crate::body::inertia::{overlaps_by_component, MassProperties};
 use crate::body::materials::Density;
 use crate::body::parts::{integrate_parts, PartProperties, PartRequest};
+use crate::body::sensitivity::{input_sensitivity, InputSensitivity};
 use crate::kernels::moments::{Moments, Region};
+use crate::mesh::storage::{coordinate_precision, Storage};
 use crate::mesh::units::LengthUnit;
 use crate::mesh::units::UnitChoice;
 use crate::mesh::weld::validate_tolerance;
@@ -119,6 +121,22 @@ pub struct Request {
     /// more pass over the faces in double-double. Not for shells or assemblies of
     /// several densities.
     pub error_bounds: bool,
+    /// Also measure how far each result of a solid can move when the coordinates are
+    /// uncertain by this much ([`MassProperties::input_sensitivity`]).
+    pub input_precision: Option<InputPrecision>,
+    /// How the file stored the coordinates, used by [`InputPrecision::Stored`].
+    pub declared_storage: Option<Storage>,
+}
+
+/// The uncertainty of each coordinate the input sensitivity is measured against.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum InputPrecision {
+    /// The precision the file stored them with ([`Request::declared_storage`]).
+    Stored,
+    /// The precision of this storage ([`crate::mesh::storage::coordinate_precision`]).
+    Storage(Storage),
+    /// The same uncertainty for every coordinate, `L` (mesh units).
+    Absolute(f64),
 }
 
 impl Default for Request {
@@ -138,6 +156,8 @@ impl Default for Request {
             about: About::Origin,
             parts: PartRequest::default(),
             error_bounds: false,
+            input_precision: None,
+            declared_storage: None,
         }
     }
 }
@@ -275,6 +295,7 @@ pub fn compute_loaded(mesh: &Mesh, req: &Request) -> Result<Outcome> {
         req.parts.names = mesh.parts.clone();
     }
     req.declared_unit = req.declared_unit.or(mesh.unit);
+    req.declared_storage = req.declared_storage.or(mesh.storage);
     compute(&mesh.try_view()?, &req)
 }
 
@@ -296,6 +317,9 @@ struct Geometry {
     props: Option<MassProperties>,
     /// The reference integrals the error bounds compare with, when asked for.
     reference: Option<Reference>,
+    /// The input sensitivity at unit density in mesh units, with the volume it is
+    /// relative to, when asked for.
+    sensitivity: Option<(InputSensitivity, f64)>,
     moments: Option<Moments>,
     report: Option<CheckReport>,
     warnings: Vec<String>,
@@ -383,18 +407,26 @@ fn as_given<I: FaceIndex>(
     region: Region,
 ) -> Result<Geometry> {
     let shell = region == Region::Surface;
-    let props = req.properties.then(|| {
-        if shell {
-            MassProperties::of_shell(mesh, 1.0)
-        } else {
-            MassProperties::from_mesh_unchecked(mesh, 1.0)
-        }
-    });
+    let props = req
+        .properties
+        .then(|| {
+            if shell {
+                MassProperties::of_shell(mesh, 1.0)
+            } else {
+                MassProperties::from_mesh_unchecked(mesh, 1.0)
+            }
+        })
+        .transpose()?;
+    let sensitivity = match (&props, shell) {
+        (Some(p), false) => sensitivity(mesh, req, p.volume)?,
+        _ => None,
+    };
     Ok(Geometry {
+        sensitivity,
         reference: (req.error_bounds && !shell && req.properties)
             .then(|| Reference::of(mesh, false)),
         report: shell.then(|| check_welded(mesh, req.solid.weld_tolerance)),
-        props: props.transpose()?,
+        props,
         moments: req
             .order
             .map(|n| Moments::of_mesh(mesh, n, region))
@@ -433,9 +465,24 @@ fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geome
         (true, Some(fixed)) => Some(Reference::of(&fixed.try_view()?, false)),
         (true, None) => Some(Reference::of(mesh, prep.negate)),
     };
+    let sensitivity = match (&props, &prep.mesh, req.input_precision) {
+        (_, _, None) | (None, _, _) => None,
+        (Some(_), Some(_), Some(_)) => {
+            return Err(Error::InvalidArgument(
+                "the input sensitivity is measured on the surface as stored; this one was \
+                 repaired (holes closed or hull taken), and its new vertices were not stored"
+                    .into(),
+            ))
+        }
+        (Some(p), None, Some(_)) if prep.negate => {
+            sensitivity(&mesh.to_mesh().flipped().try_view()?, req, p.volume)?
+        }
+        (Some(p), None, Some(_)) => sensitivity(mesh, req, p.volume)?,
+    };
     let mut warnings = prep.warnings;
     warnings.extend(overlaps);
     Ok(Geometry {
+        sensitivity,
         reference,
         props,
         moments,
@@ -444,12 +491,49 @@ fn prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<Geome
     })
 }
 
+/// The input sensitivity of the solid `mesh` (of mesh-unit volume `volume`), when the
+/// request asks for it.
+fn sensitivity<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    req: &Request,
+    volume: f64,
+) -> Result<Option<(InputSensitivity, f64)>> {
+    let storage = match req.input_precision {
+        None => return Ok(None),
+        Some(InputPrecision::Absolute(d)) => {
+            Error::check_positive("input precision", d)?;
+            let mut s = input_sensitivity(mesh, &vec![d; mesh.vertices().len()])?;
+            s.storage = None;
+            return Ok(Some((s, volume)));
+        }
+        Some(InputPrecision::Storage(s)) => s,
+        Some(InputPrecision::Stored) => match req.declared_storage {
+            Some(s) => s,
+            None => {
+                return Err(Error::InvalidArgument(
+                    "the precision the coordinates were stored with is known only for a \
+                     mesh read from a file: give it (\"float32\", \"float64\", \"text\" or \
+                     an uncertainty in mesh units)"
+                        .into(),
+                ))
+            }
+        },
+    };
+    let mut s = input_sensitivity(mesh, &coordinate_precision(mesh.vertices(), storage))?;
+    s.storage = Some(storage);
+    Ok(Some((s, volume)))
+}
+
 /// Units, density or mass applied last, and the moments moved to their point.
 fn finish(g: Geometry, req: &Request, r: &Resolved) -> Result<Outcome> {
     let mut properties = g.props.map(|p| in_result_units(p, req, r)).transpose()?;
     if let (Some(p), Some(reference)) = (properties.as_mut(), &g.reference) {
         let scale = r.unit.map_or(Sum2::new(1.0), |u| u.unit.metres_exact());
         p.error_bounds = reference.bounds(p, scale, req.mass);
+    }
+    if let (Some(p), Some((s, volume))) = (properties.as_mut(), &g.sensitivity) {
+        p.input_sensitivity =
+            Some(s.in_units(r.scale, p.density, req.mass.is_some(), *volume, &p.inertia));
     }
     let moments = g
         .moments

@@ -1,5 +1,6 @@
 //! Mesh file readers, each behind its cargo feature. They never panic on malformed
 //! input: every problem is an [`Error::Format`] naming the file, what is wrong, and where.
+use crate::mesh::storage::Storage;
 use crate::{Error, Mesh, Result};
 
 #[cfg(feature = "collada")]
@@ -218,7 +219,14 @@ fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Mesh> {
             "the {other:?} reader is not compiled in (cargo feature)"
         )),
     };
-    mesh.map_err(|reason| fail(format!("{}{reason}", zip_note.unwrap_or_default())))
+    let mut mesh =
+        mesh.map_err(|reason| fail(format!("{}{reason}", zip_note.unwrap_or_default())))?;
+    // STL and PLY say per file (binary or text, float or double)
+    mesh.storage = mesh.storage.or(match format {
+        Format::Gltf => Some(Storage::Float32),
+        _ => Some(Storage::Text),
+    });
+    Ok(mesh)
 }
 
 /// The extensions [`load`] reads.

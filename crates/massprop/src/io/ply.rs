@@ -7,6 +7,7 @@
 //! `material_index`...) a part per id, named `name value`.
 use crate::io::labels::{group_by_label, hex_colour};
 use crate::io::text::excerpt;
+use crate::mesh::storage::Storage;
 use crate::Mesh;
 
 /// Integer face properties that say which part a face belongs to.
@@ -93,6 +94,21 @@ struct Header {
     lines: usize,
 }
 
+/// How the coordinates are stored: text, or the coarsest of the x, y, z types (integer
+/// coordinates are exact: taken as float32's grid at worst would overstate; they count
+/// as float64).
+fn storage_of(header: &Header, vertex: usize, xyz: [usize; 3]) -> Storage {
+    if header.encoding == Encoding::Ascii {
+        return Storage::Text;
+    }
+    let props = &header.elements[vertex].properties;
+    if xyz.iter().any(|&k| props[k].value == Scalar::F32) {
+        Storage::Float32
+    } else {
+        Storage::Float64
+    }
+}
+
 /// Parses a PLY file's bytes; the error says what is wrong and where.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     let header = parse_header(bytes)?;
@@ -149,7 +165,10 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
             big: e == Encoding::Big,
         }),
     };
-    let mut mesh = Mesh::default();
+    let mut mesh = Mesh {
+        storage: Some(storage_of(&header, vertex, xyz)),
+        ..Mesh::default()
+    };
     let n_vertices = header.elements[vertex].count;
     let mut row = Vec::new();
     let mut poly = Vec::new();

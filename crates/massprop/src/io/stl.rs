@@ -98,6 +98,7 @@ fn parse_binary(bytes: &[u8], n: usize) -> Result<Mesh, String> {
     let mut mesh = Mesh {
         vertices,
         faces,
+        storage: Some(crate::mesh::storage::Storage::Float32),
         ..Mesh::default()
     };
     if n == 0 {

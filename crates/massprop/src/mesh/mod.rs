@@ -11,6 +11,7 @@ pub(crate) mod distinct;
 pub(crate) mod fasthash;
 pub mod frame;
 pub mod shapes;
+pub mod storage;
 pub mod units;
 pub mod weld;
 
@@ -262,6 +263,9 @@ pub struct Mesh {
     pub parts: Vec<Part>,
     /// The length unit the file declares (glTF: metres, 3MF: its `unit`), if any.
     pub unit: Option<LengthUnit>,
+    /// How the file stored the coordinates (`None`: not read from a file), for the
+    /// input sensitivity of the results.
+    pub storage: Option<storage::Storage>,
 }
 
 /// A named piece of a mesh file: the faces `faces.start..faces.end`.
@@ -320,6 +324,8 @@ impl Mesh {
             faces: self.faces.clone(),
             parts: self.parts.clone(),
             unit: self.unit,
+            // the new coordinates were computed, not stored
+            storage: None,
         }
     }
 
@@ -347,6 +353,7 @@ impl Mesh {
             faces,
             parts: self.parts.clone(),
             unit: self.unit,
+            storage: self.storage,
         }
     }
 }
