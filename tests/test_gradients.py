@@ -155,3 +155,51 @@ def test_the_stand_example_converges():
     ]
     # the objective falls at every step, to within 1e-9 of the feet's middle
     assert all(b < a for a, b in zip(distances, distances[1:])) and distances[-1] < 1e-9
+
+
+def test_moment_jacobians_of_order_4_are_the_exact_derivatives():
+    """Against exact rational arithmetic: the moments are polynomials of degree ≤ order + 1
+    in each coordinate, so a seven-point central difference of the exact moments
+    (tests/oracle.py, Fractions) at a power-of-two step is their exact derivative."""
+    from fractions import Fraction
+
+    from conftest import lumpy, tetrahedron
+    from oracle import exact_moments
+
+    weights = [(-3, -1), (-2, 9), (-1, -45), (1, 45), (2, -9), (3, 1)]
+    for v, f in [tetrahedron(), lumpy(3, 2)]:
+        v = np.asarray(v, dtype=float) + np.array([0.25, -0.5, 0.75])
+        about = (0.5, 0.25, -0.125)
+        jac = massprop.moment_gradients((v, f), 4, about=about)
+        assert len(jac) == 35 and all(j.shape == v.shape for j in jac.values())
+        h = 2.0**-10
+        rng = np.random.default_rng(1)
+        for vertex, k in {(int(rng.integers(len(v))), int(rng.integers(3))) for _ in range(4)}:
+            total = {e: Fraction(0) for e in jac}
+            for step, w in weights:
+                moved = v.copy()
+                moved[vertex, k] += step * h
+                m = exact_moments(moved - np.array(about), f, 4)
+                for e in jac:
+                    total[e] += w * m[e]
+            for e, j in jac.items():
+                want = float(total[e] / (60 * Fraction(h)))
+                assert j[vertex, k] == pytest.approx(want, rel=1e-12, abs=1e-14), (e, vertex, k)
+
+
+def test_area_and_point_inertia_jacobians(cow):
+    v, f = cow.vertices, cow.faces
+    point = np.array([0.3, -0.1, 0.2])
+    g = massprop.gradients((v, f), density=2.0, point=point)
+    assert g.area.shape == v.shape and g.inertia_wrt_point.shape == (3, 3) + v.shape
+    assert massprop.gradients((v, f)).inertia_wrt_point is None
+    h = 1e-6
+    for vertex, k in [(0, 0), (100, 2), (len(v) - 1, 1)]:
+        plus, minus = v.copy(), v.copy()
+        plus[vertex, k] += h
+        minus[vertex, k] -= h
+        p = massprop.mass_properties((plus, f), density=2.0, check=False)
+        m = massprop.mass_properties((minus, f), density=2.0, check=False)
+        assert g.area[vertex, k] == pytest.approx((p.area - m.area) / (2 * h), rel=1e-5, abs=1e-9)
+        want = (p.inertia_at(point) - m.inertia_at(point)) / (2 * h)
+        np.testing.assert_allclose(g.inertia_wrt_point[:, :, vertex, k], want, rtol=1e-5, atol=1e-7)

@@ -26,6 +26,7 @@ _WHERE = {
     "Gradients": "_gradients",
     "gradients": "_gradients",
     "Motions": "_gradients",
+    "moment_gradients": "_gradients",
     "vjp": "_gradients",
     "Picture": "_picture",
     "EquivalentBox": "_primitives",
@@ -48,7 +49,7 @@ _WHERE = {
 
 if TYPE_CHECKING:
     from ._batch import batch
-    from ._gradients import Gradients, Motions, gradients, vjp
+    from ._gradients import Gradients, Motions, gradients, moment_gradients, vjp
     from ._mesh import Mesh, convex_hull, load
     from ._parts import PartProperties, mass_properties_per_part, split_parts
     from ._picture import Picture
@@ -119,6 +120,7 @@ __all__ = [
     "load",
     "mass_properties",
     "mass_properties_per_part",
+    "moment_gradients",
     "moments",
     "read_results",
     "save",

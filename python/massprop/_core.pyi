@@ -38,6 +38,7 @@ __all__ = [
     "material_density",
     "materials",
     "modes",
+    "moment_gradients",
     "parse",
     "parts",
     "simd_path",
@@ -297,13 +298,17 @@ def boundary_edges(
 ) -> npt.NDArray[np.uint32]: ...
 def convex_hull(vertices: _F64, faces: _Faces) -> tuple[_F64, npt.NDArray[np.uint32]]: ...
 def gradients(
-    vertices: _F64, faces: _Faces, density: float
+    vertices: _F64, faces: _Faces, density: float, point: Optional[Sequence[float]] = None
 ) -> tuple[
-    tuple[_F64, _F64, _F64, _F64, _F64],
+    tuple[_F64, _F64, _F64, _F64, _F64, _F64],
     tuple[float, _F64],
     tuple[float, _F64, _F64],
     tuple[_F64, _F64],
+    Optional[_F64],
 ]: ...
+def moment_gradients(
+    vertices: _F64, faces: _Faces, order: int, about: Sequence[float]
+) -> tuple[list[tuple[int, int, int]], _F64]: ...
 def vjp(
     vertices: _F64,
     faces: _Faces,

@@ -76,8 +76,14 @@ class Gradients:
     principal_moments : (3, n, 3) float
         ``∂λ_i/∂v_kj`` of the principal moments (ascending): ``uᵢᵀ ∂I uᵢ`` where
         ``λ_i`` is simple, NaN where it is repeated (within 1e-9 of the largest).
+    area : (n, 3) float
+        ``∂A/∂v`` of the surface area (``L``): ``(b − c) × n̂ / 2`` from each face
+        ``(a, b, c)`` at its corner ``a``, cyclically; 0 from a degenerate face.
     motions : Motions
         The derivatives with respect to the density, a uniform scale and a rigid motion.
+    inertia_wrt_point : (3, 3, n, 3) float or None
+        With ``point=``, ``∂I_P/∂v_kj`` of the inertia about that fixed point (``M·L``):
+        ``∂I_c + ∂m (|d|² E − d dᵀ) + m (2 (d·∂c) E − ∂c dᵀ − d ∂cᵀ)``, ``d = c − P``.
     """
 
     volume: np.ndarray
@@ -85,18 +91,25 @@ class Gradients:
     center_of_mass: np.ndarray
     inertia: np.ndarray
     principal_moments: np.ndarray
+    area: np.ndarray
     motions: Motions
+    inertia_wrt_point: Optional[np.ndarray] = None
 
 
-def gradients(mesh: MeshLike, *, density: Union[float, str] = 1.0) -> Gradients:
-    """The Jacobians of volume, mass, centre of mass and inertia (about the centre of
-    mass) with respect to every vertex coordinate.
+def gradients(
+    mesh: MeshLike, *, density: Union[float, str] = 1.0, point: Optional[Any] = None
+) -> Gradients:
+    """The Jacobians of volume, mass, centre of mass, inertia (about the centre of mass,
+    and about ``point``), principal moments and surface area with respect to every
+    vertex coordinate.
 
     Parameters
     ----------
     mesh : Mesh or (vertices (n, 3) float, faces (m, 3) int)
     density : float or str
         ``M/L³``, or a material name (kg/m³, for a mesh in metres).
+    point : (3,) float, optional
+        A fixed point (``L``): also the Jacobian of the inertia about it.
 
     Raises
     ------
@@ -106,10 +119,40 @@ def gradients(mesh: MeshLike, *, density: Union[float, str] = 1.0) -> Gradients:
     from ._mesh import as_arrays
 
     v, f = as_arrays(mesh)
-    (vol, mass, com, inertia, principal), (dm, di), (sv, sc, si), (rc, ri) = _core.gradients(
-        v, f, density_value(density)
+    at = None if point is None else [float(x) for x in point]
+    (vol, mass, com, inertia, principal, area), (dm, di), (sv, sc, si), (rc, ri), about = (
+        _core.gradients(v, f, density_value(density), at)
     )
-    return Gradients(vol, mass, com, inertia, principal, Motions(dm, di, sv, sc, si, rc, ri))
+    motions = Motions(dm, di, sv, sc, si, rc, ri)
+    return Gradients(vol, mass, com, inertia, principal, area, motions, about)
+
+
+def moment_gradients(
+    mesh: MeshLike, order: int, *, about: Any = (0.0, 0.0, 0.0)
+) -> dict[tuple[int, int, int], np.ndarray]:
+    """The Jacobian of every volume moment ``m_pqr = ∫ (x − P)^p (y − P)^q (z − P)^r
+    dV``, ``p + q + r ≤ order``, about a fixed point ``P``.
+
+    Parameters
+    ----------
+    mesh : Mesh or (vertices (n, 3) float, faces (m, 3) int)
+        Taken as given (no check, no repair).
+    order : int
+        Highest total degree, 0 to 40.
+    about : (3,) float
+        The fixed point ``P`` (``L``), the origin by default.
+
+    Returns
+    -------
+    dict of (p, q, r) to (n, 3) float
+        ``[k, j]`` is ``∂m_pqr/∂v_kj`` (``L^(p+q+r+2)``), exact: per face,
+        ``det · S_α · α!/(n+3)!`` differentiated as dual numbers.
+    """
+    from ._mesh import as_arrays
+
+    v, f = as_arrays(mesh)
+    exps, jac = _core.moment_gradients(v, f, int(order), [float(x) for x in about])
+    return {e: jac[i] for i, e in enumerate(exps)}
 
 
 def vjp(

@@ -58,6 +58,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(moments::exponents, m)?)?;
     m.add_function(wrap_pyfunction!(gradients::gradients, m)?)?;
     m.add_function(wrap_pyfunction!(gradients::vjp, m)?)?;
+    m.add_function(wrap_pyfunction!(gradients::moment_gradients, m)?)?;
     m.add_function(wrap_pyfunction!(surface::validate, m)?)?;
     m.add_function(wrap_pyfunction!(surface::body_labels, m)?)?;
     m.add_function(wrap_pyfunction!(surface::boundary_edges, m)?)?;

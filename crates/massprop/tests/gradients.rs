@@ -289,3 +289,91 @@ fn an_empty_or_inside_out_mesh_and_a_bad_density_are_refused() {
         .contains("density"));
     assert!(vjp(&cube.view(), f64::NAN, &Cotangents::default()).is_err());
 }
+
+#[test]
+fn the_moment_jacobians_of_orders_0_to_2_are_those_of_volume_centre_and_tensor() {
+    use massprop::body::moment_gradients::moment_gradients;
+    for (name, mesh) in meshes() {
+        let view = mesh.view();
+        let g = gradients(&view, 1.0).unwrap();
+        let about = [0.3, -0.2, 0.1];
+        let (exps, jac) = moment_gradients(&view, 2, about).unwrap();
+        assert_eq!(exps.len(), 10);
+        let v0 = g.motions.density_mass;
+        let c = g.motions.scale_center_of_mass;
+        let d: [f64; 3] = std::array::from_fn(|k| c[k] - about[k]);
+        let n = mesh.vertices.len() / 3;
+        let scale = v0 * (1.0 + d.iter().map(|x| x.abs()).fold(0.0, f64::max)).powi(2);
+        for v in [0, n / 2, n - 1] {
+            for k in 0..3 {
+                let what = format!("{name} vertex {v} coordinate {k}");
+                close(
+                    jac[0][v][k],
+                    g.volume[v][k],
+                    scale,
+                    &format!("{what} ∂M000"),
+                );
+                for i in 0..3 {
+                    // M_i = V d_i: ∂M_i = d_i ∂V + V ∂c_i
+                    let want = d[i] * g.volume[v][k] + v0 * g.center_of_mass[v][i][k];
+                    close(jac[1 + i][v][k], want, scale, &format!("{what} ∂M1{i}"));
+                }
+                // ∫ (x−P)_a (x−P)_b = Σ_ab + V d_a d_b, and off the diagonal Σ_ab = −I_ab
+                let (ia, ib) = (0, 1);
+                let sigma = -g.inertia[v][ia][ib][k];
+                let want = sigma
+                    + g.volume[v][k] * d[ia] * d[ib]
+                    + v0 * (g.center_of_mass[v][ia][k] * d[ib]
+                        + d[ia] * g.center_of_mass[v][ib][k]);
+                close(jac[5][v][k], want, scale, &format!("{what} ∂M110"));
+            }
+        }
+    }
+}
+
+#[test]
+fn the_area_and_point_inertia_jacobians_are_the_derivatives() {
+    use massprop::body::moment_gradients::{area_gradient, inertia_wrt_point_gradient};
+    let mesh = blob(4, 3);
+    let view = mesh.view();
+    let area = |m: &Mesh| {
+        let p = massprop::MassProperties::from_mesh_unchecked(&m.view(), 1.0).unwrap();
+        p.area
+    };
+    let ga = area_gradient(&view);
+    let point = [0.5, -1.0, 2.0];
+    let g = gradients(&view, 2.5).unwrap();
+    let gp = inertia_wrt_point_gradient(&g, 2.5, point);
+    let about = |m: &Mesh| {
+        let p = massprop::MassProperties::from_mesh_unchecked(&m.view(), 2.5).unwrap();
+        p.inertia_wrt_point(point)
+    };
+    let h = 2f64.powi(-14);
+    let n = mesh.vertices.len() / 3;
+    // the stencil of a float function carries its rounding, u·f/h ≈ 2e-12 f
+    let area_scale = area(&mesh);
+    let inertia_scale = about(&mesh)
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    for v in [0, n / 2, n - 1] {
+        for k in 0..3 {
+            let at = |s: f64| {
+                let mut m = mesh.clone();
+                m.vertices[3 * v + k] += s * h;
+                m
+            };
+            let (m2, m1, p1, p2) = (at(-2.0), at(-1.0), at(1.0), at(2.0));
+            let five = |f: &dyn Fn(&Mesh) -> f64| {
+                (f(&m2) - 8.0 * f(&m1) + 8.0 * f(&p1) - f(&p2)) / (12.0 * h)
+            };
+            close(ga[v][k], five(&area), area_scale, "∂A");
+            for a in 0..3 {
+                for b in 0..3 {
+                    let want = five(&|m: &Mesh| about(m)[a][b]);
+                    close(gp[v][a][b][k], want, inertia_scale, &format!("∂I_P{a}{b}"));
+                }
+            }
+        }
+    }
+}

@@ -6,6 +6,7 @@ pub mod error_bounds;
 pub mod gradients;
 pub mod inertia;
 pub mod materials;
+pub mod moment_gradients;
 pub mod parts;
 pub mod primitives;
 pub mod principal;
