@@ -591,7 +591,17 @@ mod tests {
     fn round_trips_in_every_encoding() {
         let b = crate::mesh::shapes::box_mesh([0.1, 0.2, 0.3], [1.0, 2.0, 3.0]);
         for (ascii, big) in [(true, false), (false, false), (false, true)] {
-            assert_eq!(parse(&to_bytes(&b, ascii, big)).unwrap(), b);
+            // the writer stores doubles, in text or binary, and the reader says which
+            let storage = if ascii {
+                Storage::Text
+            } else {
+                Storage::Float64
+            };
+            let want = Mesh {
+                storage: Some(storage),
+                ..b.clone()
+            };
+            assert_eq!(parse(&to_bytes(&b, ascii, big)).unwrap(), want);
         }
     }
 
