@@ -15,7 +15,6 @@
 //! and on every path.
 use crate::kernels::monomials::factorial;
 use crate::kernels::simd::{dispatch, two_sum, Dekker, Fused, Isa, Products, LANES, V};
-use crate::mesh::frame::exact_origin;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::{reduce_chunks, Sum2};
 
@@ -50,13 +49,10 @@ pub(crate) fn low_order_sums_on<I: FaceIndex>(
     o: [f64; 3],
 ) -> LowSums {
     let isa = isa.or_portable();
-    // the volume about an origin the shift to is exact (see `exact_origin`)
-    let exact = exact_origin(mesh);
-    let split = exact != o;
     let mut sums = reduce_chunks(
         mesh.face_count(),
         [Sum2::default(); SUMS],
-        |range| chunk_on(isa, mesh, range, [o, exact], split),
+        |range| chunk_on(isa, mesh, range, o),
         |total, part| {
             for (t, p) in total.iter_mut().zip(part) {
                 t.merge(p);
@@ -89,29 +85,15 @@ dispatch! {
     fn chunk_on<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         range: std::ops::Range<usize>,
-        o: [[f64; 3]; 2],
-        split: bool,
+        o: [f64; 3],
     ) -> [Sum2; SUMS] {
-        avx512 => if split {
-            chunk::<I, Fused, 8, true>(mesh, range, o)
-        } else {
-            chunk::<I, Fused, 8, false>(mesh, range, o)
-        },
-        avx2 => if split {
-            chunk::<I, Fused, 4, true>(mesh, range, o)
-        } else {
-            chunk::<I, Fused, 4, false>(mesh, range, o)
-        },
+        avx512 => chunk::<I, Fused, 8>(mesh, range, o),
+        avx2 => chunk::<I, Fused, 4>(mesh, range, o),
         portable => {
             #[cfg(target_arch = "aarch64")]
-            type P = Fused;
+            return chunk::<I, Fused, 2>(mesh, range, o);
             #[cfg(not(target_arch = "aarch64"))]
-            type P = Dekker;
-            if split {
-                chunk::<I, P, 2, true>(mesh, range, o)
-            } else {
-                chunk::<I, P, 2, false>(mesh, range, o)
-            }
+            chunk::<I, Dekker, 2>(mesh, range, o)
         },
     }
 }
@@ -182,16 +164,15 @@ pub(crate) fn twice_area<const W: usize>(v: &[[V<W>; 3]; 3]) -> V<W> {
     (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
-/// The chunk's sums, the moments about `o[0]` and, when `SPLIT`, the volume about
-/// `o[1]` (else about `o[0]` too, the two being equal). The [`LANES`] lanes are run as `LANES / W` slices of `W`, the
+/// The chunk's sums. The [`LANES`] lanes are run as `LANES / W` slices of `W`, the
 /// vector width of the path (8 on AVX-512, 4 on AVX2, 2 on SSE2 and NEON): each lane
 /// still integrates the same faces in the same order, so the bits do not depend on
 /// `W`, while the working set of one slice fits the path's registers.
 #[inline(always)]
-fn chunk<I: FaceIndex, P: Products, const W: usize, const SPLIT: bool>(
+fn chunk<I: FaceIndex, P: Products, const W: usize>(
     mesh: &MeshView<'_, I>,
     range: std::ops::Range<usize>,
-    o: [[f64; 3]; 2],
+    o: [f64; 3],
 ) -> [Sum2; SUMS] {
     const { assert!(LANES.is_multiple_of(W) && LANES / W <= 4) };
     let slices = LANES / W;
@@ -199,25 +180,38 @@ fn chunk<I: FaceIndex, P: Products, const W: usize, const SPLIT: bool>(
     let mut f = range.start;
     while f < range.end {
         let mut block = [[V::<W>::default(); SUMS]; 4];
+        // the volume's block sums, (hi, lo) per slice: see `triangle`. (Kept out of
+        // `block`: a TwoSum into the array made the compiler scalarise the kernel, twice
+        // the instructions; here it costs 8 %.)
+        let mut volume = [(V::<W>::default(), V::<W>::default()); 4];
         let end = (f + BLOCK * LANES).min(range.end);
         while f < end {
             let count = LANES.min(end - f);
-            for (h, block) in block.iter_mut().enumerate().take(slices) {
+            for (h, (block, volume)) in block
+                .iter_mut()
+                .zip(volume.iter_mut())
+                .enumerate()
+                .take(slices)
+            {
                 let first = f + h * W;
                 let n = count.saturating_sub(h * W).min(W);
-                let v = corners(mesh, first, n, o[0]);
-                let det = if SPLIT {
-                    let [a, b, c] = corners(mesh, first, n, o[1]);
-                    det3::<P, W>(a, b, c)
-                } else {
-                    let [a, b, c] = v;
-                    det3::<P, W>(a, b, c)
-                };
-                triangle::<P, W, SPLIT>(&v, det, block);
+                let v = corners(mesh, first, n, o);
+                let [a, b, c] = v;
+                let (hi, lo) = det3::<P, W>(a, b, c);
+                triangle::<P, W>(&v, hi + lo, hi, block);
+                let (s, e) = two_sum(volume.0, hi);
+                *volume = (s, volume.1 + (e + lo));
             }
             f += count;
         }
-        for (lanes, block) in acc.iter_mut().zip(&block).take(slices) {
+        for ((lanes, block), volume) in acc
+            .iter_mut()
+            .zip(block.iter_mut())
+            .zip(&volume)
+            .take(slices)
+        {
+            block[0] = volume.0;
+            block[VOLUME_LO] = volume.1;
             lanes.absorb(block);
         }
     }
@@ -325,31 +319,21 @@ fn pairs<const W: usize>(v: [V<W>; 3]) -> [V<W>; 6] {
     ]
 }
 
-/// Adds each lane's triangle's terms to the plain block sums `acc`, in [`SUMS`] order.
-/// `volume_det` is the double-double determinant of the triangle about the volume's
-/// origin: when `SPLIT` another origin than the corners `v`'s (see [`chunk`]).
+/// Adds each lane's triangle's terms to the plain block sums `acc`, in [`SUMS`] order,
+/// but the volume, which [`chunk`] sums with TwoSum face by face from the
+/// double-double determinant (right to about u² however much its terms cancel: thin
+/// bodies, long slivers): half an ulp of each face's determinant, from rounding it or
+/// from a plain block sum, would add up past an ulp of the volume when the faces'
+/// determinants are many times it. The higher moments take `det` rounded once;
+/// `det_hi` feeds `Σ |det|`.
 #[inline(always)]
-fn triangle<P: Products, const W: usize, const SPLIT: bool>(
+fn triangle<P: Products, const W: usize>(
     v: &[[V<W>; 3]; 3],
-    volume_det: (V<W>, V<W>),
+    det: V<W>,
+    det_hi: V<W>,
     acc: &mut [V<W>; SUMS],
 ) {
     let [a, b, c] = *v;
-    // the double-double determinant: right to about u² however much its terms cancel
-    // (thin bodies, long slivers). The volume keeps both parts, summed with TwoSum face
-    // by face: a thin part's faces have determinants many times its volume, and half an
-    // ulp of each (rounding it, or a plain block sum) would add up to more than an ulp
-    // of the volume. The higher moments take it rounded once.
-    let (det_hi, det_lo) = volume_det;
-    let det = if SPLIT {
-        let (hi, lo) = det3::<P, W>(a, b, c);
-        hi + lo
-    } else {
-        det_hi + det_lo
-    };
-    let (s0, e0) = two_sum(acc[0], det_hi);
-    acc[0] = s0;
-    acc[VOLUME_LO] = acc[VOLUME_LO] + (e0 + det_lo);
     acc[ABS_VOLUME] = acc[ABS_VOLUME] + det_hi.abs();
     acc[AREA] = acc[AREA] + twice_area(v);
 

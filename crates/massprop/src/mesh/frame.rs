@@ -25,11 +25,11 @@ pub fn local_origin<I: FaceIndex>(mesh: &MeshView<'_, I>) -> [f64; 3] {
 /// near end (`0 < lo ≤ hi ≤ 2.5 lo`, or the mirror: every coordinate is then within a
 /// factor 2 of the centre, Sterbenz's lemma), else zero (`v − 0 = v`).
 ///
-/// The volume is summed about it: the volume of a closed surface does not depend on
-/// the origin, and a rounded shift would move each vertex by up to half an ulp of
-/// `v − o`, which costs a thin part's volume many ulps (its faces' determinants are many
-/// times its volume). The other moments stay about [`local_origin`], where the
-/// coordinates are smallest.
+/// The double-double reference of the error bounds and of thin walls integrates about
+/// it: a rounded shift would move each vertex by up to half an ulp of `v − o`, which
+/// costs a thin part many ulps (its faces' determinants are many times its volume). The
+/// kernel stays about [`local_origin`], where the coordinates are smallest (about this
+/// origin they can be 3× larger, and the second moments lose a bit or two).
 pub fn exact_origin<I: FaceIndex>(mesh: &MeshView<'_, I>) -> [f64; 3] {
     let (lo, hi) = mesh.bounds();
     std::array::from_fn(|k| exact_origin_on_axis(lo[k], hi[k]))
