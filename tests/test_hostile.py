@@ -20,14 +20,18 @@ def _capped() -> None:
     resource.setrlimit(resource.RLIMIT_AS, (CAP, CAP))
 
 
-# massprop props in a process that reports its own peak memory on its last line
+# massprop props in a process that reports its own peak memory on its last line. The
+# peak is VmHWM, this process image's own: getrusage's ru_maxrss keeps the peak of the
+# image before exec, the forked copy of the test runner, which is hundreds of MiB once
+# the simulators and frameworks are imported, and so measures the runner, not massprop.
 LAUNCH = """
-import resource, sys
+import sys
 from massprop.cli import main
 try:
     code = main(["props", sys.argv[1]])
 finally:
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    with open("/proc/self/status") as status:
+        peak = next(int(line.split()[1]) for line in status if line.startswith("VmHWM:"))
     print(f"peak-rss-kib {peak}", file=sys.stderr)
 sys.exit(code)
 """
