@@ -24,13 +24,13 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
 sys.path.insert(0, str(ROOT / "tests"))
 from conftest import bracket, rotation  # noqa: E402
-from precision import exact_fractions  # noqa: E402
+from oracle import exact_low_order  # noqa: E402
 
 mpmath.mp.dps = 50
 
 
 def actual(p, v, f) -> dict[str, float]:
-    m0, c, inertia = exact_fractions(v, f)
+    m0, c, inertia = exact_low_order(v, f)
 
     def off(x: float, y: Fraction) -> float:
         return abs(float(Fraction(float(x)) - y))

@@ -18,44 +18,15 @@ import numpy as np
 
 import massprop
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+from oracle import exact_low_order  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def exact_fractions(
-    v: np.ndarray, f: np.ndarray
-) -> tuple[Fraction, list[Fraction], list[list[Fraction]]]:
-    """Exact volume, centre and central inertia per unit density, in Python integers:
-    every float is m·2^e, so scaling by one power of two makes all coordinates integers."""
-    ratios = [float(x).as_integer_ratio() for x in v.reshape(-1)]
-    den = max(d for _, d in ratios)
-    ints = np.array([n * (den // d) for n, d in ratios], dtype=object).reshape(-1, 3)
-    d0, d1, d2 = 0, [0, 0, 0], [[0] * 3 for _ in range(3)]
-    for t in f:
-        a, b, c = ints[t[0]], ints[t[1]], ints[t[2]]
-        det = (
-            a[0] * (b[1] * c[2] - b[2] * c[1])
-            - a[1] * (b[0] * c[2] - b[2] * c[0])
-            + a[2] * (b[0] * c[1] - b[1] * c[0])
-        )
-        s = [a[k] + b[k] + c[k] for k in range(3)]
-        d0 += det
-        for p in range(3):
-            d1[p] += det * s[p]
-            for q in range(3):
-                d2[p][q] += det * (s[p] * s[q] + a[p] * a[q] + b[p] * b[q] + c[p] * c[q])
-    m0 = Fraction(d0, 6 * den**3)
-    m1 = [Fraction(x, 24 * den**4) for x in d1]
-    m2 = [[Fraction(x, 120 * den**5) for x in row] for row in d2]
-    c = [x / m0 for x in m1]
-    mu = [[m2[p][q] - m1[p] * m1[q] / m0 for q in range(3)] for p in range(3)]
-    tr = mu[0][0] + mu[1][1] + mu[2][2]
-    inertia = [[tr - mu[i][i] if i == j else -mu[i][j] for j in range(3)] for i in range(3)]
-    return m0, c, inertia
-
-
 def exact(v: np.ndarray, f: np.ndarray) -> tuple[Fraction, list[Fraction], np.ndarray]:
-    """:func:`exact_fractions` with the tensor rounded to floats."""
-    m0, c, inertia = exact_fractions(v, f)
+    """:func:`oracle.exact_low_order` with the tensor rounded to floats."""
+    m0, c, inertia = exact_low_order(v, f)
     return m0, c, np.array([[float(x) for x in row] for row in inertia])
 
 

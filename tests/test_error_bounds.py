@@ -15,7 +15,7 @@ import pytest
 from conftest import MESHES, box, bracket, hollow, lumpy, rotation, tetrahedron
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from oracle import exact_mass_properties
+from oracle import exact_mass_properties_fast as exact_mass_properties
 
 import massprop
 
