@@ -11,7 +11,6 @@ inertia and principal moments; then the time of ``mass_properties`` with and wit
 from __future__ import annotations
 
 import sys
-import time
 from fractions import Fraction
 from pathlib import Path
 
@@ -23,6 +22,7 @@ import massprop
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
 sys.path.insert(0, str(ROOT / "tests"))
+from compare import median_time  # noqa: E402
 from conftest import bracket, rotation  # noqa: E402
 from oracle import exact_low_order  # noqa: E402
 
@@ -55,15 +55,6 @@ def meshes():
     yield "bracket 0.3 mm (sheet metal)", v, f
 
 
-def timed(fn, repeat: int = 7) -> float:
-    best = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best.append(time.perf_counter() - t)
-    return float(np.median(best))
-
-
 def main() -> int:
     keys = ["volume", "center_of_mass", "inertia", "principal_moments"]
     print("| mesh | faces | offset | " + " | ".join(f"{k}: bound / actual" for k in keys) + " |")
@@ -84,8 +75,9 @@ def main() -> int:
             }
             cells = [f"{bound[k]:.1e} / {got[k]:.1e}" for k in keys]
             print(f"| {name} | {len(f)} | {far:.0e} L | " + " | ".join(cells) + " |")
-        plain = timed(lambda v0=v0, f=f: massprop.mass_properties((v0, f)))
-        bounded = timed(lambda v0=v0, f=f: massprop.mass_properties((v0, f), error_bounds=True))
+        mesh = (v0, f)
+        plain = median_time(lambda mesh=mesh: massprop.mass_properties(mesh))
+        bounded = median_time(lambda mesh=mesh: massprop.mass_properties(mesh, error_bounds=True))
         cost.append((name, len(f), plain, bounded))
     print()
     print("| mesh | faces | mass_properties | with error_bounds=True | ratio |")
