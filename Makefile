@@ -7,7 +7,7 @@ PIP := $(PY) -m pip --disable-pip-version-check -q
 STAMP := $(VENV)/.deps-stamp
 TEST_STAMP := $(VENV)/.test-deps-stamp
 
-.PHONY: run test build lint rust-test py-test bench fuzz clean
+.PHONY: web web-test run test build lint rust-test py-test bench fuzz clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -47,7 +47,21 @@ rust-test:
 py-test: build $(TEST_STAMP)
 	$(PY) -m pytest -q
 
-test: lint rust-test py-test
+# the core as WebAssembly (web/dist/massprop.wasm) for the JS package in web/; the
+# target is rustup's, fetched once
+WASM = target/wasm32-unknown-unknown/release/massprop_wasm.wasm
+
+web:
+	rustup target list --installed | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
+	cargo build --release -p massprop-wasm --target wasm32-unknown-unknown
+	mkdir -p web/dist
+	cp $(WASM) web/dist/massprop.wasm
+
+# the JS package against the Python package, bit for bit (node --test)
+web-test: web build
+	cd web && node --test test/
+
+test: lint rust-test py-test web-test
 
 bench: build $(TEST_STAMP)
 	cargo bench -p massprop

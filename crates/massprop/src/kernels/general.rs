@@ -10,6 +10,12 @@
 use crate::kernels::low_order::{absorb, corners, det3, lane_sum, twice_area, BLOCK};
 use crate::kernels::moments::Region;
 use crate::kernels::monomials::{degree_start, Table};
+// (on a target with neither x86-64 nor aarch64 paths, such as wasm32, only the
+// portable one is compiled and `Fused` goes unused)
+#[cfg_attr(
+    not(any(target_arch = "x86_64", target_arch = "aarch64")),
+    allow(unused_imports)
+)]
 use crate::kernels::simd::{dispatch, Dekker, Fused, Isa, Products, LANES, V};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::{reduce_chunks, Sum2};

@@ -14,6 +14,12 @@
 //! chunks in chunk order, so the result is the same bit for bit for any thread count
 //! and on every path.
 use crate::kernels::monomials::factorial;
+// (on a target with neither x86-64 nor aarch64 paths, such as wasm32, only the
+// portable one is compiled and `Fused` goes unused)
+#[cfg_attr(
+    not(any(target_arch = "x86_64", target_arch = "aarch64")),
+    allow(unused_imports)
+)]
 use crate::kernels::simd::{dispatch, two_sum, Dekker, Fused, Isa, Products, LANES, V};
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::accumulate::{reduce_chunks, Sum2};

@@ -257,6 +257,10 @@ impl Products for Dekker {
 
 /// The error of the product read off one fused multiply-add. Only for code compiled
 /// with FMA (otherwise `mul_add` is a slow library call).
+#[cfg_attr(
+    not(any(target_arch = "x86_64", target_arch = "aarch64")),
+    allow(dead_code)
+)]
 pub(crate) struct Fused;
 
 impl Products for Fused {

@@ -1,0 +1,104 @@
+//! The answers as JSON: the keys and values of the Python package's `to_dict`, numbers
+//! written to round-trip exactly (so JavaScript reads the same doubles).
+use massprop::body::request::Outcome;
+use massprop::{CheckReport, Error, MassProperties, Remedy};
+use serde_json::{json, Value};
+
+/// A remedy as the JavaScript options spell it.
+fn spelling(r: Remedy) -> Option<String> {
+    let s = match r {
+        Remedy::PerPart => "per part",
+        Remedy::CloseHoles => "closeHoles: true",
+        Remedy::Shell => "mode: 'shell'",
+        Remedy::Hull => "hull: true",
+        Remedy::DeclareUnit => "unit: 'mm'",
+        Remedy::WeldTolerance => "weldTolerance: D",
+        _ => return None,
+    };
+    Some(s.to_string())
+}
+
+/// The error's kind (`MeshFormatError`, `MeshError`, `MassPropError`, as the Python
+/// exceptions are named) and message.
+pub(crate) fn error(e: &Error) -> Value {
+    let kind = match e {
+        Error::Format { .. } => "MeshFormatError",
+        Error::NotASolid { .. }
+        | Error::Undefined { .. }
+        | Error::InvalidMesh(_)
+        | Error::Topology(_) => "MeshError",
+        _ => "MassPropError",
+    };
+    json!({ "kind": kind, "message": e.message_with(&spelling) })
+}
+
+/// The outcome: the properties, the check report when there is one, the warnings.
+pub(crate) fn outcome(out: &Outcome, with_check: bool) -> Value {
+    json!({
+        "properties": out.properties.as_ref().map(properties),
+        "check": if with_check { out.report.as_ref().map(report) } else { None },
+        "warnings": out.warnings,
+    })
+}
+
+fn properties(p: &MassProperties) -> Value {
+    let shell = p.region == massprop::Region::Surface;
+    let axes: Vec<[f64; 3]> = (0..3).map(|k| p.principal.axis(k)).collect();
+    let v = p.validity();
+    let mut d = json!({
+        "mode": if shell { "shell" } else { "solid" },
+        "volume": (!shell || p.volume > 0.0).then_some(p.volume),
+        "area": p.area,
+        "mass": p.mass,
+        "density": p.density,
+        "center_of_mass": p.center_of_mass,
+        "inertia": p.inertia,
+        "principal_moments": p.principal.moments,
+        "principal_axes": axes,
+        "radii_of_gyration": p.radii_of_gyration(),
+        "repeated_moments": p.principal.repeated,
+        "positive_definite": v.positive_definite,
+        "triangle_inequality": v.triangle_inequality,
+        "warnings": p.warnings,
+        // results are SI with a unit: "m"; the mesh's own unit beside it
+        "unit": p.unit.map(|_| "m"),
+        "input_unit": p.unit.map(|u| u.unit.symbol()),
+        "thickness": p.thickness,
+    });
+    if let Some(b) = &p.error_bounds {
+        let axes: Vec<Option<f64>> = b
+            .principal_axes
+            .iter()
+            .map(|&x| x.is_finite().then_some(x))
+            .collect();
+        d["error_bounds"] = json!({
+            "volume": b.volume,
+            "mass": b.mass,
+            "center_of_mass": b.center_of_mass,
+            "inertia": b.inertia,
+            "principal_moments": b.principal_moments,
+            "principal_axes": axes,
+        });
+    }
+    d
+}
+
+/// The check report: counts, flags and the problems as sentences.
+pub(crate) fn report(r: &CheckReport) -> Value {
+    json!({
+        "vertices": r.vertices,
+        "faces": r.faces,
+        "closed": r.closed,
+        "watertight": r.watertight,
+        "consistently_oriented": r.consistently_oriented,
+        "outward": r.outward,
+        "manifold": r.manifold,
+        "boundary_edges": r.boundary_edges,
+        "nonmanifold_edges": r.nonmanifold_edges,
+        "inconsistent_edges": r.inconsistent_edges,
+        "degenerate_faces": r.degenerate_faces,
+        "components": r.components,
+        "ok": r.ok(),
+        "problems": r.problems(),
+    })
+}

@@ -1,0 +1,208 @@
+//! The massprop core as WebAssembly, behind a plain C ABI: no generated glue, one
+//! small hand-written loader (`web/massprop.mjs`), the same code and so the same bits
+//! as the Python package (the reduction order is fixed; one thread gives the bits of
+//! any number).
+//!
+//! Protocol: the caller copies its inputs into memory from [`massprop_alloc`], calls an
+//! entry point with (pointer, length) pairs, and reads the answer, JSON in UTF-8, from
+//! [`massprop_result_ptr`] / [`massprop_result_len`]. The answer is
+//! `{"ok": {...}}` or `{"error": {"kind": ..., "message": ...}}`: errors are values, never
+//! traps, so a broken file cannot bring the module down.
+//!
+//! Options (JSON): `unit`, `density` (number or material name), `mass`, `mode`
+//! (`"solid"`/`"shell"`), `thickness`, `arealDensity`, `closeHoles`, `hull`, `check`,
+//! `weldTolerance`, `errorBounds`.
+#![warn(missing_docs)]
+use std::cell::RefCell;
+
+use massprop::body::materials::Density;
+use massprop::body::request::{compute_loaded, Mode, Request};
+use massprop::Error;
+use serde_json::{json, Map, Value};
+
+mod answer;
+
+thread_local! {
+    static RESULT: RefCell<Vec<u8>> = const { RefCell::new(Vec::new()) };
+}
+
+/// `len` bytes the caller may write its inputs into (free them with [`massprop_free`]).
+#[no_mangle]
+pub extern "C" fn massprop_alloc(len: usize) -> *mut u8 {
+    let mut v = Vec::<u8>::with_capacity(len.max(1));
+    let p = v.as_mut_ptr();
+    std::mem::forget(v);
+    p
+}
+
+/// Frees what [`massprop_alloc`] gave.
+///
+/// # Safety
+/// `ptr` and `len` must be those of one earlier [`massprop_alloc`], freed once.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_free(ptr: *mut u8, len: usize) {
+    drop(Vec::from_raw_parts(ptr, 0, len.max(1)));
+}
+
+/// The last answer's bytes.
+#[no_mangle]
+pub extern "C" fn massprop_result_ptr() -> *const u8 {
+    RESULT.with(|r| r.borrow().as_ptr())
+}
+
+/// The last answer's length.
+#[no_mangle]
+pub extern "C" fn massprop_result_len() -> usize {
+    RESULT.with(|r| r.borrow().len())
+}
+
+/// The bytes of a (pointer, length) pair.
+///
+/// # Safety
+/// The pair must describe initialised memory of this module.
+unsafe fn bytes<'a>(ptr: *const u8, len: usize) -> &'a [u8] {
+    if len == 0 {
+        &[]
+    } else {
+        std::slice::from_raw_parts(ptr, len)
+    }
+}
+
+fn answer(v: Value) -> usize {
+    let text = v.to_string().into_bytes();
+    let n = text.len();
+    RESULT.with(|r| *r.borrow_mut() = text);
+    n
+}
+
+/// Mass properties of the file `name` (its extension names the format when the content
+/// does not) whose bytes are given, with the options (JSON). Returns the answer's length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_mass_properties(
+    name: *const u8,
+    name_len: usize,
+    data: *const u8,
+    data_len: usize,
+    options: *const u8,
+    options_len: usize,
+) -> usize {
+    let name = String::from_utf8_lossy(bytes(name, name_len)).into_owned();
+    let result = request(bytes(options, options_len)).and_then(|(req, wants_check)| {
+        let mesh = massprop::io::parse(&name, bytes(data, data_len))?;
+        let out = compute_loaded(&mesh, &req)?;
+        Ok(answer::outcome(&out, wants_check))
+    });
+    answer(match result {
+        Ok(v) => json!({ "ok": v }),
+        Err(e) => json!({ "error": answer::error(&e) }),
+    })
+}
+
+/// The surface check of the file `name` whose bytes are given, with the options'
+/// `weldTolerance`. Returns the answer's length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_check(
+    name: *const u8,
+    name_len: usize,
+    data: *const u8,
+    data_len: usize,
+    options: *const u8,
+    options_len: usize,
+) -> usize {
+    let name = String::from_utf8_lossy(bytes(name, name_len)).into_owned();
+    let result = request(bytes(options, options_len)).and_then(|(req, _)| {
+        let mesh = massprop::io::parse(&name, bytes(data, data_len))?;
+        let report =
+            massprop::surface::topology::check_welded(&mesh.try_view()?, req.solid.weld_tolerance);
+        Ok(answer::report(&report))
+    });
+    answer(match result {
+        Ok(v) => json!({ "ok": v }),
+        Err(e) => json!({ "error": answer::error(&e) }),
+    })
+}
+
+/// The core's request of the options (JSON object; empty: the defaults), and whether
+/// the check report is wanted in the answer.
+fn request(options: &[u8]) -> Result<(Request, bool), Error> {
+    let mut req = Request::default();
+    if options.is_empty() {
+        return Ok((req, false));
+    }
+    let bad = |m: String| Error::InvalidArgument(m);
+    let v: Value = serde_json::from_slice(options).map_err(|e| bad(format!("options: {e}")))?;
+    let Value::Object(map) = v else {
+        return Err(bad("options must be an object".into()));
+    };
+    let num = |map: &Map<String, Value>, k: &str| -> Result<Option<f64>, Error> {
+        match map.get(k) {
+            None | Some(Value::Null) => Ok(None),
+            Some(Value::Number(n)) => Ok(n.as_f64()),
+            Some(other) => Err(bad(format!("{k} must be a number, got {other}"))),
+        }
+    };
+    let flag = |map: &Map<String, Value>, k: &str| -> Result<Option<bool>, Error> {
+        match map.get(k) {
+            None | Some(Value::Null) => Ok(None),
+            Some(Value::Bool(b)) => Ok(Some(*b)),
+            Some(other) => Err(bad(format!("{k} must be true or false, got {other}"))),
+        }
+    };
+    for key in map.keys() {
+        const KNOWN: [&str; 12] = [
+            "unit",
+            "density",
+            "material",
+            "mass",
+            "mode",
+            "thickness",
+            "arealDensity",
+            "closeHoles",
+            "hull",
+            "check",
+            "weldTolerance",
+            "errorBounds",
+        ];
+        if !KNOWN.contains(&key.as_str()) {
+            return Err(bad(format!(
+                "unknown option '{key}' (known: {})",
+                KNOWN.join(", ")
+            )));
+        }
+    }
+    if let Some(u) = map.get("unit").and_then(Value::as_str) {
+        req.unit = Some(u.to_string());
+    }
+    match (map.get("density"), map.get("material")) {
+        (Some(Value::Number(n)), _) => req.density = Density::Value(n.as_f64().unwrap_or(f64::NAN)),
+        (Some(Value::String(s)), _) | (None, Some(Value::String(s))) => {
+            req.density = Density::Named(s.clone())
+        }
+        (None | Some(Value::Null), None | Some(Value::Null)) => {}
+        (d, m) => {
+            return Err(bad(format!(
+                "density must be a number or a material name, got {:?}",
+                d.or(m)
+            )))
+        }
+    }
+    req.mass = num(&map, "mass")?;
+    if let Some(m) = map.get("mode").and_then(Value::as_str) {
+        req.mode = Mode::parse(m)?;
+    }
+    req.thickness = num(&map, "thickness")?;
+    req.areal_density = num(&map, "arealDensity")?;
+    req.solid.close_holes = flag(&map, "closeHoles")?.unwrap_or(false);
+    req.solid.hull = flag(&map, "hull")?.unwrap_or(false);
+    req.check = flag(&map, "check")?.unwrap_or(true);
+    req.solid.weld_tolerance = num(&map, "weldTolerance")?.unwrap_or(0.0);
+    req.error_bounds = flag(&map, "errorBounds")?.unwrap_or(false);
+    req.validate()?;
+    Ok((req, true))
+}

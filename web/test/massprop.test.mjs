@@ -1,0 +1,89 @@
+// The WebAssembly core against the Python package: for every mesh in data/meshes the
+// same numbers, bit for bit (both print doubles to round-trip exactly), the same
+// refusals, and broken bytes as typed errors naming the file.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { readFileSync, readdirSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import path from "node:path";
+
+import { massProperties, check, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
+const meshes = path.join(root, "data", "meshes");
+const python = process.env.MASSPROP_PYTHON ?? path.join(root, ".venv", "bin", "python");
+
+/** `massprop props FILE --format json` of the Python package, or its error line. */
+function pythonProps(file, ...flags) {
+  try {
+    const out = execFileSync(python, ["-m", "massprop", "props", file, "--format", "json", ...flags], {
+      encoding: "utf8",
+      stdio: ["ignore", "pipe", "pipe"],
+    });
+    return { ok: JSON.parse(out) };
+  } catch (e) {
+    return { error: String(e.stderr) };
+  }
+}
+
+const FIELDS = [
+  "volume", "area", "mass", "density", "center_of_mass", "inertia",
+  "principal_moments", "principal_axes", "radii_of_gyration",
+];
+
+for (const name of readdirSync(meshes).filter((n) => n.endsWith(".obj")).sort()) {
+  test(`${name}: the same bits as the Python package`, () => {
+    const file = path.join(meshes, name);
+    const want = pythonProps(file);
+    const bytes = readFileSync(file);
+    if (want.error) {
+      // refused by both, as a surface that bounds no solid
+      assert.throws(() => massProperties(bytes, { name }), (e) => e instanceof MeshError && e.message.startsWith(`${name}: `));
+      assert.match(want.error, /massprop: error: /);
+      return;
+    }
+    const got = massProperties(bytes, { name });
+    for (const key of FIELDS) {
+      // deepStrictEqual compares numbers with Object.is: every bit, -0 included
+      assert.deepStrictEqual(got[key], want.ok[key], `${name}: ${key}`);
+    }
+    assert.deepStrictEqual(got.warnings, want.ok.warnings);
+  });
+}
+
+test("a unit, a material and a given mass", () => {
+  const file = path.join(meshes, "cow.obj");
+  const bytes = readFileSync(file);
+  const want = pythonProps(file, "--unit", "mm", "--density", "PLA").ok;
+  const got = massProperties(bytes, { name: "cow.obj", unit: "mm", material: "PLA" });
+  assert.equal(got.unit, "m");
+  for (const key of FIELDS) assert.deepStrictEqual(got[key], want[key], key);
+  const massive = massProperties(bytes, { name: "cow.obj", mass: 2.5 });
+  assert.equal(massive.mass, 2.5);
+});
+
+test("broken bytes and bad options are typed errors naming the file", () => {
+  assert.throws(() => massProperties(new Uint8Array([1, 2, 3]), { format: "stl" }), (e) =>
+    e instanceof MeshFormatError && e instanceof MassPropError && /^mesh\.stl: .*not an STL file/.test(e.message));
+  assert.throws(() => massProperties(new Uint8Array(), { name: "empty.obj" }), (e) =>
+    e instanceof MeshFormatError && /^empty\.obj: .*empty/.test(e.message));
+  const cow = readFileSync(path.join(meshes, "cow.obj"));
+  assert.throws(() => massProperties(cow, { name: "cow.obj", density: -1 }), (e) =>
+    e instanceof MassPropError && /density/.test(e.message));
+  assert.throws(() => massProperties(cow, { name: "cow.obj", colour: "red" }), (e) =>
+    e instanceof MassPropError && /unknown option 'colour'/.test(e.message));
+  assert.throws(() => massProperties("not bytes"), MassPropError);
+});
+
+test("an open mesh is refused with its remedies, and closes with closeHoles", () => {
+  const bunny = readFileSync(path.join(meshes, "stanford-bunny.obj"));
+  assert.throws(() => massProperties(bunny, { name: "bunny.obj" }), (e) =>
+    e instanceof MeshError && /closeHoles: true/.test(e.message));
+  const closed = massProperties(bunny, { name: "bunny.obj", closeHoles: true });
+  const want = pythonProps(path.join(meshes, "stanford-bunny.obj"), "--close-holes").ok;
+  for (const key of FIELDS) assert.deepStrictEqual(closed[key], want[key], key);
+  const report = check(bunny, { name: "bunny.obj" });
+  assert.equal(report.closed, false);
+  assert.ok(report.boundary_edges > 0 && report.problems.length > 0);
+});
