@@ -75,6 +75,29 @@ fn answer(v: Value) -> usize {
     n
 }
 
+/// Parses the file `name` whose bytes are given, with the options (JSON), and answers
+/// with what `work` makes of the mesh and the request (or the error). Returns the
+/// answer's length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+unsafe fn on_file(
+    name: (*const u8, usize),
+    data: (*const u8, usize),
+    options: (*const u8, usize),
+    work: impl FnOnce(&massprop::Mesh, &Request, bool) -> Result<Value, Error>,
+) -> usize {
+    let name = String::from_utf8_lossy(bytes(name.0, name.1)).into_owned();
+    let result = request(bytes(options.0, options.1)).and_then(|(req, wants_check)| {
+        let mesh = massprop::io::parse(&name, bytes(data.0, data.1))?;
+        work(&mesh, &req, wants_check)
+    });
+    answer(match result {
+        Ok(v) => json!({ "ok": v }),
+        Err(e) => json!({ "error": answer::error(&e) }),
+    })
+}
+
 /// Mass properties of the file `name` (its extension names the format when the content
 /// does not) whose bytes are given, with the options (JSON). Returns the answer's length.
 ///
@@ -89,16 +112,12 @@ pub unsafe extern "C" fn massprop_mass_properties(
     options: *const u8,
     options_len: usize,
 ) -> usize {
-    let name = String::from_utf8_lossy(bytes(name, name_len)).into_owned();
-    let result = request(bytes(options, options_len)).and_then(|(req, wants_check)| {
-        let mesh = massprop::io::parse(&name, bytes(data, data_len))?;
-        let out = compute_loaded(&mesh, &req)?;
-        Ok(answer::outcome(&out, wants_check))
-    });
-    answer(match result {
-        Ok(v) => json!({ "ok": v }),
-        Err(e) => json!({ "error": answer::error(&e) }),
-    })
+    on_file(
+        (name, name_len),
+        (data, data_len),
+        (options, options_len),
+        |mesh, req, check| Ok(answer::outcome(&compute_loaded(mesh, req)?, check)),
+    )
 }
 
 /// The surface check of the file `name` whose bytes are given, with the options'
@@ -115,17 +134,16 @@ pub unsafe extern "C" fn massprop_check(
     options: *const u8,
     options_len: usize,
 ) -> usize {
-    let name = String::from_utf8_lossy(bytes(name, name_len)).into_owned();
-    let result = request(bytes(options, options_len)).and_then(|(req, _)| {
-        let mesh = massprop::io::parse(&name, bytes(data, data_len))?;
-        let report =
-            massprop::surface::topology::check_welded(&mesh.try_view()?, req.solid.weld_tolerance);
-        Ok(answer::report(&report))
-    });
-    answer(match result {
-        Ok(v) => json!({ "ok": v }),
-        Err(e) => json!({ "error": answer::error(&e) }),
-    })
+    on_file(
+        (name, name_len),
+        (data, data_len),
+        (options, options_len),
+        |mesh, req, _| {
+            let tolerance = req.solid.weld_tolerance;
+            let report = massprop::surface::topology::check_welded(&mesh.try_view()?, tolerance);
+            Ok(answer::report(&report))
+        },
+    )
 }
 
 /// The core's request of the options (JSON object; empty: the defaults), and whether

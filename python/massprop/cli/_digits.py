@@ -19,8 +19,10 @@ STORED = {
 def meaningful(x: float, uncertainty: float) -> str:
     """``x`` to the decimal place of ``uncertainty``: the last digit printed is the
     first one the uncertainty can change (at least one digit, at most 17)."""
-    if not math.isfinite(uncertainty) or uncertainty <= 0.0 or x == 0.0 or not math.isfinite(x):
-        return f"{x:.12g}" if uncertainty <= 0.0 or not math.isfinite(x) else f"{0.0:.1g}"
+    if uncertainty <= 0.0 or not math.isfinite(x):
+        return f"{x:.12g}"  # nothing to round to
+    if x == 0.0 or not math.isfinite(uncertainty):
+        return "0"
     digits = math.floor(math.log10(abs(x))) - math.floor(math.log10(uncertainty)) + 1
     if digits < 1:
         return f"{x:.1g}"  # not even its first digit is sure
@@ -38,16 +40,14 @@ class Uncertainty:
         self.bounds = p.error_bounds
         self.sens = p.input_sensitivity
 
-    def _pick(self, name: str, index: Any = ()) -> float:
+    def of(self, name: str, index: Any = ()) -> float:
+        """Of figure ``name`` (entry ``index`` of an array): the larger of the two."""
         out = 0.0
         for src in (self.bounds, self.sens):
             if src is not None:
                 value = getattr(src, name)
                 out = max(out, float(value[index]) if index != () else float(value))
         return out
-
-    def of(self, name: str, index: Any = ()) -> float:
-        return self._pick(name, index)
 
     def radius(self, p: MassProperties, k: int) -> float:
         """Of radius of gyration ``k``: ``δr/r = (δλ/λ + δm/m) / 2``."""

@@ -158,12 +158,12 @@ fn coefficients(
         };
         let first = (0..3).find(|&k| e[k] > 0).unwrap_or(0);
         pa[m] = pa[below(first)].mul(w[0][first]).scale(n / e[first] as f64);
-        let (mut x2, mut x3) = (pa[m], Dual::constant(0.0));
+        let mut x2 = pa[m];
         for k in (0..3).filter(|&k| e[k] > 0) {
             x2 = x2.add(w[1][k].mul(h2[below(k)]));
         }
         h2[m] = x2;
-        x3 = x3.add(x2);
+        let mut x3 = x2;
         for k in (0..3).filter(|&k| e[k] > 0) {
             x3 = x3.add(w[2][k].mul(h3[below(k)]));
         }
