@@ -36,8 +36,8 @@ lint: build $(TEST_STAMP)
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
-	$(VENV)/bin/ruff check python tests bench
-	$(VENV)/bin/ruff format --check python tests bench
+	$(VENV)/bin/ruff check python tests bench web/test
+	$(VENV)/bin/ruff format --check python tests bench web/test
 	$(VENV)/bin/mypy
 	$(PY) -m mypy.stubtest massprop._core
 
@@ -56,9 +56,12 @@ web:
 	cargo build --release -p massprop-wasm --target wasm32-unknown-unknown
 	mkdir -p web/dist
 	cp $(WASM) web/dist/massprop.wasm
+	node web/build.mjs
 
-# the JS package against the Python package, bit for bit (node --test)
-web-test: web build
+# the JS package against the Python package, bit for bit (node --test), and the page in
+# headless Chromium (playwright-core from npm drives Debian's chromium)
+web-test: web build $(TEST_STAMP)
+	cd web && npm ci --no-audit --no-fund --loglevel=error
 	cd web && node --test test/
 
 test: lint rust-test py-test web-test

@@ -92,6 +92,24 @@ def test_box_marker_and_arrows_land_where_the_numbers_say(size):
         assert np.degrees(np.arccos(np.clip(got @ want, -1, 1))) < 4, k
 
 
+def test_with_a_unit_the_overlays_stay_on_the_mesh():
+    # results in metres, the mesh in millimetres: the marker is drawn at the mesh's own
+    # coordinates (it was drawn 1000x too close to the origin)
+    v, f = box((3.0, 2.0, 1.0), (5.0, -2.0, 1.0))
+    p = massprop.mass_properties((v, f), unit="mm")
+    np.testing.assert_allclose(p.center_of_mass, [0.005, -0.002, 0.001], rtol=1e-12)
+    pic = massprop.view((v, f), p, shape="box", size=(900, 700))
+    w, h = 900, 700 - 56
+    r = np.sqrt(np.array([2.0**2 + 1.0**2, 3.0**2 + 1.0**2, 3.0**2 + 2.0**2]) / 12)
+    fit = np.vstack([v, np.array([5.0, -2.0, 1.0]) + 1.5 * np.diag(r)])
+    expect = iso_pixels([[5.0, -2.0, 1.0]], fit, w, h)[0]
+    np.testing.assert_allclose(pixels_of(pic.image, COM_COLOR).mean(axis=0), expect, atol=1.5)
+    from massprop._picture import _primitive_segments
+
+    corners = np.vstack(_primitive_segments(p, "box"))
+    np.testing.assert_allclose(corners.min(axis=0), v.min(axis=0), atol=1e-9)
+
+
 def test_an_off_centre_torus_shows_its_axis_and_centre():
     v, f = torus()
     p = massprop.mass_properties((v, f))

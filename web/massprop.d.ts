@@ -81,6 +81,14 @@ export interface MassProperties {
   /** The mesh's own length unit, when known. */
   input_unit: string | null;
   thickness: number | null;
+  /** What the mesh's coordinates are multiplied by to give metres, with a unit. */
+  metres_per_input_unit: number | null;
+  /** The unit of each figure: length, area, volume, mass, density, inertia. */
+  units: Record<"length" | "area" | "volume" | "mass" | "density" | "inertia", string>;
+  /** The principal frame as URDF/SDF roll, pitch, yaw (rad, fixed axes x, y, z). */
+  principal_rpy: Vec3;
+  /** The principal frame as a unit quaternion (w, x, y, z), w ≥ 0 (MJCF's order). */
+  principal_quat: [number, number, number, number];
   error_bounds?: {
     volume: number;
     mass: number;
@@ -95,3 +103,66 @@ export interface MassProperties {
 
 export function massProperties(bytes: Uint8Array | ArrayBuffer, options?: Options): MassProperties;
 export function check(bytes: Uint8Array | ArrayBuffer, options?: Pick<Options, "format" | "name" | "weldTolerance">): CheckReport;
+
+export interface Moments {
+  order: number;
+  /** The point the moments are about, mesh frame, L. */
+  about: Vec3;
+  /** [p, q, r, ∫ (x − P)^p (y − P)^q (z − P)^r dV] for every p + q + r ≤ order, graded
+   * order (by degree, then p descending, then q descending); units L^(3+p+q+r). */
+  moments: [number, number, number, number][];
+  warnings: string[];
+}
+
+/**
+ * The volume moments of order 0 to `order` (at most 40) about "origin", "centroid" or a
+ * point (mesh frame, mesh units); options: the surface policies of massProperties.
+ */
+export function moments(
+  bytes: Uint8Array | ArrayBuffer,
+  order: number,
+  about?: "origin" | "centroid" | Vec3,
+  options?: Pick<Options, "format" | "name" | "check" | "closeHoles" | "hull" | "weldTolerance">,
+): Moments;
+
+export interface EquivalentPrimitive {
+  shape: "box" | "ellipsoid";
+  match: "density" | "mass";
+  /** The body's centre of mass (the primitive's centre). */
+  center: Vec3;
+  /** The primitive's axes (the body's principal axes), one list each, det +1. */
+  rotation: Mat3;
+  mass: number;
+  /** About the primitive's centre, mesh axes; off-diagonal = −∫xy dm. */
+  inertia: Mat3;
+}
+export interface EquivalentBox extends EquivalentPrimitive {
+  /** Full edge lengths along the axes, descending. */
+  size: Vec3;
+}
+export interface EquivalentEllipsoid extends EquivalentPrimitive {
+  semi_axes: Vec3;
+}
+/** "density" (default): the body's density, the mass follows; "mass": the body's mass. */
+export type PrimitiveOptions = Options & { match?: "density" | "mass" };
+
+/** The box with the body's principal moments, centred at its centre of mass. */
+export function equivalentBox(bytes: Uint8Array | ArrayBuffer, options?: PrimitiveOptions): EquivalentBox;
+/** The ellipsoid with the body's principal moments. */
+export function equivalentEllipsoid(bytes: Uint8Array | ArrayBuffer, options?: PrimitiveOptions): EquivalentEllipsoid;
+
+export interface RobotOptions {
+  /** Write the whole one-link file, not only the inertial element. */
+  full?: boolean;
+  /** The mesh file the full file refers to, written as given. */
+  meshFile?: string;
+}
+
+/** The URDF <inertial> (origin at the centre of mass; "principal" puts the principal
+ * rotation in rpy), or with `full` a robot with one link; refuses an invalid tensor. */
+export function toUrdf(p: MassProperties, options?: RobotOptions & { frame?: "mesh" | "principal"; link?: string }): string;
+/** The SDFormat <inertial>, or with `full` an SDF 1.9 model with one link. */
+export function toSdf(p: MassProperties, options?: RobotOptions & { frame?: "mesh" | "principal"; link?: string }): string;
+/** The MJCF <inertial> (fullinertia, or with `principal` quat and diaginertia), or with
+ * `full` a MuJoCo model with the mesh asset and one free body. */
+export function toMjcf(p: MassProperties, options?: RobotOptions & { principal?: boolean; body?: string }): string;

@@ -13,6 +13,7 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
+from . import _core
 from ._core import MassPropError, MassProperties
 from ._mesh import MeshLike, as_arrays
 from ._render import Camera, boundary_edges, rasterize, view_rotation
@@ -60,16 +61,32 @@ class Picture:
         return buf.getvalue()
 
 
+def mesh_lengths(p: MassProperties) -> float:
+    """Mesh units per result length unit: results with a unit are in metres, and the
+    overlays are drawn over the mesh's own coordinates."""
+    if p.input_unit is None:
+        return 1.0
+    return 1.0 / _core.unit(p.input_unit)[1]
+
+
+def center_in_mesh(p: MassProperties) -> np.ndarray:
+    """(3,) the centre of mass in mesh coordinates."""
+    c: np.ndarray = p.center_of_mass * mesh_lengths(p)
+    return c
+
+
 def _primitive_segments(p: MassProperties, shape: str) -> list[np.ndarray]:
+    """The equivalent primitive's edges (box) or principal ellipses, mesh coordinates."""
     from ._primitives import equivalent_box, equivalent_ellipsoid
 
+    k = mesh_lengths(p)
     match = "mass" if p.mode == "shell" else "density"
     if shape == "box":
         b = equivalent_box(p, match=match)
         corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
         pts = b.center + (corners * b.size / 2) @ b.rotation.T
         edges = [(a, c) for a in range(8) for c in range(a + 1, 8) if bin(a ^ c).count("1") == 1]
-        return [pts[[a, c]] for a, c in edges]
+        return [k * pts[[a, c]] for a, c in edges]
     e = equivalent_ellipsoid(p, match=match)
     t = np.linspace(0, 2 * np.pi, 97)
     out = []
@@ -77,16 +94,18 @@ def _primitive_segments(p: MassProperties, shape: str) -> list[np.ndarray]:
         local = np.zeros((len(t), 3))
         local[:, i] = e.semi_axes[i] * np.cos(t)
         local[:, j] = e.semi_axes[j] * np.sin(t)
-        out.append(e.center + local @ e.rotation.T)
+        out.append(k * (e.center + local @ e.rotation.T))
     return out
 
 
 def arrow_tips(p: Optional[MassProperties]) -> np.ndarray:
     """(k, 3) the tips of the principal-axis arrows: the centre of mass plus 1.5 radii of
-    gyration along each axis (the picture is fitted to the mesh and these)."""
+    gyration along each axis (the picture is fitted to the mesh and these), mesh
+    coordinates."""
     if p is None:
         return np.zeros((0, 3))
-    tips: np.ndarray = p.center_of_mass + ARROW_RADII * (p.principal_axes * p.radii_of_gyration).T
+    reach = ARROW_RADII * (p.principal_axes * p.radii_of_gyration).T
+    tips: np.ndarray = center_in_mesh(p) + mesh_lengths(p) * reach
     return tips
 
 
@@ -196,7 +215,7 @@ def _overlays(
                 )
         except MassPropError:
             pass  # a flat body has no equivalent primitive; the rest is still drawn
-    c = cam.project(p.center_of_mass[None, :])[0]
+    c = cam.project(center_in_mesh(p)[None, :])[0]
     units = _units(p)
     for k, tip in enumerate(arrow_tips(p)):
         t = cam.project(tip[None, :])[0]

@@ -87,11 +87,6 @@ def _fit(props: MassProperties, shape: str, match: str) -> dict[str, Any]:
     ``dims``."""
     if not isinstance(props, MassProperties):
         raise MassPropError(f"expected MassProperties, got {type(props).__name__}")
-    if props.mode == "shell" and match == "density":
-        raise MassPropError(
-            "a shell's density is per unit area, so no solid primitive has it: fit a shell "
-            "with match='mass' (--match mass)"
-        )
     fit = _core.equivalent_primitive(props, shape, match, _SEGMENTS)
     return {
         "shape": shape,

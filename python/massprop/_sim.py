@@ -11,7 +11,6 @@ same float), never to a fixed number of places.
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Sequence
 from typing import Optional, Union
@@ -49,37 +48,13 @@ def _join(xs) -> str:  # type: ignore[no-untyped-def]
 
 def rpy_from_matrix(r: np.ndarray) -> tuple[float, float, float]:
     """URDF/SDF roll, pitch, yaw (fixed axes x, y, z: ``R = Rz(yaw) Ry(pitch) Rx(roll)``)
-    of a rotation matrix."""
-    s = -float(r[2, 0])
-    if abs(s) >= 1.0 - 1e-12:
-        pitch = math.copysign(math.pi / 2, s)
-        return 0.0, pitch, math.atan2(-float(r[0, 1]), float(r[1, 1]))
-    return (
-        math.atan2(float(r[2, 1]), float(r[2, 2])),
-        math.asin(s),
-        math.atan2(float(r[1, 0]), float(r[0, 0])),
-    )
+    of a rotation matrix (the core's, so the WebAssembly page writes the same digits)."""
+    return _core.rpy_from_matrix(np.asarray(r, dtype=float).tolist())
 
 
 def quat_from_matrix(r: np.ndarray) -> tuple[float, float, float, float]:
     """The unit quaternion (w, x, y, z), w ≥ 0, of a rotation matrix (MuJoCo's order)."""
-    m = np.asarray(r, dtype=float)
-    t = m[0, 0] + m[1, 1] + m[2, 2]
-    if t > 0:
-        s = 2.0 * math.sqrt(1.0 + t)
-        q = (0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s)
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = ((m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s)
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = ((m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = ((m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s)
-    n = math.sqrt(sum(c * c for c in q))
-    sign = -1.0 if q[0] < 0 else 1.0
-    return (sign * q[0] / n, sign * q[1] / n, sign * q[2] / n, sign * q[3] / n)
+    return _core.quat_from_matrix(np.asarray(r, dtype=float).tolist())
 
 
 def require_valid(p: MassProperties) -> None:
@@ -87,7 +62,7 @@ def require_valid(p: MassProperties) -> None:
     if p.positive_definite and p.triangle_inequality:
         return
     broken = (
-        "not positive definite" if not p.positive_definite else "breaks the triangle inequality"
+        "is not positive definite" if not p.positive_definite else "breaks the triangle inequality"
     )
     raise MassPropError(
         f"refusing to write an inertia that {broken} (principal moments "

@@ -3,36 +3,13 @@
 // refusals, and broken bytes as typed errors naming the file.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
-import { readFileSync, readdirSync } from "node:fs";
-import { fileURLToPath } from "node:url";
+import { readFileSync } from "node:fs";
 import path from "node:path";
 
 import { massProperties, check, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
+import { FIELDS, meshes, meshNames, pythonProps } from "./python.mjs";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
-const meshes = path.join(root, "data", "meshes");
-const python = process.env.MASSPROP_PYTHON ?? path.join(root, ".venv", "bin", "python");
-
-/** `massprop props FILE --format json` of the Python package, or its error line. */
-function pythonProps(file, ...flags) {
-  try {
-    const out = execFileSync(python, ["-m", "massprop", "props", file, "--format", "json", ...flags], {
-      encoding: "utf8",
-      stdio: ["ignore", "pipe", "pipe"],
-    });
-    return { ok: JSON.parse(out) };
-  } catch (e) {
-    return { error: String(e.stderr) };
-  }
-}
-
-const FIELDS = [
-  "volume", "area", "mass", "density", "center_of_mass", "inertia",
-  "principal_moments", "principal_axes", "radii_of_gyration",
-];
-
-for (const name of readdirSync(meshes).filter((n) => n.endsWith(".obj")).sort()) {
+for (const name of meshNames) {
   test(`${name}: the same bits as the Python package`, () => {
     const file = path.join(meshes, name);
     const want = pythonProps(file);

@@ -17,6 +17,7 @@ mod errors;
 mod gradients;
 mod io;
 mod moments;
+mod orientation;
 mod part;
 mod parts;
 mod primitives;
@@ -68,6 +69,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(io::encode, m)?)?;
     m.add_function(wrap_pyfunction!(io::supported_extensions, m)?)?;
     m.add_function(wrap_pyfunction!(io::writable_extensions, m)?)?;
+    m.add_function(wrap_pyfunction!(orientation::rpy_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(orientation::quat_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(units::unit, m)?)?;
     m.add_function(wrap_pyfunction!(units::units, m)?)?;
     m.add_function(wrap_pyfunction!(units::materials, m)?)?;

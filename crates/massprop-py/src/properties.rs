@@ -349,34 +349,8 @@ impl MassProperties {
 
     /// The unit of every figure, as the reports print them.
     fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let shell = self.shell();
         let d = PyDict::new(py);
-        let entries: [(&str, &str); 6] = if self.inner.unit.is_some() {
-            [
-                ("length", "m"),
-                ("area", "m^2"),
-                ("volume", "m^3"),
-                ("mass", "kg"),
-                ("density", if shell { "kg/m^2" } else { "kg/m^3" }),
-                ("inertia", "kg*m^2"),
-            ]
-        } else {
-            [
-                ("length", "L (mesh unit)"),
-                ("area", "L^2"),
-                ("volume", "L^3"),
-                (
-                    "mass",
-                    if shell {
-                        "M (density unit x L^2)"
-                    } else {
-                        "M (density unit x L^3)"
-                    },
-                ),
-                ("density", if shell { "M/L^2" } else { "M/L^3" }),
-                ("inertia", "M*L^2"),
-            ]
-        };
+        let entries = self.inner.unit_names();
         for (k, v) in entries {
             d.set_item(k, v)?;
         }

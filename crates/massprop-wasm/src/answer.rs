@@ -1,7 +1,8 @@
 //! The answers as JSON: the keys and values of the Python package's `to_dict`, numbers
 //! written to round-trip exactly (so JavaScript reads the same doubles).
 use massprop::body::request::Outcome;
-use massprop::{CheckReport, Error, MassProperties, Remedy};
+use massprop::numeric::orientation;
+use massprop::{CheckReport, EquivalentPrimitive, Error, MassProperties, Match, Remedy, Shape};
 use serde_json::{json, Value};
 
 /// A remedy as the JavaScript options spell it.
@@ -55,6 +56,10 @@ fn properties(p: &MassProperties) -> Value {
         "inertia": p.inertia,
         "principal_moments": p.principal.moments,
         "principal_axes": axes,
+        // the principal frame as robot descriptions write it (the core's angles, so the
+        // snippets have the Python package's digits)
+        "principal_rpy": orientation::rpy_from_matrix(&p.principal.axes),
+        "principal_quat": orientation::quat_from_matrix(&p.principal.axes),
         "radii_of_gyration": p.radii_of_gyration(),
         "repeated_moments": p.principal.repeated,
         "positive_definite": v.positive_definite,
@@ -63,7 +68,14 @@ fn properties(p: &MassProperties) -> Value {
         // results are SI with a unit: "m"; the mesh's own unit beside it
         "unit": p.unit.map(|_| "m"),
         "input_unit": p.unit.map(|u| u.unit.symbol()),
+        // what a mesh file's coordinates are scaled by in a robot description
+        "metres_per_input_unit": p.unit.map(|u| u.unit.metres()),
         "thickness": p.thickness,
+        "units": p
+            .unit_names()
+            .into_iter()
+            .map(|(k, u)| (k.to_string(), json!(u)))
+            .collect::<serde_json::Map<_, _>>(),
     });
     if let Some(b) = &p.error_bounds {
         let axes: Vec<Option<f64>> = b
@@ -101,4 +113,30 @@ pub(crate) fn report(r: &CheckReport) -> Value {
         "ok": r.ok(),
         "problems": r.problems(),
     })
+}
+
+/// The equivalent primitive with the keys of the Python `to_dict` (`rotation` as the list
+/// of the primitive's axes; `size` for a box, `semi_axes` for an ellipsoid), or
+/// `{"error": ...}` when the body has none.
+pub(crate) fn primitive(p: &MassProperties, shape: Shape, matched: Match) -> Value {
+    let fit = match EquivalentPrimitive::fit(p, shape, matched) {
+        Ok(fit) => fit,
+        Err(e) => return json!({ "error": error(&e) }),
+    };
+    let r = fit.rotation;
+    let axes: Vec<[f64; 3]> = (0..3).map(|k| [r[0][k], r[1][k], r[2][k]]).collect();
+    let (shape, dims) = match shape {
+        Shape::Box => ("box", "size"),
+        Shape::Ellipsoid => ("ellipsoid", "semi_axes"),
+    };
+    let mut d = json!({
+        "shape": shape,
+        "match": if matched == Match::Mass { "mass" } else { "density" },
+        "center": fit.center,
+        "rotation": axes,
+        "mass": fit.mass,
+        "inertia": fit.inertia,
+    });
+    d[dims] = json!(fit.dims);
+    d
 }

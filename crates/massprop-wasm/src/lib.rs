@@ -11,13 +11,17 @@
 //!
 //! Options (JSON): `unit`, `density` (number or material name), `mass`, `mode`
 //! (`"solid"`/`"shell"`), `thickness`, `arealDensity`, `closeHoles`, `hull`, `check`,
-//! `weldTolerance`, `errorBounds`.
+//! `weldTolerance`, `errorBounds`; for the moments `order` and `about` (`"origin"`,
+//! `"centroid"` or three numbers); `primitives` (`"density"` or `"mass"`): the answer
+//! also carries the equivalent box and ellipsoid fitted with that match.
 #![warn(missing_docs)]
 use std::cell::RefCell;
 
 use massprop::body::materials::Density;
+use massprop::body::request::About;
 use massprop::body::request::{compute_loaded, Mode, Request};
 use massprop::Error;
+use massprop::{Match, Shape};
 use serde_json::{json, Map, Value};
 
 mod answer;
@@ -116,8 +120,113 @@ pub unsafe extern "C" fn massprop_mass_properties(
         (name, name_len),
         (data, data_len),
         (options, options_len),
-        |mesh, req, check| Ok(answer::outcome(&compute_loaded(mesh, req)?, check)),
+        |mesh, req, check| {
+            let out = compute_loaded(mesh, req)?;
+            let mut v = answer::outcome(&out, check);
+            if let (Some(m), Some(p)) = (req_match(options, options_len)?, &out.properties) {
+                v["box"] = answer::primitive(p, Shape::Box, m);
+                v["ellipsoid"] = answer::primitive(p, Shape::Ellipsoid, m);
+            }
+            Ok(v)
+        },
     )
+}
+
+/// The options' `primitives` match, if any.
+///
+/// # Safety
+/// The pair must describe initialised memory of this module.
+unsafe fn req_match(options: *const u8, len: usize) -> Result<Option<Match>, Error> {
+    let v: Value = match serde_json::from_slice(bytes(options, len)) {
+        Ok(v) => v,
+        Err(_) => return Ok(None),
+    };
+    match v.get("primitives") {
+        None | Some(Value::Null) => Ok(None),
+        Some(Value::String(s)) if s == "density" => Ok(Some(Match::Density)),
+        Some(Value::String(s)) if s == "mass" => Ok(Some(Match::Mass)),
+        Some(other) => Err(Error::InvalidArgument(format!(
+            "primitives (match) must be 'density' or 'mass', got {other}"
+        ))),
+    }
+}
+
+/// The moments `∫ (x − P)^α dV`, `|α| ≤ order`, of the file `name` whose bytes are
+/// given, with the options (JSON: `order`, `about` and the surface policies). The answer
+/// is `{"order", "about", "moments": [[p, q, r, value], ...], "warnings"}`, graded order,
+/// mesh units. Returns the answer's length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_moments(
+    name: *const u8,
+    name_len: usize,
+    data: *const u8,
+    data_len: usize,
+    options: *const u8,
+    options_len: usize,
+) -> usize {
+    on_file(
+        (name, name_len),
+        (data, data_len),
+        (options, options_len),
+        |mesh, req, _| {
+            if req.order.is_none() {
+                return Err(Error::InvalidArgument("the moments need an order".into()));
+            }
+            let mut req = req.clone();
+            req.properties = false;
+            let out = compute_loaded(mesh, &req)?;
+            let m = out.moments.as_ref().expect("an order asks for the moments");
+            let rows: Vec<Value> = m
+                .iter()
+                .map(|(e, x)| json!([e[0], e[1], e[2], x]))
+                .collect();
+            Ok(json!({
+                "order": m.order(),
+                "about": m.about(),
+                "moments": rows,
+                "warnings": out.warnings,
+            }))
+        },
+    )
+}
+
+/// The mesh of the file `name` for display: the answer is binary, not JSON: the four
+/// bytes `MESH`, `u32` vertex count `n`, `u32` face count `m`, then `3n` `f32` positions and `3m`
+/// `u32` indices, little-endian, as the file gives them (unwelded for STL). A file that
+/// cannot be read answers with the usual JSON error, which starts with `{`.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_display_mesh(
+    name: *const u8,
+    name_len: usize,
+    data: *const u8,
+    data_len: usize,
+) -> usize {
+    let name = String::from_utf8_lossy(bytes(name, name_len)).into_owned();
+    match massprop::io::parse(&name, bytes(data, data_len)) {
+        Err(e) => answer(json!({ "error": answer::error(&e) })),
+        Ok(mesh) => {
+            let (v, f) = (&mesh.vertices, &mesh.faces);
+            let mut out = Vec::with_capacity(12 + 4 * v.len() + 4 * f.len());
+            out.extend(b"MESH");
+            out.extend((v.len() as u32 / 3).to_le_bytes());
+            out.extend((f.len() as u32 / 3).to_le_bytes());
+            for x in v {
+                out.extend((*x as f32).to_le_bytes());
+            }
+            for i in f {
+                out.extend(i.to_le_bytes());
+            }
+            let n = out.len();
+            RESULT.with(|r| *r.borrow_mut() = out);
+            n
+        }
+    }
 }
 
 /// The surface check of the file `name` whose bytes are given, with the options'
@@ -173,7 +282,7 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
         }
     };
     for key in map.keys() {
-        const KNOWN: [&str; 12] = [
+        const KNOWN: [&str; 15] = [
             "unit",
             "density",
             "material",
@@ -186,6 +295,9 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
             "check",
             "weldTolerance",
             "errorBounds",
+            "order",
+            "about",
+            "primitives",
         ];
         if !KNOWN.contains(&key.as_str()) {
             return Err(bad(format!(
@@ -221,6 +333,62 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
     req.check = flag(&map, "check")?.unwrap_or(true);
     req.solid.weld_tolerance = num(&map, "weldTolerance")?.unwrap_or(0.0);
     req.error_bounds = flag(&map, "errorBounds")?.unwrap_or(false);
+    match map.get("order") {
+        None | Some(Value::Null) => {}
+        Some(Value::Number(n)) if n.as_u64().is_some() => {
+            req.order = Some(n.as_u64().unwrap_or(0) as usize)
+        }
+        Some(other) => {
+            return Err(bad(format!(
+                "order must be a non-negative integer, got {other}"
+            )))
+        }
+    }
+    req.about = about(map.get("about"))?;
     req.validate()?;
     Ok((req, true))
+}
+
+/// The point of the `about` option.
+fn about(v: Option<&Value>) -> Result<About, Error> {
+    let bad = || {
+        Error::InvalidArgument(format!(
+            "about must be 'origin', 'centroid' or three numbers, got {}",
+            v.map_or("nothing".into(), Value::to_string)
+        ))
+    };
+    match v {
+        None | Some(Value::Null) => Ok(About::Origin),
+        Some(Value::String(s)) if s == "origin" => Ok(About::Origin),
+        Some(Value::String(s)) if s == "centroid" => Ok(About::Centroid),
+        Some(Value::Array(a)) if a.len() == 3 => {
+            let p: Vec<f64> = a.iter().filter_map(Value::as_f64).collect();
+            if p.len() == 3 {
+                Ok(About::Point([p[0], p[1], p[2]]))
+            } else {
+                Err(bad())
+            }
+        }
+        Some(_) => Err(bad()),
+    }
+}
+
+/// What the page's choices are made of: `{"ok": {"units": [[symbol, metres]],
+/// "materials": [[name, kg/m³, source]], "extensions": [...]}}`. Returns the answer's
+/// length.
+#[no_mangle]
+pub extern "C" fn massprop_catalogue() -> usize {
+    let units: Vec<Value> = massprop::LengthUnit::ALL
+        .iter()
+        .map(|u| json!([u.symbol(), u.metres()]))
+        .collect();
+    let materials: Vec<Value> = massprop::body::materials::MATERIALS
+        .iter()
+        .map(|m| json!([m.name, m.density, m.source]))
+        .collect();
+    answer(json!({ "ok": {
+        "units": units,
+        "materials": materials,
+        "extensions": massprop::io::supported_extensions(),
+    }}))
 }

@@ -316,7 +316,7 @@ fn frame_bounds(p: &MassProperties, inertia_bound: &[[f64; 3]; 3]) -> ([f64; 3],
         if sine >= 1.0 {
             std::f64::consts::FRAC_PI_2
         } else {
-            sine.asin() * (1.0 + 4.0 * U)
+            libm::asin(sine) * (1.0 + 4.0 * U)
         }
     });
     (moments, axes)

@@ -12,3 +12,4 @@ pub mod primitives;
 pub mod principal;
 pub mod request;
 pub mod sensitivity;
+mod unit_names;

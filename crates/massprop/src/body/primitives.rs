@@ -79,6 +79,13 @@ impl EquivalentPrimitive {
     /// assert!((fit.mass - 12.0).abs() < 1e-11);
     /// ```
     pub fn fit(props: &MassProperties, shape: Shape, matched: Match) -> Result<Self> {
+        if props.region == crate::Region::Surface && matched == Match::Density {
+            return Err(Error::InvalidArgument(
+                "a shell's density is per unit area, so no solid primitive has it: fit a \
+                 shell with match='mass' (--match mass)"
+                    .into(),
+            ));
+        }
         let body = Body {
             moments: props.principal.moments,
             axes: props.principal.axes,
@@ -128,7 +135,10 @@ impl EquivalentPrimitive {
                 let rho = props.density;
                 let d: [f64; 3] = std::array::from_fn(|k| {
                     let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-                    (beta[k] * beta[k] / (gamma * rho * (beta[i] * beta[j]).sqrt())).powf(0.2)
+                    libm::pow(
+                        beta[k] * beta[k] / (gamma * rho * (beta[i] * beta[j]).sqrt()),
+                        0.2,
+                    )
                 });
                 (d, rho * unit_volume * d[0] * d[1] * d[2])
             }
@@ -173,6 +183,16 @@ impl EquivalentPrimitive {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_shell_fits_by_mass_only() {
+        let m = box_mesh([0.0; 3], [3.0, 2.0, 1.0]);
+        let shell = MassProperties::of_shell(&m.view(), 1.0).unwrap();
+        let err = EquivalentPrimitive::fit(&shell, Shape::Box, Match::Density).unwrap_err();
+        assert!(err.to_string().contains("per unit area"), "{err}");
+        let fit = EquivalentPrimitive::fit(&shell, Shape::Box, Match::Mass).unwrap();
+        assert_eq!(fit.mass, shell.mass);
+    }
 
     #[test]
     fn box_and_sphere_meshes_are_closed_and_outward() {

@@ -168,7 +168,7 @@ pub fn principal_frame(
         let second = dot(e, mat_vec(&inertia, e)); // = ∫(|r|² − (e·r)²) dm
         let trace = inertia[0][0] + inertia[1][1] + inertia[2][2];
         let var = ((0.5 * trace - second) / mass).abs().max(f64::MIN_POSITIVE);
-        third_moment_along(e, m3) / (volume.abs() * var.powf(1.5))
+        third_moment_along(e, m3) / (volume.abs() * libm::pow(var, 1.5))
     });
     let mut rule = [SignRule::Skewness; 3];
     for k in 0..3 {

@@ -696,7 +696,7 @@ fn rotation([x, y, z, degrees]: [f64; 4]) -> Result<Affine, String> {
         return Err("<rotate> about a zero axis".into());
     }
     let (x, y, z) = (x / n, y / n, z / n);
-    let (s, c) = degrees.to_radians().sin_cos();
+    let (s, c) = libm::sincos(degrees.to_radians());
     let t = 1.0 - c;
     Ok([
         [t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0.0],

@@ -40,7 +40,11 @@ pub fn uv_sphere(rings: usize, segments: usize) -> Mesh {
         let th = std::f64::consts::PI * i as f64 / rings as f64;
         for j in 0..segments {
             let ph = 2.0 * std::f64::consts::PI * j as f64 / segments as f64;
-            pts.push([th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()]);
+            pts.push([
+                libm::sin(th) * libm::cos(ph),
+                libm::sin(th) * libm::sin(ph),
+                libm::cos(th),
+            ]);
         }
     }
     pts.push([0.0, 0.0, -1.0]);

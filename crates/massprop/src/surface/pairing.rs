@@ -174,7 +174,7 @@ fn angular_order<I: FaceIndex>(
     let mut keyed: Vec<(f64, bool, usize)> = (0..g.len())
         .map(|i| {
             let u = across(i);
-            (dot(u, e2).atan2(dot(u, e1)), !forward[i], i)
+            (libm::atan2(dot(u, e2), dot(u, e1)), !forward[i], i)
         })
         .collect();
     keyed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));

@@ -100,7 +100,7 @@ impl CheckReport {
     /// power of ten above twice the gap.
     pub fn suggested_weld_tolerance(&self) -> Option<f64> {
         self.weld_gap
-            .map(|g| 10f64.powf((2.0 * g).log10().ceil()).max(f64::MIN_POSITIVE))
+            .map(|g| libm::pow(10.0, libm::log10(2.0 * g).ceil()).max(f64::MIN_POSITIVE))
     }
 
     /// Every edge has an even number of faces, so re-orienting faces can make the

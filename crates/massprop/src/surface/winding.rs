@@ -20,7 +20,7 @@ pub(crate) fn winding_number<I: FaceIndex>(
         let det = dot(a, cross(b, c));
         let (la, lb, lc) = (dot(a, a).sqrt(), dot(b, b).sqrt(), dot(c, c).sqrt());
         let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-        total += 2.0 * det.atan2(den);
+        total += 2.0 * libm::atan2(det, den);
     }
     total / (4.0 * std::f64::consts::PI)
 }

@@ -1,0 +1,113 @@
+// The JavaScript API over the WebAssembly core's C ABI (crates/massprop-wasm): inputs
+// are copied into the module's memory, an entry point runs, and its answer (JSON, or
+// bytes for the display mesh) is read back. `bind` takes the instance's exports, so the
+// same code serves Node, the browser module and the page's worker.
+
+import { KINDS, MassPropError } from "./errors.mjs";
+
+const encoder = new TextEncoder();
+const decoder = new TextDecoder();
+
+function toBytes(data) {
+  if (data instanceof Uint8Array) return data;
+  if (data instanceof ArrayBuffer) return new Uint8Array(data);
+  if (ArrayBuffer.isView(data)) return new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+  throw new MassPropError("the mesh must be given as bytes (Uint8Array or ArrayBuffer)");
+}
+
+/** The core's options of the JavaScript ones, and the file name the format is told by. */
+function split(options = {}) {
+  const { format, name, ...rest } = options;
+  const fileName = name ?? (format ? `mesh.${String(format).replace(/^\./, "")}` : "mesh");
+  return [fileName, rest];
+}
+
+/** The error an answer's `{kind, message}` stands for; every message names the file,
+ * as the command line's do (a reader's already does). */
+function failure(name, { kind, message }) {
+  const named = message.startsWith(`${name}: `) ? message : `${name}: ${message}`;
+  return new KINDS[kind](named);
+}
+
+/** The functions of the package, over a core instance's exports. */
+export function bind(core) {
+  /** Copies `bytes` into the module's memory: [pointer, length]. */
+  function put(bytes) {
+    const ptr = core.massprop_alloc(bytes.length);
+    new Uint8Array(core.memory.buffer, ptr, bytes.length).set(bytes);
+    return [ptr, bytes.length];
+  }
+
+  /** Runs entry point `fn` on the inputs; the answer's bytes (a view into the module). */
+  function raw(fn, inputs) {
+    const args = inputs.map(put);
+    try {
+      const len = core[fn](...args.flat());
+      return new Uint8Array(core.memory.buffer, core.massprop_result_ptr(), len);
+    } finally {
+      for (const [ptr, len] of args) core.massprop_free(ptr, len);
+    }
+  }
+
+  /** Calls entry point `fn` with a file's name and bytes and the options. */
+  function call(fn, name, data, options) {
+    const out = raw(fn, [encoder.encode(name), toBytes(data), encoder.encode(JSON.stringify(options))]);
+    const answer = JSON.parse(decoder.decode(out));
+    if (answer.error) throw failure(name, answer.error);
+    return answer.ok;
+  }
+
+  function analyse(bytes, options, primitives) {
+    const [name, rest] = split(options);
+    const { match, ...core } = rest;
+    return call("massprop_mass_properties", name, bytes, primitives ? { ...core, primitives: match ?? primitives } : rest);
+  }
+
+  function properties(out) {
+    return { ...out.properties, check: out.check, warnings: out.warnings };
+  }
+
+  function primitive(bytes, options, shape) {
+    const fit = analyse(bytes, options, "density")[shape];
+    if (fit.error) throw failure(split(options)[0], fit.error);
+    return fit;
+  }
+
+  return {
+    massProperties: (bytes, options) => properties(analyse(bytes, options, null)),
+    /** Properties with the equivalent box and ellipsoid of `match`, one parse. */
+    analyse: (bytes, options, match = "mass") => {
+      const out = analyse(bytes, options, match);
+      return { properties: properties(out), box: out.box, ellipsoid: out.ellipsoid };
+    },
+    check(bytes, options) {
+      const [name, rest] = split(options);
+      const weldTolerance = rest.weldTolerance;
+      return call("massprop_check", name, bytes, weldTolerance === undefined ? {} : { weldTolerance });
+    },
+    moments(bytes, order, about = "origin", options) {
+      const [name, rest] = split(options);
+      return call("massprop_moments", name, bytes, { ...rest, order, about });
+    },
+    /** Units, materials and file extensions the core knows. */
+    catalogue() {
+      const len = core.massprop_catalogue();
+      return JSON.parse(decoder.decode(new Uint8Array(core.memory.buffer, core.massprop_result_ptr(), len))).ok;
+    },
+    equivalentBox: (bytes, options) => primitive(bytes, options, "box"),
+    equivalentEllipsoid: (bytes, options) => primitive(bytes, options, "ellipsoid"),
+    displayMesh(bytes, options) {
+      const [name] = split(options);
+      const out = raw("massprop_display_mesh", [encoder.encode(name), toBytes(bytes)]);
+      if (decoder.decode(out.subarray(0, 4)) !== "MESH") throw failure(name, JSON.parse(decoder.decode(out)).error);
+      const head = new DataView(out.buffer, out.byteOffset + 4, 8);
+      const nv = head.getUint32(0, true), nf = head.getUint32(4, true);
+      // copied out (each to its own buffer): the module's memory may move with its next
+      // allocation
+      return {
+        positions: new Float32Array(out.slice(12, 12 + 12 * nv).buffer),
+        indices: new Uint32Array(out.slice(12 + 12 * nv, 12 + 12 * nv + 12 * nf).buffer),
+      };
+    },
+  };
+}

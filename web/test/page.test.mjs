@@ -1,0 +1,167 @@
+// The page (dist/index.html, opened from file://) driven in headless Chromium: every data
+// mesh gives the Python package's numbers bit for bit (through the JSON the page shows
+// and downloads), a refusal shows its error and its remedies, a broken file its
+// message, nothing is requested from any network, and a 2 M-triangle binary STL
+// completes without freezing the page. It also takes the README's screenshot
+// (dist/screenshot.png).
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { existsSync, mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { fileURLToPath, pathToFileURL } from "node:url";
+import path from "node:path";
+
+import { FIELDS, meshes, meshNames, pythonProps } from "./python.mjs";
+import { torusStl } from "./torus.mjs";
+
+const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
+const page = pathToFileURL(path.join(web, "dist", "index.html")).href;
+const executable = ["/usr/bin/chromium", "/usr/bin/chromium-browser"].find(existsSync);
+// the flags this machine's closed network needs (no background connections)
+export const CHROMIUM_ARGS = [
+  "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+  "--disable-component-update", "--disable-sync",
+];
+const skip = executable ? false : "no Chromium (make test installs Debian's chromium when it can)";
+
+let browser, tab, scratch;
+const requests = [];
+const violations = [];
+
+before(async () => {
+  if (skip) return;
+  const { chromium } = await import("playwright-core");
+  browser = await chromium.launch({ executablePath: executable, args: CHROMIUM_ARGS });
+  const context = await browser.newContext({ viewport: { width: 1400, height: 900 } });
+  context.on("request", (r) => requests.push(r.url()));
+  tab = await context.newPage();
+  tab.on("pageerror", (e) => violations.push(`page error: ${e.message}`));
+  await tab.goto(page);
+  await tab.evaluate(() => {
+    document.addEventListener("securitypolicyviolation", (e) => {
+      document.body.dataset.violations = `${document.body.dataset.violations ?? ""} ${e.blockedURI}`;
+    });
+  });
+  await tab.waitForFunction(() => document.body.dataset.state === "idle", null, { timeout: 30000 });
+  scratch = mkdtempSync(path.join(tmpdir(), "massprop-page-"));
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (scratch) rmSync(scratch, { recursive: true, force: true });
+});
+
+/** Gives the page `file` and waits until it has answered (or failed). */
+async function drop(file, timeout = 60000) {
+  await tab.evaluate(() => { document.body.dataset.state = "waiting"; });
+  await tab.setInputFiles("#file", file);
+  await tab.waitForFunction(() => ["done", "error"].includes(document.body.dataset.state), null, { timeout });
+  return tab.evaluate(() => ({
+    state: document.body.dataset.state,
+    error: document.getElementById("error").hidden ? null : document.getElementById("error").textContent,
+    json: document.getElementById("json").textContent,
+    remedies: [...document.querySelectorAll("#remedies button")].map((b) => b.textContent),
+    ink: Number(document.body.dataset.ink ?? 0),
+    computeMs: Number(document.body.dataset.computeMs),
+  }));
+}
+
+test("every data mesh: the page's numbers are the Python package's, bit for bit", { skip }, async () => {
+  for (const name of meshNames) {
+    const file = path.join(meshes, name);
+    const want = pythonProps(file);
+    const got = await drop(file);
+    if (want.error) {
+      assert.equal(got.state, "error", name);
+      assert.ok(got.error.startsWith(`${name}: `), got.error);
+      continue;
+    }
+    assert.equal(got.state, "done", `${name}: ${got.error}`);
+    assert.ok(got.ink > 1000, `${name}: the 3D view is drawn`);
+    const p = JSON.parse(got.json);
+    assert.equal(p.file, name);
+    for (const key of FIELDS) assert.deepStrictEqual(p[key], want.ok[key], `${name}: ${key}`);
+  }
+});
+
+test("a refused mesh shows why and offers its remedies, which work", { skip }, async () => {
+  const got = await drop(path.join(meshes, "stanford-bunny.obj"));
+  assert.equal(got.state, "error");
+  assert.match(got.error, /^stanford-bunny\.obj: .*closeHoles: true/s);
+  assert.ok(got.remedies.includes("Close the holes"), got.remedies.join());
+  const problems = await tab.textContent("#problems");
+  assert.match(problems, /boundary edge|hole/);
+  await tab.evaluate(() => { document.body.dataset.state = "waiting"; });
+  await tab.click("#remedies button:has-text(\"Close the holes\")");
+  await tab.waitForFunction(() => document.body.dataset.state === "done", null, { timeout: 60000 });
+  const p = JSON.parse(await tab.textContent("#json"));
+  const want = pythonProps(path.join(meshes, "stanford-bunny.obj"), "--close-holes").ok;
+  for (const key of FIELDS) assert.deepStrictEqual(p[key], want[key], key);
+  await tab.uncheck("#close-holes");
+});
+
+test("a broken file shows its error, naming it", { skip }, async () => {
+  const file = path.join(scratch, "broken.stl");
+  writeFileSync(file, "solid broken\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\n");
+  const got = await drop(file);
+  assert.equal(got.state, "error");
+  assert.match(got.error, /^broken\.stl: /);
+  assert.equal(await tab.isHidden("#results"), true);
+});
+
+test("a unit and a material: SI numbers, snippets and the screenshot", { skip }, async () => {
+  await tab.selectOption("#unit", "mm");
+  await tab.selectOption("#material", "pla");
+  const file = path.join(meshes, "spot.obj");
+  const got = await drop(file);
+  assert.equal(got.state, "done");
+  const want = pythonProps(file, "--unit", "mm", "--density", "PLA").ok;
+  const p = JSON.parse(got.json);
+  for (const key of FIELDS) assert.deepStrictEqual(p[key], want[key], key);
+  assert.match(await tab.textContent("#numbers"), /kg\*m\^2/);
+  // the table shows ten digits of the same numbers, in the results' units
+  const shown = await tab.$$eval("#numbers tr", (rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)));
+  const volume = shown.find((r) => r[0] === "volume");
+  assert.equal(volume[2], "m^3");
+  assert.ok(Math.abs(Number(volume[1]) / p.volume - 1) < 1e-9, volume[1]);
+  const inertia = shown.find((r) => r[0].startsWith("inertia"))[1].split(/\s+/).map(Number);
+  assert.ok(inertia.every((x, i) => Math.abs(x - p.inertia[Math.floor(i / 3)][i % 3]) <= 1e-9 * Math.abs(p.inertia[0][0])));
+  assert.match(await tab.textContent("#urdf"), /<inertial>[\s\S]*<mass value="[0-9.e-]+"\/>/);
+  assert.match(await tab.textContent("#mjcf"), /fullinertia=/);
+  await tab.screenshot({ path: path.join(web, "dist", "screenshot.png") });
+});
+
+test("a 2 M-triangle binary STL completes and the page stays responsive", { skip, timeout: 600000 }, async () => {
+  const file = path.join(scratch, "torus-2m.stl");
+  writeFileSync(file, torusStl(1000, 1000));
+  const want = pythonProps(file);
+  // the main thread's longest pause while the worker computes
+  await tab.evaluate(() => {
+    window.longestPause = 0;
+    let last = performance.now();
+    window.ticker = setInterval(() => {
+      const now = performance.now();
+      window.longestPause = Math.max(window.longestPause, now - last);
+      last = now;
+    }, 20);
+  });
+  await tab.selectOption("#unit", "");
+  await tab.selectOption("#material", "");
+  const got = await drop(file, 300000);
+  const pause = await tab.evaluate(() => { clearInterval(window.ticker); return window.longestPause; });
+  assert.equal(got.state, "done", got.error ?? "");
+  const p = JSON.parse(got.json);
+  for (const key of FIELDS) assert.deepStrictEqual(p[key], want.ok[key], key);
+  assert.match(await tab.textContent("#view-note"), /2000000 faces, simplified for display/);
+  // the file is read and copied to the worker on the main thread; the work is not
+  assert.ok(pause < 1500, `the page paused ${pause.toFixed(0)} ms`);
+  console.log(`2 M triangles: ${got.computeMs.toFixed(0)} ms in the page's worker; longest pause ${pause.toFixed(0)} ms`);
+});
+
+test("the page asked no network for anything", { skip }, async () => {
+  const foreign = requests.filter((u) => !/^(file|blob|data):/.test(u));
+  assert.deepStrictEqual(foreign, []);
+  assert.ok(requests.some((u) => u.startsWith("file:")));
+  assert.equal(await tab.evaluate(() => document.body.dataset.violations ?? ""), "");
+  assert.deepStrictEqual(violations, []);
+});
