@@ -66,7 +66,7 @@ web-test: web build $(TEST_STAMP)
 
 test: lint rust-test py-test web-test
 
-bench: build $(TEST_STAMP)
+bench: build web $(TEST_STAMP)
 	cargo bench -p massprop
 	$(PY) bench/precision.py
 	$(PY) bench/batch.py
@@ -75,6 +75,8 @@ bench: build $(TEST_STAMP)
 	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
 	$(PY) bench/compare.py
 	$(PY) bench/targets.py
+	cd web && npm ci --no-audit --no-fund --loglevel=error
+	node bench/browser.mjs
 
 # the readers on random and mutated bytes for longer, under a 4 GiB address-space cap
 # (a reader that tried to allocate without bound fails here); FUZZ_CASES=N to set the

@@ -4,6 +4,7 @@ validated once, and no import circle among the package's modules."""
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -209,3 +210,34 @@ def test_every_public_name_resolves_and_is_listed():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+PLATFORM_MATH = re.compile(
+    r"\.(sin|cos|tan|asin|acos|atan|atan2|sin_cos|exp|exp2|ln|log10|log2|powf|hypot|cbrt)\("
+)
+
+
+def platform_math_calls(source: str) -> list[str]:
+    """The lines of Rust code (tests and comments left out) that call the platform's
+    transcendental functions."""
+    code = source.split("#[cfg(test)]", 1)[0]
+    return [
+        line.strip()
+        for line in code.splitlines()
+        if not line.lstrip().startswith("//") and PLATFORM_MATH.search(line)
+    ]
+
+
+def test_the_core_takes_its_transcendental_functions_from_libm():
+    # glibc's and a browser's atan2 and pow differ in the last bit: the Python package
+    # and the WebAssembly page give the same bits only if both use the libm crate's
+    core = Path(__file__).resolve().parents[1] / "crates" / "massprop" / "src"
+    found = {
+        str(p.relative_to(core)): calls
+        for p in sorted(core.rglob("*.rs"))
+        if (calls := platform_math_calls(p.read_text(encoding="utf-8")))
+    }
+    assert found == {}
+    assert platform_math_calls("let a = y.atan2(x);\n#[cfg(test)]\nlet b = t.sin();") == [
+        "let a = y.atan2(x);"
+    ]

@@ -102,6 +102,11 @@ function start() {
 }
 
 async function open(file) {
+  // what is still running for the previous file is stale from now on
+  state.run += 1;
+  state.bytes = null;
+  setState("working");
+  $("stage").textContent = "reading the file…";
   state.file = file;
   state.bytes = await file.arrayBuffer();
   $("file-name").textContent = `${file.name} (${file.size} bytes)`;

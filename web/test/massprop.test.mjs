@@ -64,3 +64,11 @@ test("an open mesh is refused with its remedies, and closes with closeHoles", ()
   assert.equal(report.closed, false);
   assert.ok(report.boundary_edges > 0 && report.problems.length > 0);
 });
+
+test("the module is built with SIMD128 (whose bits the tests above compare)", () => {
+  const wasm = new WebAssembly.Module(readFileSync(path.join(meshes, "..", "..", "web", "dist", "massprop.wasm")));
+  const [features] = WebAssembly.Module.customSections(wasm, "target_features");
+  assert.ok(features, "the module lists its target features");
+  // entries are "+", a length byte and the name
+  assert.match(Buffer.from(features).toString("latin1"), /\+\x07simd128/);
+});

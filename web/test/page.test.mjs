@@ -6,22 +6,14 @@
 // (dist/screenshot.png).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { existsSync, mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
-import { fileURLToPath, pathToFileURL } from "node:url";
 import path from "node:path";
 
+import { executable, openPage, drop as dropOn, web } from "./chromium.mjs";
 import { FIELDS, meshes, meshNames, pythonProps } from "./python.mjs";
 import { torusStl } from "./torus.mjs";
 
-const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
-const page = pathToFileURL(path.join(web, "dist", "index.html")).href;
-const executable = ["/usr/bin/chromium", "/usr/bin/chromium-browser"].find(existsSync);
-// the flags this machine's closed network needs (no background connections)
-export const CHROMIUM_ARGS = [
-  "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-  "--disable-component-update", "--disable-sync",
-];
 const skip = executable ? false : "no Chromium (make test installs Debian's chromium when it can)";
 
 let browser, tab, scratch;
@@ -30,19 +22,8 @@ const violations = [];
 
 before(async () => {
   if (skip) return;
-  const { chromium } = await import("playwright-core");
-  browser = await chromium.launch({ executablePath: executable, args: CHROMIUM_ARGS });
-  const context = await browser.newContext({ viewport: { width: 1400, height: 900 } });
-  context.on("request", (r) => requests.push(r.url()));
-  tab = await context.newPage();
+  ({ browser, tab } = await openPage(requests));
   tab.on("pageerror", (e) => violations.push(`page error: ${e.message}`));
-  await tab.goto(page);
-  await tab.evaluate(() => {
-    document.addEventListener("securitypolicyviolation", (e) => {
-      document.body.dataset.violations = `${document.body.dataset.violations ?? ""} ${e.blockedURI}`;
-    });
-  });
-  await tab.waitForFunction(() => document.body.dataset.state === "idle", null, { timeout: 30000 });
   scratch = mkdtempSync(path.join(tmpdir(), "massprop-page-"));
 });
 
@@ -51,20 +32,7 @@ after(async () => {
   if (scratch) rmSync(scratch, { recursive: true, force: true });
 });
 
-/** Gives the page `file` and waits until it has answered (or failed). */
-async function drop(file, timeout = 60000) {
-  await tab.evaluate(() => { document.body.dataset.state = "waiting"; });
-  await tab.setInputFiles("#file", file);
-  await tab.waitForFunction(() => ["done", "error"].includes(document.body.dataset.state), null, { timeout });
-  return tab.evaluate(() => ({
-    state: document.body.dataset.state,
-    error: document.getElementById("error").hidden ? null : document.getElementById("error").textContent,
-    json: document.getElementById("json").textContent,
-    remedies: [...document.querySelectorAll("#remedies button")].map((b) => b.textContent),
-    ink: Number(document.body.dataset.ink ?? 0),
-    computeMs: Number(document.body.dataset.computeMs),
-  }));
-}
+const drop = (file, timeout) => dropOn(tab, file, timeout);
 
 test("every data mesh: the page's numbers are the Python package's, bit for bit", { skip }, async () => {
   for (const name of meshNames) {
@@ -162,6 +130,10 @@ test("the page asked no network for anything", { skip }, async () => {
   const foreign = requests.filter((u) => !/^(file|blob|data):/.test(u));
   assert.deepStrictEqual(foreign, []);
   assert.ok(requests.some((u) => u.startsWith("file:")));
-  assert.equal(await tab.evaluate(() => document.body.dataset.violations ?? ""), "");
+  assert.deepStrictEqual(await tab.evaluate(() => window.cspViolations), []);
   assert.deepStrictEqual(violations, []);
+  // and the page's policy forbids any connection, should code try one
+  const tried = await tab.evaluate(() => fetch("http://127.0.0.1:9/").then(() => "fetched", () => "refused"));
+  assert.equal(tried, "refused");
+  assert.deepStrictEqual(await tab.evaluate(() => window.cspViolations), ["http://127.0.0.1:9/"]);
 });

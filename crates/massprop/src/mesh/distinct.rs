@@ -114,9 +114,7 @@ fn unique(keys: &[u64], table: &mut Vec<u64>) -> bool {
 #[inline(always)]
 fn position_hash(p: [f64; 3]) -> u64 {
     p.iter().fold(0u64, |h, &c| {
-        let x = (c + 0.0).to_bits();
-        let m = ((h ^ x) as u128).wrapping_mul(0x9e37_79b9_7f4a_7c15_u128 | 1 << 64);
-        (m as u64) ^ ((m >> 64) as u64)
+        crate::mesh::fasthash::mix(h ^ (c + 0.0).to_bits())
     })
 }
 
