@@ -10,7 +10,7 @@
 //               {type: "mesh", id, ...}       the display mesh and its overlays
 "use strict";
 
-/* global bind, toUrdf, toSdf, toMjcf */
+/* global bind, toUrdf, toSdf, toMjcf, MassPropError */
 
 const DISPLAY_TRIANGLES = 200000;
 // the report's colours (python/massprop/_picture.py)
@@ -19,18 +19,25 @@ const BOUNDARY_COLOR = [1.0, 0.55, 0.0];
 const PRIMITIVE_COLOR = [0.2, 0.2, 0.2];
 const ARROW_RADII = 1.5;
 
-let api = null;
+let compiled = null, api = null;
 
 self.onmessage = async (event) => {
   const m = event.data;
   if (m.type === "init") {
-    const { instance } = await WebAssembly.instantiate(m.wasm, {});
-    api = bind(instance.exports);
+    compiled = await WebAssembly.compile(m.wasm);
+    api = bind(new WebAssembly.Instance(compiled, {}).exports);
     self.postMessage({ type: "ready", catalogue: api.catalogue() });
   } else if (m.type === "run") {
     run(m);
   }
 };
+
+/** A trap (out of memory, or a bug) may leave the instance's memory half-written: the
+ * next file gets a fresh instance. massprop's own errors are answers, not traps. */
+function renew(error) {
+  // a worker may instantiate a module of any size synchronously
+  if (!(error instanceof MassPropError)) api = bind(new WebAssembly.Instance(compiled, {}).exports);
+}
 
 function stage(id, text) {
   self.postMessage({ type: "stage", id, text });
@@ -45,7 +52,8 @@ function run({ id, name, bytes, options, shape }) {
     out = api.analyse(data, { name, ...options }, options.mode === "shell" ? "mass" : "density");
     report = out.properties.check;
   } catch (e) {
-    error = { name: e.name, message: e.message };
+    error = { name: e.name, message: e instanceof MassPropError ? e.message : `${name}: ${e.message}` };
+    renew(e);
   }
   const computeMs = performance.now() - t0;
   if (error && error.name === "MeshError") {

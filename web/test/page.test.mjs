@@ -68,6 +68,30 @@ test("a refused mesh shows why and offers its remedies, which work", { skip }, a
   await tab.uncheck("#close-holes");
 });
 
+test("a file dropped on the page: a tetrahedron's closed forms", { skip }, async () => {
+  // the unit corner tetrahedron as ASCII STL: volume 1/6, centroid (1/4, 1/4, 1/4),
+  // central Ixx = 2/60 − 1/6 · 2/16 = 1/80, Ixy = −(1/120 − 1/6 · 1/16) = +1/480
+  const v = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]];
+  const faces = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+  const stl = ["solid tet", ...faces.flatMap((f) => [
+    "facet normal 0 0 0", "outer loop", ...f.map((i) => `vertex ${v[i].join(" ")}`), "endloop", "endfacet",
+  ]), "endsolid tet"].join("\n");
+  await tab.evaluate(() => { document.body.dataset.state = "waiting"; });
+  const transfer = await tab.evaluateHandle((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], "tet.stl"));
+    return dt;
+  }, stl);
+  await tab.dispatchEvent("#drop", "drop", { dataTransfer: transfer });
+  await tab.waitForFunction(() => ["done", "error"].includes(document.body.dataset.state));
+  const p = JSON.parse(await tab.textContent("#json"));
+  assert.equal(p.file, "tet.stl");
+  const close = (a, b) => Math.abs(a - b) <= 1e-15;
+  assert.ok(close(p.volume, 1 / 6), String(p.volume));
+  assert.ok(p.center_of_mass.every((c) => close(c, 0.25)), String(p.center_of_mass));
+  assert.ok(close(p.inertia[0][0], 1 / 80) && close(p.inertia[0][1], 1 / 480), String(p.inertia[0]));
+});
+
 test("a broken file shows its error, naming it", { skip }, async () => {
   const file = path.join(scratch, "broken.stl");
   writeFileSync(file, "solid broken\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\n");

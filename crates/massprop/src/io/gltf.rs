@@ -385,28 +385,9 @@ fn node_matrix(node: &Value, index: usize) -> Result<Mat4, String> {
     let t = nums("translation", 3)?.unwrap_or(vec![0.0; 3]);
     let q = nums("rotation", 4)?.unwrap_or(vec![0.0, 0.0, 0.0, 1.0]);
     let s = nums("scale", 3)?.unwrap_or(vec![1.0; 3]);
-    let n = (q.iter().map(|x| x * x).sum::<f64>()).sqrt();
-    if n == 0.0 {
-        return Err(format!("node {index}: the rotation quaternion is zero"));
-    }
-    let (x, y, z, w) = (q[0] / n, q[1] / n, q[2] / n, q[3] / n);
-    let r = [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-        ],
-        [
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-        ],
-        [
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ];
+    // glTF stores (x, y, z, w)
+    let r = crate::numeric::orientation::matrix_from_quat([q[3], q[0], q[1], q[2]])
+        .ok_or_else(|| format!("node {index}: the rotation quaternion is zero"))?;
     // M = T R S, stored by columns
     let mut m = IDENTITY;
     for c in 0..3 {

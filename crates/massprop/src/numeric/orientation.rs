@@ -77,6 +77,39 @@ pub fn quat_from_matrix(r: &[[f64; 3]; 3]) -> [f64; 4] {
     q.map(|c| sign * c / n)
 }
 
+/// The rotation matrix (row-major) of a quaternion (w, x, y, z), normalised first; `None`
+/// for the zero quaternion.
+///
+/// ```
+/// use massprop::numeric::orientation::matrix_from_quat;
+/// let r = matrix_from_quat([0.0, 0.0, 0.0, 2.0]).unwrap(); // a half turn about z
+/// assert_eq!(r, [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]);
+/// ```
+pub fn matrix_from_quat(q: [f64; 4]) -> Option<[[f64; 3]; 3]> {
+    let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+    if n == 0.0 {
+        return None;
+    }
+    let [w, x, y, z] = q.map(|c| c / n);
+    Some([
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+        ],
+        [
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+        ],
+        [
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -105,26 +138,8 @@ mod tests {
             let back = rpy_from_matrix(&r);
             let again = matrix(back[0], back[1], back[2]);
             let q = quat_from_matrix(&r);
-            let [w, x, y, z] = q;
-            // the matrix of the quaternion
-            let from_q = [
-                [
-                    1.0 - 2.0 * (y * y + z * z),
-                    2.0 * (x * y - w * z),
-                    2.0 * (x * z + w * y),
-                ],
-                [
-                    2.0 * (x * y + w * z),
-                    1.0 - 2.0 * (x * x + z * z),
-                    2.0 * (y * z - w * x),
-                ],
-                [
-                    2.0 * (x * z - w * y),
-                    2.0 * (y * z + w * x),
-                    1.0 - 2.0 * (x * x + y * y),
-                ],
-            ];
-            assert!(w >= 0.0);
+            let from_q = matrix_from_quat(q).unwrap();
+            assert!(q[0] >= 0.0);
             for i in 0..3 {
                 for j in 0..3 {
                     assert!(

@@ -32,25 +32,7 @@ pub fn rotation(rng: &mut Rng) -> [[f64; 3]; 3] {
         (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
     };
     let q = [g(rng), g(rng), g(rng), g(rng)];
-    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let [w, x, y, z] = q.map(|c| c / n);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-        ],
-        [
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-        ],
-        [
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
+    massprop::numeric::orientation::matrix_from_quat(q).expect("a Gaussian quaternion is not zero")
 }
 
 pub fn rotate(m: &Mesh, r: [[f64; 3]; 3]) -> Mesh {
