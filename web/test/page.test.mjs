@@ -6,11 +6,12 @@
 // (dist/screenshot.png).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { createServer } from "node:http";
 import { tmpdir } from "node:os";
 import path from "node:path";
 
-import { executable, openPage, drop as dropOn, web } from "./chromium.mjs";
+import { executable, openPage, drop as dropOn, pageUrl, web } from "./chromium.mjs";
 import { FIELDS, meshes, meshNames, pythonProps } from "./python.mjs";
 import { torusStl } from "./torus.mjs";
 
@@ -160,4 +161,31 @@ test("the page asked no network for anything", { skip }, async () => {
   const tried = await tab.evaluate(() => fetch("http://127.0.0.1:9/").then(() => "fetched", () => "refused"));
   assert.equal(tried, "refused");
   assert.deepStrictEqual(await tab.evaluate(() => window.cspViolations), ["http://127.0.0.1:9/"]);
+});
+
+test("served by a static host, the page works the same and asks only its host", { skip }, async () => {
+  const html = readFileSync(new URL(pageUrl));
+  const server = createServer((req, res) => {
+    res.writeHead(200, { "content-type": "text/html; charset=utf-8" }).end(html);
+  });
+  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
+  const origin = `http://127.0.0.1:${server.address().port}`;
+  const context = await browser.newContext();
+  const asked = [];
+  context.on("request", (r) => asked.push(r.url()));
+  try {
+    const served = await context.newPage();
+    await served.goto(`${origin}/index.html`);
+    await served.waitForFunction(() => document.body.dataset.state === "idle", null, { timeout: 30000 });
+    const file = path.join(meshes, "fandisk.obj");
+    const got = await dropOn(served, file);
+    assert.equal(got.state, "done", got.error ?? "");
+    const want = pythonProps(file).ok;
+    const p = JSON.parse(got.json);
+    for (const key of FIELDS) assert.deepStrictEqual(p[key], want[key], key);
+    assert.deepStrictEqual(asked.filter((u) => !u.startsWith(`${origin}/`) && !u.startsWith("blob:")), []);
+  } finally {
+    await context.close();
+    server.close();
+  }
 });
