@@ -53,7 +53,12 @@ export function bind(core) {
   function call(fn, name, data, options) {
     const out = raw(fn, [encoder.encode(name), toBytes(data), encoder.encode(JSON.stringify(options))]);
     const answer = JSON.parse(decoder.decode(out));
-    if (answer.error) throw failure(name, answer.error);
+    if (answer.error) {
+      const error = failure(name, answer.error);
+      // perPart: the parts that have an answer of their own when the whole has none
+      if (answer.parts) error.parts = answer.parts;
+      throw error;
+    }
     return answer.ok;
   }
 
@@ -64,7 +69,9 @@ export function bind(core) {
   }
 
   function properties(out) {
-    return { ...out.properties, check: out.check, warnings: out.warnings };
+    const p = { ...out.properties, check: out.check, warnings: out.warnings };
+    if (out.parts) p.parts = out.parts;
+    return p;
   }
 
   function primitive(bytes, options, shape) {

@@ -40,6 +40,7 @@ const handlers = {
     document.body.dataset.computeMs = String(m.computeMs);
     $("timing").textContent = `computed in ${m.computeMs.toFixed(1)} ms in this browser (${total.toFixed(0)} ms with the transfer)`;
     showReport(m.report);
+    showParts(m.parts);
     if (m.error) {
       showError(m.error.message);
       showRemedies(m.error.message);
@@ -81,6 +82,7 @@ function setState(s) {
 
 function options() {
   const o = { closeHoles: $("close-holes").checked, hull: $("hull").checked, mode: $("mode").value };
+  if ($("per-part").checked) o.perPart = true;
   if ($("unit").value) o.unit = $("unit").value;
   if ($("material").value === "custom") {
     o.density = Number($("density").value);
@@ -95,7 +97,7 @@ function start() {
   if (!state.bytes) return;
   state.run += 1;
   state.started = performance.now();
-  for (const id of ["error", "remedies", "results", "snippets", "view-section"]) $(id).hidden = true;
+  for (const id of ["error", "remedies", "results", "snippets", "view-section", "parts-section"]) $(id).hidden = true;
   setState("working");
   const copy = state.bytes.slice(0);
   worker.postMessage({ type: "run", id: state.run, name: state.file.name, bytes: copy, options: options(), shape: $("shape").value }, [copy]);
@@ -167,6 +169,34 @@ function showReport(r) {
   $("problems").replaceChildren(...problems.map((t) => Object.assign(document.createElement("li"), { textContent: t })));
 }
 
+/** Each part's own numbers (or why it has none), when asked per part. */
+function showParts(parts) {
+  $("parts-section").hidden = !parts;
+  if (!parts) return;
+  const table = $("parts");
+  table.replaceChildren();
+  const head = table.insertRow();
+  for (const h of ["part", "faces", "closed", "volume", "mass", "centre of mass"]) {
+    head.append(Object.assign(document.createElement("th"), { textContent: h }));
+  }
+  for (const part of parts) {
+    const tr = table.insertRow();
+    cell(tr, part.name + (part.material ? ` (${part.material})` : ""));
+    cell(tr, String(part.faces), "num");
+    cell(tr, part.closed ? "yes" : "no");
+    if (part.error) {
+      const td = tr.insertCell();
+      td.colSpan = 3;
+      td.className = "bad";
+      td.textContent = part.error;
+    } else {
+      cell(tr, fmt(part.volume), "num");
+      cell(tr, fmt(part.mass), "num");
+      cell(tr, part.center_of_mass.map(fmt).join("  "), "num");
+    }
+  }
+}
+
 function showError(message) {
   $("error").textContent = message;
   $("error").hidden = false;
@@ -182,6 +212,7 @@ function showRemedies(message) {
     ["mode: 'shell'", "Weigh it as a shell", () => ($("mode").value = "shell")],
     ["hull: true", "Use the convex hull", () => ($("hull").checked = true)],
     ["unit: 'mm'", "Declare the unit (millimetres)", () => ($("unit").value = "mm")],
+    ["perPart: true", "Weigh each part on its own", () => ($("per-part").checked = true)],
   ];
   for (const [spelled, label, set] of offers) {
     if (!message.includes(spelled)) continue;
@@ -189,11 +220,6 @@ function showRemedies(message) {
     b.textContent = label;
     b.onclick = () => { set(); start(); };
     list.append(b);
-  }
-  if (message.includes("per part")) {
-    list.append(Object.assign(document.createElement("p"), {
-      textContent: "Per part: the Python package weighs each part on its own (massprop parts FILE).",
-    }));
   }
   list.hidden = !list.children.length;
 }
@@ -207,7 +233,7 @@ drop.addEventListener("drop", (e) => {
   drop.classList.remove("over");
   if (e.dataTransfer.files[0]) open(e.dataTransfer.files[0]);
 });
-for (const id of ["unit", "material", "density", "mode", "thickness", "close-holes", "hull", "shape"]) {
+for (const id of ["unit", "material", "density", "mode", "thickness", "close-holes", "hull", "per-part", "shape"]) {
   $(id).addEventListener("change", () => {
     $("density").hidden = $("material").value !== "custom";
     $("thickness-label").hidden = $("mode").value !== "shell";

@@ -47,12 +47,14 @@ function run({ id, name, bytes, options, shape }) {
   const data = new Uint8Array(bytes);
   stage(id, "reading the mesh, checking its surface and integrating");
   const t0 = performance.now();
-  let out = null, error = null, report = null;
+  let out = null, error = null, report = null, parts = null;
   try {
     out = api.analyse(data, { name, ...options }, options.mode === "shell" ? "mass" : "density");
     report = out.properties.check;
+    parts = out.properties.parts ?? null;
   } catch (e) {
     error = { name: e.name, message: e instanceof MassPropError ? e.message : `${name}: ${e.message}` };
+    parts = e.parts ?? null;
     renew(e);
   }
   const computeMs = performance.now() - t0;
@@ -64,7 +66,7 @@ function run({ id, name, bytes, options, shape }) {
     }
   }
   const snippets = out ? robotSnippets(out.properties) : null;
-  self.postMessage({ type: "result", id, out, error, report, snippets, computeMs });
+  self.postMessage({ type: "result", id, out, error, report, parts, snippets, computeMs });
   if (error && error.name !== "MeshError") return;
   stage(id, "preparing the 3D view");
   let mesh;

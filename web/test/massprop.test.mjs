@@ -7,7 +7,10 @@ import { readFileSync } from "node:fs";
 import path from "node:path";
 
 import { massProperties, check, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
-import { FIELDS, meshes, meshNames, pythonProps } from "./python.mjs";
+import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+
+import { FIELDS, meshes, meshNames, pythonProps, twoBoxesObj } from "./python.mjs";
 
 for (const name of meshNames) {
   test(`${name}: the same bits as the Python package`, () => {
@@ -71,4 +74,39 @@ test("the module is built with SIMD128 (whose bits the tests above compare)", ()
   assert.ok(features, "the module lists its target features");
   // entries are "+", a length byte and the name
   assert.match(Buffer.from(features).toString("latin1"), /\+\x07simd128/);
+});
+
+test("per part: each part's numbers as the Python package's, also when the whole has none", () => {
+  const dir = mkdtempSync(path.join(tmpdir(), "massprop-parts-"));
+  try {
+    for (const open of [false, true]) {
+      const file = path.join(dir, open ? "open.obj" : "closed.obj");
+      writeFileSync(file, twoBoxesObj(open));
+      const want = pythonProps(file, "--per-part", "--unit", "mm", "--density", "steel");
+      const bytes = readFileSync(file);
+      const options = { name: "parts.obj", perPart: true, unit: "mm", material: "steel" };
+      let parts;
+      if (open) {
+        assert.ok(want.error);
+        assert.throws(() => massProperties(bytes, options), (e) => (parts = e.parts) && e instanceof MeshError);
+      } else {
+        const got = massProperties(bytes, options);
+        for (const key of FIELDS) assert.deepStrictEqual(got[key], want.ok[key], key);
+        parts = got.parts;
+      }
+      assert.equal(parts.length, 2);
+      parts.forEach((part, i) => {
+        const w = want.ok.parts[i];
+        for (const key of ["name", "faces", "closed", "material", "bounds", "error"]) {
+          assert.deepStrictEqual(part[key], w[key], `${open} ${i} ${key}`);
+        }
+        if (!w.error) for (const key of FIELDS) assert.deepStrictEqual(part[key], w[key], `${open} ${i} ${key}`);
+      });
+      // the first box: 2 × 1 × 1 mm of steel, 7850 kg/m³
+      assert.ok(Math.abs(parts[0].mass - 2e-9 * 7850) <= 1e-15 * parts[0].mass);
+      assert.equal(Boolean(parts[1].error), open);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 });

@@ -12,7 +12,7 @@ import { tmpdir } from "node:os";
 import path from "node:path";
 
 import { executable, openPage, drop as dropOn, pageUrl, web } from "./chromium.mjs";
-import { FIELDS, meshes, meshNames, pythonProps } from "./python.mjs";
+import { FIELDS, meshes, meshNames, pythonProps, twoBoxesObj } from "./python.mjs";
 import { torusStl } from "./torus.mjs";
 
 const skip = executable ? false : "no Chromium (make test installs Debian's chromium when it can)";
@@ -91,6 +91,21 @@ test("a file dropped on the page: a tetrahedron's closed forms", { skip }, async
   assert.ok(close(p.volume, 1 / 6), String(p.volume));
   assert.ok(p.center_of_mass.every((c) => close(c, 0.25)), String(p.center_of_mass));
   assert.ok(close(p.inertia[0][0], 1 / 80) && close(p.inertia[0][1], 1 / 480), String(p.inertia[0]));
+});
+
+test("per part: each part's own numbers, also when the whole is refused", { skip }, async () => {
+  const file = path.join(scratch, "two-boxes.obj");
+  writeFileSync(file, twoBoxesObj(true));
+  await tab.check("#per-part");
+  const got = await drop(file);
+  assert.equal(got.state, "error");
+  assert.match(got.error, /^two-boxes\.obj: the mesh is not the closed surface/);
+  const rows = await tab.$$eval("#parts tr", (trs) => trs.slice(1).map((r) => [...r.cells].map((c) => c.textContent)));
+  const want = pythonProps(file, "--per-part").ok.parts;
+  assert.deepStrictEqual(rows.map((r) => r[0]), ["first", "second"]);
+  assert.ok(Math.abs(Number(rows[0][3]) - 2) < 1e-9, rows[0].join());
+  assert.equal(rows[1][3], want[1].error);
+  await tab.uncheck("#per-part");
 });
 
 test("a broken file shows its error, naming it", { skip }, async () => {

@@ -28,6 +28,25 @@ export function pythonProps(file, ...flags) {
     });
     return { ok: JSON.parse(out) };
   } catch (e) {
-    return { error: String(e.stderr) };
+    // a refusal may still print what it could compute (the parts, with --per-part)
+    return { error: String(e.stderr), ...(e.stdout ? { ok: JSON.parse(e.stdout) } : {}) };
   }
+}
+
+const BOX_FACES = [[1, 3, 2], [1, 4, 3], [5, 6, 7], [5, 7, 8], [1, 2, 6], [1, 6, 5], [4, 8, 7], [4, 7, 3], [1, 5, 8], [1, 8, 4], [2, 3, 7], [2, 7, 6]];
+
+/** An OBJ of two boxes as two objects, "first" (2 × 1 × 1 at the origin) and "second"
+ * (1 × 1 × 3 at x = 5), outward; `open`: the second lacks a face. */
+export function twoBoxesObj(open = false) {
+  const lines = [];
+  const box = (name, [x, y, z], [a, b, c], base, faces) => {
+    lines.push(`o ${name}`);
+    for (const [i, j, k] of [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]]) {
+      lines.push(`v ${x + i * a} ${y + j * b} ${z + k * c}`);
+    }
+    for (const f of faces) lines.push(`f ${f.map((i) => i + base).join(" ")}`);
+  };
+  box("first", [0, 0, 0], [2, 1, 1], 0, BOX_FACES);
+  box("second", [5, 0, 0], [1, 1, 3], 8, open ? BOX_FACES.slice(0, 11) : BOX_FACES);
+  return lines.join("\n") + "\n";
 }

@@ -1,5 +1,6 @@
 //! The answers as JSON: the keys and values of the Python package's `to_dict`, numbers
 //! written to round-trip exactly (so JavaScript reads the same doubles).
+use massprop::body::parts::PartProperties;
 use massprop::body::request::Outcome;
 use massprop::numeric::orientation;
 use massprop::{CheckReport, EquivalentPrimitive, Error, MassProperties, Match, Remedy, Shape};
@@ -8,7 +9,7 @@ use serde_json::{json, Value};
 /// A remedy as the JavaScript options spell it.
 fn spelling(r: Remedy) -> Option<String> {
     let s = match r {
-        Remedy::PerPart => "per part",
+        Remedy::PerPart => "perPart: true",
         Remedy::CloseHoles => "closeHoles: true",
         Remedy::Shell => "mode: 'shell'",
         Remedy::Hull => "hull: true",
@@ -40,6 +41,28 @@ pub(crate) fn outcome(out: &Outcome, with_check: bool) -> Value {
         "check": if with_check { out.report.as_ref().map(report) } else { None },
         "warnings": out.warnings,
     })
+}
+
+/// Each part as the Python `PartProperties.to_dict`: name, faces, closed, material,
+/// bounds, and its properties' keys (or `error`).
+pub(crate) fn parts(parts: &[PartProperties]) -> Value {
+    let rows: Vec<Value> = parts
+        .iter()
+        .map(|part| {
+            let (lo, hi) = part.bounds;
+            let mut d = match &part.properties {
+                Ok(p) => properties(p),
+                Err(why) => json!({ "error": why }),
+            };
+            d["name"] = json!(part.name);
+            d["faces"] = json!(part.faces);
+            d["closed"] = json!(part.closed);
+            d["material"] = json!(part.material);
+            d["bounds"] = json!([lo, hi]);
+            d
+        })
+        .collect();
+    Value::Array(rows)
 }
 
 fn properties(p: &MassProperties) -> Value {

@@ -13,7 +13,8 @@
 //! (`"solid"`/`"shell"`), `thickness`, `arealDensity`, `closeHoles`, `hull`, `check`,
 //! `weldTolerance`, `errorBounds`; for the moments `order` and `about` (`"origin"`,
 //! `"centroid"` or three numbers); `primitives` (`"density"` or `"mass"`): the answer
-//! also carries the equivalent box and ellipsoid fitted with that match.
+//! also carries the equivalent box and ellipsoid fitted with that match; `perPart`:
+//! each part's properties too (`parts`), also beside the error when the whole has none.
 #![warn(missing_docs)]
 use std::cell::RefCell;
 
@@ -89,17 +90,36 @@ unsafe fn on_file(
     name: (*const u8, usize),
     data: (*const u8, usize),
     options: (*const u8, usize),
-    work: impl FnOnce(&massprop::Mesh, &Request, bool) -> Result<Value, Error>,
+    work: impl FnOnce(&massprop::Mesh, &Request, bool) -> Result<Value, Failure>,
 ) -> usize {
     let name = String::from_utf8_lossy(bytes(name.0, name.1)).into_owned();
-    let result = request(bytes(options.0, options.1)).and_then(|(req, wants_check)| {
-        let mesh = massprop::io::parse(&name, bytes(data.0, data.1))?;
-        work(&mesh, &req, wants_check)
-    });
+    let result = request(bytes(options.0, options.1))
+        .map_err(Failure::from)
+        .and_then(|(req, wants_check)| {
+            let mesh = massprop::io::parse(&name, bytes(data.0, data.1))?;
+            work(&mesh, &req, wants_check)
+        });
     answer(match result {
         Ok(v) => json!({ "ok": v }),
-        Err(e) => json!({ "error": answer::error(&e) }),
+        Err(Failure { error, parts: None }) => json!({ "error": answer::error(&error) }),
+        Err(Failure {
+            error,
+            parts: Some(parts),
+        }) => json!({ "error": answer::error(&error), "parts": parts }),
     })
+}
+
+/// An error, and with `perPart` the parts that have an answer of their own when the
+/// whole has none.
+struct Failure {
+    error: Error,
+    parts: Option<Value>,
+}
+
+impl From<Error> for Failure {
+    fn from(error: Error) -> Self {
+        Failure { error, parts: None }
+    }
 }
 
 /// Mass properties of the file `name` (its extension names the format when the content
@@ -121,8 +141,21 @@ pub unsafe extern "C" fn massprop_mass_properties(
         (data, data_len),
         (options, options_len),
         |mesh, req, check| {
-            let out = compute_loaded(mesh, req)?;
+            let out = compute_loaded(mesh, req).map_err(|error| {
+                // the whole has no answer: each part on its own still may
+                let parts = req
+                    .parts
+                    .list
+                    .then(|| each_part(mesh, req))
+                    .and_then(Result::ok);
+                Failure { error, parts }
+            })?;
             let mut v = answer::outcome(&out, check);
+            if req.parts.list {
+                if let Some(p) = &out.properties {
+                    v["parts"] = answer::parts(&p.parts);
+                }
+            }
             if let (Some(m), Some(p)) = (req_match(options, options_len)?, &out.properties) {
                 v["box"] = answer::primitive(p, Shape::Box, m);
                 v["ellipsoid"] = answer::primitive(p, Shape::Ellipsoid, m);
@@ -130,6 +163,17 @@ pub unsafe extern "C" fn massprop_mass_properties(
             Ok(v)
         },
     )
+}
+
+/// Each part of the mesh (its file parts, else its solid bodies) on its own.
+fn each_part(mesh: &massprop::Mesh, req: &Request) -> Result<Value, Error> {
+    let mut req = req.clone();
+    if req.parts.names.is_empty() {
+        req.parts.names = mesh.parts.clone();
+    }
+    req.declared_unit = req.declared_unit.or(mesh.unit);
+    let parts = massprop::body::request::compute_parts(&mesh.vertices, &mesh.faces, &req)?;
+    Ok(answer::parts(&parts))
 }
 
 /// The options' `primitives` match, if any.
@@ -173,7 +217,7 @@ pub unsafe extern "C" fn massprop_moments(
         (options, options_len),
         |mesh, req, _| {
             if req.order.is_none() {
-                return Err(Error::InvalidArgument("the moments need an order".into()));
+                return Err(Error::InvalidArgument("the moments need an order".into()).into());
             }
             let mut req = req.clone();
             req.properties = false;
@@ -282,7 +326,7 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
         }
     };
     for key in map.keys() {
-        const KNOWN: [&str; 15] = [
+        const KNOWN: [&str; 16] = [
             "unit",
             "density",
             "material",
@@ -298,6 +342,7 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
             "order",
             "about",
             "primitives",
+            "perPart",
         ];
         if !KNOWN.contains(&key.as_str()) {
             return Err(bad(format!(
@@ -333,6 +378,7 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
     req.check = flag(&map, "check")?.unwrap_or(true);
     req.solid.weld_tolerance = num(&map, "weldTolerance")?.unwrap_or(0.0);
     req.error_bounds = flag(&map, "errorBounds")?.unwrap_or(false);
+    req.parts.list = flag(&map, "perPart")?.unwrap_or(false);
     match map.get("order") {
         None | Some(Value::Null) => {}
         Some(Value::Number(n)) if n.as_u64().is_some() => {

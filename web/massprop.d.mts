@@ -1,7 +1,10 @@
 // Types of massprop.mjs. Units: with a unit (given, or declared by a glTF or 3MF file)
 // every figure is SI (m, kg, kg·m²); without one, mesh units and the density's mass.
 
-export class MassPropError extends Error {}
+export class MassPropError extends Error {
+  /** With `perPart`, when the whole has no answer: each part's own (see Part). */
+  parts?: Part[];
+}
 export class MeshError extends MassPropError {}
 export class MeshFormatError extends MassPropError {}
 
@@ -34,6 +37,8 @@ export interface Options {
   weldTolerance?: number;
   /** Also certify the results (error_bounds). */
   errorBounds?: boolean;
+  /** Also each part on its own (the file's parts, else its solid bodies): `parts`. */
+  perPart?: boolean;
 }
 
 export interface CheckReport {
@@ -99,7 +104,21 @@ export interface MassProperties {
   };
   check: CheckReport | null;
   warnings: string[];
+  /** With `perPart`: each part on its own. */
+  parts?: Part[];
 }
+
+/** One part of an assembly: its name in the file (or "body k"), and its own properties
+ * (the MassProperties keys) or why it has none (`error`). */
+export type Part = Partial<MassProperties> & {
+  name: string;
+  faces: number;
+  closed: boolean;
+  material: string | null;
+  /** Lowest and highest corner of its bounding box, mesh frame, result units. */
+  bounds: [Vec3, Vec3];
+  error?: string;
+};
 
 export function massProperties(bytes: Uint8Array | ArrayBuffer, options?: Options): MassProperties;
 export function check(bytes: Uint8Array | ArrayBuffer, options?: Pick<Options, "format" | "name" | "weldTolerance">): CheckReport;
