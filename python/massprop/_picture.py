@@ -13,10 +13,10 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
-from . import _core
 from ._core import MassPropError, MassProperties
 from ._mesh import MeshLike, as_arrays
 from ._render import Camera, boundary_edges, rasterize, view_rotation
+from ._units import metres_per_input_unit
 
 COM_COLOR = (1.0, 0.0, 0.0)
 AXIS_COLORS = ((0.55, 0.0, 0.8), (0.0, 0.6, 0.0), (0.0, 0.3, 1.0))
@@ -64,9 +64,7 @@ class Picture:
 def mesh_lengths(p: MassProperties) -> float:
     """Mesh units per result length unit: results with a unit are in metres, and the
     overlays are drawn over the mesh's own coordinates."""
-    if p.input_unit is None:
-        return 1.0
-    return 1.0 / _core.unit(p.input_unit)[1]
+    return 1.0 / metres_per_input_unit(p)
 
 
 def center_in_mesh(p: MassProperties) -> np.ndarray:

@@ -19,6 +19,7 @@ import numpy as np
 
 from . import _core
 from ._core import MassPropError, MassProperties
+from ._units import metres_per_input_unit
 
 
 def quoteattr(value: str) -> str:
@@ -198,9 +199,7 @@ def _box_collision(p: MassProperties) -> tuple[str, str, str]:
 
 
 def _scale(p: MassProperties) -> str:
-    s = 1.0
-    if p.input_unit is not None:
-        s = _core.unit(p.input_unit)[1]
+    s = metres_per_input_unit(p)
     return _join([s, s, s])
 
 

@@ -55,6 +55,8 @@ export function bind(core) {
     const answer = JSON.parse(decoder.decode(out));
     if (answer.error) {
       const error = failure(name, answer.error);
+      // the check of the surface as given, when the refusal made one
+      if (answer.error.report) error.report = answer.error.report;
       // perPart: the parts that have an answer of their own when the whole has none
       if (answer.parts) error.parts = answer.parts;
       throw error;
@@ -64,8 +66,8 @@ export function bind(core) {
 
   function analyse(bytes, options, primitives) {
     const [name, rest] = split(options);
-    const { match, ...core } = rest;
-    return call("massprop_mass_properties", name, bytes, primitives ? { ...core, primitives: match ?? primitives } : rest);
+    const { match, ...others } = rest;
+    return call("massprop_mass_properties", name, bytes, primitives ? { ...others, primitives: match ?? primitives } : rest);
   }
 
   function properties(out) {
@@ -97,10 +99,7 @@ export function bind(core) {
       return call("massprop_moments", name, bytes, { ...rest, order, about });
     },
     /** Units, materials and file extensions the core knows. */
-    catalogue() {
-      const len = core.massprop_catalogue();
-      return JSON.parse(decoder.decode(new Uint8Array(core.memory.buffer, core.massprop_result_ptr(), len))).ok;
-    },
+    catalogue: () => JSON.parse(decoder.decode(raw("massprop_catalogue", []))).ok,
     equivalentBox: (bytes, options) => primitive(bytes, options, "box"),
     equivalentEllipsoid: (bytes, options) => primitive(bytes, options, "ellipsoid"),
     displayMesh(bytes, options) {

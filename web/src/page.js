@@ -7,7 +7,7 @@
 /* global massView, copySnippet, WORKER_SOURCE, WASM_BASE64 */
 
 const $ = (id) => document.getElementById(id);
-const state = { file: null, bytes: null, run: 0, started: 0, result: null };
+const state = { file: null, bytes: null, run: 0, started: 0 };
 
 const worker = new Worker(URL.createObjectURL(new Blob([WORKER_SOURCE], { type: "text/javascript" })));
 worker.onmessage = (event) => handlers[event.data.type](event.data);
@@ -44,15 +44,14 @@ const handlers = {
     if (m.error) {
       showError(m.error.message);
       showRemedies(m.error.message);
-      state.result = null;
       if (m.error.name !== "MeshError") setState("error");
       return;
     }
     const p = m.out.properties;
-    state.result = { file: state.file.name, ...p, equivalent_box: m.out.box, equivalent_ellipsoid: m.out.ellipsoid };
+    const result = { file: state.file.name, ...p, equivalent_box: m.out.box, equivalent_ellipsoid: m.out.ellipsoid };
     showNumbers(p);
     for (const k of ["urdf", "sdf", "mjcf"]) $(k).textContent = m.snippets[k];
-    $("json").textContent = JSON.stringify(state.result, null, 1);
+    $("json").textContent = JSON.stringify(result, null, 1);
     $("results").hidden = false;
     $("snippets").hidden = false;
   },

@@ -55,10 +55,12 @@ function run({ id, name, bytes, options, shape }) {
   } catch (e) {
     error = { name: e.name, message: e instanceof MassPropError ? e.message : `${name}: ${e.message}` };
     parts = e.parts ?? null;
+    report = e.report ?? null;
     renew(e);
   }
   const computeMs = performance.now() - t0;
-  if (error && error.name === "MeshError") {
+  if (error && error.name === "MeshError" && !report) {
+    // refused after a repair: the check of the surface as given
     try {
       report = api.check(data, { name, weldTolerance: options.weldTolerance });
     } catch (e) {
@@ -79,11 +81,11 @@ function run({ id, name, bytes, options, shape }) {
   if (report && !report.closed && mesh.indices.length <= 3 * 2000000) {
     lines.push({ color: BOUNDARY_COLOR, points: boundaryPoints(mesh.positions, mesh.indices) });
   }
-  if (out) lines.push(...overlays(out, shape));
-  const faces = mesh.indices.length / 3;
-  const shown = simplify(mesh.positions, mesh.indices, DISPLAY_TRIANGLES);
   const props = out ? out.properties : null;
   const com = props ? props.center_of_mass.map((x) => x * meshLengths(props)) : null;
+  if (out) lines.push(...overlays(out, shape, com));
+  const faces = mesh.indices.length / 3;
+  const shown = simplify(mesh.positions, mesh.indices, DISPLAY_TRIANGLES);
   self.postMessage(
     { type: "mesh", id, positions: shown.positions, indices: shown.indices, faces, simplified: shown.simplified, lines, com },
     [shown.positions.buffer, shown.indices.buffer],
@@ -106,11 +108,11 @@ function meshLengths(p) {
   return p.metres_per_input_unit ? 1 / p.metres_per_input_unit : 1;
 }
 
-/** The axes' arrows and the equivalent primitive, mesh coordinates. */
-function overlays(out, shape) {
+/** The axes' arrows from the centre of mass `c` and the equivalent primitive, mesh
+ * coordinates. */
+function overlays(out, shape, c) {
   const p = out.properties;
   const k = meshLengths(p);
-  const c = p.center_of_mass.map((x) => k * x);
   const lines = p.principal_axes.map((axis, i) => ({
     color: AXIS_COLORS[i],
     points: [...c, ...axis.map((a, j) => c[j] + k * ARROW_RADII * p.radii_of_gyration[i] * a)],

@@ -58,8 +58,11 @@ test("broken bytes and bad options are typed errors naming the file", () => {
 
 test("an open mesh is refused with its remedies, and closes with closeHoles", () => {
   const bunny = readFileSync(path.join(meshes, "stanford-bunny.obj"));
+  let refusal;
   assert.throws(() => massProperties(bunny, { name: "bunny.obj" }), (e) =>
-    e instanceof MeshError && /closeHoles: true/.test(e.message));
+    (refusal = e) instanceof MeshError && /closeHoles: true/.test(e.message));
+  // the refusal carries the check it made: the same as check()'s
+  assert.deepStrictEqual(refusal.report, check(bunny, { name: "bunny.obj" }));
   const closed = massProperties(bunny, { name: "bunny.obj", closeHoles: true });
   const want = pythonProps(path.join(meshes, "stanford-bunny.obj"), "--close-holes").ok;
   for (const key of FIELDS) assert.deepStrictEqual(closed[key], want[key], key);

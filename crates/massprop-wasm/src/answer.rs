@@ -21,7 +21,8 @@ fn spelling(r: Remedy) -> Option<String> {
 }
 
 /// The error's kind (`MeshFormatError`, `MeshError`, `MassPropError`, as the Python
-/// exceptions are named) and message.
+/// exceptions are named) and message, and the check of the input surface when the
+/// refusal made one.
 pub(crate) fn error(e: &Error) -> Value {
     let kind = match e {
         Error::Format { .. } => "MeshFormatError",
@@ -31,7 +32,21 @@ pub(crate) fn error(e: &Error) -> Value {
         | Error::Topology(_) => "MeshError",
         _ => "MassPropError",
     };
-    json!({ "kind": kind, "message": e.message_with(&spelling) })
+    let mut d = json!({ "kind": kind, "message": e.message_with(&spelling) });
+    // the check of the surface as given, which a refusal already made
+    let input = match e {
+        Error::NotASolid {
+            report,
+            after: None,
+            ..
+        }
+        | Error::Undefined { report, .. } => Some(report),
+        _ => None,
+    };
+    if let Some(r) = input {
+        d["report"] = report(r);
+    }
+    d
 }
 
 /// The outcome: the properties, the check report when there is one, the warnings.

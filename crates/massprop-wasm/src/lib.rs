@@ -20,7 +20,7 @@ use std::cell::RefCell;
 
 use massprop::body::materials::Density;
 use massprop::body::request::About;
-use massprop::body::request::{compute_loaded, Mode, Request};
+use massprop::body::request::{compute_loaded, compute_loaded_parts, Mode, Request};
 use massprop::Error;
 use massprop::{Match, Shape};
 use serde_json::{json, Map, Value};
@@ -90,14 +90,14 @@ unsafe fn on_file(
     name: (*const u8, usize),
     data: (*const u8, usize),
     options: (*const u8, usize),
-    work: impl FnOnce(&massprop::Mesh, &Request, bool) -> Result<Value, Failure>,
+    work: impl FnOnce(&massprop::Mesh, &Options) -> Result<Value, Failure>,
 ) -> usize {
     let name = String::from_utf8_lossy(bytes(name.0, name.1)).into_owned();
-    let result = request(bytes(options.0, options.1))
+    let result = options_of(bytes(options.0, options.1))
         .map_err(Failure::from)
-        .and_then(|(req, wants_check)| {
+        .and_then(|opts| {
             let mesh = massprop::io::parse(&name, bytes(data.0, data.1))?;
-            work(&mesh, &req, wants_check)
+            work(&mesh, &opts)
         });
     answer(match result {
         Ok(v) => json!({ "ok": v }),
@@ -140,59 +140,31 @@ pub unsafe extern "C" fn massprop_mass_properties(
         (name, name_len),
         (data, data_len),
         (options, options_len),
-        |mesh, req, check| {
+        |mesh, opts| {
+            let req = &opts.req;
             let out = compute_loaded(mesh, req).map_err(|error| {
                 // the whole has no answer: each part on its own still may
                 let parts = req
                     .parts
                     .list
-                    .then(|| each_part(mesh, req))
-                    .and_then(Result::ok);
+                    .then(|| compute_loaded_parts(mesh, req))
+                    .and_then(Result::ok)
+                    .map(|parts| answer::parts(&parts));
                 Failure { error, parts }
             })?;
-            let mut v = answer::outcome(&out, check);
+            let mut v = answer::outcome(&out, opts.check);
             if req.parts.list {
                 if let Some(p) = &out.properties {
                     v["parts"] = answer::parts(&p.parts);
                 }
             }
-            if let (Some(m), Some(p)) = (req_match(options, options_len)?, &out.properties) {
+            if let (Some(m), Some(p)) = (opts.primitives, &out.properties) {
                 v["box"] = answer::primitive(p, Shape::Box, m);
                 v["ellipsoid"] = answer::primitive(p, Shape::Ellipsoid, m);
             }
             Ok(v)
         },
     )
-}
-
-/// Each part of the mesh (its file parts, else its solid bodies) on its own.
-fn each_part(mesh: &massprop::Mesh, req: &Request) -> Result<Value, Error> {
-    let mut req = req.clone();
-    if req.parts.names.is_empty() {
-        req.parts.names = mesh.parts.clone();
-    }
-    req.declared_unit = req.declared_unit.or(mesh.unit);
-    let parts = massprop::body::request::compute_parts(&mesh.vertices, &mesh.faces, &req)?;
-    Ok(answer::parts(&parts))
-}
-
-/// The options' `primitives` match, if any.
-///
-/// # Safety
-/// The pair must describe initialised memory of this module.
-unsafe fn req_match(options: *const u8, len: usize) -> Result<Option<Match>, Error> {
-    let v: Value = match serde_json::from_slice(bytes(options, len)) {
-        Ok(v) => v,
-        Err(_) => return Ok(None),
-    };
-    match v.get("primitives") {
-        None | Some(Value::Null) => Ok(None),
-        Some(Value::String(s)) if s == "density" => Ok(Some(Match::Density)),
-        Some(Value::String(s)) if s == "mass" => Ok(Some(Match::Mass)),
-        Some(other) => Err(Error::InvalidArgument(format!(
-            "primitives (match) must be 'density' or 'mass', got {other}"
-        ))),
-    }
 }
 
 /// The moments `∫ (x − P)^α dV`, `|α| ≤ order`, of the file `name` whose bytes are
@@ -215,11 +187,11 @@ pub unsafe extern "C" fn massprop_moments(
         (name, name_len),
         (data, data_len),
         (options, options_len),
-        |mesh, req, _| {
-            if req.order.is_none() {
+        |mesh, opts| {
+            if opts.req.order.is_none() {
                 return Err(Error::InvalidArgument("the moments need an order".into()).into());
             }
-            let mut req = req.clone();
+            let mut req = opts.req.clone();
             req.properties = false;
             let out = compute_loaded(mesh, &req)?;
             let m = out.moments.as_ref().expect("an order asks for the moments");
@@ -291,20 +263,33 @@ pub unsafe extern "C" fn massprop_check(
         (name, name_len),
         (data, data_len),
         (options, options_len),
-        |mesh, req, _| {
-            let tolerance = req.solid.weld_tolerance;
+        |mesh, opts| {
+            let tolerance = opts.req.solid.weld_tolerance;
             let report = massprop::surface::topology::check_welded(&mesh.try_view()?, tolerance);
             Ok(answer::report(&report))
         },
     )
 }
 
-/// The core's request of the options (JSON object; empty: the defaults), and whether
-/// the check report is wanted in the answer.
-fn request(options: &[u8]) -> Result<(Request, bool), Error> {
+/// The options of a call, read once.
+struct Options {
+    /// The core's request.
+    req: Request,
+    /// Whether the check report is wanted in the answer.
+    check: bool,
+    /// The match of the equivalent primitives to fit too (`primitives`), if any.
+    primitives: Option<Match>,
+}
+
+/// The options (JSON object; empty: the defaults).
+fn options_of(options: &[u8]) -> Result<Options, Error> {
     let mut req = Request::default();
     if options.is_empty() {
-        return Ok((req, false));
+        return Ok(Options {
+            req,
+            check: false,
+            primitives: None,
+        });
     }
     let bad = |m: String| Error::InvalidArgument(m);
     let v: Value = serde_json::from_slice(options).map_err(|e| bad(format!("options: {e}")))?;
@@ -379,20 +364,34 @@ fn request(options: &[u8]) -> Result<(Request, bool), Error> {
     req.solid.weld_tolerance = num(&map, "weldTolerance")?.unwrap_or(0.0);
     req.error_bounds = flag(&map, "errorBounds")?.unwrap_or(false);
     req.parts.list = flag(&map, "perPart")?.unwrap_or(false);
-    match map.get("order") {
-        None | Some(Value::Null) => {}
-        Some(Value::Number(n)) if n.as_u64().is_some() => {
-            req.order = Some(n.as_u64().unwrap_or(0) as usize)
-        }
+    req.order = match map.get("order") {
+        None | Some(Value::Null) => None,
+        Some(v) => match v.as_u64() {
+            Some(order) => Some(order as usize),
+            None => {
+                return Err(bad(format!(
+                    "order must be a non-negative integer, got {v}"
+                )))
+            }
+        },
+    };
+    req.about = about(map.get("about"))?;
+    let primitives = match map.get("primitives") {
+        None | Some(Value::Null) => None,
+        Some(Value::String(s)) if s == "density" => Some(Match::Density),
+        Some(Value::String(s)) if s == "mass" => Some(Match::Mass),
         Some(other) => {
             return Err(bad(format!(
-                "order must be a non-negative integer, got {other}"
+                "primitives (match) must be 'density' or 'mass', got {other}"
             )))
         }
-    }
-    req.about = about(map.get("about"))?;
+    };
     req.validate()?;
-    Ok((req, true))
+    Ok(Options {
+        req,
+        check: true,
+        primitives,
+    })
 }
 
 /// The point of the `about` option.

@@ -290,13 +290,24 @@ pub fn compute_arrays<I: FaceIndex>(
 /// assert!((volume - 6e-6).abs() < 1e-20, "{volume}"); // m³
 /// ```
 pub fn compute_loaded(mesh: &Mesh, req: &Request) -> Result<Outcome> {
+    compute(&mesh.try_view()?, &with_file(mesh, req))
+}
+
+/// Each part of a loaded mesh on its own, as [`compute_parts`], with what the file
+/// declared standing in for the request's (as [`compute_loaded`]).
+pub fn compute_loaded_parts(mesh: &Mesh, req: &Request) -> Result<Vec<PartProperties>> {
+    compute_parts(&mesh.vertices, &mesh.faces, &with_file(mesh, req))
+}
+
+/// The request with the file's parts, unit and storage where it names none.
+fn with_file(mesh: &Mesh, req: &Request) -> Request {
     let mut req = req.clone();
     if req.parts.names.is_empty() {
         req.parts.names = mesh.parts.clone();
     }
     req.declared_unit = req.declared_unit.or(mesh.unit);
     req.declared_storage = req.declared_storage.or(mesh.storage);
-    compute(&mesh.try_view()?, &req)
+    req
 }
 
 /// Each part of the mesh on its own (see [`crate::body::parts`]), as [`compute`]
