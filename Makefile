@@ -1,31 +1,45 @@
 # make run: build and install into .venv, then compute the mass properties of an example.
-# make test: everything CI checks (format, lints, types, Rust and Python tests).
+# make test: everything CI checks (format, lints, types, Rust, Python, Node and browser
+# tests), at the pinned versions, with no test allowed to skip.
 SHELL := /bin/bash
 VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip --disable-pip-version-check -q
 STAMP := $(VENV)/.deps-stamp
 TEST_STAMP := $(VENV)/.test-deps-stamp
+# every Python tool and test dependency at its exact version (tools/pins.py says how the
+# file is made); the Rust toolchain is pinned by rust-toolchain.toml, npm's by
+# web/package-lock.json
+PINS := pins/python.txt
+# the requirements of pyproject.toml's groups (one a line), installed under the pins
+REQUIREMENTS = -r <(python3 tools/pins.py requirements $(1))
 
-.PHONY: web web-test run test build lint rust-test py-test bench fuzz clean
+.PHONY: toolchain web web-test web-test-fast web-test-integration run test test-fast \
+	test-integration build lint rust-test py-test py-test-fast py-test-integration bench \
+	fuzz clean update-pins
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml $(PINS) tools/pins.py
 	test -x $(PY) || python3 -m venv $(VENV)
-	$(PIP) install "maturin>=1.7,<2" "numpy>=1.22" "ruff>=0.5" "mypy>=1.10"
+	$(PIP) install -c $(PINS) $(call REQUIREMENTS,build lint)
+	$(PY) tools/pins.py check
 	touch $(STAMP)
 
 # the simulators that check the URDF and MJCF output and the doctor's verdicts (MuJoCo,
 # PyBullet, Drake), pxr for USD stages, JAX and PyTorch for massprop.jax and massprop.torch,
-# mpmath for the exact eigenproblem of the error-bound tests, the Dask and Parquet of
-# batch runs, matplotlib for pictures and Chromium for the HTML report are test
-# dependencies
-$(TEST_STAMP): $(STAMP) pyproject.toml
-	$(PIP) install "pytest>=7" "hypothesis>=6" "mpmath>=1.3" "mujoco>=3.2" "pybullet>=3.2" "drake>=1.30" "usd-core>=24.5" "jax>=0.4.30" "torch>=2.2" \
-		"dask[distributed]>=2024.1" "pyarrow>=14" "matplotlib>=3.6"
+# mpmath for the exact eigenproblem of the error-bound tests, the Dask, fsspec and Parquet
+# of batch runs, matplotlib for pictures and Chromium for the HTML report and the page
+$(TEST_STAMP): $(STAMP)
+	$(PIP) install -c $(PINS) $(call REQUIREMENTS,test)
+	$(PY) tools/pins.py check
 	bash tools/ensure-chromium.sh
 	touch $(TEST_STAMP)
 
-build: $(STAMP)
+# the Rust of rust-toolchain.toml with its components and the wasm target (a no-op once
+# installed)
+toolchain:
+	@rustup toolchain install >/dev/null
+
+build: $(STAMP) toolchain
 	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release -q
 
 run: build
@@ -34,37 +48,71 @@ run: build
 # stubtest compares _core.pyi with the built module, so lint builds first
 lint: build $(TEST_STAMP)
 	cargo fmt --all -- --check
-	cargo clippy --workspace --all-targets -- -D warnings
-	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
-	$(VENV)/bin/ruff check python tests bench web/test
-	$(VENV)/bin/ruff format --check python tests bench web/test
+	cargo clippy --locked --workspace --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --locked --workspace --no-deps -q
+	$(VENV)/bin/ruff check python tests bench web/test tools
+	$(VENV)/bin/ruff format --check python tests bench web/test tools
 	$(VENV)/bin/mypy
 	$(PY) -m mypy.stubtest massprop._core
 
-rust-test:
-	cargo test --workspace --exclude massprop-py
+rust-test: toolchain
+	cargo test --locked --workspace --exclude massprop-py
 
-py-test: build $(TEST_STAMP)
-	$(PY) -m pytest -q
+# the tiers: `make test-fast` is the edit-test loop (core, bindings, formats, command
+# line); `make test-integration` the simulators, frameworks and browsers; `make test`
+# runs lint and both, and there no test may skip (tests/conftest.py, web/test/page.test.mjs)
+py-test: py-test-fast py-test-integration
+
+py-test-fast: build $(TEST_STAMP)
+	$(PY) -m pytest -q -m "not integration"
+
+py-test-integration: build $(TEST_STAMP)
+	$(PY) -m pytest -q -m integration
 
 # the core as WebAssembly (web/dist/massprop.wasm) for the JS package in web/; the
 # target is rustup's, fetched once
 WASM = target/wasm32-unknown-unknown/release/massprop_wasm.wasm
 
-web:
-	rustup target list --installed | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
-	cargo build --release -p massprop-wasm --target wasm32-unknown-unknown
+web: toolchain
+	cargo build --locked --release -p massprop-wasm --target wasm32-unknown-unknown
 	mkdir -p web/dist
 	cp $(WASM) web/dist/massprop.wasm
 	node web/build.mjs
 
 # the JS package against the Python package, bit for bit (node --test), and the page in
-# headless Chromium (playwright-core from npm drives Debian's chromium)
-web-test: web build $(TEST_STAMP)
-	cd web && npm ci --no-audit --no-fund --loglevel=error
-	cd web && node --test test/
+# headless Chromium (playwright-core from npm drives Debian's chromium); tools/node-test.sh
+# fails a run in which a test skipped
+WEB_FAST := test/massprop.test.mjs test/exporters.test.mjs test/types.test.mjs
+WEB_INTEGRATION := test/page.test.mjs
 
-test: lint rust-test py-test web-test
+web-test: web-test-fast web-test-integration
+
+web/node_modules/.package-lock.json: web/package-lock.json
+	cd web && npm ci --no-audit --no-fund --loglevel=error
+
+web-test-fast: web build $(TEST_STAMP) web/node_modules/.package-lock.json
+	cd web && bash ../tools/node-test.sh $(WEB_FAST)
+
+web-test-integration: web build $(TEST_STAMP) web/node_modules/.package-lock.json
+	cd web && bash ../tools/node-test.sh $(WEB_INTEGRATION)
+
+test-fast: rust-test py-test-fast web-test-fast
+
+test-integration: py-test-integration web-test-integration
+
+test: export MASSPROP_REQUIRE_ALL := 1
+test: lint test-fast test-integration
+
+# refreshes every pin (the newest versions pyproject.toml's ranges allow, resolved together
+# in a scratch venv), then runs the suite; review `git diff pins/` and commit both. To move
+# one pin instead, edit its line in pins/python.txt and run `make test`. The Rust pin is
+# the channel in rust-toolchain.toml; npm's are moved by `npm install PKG@VERSION` in web/.
+update-pins:
+	rm -rf .venv-pins && python3 -m venv .venv-pins
+	.venv-pins/bin/pip --disable-pip-version-check -q install $(call REQUIREMENTS,build lint test bench)
+	python3 tools/pins.py freeze .venv-pins > $(PINS).new && mv $(PINS).new $(PINS)
+	rm -rf .venv-pins
+	$(MAKE) test
 
 bench: build web $(TEST_STAMP)
 	cargo bench -p massprop
@@ -72,7 +120,7 @@ bench: build web $(TEST_STAMP)
 	$(PY) bench/batch.py
 	$(PY) bench/gradients.py
 	$(PY) bench/error_bounds.py
-	$(PIP) install -q trimesh numpy-stl libigl manifold3d drake mujoco meshio plyfile
+	$(PIP) install -c $(PINS) $(call REQUIREMENTS,bench)
 	$(PY) bench/compare.py
 	$(PY) bench/targets.py
 	cd web && npm ci --no-audit --no-fund --loglevel=error
@@ -85,4 +133,4 @@ fuzz:
 	ulimit -v 4194304 && FUZZ_CASES=$${FUZZ_CASES:-20000} cargo test --release -p massprop --test readers --test hostile
 
 clean:
-	rm -rf target $(VENV)
+	rm -rf target $(VENV) web/node_modules

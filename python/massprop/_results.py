@@ -245,7 +245,8 @@ def write_batch(
     # those are retried first, one at a time, each in a process of its own: if one kills
     # its worker again it gets an error record and the run goes on
     retry = [f for f in todo if f in crashed]
-    isolated = {**options, "workers": "processes", "jobs": 1, "client": None}
+    # options are batch()'s keywords, typed there
+    isolated: dict[str, Any] = {**options, "workers": "processes", "jobs": 1, "client": None}
     runs = [batch(retry, announce=True, **isolated)] if retry else []
     runs.append(batch([f for f in todo if f not in crashed], announce=True, **options))
     try:

@@ -12,6 +12,10 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 import numpy as np
+import numpy.typing as npt
+
+#: a float64 array: a point (3,) or a tensor (3, 3)
+Floats = npt.NDArray[np.float64]
 
 
 @dataclass
@@ -20,8 +24,8 @@ class Rigid:
     (kg·m², about the COM, link axes); volume : float or None (m³)."""
 
     mass: float
-    com: np.ndarray
-    inertia: np.ndarray
+    com: Floats
+    inertia: Floats
     volume: Optional[float] = None
     #: what the numbers were computed from (for the report)
     source: str = ""
@@ -36,9 +40,9 @@ class Rigid:
         inertia = self.about(c) + other.about(c)
         return Rigid(m, c, inertia, _add(self.volume, other.volume), _join(self, other))
 
-    def about(self, point: np.ndarray) -> np.ndarray:
+    def about(self, point: npt.ArrayLike) -> Floats:
         """The inertia tensor about ``point`` (link axes)."""
-        d = np.asarray(point, dtype=float) - self.com
+        d = np.asarray(point, dtype=np.float64) - self.com
         return self.inertia + self.mass * (float(d @ d) * np.eye(3) - np.outer(d, d))
 
     def moved(self, rotation: np.ndarray, translation: np.ndarray) -> Rigid:
