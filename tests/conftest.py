@@ -9,9 +9,41 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+# `make test` (and so CI) sets MASSPROP_REQUIRE_ALL=1: there a test that would skip, for a
+# missing dependency or browser, fails instead and says what is missing; a run by hand
+# of a subset may still skip
+REQUIRE_ALL = os.environ.get("MASSPROP_REQUIRE_ALL") == "1"
+REQUIRE_ALL_HINT = (
+    "MASSPROP_REQUIRE_ALL=1 (make test) runs every test, so this skip is a failure: "
+    "`make test` installs every test dependency at its pin (pins/python.txt) and Chromium"
+)
 MESHES = ROOT / "data" / "meshes"
 CLOSED = ["cow", "fandisk", "homer", "rocker-arm", "cheburashka", "spot"]
 OPEN = ["stanford-bunny", "teapot", "suzanne", "beetle"]
+
+
+def _skip_reason(report: pytest.CollectReport | pytest.TestReport) -> str:
+    longrepr = report.longrepr
+    return longrepr[2] if isinstance(longrepr, tuple) else str(longrepr)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if REQUIRE_ALL and report.skipped and not hasattr(report, "wasxfail"):
+        report.outcome = "failed"
+        report.longrepr = f"skipped: {_skip_reason(report)}\n{REQUIRE_ALL_HINT}"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_make_collect_report(collector):
+    # a module-level importorskip skips the whole file at collection
+    outcome = yield
+    report = outcome.get_result()
+    if REQUIRE_ALL and report.skipped:
+        report.outcome = "failed"
+        report.longrepr = f"{collector.nodeid} skipped: {_skip_reason(report)}\n{REQUIRE_ALL_HINT}"
 
 
 def box(size=(1.0, 1.0, 1.0), center=(0.0, 0.0, 0.0)):

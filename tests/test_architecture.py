@@ -139,6 +139,9 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
 
 
 def test_no_import_circles_in_the_package():
+    # the finder must find a circle where there is one, or the check below cannot fail
+    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
     modules = {}
     for p in PACKAGE.rglob("*.py"):
         rel = p.relative_to(PACKAGE).with_suffix("")
@@ -150,11 +153,6 @@ def test_no_import_circles_in_the_package():
     assert "massprop._report" in graph["massprop.cli.picture"]
     cycle = find_cycle(graph)
     assert cycle is None, "import circle: " + " -> ".join(cycle or [])
-
-
-def test_the_cycle_finder_finds_circles():
-    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
-    assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
 
 
 def test_batch_columns_are_read_from_the_result_types(part):

@@ -123,6 +123,7 @@ def test_parallel_runs_give_the_same_records(folder, serial, workers):
     assert by_file(run) == serial
 
 
+@pytest.mark.integration
 def test_a_dask_cluster_gives_the_same_records(folder, serial):
     distributed = pytest.importorskip("dask.distributed")
     root, _ = folder
@@ -207,6 +208,7 @@ def test_progress_and_summary_when_not_a_terminal(folder, tmp_path):
     assert bad.returncode == 1 and "must be .parquet, .jsonl or .csv" in bad.stderr
 
 
+@pytest.mark.integration
 def test_fsspec_urls_are_read_by_the_workers(tmp_path):
     fsspec = pytest.importorskip("fsspec")
     v, f = box((1.0, 2.0, 3.0))

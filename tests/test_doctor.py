@@ -25,6 +25,8 @@ import pytest
 from massprop._robot.causes import CAUSES
 from massprop.cli import main
 
+pytestmark = pytest.mark.integration
+
 ROBOTS = Path(__file__).resolve().parent.parent / "data" / "robots"
 R2D2 = ROBOTS / "urdf_tutorial"
 OMX = ROBOTS / "open_manipulator_x"

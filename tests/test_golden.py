@@ -5,6 +5,8 @@ oracle; see its ``produced_by``). A regression in any layer, reader to kernel, m
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,9 +18,23 @@ ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = json.loads((ROOT / "tests" / "golden" / "golden.json").read_text())
 
 
-def test_the_golden_file_says_how_it_was_made():
-    assert "oracle" in GOLDEN["produced_by"] and GOLDEN["date"]
-    assert len(GOLDEN["meshes"]) == 6
+@pytest.mark.parametrize("name", sorted(GOLDEN["meshes"]))
+def test_the_command_line_prints_the_exact_values(name):
+    # the path a user takes: the CLI's reader, request and JSON writer, not the API's
+    g = GOLDEN["meshes"][name]
+    r = subprocess.run(
+        [sys.executable, "-m", "massprop", "props", str(ROOT / g["file"]), "--format", "json"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert abs(out["volume"] - g["volume"]) <= 1e-15 * g["volume"]
+    want = np.array(g["inertia"])
+    assert np.linalg.norm(np.array(out["inertia"]) - want) <= 1e-15 * np.linalg.norm(want)
+    size = float(np.linalg.norm(np.ptp(massprop.load(ROOT / g["file"]).vertices, axis=0)))
+    com = out["center_of_mass"]
+    np.testing.assert_allclose(com, g["center_of_mass"], rtol=0, atol=1e-15 * size)
 
 
 @pytest.mark.parametrize("name", sorted(GOLDEN["meshes"]))

@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from conftest import MESHES
 
+pytestmark = pytest.mark.integration
+
 jax = pytest.importorskip("jax")
 jax.config.update("jax_enable_x64", True)
 import jax.numpy as jnp  # noqa: E402

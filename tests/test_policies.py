@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import MESHES, box, lumpy, rotation
+from oracle import exact_mass_properties_fast
 
 import massprop
 
@@ -98,6 +99,11 @@ def test_a_hollow_body_stays_hollow_even_with_its_cavity_scrambled():
     inner = massprop.mass_properties((vi, fo))
     p = massprop.mass_properties(hollow)
     assert p.volume == pytest.approx(outer.volume - inner.volume, rel=1e-14)
+    # and independently: the exact rational integrals over the same float vertices
+    exact = exact_mass_properties_fast(*hollow)
+    assert p.volume == pytest.approx(float(exact["volume"]), rel=1e-15)
+    want = np.array([[float(x) for x in row] for row in exact["inertia"]])
+    assert np.abs(p.inertia - want).max() <= 1e-14 * np.abs(want).max()
     assert not p.warnings
     scrambled = fi.copy()
     scrambled[::3] = scrambled[::3, ::-1]

@@ -19,6 +19,8 @@ import massprop
 from massprop._robot.model import rpy_matrix
 from massprop._sim import quat_from_matrix, rpy_from_matrix
 
+pytestmark = pytest.mark.integration
+
 CLOSED = ["cow", "fandisk", "rocker-arm"]
 
 

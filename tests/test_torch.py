@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from conftest import MESHES, lumpy
 
+pytestmark = pytest.mark.integration
+
 torch = pytest.importorskip("torch")
 
 import massprop  # noqa: E402

@@ -17,6 +17,8 @@ from conftest import MESHES, box
 import massprop
 from massprop._picture import AXIS_COLORS, COM_COLOR
 
+pytestmark = pytest.mark.integration
+
 pytest.importorskip("matplotlib")
 
 

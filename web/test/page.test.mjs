@@ -15,7 +15,10 @@ import { executable, openPage, drop as dropOn, pageUrl, web } from "./chromium.m
 import { FIELDS, meshes, meshNames, pythonProps, twoBoxesObj } from "./python.mjs";
 import { torusStl } from "./torus.mjs";
 
-const skip = executable ? false : "no Chromium (make test installs Debian's chromium when it can)";
+// `make test` sets MASSPROP_REQUIRE_ALL=1: there a missing Chromium fails the tests
+// (in before) instead of skipping them; a run by hand may skip
+const requireAll = process.env.MASSPROP_REQUIRE_ALL === "1";
+const skip = executable || requireAll ? false : "no Chromium (make test installs Debian's chromium)";
 
 let browser, tab, scratch;
 const requests = [];
@@ -23,6 +26,10 @@ const violations = [];
 
 before(async () => {
   if (skip) return;
+  if (!executable) {
+    throw new Error("no Chromium at /usr/bin/chromium or /usr/bin/chromium-browser: the page tests need it " +
+      "(MASSPROP_REQUIRE_ALL=1 runs every test; tools/ensure-chromium.sh installs Debian's chromium)");
+  }
   ({ browser, tab } = await openPage(requests));
   tab.on("pageerror", (e) => violations.push(`page error: ${e.message}`));
   scratch = mkdtempSync(path.join(tmpdir(), "massprop-page-"));

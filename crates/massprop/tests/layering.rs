@@ -79,11 +79,18 @@ fn code_lines(text: &str) -> String {
 
 #[test]
 fn lower_layers_never_import_higher_ones() {
+    // the scanner must see grouped and nested paths and the root's re-exports, or the
+    // check below would pass on a tree it cannot read
+    let paths = crate_paths("use crate::{Error, body::x, Mesh};\nlet a = crate::kernels::f();");
+    assert_eq!(paths, ["Error", "body", "Mesh", "kernels"]);
+    assert_eq!(root_layer("MassProperties"), Some(4));
+    assert_eq!(root_layer("Result"), None);
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut files = Vec::new();
     sources(&src, &mut files);
     let mut violations = Vec::new();
     let mut checked = 0;
+    let mut imports = 0;
     for file in &files {
         let rel = file.strip_prefix(&src).unwrap();
         let top = rel
@@ -111,6 +118,7 @@ fn lower_layers_never_import_higher_ones() {
         };
         checked += 1;
         for name in crate_paths(&code) {
+            imports += 1;
             if let Some(layer) = root_layer(&name) {
                 if layer > own {
                     violations.push(format!(
@@ -127,13 +135,9 @@ fn lower_layers_never_import_higher_ones() {
         checked > 20,
         "only {checked} layered files found under {src:?}"
     );
+    assert!(
+        imports > 100,
+        "only {imports} crate:: paths seen in {checked} files"
+    );
     assert!(violations.is_empty(), "{}", violations.join("\n"));
-}
-
-#[test]
-fn the_path_scanner_sees_grouped_and_nested_imports() {
-    let paths = crate_paths("use crate::{Error, body::x, Mesh};\nlet a = crate::kernels::f();");
-    assert_eq!(paths, ["Error", "body", "Mesh", "kernels"]);
-    assert_eq!(root_layer("MassProperties"), Some(4));
-    assert_eq!(root_layer("Result"), None);
 }
