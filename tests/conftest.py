@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -44,6 +46,44 @@ def pytest_make_collect_report(collector):
     if REQUIRE_ALL and report.skipped:
         report.outcome = "failed"
         report.longrepr = f"{collector.nodeid} skipped: {_skip_reason(report)}\n{REQUIRE_ALL_HINT}"
+
+
+#: the address-space cap of :func:`props_capped`
+CAP_BYTES = 1 << 30
+
+
+# massprop props in a process that reports its own peak memory on its last line. The
+# peak is VmHWM, this process image's own: getrusage's ru_maxrss keeps the peak of the
+# image before exec, the forked copy of the test runner, which is hundreds of MiB once
+# the simulators and frameworks are imported, and so measures the runner, not massprop.
+# The cap is set by the child itself: a preexec_fn would fork the runner, which JAX (once
+# imported) warns may deadlock.
+_LAUNCH = """
+import resource, sys
+resource.setrlimit(resource.RLIMIT_AS, (int(sys.argv[1]), int(sys.argv[1])))
+from massprop.cli import main
+try:
+    code = main(["props", *sys.argv[2:]])
+finally:
+    with open("/proc/self/status") as status:
+        peak = next(int(line.split()[1]) for line in status if line.startswith("VmHWM:"))
+    print(f"peak-rss-kib {peak}", file=sys.stderr)
+sys.exit(code)
+"""
+
+
+def props_capped(path: str, *flags: str, timeout: float = 10) -> tuple[int, str, str, float]:
+    """Exit code, stdout, stderr and peak memory (MiB) of ``massprop props path
+    *flags``, under an address-space cap of :data:`CAP_BYTES` and ``timeout`` s."""
+    r = subprocess.run(
+        [sys.executable, "-c", _LAUNCH, str(CAP_BYTES), path, *flags],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+    *lines, last = r.stderr.rstrip("\n").split("\n")
+    assert last.startswith("peak-rss-kib "), r.stderr[-500:]
+    return r.returncode, r.stdout, "\n".join(lines), int(last.split()[1]) / 1024
 
 
 def box(size=(1.0, 1.0, 1.0), center=(0.0, 0.0, 0.0)):

@@ -291,10 +291,12 @@ impl MassProperties {
 
 /// Warnings for the overlapping components [`prepare`] found, by component number.
 pub(crate) fn overlaps_by_component(prep: &Prepared) -> Vec<String> {
-    prep.overlaps
+    let pairs: Vec<[String; 2]> = prep
+        .overlaps
         .iter()
-        .map(|o| overlap_warning(o.map(|(i, _)| format!("component {i}"))))
-        .collect()
+        .map(|o| o.map(|(i, _)| format!("component {i}")))
+        .collect();
+    overlap_warning(&pairs).into_iter().collect()
 }
 
 /// The parallel-axis theorem: the inertia about `point` of a body of `mass` whose

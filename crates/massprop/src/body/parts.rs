@@ -9,7 +9,7 @@
 //! without parts. When they do not, the whole is the sum of the parts' moments about
 //! one origin near them, each weighted by its density, in double-double: the same
 //! precision promise as one body, wherever the assembly sits.
-use crate::body::inertia::{from_moments, MassProperties};
+use crate::body::inertia::{from_moments, overlaps_by_component, MassProperties};
 use crate::body::materials::Density;
 use crate::body::request::{Mode, Request};
 use crate::kernels::low_order::low_order_sums;
@@ -17,6 +17,7 @@ use crate::kernels::moments::{Moments, Region};
 use crate::mesh::units::UnitChoice;
 use crate::mesh::{frame, FaceIndex, MeshView, Part};
 use crate::numeric::accumulate::Sum2;
+use crate::surface::copies::exact_copies;
 use crate::surface::orient::body_labels;
 use crate::surface::solid::{overlap_warning, prepare, Prepared};
 use crate::{Error, Mesh, Result};
@@ -86,6 +87,8 @@ struct Integrated {
     sums: Vec<Sum2>,
     area: f64,
     surface: Mesh,
+    /// Its components whose volumes overlap, by number within the part.
+    inner_overlaps: Vec<[usize; 2]>,
 }
 
 /// The parts of an assembly, integrated.
@@ -324,6 +327,7 @@ fn integrate_one(
             unit_props: p,
             sums: Vec::new(),
             surface: Mesh::default(),
+            inner_overlaps: Vec::new(),
         });
         return (r.closed, result);
     }
@@ -346,7 +350,8 @@ fn integrate_prepared(
     prep: &Prepared,
     o: [f64; 3],
 ) -> Result<Integrated> {
-    let unit_props = MassProperties::of_prepared(part, prep, 1.0)?;
+    let mut unit_props = MassProperties::of_prepared(part, prep, 1.0)?;
+    unit_props.warnings.extend(overlaps_by_component(prep));
     let surface = match &prep.mesh {
         Some(m) => m.clone(),
         None if prep.negate => part.to_mesh().flipped(),
@@ -358,6 +363,7 @@ fn integrate_prepared(
         sums: low.moments.to_vec(),
         area: low.area.value(),
         surface,
+        inner_overlaps: prep.overlaps.iter().map(|o| o.map(|(i, _)| i)).collect(),
     })
 }
 
@@ -387,12 +393,25 @@ const MAX_OVERLAP_WORK: usize = 400_000_000;
 
 /// Warnings for parts whose volumes overlap (the overlap counts twice).
 fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]) -> Vec<String> {
-    let mut out = Vec::new();
     let meets = |a: &PartProperties, b: &PartProperties| {
         (0..3).all(|k| a.bounds.0[k] < b.bounds.1[k] && b.bounds.0[k] < a.bounds.1[k])
     };
     type Numbered = (usize, Integrated);
-    let boxes: Vec<_> = integrated.iter().map(|(i, _)| parts[*i].bounds).collect();
+    let mut boxes: Vec<_> = integrated.iter().map(|(i, _)| parts[*i].bounds).collect();
+    // exact copies overlap their first entirely; only the firsts are compared pairwise
+    let copy_of = exact_copies(&boxes, |x| triangles(&integrated[x].1.surface));
+    let copies: Vec<[usize; 2]> = copy_of
+        .iter()
+        .enumerate()
+        .filter_map(|(x, c)| c.map(|first| [first, x]))
+        .filter(|&[first, _]| !integrated[first].1.sums.is_empty())
+        .map(|pair| pair.map(|x| integrated[x].0))
+        .collect();
+    for (b, copy) in boxes.iter_mut().zip(&copy_of) {
+        if copy.is_some() {
+            *b = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        }
+    }
     let pairs: Vec<(&Numbered, &Numbered)> = crate::surface::boxes::meeting_pairs(&boxes)
         .into_iter()
         .map(|(x, y)| (&integrated[x], &integrated[y]))
@@ -412,15 +431,35 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
             pairs.len()
         )];
     }
-    for ((i, a), (j, b)) in pairs {
-        if surfaces_overlap(&a.surface, &b.surface) {
-            out.push(overlap_warning([
-                format!("part '{}'", parts[*i].name),
-                format!("part '{}'", parts[*j].name),
-            ]));
-        }
+    let mut overlapping: Vec<[usize; 2]> = pairs
+        .into_iter()
+        .filter(|((_, a), (_, b))| surfaces_overlap(&a.surface, &b.surface))
+        .map(|((i, _), (j, _))| [*i, *j])
+        .chain(copies)
+        .collect();
+    overlapping.sort_unstable();
+    let mut overlapping: Vec<[String; 2]> = overlapping
+        .into_iter()
+        .map(|pair| pair.map(|k| format!("part '{}'", parts[k].name)))
+        .collect();
+    // and the components that overlap inside one part
+    for (i, a) in integrated {
+        let name = &parts[*i].name;
+        overlapping.extend(
+            a.inner_overlaps
+                .iter()
+                .map(|pair| pair.map(|c| format!("part '{name}' component {c}"))),
+        );
     }
-    out
+    overlap_warning(&overlapping).into_iter().collect()
+}
+
+/// The triangles of a mesh.
+fn triangles(m: &Mesh) -> impl ExactSizeIterator<Item = [[f64; 3]; 3]> + '_ {
+    let v = &m.vertices;
+    m.faces
+        .chunks_exact(3)
+        .map(move |t| std::array::from_fn(|c| std::array::from_fn(|k| v[3 * t[c] as usize + k])))
 }
 
 /// Whether two closed, outward surfaces enclose volume in common.

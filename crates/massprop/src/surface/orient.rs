@@ -12,6 +12,7 @@
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::vector::{cross, dot, sub};
 use crate::surface::boxes::{meeting_pairs, Aabb};
+use crate::surface::copies::{exact_copies, wound};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::pairing::{balanced, pair_faces, runs_forward};
 use crate::surface::winding::{inner_points, volumes_overlap, winding_number};
@@ -97,7 +98,8 @@ fn orient_once<I: FaceIndex>(
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
-    let parent = nesting(mesh, &comps, &flip);
+    let copy_of = copies(mesh, &comps, &flip);
+    let parent = nesting(mesh, &comps, &flip, &copy_of);
     // the sign each component must end with, outermost first
     let depth: Vec<usize> = (0..comps.len()).map(|i| depth_of(i, &parent)).collect();
     let mut order: Vec<usize> = (0..comps.len()).collect();
@@ -168,7 +170,7 @@ fn orient_once<I: FaceIndex>(
         }
     }
     debug_assert_eq!(flip.len(), m);
-    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target)
+    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target, &copy_of)
         .into_iter()
         .map(|(i, j)| [(i, comps[i].faces[0]), (j, comps[j].faces[0])])
         .collect();
@@ -207,7 +209,7 @@ pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
-    let parent = nesting(mesh, &comps, &flip);
+    let parent = nesting(mesh, &comps, &flip, &copies(mesh, &comps, &flip));
     let mut label = vec![u32::MAX; mesh.face_count()];
     let mut ids = std::collections::HashMap::new();
     let body: Vec<usize> = (0..comps.len())
@@ -270,6 +272,7 @@ fn overlapping<I: FaceIndex>(
     flip: &[bool],
     parent: &[Option<usize>],
     target: &[f64],
+    copy_of: &[Option<usize>],
 ) -> Vec<(usize, usize)> {
     let ancestor = |mut i: usize, a: usize| {
         for _ in 0..parent.len() {
@@ -284,7 +287,12 @@ fn overlapping<I: FaceIndex>(
     let boxes_meet = |i: usize, j: usize| {
         (0..3).all(|k| comps[i].lo[k] < comps[j].hi[k] && comps[j].lo[k] < comps[i].hi[k])
     };
-    let candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps))
+    // a copy overlaps its original entirely; the originals are probed among themselves
+    let copies: Vec<(usize, usize)> = (0..comps.len())
+        .filter_map(|i| copy_of[i].map(|first| (first, i)))
+        .filter(|&(first, i)| target[first] > 0.0 && target[i] > 0.0)
+        .collect();
+    let candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps, copy_of))
         .into_iter()
         .filter(|&(i, j)| {
             target[i] > 0.0
@@ -299,14 +307,17 @@ fn overlapping<I: FaceIndex>(
         .map(|&(i, j)| OVERLAP_PROBES * (comps[i].faces.len() + comps[j].faces.len()))
         .sum();
     if work > MAX_NESTING_WORK {
-        return Vec::new();
+        return copies;
     }
-    candidates
+    let mut out: Vec<(usize, usize)> = candidates
         .into_iter()
         .filter(|&(i, j)| {
             volumes_overlap(mesh, &comps[i].faces, &comps[j].faces, flip, OVERLAP_PROBES)
         })
-        .collect()
+        .chain(copies)
+        .collect();
+    out.sort_unstable();
+    out
 }
 
 fn depth_of(mut i: usize, parent: &[Option<usize>]) -> usize {
@@ -446,8 +457,31 @@ impl ParityUnionFind {
     }
 }
 
-fn boxes_of(comps: &[Component]) -> Vec<Aabb> {
-    comps.iter().map(|c| (c.lo, c.hi)).collect()
+/// The components' boxes; a copy's is empty (it meets nothing), so that it is compared
+/// through its original only.
+fn boxes_of(comps: &[Component], copy_of: &[Option<usize>]) -> Vec<Aabb> {
+    const NOWHERE: Aabb = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    comps
+        .iter()
+        .zip(copy_of)
+        .map(|(c, copy)| {
+            if copy.is_some() {
+                NOWHERE
+            } else {
+                (c.lo, c.hi)
+            }
+        })
+        .collect()
+}
+
+/// [`exact_copies`] of the components.
+fn copies<I: FaceIndex>(
+    mesh: &MeshView<'_, I>,
+    comps: &[Component],
+    flip: &[bool],
+) -> Vec<Option<usize>> {
+    let boxes: Vec<_> = comps.iter().map(|c| (c.lo, c.hi)).collect();
+    exact_copies(&boxes, |i| wound(mesh, &comps[i].faces, flip))
 }
 
 fn bounds<I: FaceIndex>(mesh: &MeshView<'_, I>, faces: &[u32]) -> ([f64; 3], [f64; 3]) {
@@ -469,6 +503,7 @@ fn nesting<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     comps: &[Component],
     flip: &[bool],
+    copy_of: &[Option<usize>],
 ) -> Vec<Option<usize>> {
     let n = comps.len();
     let mut parent = vec![None; n];
@@ -479,7 +514,7 @@ fn nesting<I: FaceIndex>(
         (0..3).all(|k| comps[j].lo[k] <= comps[i].lo[k] && comps[i].hi[k] <= comps[j].hi[k])
     };
     // only boxes that meet can contain one another: a sweep finds them
-    let mut candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps))
+    let mut candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps, copy_of))
         .into_iter()
         .flat_map(|(i, j)| [(i, j), (j, i)])
         .filter(|&(i, j)| inside_box(i, j) && comps[j].volume.abs() > comps[i].volume.abs())
@@ -515,6 +550,12 @@ fn nesting<I: FaceIndex>(
     }
     for i in 0..n {
         parent[i] = best[i].map(|(j, _)| j);
+    }
+    // a copy is nested where its original is (copies come after their originals)
+    for i in 0..n {
+        if let Some(first) = copy_of[i] {
+            parent[i] = parent[first];
+        }
     }
     parent
 }

@@ -86,8 +86,16 @@ pub(crate) fn pair_faces<I: FaceIndex>(
                 .map(|i| runs_forward(mesh, he, g, i) != reversed(g.face(i)))
                 .collect();
             let pieces: Vec<u32> = (0..n).map(|i| piece(g.face(i))).collect();
-            let order = angular_order(mesh, g, &forward);
-            pair_in_order(&order, &forward, &pieces)
+            let (order, angle) = angular_order(mesh, g, &forward);
+            // a stack: faces at one angle running the edge one way (coincident copies of
+            // a face), in face order, so that the k-th copy of one face pairs with the
+            // k-th copy of its neighbour
+            let stack: Vec<(u64, bool)> = angle
+                .iter()
+                .map(|a| a.to_bits())
+                .zip(forward.iter().copied())
+                .collect();
+            pair_in_order(&order, &forward, &pieces, &stack)
         }
     }
 }
@@ -96,7 +104,15 @@ pub(crate) fn pair_faces<I: FaceIndex>(
 /// neighbouring faces on the edge first, then solid wedges (a backward face followed
 /// by a forward one), then among the faces left, the wedges of inside-out parts (a
 /// forward face followed by a backward one), then neighbours whatever their winding.
-fn pair_in_order(order: &[usize], forward: &[bool], pieces: &[u32]) -> Pairs {
+/// Consecutive faces with equal `stack` keys (one angle, one direction) are one stack
+/// of coincident faces: a wedge between two stacks pairs their faces one to one, in
+/// order, however many there are.
+fn pair_in_order(
+    order: &[usize],
+    forward: &[bool],
+    pieces: &[u32],
+    stack: &[(u64, bool)],
+) -> Pairs {
     let mut pairs = Vec::new();
     let n = order.len();
     let on_edge = |p: u32| pieces.iter().filter(|&&q| q == p).count();
@@ -110,48 +126,72 @@ fn pair_in_order(order: &[usize], forward: &[bool], pieces: &[u32]) -> Pairs {
             pairs.push((a, b));
         }
     }
-    let mut left: Vec<usize> = (0..n).filter(|&i| !taken[i]).map(|i| order[i]).collect();
+    let left: Vec<usize> = (0..n).filter(|&i| !taken[i]).map(|i| order[i]).collect();
+    let mut ring = stacks(&left, stack);
     for wedge in [(false, true), (true, false)] {
-        left = take_wedges(&left, forward, wedge, &mut pairs);
+        ring = take_wedges(ring, forward, wedge, &mut pairs);
     }
+    let left: Vec<usize> = ring.into_iter().flatten().collect();
     for two in left.chunks_exact(2) {
         pairs.push((two[0], two[1]));
     }
     pairs
 }
 
-/// Pairs each face of the cyclic sequence `ring` whose direction is `wedge.0` with
-/// the next one when that one's is `wedge.1`; returns the faces left, in order.
+/// The faces of `ring` (in angular order) as runs of equal `stack` keys.
+fn stacks(ring: &[usize], stack: &[(u64, bool)]) -> Vec<Vec<usize>> {
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for &f in ring {
+        match out.last_mut() {
+            Some(run) if stack[run[0]] == stack[f] => run.push(f),
+            _ => out.push(vec![f]),
+        }
+    }
+    out
+}
+
+/// Pairs the faces of each stack of the cyclic sequence `ring` whose direction is
+/// `wedge.0` with those of the next stack when that one's is `wedge.1`, one to one in
+/// order; returns the stacks with faces left, in order.
 fn take_wedges(
-    ring: &[usize],
+    ring: Vec<Vec<usize>>,
     forward: &[bool],
     wedge: (bool, bool),
     pairs: &mut Pairs,
-) -> Vec<usize> {
+) -> Vec<Vec<usize>> {
     let n = ring.len();
     if n < 2 {
-        return ring.to_vec();
+        return ring;
     }
-    let mut taken = vec![false; n];
+    // each stack is the first of at most one wedge and the second of at most one (a
+    // stack has one direction), so the counts taken from it never overlap
+    let mut used = vec![0usize; n];
+    let mut second = vec![0usize; n];
     for i in 0..n {
         let j = (i + 1) % n;
-        let fits = forward[ring[i]] == wedge.0 && forward[ring[j]] == wedge.1;
-        if fits && !taken[i] && !taken[j] {
-            taken[i] = true;
-            taken[j] = true;
-            pairs.push((ring[i], ring[j]));
+        if forward[ring[i][0]] == wedge.0 && forward[ring[j][0]] == wedge.1 {
+            let k = ring[i].len().min(ring[j].len());
+            for m in 0..k {
+                pairs.push((ring[i][m], ring[j][m]));
+            }
+            used[i] = k;
+            second[j] = k;
         }
     }
-    (0..n).filter(|&i| !taken[i]).map(|i| ring[i]).collect()
+    ring.into_iter()
+        .enumerate()
+        .map(|(i, s)| s[used[i].max(second[i])..].to_vec())
+        .filter(|s| !s.is_empty())
+        .collect()
 }
 
 /// The group's faces sorted by the angle of their third vertex about the edge; at
-/// equal angles, forward faces first.
+/// equal angles, forward faces first, then in face order. Also the angle of each.
 fn angular_order<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     g: &Group<'_>,
     forward: &[bool],
-) -> Vec<usize> {
+) -> (Vec<usize>, Vec<f64>) {
     let corner = |i: usize, k: u8| {
         let t = mesh.face(g.face(i) as usize);
         mesh.vertex(t[((g.corner(i) + k) % 3) as usize])
@@ -177,17 +217,32 @@ fn angular_order<I: FaceIndex>(
             (libm::atan2(dot(u, e2), dot(u, e1)), !forward[i], i)
         })
         .collect();
-    keyed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
-    keyed.into_iter().map(|(_, _, i)| i).collect()
+    keyed.sort_by(|x, y| {
+        x.0.total_cmp(&y.0)
+            .then(x.1.cmp(&y.1))
+            .then(g.face(x.2).cmp(&g.face(y.2)))
+    });
+    let mut angle = vec![0.0; g.len()];
+    for &(a, _, i) in &keyed {
+        angle[i] = a;
+    }
+    (keyed.into_iter().map(|(_, _, i)| i).collect(), angle)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// Each face at an angle of its own (no stacks).
+    fn alone(forward: &[bool]) -> Vec<(u64, bool)> {
+        (0..forward.len() as u64)
+            .zip(forward.iter().copied())
+            .collect()
+    }
+
     fn pairs(order: &[usize], forward: &[bool]) -> Pairs {
         let own: Vec<u32> = (0..forward.len() as u32).collect();
-        let mut p = pair_in_order(order, forward, &own);
+        let mut p = pair_in_order(order, forward, &own, &alone(forward));
         for x in p.iter_mut() {
             *x = (x.0.min(x.1), x.0.max(x.1));
         }
@@ -203,7 +258,8 @@ mod tests {
             [(0, 1), (2, 3)]
         );
         // faces of one sheet go together whatever their winding
-        let p = pair_in_order(&[0, 1, 2, 3], &[true, true, false, false], &[7, 9, 9, 7]);
+        let fw = [true, true, false, false];
+        let p = pair_in_order(&[0, 1, 2, 3], &fw, &[7, 9, 9, 7], &alone(&fw));
         assert_eq!(p, [(1, 2), (3, 0)]);
         // the wedge can wrap around the cut of the angles
         assert_eq!(
@@ -221,5 +277,26 @@ mod tests {
         );
         // a fin: three faces, the odd one out is left unpaired
         assert_eq!(pairs(&[0, 1, 2], &[false, true, true]), [(0, 1)]);
+    }
+
+    #[test]
+    fn coincident_copies_pair_copy_by_copy() {
+        // three copies of a part: its faces A (forward, one angle) and B (backward,
+        // another), each given three times, the copies in face order
+        let fw = [true, true, true, false, false, false];
+        let stack: Vec<(u64, bool)> = fw.iter().map(|&f| (u64::from(!f), f)).collect();
+        let own: Vec<u32> = (0..6).collect();
+        let p = pair_in_order(&[0, 1, 2, 3, 4, 5], &fw, &own, &stack);
+        assert_eq!(p, [(3, 0), (4, 1), (5, 2)]);
+        // one copy inside out: its faces run the edge the other way, at the same angles
+        let fw = [true, true, false, true, false, false];
+        let stack: Vec<(u64, bool)> = [0, 0, 0, 1, 1, 1]
+            .iter()
+            .zip(fw)
+            .map(|(&a, f)| (a, f))
+            .collect();
+        let p = pair_in_order(&[0, 1, 2, 3, 4, 5], &fw, &own, &stack);
+        // the inside-out copy's faces pair with each other, the outward copies' theirs
+        assert_eq!(p, [(2, 3), (4, 0), (5, 1)]);
     }
 }

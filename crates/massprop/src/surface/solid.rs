@@ -74,13 +74,37 @@ pub struct Prepared {
     pub overlaps: Vec<[(usize, u32); 2]>,
 }
 
-/// The warning for two overlapping parts, named by `name` (given a face of each).
-pub fn overlap_warning(names: [String; 2]) -> String {
-    format!(
-        "{} and {} overlap: the volume they share is counted twice (give the overlap to \
-         one part, or model it as one solid)",
-        names[0], names[1]
-    )
+/// How many pairs an overlap warning names; the rest are counted.
+const OVERLAP_EXAMPLES: usize = 3;
+
+/// The one warning for the pairs of parts whose volumes overlap (each part named as the
+/// caller names it), or `None` when there are none. However many pairs there are, the
+/// text stays short: their number, the parts involved and a few examples.
+pub fn overlap_warning(pairs: &[[String; 2]]) -> Option<String> {
+    const COUNTED: &str = "the volume they share is counted twice (give the overlap to \
+                           one part, or model it as one solid)";
+    match pairs {
+        [] => None,
+        [[a, b]] => Some(format!("{a} and {b} overlap: {COUNTED}")),
+        _ => {
+            let parts: std::collections::BTreeSet<&String> = pairs.iter().flatten().collect();
+            let shown: Vec<String> = pairs
+                .iter()
+                .take(OVERLAP_EXAMPLES)
+                .map(|[a, b]| format!("{a} and {b}"))
+                .collect();
+            let more = match pairs.len() - shown.len() {
+                0 => String::new(),
+                n => format!(", and {n} more pairs"),
+            };
+            Some(format!(
+                "{} pairs of parts overlap, among {} parts ({}{more}): {COUNTED}",
+                pairs.len(),
+                parts.len(),
+                shown.join(", ")
+            ))
+        }
+    }
 }
 
 /// Checks the mesh and applies the policies. Refuses with [`Error::NotASolid`] (the

@@ -513,8 +513,10 @@ mod tests {
         assert_eq!(r.inconsistent_edges, 3 * turned);
         assert_eq!(r.nonmanifold_edges, 3 * doubled);
         // the boxes touch at single corners only: 300 components, 299 bow ties at
-        // least (a missing or doubled face can split more fans)
-        assert_eq!(r.components, 300);
+        // least (a missing or doubled face can split more fans); a doubled triangle's
+        // two copies are a stack on each of its edges, whose first copy pairs with the
+        // box's neighbouring face every time, so the second is a sheet of its own
+        assert_eq!(r.components, 300 + doubled);
         assert!(r.nonmanifold_vertices >= 299, "{r:?}");
         assert_eq!(r.boundary_edge_examples.len(), EXAMPLES);
     }

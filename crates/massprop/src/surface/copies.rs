@@ -1,0 +1,86 @@
+//! Exact copies: components made of the same triangles at the same place, wound the same
+//! way (a part pasted twice, instances of one mesh left at one transform, bricks
+//! stacked by accident).
+//!
+//! Copies of one solid overlap entirely, so each is counted again; they are found here
+//! in time linear in the faces, so that the nesting and overlap analyses compare each
+//! distinct component once instead of every pair of the copies (10 000 copies would be
+//! 50 million pairs of boxes that meet).
+use std::collections::HashMap;
+
+use crate::mesh::{FaceIndex, MeshView};
+
+/// A triangle's corners as coordinate bits, from its smallest corner on (its winding
+/// kept): equal for the same triangle however its corners were numbered.
+type Canonical = [u64; 9];
+
+/// For each of `n` components with boxes `boxes`, the first earlier component it is an
+/// exact copy of, or `None`; `triangles(i)` gives the triangles of component `i` as
+/// wound. Components are compared only when their face counts and boxes agree to the
+/// bit (a box is exact, a volume summed in another face order is not), so a mesh
+/// without copies costs one hash per component.
+pub(crate) fn exact_copies<T>(
+    boxes: &[([f64; 3], [f64; 3])],
+    triangles: impl Fn(usize) -> T,
+) -> Vec<Option<usize>>
+where
+    T: ExactSizeIterator<Item = [[f64; 3]; 3]>,
+{
+    let n = boxes.len();
+    let mut copy_of = vec![None; n];
+    let bits = |p: [f64; 3]| p.map(|x| (x + 0.0).to_bits());
+    let mut alike: HashMap<_, Vec<usize>> = HashMap::new();
+    for (i, &(lo, hi)) in boxes.iter().enumerate() {
+        alike
+            .entry((triangles(i).len(), bits(lo), bits(hi)))
+            .or_default()
+            .push(i);
+    }
+    let mut groups: Vec<Vec<usize>> = alike.into_values().filter(|g| g.len() > 1).collect();
+    groups.sort_unstable();
+    for group in groups {
+        // distinct shapes among the alike, each with its first component
+        let mut seen: Vec<(Vec<Canonical>, usize)> = Vec::new();
+        for i in group {
+            let shape = canonical(triangles(i));
+            match seen.iter().find(|(s, _)| *s == shape) {
+                Some(&(_, first)) => copy_of[i] = Some(first),
+                None => seen.push((shape, i)),
+            }
+        }
+    }
+    copy_of
+}
+
+/// The triangles, each from its smallest corner (its winding kept), sorted.
+fn canonical(triangles: impl Iterator<Item = [[f64; 3]; 3]>) -> Vec<Canonical> {
+    let mut out: Vec<Canonical> = triangles
+        .map(|t| {
+            let t = t.map(|p| p.map(|x| (x + 0.0).to_bits()));
+            let first = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+            let mut bits = [0u64; 9];
+            for k in 0..3 {
+                bits[3 * k..3 * k + 3].copy_from_slice(&t[(first + k) % 3]);
+            }
+            bits
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}
+
+/// The triangles of `faces` of `mesh`, wound as `flip` says.
+pub(crate) fn wound<'a, I: FaceIndex>(
+    mesh: &'a MeshView<'_, I>,
+    faces: &'a [u32],
+    flip: &'a [bool],
+) -> impl ExactSizeIterator<Item = [[f64; 3]; 3]> + 'a {
+    faces.iter().map(move |&f| {
+        let [a, b, c] = mesh.triangle(f as usize);
+        if flip[f as usize] {
+            [a, c, b]
+        } else {
+            [a, b, c]
+        }
+    })
+}

@@ -1,0 +1,141 @@
+"""Many parts, many of them copies of one mesh at one place (bolts, bricks, a part pasted
+twice): the right answer, one short overlap warning, in seconds and bounded memory.
+
+n closed, outward copies of one solid at one place are a closed cycle whose integral is
+n times the solid's. The values are the unit tetrahedron's closed forms (corners 0, e1,
+e2, e3): volume 1/6, centre (1/4, 1/4, 1/4), central inertia 1/80 on the diagonal and
++1/480 off it (−∫xy dV). Each file runs in a process of its own, capped at 1 GiB and
+10 s, that reports its own peak memory (conftest.props_capped)."""
+
+from __future__ import annotations
+
+import base64
+import json
+import struct
+
+import numpy as np
+import pytest
+from conftest import props_capped
+
+# the tetrahedron's corners and outward faces
+CORNERS = [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
+FACES = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+PEAK_MIB = 256
+
+
+def copies_obj(path, n: int, shift: float = 0.0) -> None:
+    """n tetrahedra as OBJ objects, the k-th moved by k·shift along x."""
+    lines = []
+    for k in range(n):
+        lines.append(f"o t{k}")
+        lines += [f"v {x + k * shift!r} {y!r} {z!r}" for x, y, z in CORNERS]
+        lines += ["f " + " ".join(str(4 * k + i + 1) for i in f) for f in FACES]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def copies_gltf(path, primitives: int = 1, nodes: int = 1, spacing: float = 2.0) -> None:
+    """One tetrahedron mesh with ``primitives`` primitives (all the same accessors, one
+    place), used by ``nodes`` nodes ``spacing`` apart along x."""
+    positions = struct.pack("<12f", *(c for p in CORNERS for c in p))
+    indices = struct.pack("<12H", *(i for f in FACES for i in f))
+    data = positions + indices
+    uri = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+    gltf = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": len(data), "uri": uri}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
+            {"buffer": 0, "byteOffset": 48, "byteLength": 24},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
+            {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"},
+        ],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}] * primitives}],
+        "nodes": [{"mesh": 0, "translation": [spacing * i, 0.0, 0.0]} for i in range(nodes)],
+        "scenes": [{"nodes": list(range(nodes))}],
+        "scene": 0,
+    }
+    path.write_text(json.dumps(gltf, separators=(",", ":")))
+
+
+def run(path, *flags):
+    code, out, err, peak = props_capped(str(path), "--format", "json", *flags)
+    assert code == 0, err[-1000:]
+    assert peak < PEAK_MIB, f"{path.name}: peak {peak:.0f} MiB"
+    return json.loads(out)
+
+
+def assert_tetrahedra(p: dict, n: int, centre=(0.25, 0.25, 0.25)) -> None:
+    assert p["volume"] == pytest.approx(n / 6, rel=1e-14)
+    np.testing.assert_allclose(p["center_of_mass"], centre, rtol=1e-14)
+
+
+def overlap_warnings(p: dict) -> list[str]:
+    return [w for w in p["warnings"] if "overlap" in w]
+
+
+@pytest.mark.parametrize("n", [2, 3, 10, 100, 3000])
+def test_coincident_copies_count_each_copy_and_say_so_once(tmp_path, n):
+    f = tmp_path / f"copies{n}.obj"
+    copies_obj(f, n)
+    p = run(f)
+    assert_tetrahedra(p, n)
+    want = np.full((3, 3), n / 480)
+    np.fill_diagonal(want, n / 80)
+    np.testing.assert_allclose(p["inertia"], want, rtol=1e-13)
+    (w,) = overlap_warnings(p)
+    if n == 2:
+        assert w.startswith("component 0 and component 1 overlap: the volume they share")
+    else:
+        # each copy overlaps the first entirely
+        assert w.startswith(f"{n - 1} pairs of parts overlap, among {n} parts (component 0 and ")
+    assert len(w) < 300
+
+
+def test_copies_shifted_a_little_are_one_warning_with_the_count(tmp_path):
+    f = tmp_path / "shifted.obj"
+    copies_obj(f, 50, shift=0.01)
+    p = run(f)
+    assert_tetrahedra(p, 50, centre=(0.25 + 0.01 * 49 / 2, 0.25, 0.25))
+    (w,) = overlap_warnings(p)
+    assert w.startswith(
+        "1225 pairs of parts overlap, among 50 parts (component 0 and component 1, "
+    )
+    assert w.count(" and component ") == 3 and "and 1222 more pairs" in w
+
+
+@pytest.mark.parametrize("n", [1000, 20_000])
+def test_a_gltf_mesh_of_many_coincident_primitives(tmp_path, n):
+    f = tmp_path / f"primitives{n}.gltf"
+    copies_gltf(f, primitives=n)
+    p = run(f)
+    assert_tetrahedra(p, n)
+    (w,) = overlap_warnings(p)
+    assert w.startswith(f"{n - 1} pairs of parts overlap, among {n} parts")
+
+
+def test_per_part_names_the_overlaps_inside_a_part(tmp_path):
+    # the primitives of one node are one part: the overlap is inside it, and both the
+    # part and the whole say so
+    f = tmp_path / "primitives.gltf"
+    copies_gltf(f, primitives=100)
+    p = run(f, "--per-part")
+    assert_tetrahedra(p, 100)
+    (part,) = p["parts"]
+    (w,) = overlap_warnings(part)
+    assert w.startswith("99 pairs of parts overlap, among 100 parts (component 0 and component 1")
+    (w,) = overlap_warnings(p)
+    assert w.startswith(
+        "99 pairs of parts overlap, among 100 parts (part 'node 0' component 0 and part "
+        "'node 0' component 1, "
+    )
+
+
+def test_many_instances_side_by_side_do_not_overlap(tmp_path):
+    n = 20_000
+    f = tmp_path / "instances.gltf"
+    copies_gltf(f, nodes=n)
+    p = run(f)
+    assert_tetrahedra(p, n, centre=(0.25 + 2.0 * (n - 1) / 2, 0.25, 0.25))
+    assert not overlap_warnings(p)
