@@ -21,13 +21,14 @@ REQUIREMENTS = -r <(python3 tools/pins.py requirements $(1))
 $(STAMP): pyproject.toml $(PINS) tools/pins.py
 	test -x $(PY) || python3 -m venv $(VENV)
 	$(PIP) install -c $(PINS) $(call REQUIREMENTS,build lint)
-	$(PY) tools/pins.py check
 	touch $(STAMP)
 
 # the simulators that check the URDF and MJCF output and the doctor's verdicts (MuJoCo,
 # PyBullet, Drake), pxr for USD stages, JAX and PyTorch for massprop.jax and massprop.torch,
 # mpmath for the exact eigenproblem of the error-bound tests, the Dask, fsspec and Parquet
 # of batch runs, matplotlib for pictures and Chromium for the HTML report and the page
+# the check comes once every group is installed: a moved pin of a test dependency is
+# installed here, after the build tools
 $(TEST_STAMP): $(STAMP)
 	$(PIP) install -c $(PINS) $(call REQUIREMENTS,test)
 	$(PY) tools/pins.py check

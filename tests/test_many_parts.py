@@ -17,6 +17,8 @@ import numpy as np
 import pytest
 from conftest import props_capped
 
+import massprop
+
 # the tetrahedron's corners and outward faces
 CORNERS = [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
 FACES = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
@@ -33,9 +35,12 @@ def copies_obj(path, n: int, shift: float = 0.0) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def copies_gltf(path, primitives: int = 1, nodes: int = 1, spacing: float = 2.0) -> None:
+def copies_gltf(
+    path, primitives: int = 1, nodes: int = 1, spacing: float = 2.0, materials: int = 0
+) -> None:
     """One tetrahedron mesh with ``primitives`` primitives (all the same accessors, one
-    place), used by ``nodes`` nodes ``spacing`` apart along x."""
+    place), used by ``nodes`` nodes ``spacing`` apart along x; with ``materials``, the
+    primitives take them in turn."""
     positions = struct.pack("<12f", *(c for p in CORNERS for c in p))
     indices = struct.pack("<12H", *(i for f in FACES for i in f))
     data = positions + indices
@@ -51,7 +56,16 @@ def copies_gltf(path, primitives: int = 1, nodes: int = 1, spacing: float = 2.0)
             {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
             {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"},
         ],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}] * primitives}],
+        "meshes": [
+            {
+                "primitives": [
+                    {"attributes": {"POSITION": 0}, "indices": 1}
+                    | ({"material": j % materials} if materials else {})
+                    for j in range(primitives)
+                ]
+            }
+        ],
+        "materials": [{"name": f"m{k}"} for k in range(materials)],
         "nodes": [{"mesh": 0, "translation": [spacing * i, 0.0, 0.0]} for i in range(nodes)],
         "scenes": [{"nodes": list(range(nodes))}],
         "scene": 0,
@@ -139,3 +153,18 @@ def test_many_instances_side_by_side_do_not_overlap(tmp_path):
     p = run(f)
     assert_tetrahedra(p, n, centre=(0.25 + 2.0 * (n - 1) / 2, 0.25, 0.25))
     assert not overlap_warnings(p)
+
+
+def test_many_parts_split_by_material_in_linear_time(tmp_path):
+    # 20 000 nodes whose two primitives have two materials: 40 000 parts named
+    # 'node k [m0]' and 'node k [m1]' (the grouping by name was quadratic in the parts)
+    n = 20_000
+    f = tmp_path / "materials.gltf"
+    copies_gltf(f, primitives=2, nodes=n, materials=2)
+    p = run(f)
+    assert_tetrahedra(p, 2 * n, centre=(0.25 + 2.0 * (n - 1) / 2, 0.25, 0.25))
+    # the two primitives of a node coincide: each node's pair overlaps, nothing else
+    (w,) = overlap_warnings(p)
+    assert w.startswith(f"{n} pairs of parts overlap, among {2 * n} parts (component 0 and ")
+    names = [q.name for q in massprop.load(f).parts]
+    assert len(names) == 2 * n and names[:3] == ["node 0 [m0]", "node 0 [m1]", "node 1 [m0]"]

@@ -13,6 +13,7 @@ use std::path::Path;
 use base64::Engine;
 use serde_json::Value;
 
+use crate::io::gltf_json::{Document, Fields, Node, Primitive};
 use crate::io::labels::parts_by_material;
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
@@ -33,7 +34,9 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
     } else {
         (bytes, None)
     };
-    let doc: Value = serde_json::from_slice(json).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    let doc: Document =
+        serde_json::from_slice(json).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    let (nodes, meshes, doc) = doc.split();
     let version = doc["asset"]["version"].as_str().unwrap_or("");
     if !version.starts_with('2') {
         return Err(format!(
@@ -54,7 +57,7 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
             let k = index(k, scenes.len(), "scene")?;
             scene_roots(&scenes[k])?
         }
-        None if scenes.is_empty() => (0..list(&doc, "nodes").len()).collect(),
+        None if scenes.is_empty() => (0..nodes.len()).collect(),
         None => {
             let mut all = Vec::new();
             for s in scenes {
@@ -63,13 +66,11 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
             all
         }
     };
-    let nodes = list(&doc, "nodes");
-    let meshes = list(&doc, "meshes");
     let materials = list(&doc, "materials");
     // each node's faces and name, and each face's material
     let mut items: Vec<(String, std::ops::Range<usize>)> = Vec::new();
     let mut face_material: Vec<Option<String>> = Vec::new();
-    one_parent_each(nodes, &roots)?;
+    one_parent_each(&nodes, &roots)?;
     let limit = crate::io::triangle_limit();
     let mut expanded: u64 = 0;
     let mut stack: Vec<(usize, Mat4, usize)> =
@@ -85,21 +86,22 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         }
         let node = &nodes[n];
         let world = mul(&parent, &node_matrix(node, n)?);
-        if let Some(k) = node.get("mesh") {
+        if let Some(k) = node.field("mesh") {
             let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
             let start = mesh.faces.len() / 3;
             // count before expanding: nodes may place one mesh many times
-            expanded += list(&meshes[k], "primitives")
+            expanded += meshes[k]
+                .primitives
                 .iter()
                 .map(|prim| primitive_triangles(&doc, prim))
                 .sum::<u64>();
             if expanded > limit {
                 return Err(crate::io::too_many_triangles(expanded, "the scene"));
             }
-            for (j, prim) in list(&meshes[k], "primitives").iter().enumerate() {
+            for (j, prim) in meshes[k].primitives.iter().enumerate() {
                 let what = format!("mesh {k} primitive {j}");
                 add_primitive(&mut mesh, &doc, prim, &buffers, &world, &what)?;
-                let material = prim.get("material").and_then(|m| m.as_u64()).map(|m| {
+                let material = prim.field("material").and_then(|m| m.as_u64()).map(|m| {
                     materials
                         .get(m as usize)
                         .and_then(|x| x["name"].as_str())
@@ -107,9 +109,10 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
                 });
                 face_material.resize(mesh.faces.len() / 3, material);
             }
-            let name = node["name"]
-                .as_str()
-                .or(meshes[k]["name"].as_str())
+            let name = node
+                .field("name")
+                .and_then(Value::as_str)
+                .or(meshes[k].name.as_ref().and_then(Value::as_str))
                 .map(str::to_string)
                 .unwrap_or_else(|| format!("node {n}"));
             let end = mesh.faces.len() / 3;
@@ -117,7 +120,7 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
                 items.push((name, start..end));
             }
         }
-        for child in indices(node.get("children"), &format!("node {n} children"))?
+        for child in indices(node.field("children"), &format!("node {n} children"))?
             .into_iter()
             .rev()
         {
@@ -133,7 +136,7 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
 
 /// Refuses a node that is a child twice, or a child and a scene root: glTF nodes have
 /// one parent (section 3.5.3), and a node listed twice would be expanded twice per level.
-fn one_parent_each(nodes: &[Value], roots: &[usize]) -> Result<(), String> {
+fn one_parent_each(nodes: &[Node], roots: &[usize]) -> Result<(), String> {
     let mut parent: Vec<Option<String>> = vec![None; nodes.len()];
     for &r in roots {
         if let Some(p) = parent.get_mut(r) {
@@ -141,7 +144,7 @@ fn one_parent_each(nodes: &[Value], roots: &[usize]) -> Result<(), String> {
         }
     }
     for (n, node) in nodes.iter().enumerate() {
-        for child in indices(node.get("children"), &format!("node {n} children"))? {
+        for child in indices(node.field("children"), &format!("node {n} children"))? {
             let Some(slot) = parent.get_mut(child) else {
                 continue; // an index out of range is reported when it is walked
             };
@@ -158,7 +161,7 @@ fn one_parent_each(nodes: &[Value], roots: &[usize]) -> Result<(), String> {
 }
 
 /// The triangles a primitive declares (its accessor counts), before reading it.
-fn primitive_triangles(doc: &Value, prim: &Value) -> u64 {
+fn primitive_triangles(doc: &Value, prim: &Primitive) -> u64 {
     let accessors = list(doc, "accessors");
     let count = |k: Option<&Value>| {
         k.and_then(Value::as_u64)
@@ -166,11 +169,11 @@ fn primitive_triangles(doc: &Value, prim: &Value) -> u64 {
             .and_then(|a| a["count"].as_u64())
             .unwrap_or(0)
     };
-    let n = match prim.get("indices") {
+    let n = match prim.field("indices") {
         Some(k) => count(Some(k)),
-        None => count(prim.get("attributes").and_then(|a| a.get("POSITION"))),
+        None => count(prim.position()),
     };
-    match prim.get("mode").and_then(Value::as_u64).unwrap_or(4) {
+    match prim.field("mode").and_then(Value::as_u64).unwrap_or(4) {
         4 => n / 3,
         5 | 6 => n.saturating_sub(2),
         _ => 0,
@@ -238,8 +241,8 @@ fn indices(v: Option<&Value>, what: &str) -> Result<Vec<usize>, String> {
         .collect()
 }
 
-fn uint(v: &Value, key: &str, default: Option<usize>, what: &str) -> Result<usize, String> {
-    match v.get(key) {
+fn uint(v: &impl Fields, key: &str, default: Option<usize>, what: &str) -> Result<usize, String> {
+    match v.field(key) {
         None => default.ok_or_else(|| format!("{what} lacks '{key}'")),
         Some(x) => x
             .as_u64()
@@ -362,9 +365,9 @@ fn percent_decode(s: &str) -> String {
 }
 
 /// The node's local transform (column-major in glTF; `m[col][row]` here) in f64.
-fn node_matrix(node: &Value, index: usize) -> Result<Mat4, String> {
+fn node_matrix(node: &Node, index: usize) -> Result<Mat4, String> {
     let nums = |key: &str, n: usize| -> Result<Option<Vec<f64>>, String> {
-        match node.get(key) {
+        match node.field(key) {
             None => Ok(None),
             Some(v) => {
                 let a: Option<Vec<f64>> = v
@@ -416,7 +419,7 @@ fn det3(m: &Mat4) -> f64 {
 fn add_primitive(
     mesh: &mut Mesh,
     doc: &Value,
-    prim: &Value,
+    prim: &Primitive,
     buffers: &[Vec<u8>],
     world: &Mat4,
     what: &str,
@@ -427,8 +430,8 @@ fn add_primitive(
         return Ok(());
     }
     let accessors = list(doc, "accessors");
-    let pos = prim["attributes"]
-        .get("POSITION")
+    let pos = prim
+        .position()
         .ok_or_else(|| format!("{what} has no POSITION attribute"))?;
     let pos = &accessors[index(pos, accessors.len(), &format!("{what} POSITION accessor"))?];
     if pos["type"] != "VEC3" || pos["componentType"] != 5126 {
@@ -447,7 +450,7 @@ fn add_primitive(
         }
         mesh.vertices.extend_from_slice(&q);
     }
-    let idx: Vec<f64> = match prim.get("indices") {
+    let idx: Vec<f64> = match prim.field("indices") {
         Some(k) => {
             let a = &accessors[index(k, accessors.len(), &format!("{what} indices accessor"))?];
             if a["type"] != "SCALAR" || ![5121, 5123, 5125].iter().any(|&c| a["componentType"] == c)

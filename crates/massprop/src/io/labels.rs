@@ -17,15 +17,22 @@ pub(crate) fn group_by_label(mesh: &mut Mesh, labels: &[u32], name: impl Fn(u32)
             order.len() - 1
         });
     }
+    // each face's rank, then a stable sort by it; the counts of each rank in one pass
+    // (a count per label over all faces would be quadratic in the parts)
+    let ranks: Vec<usize> = labels.iter().map(|l| rank[l]).collect();
+    let mut count = vec![0usize; order.len()];
+    for &r in &ranks {
+        count[r] += 1;
+    }
     let mut faces: Vec<usize> = (0..labels.len()).collect();
-    faces.sort_by_key(|&f| rank[&labels[f]]); // stable
+    faces.sort_by_key(|&f| ranks[f]); // stable
+    let old = std::mem::take(&mut mesh.faces);
     mesh.faces = faces
         .iter()
-        .flat_map(|&f| mesh.faces[3 * f..3 * f + 3].to_vec())
+        .flat_map(|&f| [old[3 * f], old[3 * f + 1], old[3 * f + 2]])
         .collect();
     let mut start = 0;
-    for (k, &l) in order.iter().enumerate() {
-        let n = labels.iter().filter(|&&x| rank[&x] == k).count();
+    for (&l, &n) in order.iter().zip(&count) {
         mesh.parts.push(Part {
             name: name(l),
             faces: start..start + n,
@@ -62,6 +69,7 @@ pub(crate) fn parts_by_material(
         return;
     }
     let mut keys: Vec<String> = Vec::new();
+    let mut known: std::collections::HashMap<String, u32> = std::collections::HashMap::new();
     let mut labels = vec![0u32; mesh.faces.len() / 3];
     for ((name, faces), &split) in items.iter().zip(&split) {
         for f in faces.clone() {
@@ -69,11 +77,10 @@ pub(crate) fn parts_by_material(
                 Some(m) if split => format!("{name} [{m}]"),
                 _ => name.clone(),
             };
-            let k = keys.iter().position(|x| *x == key).unwrap_or_else(|| {
-                keys.push(key);
-                keys.len() - 1
+            labels[f] = *known.entry(key).or_insert_with_key(|key| {
+                keys.push(key.clone());
+                (keys.len() - 1) as u32
             });
-            labels[f] = k as u32;
         }
     }
     group_by_label(mesh, &labels, |k| keys[k as usize].clone());

@@ -7,6 +7,8 @@ use crate::{Error, Mesh, Result};
 pub mod collada;
 #[cfg(feature = "gltf")]
 pub mod gltf;
+#[cfg(feature = "gltf")]
+mod gltf_json;
 mod labels;
 #[cfg(feature = "obj")]
 pub mod obj;
