@@ -97,3 +97,39 @@ fn copies_side_by_side_do_not_overlap() {
     assert!((p.volume - 1000.0 / 6.0).abs() < 1e-11);
     assert!(overlap_warnings(&p).is_empty(), "{:?}", p.warnings);
 }
+
+#[test]
+fn an_inside_out_copy_among_copies_is_named_as_cancelling_one_and_turned_outward() {
+    for n in [3usize, 100] {
+        let mut m = tetrahedra(n, [0.0; 3]);
+        let last = 12 * (n - 1);
+        for t in m.faces[last..].chunks_exact_mut(3) {
+            t.swap(1, 2);
+        }
+        assert_eq!(check(&m.view()).components, n);
+        let p = MassProperties::from_mesh(&m.view(), 1.0).unwrap();
+        // the policy for an inside-out component: integrated turned outward, said so
+        assert!(
+            (p.volume - n as f64 / 6.0).abs() <= 1e-14 * n as f64,
+            "{n}: {}",
+            p.volume
+        );
+        let turned: Vec<&String> = p
+            .warnings
+            .iter()
+            .filter(|w| w.contains("inside out"))
+            .collect();
+        assert_eq!(turned.len(), 1, "{:?}", p.warnings);
+        assert!(
+            turned[0].starts_with(&format!(
+                "component {} (4 faces) is inside out (signed volume -1.6666666666666666e-1) \
+                 (it is component 0 turned inside out, at the same place: as given, the two \
+                 cancel); it was integrated turned outward",
+                n - 1
+            )),
+            "{}",
+            turned[0]
+        );
+        assert_eq!(overlap_warnings(&p).len(), 1);
+    }
+}

@@ -399,7 +399,7 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
     type Numbered = (usize, Integrated);
     let mut boxes: Vec<_> = integrated.iter().map(|(i, _)| parts[*i].bounds).collect();
     // exact copies overlap their first entirely; only the firsts are compared pairwise
-    let copy_of = exact_copies(&boxes, |x| triangles(&integrated[x].1.surface));
+    let copy_of = exact_copies(&boxes, |x| triangles(&integrated[x].1.surface)).same;
     let copies: Vec<[usize; 2]> = copy_of
         .iter()
         .enumerate()

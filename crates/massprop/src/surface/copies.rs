@@ -14,20 +14,32 @@ use crate::mesh::{FaceIndex, MeshView};
 /// kept): equal for the same triangle however its corners were numbered.
 type Canonical = [u64; 9];
 
-/// For each of `n` components with boxes `boxes`, the first earlier component it is an
-/// exact copy of, or `None`; `triangles(i)` gives the triangles of component `i` as
-/// wound. Components are compared only when their face counts and boxes agree to the
-/// bit (a box is exact, a volume summed in another face order is not), so a mesh
-/// without copies costs one hash per component.
+/// How the components repeat one another, from [`exact_copies`].
+#[derive(Debug, Default, PartialEq)]
+pub(crate) struct Copies {
+    /// For each component, the first earlier component it is an exact copy of.
+    pub same: Vec<Option<usize>>,
+    /// For each component, the first other component that is its surface turned inside
+    /// out at the same place (its triangles reversed): as given, the two cancel.
+    pub reversed: Vec<Option<usize>>,
+}
+
+/// The copies among components with boxes `boxes`; `triangles(i)` gives the triangles
+/// of component `i` as wound. Components are compared only when their face counts and
+/// boxes agree to the bit (a box is exact, a volume summed in another face order is
+/// not), so a mesh without copies costs one hash per component.
 pub(crate) fn exact_copies<T>(
     boxes: &[([f64; 3], [f64; 3])],
     triangles: impl Fn(usize) -> T,
-) -> Vec<Option<usize>>
+) -> Copies
 where
     T: ExactSizeIterator<Item = [[f64; 3]; 3]>,
 {
     let n = boxes.len();
-    let mut copy_of = vec![None; n];
+    let mut out = Copies {
+        same: vec![None; n],
+        reversed: vec![None; n],
+    };
     let bits = |p: [f64; 3]| p.map(|x| (x + 0.0).to_bits());
     let mut alike: HashMap<_, Vec<usize>> = HashMap::new();
     for (i, &(lo, hi)) in boxes.iter().enumerate() {
@@ -39,17 +51,32 @@ where
     let mut groups: Vec<Vec<usize>> = alike.into_values().filter(|g| g.len() > 1).collect();
     groups.sort_unstable();
     for group in groups {
-        // distinct shapes among the alike, each with its first component
-        let mut seen: Vec<(Vec<Canonical>, usize)> = Vec::new();
-        for i in group {
+        // each distinct shape among the alike, with its first component
+        let mut first: HashMap<Vec<Canonical>, usize> = HashMap::new();
+        let mut turned: Vec<(usize, Vec<Canonical>)> = Vec::new();
+        for &i in &group {
             let shape = canonical(triangles(i));
-            match seen.iter().find(|(s, _)| *s == shape) {
-                Some(&(_, first)) => copy_of[i] = Some(first),
-                None => seen.push((shape, i)),
+            match first.get(&shape) {
+                Some(&f) => out.same[i] = Some(f),
+                None => {
+                    first.insert(shape, i);
+                    turned.push((i, canonical(triangles(i).map(|[a, b, c]| [a, c, b]))));
+                }
+            }
+        }
+        // a shape whose reverse is another's: it and each of its copies
+        for (i, inside_out) in turned {
+            if let Some(&j) = first.get(&inside_out) {
+                out.reversed[i] = Some(j);
+            }
+        }
+        for &i in &group {
+            if let Some(f) = out.same[i] {
+                out.reversed[i] = out.reversed[f];
             }
         }
     }
-    copy_of
+    out
 }
 
 /// The triangles, each from its smallest corner (its winding kept), sorted.

@@ -12,7 +12,7 @@
 use crate::mesh::{FaceIndex, MeshView};
 use crate::numeric::vector::{cross, dot, sub};
 use crate::surface::boxes::{meeting_pairs, Aabb};
-use crate::surface::copies::{exact_copies, wound};
+use crate::surface::copies::{exact_copies, wound, Copies};
 use crate::surface::half_edges::HalfEdges;
 use crate::surface::pairing::{balanced, pair_faces, runs_forward};
 use crate::surface::winding::{inner_points, volumes_overlap, winding_number};
@@ -98,8 +98,9 @@ fn orient_once<I: FaceIndex>(
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
-    let copy_of = copies(mesh, &comps, &flip);
-    let parent = nesting(mesh, &comps, &flip, &copy_of);
+    let repeats = copies(mesh, &comps, &flip);
+    let copy_of = &repeats.same;
+    let parent = nesting(mesh, &comps, &flip, copy_of);
     // the sign each component must end with, outermost first
     let depth: Vec<usize> = (0..comps.len()).map(|i| depth_of(i, &parent)).collect();
     let mut order: Vec<usize> = (0..comps.len()).collect();
@@ -155,9 +156,16 @@ fn orient_once<I: FaceIndex>(
             warnings.push(if comps.len() == 1 {
                 inside_out_warning(c.volume)
             } else {
+                let cancels = match repeats.reversed[i] {
+                    Some(j) => format!(
+                        " (it is component {j} turned inside out, at the same place: as \
+                         given, the two cancel)"
+                    ),
+                    None => String::new(),
+                };
                 format!(
-                    "component {i} ({} faces) is inside out (signed volume {:e}); it was \
-                     integrated turned {}",
+                    "component {i} ({} faces) is inside out (signed volume {:e}){cancels}; it \
+                     was integrated turned {}",
                     c.faces.len(),
                     c.volume,
                     if target[i] > 0.0 {
@@ -170,7 +178,7 @@ fn orient_once<I: FaceIndex>(
         }
     }
     debug_assert_eq!(flip.len(), m);
-    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target, &copy_of)
+    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target, copy_of)
         .into_iter()
         .map(|(i, j)| [(i, comps[i].faces[0]), (j, comps[j].faces[0])])
         .collect();
@@ -209,7 +217,7 @@ pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
-    let parent = nesting(mesh, &comps, &flip, &copies(mesh, &comps, &flip));
+    let parent = nesting(mesh, &comps, &flip, &copies(mesh, &comps, &flip).same);
     let mut label = vec![u32::MAX; mesh.face_count()];
     let mut ids = std::collections::HashMap::new();
     let body: Vec<usize> = (0..comps.len())
@@ -475,11 +483,7 @@ fn boxes_of(comps: &[Component], copy_of: &[Option<usize>]) -> Vec<Aabb> {
 }
 
 /// [`exact_copies`] of the components.
-fn copies<I: FaceIndex>(
-    mesh: &MeshView<'_, I>,
-    comps: &[Component],
-    flip: &[bool],
-) -> Vec<Option<usize>> {
+fn copies<I: FaceIndex>(mesh: &MeshView<'_, I>, comps: &[Component], flip: &[bool]) -> Copies {
     let boxes: Vec<_> = comps.iter().map(|c| (c.lo, c.hi)).collect();
     exact_copies(&boxes, |i| wound(mesh, &comps[i].faces, flip))
 }
