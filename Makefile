@@ -123,6 +123,7 @@ bench: build web $(TEST_STAMP)
 	$(PY) bench/error_bounds.py
 	$(PIP) install -c $(PINS) $(call REQUIREMENTS,bench)
 	$(PY) bench/compare.py
+	$(PY) bench/many_parts.py
 	$(PY) bench/targets.py
 	cd web && npm ci --no-audit --no-fund --loglevel=error
 	node bench/browser.mjs

@@ -168,3 +168,14 @@ def test_many_parts_split_by_material_in_linear_time(tmp_path):
     assert w.startswith(f"{n} pairs of parts overlap, among {2 * n} parts (component 0 and ")
     names = [q.name for q in massprop.load(f).parts]
     assert len(names) == 2 * n and names[:3] == ["node 0 [m0]", "node 0 [m1]", "node 1 [m0]"]
+
+
+def test_an_obj_of_100_000_objects_reads_in_linear_time(tmp_path):
+    # each `o` line looked its name up in a list of the names before: quadratic in the
+    # parts (100 000 objects took 16 s to read, past the 10 s cap)
+    n = 100_000
+    f = tmp_path / "objects.obj"
+    copies_obj(f, n, shift=2.0)
+    p = run(f)
+    assert_tetrahedra(p, n, centre=(0.25 + 2.0 * (n - 1) / 2, 0.25, 0.25))
+    assert not overlap_warnings(p)

@@ -18,6 +18,9 @@ struct Parts {
     current: usize,
     /// (object/group, material) of each part.
     names: Vec<(String, String)>,
+    /// The position of each name in `names` (a search of the list per `o` line would be
+    /// quadratic in the parts).
+    index: std::collections::HashMap<(String, String), usize>,
     faces: Vec<Vec<u32>>,
 }
 
@@ -30,9 +33,10 @@ impl Parts {
             (false, false) => format!("{}/{}", self.object, self.group),
         };
         let name = (name, self.material.clone());
-        self.current = match self.names.iter().position(|n| *n == name) {
-            Some(k) => k,
+        self.current = match self.index.get(&name) {
+            Some(&k) => k,
             None => {
+                self.index.insert(name.clone(), self.names.len());
                 self.names.push(name);
                 self.faces.push(Vec::new());
                 self.names.len() - 1
@@ -54,15 +58,13 @@ impl Parts {
             .filter(|&k| !self.faces[k].is_empty())
             .collect();
         let grouped = used.iter().any(|&k| !self.names[k].0.is_empty());
-        let materials = |g: &str| {
-            let mut m: Vec<&str> = used
-                .iter()
-                .filter(|&&k| self.names[k].0 == g)
-                .map(|&k| self.names[k].1.as_str())
-                .collect();
-            m.dedup();
-            m.len()
-        };
+        // each (object/group, material) is one name: an object/group's materials are
+        // the used names it has, counted in one pass
+        let mut count: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+        for &k in &used {
+            *count.entry(self.names[k].0.as_str()).or_default() += 1;
+        }
+        let materials = |g: &str| count.get(g).copied().unwrap_or(0);
         self.names
             .iter()
             .map(|(g, m)| match (grouped, m.is_empty()) {
