@@ -397,26 +397,20 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
         (0..3).all(|k| a.bounds.0[k] < b.bounds.1[k] && b.bounds.0[k] < a.bounds.1[k])
     };
     type Numbered = (usize, Integrated);
-    let mut boxes: Vec<_> = integrated.iter().map(|(i, _)| parts[*i].bounds).collect();
+    let boxes: Vec<_> = integrated.iter().map(|(i, _)| parts[*i].bounds).collect();
     // exact copies overlap their first entirely; only the firsts are compared pairwise
-    let copy_of = exact_copies(&boxes, |x| triangles(&integrated[x].1.surface)).same;
-    let copies: Vec<[usize; 2]> = copy_of
-        .iter()
-        .enumerate()
-        .filter_map(|(x, c)| c.map(|first| [first, x]))
-        .filter(|&[first, _]| !integrated[first].1.sums.is_empty())
-        .map(|pair| pair.map(|x| integrated[x].0))
+    let repeats = exact_copies(&boxes, |x| triangles(&integrated[x].1.surface));
+    let copies: Vec<[usize; 2]> = repeats
+        .pairs()
+        .filter(|&(first, _)| !integrated[first].1.sums.is_empty())
+        .map(|(first, x)| [integrated[first].0, integrated[x].0])
         .collect();
-    for (b, copy) in boxes.iter_mut().zip(&copy_of) {
-        if copy.is_some() {
-            *b = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        }
-    }
-    let pairs: Vec<(&Numbered, &Numbered)> = crate::surface::boxes::meeting_pairs(&boxes)
-        .into_iter()
-        .map(|(x, y)| (&integrated[x], &integrated[y]))
-        .filter(|((i, a), (j, _))| !a.sums.is_empty() && meets(&parts[*i], &parts[*j]))
-        .collect();
+    let pairs: Vec<(&Numbered, &Numbered)> =
+        crate::surface::boxes::meeting_pairs(&repeats.firsts_only(&boxes))
+            .into_iter()
+            .map(|(x, y)| (&integrated[x], &integrated[y]))
+            .filter(|((i, a), (j, _))| !a.sums.is_empty() && meets(&parts[*i], &parts[*j]))
+            .collect();
     // each probe point is a pass over the other part's faces: bound the work as the
     // nesting analysis does, and say so when it is skipped
     let faces = |m: &Mesh| m.faces.len() / 3;

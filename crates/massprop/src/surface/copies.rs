@@ -9,6 +9,7 @@
 use std::collections::HashMap;
 
 use crate::mesh::{FaceIndex, MeshView};
+use crate::surface::boxes::Aabb;
 
 /// A triangle's corners as coordinate bits, from its smallest corner on (its winding
 /// kept): equal for the same triangle however its corners were numbered.
@@ -22,6 +23,22 @@ pub(crate) struct Copies {
     /// For each component, the first other component that is its surface turned inside
     /// out at the same place (its triangles reversed): as given, the two cancel.
     pub reversed: Vec<Option<usize>>,
+}
+
+impl Copies {
+    /// Each copy with the component it copies, as `(first, copy)`, in copy order.
+    pub(crate) fn pairs(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        (self.same.iter().enumerate()).filter_map(|(i, c)| c.map(|first| (first, i)))
+    }
+
+    /// The boxes with each copy's made empty, so that it meets nothing: the box sweeps
+    /// then compare a copy through the component it copies only.
+    pub(crate) fn firsts_only(&self, boxes: &[Aabb]) -> Vec<Aabb> {
+        const NOWHERE: Aabb = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        (boxes.iter().zip(&self.same))
+            .map(|(b, copy)| if copy.is_some() { NOWHERE } else { *b })
+            .collect()
+    }
 }
 
 /// The copies among components with boxes `boxes`; `triangles(i)` gives the triangles

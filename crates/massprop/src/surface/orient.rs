@@ -99,8 +99,7 @@ fn orient_once<I: FaceIndex>(
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
     let repeats = copies(mesh, &comps, &flip);
-    let copy_of = &repeats.same;
-    let parent = nesting(mesh, &comps, &flip, copy_of);
+    let parent = nesting(mesh, &comps, &flip, &repeats);
     // the sign each component must end with, outermost first
     let depth: Vec<usize> = (0..comps.len()).map(|i| depth_of(i, &parent)).collect();
     let mut order: Vec<usize> = (0..comps.len()).collect();
@@ -178,7 +177,7 @@ fn orient_once<I: FaceIndex>(
         }
     }
     debug_assert_eq!(flip.len(), m);
-    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target, copy_of)
+    let overlaps = overlapping(mesh, &comps, &flip, &parent, &target, &repeats)
         .into_iter()
         .map(|(i, j)| [(i, comps[i].faces[0]), (j, comps[j].faces[0])])
         .collect();
@@ -217,7 +216,7 @@ pub fn body_labels<I: FaceIndex>(mesh: &MeshView<'_, I>, tolerance: f64) -> (Vec
     for c in comps.iter_mut() {
         c.volume = component_volume(mesh, &c.faces, &flip, o);
     }
-    let parent = nesting(mesh, &comps, &flip, &copies(mesh, &comps, &flip).same);
+    let parent = nesting(mesh, &comps, &flip, &copies(mesh, &comps, &flip));
     let mut label = vec![u32::MAX; mesh.face_count()];
     let mut ids = std::collections::HashMap::new();
     let body: Vec<usize> = (0..comps.len())
@@ -280,7 +279,7 @@ fn overlapping<I: FaceIndex>(
     flip: &[bool],
     parent: &[Option<usize>],
     target: &[f64],
-    copy_of: &[Option<usize>],
+    repeats: &Copies,
 ) -> Vec<(usize, usize)> {
     let ancestor = |mut i: usize, a: usize| {
         for _ in 0..parent.len() {
@@ -296,11 +295,11 @@ fn overlapping<I: FaceIndex>(
         (0..3).all(|k| comps[i].lo[k] < comps[j].hi[k] && comps[j].lo[k] < comps[i].hi[k])
     };
     // a copy overlaps its original entirely; the originals are probed among themselves
-    let copies: Vec<(usize, usize)> = (0..comps.len())
-        .filter_map(|i| copy_of[i].map(|first| (first, i)))
+    let copies: Vec<(usize, usize)> = repeats
+        .pairs()
         .filter(|&(first, i)| target[first] > 0.0 && target[i] > 0.0)
         .collect();
-    let candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps, copy_of))
+    let candidates: Vec<(usize, usize)> = meeting_pairs(&repeats.firsts_only(&boxes_of(comps)))
         .into_iter()
         .filter(|&(i, j)| {
             target[i] > 0.0
@@ -465,27 +464,13 @@ impl ParityUnionFind {
     }
 }
 
-/// The components' boxes; a copy's is empty (it meets nothing), so that it is compared
-/// through its original only.
-fn boxes_of(comps: &[Component], copy_of: &[Option<usize>]) -> Vec<Aabb> {
-    const NOWHERE: Aabb = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    comps
-        .iter()
-        .zip(copy_of)
-        .map(|(c, copy)| {
-            if copy.is_some() {
-                NOWHERE
-            } else {
-                (c.lo, c.hi)
-            }
-        })
-        .collect()
+fn boxes_of(comps: &[Component]) -> Vec<Aabb> {
+    comps.iter().map(|c| (c.lo, c.hi)).collect()
 }
 
 /// [`exact_copies`] of the components.
 fn copies<I: FaceIndex>(mesh: &MeshView<'_, I>, comps: &[Component], flip: &[bool]) -> Copies {
-    let boxes: Vec<_> = comps.iter().map(|c| (c.lo, c.hi)).collect();
-    exact_copies(&boxes, |i| wound(mesh, &comps[i].faces, flip))
+    exact_copies(&boxes_of(comps), |i| wound(mesh, &comps[i].faces, flip))
 }
 
 fn bounds<I: FaceIndex>(mesh: &MeshView<'_, I>, faces: &[u32]) -> ([f64; 3], [f64; 3]) {
@@ -507,7 +492,7 @@ fn nesting<I: FaceIndex>(
     mesh: &MeshView<'_, I>,
     comps: &[Component],
     flip: &[bool],
-    copy_of: &[Option<usize>],
+    repeats: &Copies,
 ) -> Vec<Option<usize>> {
     let n = comps.len();
     let mut parent = vec![None; n];
@@ -518,7 +503,7 @@ fn nesting<I: FaceIndex>(
         (0..3).all(|k| comps[j].lo[k] <= comps[i].lo[k] && comps[i].hi[k] <= comps[j].hi[k])
     };
     // only boxes that meet can contain one another: a sweep finds them
-    let mut candidates: Vec<(usize, usize)> = meeting_pairs(&boxes_of(comps, copy_of))
+    let mut candidates: Vec<(usize, usize)> = meeting_pairs(&repeats.firsts_only(&boxes_of(comps)))
         .into_iter()
         .flat_map(|(i, j)| [(i, j), (j, i)])
         .filter(|&(i, j)| inside_box(i, j) && comps[j].volume.abs() > comps[i].volume.abs())
@@ -556,10 +541,8 @@ fn nesting<I: FaceIndex>(
         parent[i] = best[i].map(|(j, _)| j);
     }
     // a copy is nested where its original is (copies come after their originals)
-    for i in 0..n {
-        if let Some(first) = copy_of[i] {
-            parent[i] = parent[first];
-        }
+    for (first, i) in repeats.pairs() {
+        parent[i] = parent[first];
     }
     parent
 }

@@ -163,10 +163,9 @@ fn take_wedges(
     if n < 2 {
         return ring;
     }
-    // each stack is the first of at most one wedge and the second of at most one (a
-    // stack has one direction), so the counts taken from it never overlap
-    let mut used = vec![0usize; n];
-    let mut second = vec![0usize; n];
+    // a stack has one direction, so it is the first of a wedge or the second of one,
+    // never both: one count of the faces taken from each
+    let mut taken = vec![0usize; n];
     for i in 0..n {
         let j = (i + 1) % n;
         if forward[ring[i][0]] == wedge.0 && forward[ring[j][0]] == wedge.1 {
@@ -174,13 +173,13 @@ fn take_wedges(
             for m in 0..k {
                 pairs.push((ring[i][m], ring[j][m]));
             }
-            used[i] = k;
-            second[j] = k;
+            taken[i] = k;
+            taken[j] = k;
         }
     }
     ring.into_iter()
         .enumerate()
-        .map(|(i, s)| s[used[i].max(second[i])..].to_vec())
+        .map(|(i, s)| s[taken[i]..].to_vec())
         .filter(|s| !s.is_empty())
         .collect()
 }
