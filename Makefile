@@ -115,7 +115,7 @@ update-pins:
 	rm -rf .venv-pins
 	$(MAKE) test
 
-bench: build web $(TEST_STAMP)
+bench: build web $(TEST_STAMP) web/node_modules/.package-lock.json
 	cargo bench -p massprop
 	$(PY) bench/precision.py
 	$(PY) bench/batch.py
@@ -125,7 +125,6 @@ bench: build web $(TEST_STAMP)
 	$(PY) bench/compare.py
 	$(PY) bench/many_parts.py
 	$(PY) bench/targets.py
-	cd web && npm ci --no-audit --no-fund --loglevel=error
 	node bench/browser.mjs
 
 # the readers on random and mutated bytes for longer, under a 4 GiB address-space cap
