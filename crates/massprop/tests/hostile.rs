@@ -68,8 +68,10 @@ fn exponential_3mf_components_and_cycles_are_refused_before_expanding() {
     assert!(bytes.len() < 8_000);
     let t = std::time::Instant::now();
     let e = threemf::parse(&bytes).unwrap_err();
-    assert!(e.contains("expands to 13194139533312 triangles"), "{e}");
-    assert!(e.contains("MASSPROP_MAX_TRIANGLES"), "{e}");
+    // the placements alone would not fit: refused before they are made
+    assert!(e.contains("places meshes 1099511627776 times"), "{e}");
+    assert!(e.contains("13194139533312 triangles in all"), "{e}");
+    assert!(e.contains("MASSPROP_MAX_MEMORY"), "{e}");
     assert!(t.elapsed().as_secs_f64() < 1.0);
     // a cycle of components
     let cyc = "<object id=\"1\" type=\"model\"><components><component objectid=\"2\"/>\

@@ -14,7 +14,7 @@ use base64::Engine;
 use serde_json::Value;
 
 use crate::io::gltf_json::{Document, Fields, Node, Primitive};
-use crate::io::labels::parts_by_material;
+use crate::mesh::scene::{apply, Affine, Placement, Scene, Shape};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
@@ -29,6 +29,13 @@ const IDENTITY: Mat4 = [
 
 /// Parses a glTF or GLB file's bytes; external buffers are looked up in `dir`.
 pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
+    scene(bytes, dir)?.expand(crate::io::triangle_limit())
+}
+
+/// The file's scene: each mesh a node refers to read once, as a [`Shape`] in its own
+/// coordinates (its primitives one after the other, each face with its primitive's
+/// material), and each node with a mesh a placement of it and an item of its own.
+pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
     let (json, bin) = if bytes.starts_with(b"glTF") {
         split_glb(bytes)?
     } else {
@@ -45,9 +52,9 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         ));
     }
     let buffers = load_buffers(&doc, bin, dir)?;
-    let mut mesh = Mesh {
+    let mut scene = Scene {
         unit: Some(LengthUnit::M),
-        ..Mesh::default()
+        ..Scene::default()
     };
     let scene_roots =
         |s: &Value| -> Result<Vec<usize>, String> { indices(s.get("nodes"), "scene nodes") };
@@ -67,12 +74,11 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         }
     };
     let materials = list(&doc, "materials");
-    // each node's faces and name, and each face's material
-    let mut items: Vec<(String, std::ops::Range<usize>)> = Vec::new();
-    let mut face_material: Vec<Option<String>> = Vec::new();
     one_parent_each(&nodes, &roots)?;
     let limit = crate::io::triangle_limit();
-    let mut expanded: u64 = 0;
+    // the shape each glTF mesh became, once read
+    let mut shape_of: Vec<Option<usize>> = vec![None; meshes.len()];
+    let mut stored: u64 = 0;
     let mut stack: Vec<(usize, Mat4, usize)> =
         roots.into_iter().rev().map(|n| (n, IDENTITY, 0)).collect();
     while let Some((n, parent, depth)) = stack.pop() {
@@ -88,37 +94,49 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
         let world = mul(&parent, &node_matrix(node, n)?);
         if let Some(k) = node.field("mesh") {
             let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
-            let start = mesh.faces.len() / 3;
-            // count before expanding: nodes may place one mesh many times
-            expanded += meshes[k]
-                .primitives
-                .iter()
-                .map(|prim| primitive_triangles(&doc, prim))
-                .sum::<u64>();
-            if expanded > limit {
-                return Err(crate::io::too_many_triangles(expanded, "the scene"));
-            }
-            for (j, prim) in meshes[k].primitives.iter().enumerate() {
-                let what = format!("mesh {k} primitive {j}");
-                add_primitive(&mut mesh, &doc, prim, &buffers, &world, &what)?;
-                let material = prim.field("material").and_then(|m| m.as_u64()).map(|m| {
-                    materials
-                        .get(m as usize)
-                        .and_then(|x| x["name"].as_str())
-                        .map_or_else(|| format!("material {m}"), str::to_string)
-                });
-                face_material.resize(mesh.faces.len() / 3, material);
-            }
+            let shape = match shape_of[k] {
+                Some(s) => s,
+                None => {
+                    // count before reading: the declared counts bound what is allocated
+                    stored += meshes[k]
+                        .primitives
+                        .iter()
+                        .map(|prim| primitive_triangles(&doc, prim))
+                        .sum::<u64>();
+                    if stored > limit {
+                        return Err(crate::io::too_many_triangles(stored, "the scene"));
+                    }
+                    let mut shape = Shape::default();
+                    for (j, prim) in meshes[k].primitives.iter().enumerate() {
+                        let what = format!("mesh {k} primitive {j}");
+                        add_primitive(&mut shape, &doc, prim, &buffers, &what)?;
+                        let material =
+                            prim.field("material").and_then(|m| m.as_u64()).map(|m| {
+                                materials
+                                    .get(m as usize)
+                                    .and_then(|x| x["name"].as_str())
+                                    .map_or_else(|| format!("material {m}"), str::to_string)
+                            });
+                        shape.materials.resize(shape.face_count(), material);
+                    }
+                    scene.shapes.push(shape);
+                    shape_of[k] = Some(scene.shapes.len() - 1);
+                    scene.shapes.len() - 1
+                }
+            };
             let name = node
                 .field("name")
                 .and_then(Value::as_str)
                 .or(meshes[k].name.as_ref().and_then(Value::as_str))
                 .map(str::to_string)
                 .unwrap_or_else(|| format!("node {n}"));
-            let end = mesh.faces.len() / 3;
-            if end > start {
-                items.push((name, start..end));
-            }
+            check_finite(&scene.shapes[shape], &world, n, k)?;
+            scene.placements.push(Placement {
+                shape,
+                transform: affine(&world),
+                item: scene.items.len(),
+            });
+            scene.items.push(name);
         }
         for child in indices(node.field("children"), &format!("node {n} children"))?
             .into_iter()
@@ -127,11 +145,31 @@ pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
             stack.push((child, world, depth + 1));
         }
     }
-    if mesh.faces.is_empty() {
+    if scene.expanded_triangles() == 0 {
         return Err("no triangles in the scene's nodes".into());
     }
-    parts_by_material(&mut mesh, &items, &face_material);
-    Ok(mesh)
+    Ok(scene)
+}
+
+/// A node's world matrix as a scene transform (the same numbers: glTF's columns are
+/// the images of the axes).
+fn affine(m: &Mat4) -> Affine {
+    std::array::from_fn(|c| [m[c][0], m[c][1], m[c][2]])
+}
+
+/// Refuses a placement whose transform takes a vertex of the mesh to infinity (or NaN).
+fn check_finite(shape: &Shape, world: &Mat4, n: usize, k: usize) -> Result<(), String> {
+    let t = affine(world);
+    let bad = shape
+        .vertices
+        .chunks_exact(3)
+        .any(|p| apply(&t, [p[0], p[1], p[2]]).iter().any(|c| !c.is_finite()));
+    if bad {
+        return Err(format!(
+            "node {n} places mesh {k} so that a position is not finite"
+        ));
+    }
+    Ok(())
 }
 
 /// Refuses a node that is a child twice, or a child and a scene root: glTF nodes have
@@ -406,22 +444,11 @@ fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     std::array::from_fn(|c| std::array::from_fn(|r| (0..4).map(|k| a[k][r] * b[c][k]).sum()))
 }
 
-fn apply(m: &Mat4, p: [f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|r| m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r])
-}
-
-fn det3(m: &Mat4) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2])
-        - m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2])
-        + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2])
-}
-
 fn add_primitive(
-    mesh: &mut Mesh,
+    mesh: &mut Shape,
     doc: &Value,
     prim: &Primitive,
     buffers: &[Vec<u8>],
-    world: &Mat4,
     what: &str,
 ) -> Result<(), String> {
     // 4 TRIANGLES (the default), 5 TRIANGLE_STRIP, 6 TRIANGLE_FAN
@@ -443,13 +470,10 @@ fn add_primitive(
     let points = read_accessor(doc, pos, buffers, what)?;
     let base = mesh.vertices.len() / 3;
     let n = points.len() / 3;
-    for p in points.chunks_exact(3) {
-        let q = apply(world, [p[0], p[1], p[2]]);
-        if q.iter().any(|c| !c.is_finite()) {
-            return Err(format!("{what}: a position is not finite"));
-        }
-        mesh.vertices.extend_from_slice(&q);
+    if points.iter().any(|c| !c.is_finite()) {
+        return Err(format!("{what}: a position is not finite"));
     }
+    mesh.vertices.extend_from_slice(&points);
     let idx: Vec<f64> = match prim.field("indices") {
         Some(k) => {
             let a = &accessors[index(k, accessors.len(), &format!("{what} indices accessor"))?];
@@ -468,11 +492,7 @@ fn add_primitive(
         ));
     }
     let idx: Vec<u32> = idx.iter().map(|&i| (base + i as usize) as u32).collect();
-    let mirror = det3(world) < 0.0;
-    let mut push = |t: [u32; 3]| {
-        let t = if mirror { [t[0], t[2], t[1]] } else { t };
-        mesh.faces.extend_from_slice(&t);
-    };
+    let mut push = |t: [u32; 3]| mesh.faces.extend_from_slice(&t);
     match mode {
         4 => idx.chunks_exact(3).for_each(|t| push([t[0], t[1], t[2]])),
         5 => {

@@ -9,7 +9,6 @@ pub mod collada;
 pub mod gltf;
 #[cfg(feature = "gltf")]
 mod gltf_json;
-mod labels;
 #[cfg(feature = "obj")]
 pub mod obj;
 #[cfg(feature = "off")]
@@ -62,27 +61,11 @@ pub fn load(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
     parse_in(path, real, &bytes)
 }
 
-/// The most triangles a file may expand to (3MF components and glTF nodes reuse
-/// meshes, so a small file can describe an exponential number), unless the
-/// `MASSPROP_MAX_TRIANGLES` environment variable says otherwise: 100 million, about
-/// 5 GB of mesh in memory.
-pub const MAX_TRIANGLES: u64 = 100_000_000;
-
-/// [`MAX_TRIANGLES`], or the `MASSPROP_MAX_TRIANGLES` environment variable's value.
-pub fn triangle_limit() -> u64 {
-    std::env::var("MASSPROP_MAX_TRIANGLES")
-        .ok()
-        .and_then(|v| v.trim().parse().ok())
-        .unwrap_or(MAX_TRIANGLES)
-}
+pub use crate::mesh::scene::{triangle_limit, MAX_TRIANGLES};
 
 /// The refusal of a file past [`triangle_limit`].
 pub(crate) fn too_many_triangles(n: u64, how: &str) -> String {
-    format!(
-        "{how} expands to {n} triangles, past the limit of {} (MASSPROP_MAX_TRIANGLES \
-         raises it): a file that reuses its meshes this much is refused before it is expanded",
-        triangle_limit()
-    )
+    crate::mesh::scene::too_many_triangles(n, triangle_limit(), how)
 }
 
 /// A format [`parse`] can read.

@@ -16,14 +16,11 @@ use std::io::{Read, Seek};
 
 use quick_xml::events::{BytesStart, Event};
 
-use crate::io::labels::parts_by_material;
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
-/// A 3MF affine transform, rows `m[0..3]` linear, `m[3]` translation.
-type Affine = [[f64; 3]; 4];
-
-const IDENTITY: Affine = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0; 3]];
+use crate::mesh::budget::PLACEMENT_BYTES;
+use crate::mesh::scene::{Affine, Placement, Scene, Shape, IDENTITY};
 
 /// The most bytes a model part may inflate to (a guard against zip bombs).
 const MAX_MODEL_BYTES: u64 = 4 << 30;
@@ -50,6 +47,15 @@ type Materials = HashMap<u32, Vec<String>>;
 
 /// Parses a 3MF package's bytes; errors say what is wrong and where.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
+    scene(bytes)?
+        .expand(crate::io::triangle_limit())
+        .map_err(|e| e.replace("the scene", "the build"))
+}
+
+/// The package's scene: each mesh object a [`Shape`] once (per material it inherits),
+/// each of its placements by the build items and their components a [`Placement`],
+/// each build item an item.
+pub fn scene(bytes: &[u8]) -> Result<Scene, String> {
     let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes))
         .map_err(|e| format!("not a 3MF (zip) package: {e}"))?;
     let name = model_part_name(&mut zip)?;
@@ -68,64 +74,57 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
         }
         model.map_err(|e| format!("{name}: {e}"))?
     };
-    let mut mesh = Mesh {
-        unit: Some(unit),
-        ..Mesh::default()
-    };
     if build.is_empty() {
         return Err(format!("{name}: the <build> has no <item>"));
     }
-    // count before expanding: components may reuse an object many times per level
+    // count before placing: components may reuse an object many times per level, so
+    // the placements are bounded by the budget, as the meshes were when read
     let mut memo = HashMap::new();
-    let mut expanded = 0u64;
+    let (mut triangles, mut placements) = (0u64, 0u64);
     for (id, _) in &build {
-        let n = triangles(&objects, *id, 0, &mut memo).map_err(|e| format!("{name}: {e}"))?;
-        expanded = expanded.saturating_add(n);
+        let (t, p) = expansion(&objects, *id, 0, &mut memo).map_err(|e| format!("{name}: {e}"))?;
+        triangles = triangles.saturating_add(t);
+        placements = placements.saturating_add(p);
     }
-    if expanded > crate::io::triangle_limit() {
-        return Err(format!(
-            "{name}: {}",
-            crate::io::too_many_triangles(expanded, "the build")
-        ));
-    }
+    crate::mesh::budget::reserve(placements.saturating_mul(PLACEMENT_BYTES), || {
+        format!(
+            "{name}: the build places meshes {placements} times ({triangles} triangles \
+             in all); those placements"
+        )
+    })?;
     let mut placed = Placed {
-        mesh: &mut mesh,
+        scene: Scene {
+            unit: Some(unit),
+            ..Scene::default()
+        },
         objects: &objects,
         materials: &materials,
-        material: Vec::new(),
+        shape_of: HashMap::new(),
     };
-    let mut items = Vec::new();
     for (k, (id, t)) in build.iter().enumerate() {
-        let start = placed.mesh.faces.len() / 3;
+        let obj_name = objects.get(id).and_then(|o| o.name.clone());
+        placed.scene.items.push(obj_name.unwrap_or_else(|| format!("object {id}")));
         placed
             .place(*id, t, None, 0)
             .map_err(|e| format!("{name}: build item {k}: {e}"))?;
-        let end = placed.mesh.faces.len() / 3;
-        if end > start {
-            let obj_name = objects.get(id).and_then(|o| o.name.clone());
-            items.push((
-                obj_name.unwrap_or_else(|| format!("object {id}")),
-                start..end,
-            ));
-        }
     }
-    let material = std::mem::take(&mut placed.material);
-    if mesh.faces.is_empty() {
+    let scene = placed.scene;
+    if scene.expanded_triangles() == 0 {
         return Err(format!("{name}: the build items have no triangles"));
     }
-    parts_by_material(&mut mesh, &items, &material);
-    Ok(mesh)
+    Ok(scene)
 }
 
-/// The triangles object `id` expands to, its components' included (saturating); an
-/// unknown object counts 0 here and is reported when placed. Components that lead back
-/// to an object being counted form a cycle: refused.
-fn triangles(
+/// The triangles object `id` expands to and the placements of meshes that makes, its
+/// components' included (saturating); an unknown object counts 0 here and is reported
+/// when placed. Components that lead back to an object being counted form a cycle:
+/// refused.
+fn expansion(
     objects: &HashMap<u32, Object>,
     id: u32,
     depth: usize,
-    memo: &mut HashMap<u32, Option<u64>>,
-) -> Result<u64, String> {
+    memo: &mut HashMap<u32, Option<(u64, u64)>>,
+) -> Result<(u64, u64), String> {
     if depth > 64 {
         return Err("components nest more than 64 deep".into());
     }
@@ -139,15 +138,17 @@ fn triangles(
         None => {}
     }
     let Some(o) = objects.get(&id) else {
-        return Ok(0);
+        return Ok((0, 0));
     };
     if o.kind == "support" || o.kind == "other" {
-        return Ok(0);
+        return Ok((0, 0));
     }
     memo.insert(id, None); // being counted
-    let mut n = (o.faces.len() / 3) as u64;
+    let own = (o.faces.len() / 3) as u64;
+    let mut n = (own, u64::from(own > 0));
     for (c, _) in &o.components {
-        n = n.saturating_add(triangles(objects, *c, depth + 1, memo)?);
+        let (t, p) = expansion(objects, *c, depth + 1, memo)?;
+        n = (n.0.saturating_add(t), n.1.saturating_add(p));
     }
     memo.insert(id, Some(n));
     Ok(n)
@@ -449,17 +450,18 @@ fn then(a: &Affine, b: &Affine) -> Affine {
     m
 }
 
-/// The build being placed: the mesh so far and each triangle's material.
+/// The build being placed: the scene so far, and the shape each mesh object became
+/// under each material it inherits.
 struct Placed<'a> {
-    mesh: &'a mut Mesh,
+    scene: Scene,
     objects: &'a HashMap<u32, Object>,
     materials: &'a Materials,
-    material: Vec<Option<String>>,
+    shape_of: HashMap<(u32, Option<(u32, u32)>), usize>,
 }
 
 impl Placed<'_> {
-    /// Places object `id` with transform `t`; `inherited` is the material property of
-    /// the object that refers to it.
+    /// Places object `id` with transform `t` in the current item; `inherited` is the
+    /// material property of the object that refers to it.
     fn place(
         &mut self,
         id: u32,
@@ -477,27 +479,31 @@ impl Placed<'_> {
         if o.kind == "support" || o.kind == "other" {
             return Ok(());
         }
-        let mesh = &mut *self.mesh;
-        let base = (mesh.vertices.len() / 3) as u32;
-        for p in o.vertices.chunks_exact(3) {
-            let q: [f64; 3] =
-                std::array::from_fn(|c| p[0] * t[0][c] + p[1] * t[1][c] + p[2] * t[2][c] + t[3][c]);
-            mesh.vertices.extend_from_slice(&q);
-        }
-        let det = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
-            - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
-            + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
         let own = o.property.or(inherited);
-        for (k, f) in o.faces.chunks_exact(3).enumerate() {
-            let f = if det < 0.0 {
-                [f[0], f[2], f[1]]
-            } else {
-                [f[0], f[1], f[2]]
+        if !o.faces.is_empty() {
+            let shape = match self.shape_of.get(&(id, own)) {
+                Some(&s) => s,
+                None => {
+                    let materials = (0..o.faces.len() / 3)
+                        .map(|k| {
+                            let p = o.triangle_property.get(k).copied().flatten().or(own);
+                            p.and_then(|(g, i)| self.materials.get(&g)?.get(i as usize).cloned())
+                        })
+                        .collect();
+                    self.scene.shapes.push(Shape {
+                        vertices: o.vertices.clone(),
+                        faces: o.faces.clone(),
+                        materials,
+                    });
+                    self.shape_of.insert((id, own), self.scene.shapes.len() - 1);
+                    self.scene.shapes.len() - 1
+                }
             };
-            mesh.faces.extend(f.iter().map(|i| base + i));
-            let p = o.triangle_property.get(k).copied().flatten().or(own);
-            let name = p.and_then(|(g, i)| self.materials.get(&g)?.get(i as usize).cloned());
-            self.material.push(name);
+            self.scene.placements.push(Placement {
+                shape,
+                transform: *t,
+                item: self.scene.items.len() - 1,
+            });
         }
         for (cid, ct) in &o.components {
             self.place(*cid, &then(ct, t), own, depth + 1)?;

@@ -9,7 +9,10 @@
 pub(crate) mod dedup;
 pub(crate) mod distinct;
 pub(crate) mod fasthash;
+pub mod budget;
 pub mod frame;
+pub(crate) mod labels;
+pub mod scene;
 pub mod shapes;
 pub mod storage;
 pub mod units;
