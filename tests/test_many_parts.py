@@ -15,7 +15,7 @@ import struct
 
 import numpy as np
 import pytest
-from conftest import props_capped
+from conftest import box, props_capped
 
 import massprop
 
@@ -146,8 +146,9 @@ def test_per_part_names_the_overlaps_inside_a_part(tmp_path):
     )
 
 
-def test_many_instances_side_by_side_do_not_overlap(tmp_path):
-    n = 20_000
+@pytest.mark.parametrize("n", [20_000, 200_000])
+def test_many_instances_side_by_side_do_not_overlap(tmp_path, n):
+    # one mesh integrated once and carried to each node: memory follows the nodes
     f = tmp_path / "instances.gltf"
     copies_gltf(f, nodes=n)
     p = run(f)
@@ -179,3 +180,140 @@ def test_an_obj_of_100_000_objects_reads_in_linear_time(tmp_path):
     p = run(f)
     assert_tetrahedra(p, n, centre=(0.25 + 2.0 * (n - 1) / 2, 0.25, 0.25))
     assert not overlap_warnings(p)
+
+
+# A box of three different sides, off its own centre, placed by every kind of map:
+# rotations (x, y, z, w quaternions, normalised by the reader), non-uniform scales,
+# mirrors. The shifts stay of the size of the box: an expanded vertex is rounded where it
+# is placed, a part at distance d by d·2⁻⁵³.
+MAPS = [
+    ((0, 0, 0, 1), (1, 1, 1), (0, 0, 0)),
+    ((0, 0, 0, 1), (1, 1, 1), (2, 0, 0)),
+    ((0.3, -0.2, 0.1, 0.9), (1, 1, 1), (0, 2.5, 0.75)),
+    ((0, 0, 0, 1), (2, 0.5, 3), (-3, 0, 2)),
+    ((0.1, 0.6, -0.3, 0.7), (1.5, 0.25, 1), (1, -3, 0.5)),
+    ((0, 0, 0, 1), (-1, 1, 1), (0, 0, -3)),
+    ((0.5, 0.5, 0.6, 0.2), (-2, 1, 0.5), (3, 3, 3)),
+]
+
+
+def boxes_gltf(path, shared: bool) -> None:
+    """The box placed by one node per map of MAPS: every node using one mesh (shared), or
+    each its own copy of it (the same scene, nothing reused)."""
+    v, f = box(size=(1.0, 2.0, 0.5), center=(0.25, -0.5, 0.75))
+    data = struct.pack(f"<{v.size}f", *v.ravel()) + struct.pack(f"<{f.size}H", *f.ravel())
+    uri = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+    n = len(MAPS)
+    gltf = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": len(data), "uri": uri}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 4 * v.size},
+            {"buffer": 0, "byteOffset": 4 * v.size, "byteLength": 2 * f.size},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": len(v), "type": "VEC3"},
+            {"bufferView": 1, "componentType": 5123, "count": f.size, "type": "SCALAR"},
+        ],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}]
+        * (1 if shared else n),
+        "nodes": [
+            {"mesh": 0 if shared else k, "rotation": r, "scale": s, "translation": t}
+            for k, (r, s, t) in enumerate(MAPS)
+        ],
+        "scenes": [{"nodes": list(range(n))}],
+        "scene": 0,
+    }
+    path.write_text(json.dumps(gltf))
+
+
+def assert_same_body(a: dict, b: dict, rtol: float = 1e-15) -> None:
+    """Two results of one body agree to rtol of each quantity's scale."""
+    for key in ("volume", "area", "mass"):
+        assert a[key] == pytest.approx(b[key], rel=rtol, abs=0), key
+    far = max(1.0, *map(abs, b["center_of_mass"]))
+    np.testing.assert_allclose(a["center_of_mass"], b["center_of_mass"], rtol=0, atol=rtol * far)
+    scale = max(b["principal_moments"])
+    np.testing.assert_allclose(a["inertia"], b["inertia"], rtol=0, atol=rtol * scale)
+    np.testing.assert_allclose(
+        a["principal_moments"], b["principal_moments"], rtol=0, atol=rtol * scale
+    )
+
+
+def test_a_mesh_placed_by_many_nodes_equals_the_same_scene_copied(tmp_path):
+    # placed from one mesh integrated once, or each node's copy integrated face by face
+    shared, copied = tmp_path / "shared.gltf", tmp_path / "copied.gltf"
+    boxes_gltf(shared, shared=True)
+    boxes_gltf(copied, shared=False)
+    a, b = run(shared, "--per-part"), run(copied, "--per-part")
+    # the copies' vertices are rounded where they are placed, up to 5 box sizes away
+    # (half an ulp of 5 is 4.4e-16 of the box): the two agree to a few of those
+    assert_same_body(a, b, rtol=4e-15)
+    assert [p["name"] for p in a["parts"]] == [p["name"] for p in b["parts"]]
+    for p, q in zip(a["parts"], b["parts"]):
+        assert p["bounds"] == q["bounds"] and p["faces"] == q["faces"] == 12
+        assert_same_body(p, q, rtol=4e-15)
+    # the volumes are the box's times |det| of each map: 1 1 1 3 0.375 1 1, each map's
+    # rotation a float's width from orthogonal
+    assert a["volume"] == pytest.approx(8.375, rel=2e-15)
+    # the boxes are apart, and both certify their numbers
+    assert not a["warnings"] and not b["warnings"]
+    assert 0 < a["volume_error_bound"] < 1e-13
+
+
+def components_3mf(path, shared: bool) -> None:
+    """One build item of three components placing the box (one object used thrice, or
+    three copies of it), the third mirrored, in millimetres."""
+    import zipfile
+
+    v, f = box(size=(1.0, 2.0, 0.5), center=(0.25, -0.5, 0.75))
+    mesh = (
+        "<mesh><vertices>"
+        + "".join(f'<vertex x="{x!r}" y="{y!r}" z="{z!r}"/>' for x, y, z in v.tolist())
+        + "</vertices><triangles>"
+        + "".join(f'<triangle v1="{a}" v2="{b}" v3="{c}"/>' for a, b, c in f)
+        + "</triangles></mesh>"
+    )
+    maps = ["1 0 0 0 1 0 0 0 1 0 0 0", "0 1 0 -1 0 0 0 0 1 3 0 0", "-1 0 0 0 2 0 0 0 1 0 5 0"]
+    ids = [1, 1, 1] if shared else [1, 2, 3]
+    objects = "".join(
+        f'<object id="{i}" type="model">{mesh}</object>' for i in sorted(set(ids))
+    )
+    components = "".join(
+        f'<component objectid="{i}" transform="{m}"/>' for i, m in zip(ids, maps)
+    )
+    model = (
+        '<?xml version="1.0" encoding="UTF-8"?><model unit="millimeter" '
+        'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"><resources>'
+        f'{objects}<object id="9" type="model" name="bracket"><components>{components}'
+        '</components></object></resources><build><item objectid="9"/></build></model>'
+    )
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr(
+            "[Content_Types].xml",
+            '<?xml version="1.0"?><Types xmlns="http://schemas.openxmlformats.org/'
+            'package/2006/content-types"><Default Extension="model" ContentType='
+            '"application/vnd.ms-package.3dmanufacturing-3dmodel+xml"/></Types>',
+        )
+        z.writestr(
+            "_rels/.rels",
+            '<?xml version="1.0"?><Relationships xmlns="http://schemas.openxmlformats.org/'
+            'package/2006/relationships"><Relationship Target="/3D/3dmodel.model" Id="r0" '
+            'Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/>'
+            "</Relationships>",
+        )
+        z.writestr("3D/3dmodel.model", model)
+
+
+def test_3mf_components_reusing_one_object_equal_the_same_build_copied(tmp_path):
+    shared, copied = tmp_path / "shared.3mf", tmp_path / "copied.3mf"
+    components_3mf(shared, shared=True)
+    components_3mf(copied, shared=False)
+    a, b = run(shared, "--per-part"), run(copied, "--per-part")
+    assert_same_body(a, b)
+    (p,) = a["parts"]
+    (q,) = b["parts"]
+    assert p["name"] == q["name"] == "bracket" and p["faces"] == 36
+    assert_same_body(p, q)
+    # 1 + 1 + 2 times the box's 1 mm³, in m³
+    assert a["volume"] == pytest.approx(4e-9, rel=1e-15)

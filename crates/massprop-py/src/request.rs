@@ -2,7 +2,7 @@
 //! keywords parsed once for it and for `validate_request`.
 use massprop::body::materials::Density;
 use massprop::body::request::{
-    compute_arrays, compute_loaded, About, InputPrecision, Mode, Request,
+    compute_arrays, About, InputPrecision, Mode, Request,
 };
 use massprop::mesh::storage::Storage;
 use numpy::PyReadonlyArray2;
@@ -230,9 +230,8 @@ pub(crate) fn compute_file<'py>(
     let req = request_from(request)?;
     let out = py
         .detach(|| {
-            let mesh = massprop::io::load(&path)?;
             crate::counters::validated();
-            compute_loaded(&mesh, &req)
+            massprop::io::compute_file(&path, &req)
         })
         .map_err(crate::errors::to_py)?;
     computed(py, out)

@@ -65,13 +65,23 @@ pub struct Reference {
 impl Reference {
     /// Integrates `mesh` (turned over when `flip`) face by face in double-double.
     pub fn of<I: FaceIndex>(mesh: &MeshView<'_, I>, flip: bool) -> Reference {
-        let o = exact_origin(mesh);
+        let faces = (0..mesh.face_count()).map(|f| mesh.triangle(f));
+        Self::of_triangles(exact_origin(mesh), mesh.face_count(), faces, flip)
+    }
+
+    /// As [`Reference::of`], of `n` triangles about `o`, an origin the shift to is
+    /// exact for every corner (see [`exact_origin`]).
+    pub(crate) fn of_triangles(
+        o: [f64; 3],
+        n: usize,
+        triangles: impl Iterator<Item = [[f64; 3]; 3]>,
+        flip: bool,
+    ) -> Reference {
         let mut m0 = Sum2::default();
         let mut m1 = [Sum2::default(); 3];
         let mut m2 = [Sum2::default(); 6];
         let mut abs = [0.0f64; 3];
-        for f in 0..mesh.face_count() {
-            let t = mesh.triangle(f);
+        for t in triangles {
             // exact: see `exact_origin`
             let w: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
             let det = det3_dd(w[0], w[1], w[2]);
@@ -104,7 +114,7 @@ impl Reference {
         }
         let sign = if flip { -1.0 } else { 1.0 };
         let scale = |x: Sum2, d: f64| (x / Sum2::new(d)).mul_f64(sign);
-        let n = mesh.face_count() as f64;
+        let n = n as f64;
         // the constant covers the determinant, the products and every merge (see the
         // docs); the factor 1 + 1e-3 the rounding of the absolute sums themselves
         let k = (512.0 + 8.0 * n) * U * U * (1.0 + 1e-3);

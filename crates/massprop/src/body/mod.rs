@@ -5,6 +5,7 @@ pub mod assembly;
 pub mod error_bounds;
 pub mod gradients;
 pub mod inertia;
+pub mod instances;
 pub mod materials;
 pub mod moment_gradients;
 pub mod parts;

@@ -389,7 +389,7 @@ fn in_units(
 }
 
 /// More winding-number terms than this and overlaps between parts are not tested.
-const MAX_OVERLAP_WORK: usize = 400_000_000;
+pub(crate) const MAX_OVERLAP_WORK: usize = 400_000_000;
 
 /// Warnings for parts whose volumes overlap (the overlap counts twice).
 fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]) -> Vec<String> {
@@ -457,7 +457,7 @@ fn triangles(m: &Mesh) -> impl ExactSizeIterator<Item = [[f64; 3]; 3]> + '_ {
 }
 
 /// Whether two closed, outward surfaces enclose volume in common.
-fn surfaces_overlap(a: &Mesh, b: &Mesh) -> bool {
+pub(crate) fn surfaces_overlap(a: &Mesh, b: &Mesh) -> bool {
     let both = Mesh::joined(&[a, b]);
     let Ok(v) = both.try_view() else {
         return false;

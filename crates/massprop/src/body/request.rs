@@ -178,17 +178,17 @@ pub struct Outcome {
 
 /// The request's values, validated, in the units the result is given in.
 #[derive(Clone, Copy)]
-struct Resolved {
-    unit: Option<UnitChoice>,
+pub(crate) struct Resolved {
+    pub(crate) unit: Option<UnitChoice>,
     /// Mesh units to result units.
-    scale: f64,
+    pub(crate) scale: f64,
     /// The density applied last: per `L³`, or per `L²` for a shell.
     density: f64,
     /// The shell thickness in result units.
     thickness: Option<f64>,
 }
 
-fn resolve(req: &Request) -> Result<Resolved> {
+pub(crate) fn resolve(req: &Request) -> Result<Resolved> {
     let unit = UnitChoice::resolve(req.unit.as_deref(), req.declared_unit)?;
     let scale = unit.map_or(1.0, |u| u.unit.metres());
     let rho = req.density.resolve(unit)?;
@@ -324,16 +324,16 @@ pub fn compute_parts<I: FaceIndex>(
 }
 
 /// The geometry per unit density in mesh units, as the request's mode and policies say.
-struct Geometry {
-    props: Option<MassProperties>,
+pub(crate) struct Geometry {
+    pub(crate) props: Option<MassProperties>,
     /// The reference integrals the error bounds compare with, when asked for.
-    reference: Option<Reference>,
+    pub(crate) reference: Option<Reference>,
     /// The input sensitivity at unit density in mesh units, with the volume it is
     /// relative to, when asked for.
-    sensitivity: Option<(InputSensitivity, f64)>,
-    moments: Option<Moments>,
-    report: Option<CheckReport>,
-    warnings: Vec<String>,
+    pub(crate) sensitivity: Option<(InputSensitivity, f64)>,
+    pub(crate) moments: Option<Moments>,
+    pub(crate) report: Option<CheckReport>,
+    pub(crate) warnings: Vec<String>,
 }
 
 fn run<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request, r: &Resolved) -> Result<Outcome> {
@@ -536,7 +536,7 @@ fn sensitivity<I: FaceIndex>(
 }
 
 /// Units, density or mass applied last, and the moments moved to their point.
-fn finish(g: Geometry, req: &Request, r: &Resolved) -> Result<Outcome> {
+pub(crate) fn finish(g: Geometry, req: &Request, r: &Resolved) -> Result<Outcome> {
     let mut properties = g.props.map(|p| in_result_units(p, req, r)).transpose()?;
     if let (Some(p), Some(reference)) = (properties.as_mut(), &g.reference) {
         let scale = r.unit.map_or(Sum2::new(1.0), |u| u.unit.metres_exact());

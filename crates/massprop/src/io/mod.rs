@@ -27,7 +27,58 @@ pub mod threemf;
 /// memory-mapped and parsed in place (no copy of its bytes); anything else (a pipe, a
 /// device) is read into memory.
 pub fn load(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
-    let real = path.as_ref();
+    let path = path.as_ref();
+    let shown = path.to_string_lossy();
+    flat(&shown, read_file(path)?)
+}
+
+/// Reads a mesh file as it is stored: a scene keeps each distinct mesh once with its
+/// placements (glTF, 3MF), any other file is one flat mesh.
+pub fn load_stored(path: impl AsRef<std::path::Path>) -> Result<Stored> {
+    read_file(path.as_ref())
+}
+
+/// Reads, then computes `req` on the file (see
+/// [`crate::body::request::compute_loaded`]): a scene that places its meshes more than
+/// once is integrated mesh by mesh when the request allows
+/// ([`crate::body::instances::compute_scene`]), else expanded first.
+pub fn compute_file(
+    path: impl AsRef<std::path::Path>,
+    req: &crate::Request,
+) -> Result<crate::Outcome> {
+    let path = path.as_ref();
+    let shown = path.to_string_lossy();
+    let mesh = match read_file(path)? {
+        Stored::Scene(scene) => match crate::body::instances::compute_scene(&scene, req)? {
+            Some(out) => return Ok(out),
+            None => flat(&shown, Stored::Scene(scene))?,
+        },
+        Stored::Mesh(mesh) => mesh,
+    };
+    crate::body::request::compute_loaded(&mesh, req)
+}
+
+/// What a file holds, as read.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stored {
+    /// One flat mesh (STL, OBJ, PLY, OFF, COLLADA).
+    Mesh(Mesh),
+    /// Distinct meshes and their placements (glTF, 3MF).
+    Scene(crate::mesh::scene::Scene),
+}
+
+/// The flat mesh of what was read: a scene expanded, under the triangle limit.
+fn flat(path: &str, stored: Stored) -> Result<Mesh> {
+    match stored {
+        Stored::Mesh(m) => Ok(m),
+        Stored::Scene(s) => s.expand(triangle_limit()).map_err(|reason| Error::Format {
+            path: path.to_string(),
+            reason,
+        }),
+    }
+}
+
+fn read_file(real: &std::path::Path) -> Result<Stored> {
     // a file name need not be UTF-8 (Linux): it is read as it is, shown as best it can
     let shown = real.to_string_lossy();
     let path = shown.as_ref();
@@ -147,12 +198,12 @@ impl Format {
 /// recognisable (a `.stl` that is really PLY is read as PLY), else the extension does.
 /// External glTF buffers are looked up beside `path`.
 pub fn parse(path: &str, bytes: &[u8]) -> Result<Mesh> {
-    parse_in(path, std::path::Path::new(path), bytes)
+    flat(path, parse_in(path, std::path::Path::new(path), bytes)?)
 }
 
 /// [`parse`] of a file shown as `path` in messages and found at `p` (its extension, and
 /// the folder external glTF buffers are in).
-fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Mesh> {
+fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Stored> {
     let ext = p
         .extension()
         .and_then(|e| e.to_str())
@@ -184,34 +235,40 @@ fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Mesh> {
     // a zip is taken for 3MF, the one zip-based mesh format: say so when it fails
     let zip_note = (sniffed == Some(Format::ThreeMf) && ext != "3mf")
         .then_some("read as 3MF, the zip-based mesh format, since the file is a zip package: ");
-    let mesh = match format {
+    let flat = |m: std::result::Result<Mesh, String>| m.map(Stored::Mesh);
+    let scene = |s: std::result::Result<crate::mesh::scene::Scene, String>| s.map(Stored::Scene);
+    let read = match format {
         #[cfg(feature = "stl")]
-        Format::Stl => stl::parse(bytes),
+        Format::Stl => flat(stl::parse(bytes)),
         #[cfg(feature = "obj")]
-        Format::Obj => obj::parse(bytes),
+        Format::Obj => flat(obj::parse(bytes)),
         #[cfg(feature = "ply")]
-        Format::Ply => ply::parse(bytes),
+        Format::Ply => flat(ply::parse(bytes)),
         #[cfg(feature = "off")]
-        Format::Off => off::parse(bytes),
+        Format::Off => flat(off::parse(bytes)),
         #[cfg(feature = "gltf")]
-        Format::Gltf => gltf::parse(bytes, p.parent()),
+        Format::Gltf => scene(gltf::scene(bytes, p.parent())),
         #[cfg(feature = "threemf")]
-        Format::ThreeMf => threemf::parse(bytes),
+        Format::ThreeMf => scene(threemf::scene(bytes)),
         #[cfg(feature = "collada")]
-        Format::Collada => collada::parse(bytes),
+        Format::Collada => flat(collada::parse(bytes)),
         #[allow(unreachable_patterns)]
         other => Err(format!(
             "the {other:?} reader is not compiled in (cargo feature)"
         )),
     };
-    let mut mesh =
-        mesh.map_err(|reason| fail(format!("{}{reason}", zip_note.unwrap_or_default())))?;
+    let mut read =
+        read.map_err(|reason| fail(format!("{}{reason}", zip_note.unwrap_or_default())))?;
     // STL and PLY say per file (binary or text, float or double)
-    mesh.storage = mesh.storage.or(match format {
+    let storage = match &mut read {
+        Stored::Mesh(m) => &mut m.storage,
+        Stored::Scene(s) => &mut s.storage,
+    };
+    *storage = storage.or(match format {
         Format::Gltf => Some(Storage::Float32),
         _ => Some(Storage::Text),
     });
-    Ok(mesh)
+    Ok(read)
 }
 
 /// The extensions [`load`] reads.

@@ -2,7 +2,7 @@
 //! without depending on the check itself.
 
 /// What [`crate::surface::topology::check`] found. Edge examples are pairs of vertex indices of the input mesh.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct CheckReport {
     /// Vertices in the input.
     pub vertices: usize,
