@@ -321,14 +321,14 @@ def test_a_file_past_the_timeout_gets_a_timeout_record(tmp_path, monkeypatch):
     v, f = box()
     write_obj(tmp_path / "slow.obj", v, f)
     write_obj(tmp_path / "fast.obj", v, f)
-    real = records.read_mesh
+    real = records.compute_file
 
-    def slow(path):
+    def slow(path, request):
         if path.endswith("slow.obj"):
             time.sleep(3.0)
-        return real(path)
+        return real(path, request)
 
-    monkeypatch.setattr(records, "read_mesh", slow)
+    monkeypatch.setattr(records, "compute_file", slow)
     out = {r["file"]: r for r in massprop.batch([str(tmp_path)], jobs=2, timeout=0.5)}
     assert out[str(tmp_path / "slow.obj")]["status"] == "timeout"
     # it says what became of the work: a thread cannot be stopped, only left

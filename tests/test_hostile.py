@@ -48,4 +48,5 @@ def test_every_hostile_file_gets_a_clean_answer_within_the_caps(tmp_path):
 @pytest.mark.parametrize("name", ["exponential-components.3mf", "two-parents.gltf"])
 def test_instancing_bombs_are_refused_fast(name):
     code, _, err, _ = props_capped(str(CORPUS / name))
-    assert code == 1 and ("expands to" in err or "two parents" in err)
+    # refused before the placements are made: their count, and the budget they break
+    assert code == 1 and ("past the budget of" in err or "two parents" in err), err

@@ -12,10 +12,11 @@ from __future__ import annotations
 import base64
 import json
 import struct
+import zipfile
 
 import numpy as np
 import pytest
-from conftest import box, props_capped
+from conftest import ROOT, box, props_capped
 
 import massprop
 
@@ -264,8 +265,6 @@ def test_a_mesh_placed_by_many_nodes_equals_the_same_scene_copied(tmp_path):
 def components_3mf(path, shared: bool) -> None:
     """One build item of three components placing the box (one object used thrice, or
     three copies of it), the third mirrored, in millimetres."""
-    import zipfile
-
     v, f = box(size=(1.0, 2.0, 0.5), center=(0.25, -0.5, 0.75))
     mesh = (
         "<mesh><vertices>"
@@ -317,3 +316,54 @@ def test_3mf_components_reusing_one_object_equal_the_same_build_copied(tmp_path)
     assert_same_body(p, q)
     # 1 + 1 + 2 times the box's 1 mm³, in m³
     assert a["volume"] == pytest.approx(4e-9, rel=1e-15)
+
+
+INSTANCES = ROOT / "data" / "instances"
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["SimpleInstancing.gltf", "02_shared_mesh.gltf", "multiple_cylinders.3mf", "WagonWithWheels.3mf"],
+)
+def test_real_instanced_files_equal_their_expansion(name):
+    # read by the core and integrated mesh by mesh, against massprop.load's flat arrays
+    # (the file expanded) integrated face by face, with the same file's unit
+    path = INSTANCES / name
+    placed = run(path, "--per-part")
+    mesh = massprop.load(path)
+    flat = massprop.mass_properties(mesh, parts=True).to_dict()
+    assert_same_body(placed, flat, rtol=1e-14)
+    assert [p["name"] for p in placed["parts"]] == [q.name for q in mesh.parts]
+    for p, q in zip(placed["parts"], flat["parts"]):
+        assert p["faces"] == q["faces"] and p["bounds"] == q["bounds"]
+        assert_same_body(p, q, rtol=1e-14)
+
+
+def test_gpu_instancing_places_the_mesh_once_per_instance():
+    # 125 unit cubes (the extension's instances), each scaled by 1 or 2 per axis: the
+    # volume is the sum of the scales' products, read from the file's own accessors
+    p = run(INSTANCES / "SimpleInstancing.gltf")
+    gltf = json.loads((INSTANCES / "SimpleInstancing.gltf").read_text())
+    scale = gltf["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["SCALE"]
+    view = gltf["bufferViews"][gltf["accessors"][scale]["bufferView"]]
+    data = (INSTANCES / "SimpleInstancing_data.bin").read_bytes()
+    start = view.get("byteOffset", 0) + gltf["accessors"][scale].get("byteOffset", 0)
+    s = np.frombuffer(data, "<f4", 375, start).reshape(125, 3).astype(float)
+    cube = 1.0  # the mesh spans 0 to 1 (its POSITION accessor's min and max)
+    assert p["volume"] == pytest.approx(cube * np.prod(s, axis=1).sum(), rel=1e-14)
+    assert p["mesh"]["faces"] == 125 * 12
+
+
+def test_a_required_extension_massprop_does_not_read_is_refused_by_name(tmp_path):
+    f = tmp_path / "draco.gltf"
+    copies_gltf(f)
+    gltf = json.loads(f.read_text())
+    gltf["extensionsUsed"] = gltf["extensionsRequired"] = ["KHR_draco_mesh_compression"]
+    f.write_text(json.dumps(gltf))
+    code, _, err, _ = props_capped(str(f))
+    assert code == 1
+    assert "requires the glTF extension KHR_draco_mesh_compression (Draco-compressed" in err
+    # a material extension does not change the geometry: read
+    gltf["extensionsUsed"] = gltf["extensionsRequired"] = ["KHR_materials_emissive_strength"]
+    f.write_text(json.dumps(gltf))
+    assert_tetrahedra(run(f), 1)

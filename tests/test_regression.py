@@ -75,7 +75,7 @@ def test_a_refused_batch_file_was_checked_twice():
     # the record's check fields come from the refusal itself: one read, one core call
     c0 = _core._counters()[0]
     rec = process_file(str(MESHES / "stanford-bunny.obj"), Options())
-    assert _core._counters()[0] - c0 == 2  # load + compute
+    assert _core._counters()[0] - c0 == 1  # read and computed by the core at once
     assert rec["status"] == "refused" and rec["boundary_edges"] == 223
     assert rec["check_ok"] is False
 

@@ -32,9 +32,14 @@ def stat(path: str) -> tuple[int, float]:
     return st.st_size, st.st_mtime
 
 
+def is_url(path: str) -> bool:
+    """Whether ``path`` is an fsspec URL rather than a local file (``file://`` is local)."""
+    return "://" in path and not path.startswith("file://")
+
+
 def read_mesh(path: str) -> Mesh:
     """The mesh at a local path or an fsspec URL."""
-    if "://" in path and not path.startswith("file://"):
+    if is_url(path):
         try:
             import fsspec
         except ImportError:

@@ -12,7 +12,7 @@ from typing import Any, Optional
 
 from . import _core
 from ._core import MassPropError, MeshError
-from ._discovery import read_mesh, stat
+from ._discovery import is_url, read_mesh, stat
 from ._request import request_of
 
 STATUSES = ("ok", "repaired", "refused", "error", "timeout")
@@ -118,28 +118,30 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
     failure is a status and a message."""
     size, mtime = stat(path)
     rec: dict[str, Any] = {"file": path, "size": size, "mtime": mtime, "warnings": []}
-    try:
-        mesh = read_mesh(path)
-    except (MassPropError, OSError) as err:
-        return {**rec, "status": "error", "error": _message(path, err)}
-    except Exception as err:  # noqa: BLE001 - a record, never a dead run
-        return {**rec, "status": "error", "error": f"{type(err).__name__}: {err}"}
     moments: dict[str, Any] = {}
     if options.order is not None:
         moments = {"order": options.order, "about": "centroid"}
+    request = {**options.request, "error_bounds": True, **moments}
     try:
-        p, m, report, _ = _core.compute(
-            mesh.vertices,
-            mesh.faces,
-            **request_of(mesh, **options.request, error_bounds=True, **moments),
-        )
-    except MassPropError as err:
+        if is_url(path):
+            mesh = read_mesh(path)
+            p, m, report, _ = _core.compute(
+                mesh.vertices, mesh.faces, **request_of(mesh, **request)
+            )
+        else:
+            # read by the core: a scene that places its meshes many times is integrated
+            # mesh by mesh, never expanded into arrays
+            p, m, report, _ = compute_file(path, request_of(None, **request))
+    except MeshError as err:
         # a refusal carries the check that found the problem
         report = getattr(err, "report", None)
         if report is not None:
             rec.update(_check_fields(report))
-        status = "refused" if isinstance(err, MeshError) else "error"
-        return {**rec, "status": status, "error": str(err)}
+        return {**rec, "status": "refused", "error": str(err)}
+    except (MassPropError, OSError) as err:
+        return {**rec, "status": "error", "error": _message(path, err)}
+    except Exception as err:  # noqa: BLE001 - a record, never a dead run
+        return {**rec, "status": "error", "error": f"{type(err).__name__}: {err}"}
     if report is not None:
         rec.update(_check_fields(report))
     assert p is not None
@@ -149,6 +151,11 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
     repaired = bool(p.warnings) or any(p.repairs.get(k) for k in REPAIR_FIELDS)
     rec["status"] = "repaired" if repaired else "ok"
     return rec
+
+
+def compute_file(path: str, request: dict[str, Any]) -> Any:
+    """The core's reading and computing of a local file (``file://`` or a path)."""
+    return _core.compute_file(path.removeprefix("file://"), **request)
 
 
 def _message(path: str, err: BaseException) -> str:

@@ -1,9 +1,7 @@
 //! The one entry point every API function and command calls (`compute`), the request's
 //! keywords parsed once for it and for `validate_request`.
 use massprop::body::materials::Density;
-use massprop::body::request::{
-    compute_arrays, About, InputPrecision, Mode, Request,
-};
+use massprop::body::request::{compute_arrays, About, InputPrecision, Mode, Request};
 use massprop::mesh::storage::Storage;
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyTypeError;

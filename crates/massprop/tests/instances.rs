@@ -93,25 +93,58 @@ fn listed() -> Request {
 /// `|a − b| ≤ tol · scale` entry by entry, with a message naming the quantity.
 fn close(what: &str, a: &[f64], b: &[f64], scale: f64, tol: f64) {
     for (x, y) in a.iter().zip(b) {
-        assert!((x - y).abs() <= tol * scale, "{what}: {a:?} vs {b:?} (scale {scale:e})");
+        assert!(
+            (x - y).abs() <= tol * scale,
+            "{what}: {a:?} vs {b:?} (scale {scale:e})"
+        );
     }
 }
 
 /// The two results of one body agree: volume, area, centre, tensor, third moments and
 /// principal moments, each to `tol` of its own scale.
 fn agree(what: &str, a: &MassProperties, b: &MassProperties, tol: f64) {
-    close(&format!("{what} volume"), &[a.volume], &[b.volume], b.volume, tol);
+    close(
+        &format!("{what} volume"),
+        &[a.volume],
+        &[b.volume],
+        b.volume,
+        tol,
+    );
     close(&format!("{what} area"), &[a.area], &[b.area], b.area, tol);
     let size = (b.volume).cbrt();
     let far = b.center_of_mass.iter().fold(size, |m, x| m.max(x.abs()));
-    close(&format!("{what} centre"), &a.center_of_mass, &b.center_of_mass, far, tol);
+    close(
+        &format!("{what} centre"),
+        &a.center_of_mass,
+        &b.center_of_mass,
+        far,
+        tol,
+    );
     let norm = b.principal.moments[2];
     for i in 0..3 {
-        close(&format!("{what} inertia"), &a.inertia[i], &b.inertia[i], norm, tol);
+        close(
+            &format!("{what} inertia"),
+            &a.inertia[i],
+            &b.inertia[i],
+            norm,
+            tol,
+        );
     }
-    close(&format!("{what} principal"), &a.principal.moments, &b.principal.moments, norm, tol);
+    close(
+        &format!("{what} principal"),
+        &a.principal.moments,
+        &b.principal.moments,
+        norm,
+        tol,
+    );
     let third = b.central_third.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    close(&format!("{what} third"), &a.central_third, &b.central_third, third.max(norm * size), 1e3 * tol);
+    close(
+        &format!("{what} third"),
+        &a.central_third,
+        &b.central_third,
+        third.max(norm * size),
+        1e3 * tol,
+    );
 }
 
 #[test]
@@ -122,7 +155,10 @@ fn placed_moments_equal_the_expanded_scene_for_every_kind_of_map() {
     assert!(scene2.reuses_shapes());
     scene2.unit = None;
     let flat = scene.expand(u64::MAX).unwrap();
-    let expanded = compute_loaded(&flat, &listed()).unwrap().properties.unwrap();
+    let expanded = compute_loaded(&flat, &listed())
+        .unwrap()
+        .properties
+        .unwrap();
     let placed = compute_scene(&scene, &listed()).unwrap().expect("served");
     let placed = placed.properties.unwrap();
     agree("whole", &placed, &expanded, 1e-15);
@@ -130,12 +166,25 @@ fn placed_moments_equal_the_expanded_scene_for_every_kind_of_map() {
     for (a, b) in placed.parts.iter().zip(&expanded.parts) {
         assert_eq!(a.name, b.name);
         assert_eq!(a.faces, b.faces);
-        assert_eq!(a.bounds, b.bounds, "{}: boxes are the expansion's own", a.name);
-        agree(&a.name, a.properties.as_ref().unwrap(), b.properties.as_ref().unwrap(), 1e-15);
+        assert_eq!(
+            a.bounds, b.bounds,
+            "{}: boxes are the expansion's own",
+            a.name
+        );
+        agree(
+            &a.name,
+            a.properties.as_ref().unwrap(),
+            b.properties.as_ref().unwrap(),
+            1e-15,
+        );
     }
     // the placements overlap: both say so
     let overlap = |p: &MassProperties| p.warnings.iter().any(|w| w.contains("overlap"));
-    assert!(overlap(&placed) && overlap(&expanded), "{:?}", placed.warnings);
+    assert!(
+        overlap(&placed) && overlap(&expanded),
+        "{:?}",
+        placed.warnings
+    );
     // the parts at the identity are the shapes' own results, to the bit
     assert_eq!(
         placed.parts[0].properties.as_ref().unwrap().volume,
@@ -149,7 +198,10 @@ fn a_part_placed_far_away_keeps_the_closed_form_where_the_expansion_rounds_it() 
     // exactly, the expansion's is that of its vertices rounded at 3000
     let mut s = coincident(0);
     s.shapes = vec![shape(box_mesh([0.3, -0.2, 0.7], [1.0, 2.0, 0.5]))];
-    for (k, t) in [[0.0; 3], [1000.5, -2000.25, 3000.0]].into_iter().enumerate() {
+    for (k, t) in [[0.0; 3], [1000.5, -2000.25, 3000.0]]
+        .into_iter()
+        .enumerate()
+    {
         s.placements.push(Placement {
             shape: 0,
             transform: trs([0.5, -0.5, 0.1, 0.3], [1.0; 3], t),
@@ -157,14 +209,28 @@ fn a_part_placed_far_away_keeps_the_closed_form_where_the_expansion_rounds_it() 
         });
         s.items.push(format!("b{k}"));
     }
-    let placed = compute_scene(&s, &listed()).unwrap().unwrap().properties.unwrap();
+    let placed = compute_scene(&s, &listed())
+        .unwrap()
+        .unwrap()
+        .properties
+        .unwrap();
     let far = placed.parts[1].properties.as_ref().unwrap();
     let near = placed.parts[0].properties.as_ref().unwrap();
-    assert!((far.volume - 1.0).abs() <= 2.0 * f64::EPSILON, "{}", far.volume);
+    assert!(
+        (far.volume - 1.0).abs() <= 2.0 * f64::EPSILON,
+        "{}",
+        far.volume
+    );
     // moved and turned the same way: the same tensor
     close("volume", &[far.volume], &[near.volume], 1.0, 1e-15);
     for i in 0..3 {
-        close("inertia", &far.inertia[i], &near.inertia[i], near.principal.moments[2], 1e-15);
+        close(
+            "inertia",
+            &far.inertia[i],
+            &near.inertia[i],
+            near.principal.moments[2],
+            1e-15,
+        );
     }
     let flat = compute_loaded(&s.expand(u64::MAX).unwrap(), &listed()).unwrap();
     let flat = flat.properties.unwrap();
@@ -178,7 +244,11 @@ fn the_error_bounds_of_a_placed_scene_cover_its_distance_to_the_expanded_one() {
     let scene = scene();
     let mut req = Request::default();
     req.error_bounds = true;
-    let placed = compute_scene(&scene, &req).unwrap().unwrap().properties.unwrap();
+    let placed = compute_scene(&scene, &req)
+        .unwrap()
+        .unwrap()
+        .properties
+        .unwrap();
     let flat = compute_loaded(&scene.expand(u64::MAX).unwrap(), &req)
         .unwrap()
         .properties
@@ -188,14 +258,20 @@ fn the_error_bounds_of_a_placed_scene_cover_its_distance_to_the_expanded_one() {
     assert!((placed.volume - flat.volume).abs() <= pb.volume + fb.volume);
     for k in 0..3 {
         let d = (placed.center_of_mass[k] - flat.center_of_mass[k]).abs();
-        assert!(d <= pb.center_of_mass[k] + fb.center_of_mass[k], "{k}: {d:e}");
+        assert!(
+            d <= pb.center_of_mass[k] + fb.center_of_mass[k],
+            "{k}: {d:e}"
+        );
         for j in 0..3 {
             let d = (placed.inertia[k][j] - flat.inertia[k][j]).abs();
             assert!(d <= pb.inertia[k][j] + fb.inertia[k][j], "{k}{j}: {d:e}");
         }
     }
     // and they stay tight: within a few hundred ulps of the tensor
-    assert!(pb.inertia[0][0] < 1e-12 * placed.principal.moments[2], "{pb:?}");
+    assert!(
+        pb.inertia[0][0] < 1e-12 * placed.principal.moments[2],
+        "{pb:?}"
+    );
 }
 
 /// `n` placements of the unit tetrahedron at one place, each its own item.
@@ -225,13 +301,37 @@ fn coincident_placements_count_n_times_with_one_overlap_warning() {
         // the closed forms of n unit tetrahedra: V = n/6, centre (1/4, 1/4, 1/4),
         // central Ixx = n · 1/80 (n/6 · 3/40... as the tetrahedron's 1/80 per copy)
         let v = n as f64 / 6.0;
-        assert!((p.volume - v).abs() <= 4.0 * f64::EPSILON * v, "{n}: {}", p.volume);
+        assert!(
+            (p.volume - v).abs() <= 4.0 * f64::EPSILON * v,
+            "{n}: {}",
+            p.volume
+        );
         close("centre", &p.center_of_mass, &[0.25; 3], 1.0, 1e-15);
-        close("Ixx", &[p.inertia[0][0]], &[n as f64 / 80.0], n as f64 / 80.0, 1e-14);
-        close("Ixy", &[p.inertia[0][1]], &[n as f64 / 480.0], n as f64 / 80.0, 1e-14);
-        let overlap: Vec<_> = p.warnings.iter().filter(|w| w.contains("overlap")).collect();
+        close(
+            "Ixx",
+            &[p.inertia[0][0]],
+            &[n as f64 / 80.0],
+            n as f64 / 80.0,
+            1e-14,
+        );
+        close(
+            "Ixy",
+            &[p.inertia[0][1]],
+            &[n as f64 / 480.0],
+            n as f64 / 80.0,
+            1e-14,
+        );
+        let overlap: Vec<_> = p
+            .warnings
+            .iter()
+            .filter(|w| w.contains("overlap"))
+            .collect();
         assert_eq!(overlap.len(), 1, "{n}: {:?}", p.warnings);
-        assert!(overlap[0].contains(&format!("{} pairs", n - 1)) || n == 2, "{}", overlap[0]);
+        assert!(
+            overlap[0].contains(&format!("{} pairs", n - 1)) || n == 2,
+            "{}",
+            overlap[0]
+        );
         assert!(overlap[0].len() < 600, "bounded text: {}", overlap[0].len());
     }
 }
@@ -242,24 +342,45 @@ fn placements_that_overlap_without_coinciding_are_found_and_touching_ones_are_no
     let mut s = coincident(3);
     s.placements[1].transform[3] = [0.1, 0.0, 0.0];
     s.placements[2].transform[3] = [5.0, 0.0, 0.0];
-    let p = compute_scene(&s, &Request::default()).unwrap().unwrap().properties.unwrap();
-    let w: Vec<_> = p.warnings.iter().filter(|w| w.contains("overlap")).collect();
+    let p = compute_scene(&s, &Request::default())
+        .unwrap()
+        .unwrap()
+        .properties
+        .unwrap();
+    let w: Vec<_> = p
+        .warnings
+        .iter()
+        .filter(|w| w.contains("overlap"))
+        .collect();
     assert_eq!(w.len(), 1, "{:?}", p.warnings);
-    assert!(w[0].contains("'t0'") && w[0].contains("'t1'") && !w[0].contains("'t2'"), "{}", w[0]);
+    assert!(
+        w[0].contains("'t0'") && w[0].contains("'t1'") && !w[0].contains("'t2'"),
+        "{}",
+        w[0]
+    );
     // two unit boxes side by side share a face: they touch, they do not overlap
     let cube = Scene {
         shapes: vec![shape(box_mesh([0.5; 3], [1.0; 3]))],
         placements: (0..2)
             .map(|k| Placement {
                 shape: 0,
-                transform: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [k as f64, 0.0, 0.0]],
+                transform: [
+                    [1.0, 0.0, 0.0],
+                    [0.0, 1.0, 0.0],
+                    [0.0, 0.0, 1.0],
+                    [k as f64, 0.0, 0.0],
+                ],
                 item: k,
             })
             .collect(),
         items: vec!["a".into(), "b".into()],
         ..Scene::default()
     };
-    let p = compute_scene(&cube, &Request::default()).unwrap().unwrap().properties.unwrap();
+    let p = compute_scene(&cube, &Request::default())
+        .unwrap()
+        .unwrap()
+        .properties
+        .unwrap();
     assert_eq!(p.volume, 2.0);
     assert!(p.warnings.is_empty(), "{:?}", p.warnings);
 }
@@ -271,16 +392,29 @@ fn an_inside_out_shape_is_turned_once_and_said_once() {
     for k in 0..4 {
         s.placements.push(Placement {
             shape: 0,
-            transform: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [3.0 * k as f64, 0.0, 0.0]],
+            transform: [
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+                [3.0 * k as f64, 0.0, 0.0],
+            ],
             item: k,
         });
         s.items.push(format!("t{k}"));
     }
-    let p = compute_scene(&s, &Request::default()).unwrap().unwrap().properties.unwrap();
+    let p = compute_scene(&s, &Request::default())
+        .unwrap()
+        .unwrap()
+        .properties
+        .unwrap();
     assert!((p.volume - 4.0 / 6.0).abs() < 1e-15);
     assert_eq!(p.repairs.components_flipped, 4);
     assert_eq!(p.warnings.len(), 1, "{:?}", p.warnings);
-    assert!(p.warnings[0].starts_with("part 't0' and 3 more placements of its mesh: "), "{}", p.warnings[0]);
+    assert!(
+        p.warnings[0].starts_with("part 't0' and 3 more placements of its mesh: "),
+        "{}",
+        p.warnings[0]
+    );
 }
 
 #[test]
@@ -302,7 +436,9 @@ fn what_the_shapes_cannot_answer_is_left_to_the_expanded_surface() {
     parts.parts.mass.push(("t0".into(), 2.0));
     assert!(compute_scene(&s, &parts).unwrap().is_none());
     // a scene placing nothing twice is the flat path's already
-    assert!(compute_scene(&coincident(1), &Request::default()).unwrap().is_none());
+    assert!(compute_scene(&coincident(1), &Request::default())
+        .unwrap()
+        .is_none());
     // a bad request is refused as it would be expanded
     let mut bad = Request::default();
     bad.mass = Some(-1.0);

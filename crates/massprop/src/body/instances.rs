@@ -102,7 +102,10 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
     let placed: Vec<(Aabb, f64)> = map_range(n, |k| {
         let p = &scene.placements[k];
         let s = &shapes[p.shape];
-        (placed_bounds(&s.surface, &p.transform), placed_area(s, &p.transform))
+        (
+            placed_bounds(&s.surface, &p.transform),
+            placed_area(s, &p.transform),
+        )
     });
     let bounds: Vec<Aabb> = placed.iter().map(|p| p.0).collect();
     let areas: Vec<f64> = placed.iter().map(|p| p.1).collect();
@@ -126,8 +129,8 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
     let moments = Moments::from_parts(3, origin, Region::Solid, whole.0.to_vec());
     let mut props = from_moments(&moments, whole.1, 1.0, warnings.clone())?;
     props.repairs = repairs(scene, &shapes);
-    let reference = (req.error_bounds && req.properties)
-        .then(|| reference(scene, &shapes, &whole_box));
+    let reference =
+        (req.error_bounds && req.properties).then(|| reference(scene, &shapes, &whole_box));
     let g = Geometry {
         props: req.properties.then_some(props),
         reference,
@@ -366,7 +369,10 @@ fn placement_name(scene: &Scene, k: usize) -> String {
         .iter()
         .rposition(|p| p.item != item)
         .map_or(0, |j| j + 1);
-    let several = scene.placements.get(first + 1).is_some_and(|p| p.item == item);
+    let several = scene
+        .placements
+        .get(first + 1)
+        .is_some_and(|p| p.item == item);
     if several {
         format!("part '{name}' placement {}", k - first)
     } else {
@@ -423,7 +429,10 @@ fn overlaps(scene: &Scene, shapes: &[Integrated], boxes: &[Aabb]) -> Vec<String>
         .filter(|&(a, b)| strictly(&boxes[a], &boxes[b]))
         .collect();
     let faces = |k: usize| shapes[scene.placements[k].shape].normals.len();
-    let work: usize = candidates.iter().map(|&(a, b)| 32 * (faces(a) + faces(b))).sum();
+    let work: usize = candidates
+        .iter()
+        .map(|&(a, b)| 32 * (faces(a) + faces(b)))
+        .sum();
     let mut out = Vec::new();
     if work > MAX_OVERLAP_WORK {
         out.push(format!(
@@ -480,6 +489,7 @@ fn report(scene: &Scene, shapes: &[Integrated]) -> CheckReport {
         ..CheckReport::default()
     };
     let mut faces = 0usize;
+    let mut signed = Sum2::default();
     for p in &scene.placements {
         let r = &shapes[p.shape].report;
         out.vertices += r.vertices;
@@ -494,12 +504,17 @@ fn report(scene: &Scene, shapes: &[Integrated]) -> CheckReport {
         out.degenerate_faces += r.degenerate_faces;
         out.components += r.components;
         out.unreferenced_vertices += r.unreferenced_vertices;
-        out.signed_volume += r.signed_volume * det(&p.transform).abs();
+        signed.add(r.signed_volume * det(&p.transform).abs());
         let room = crate::surface::topology::EXAMPLES - out.degenerate_face_examples.len();
-        out.degenerate_face_examples
-            .extend(r.degenerate_face_examples.iter().take(room).map(|f| f + faces));
+        out.degenerate_face_examples.extend(
+            r.degenerate_face_examples
+                .iter()
+                .take(room)
+                .map(|f| f + faces),
+        );
         faces += r.faces;
     }
+    out.signed_volume = signed.value();
     out
 }
 
@@ -507,7 +522,11 @@ fn report(scene: &Scene, shapes: &[Integrated]) -> CheckReport {
 /// placement's triangles mapped as the expansion maps them, never stored.
 fn reference(scene: &Scene, shapes: &[Integrated], whole: &Aabb) -> Reference {
     let o: [f64; 3] = std::array::from_fn(|k| exact_origin_on_axis(whole.0[k], whole.1[k]));
-    let n: usize = scene.placements.iter().map(|p| shapes[p.shape].normals.len()).sum();
+    let n: usize = scene
+        .placements
+        .iter()
+        .map(|p| shapes[p.shape].normals.len())
+        .sum();
     let triangles = scene.placements.iter().flat_map(|p| {
         let s = &shapes[p.shape].surface;
         let t = p.transform;
@@ -558,7 +577,10 @@ fn items(
             .sum();
         let sums = sum(range.clone().map(|j| {
             let p = &scene.placements[j];
-            (carried(&shapes[p.shape], &p.transform, point), placed.areas[j])
+            (
+                carried(&shapes[p.shape], &p.transform, point),
+                placed.areas[j],
+            )
         }));
         let moments = Moments::from_parts(3, point, Region::Solid, sums.0.to_vec());
         let properties = from_moments(&moments, sums.1.value(), 1.0, Vec::new()).map(|p| {

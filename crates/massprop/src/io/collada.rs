@@ -21,8 +21,8 @@ use std::collections::HashMap;
 
 use quick_xml::events::Event;
 
-use crate::mesh::labels::parts_by_material;
 use crate::io::text::excerpt;
+use crate::mesh::labels::parts_by_material;
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 

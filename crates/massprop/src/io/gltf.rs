@@ -51,6 +51,7 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
             crate::io::text::excerpt(version)
         ));
     }
+    refuse_required_extensions(&doc)?;
     let buffers = load_buffers(&doc, bin, dir)?;
     let mut scene = Scene {
         unit: Some(LengthUnit::M),
@@ -110,13 +111,12 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
                     for (j, prim) in meshes[k].primitives.iter().enumerate() {
                         let what = format!("mesh {k} primitive {j}");
                         add_primitive(&mut shape, &doc, prim, &buffers, &what)?;
-                        let material =
-                            prim.field("material").and_then(|m| m.as_u64()).map(|m| {
-                                materials
-                                    .get(m as usize)
-                                    .and_then(|x| x["name"].as_str())
-                                    .map_or_else(|| format!("material {m}"), str::to_string)
-                            });
+                        let material = prim.field("material").and_then(|m| m.as_u64()).map(|m| {
+                            materials
+                                .get(m as usize)
+                                .and_then(|x| x["name"].as_str())
+                                .map_or_else(|| format!("material {m}"), str::to_string)
+                        });
                         shape.materials.resize(shape.face_count(), material);
                     }
                     scene.shapes.push(shape);
@@ -130,12 +130,15 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
                 .or(meshes[k].name.as_ref().and_then(Value::as_str))
                 .map(str::to_string)
                 .unwrap_or_else(|| format!("node {n}"));
-            check_finite(&scene.shapes[shape], &world, n, k)?;
-            scene.placements.push(Placement {
-                shape,
-                transform: affine(&world),
-                item: scene.items.len(),
-            });
+            let item = scene.items.len();
+            for m in instances(&doc, node, n, &world, &buffers)? {
+                check_finite(&scene.shapes[shape], &m, n, k)?;
+                scene.placements.push(Placement {
+                    shape,
+                    transform: affine(&m),
+                    item,
+                });
+            }
             scene.items.push(name);
         }
         for child in indices(node.field("children"), &format!("node {n} children"))?
@@ -151,6 +154,110 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
     Ok(scene)
 }
 
+/// Extensions a file may require without changing its geometry as massprop reads it
+/// (materials, textures, lights, metadata), and the one that does which massprop reads.
+const HARMLESS: [&str; 7] = [
+    "KHR_materials_",
+    "KHR_texture_",
+    "EXT_texture_",
+    "KHR_lights_punctual",
+    "KHR_xmp_json_ld",
+    "EXT_lights_image_based",
+    "EXT_mesh_gpu_instancing",
+];
+
+/// Refuses a file that requires an extension massprop does not read and that may change
+/// its geometry (Draco or meshopt compression, quantized positions, an unknown one): a
+/// loader must not ignore a required extension (glTF 2.0, section 3.12).
+fn refuse_required_extensions(doc: &Value) -> Result<(), String> {
+    for e in list(doc, "extensionsRequired") {
+        let name = e.as_str().unwrap_or("?");
+        if !HARMLESS.iter().any(|h| name.starts_with(h)) {
+            let what = match name {
+                "KHR_draco_mesh_compression" => " (Draco-compressed geometry)",
+                "EXT_meshopt_compression" => " (meshopt-compressed buffers)",
+                "KHR_mesh_quantization" => " (positions stored as integers)",
+                _ => "",
+            };
+            return Err(format!(
+                "the file requires the glTF extension {}{what}, which massprop does not \
+                 read; a copy without it (gltf-transform decompress, or an export without \
+                 compression) reads",
+                crate::io::text::excerpt(name)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The world matrices a node places its mesh with: its own, or one per instance of
+/// `EXT_mesh_gpu_instancing` (each instance's translation, rotation and scale after
+/// the node's transform).
+fn instances(
+    doc: &Value,
+    node: &Node,
+    n: usize,
+    world: &Mat4,
+    buffers: &[Vec<u8>],
+) -> Result<Vec<Mat4>, String> {
+    let Some(ext) = node
+        .field("extensions")
+        .and_then(|e| e.get("EXT_mesh_gpu_instancing"))
+    else {
+        return Ok(vec![*world]);
+    };
+    let what = format!("node {n} EXT_mesh_gpu_instancing");
+    let accessors = list(doc, "accessors");
+    let attribute = |key: &str, comps: usize| -> Result<Option<Vec<f64>>, String> {
+        let Some(k) = ext.get("attributes").and_then(|a| a.get(key)) else {
+            return Ok(None);
+        };
+        let a = &accessors[index(k, accessors.len(), &format!("{what} {key}"))?];
+        if a["componentType"] != 5126 {
+            return Err(format!(
+                "{what}: {key} must be float (5126), found {} (normalized integers are not \
+                 read)",
+                a["componentType"]
+            ));
+        }
+        let v = read_accessor(doc, a, buffers, &format!("{what} {key}"))?;
+        if v.len() % comps != 0 {
+            return Err(format!("{what}: {key} must have {comps} components"));
+        }
+        Ok(Some(v))
+    };
+    let t = attribute("TRANSLATION", 3)?;
+    let r = attribute("ROTATION", 4)?;
+    let s = attribute("SCALE", 3)?;
+    let counts: Vec<usize> = [(&t, 3), (&r, 4), (&s, 3)]
+        .iter()
+        .filter_map(|(a, c)| a.as_ref().map(|v| v.len() / c))
+        .collect();
+    let Some(&count) = counts.first() else {
+        return Err(format!("{what} has no TRANSLATION, ROTATION or SCALE"));
+    };
+    if counts.iter().any(|&c| c != count) {
+        return Err(format!(
+            "{what}: its attributes have different counts ({counts:?})"
+        ));
+    }
+    let mut out = Vec::with_capacity(count);
+    for i in 0..count {
+        let local = trs(
+            t.as_ref()
+                .map_or([0.0; 3], |v| [v[3 * i], v[3 * i + 1], v[3 * i + 2]]),
+            r.as_ref().map_or([0.0, 0.0, 0.0, 1.0], |v| {
+                [v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]]
+            }),
+            s.as_ref()
+                .map_or([1.0; 3], |v| [v[3 * i], v[3 * i + 1], v[3 * i + 2]]),
+        )
+        .ok_or_else(|| format!("{what}: instance {i} has a zero rotation quaternion"))?;
+        out.push(mul(world, &local));
+    }
+    Ok(out)
+}
+
 /// A node's world matrix as a scene transform (the same numbers: glTF's columns are
 /// the images of the axes).
 fn affine(m: &Mat4) -> Affine {
@@ -159,6 +266,11 @@ fn affine(m: &Mat4) -> Affine {
 
 /// Refuses a placement whose transform takes a vertex of the mesh to infinity (or NaN).
 fn check_finite(shape: &Shape, world: &Mat4, n: usize, k: usize) -> Result<(), String> {
+    if world.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(format!(
+            "node {n} places mesh {k} with a transform that is not finite"
+        ));
+    }
     let t = affine(world);
     let bad = shape
         .vertices
@@ -426,10 +538,18 @@ fn node_matrix(node: &Node, index: usize) -> Result<Mat4, String> {
     let t = nums("translation", 3)?.unwrap_or(vec![0.0; 3]);
     let q = nums("rotation", 4)?.unwrap_or(vec![0.0, 0.0, 0.0, 1.0]);
     let s = nums("scale", 3)?.unwrap_or(vec![1.0; 3]);
-    // glTF stores (x, y, z, w)
-    let r = crate::numeric::orientation::matrix_from_quat([q[3], q[0], q[1], q[2]])
-        .ok_or_else(|| format!("node {index}: the rotation quaternion is zero"))?;
-    // M = T R S, stored by columns
+    trs(
+        [t[0], t[1], t[2]],
+        [q[0], q[1], q[2], q[3]],
+        [s[0], s[1], s[2]],
+    )
+    .ok_or_else(|| format!("node {index}: the rotation quaternion is zero"))
+}
+
+/// `M = T R S`, stored by columns, from a translation, a rotation quaternion as glTF
+/// stores it (x, y, z, w) and a scale; `None` for a zero quaternion.
+fn trs(t: [f64; 3], q: [f64; 4], s: [f64; 3]) -> Option<Mat4> {
+    let r = crate::numeric::orientation::matrix_from_quat([q[3], q[0], q[1], q[2]])?;
     let mut m = IDENTITY;
     for c in 0..3 {
         for row in 0..3 {
@@ -437,7 +557,7 @@ fn node_matrix(node: &Node, index: usize) -> Result<Mat4, String> {
         }
     }
     m[3] = [t[0], t[1], t[2], 1.0];
-    Ok(m)
+    Some(m)
 }
 
 fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
@@ -533,6 +653,7 @@ fn read_accessor(
     let comps = match a["type"].as_str() {
         Some("SCALAR") => 1,
         Some("VEC3") => 3,
+        Some("VEC4") => 4,
         _ => return Err(format!("{what}: accessor type {} is not read", a["type"])),
     };
     let kind = uint(a, "componentType", None, what)?;

@@ -37,6 +37,8 @@ pub(crate) struct Document {
     #[serde(rename = "bufferViews")]
     buffer_views: Value,
     buffers: Value,
+    #[serde(rename = "extensionsRequired")]
+    extensions_required: Value,
 }
 
 impl Document {
@@ -50,6 +52,7 @@ impl Document {
             ("accessors", self.accessors),
             ("bufferViews", self.buffer_views),
             ("buffers", self.buffers),
+            ("extensionsRequired", self.extensions_required),
         ];
         for (key, v) in fields {
             if !v.is_null() {
@@ -74,6 +77,7 @@ pub(crate) struct Node {
     rotation: Option<Value>,
     scale: Option<Value>,
     name: Option<Value>,
+    extensions: Option<Value>,
 }
 
 impl Fields for Node {
@@ -86,6 +90,7 @@ impl Fields for Node {
             "rotation" => self.rotation.as_ref(),
             "scale" => self.scale.as_ref(),
             "name" => self.name.as_ref(),
+            "extensions" => self.extensions.as_ref(),
             _ => None,
         }
     }

@@ -5,8 +5,8 @@
 //! programs write them to mark bodies) become a part per colour, named `#rrggbb`; faces
 //! with an integer part id (`part`, `part_id`, `body`, `object`, `label`, `segment`,
 //! `material_index`...) a part per id, named `name value`.
-use crate::mesh::labels::{group_by_label, hex_colour};
 use crate::io::text::excerpt;
+use crate::mesh::labels::{group_by_label, hex_colour};
 use crate::mesh::storage::Storage;
 use crate::Mesh;
 

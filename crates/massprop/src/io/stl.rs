@@ -8,9 +8,9 @@
 //! 10–14, and a facet with bit 15 set has the header's colour. VisCAM and SolidView:
 //! bit 15 set means a valid colour, blue in bits 0–4, green 5–9, red 10–14. A part per
 //! colour, named `#rrggbb` (and `(no colour)`), when the facets have two or more.
-use crate::mesh::labels::{group_by_label, hex_colour};
 use super::Welder;
 use crate::io::text::excerpt;
+use crate::mesh::labels::{group_by_label, hex_colour};
 use crate::Mesh;
 
 /// Parses an STL file's bytes; the error says what is wrong and where.

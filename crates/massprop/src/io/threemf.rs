@@ -103,7 +103,10 @@ pub fn scene(bytes: &[u8]) -> Result<Scene, String> {
     };
     for (k, (id, t)) in build.iter().enumerate() {
         let obj_name = objects.get(id).and_then(|o| o.name.clone());
-        placed.scene.items.push(obj_name.unwrap_or_else(|| format!("object {id}")));
+        placed
+            .scene
+            .items
+            .push(obj_name.unwrap_or_else(|| format!("object {id}")));
         placed
             .place(*id, t, None, 0)
             .map_err(|e| format!("{name}: build item {k}: {e}"))?;

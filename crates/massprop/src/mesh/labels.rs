@@ -68,17 +68,20 @@ pub(crate) fn parts_by_material(
             .collect();
         return;
     }
+    // keyed by the item, never by its name: two nodes of one name (unnamed nodes take
+    // their mesh's) stay two parts, as they do when nothing is split
     let mut keys: Vec<String> = Vec::new();
-    let mut known: std::collections::HashMap<String, u32> = std::collections::HashMap::new();
+    let mut known: std::collections::HashMap<(usize, Option<&String>), u32> =
+        std::collections::HashMap::new();
     let mut labels = vec![0u32; mesh.faces.len() / 3];
-    for ((name, faces), &split) in items.iter().zip(&split) {
+    for (item, ((name, faces), &split)) in items.iter().zip(&split).enumerate() {
         for f in faces.clone() {
-            let key = match &material[f] {
-                Some(m) if split => format!("{name} [{m}]"),
-                _ => name.clone(),
-            };
-            labels[f] = *known.entry(key).or_insert_with_key(|key| {
-                keys.push(key.clone());
+            let m = material[f].as_ref().filter(|_| split);
+            labels[f] = *known.entry((item, m)).or_insert_with(|| {
+                keys.push(match m {
+                    Some(m) => format!("{name} [{m}]"),
+                    None => name.clone(),
+                });
                 (keys.len() - 1) as u32
             });
         }
@@ -111,5 +114,35 @@ mod tests {
             .collect();
         assert_eq!(parts, [("L7", 0..2), ("L3", 2..4)]);
         assert_eq!(hex_colour([160, 16, 255]), "#a010ff");
+    }
+    #[test]
+    fn items_of_one_name_stay_apart_when_split_by_material() {
+        // two items both called "link" (glTF nodes without names take their mesh's),
+        // each with two materials: four parts, never the two items merged
+        let mut mesh = Mesh {
+            faces: vec![0; 3 * 4],
+            ..Mesh::default()
+        };
+        let items = vec![("link".to_string(), 0..2), ("link".to_string(), 2..4)];
+        let m = |s: &str| Some(s.to_string());
+        parts_by_material(
+            &mut mesh,
+            &items,
+            &[m("steel"), m("brass"), m("steel"), m("brass")],
+        );
+        let parts: Vec<_> = mesh
+            .parts
+            .iter()
+            .map(|p| (p.name.as_str(), p.faces.clone()))
+            .collect();
+        assert_eq!(
+            parts,
+            [
+                ("link [steel]", 0..1),
+                ("link [brass]", 1..2),
+                ("link [steel]", 2..3),
+                ("link [brass]", 3..4)
+            ]
+        );
     }
 }

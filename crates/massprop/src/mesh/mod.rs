@@ -6,10 +6,10 @@
 //!
 //! Layer 1: the mesh types, their validation, units, welding and simple shapes.
 //! Imports `numeric` only.
+pub mod budget;
 pub(crate) mod dedup;
 pub(crate) mod distinct;
 pub(crate) mod fasthash;
-pub mod budget;
 pub mod frame;
 pub(crate) mod labels;
 pub mod scene;

@@ -122,6 +122,12 @@ impl Scene {
             .iter()
             .map(|p| self.shapes[p.shape].vertices.len())
             .sum();
+        // the flat arrays, and a material label per face while the parts are made
+        let bytes = crate::mesh::budget::mesh_bytes(vertices as u64 / 3, total)
+            .saturating_add(total.saturating_mul(24));
+        crate::mesh::budget::reserve(bytes, || {
+            format!("the scene's {total} triangles, expanded,")
+        })?;
         let mut mesh = Mesh {
             vertices: Vec::with_capacity(vertices),
             faces: Vec::with_capacity(3 * total as usize),
@@ -183,7 +189,8 @@ pub fn too_many_triangles(n: u64, limit: u64, how: &str) -> String {
 fn place(mesh: &mut Mesh, shape: &Shape, t: &Affine) {
     let base = (mesh.vertices.len() / 3) as u32;
     for p in shape.vertices.chunks_exact(3) {
-        mesh.vertices.extend_from_slice(&apply(t, [p[0], p[1], p[2]]));
+        mesh.vertices
+            .extend_from_slice(&apply(t, [p[0], p[1], p[2]]));
     }
     let mirror = det(t) < 0.0;
     for f in shape.faces.chunks_exact(3) {
