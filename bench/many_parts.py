@@ -1,7 +1,7 @@
 """Many parts: time and peak memory of `massprop props` on files of 1 k, 10 k and 100 k
 unit cubes (OBJ objects) that are disjoint (a grid with gaps), touching (a grid sharing
-faces) or coincident (every copy at one place), and of 10 k glTF nodes instancing one
-cube mesh; beside trimesh's mass properties of the same file loaded as one mesh, in the
+faces) or coincident (every copy at one place), and of 10 k and 100 k glTF nodes
+instancing one cube mesh (integrated once, carried to each node); beside trimesh's mass properties of the same file loaded as one mesh, in the
 same run. Each command runs in a process of its own that reports its peak (VmHWM).
 Run by `make bench`; prints a table."""
 
@@ -110,9 +110,10 @@ def main() -> None:
                 path = os.path.join(tmp, f"{kind}-{n}.obj")
                 cubes_obj(path, places)
                 cases.append((f"{n} cubes, {kind}", path, n))
-        path = os.path.join(tmp, "instances-10000.gltf")
-        instances_gltf(path, 10_000)
-        cases.append(("10000 glTF nodes, one mesh", path, 10_000))
+        for n in (10_000, 100_000):
+            path = os.path.join(tmp, f"instances-{n}.gltf")
+            instances_gltf(path, n)
+            cases.append((f"{n} glTF nodes, one mesh", path, n))
         for name, path, n in cases:
             mp = measure(MASSPROP, path)
             tm = measure(TRIMESH, path)

@@ -242,8 +242,10 @@ fn a_part_placed_far_away_keeps_the_closed_form_where_the_expansion_rounds_it() 
 #[test]
 fn the_error_bounds_of_a_placed_scene_cover_its_distance_to_the_expanded_one() {
     let scene = scene();
-    let mut req = Request::default();
-    req.error_bounds = true;
+    let req = Request {
+        error_bounds: true,
+        ..Request::default()
+    };
     let placed = compute_scene(&scene, &req)
         .unwrap()
         .unwrap()
@@ -429,8 +431,10 @@ fn what_the_shapes_cannot_answer_is_left_to_the_expanded_surface() {
     let mut holes = Request::default();
     holes.solid.close_holes = true;
     assert!(compute_scene(&s, &holes).unwrap().is_none());
-    let mut moments = Request::default();
-    moments.order = Some(2);
+    let moments = Request {
+        order: Some(2),
+        ..Request::default()
+    };
     assert!(compute_scene(&s, &moments).unwrap().is_none());
     let mut parts = Request::default();
     parts.parts.mass.push(("t0".into(), 2.0));
@@ -440,7 +444,54 @@ fn what_the_shapes_cannot_answer_is_left_to_the_expanded_surface() {
         .unwrap()
         .is_none());
     // a bad request is refused as it would be expanded
-    let mut bad = Request::default();
-    bad.mass = Some(-1.0);
+    let bad = Request {
+        mass: Some(-1.0),
+        ..Request::default()
+    };
     assert!(compute_scene(&s, &bad).is_err());
+}
+
+#[test]
+fn collada_instance_nodes_are_placements_of_one_geometry() {
+    // a tetrahedron geometry in a node instanced three times: moved, scaled 2 along z,
+    // and mirrored in x (its faces wound back)
+    let dae = br##"<COLLADA><asset><unit meter="1"/></asset>
+      <library_geometries><geometry id="tet"><mesh>
+        <source id="p"><float_array id="a" count="12">0 0 0 1 0 0 0 1 0 0 0 1</float_array>
+          <technique_common><accessor source="#a" count="4" stride="3"/></technique_common>
+        </source>
+        <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+        <triangles count="4"><input semantic="VERTEX" source="#v" offset="0"/>
+          <p>0 2 1 0 1 3 0 3 2 1 2 3</p></triangles>
+      </mesh></geometry></library_geometries>
+      <library_nodes><node id="part" name="part"><instance_geometry url="#tet"/></node></library_nodes>
+      <library_visual_scenes><visual_scene id="s">
+        <node name="a"><translate>3 0 0</translate><instance_node url="#part"/></node>
+        <node name="b"><scale>1 1 2</scale><instance_node url="#part"/></node>
+        <node name="c"><translate>-3 0 0</translate><scale>-1 1 1</scale><instance_node url="#part"/></node>
+      </visual_scene></library_visual_scenes>
+      <scene><instance_visual_scene url="#s"/></scene></COLLADA>"##;
+    use massprop::io::collada::{scene_with, UpAxis};
+    let scene = scene_with(dae, UpAxis::AsStored).unwrap();
+    assert_eq!((scene.shapes.len(), scene.placements.len()), (1, 3));
+    let placed = compute_scene(&scene, &listed())
+        .unwrap()
+        .unwrap()
+        .properties
+        .unwrap();
+    let flat = compute_loaded(&scene.expand(u64::MAX).unwrap(), &listed())
+        .unwrap()
+        .properties
+        .unwrap();
+    agree("whole", &placed, &flat, 1e-15);
+    // 1/6 + 2/6 + 1/6, the mirrored one outward
+    assert!((placed.volume - 4.0 / 6.0).abs() < 1e-15);
+    for (a, b) in placed.parts.iter().zip(&flat.parts) {
+        agree(
+            &a.name,
+            a.properties.as_ref().unwrap(),
+            b.properties.as_ref().unwrap(),
+            1e-15,
+        );
+    }
 }

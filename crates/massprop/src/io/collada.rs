@@ -22,7 +22,8 @@ use std::collections::HashMap;
 use quick_xml::events::Event;
 
 use crate::io::text::excerpt;
-use crate::mesh::labels::parts_by_material;
+use crate::mesh::budget::PLACEMENT_BYTES;
+use crate::mesh::scene::{Affine as SceneAffine, Placement, Scene, Shape};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
@@ -73,6 +74,13 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
 /// assert_eq!(&turned.vertices[6..9], &[0.0, 0.0, 1.0]); // +y up became +z
 /// ```
 pub fn parse_with(bytes: &[u8], up: UpAxis) -> Result<Mesh, String> {
+    scene_with(bytes, up)?.expand(crate::io::triangle_limit())
+}
+
+/// The document's scene, its `<up_axis>` handled as `up` says: each geometry (under each
+/// binding of its materials) a [`Shape`] read once, each `<instance_geometry>` reached
+/// through the nodes a placement of it and an item of its own.
+pub fn scene_with(bytes: &[u8], up: UpAxis) -> Result<Scene, String> {
     let text = crate::io::text::decode(bytes);
     let doc = Doc::parse(&text)?;
     let root = doc.root;
@@ -94,26 +102,29 @@ pub fn parse_with(bytes: &[u8], up: UpAxis) -> Result<Mesh, String> {
     let mut out = Placer {
         doc: &doc,
         ids: &ids,
-        mesh: Mesh {
+        scene: Scene {
             unit: Some(unit),
-            ..Mesh::default()
+            ..Scene::default()
         },
-        material: Vec::new(),
-        items: Vec::new(),
-        triangles: 0,
+        shape_of: HashMap::new(),
         read: HashMap::new(),
     };
     match scene_root(&doc, root, &ids)? {
         Some(scene) => {
-            // count before expanding: <instance_node> may reuse a node many times per level
+            // count before placing: <instance_node> may reuse a node many times per level
             let mut memo = HashMap::new();
-            let mut total = 0u64;
+            let (mut triangles, mut placements) = (0u64, 0u64);
             for node in doc.children(scene, "node") {
-                total = total.saturating_add(out.count(node, 0, &mut memo)?);
+                let (t, p) = out.count(node, 0, &mut memo)?;
+                triangles = triangles.saturating_add(t);
+                placements = placements.saturating_add(p);
             }
-            if total > crate::io::triangle_limit() {
-                return Err(crate::io::too_many_triangles(total, "the scene"));
-            }
+            crate::mesh::budget::reserve(placements.saturating_mul(PLACEMENT_BYTES), || {
+                format!(
+                    "the scene places geometries {placements} times ({triangles} triangles \
+                     in all); those placements"
+                )
+            })?;
             for node in doc.children(scene, "node") {
                 out.node(node, &top, 0)?;
             }
@@ -131,16 +142,12 @@ pub fn parse_with(bytes: &[u8], up: UpAxis) -> Result<Mesh, String> {
             }
         }
     }
-    if out.mesh.faces.is_empty() {
+    if out.scene.expanded_triangles() == 0 {
         return Err("the document has no triangles (no instanced <triangles>, \
                     <polylist> or <polygons> with faces)"
             .into());
     }
-    let items = std::mem::take(&mut out.items);
-    let material = std::mem::take(&mut out.material);
-    let mut mesh = out.mesh;
-    parts_by_material(&mut mesh, &items, &material);
-    Ok(mesh)
+    Ok(out.scene)
 }
 
 /// The declared unit, and the factor to metres when it is not one massprop names.
@@ -212,17 +219,13 @@ fn scene_root(doc: &Doc, root: usize, ids: &HashMap<&str, usize>) -> Result<Opti
         .next())
 }
 
-/// Places the scene's geometry into one mesh.
+/// Places the scene's geometry.
 struct Placer<'d> {
     doc: &'d Doc,
     ids: &'d HashMap<&'d str, usize>,
-    mesh: Mesh,
-    /// Each triangle's material name, if it has one.
-    material: Vec<Option<String>>,
-    /// A part per instanced geometry.
-    items: Vec<(String, std::ops::Range<usize>)>,
-    /// Triangles placed so far, for the expansion limit.
-    triangles: u64,
+    scene: Scene,
+    /// The shape each geometry became under each binding of its materials.
+    shape_of: HashMap<(usize, Vec<Option<String>>), usize>,
     /// Per geometry, its triangles as position indices, read once.
     read: HashMap<usize, std::rc::Rc<Vec<Polys>>>,
 }
@@ -235,14 +238,15 @@ struct Polys {
 }
 
 impl Placer<'_> {
-    /// The triangles a node expands to (saturating), its instances' included; a node
-    /// reached again while it is being counted is a cycle.
+    /// The triangles a node expands to and the placements of geometries that makes
+    /// (saturating), its instances' included; a node reached again while it is being
+    /// counted is a cycle.
     fn count(
         &mut self,
         node: usize,
         depth: usize,
-        memo: &mut HashMap<usize, Option<u64>>,
-    ) -> Result<u64, String> {
+        memo: &mut HashMap<usize, Option<(u64, u64)>>,
+    ) -> Result<(u64, u64), String> {
         if depth > MAX_DEPTH {
             return Err(format!("the nodes nest more than {MAX_DEPTH} deep"));
         }
@@ -263,9 +267,17 @@ impl Placer<'_> {
         }
         memo.insert(node, None);
         let doc = self.doc;
-        let mut n = 0u64;
+        let mut n = (0u64, 0u64);
         for &c in &doc.nodes[node].children {
             let url = doc.attr(c, "url").unwrap_or("");
+            let geometry = |this: &mut Self, g: usize| -> Result<(u64, u64), String> {
+                let t: u64 = this
+                    .primitives(g)?
+                    .iter()
+                    .map(|p| p.triangles.len() as u64)
+                    .sum();
+                Ok((t, 1))
+            };
             let more = match doc.nodes[c].name.as_str() {
                 "node" => self.count(c, depth + 1, memo)?,
                 "instance_node" => {
@@ -274,22 +286,15 @@ impl Placer<'_> {
                 }
                 "instance_geometry" => {
                     let g = doc.target(self.ids, url, "geometry")?;
-                    self.primitives(g)?
-                        .iter()
-                        .map(|p| p.triangles.len() as u64)
-                        .sum()
+                    geometry(self, g)?
                 }
                 "instance_controller" => match skin_geometry(doc, self.ids, url)? {
-                    Some((g, _)) => self
-                        .primitives(g)?
-                        .iter()
-                        .map(|p| p.triangles.len() as u64)
-                        .sum(),
-                    None => 0,
+                    Some((g, _)) => geometry(self, g)?,
+                    None => (0, 0),
                 },
-                _ => 0,
+                _ => (0, 0),
             };
-            n = n.saturating_add(more);
+            n = (n.0.saturating_add(more.0), n.1.saturating_add(more.1));
         }
         memo.insert(node, Some(n));
         Ok(n)
@@ -380,35 +385,46 @@ impl Placer<'_> {
         materials: &HashMap<String, String>,
     ) -> Result<(), String> {
         let polys = self.primitives(g)?;
-        let n: u64 = polys.iter().map(|p| p.triangles.len() as u64).sum();
-        self.triangles = self.triangles.saturating_add(n);
-        if self.triangles > crate::io::triangle_limit() {
-            return Err(crate::io::too_many_triangles(self.triangles, "the scene"));
-        }
-        let start = self.mesh.faces.len() / 3;
-        // a mirroring transform turns the faces inside out: wind them back
-        let flip = det3(t) < 0.0;
-        for p in polys.iter() {
-            let base = (self.mesh.vertices.len() / 3) as u32;
-            for q in p.positions.iter() {
-                let r = apply(t, *q);
-                self.mesh.vertices.extend_from_slice(&r);
+        // each primitive's material as this instance binds it
+        let symbols: Vec<Option<String>> = polys
+            .iter()
+            .map(|p| {
+                p.material
+                    .as_ref()
+                    .map(|s| materials.get(s).cloned().unwrap_or_else(|| s.clone()))
+            })
+            .collect();
+        let key = (g, symbols);
+        let shape = match self.shape_of.get(&key) {
+            Some(&s) => s,
+            None => {
+                let stored = self.scene.stored_triangles()
+                    + polys.iter().map(|p| p.triangles.len() as u64).sum::<u64>();
+                if stored > crate::io::triangle_limit() {
+                    return Err(crate::io::too_many_triangles(stored, "the scene"));
+                }
+                let mut shape = Shape::default();
+                for (p, symbol) in polys.iter().zip(&key.1) {
+                    let base = (shape.vertices.len() / 3) as u32;
+                    shape.vertices.extend(p.positions.iter().flatten());
+                    for tri in &p.triangles {
+                        shape.faces.extend(tri.map(|i| base + i));
+                        shape.materials.push(symbol.clone());
+                    }
+                }
+                self.scene.shapes.push(shape);
+                self.shape_of.insert(key, self.scene.shapes.len() - 1);
+                self.scene.shapes.len() - 1
             }
-            let symbol = p
-                .material
-                .as_ref()
-                .map(|s| materials.get(s).cloned().unwrap_or_else(|| s.clone()));
-            for tri in &p.triangles {
-                let [a, b, c] = tri.map(|i| base + i);
-                let face = if flip { [a, c, b] } else { [a, b, c] };
-                self.mesh.faces.extend_from_slice(&face);
-                self.material.push(symbol.clone());
-            }
-        }
-        let end = self.mesh.faces.len() / 3;
-        if end > start {
-            self.items.push((name.to_string(), start..end));
-        }
+        };
+        // the column-vector rows as the scene's row-vector convention
+        let transform: SceneAffine = std::array::from_fn(|j| std::array::from_fn(|i| t[i][j]));
+        self.scene.placements.push(Placement {
+            shape,
+            transform,
+            item: self.scene.items.len(),
+        });
+        self.scene.items.push(name.to_string());
         Ok(())
     }
 }
@@ -714,17 +730,6 @@ fn mul(a: &Affine, b: &Affine) -> Affine {
         }
     }
     out
-}
-
-fn apply(m: &Affine, p: [f64; 3]) -> [f64; 3] {
-    let row = |r: &[f64; 4]| r[0] * p[0] + r[1] * p[1] + r[2] * p[2] + r[3];
-    [row(&m[0]), row(&m[1]), row(&m[2])]
-}
-
-fn det3(m: &Affine) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
 /// The mesh as a COLLADA 1.4.1 document: a `<geometry>` and a `<node>` per part (the

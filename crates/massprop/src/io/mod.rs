@@ -33,7 +33,7 @@ pub fn load(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
 }
 
 /// Reads a mesh file as it is stored: a scene keeps each distinct mesh once with its
-/// placements (glTF, 3MF), any other file is one flat mesh.
+/// placements (glTF, 3MF, COLLADA), any other file is one flat mesh.
 pub fn load_stored(path: impl AsRef<std::path::Path>) -> Result<Stored> {
     read_file(path.as_ref())
 }
@@ -61,9 +61,9 @@ pub fn compute_file(
 /// What a file holds, as read.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Stored {
-    /// One flat mesh (STL, OBJ, PLY, OFF, COLLADA).
+    /// One flat mesh (STL, OBJ, PLY, OFF).
     Mesh(Mesh),
-    /// Distinct meshes and their placements (glTF, 3MF).
+    /// Distinct meshes and their placements (glTF, 3MF, COLLADA).
     Scene(crate::mesh::scene::Scene),
 }
 
@@ -251,7 +251,7 @@ fn parse_in(path: &str, p: &std::path::Path, bytes: &[u8]) -> Result<Stored> {
         #[cfg(feature = "threemf")]
         Format::ThreeMf => scene(threemf::scene(bytes)),
         #[cfg(feature = "collada")]
-        Format::Collada => flat(collada::parse(bytes)),
+        Format::Collada => scene(collada::scene_with(bytes, collada::UpAxis::AsStored)),
         #[allow(unreachable_patterns)]
         other => Err(format!(
             "the {other:?} reader is not compiled in (cargo feature)"
