@@ -245,6 +245,13 @@ def test_per_part_lists_parts_and_the_whole(tmp_path):
     r = run("props", path, "--per-part", check_code=1)
     assert "part 'left' (10 faces): not integrated" in r.stdout
     assert "part 'right' (12 faces): density 1 M/L^3, volume 8 L^3" in r.stdout
+    # a closed box whose two parts are open halves: the whole is integrated, the parts
+    # are not, and exit 1 comes with its one line on stderr
+    write_obj_parts(path, a, [("half a", fa[:6]), ("half b", fa[6:])])
+    r = run("props", path, "--per-part", check_code=1)
+    assert " 1 L^3\n" in r.stdout  # the whole's volume
+    (line,) = r.stderr.splitlines()
+    assert line.startswith(f"massprop: error: {path}: 2 of 2 parts have no properties (part ")
 
 
 def test_check_and_moments_take_the_policies(tmp_path):

@@ -114,7 +114,15 @@ def run(args: argparse.Namespace) -> int:
         if parts is not None:
             doc["parts"] = [p.to_dict() for p in parts]
             text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)
-            if any(p.properties is None for p in parts):
+            failed = [p for p in parts if p.properties is None]
+            if failed:
+                # the exit code says a part was not integrated: so does one line
+                first = failed[0]
+                print(
+                    f"massprop: error: {path}: {len(failed)} of {len(parts)} parts have no "
+                    f"properties (part '{first.name}': {first.error})",
+                    file=sys.stderr,
+                )
                 status = 1
         elif whole is not None and whole.check is not None and whole.check.components > 1:
             text += (

@@ -406,20 +406,7 @@ fn shape_warnings(scene: &Scene, shapes: &[Integrated]) -> Vec<String> {
 fn overlaps(scene: &Scene, shapes: &[Integrated], boxes: &[Aabb]) -> Vec<String> {
     let mapped = |k: usize| {
         let p = &scene.placements[k];
-        let s = &shapes[p.shape].surface;
-        let flip = det(&p.transform) < 0.0;
-        let t = p.transform;
-        s.faces.chunks_exact(3).map(move |f| {
-            let c = |i: u32| {
-                let v = &s.vertices[3 * i as usize..3 * i as usize + 3];
-                apply(&t, [v[0], v[1], v[2]])
-            };
-            if flip {
-                [c(f[0]), c(f[2]), c(f[1])]
-            } else {
-                [c(f[0]), c(f[1]), c(f[2])]
-            }
-        })
+        placed_triangles(&shapes[p.shape].surface, p.transform)
     };
     let copies = exact_copies(boxes, mapped);
     let mut pairs: Vec<[usize; 2]> = copies.pairs().map(|(a, b)| [a, b]).collect();
@@ -518,6 +505,26 @@ fn report(scene: &Scene, shapes: &[Integrated]) -> CheckReport {
     out
 }
 
+/// The triangles of `surface` placed by `t`, each corner mapped as the expansion maps
+/// it and wound back under a mirror: the expanded surface, one placement at a time.
+fn placed_triangles(
+    surface: &Mesh,
+    t: Affine,
+) -> impl ExactSizeIterator<Item = [[f64; 3]; 3]> + '_ {
+    let flip = det(&t) < 0.0;
+    surface.faces.chunks_exact(3).map(move |f| {
+        let c = |i: u32| {
+            let v = &surface.vertices[3 * i as usize..3 * i as usize + 3];
+            apply(&t, [v[0], v[1], v[2]])
+        };
+        if flip {
+            [c(f[0]), c(f[2]), c(f[1])]
+        } else {
+            [c(f[0]), c(f[1]), c(f[2])]
+        }
+    })
+}
+
 /// The certified bounds' reference pass over the expanded surface, streamed: each
 /// placement's triangles mapped as the expansion maps them, never stored.
 fn reference(scene: &Scene, shapes: &[Integrated], whole: &Aabb) -> Reference {
@@ -527,22 +534,8 @@ fn reference(scene: &Scene, shapes: &[Integrated], whole: &Aabb) -> Reference {
         .iter()
         .map(|p| shapes[p.shape].normals.len())
         .sum();
-    let triangles = scene.placements.iter().flat_map(|p| {
-        let s = &shapes[p.shape].surface;
-        let t = p.transform;
-        let flip = det(&t) < 0.0;
-        s.faces.chunks_exact(3).map(move |f| {
-            let c = |i: u32| {
-                let v = &s.vertices[3 * i as usize..3 * i as usize + 3];
-                apply(&t, [v[0], v[1], v[2]])
-            };
-            if flip {
-                [c(f[0]), c(f[2]), c(f[1])]
-            } else {
-                [c(f[0]), c(f[1]), c(f[2])]
-            }
-        })
-    });
+    let triangles = (scene.placements.iter())
+        .flat_map(|p| placed_triangles(&shapes[p.shape].surface, p.transform));
     Reference::of_triangles(o, n, triangles, false)
 }
 
