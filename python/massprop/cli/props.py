@@ -105,15 +105,24 @@ def run(args: argparse.Namespace) -> int:
                 parts = mass_properties_per_part(load(path), **opts)
             except (MassPropError, OSError):
                 continue
-        doc: dict[str, Any] = {"file": path, **(whole.to_dict() if whole is not None else {})}
-        text = (
-            props_text(path, whole, bool(args.digits))
-            if whole is not None
-            else f"{path}: whole not integrated"
-        )
+        as_json = args.format == "json"
+        # only what is printed is made: a 200 000-part file's text and JSON each cost
+        # seconds
+        doc: dict[str, Any] = {}
+        if as_json:
+            doc = {"file": path, **(whole.to_dict() if whole is not None else {})}
+        text = ""
+        if not as_json:
+            text = (
+                props_text(path, whole, bool(args.digits))
+                if whole is not None
+                else f"{path}: whole not integrated"
+            )
         if parts is not None:
-            doc["parts"] = [p.to_dict() for p in parts]
-            text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)
+            if as_json:
+                doc["parts"] = [p.to_dict() for p in parts]
+            else:
+                text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)
             failed = [p for p in parts if p.properties is None]
             if failed:
                 # the exit code says a part was not integrated: so does one line
