@@ -367,3 +367,25 @@ def test_a_required_extension_massprop_does_not_read_is_refused_by_name(tmp_path
     gltf["extensionsUsed"] = gltf["extensionsRequired"] = ["KHR_materials_emissive_strength"]
     f.write_text(json.dumps(gltf))
     assert_tetrahedra(run(f), 1)
+
+
+def test_per_part_gives_the_full_list_the_warning_summarises(tmp_path):
+    # 50 tetrahedra 0.01 apart all overlap one another: 1225 pairs, each part lists the
+    # 49 others; the warning names three pairs and counts the rest
+    f = tmp_path / "shifted.obj"
+    copies_obj(f, 50, shift=0.01)
+    p = run(f, "--per-part")
+    for k, part in enumerate(p["parts"]):
+        assert part["overlaps"] == [j for j in range(50) if j != k]
+    assert sum(len(q["overlaps"]) for q in p["parts"]) == 2 * 1225
+    # three nodes placing one mesh at one place (integrated once): each copy overlaps
+    # the first, as exact copies are compared through it; a fourth node apart overlaps none
+    g = tmp_path / "nodes.gltf"
+    copies_gltf(g, nodes=4, spacing=0.0)
+    doc = json.loads(g.read_text())
+    doc["nodes"][3]["translation"] = [5.0, 0.0, 0.0]
+    g.write_text(json.dumps(doc))
+    q = run(g, "--per-part")
+    assert [x["overlaps"] for x in q["parts"]] == [[1, 2], [0], [0], []]
+    (w,) = overlap_warnings(q)
+    assert w.startswith("2 pairs of parts overlap, among 3 parts (part 'node 0' and part 'node 1'")

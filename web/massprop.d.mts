@@ -117,6 +117,8 @@ export type Part = Partial<MassProperties> & {
   material: string | null;
   /** Lowest and highest corner of its bounding box, mesh frame, result units. */
   bounds: [Vec3, Vec3];
+  /** The other parts whose volumes overlap this one's, by index in `parts`. */
+  overlaps: number[];
   error?: string;
 };
 

@@ -76,6 +76,7 @@ _PartRow = tuple[
     Optional[str],
     Optional[MassProperties],
     Optional[str],
+    list[int],
 ]
 
 @final

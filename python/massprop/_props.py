@@ -217,6 +217,10 @@ class PartProperties:
         The material its density came from, when it was named.
     bounds : ((3,) float, (3,) float) or None
         Lowest and highest corner of its bounding box, mesh frame, result units.
+    overlaps : tuple of int
+        The other parts whose volumes overlap this one's (the shared volume counts
+        twice), by their index in the same list: the full list the one overlap warning
+        summarises.
     """
 
     name: str
@@ -226,19 +230,22 @@ class PartProperties:
     closed: bool = False
     material: Optional[str] = None
     bounds: Optional[tuple[tuple[float, ...], tuple[float, ...]]] = None
+    overlaps: tuple[int, ...] = ()
 
     @classmethod
     def _of_row(cls, row: Any) -> PartProperties:
-        name, faces, closed, lo, hi, material, props, error = row
-        return cls(name, faces, props, error, closed, material, (tuple(lo), tuple(hi)))
+        name, faces, closed, lo, hi, material, props, error, overlaps = row
+        bounds = (tuple(lo), tuple(hi))
+        return cls(name, faces, props, error, closed, material, bounds, tuple(overlaps))
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict: name, faces, closed, bounds, material, and the part's own
-        properties (or ``error``)."""
+        """JSON-ready dict: name, faces, closed, bounds, material, overlaps, and the
+        part's own properties (or ``error``)."""
         d: dict[str, Any] = {"name": self.name, "faces": self.faces}
         d.update({"closed": self.closed, "material": self.material})
         if self.bounds is not None:
             d["bounds"] = [list(self.bounds[0]), list(self.bounds[1])]
+        d["overlaps"] = list(self.overlaps)
         if self.properties is not None:
             d.update(self.properties.to_dict())
         else:

@@ -97,7 +97,7 @@ def _parts_note(p: MassProperties) -> str:
     if not rows:
         return ""
     lines = [f"massprop: one inertial for {len(rows)} parts (SI when a unit was given):"]
-    for name, faces, _, _, _, material, q, error in rows:
+    for name, faces, _, _, _, material, q, error, _ in rows:
         what = f"{name} ({faces} faces" + (f", {material})" if material else ")")
         if q is None:
             lines.append(f"  {what}: not integrated: {error}")

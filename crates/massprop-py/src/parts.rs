@@ -11,7 +11,7 @@ use crate::counters::crossing;
 use crate::properties::MassProperties;
 
 /// (name, faces, closed, bounds_min, bounds_max, material, properties | None,
-/// error | None).
+/// error | None, overlaps).
 pub(crate) type PartRow = (
     String,
     usize,
@@ -21,6 +21,7 @@ pub(crate) type PartRow = (
     Option<String>,
     Option<Py<PyAny>>,
     Option<String>,
+    Vec<usize>,
 );
 
 /// One row per part; each part's properties a `MassProperties` of its own.
@@ -41,13 +42,14 @@ pub(crate) fn rows(py: Python<'_>, parts: &[PartProperties]) -> PyResult<Vec<Par
                 p.material.clone(),
                 props,
                 error,
+                p.overlaps.clone(),
             ))
         })
         .collect()
 }
 
-/// The parts as JSON-ready dicts: name, faces, closed, bounds, material, and the
-/// part's own properties (or its error).
+/// The parts as JSON-ready dicts: name, faces, closed, bounds, material, overlaps,
+/// and the part's own properties (or its error).
 pub(crate) fn dicts<'py>(
     py: Python<'py>,
     parts: &[PartProperties],
@@ -67,6 +69,7 @@ pub(crate) fn dicts<'py>(
         d.set_item("closed", p.closed)?;
         d.set_item("bounds", [p.bounds.0.to_vec(), p.bounds.1.to_vec()])?;
         d.set_item("material", p.material.clone())?;
+        d.set_item("overlaps", p.overlaps.clone())?;
         out.append(d)?;
     }
     Ok(out)

@@ -59,7 +59,7 @@ pub(crate) fn outcome(out: &Outcome, with_check: bool) -> Value {
 }
 
 /// Each part as the Python `PartProperties.to_dict`: name, faces, closed, material,
-/// bounds, and its properties' keys (or `error`).
+/// bounds, overlaps, and its properties' keys (or `error`).
 pub(crate) fn parts(parts: &[PartProperties]) -> Value {
     let rows: Vec<Value> = parts
         .iter()
@@ -74,6 +74,7 @@ pub(crate) fn parts(parts: &[PartProperties]) -> Value {
             d["closed"] = json!(part.closed);
             d["material"] = json!(part.material);
             d["bounds"] = json!([lo, hi]);
+            d["overlaps"] = json!(part.overlaps);
             d
         })
         .collect();

@@ -19,7 +19,7 @@
 //! [`compute_scene`] says so with `None` and the caller expands the scene.
 use crate::body::error_bounds::Reference;
 use crate::body::inertia::{from_moments, MassProperties};
-use crate::body::parts::{surfaces_overlap, PartProperties, MAX_OVERLAP_WORK};
+use crate::body::parts::{record_overlaps, surfaces_overlap, PartProperties, MAX_OVERLAP_WORK};
 use crate::body::request::{finish, resolve, Geometry, Mode, Request};
 use crate::kernels::low_order::low_order_sums;
 use crate::kernels::moments::{Moments, Region};
@@ -116,7 +116,8 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
         lo + 0.5 * (hi - lo)
     });
     let mut warnings = shape_warnings(scene, &shapes);
-    warnings.extend(overlaps(scene, &shapes, &bounds));
+    let (overlapping, overlap_warnings) = overlaps(scene, &shapes, &bounds);
+    warnings.extend(overlap_warnings);
     // the moments about the whole's origin, chunk by chunk, never one per placement
     let chunks = map_range(n.div_ceil(CHUNK), |c| {
         let range = c * CHUNK..((c + 1) * CHUNK).min(n);
@@ -147,6 +148,7 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
                 areas: &areas,
             };
             p.parts = items(scene, &shapes, &placed, r.scale, p.density, p.unit)?;
+            record_item_overlaps(scene, &mut p.parts, &overlapping);
         }
     }
     Ok(Some(out))
@@ -400,10 +402,15 @@ fn shape_warnings(scene: &Scene, shapes: &[Integrated]) -> Vec<String> {
     out
 }
 
-/// The one warning for placements whose volumes overlap: coincident copies found by
-/// their triangles' bits, the others by a sweep over their boxes and a winding-number
-/// probe of the pairs whose boxes meet (bounded as for the parts of a flat mesh).
-fn overlaps(scene: &Scene, shapes: &[Integrated], boxes: &[Aabb]) -> Vec<String> {
+/// The pairs of placements whose volumes overlap, and the one warning for them:
+/// coincident copies found by their triangles' bits, the others by a sweep over their
+/// boxes and a winding-number probe of the pairs whose boxes meet (bounded as for the
+/// parts of a flat mesh).
+fn overlaps(
+    scene: &Scene,
+    shapes: &[Integrated],
+    boxes: &[Aabb],
+) -> (Vec<[usize; 2]>, Vec<String>) {
     let mapped = |k: usize| {
         let p = &scene.placements[k];
         placed_triangles(&shapes[p.shape].surface, p.transform)
@@ -446,11 +453,31 @@ fn overlaps(scene: &Scene, shapes: &[Integrated], boxes: &[Aabb]) -> Vec<String>
     }
     pairs.sort_unstable();
     let named: Vec<[String; 2]> = pairs
-        .into_iter()
+        .iter()
         .map(|pair| pair.map(|k| placement_name(scene, k)))
         .collect();
     out.extend(overlap_warning(&named));
-    out
+    (pairs, out)
+}
+
+/// Each listed item's overlaps with the others, from the pairs of placements (two
+/// placements of one item overlapping is that item's own affair, in the warning).
+fn record_item_overlaps(scene: &Scene, parts: &mut [PartProperties], pairs: &[[usize; 2]]) {
+    // the items in the order `items` lists them: by first placement
+    let mut index = vec![usize::MAX; scene.items.len()];
+    let mut next = 0;
+    for p in &scene.placements {
+        if index[p.item] == usize::MAX {
+            index[p.item] = next;
+            next += 1;
+        }
+    }
+    let by_item: Vec<[usize; 2]> = pairs
+        .iter()
+        .map(|pair| pair.map(|k| index[scene.placements[k].item]))
+        .filter(|[a, b]| a != b)
+        .collect();
+    record_overlaps(parts, &by_item);
 }
 
 /// What was repaired, counted per placement.
@@ -589,6 +616,7 @@ fn items(
             bounds: (bounds.0.map(|x| x * scale), bounds.1.map(|x| x * scale)),
             material: None,
             properties: properties.map_err(|e| e.to_string()),
+            overlaps: Vec::new(),
         });
     }
     Ok(out)

@@ -67,6 +67,10 @@ pub struct PartProperties {
     pub material: Option<String>,
     /// Its properties in the result's units, or why it has none.
     pub properties: std::result::Result<MassProperties, String>,
+    /// The other parts whose volumes overlap this one's (the shared volume counts
+    /// twice), by their index in the same list, ascending: the full list the one
+    /// bounded overlap warning summarises.
+    pub overlaps: Vec<usize>,
 }
 
 /// A part's faces and its density, before integration.
@@ -145,9 +149,10 @@ pub(crate) fn integrate_parts<I: FaceIndex>(
             bounds: (lo.map(|x| x * scale), hi.map(|x| x * scale)),
             material: spec.material.clone(),
             properties: properties.map_err(|e| e.to_string()),
+            overlaps: Vec::new(),
         });
     }
-    let overlaps = overlap_warnings(&parts, &integrated);
+    let overlaps = overlap_warnings(&mut parts, &integrated);
     let uniform =
         req.parts.mass.is_empty() && specs.windows(2).all(|w| w[0].density == w[1].density);
     if uniform || !whole {
@@ -392,7 +397,10 @@ fn in_units(
 pub(crate) const MAX_OVERLAP_WORK: usize = 400_000_000;
 
 /// Warnings for parts whose volumes overlap (the overlap counts twice).
-fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]) -> Vec<String> {
+fn overlap_warnings(
+    parts: &mut [PartProperties],
+    integrated: &[(usize, Integrated)],
+) -> Vec<String> {
     let meets = |a: &PartProperties, b: &PartProperties| {
         (0..3).all(|k| a.bounds.0[k] < b.bounds.1[k] && b.bounds.0[k] < a.bounds.1[k])
     };
@@ -432,6 +440,7 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
         .chain(copies)
         .collect();
     overlapping.sort_unstable();
+    record_overlaps(parts, &overlapping);
     let mut overlapping: Vec<[String; 2]> = overlapping
         .into_iter()
         .map(|pair| pair.map(|k| format!("part '{}'", parts[k].name)))
@@ -446,6 +455,18 @@ fn overlap_warnings(parts: &[PartProperties], integrated: &[(usize, Integrated)]
         );
     }
     overlap_warning(&overlapping).into_iter().collect()
+}
+
+/// Each part's list of the parts it overlaps, from the pairs (ascending, no repeats).
+pub(crate) fn record_overlaps(parts: &mut [PartProperties], pairs: &[[usize; 2]]) {
+    for &[a, b] in pairs {
+        parts[a].overlaps.push(b);
+        parts[b].overlaps.push(a);
+    }
+    for p in parts.iter_mut() {
+        p.overlaps.sort_unstable();
+        p.overlaps.dedup();
+    }
 }
 
 /// The triangles of a mesh.
