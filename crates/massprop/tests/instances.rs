@@ -495,3 +495,41 @@ fn collada_instance_nodes_are_placements_of_one_geometry() {
         );
     }
 }
+
+#[test]
+fn a_placed_scene_gives_the_same_bits_on_any_number_of_threads() {
+    // 10 000 placements (several chunks of the summation) of the box, each turned and
+    // moved differently
+    let mut s = coincident(0);
+    s.shapes = vec![shape(box_mesh([0.3, -0.2, 0.7], [1.0, 2.0, 0.5]))];
+    for k in 0..10_000 {
+        let x = k as f64;
+        s.placements.push(Placement {
+            shape: 0,
+            transform: trs(
+                [1.0, 0.1 * x, 0.01 * x, -0.3],
+                [1.0, 1.0 + 1e-3 * x, 1.0],
+                [3.0 * x, 0.5, x.sqrt()],
+            ),
+            item: k,
+        });
+        s.items.push(format!("b{k}"));
+    }
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            compute_scene(&s, &listed())
+                .unwrap()
+                .unwrap()
+                .properties
+                .unwrap()
+        })
+    };
+    let one = run(1);
+    for threads in [2, 3, 8] {
+        assert_eq!(run(threads), one, "{threads} threads");
+    }
+}
