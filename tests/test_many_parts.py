@@ -275,12 +275,8 @@ def components_3mf(path, shared: bool) -> None:
     )
     maps = ["1 0 0 0 1 0 0 0 1 0 0 0", "0 1 0 -1 0 0 0 0 1 3 0 0", "-1 0 0 0 2 0 0 0 1 0 5 0"]
     ids = [1, 1, 1] if shared else [1, 2, 3]
-    objects = "".join(
-        f'<object id="{i}" type="model">{mesh}</object>' for i in sorted(set(ids))
-    )
-    components = "".join(
-        f'<component objectid="{i}" transform="{m}"/>' for i, m in zip(ids, maps)
-    )
+    objects = "".join(f'<object id="{i}" type="model">{mesh}</object>' for i in sorted(set(ids)))
+    components = "".join(f'<component objectid="{i}" transform="{m}"/>' for i, m in zip(ids, maps))
     model = (
         '<?xml version="1.0" encoding="UTF-8"?><model unit="millimeter" '
         'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"><resources>'
@@ -323,7 +319,12 @@ INSTANCES = ROOT / "data" / "instances"
 
 @pytest.mark.parametrize(
     "name",
-    ["SimpleInstancing.gltf", "02_shared_mesh.gltf", "multiple_cylinders.3mf", "WagonWithWheels.3mf"],
+    [
+        "SimpleInstancing.gltf",
+        "02_shared_mesh.gltf",
+        "multiple_cylinders.3mf",
+        "WagonWithWheels.3mf",
+    ],
 )
 def test_real_instanced_files_equal_their_expansion(name):
     # read by the core and integrated mesh by mesh, against massprop.load's flat arrays
