@@ -2,8 +2,8 @@
 unit cubes (OBJ objects) that are disjoint (a grid with gaps), touching (a grid sharing
 faces) or coincident (every copy at one place), and of 10 k and 100 k glTF nodes
 instancing one cube mesh (integrated once, carried to each node); beside trimesh's mass
-properties of the same file loaded as one mesh, in the same run. Each command runs in a process of its own that reports its peak (VmHWM).
-Run by `make bench`; prints a table."""
+properties of the same file loaded as one mesh, in the same run. Each command runs in a
+process of its own that reports its peak (VmHWM). Run by `make bench`; prints a table."""
 
 from __future__ import annotations
 
