@@ -23,7 +23,7 @@ use quick_xml::events::Event;
 
 use crate::io::text::excerpt;
 use crate::mesh::budget::PLACEMENT_BYTES;
-use crate::mesh::scene::{Affine as SceneAffine, Placement, Scene, Shape};
+use crate::mesh::scene::{Affine as SceneAffine, Material, Placement, Scene, Shape};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
@@ -225,7 +225,7 @@ struct Placer<'d> {
     ids: &'d HashMap<&'d str, usize>,
     scene: Scene,
     /// The shape each geometry became under each binding of its materials.
-    shape_of: HashMap<(usize, Vec<Option<String>>), usize>,
+    shape_of: HashMap<(usize, Vec<Option<Material>>), usize>,
     /// Per geometry, its triangles as position indices, read once.
     read: HashMap<usize, std::rc::Rc<Vec<Polys>>>,
 }
@@ -386,12 +386,12 @@ impl Placer<'_> {
     ) -> Result<(), String> {
         let polys = self.primitives(g)?;
         // each primitive's material as this instance binds it
-        let symbols: Vec<Option<String>> = polys
+        let symbols: Vec<Option<Material>> = polys
             .iter()
             .map(|p| {
                 p.material
                     .as_ref()
-                    .map(|s| materials.get(s).cloned().unwrap_or_else(|| s.clone()))
+                    .map(|s| materials.get(s).unwrap_or(s).as_str().into())
             })
             .collect();
         let key = (g, symbols);

@@ -117,6 +117,7 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
                                 .and_then(|x| x["name"].as_str())
                                 .map_or_else(|| format!("material {m}"), str::to_string)
                         });
+                        let material = material.map(crate::mesh::scene::Material::from);
                         shape.materials.resize(shape.face_count(), material);
                     }
                     scene.shapes.push(shape);

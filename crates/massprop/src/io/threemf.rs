@@ -43,7 +43,7 @@ struct Object {
 }
 
 /// Base material names by group id.
-type Materials = HashMap<u32, Vec<String>>;
+type Materials = HashMap<u32, Vec<crate::mesh::scene::Material>>;
 
 /// Parses a 3MF package's bytes; errors say what is wrong and where.
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
@@ -362,7 +362,8 @@ fn parse_model<R: Read>(input: std::io::BufReader<Lines<R>>) -> Result<Model, St
                     if let Some(g) = group {
                         let list = materials.entry(g).or_default();
                         let n = list.len();
-                        list.push(attr(&e, b"name").unwrap_or_else(|| format!("material {n}")));
+                        let name = attr(&e, b"name").unwrap_or_else(|| format!("material {n}"));
+                        list.push(name.into());
                     }
                 }
                 b"vertex" => {

@@ -45,13 +45,13 @@ pub(crate) fn group_by_label(mesh: &mut Mesh, labels: &[u32], name: impl Fn(u32)
 /// where its faces have several (`name [material]`, faces of no material keep `name`;
 /// the split parts grouped as [`group_by_label`] does). `material` has one entry per
 /// triangle.
-pub(crate) fn parts_by_material(
+pub(crate) fn parts_by_material<M: AsRef<str> + Ord + std::hash::Hash>(
     mesh: &mut Mesh,
     items: &[(String, std::ops::Range<usize>)],
-    material: &[Option<String>],
+    material: &[Option<M>],
 ) {
     let several = |faces: &std::ops::Range<usize>| {
-        let mut used: Vec<&Option<String>> = material[faces.clone()].iter().collect();
+        let mut used: Vec<&Option<M>> = material[faces.clone()].iter().collect();
         used.sort();
         used.dedup();
         used.len() > 1
@@ -71,7 +71,7 @@ pub(crate) fn parts_by_material(
     // keyed by the item, never by its name: two nodes of one name (unnamed nodes take
     // their mesh's) stay two parts, as they do when nothing is split
     let mut keys: Vec<String> = Vec::new();
-    let mut known: std::collections::HashMap<(usize, Option<&String>), u32> =
+    let mut known: std::collections::HashMap<(usize, Option<&M>), u32> =
         std::collections::HashMap::new();
     let mut labels = vec![0u32; mesh.faces.len() / 3];
     for (item, ((name, faces), &split)) in items.iter().zip(&split).enumerate() {
@@ -79,7 +79,7 @@ pub(crate) fn parts_by_material(
             let m = material[f].as_ref().filter(|_| split);
             labels[f] = *known.entry((item, m)).or_insert_with(|| {
                 keys.push(match m {
-                    Some(m) => format!("{name} [{m}]"),
+                    Some(m) => format!("{name} [{}]", m.as_ref()),
                     None => name.clone(),
                 });
                 (keys.len() - 1) as u32

@@ -32,6 +32,9 @@ pub fn det(a: &Affine) -> f64 {
         + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
 }
 
+/// A material's name, shared by the faces that have it.
+pub type Material = std::sync::Arc<str>;
+
 /// One distinct mesh of a file, in its own coordinates.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Shape {
@@ -39,8 +42,9 @@ pub struct Shape {
     pub vertices: Vec<f64>,
     /// Flat vertex indices, 3 per face.
     pub faces: Vec<u32>,
-    /// Each face's material name, when the file gives one.
-    pub materials: Vec<Option<String>>,
+    /// Each face's material name, when the file gives one (shared, not copied per
+    /// face).
+    pub materials: Vec<Option<Material>>,
 }
 
 impl Shape {
@@ -124,7 +128,7 @@ impl Scene {
             .sum();
         // the flat arrays, and a material label per face while the parts are made
         let bytes = crate::mesh::budget::mesh_bytes(vertices as u64 / 3, total)
-            .saturating_add(total.saturating_mul(24));
+            .saturating_add(total.saturating_mul(16));
         crate::mesh::budget::reserve(bytes, || {
             format!("the scene's {total} triangles, expanded,")
         })?;
@@ -135,7 +139,7 @@ impl Scene {
             storage: self.storage,
             ..Mesh::default()
         };
-        let mut material: Vec<Option<String>> = Vec::with_capacity(total as usize);
+        let mut material: Vec<Option<Material>> = Vec::with_capacity(total as usize);
         let mut items: Vec<(String, std::ops::Range<usize>)> = Vec::new();
         let mut k = 0;
         while k < self.placements.len() {
