@@ -244,6 +244,7 @@ def test_per_part_lists_parts_and_the_whole(tmp_path):
     write_obj_parts(path, np.vstack([a, b]), [("left", fa[2:]), ("right", fb + 8)])
     r = run("props", path, "--per-part", check_code=1)
     assert "part 'left' (10 faces): not integrated" in r.stdout
+    assert len(r.stderr.splitlines()) == 1  # the whole's refusal, once
     assert "part 'right' (12 faces): density 1 M/L^3, volume 8 L^3" in r.stdout
     # a closed box whose two parts are open halves: the whole is integrated, the parts
     # are not, and exit 1 comes with its one line on stderr

@@ -124,14 +124,16 @@ def run(args: argparse.Namespace) -> int:
             else:
                 text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)
             failed = [p for p in parts if p.properties is None]
-            if failed:
-                # the exit code says a part was not integrated: so does one line
+            if failed and whole is not None:
+                # the exit code says a part was not integrated: so does one line (when the
+                # whole failed, its line said so already)
                 first = failed[0]
                 print(
                     f"massprop: error: {path}: {len(failed)} of {len(parts)} parts have no "
                     f"properties (part '{first.name}': {first.error})",
                     file=sys.stderr,
                 )
+            if failed:
                 status = 1
         elif whole is not None and whole.check is not None and whole.check.components > 1:
             text += (
