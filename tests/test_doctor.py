@@ -909,3 +909,22 @@ def test_from_visual_and_the_other_geometry_note(capsys, r2d2):
     base = links(rep)["base_link"]
     assert code == 0 and base["computed"]["source"] == "collision geometry: cylinder"
     assert any("matches the link's visual geometry" in n for n in base["notes"]), base["notes"]
+
+
+def test_a_size_that_underflows_is_not_computed_rather_than_a_crash(tmp_path, capsys):
+    # found by the fuzzing above: a cylinder of length 1e-320 has a mass at the density
+    # that is subnormal, and scaling it to the authored mass gave inf and NaN inertias
+    # (numpy's eigensolver then raised)
+    source, flags = MODELS[0]
+    folder = tmp_path / "m"
+    shutil.copytree(source.parent, folder, dirs_exist_ok=True)
+    text = source.read_text()
+    at = text.index('<cylinder length="0.1" radius="0.035"/>\n      </geometry>\n    </collision>')
+    target = folder / source.name
+    target.write_text(text[:at] + text[at:].replace('length="0.1"', 'length="1e-320"', 1))
+    code = main(["doctor", str(target), *flags, "--format", "json"])
+    captured = capsys.readouterr()
+    assert code == 1, captured.err
+    links = json.loads(captured.out)["links"]
+    (bad,) = [r for r in links if any("too small to scale" in n for n in r["notes"])]
+    assert bad["computed"] is None and bad["consistent"] is False

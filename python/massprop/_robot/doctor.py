@@ -200,6 +200,13 @@ def _examine_link(
         notes.extend(c.notes)
         if by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
             c, other, everything = (_same_mass(x, a.rigid.mass) for x in (c, other, everything))
+            if c is None:
+                # a volume so small (a size that underflows) that scaling it to the
+                # authored mass overflows: nothing left to compare
+                notes.append(
+                    f"not computed: its geometry's mass at the density ({at_density.mass:.3g} kg) is too small to scale to the authored {a.rigid.mass:.6g} kg (a size that underflows?)"
+                )
+                failed = True
     sims = verdicts(link, model.kind, opts)
     if a is not None:
         valid, why = physically_valid(a.rigid.mass, a.rigid.inertia)
@@ -255,9 +262,14 @@ def finite(r: Rigid) -> bool:
 
 
 def _same_mass(r: Optional[Rigid], mass: float) -> Optional[Rigid]:
+    """``r`` scaled to ``mass``; None when the scaling leaves the floats (a mass that
+    underflows)."""
     if r is None or r.mass <= 0:
         return r
-    out = r.with_mass(mass)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = r.with_mass(mass)
+    if not finite(out):
+        return None
     out.source = r.source
     return out
 
