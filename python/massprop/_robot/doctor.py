@@ -199,12 +199,13 @@ def _examine_link(
     if c is not None:
         notes.extend(c.notes)
         if by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
+            own = c.mass
             c, other, everything = (_same_mass(x, a.rigid.mass) for x in (c, other, everything))
             if c is None:
                 # a volume so small (a size that underflows) that scaling it to the
                 # authored mass overflows: nothing left to compare
                 notes.append(
-                    f"not computed: its geometry's mass at the density ({at_density.mass:.3g} kg) is too small to scale to the authored {a.rigid.mass:.6g} kg (a size that underflows?)"
+                    f"not computed: its geometry's mass at the density ({own:.3g} kg) is too small to scale to the authored {a.rigid.mass:.6g} kg (a size that underflows?)"
                 )
                 failed = True
     sims = verdicts(link, model.kind, opts)
