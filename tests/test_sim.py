@@ -224,6 +224,15 @@ def test_urdf_fill_computes_links_and_keeps_the_rest(tmp_path):
         "urdf-fill", urdf, "--material", "steel", "--package-path", f"parts={tmp_path}", "-o", out
     )
     assert "link 'empty': unchanged" in r.stderr
+    assert "kg/m³ (water)" not in r.stderr  # a material was given
+    # without a density, the one used is said, once
+    water = tmp_path / "water.urdf"
+    r = run("urdf-fill", urdf, "--package-path", f"parts={tmp_path}", "-o", water)
+    (said,) = [line for line in r.stderr.splitlines() if "(water)" in line]
+    assert said == (
+        f"massprop: warning: {urdf}: no --density or --material: every link's geometry is "
+        "taken at 1000 kg/m³ (water); give one, or --mass-from-model to keep the model's masses"
+    )
     # an output folder that does not exist: the output is blamed, no traceback
     missing = tmp_path / "no" / "filled.urdf"
     bad = run(

@@ -24,10 +24,20 @@ def add(sub: Any) -> None:
     sp.set_defaults(run=run, body=False)
 
 
+#: The density every link's geometry is taken at when none is given (water), kg/m³;
+#: said on standard error whenever it is used.
+DEFAULT_DENSITY = 1000.0
+
+
+def density(args: argparse.Namespace) -> Any:
+    """The density or material given, else :data:`DEFAULT_DENSITY`."""
+    return args.material or args.density or DEFAULT_DENSITY
+
+
 def checked(args: argparse.Namespace) -> dict[str, Any]:
     """The request keywords to validate before the model is read."""
     return {
-        "density": args.material or args.density or 1000.0,
+        "density": density(args),
         "unit": "m",
         **policies(args),
     }
@@ -44,9 +54,16 @@ def run(args: argparse.Namespace) -> int:
         return 2
     try:
         model = read_model(args.model, pk)
+        if not (args.material or args.density or args.mass_from_model):
+            print(
+                f"massprop: warning: {args.model}: no --density or --material: every link's "
+                f"geometry is taken at {DEFAULT_DENSITY:g} kg/m³ (water); give one, or "
+                "--mass-from-model to keep the model's masses",
+                file=sys.stderr,
+            )
         editor, results = fill(
             model,
-            density=args.material or args.density or 1000.0,
+            density=density(args),
             mass_from_model=args.mass_from_model,
             source=args.source,
             **policies(args),

@@ -19,7 +19,9 @@ def add(sub: Any) -> None:
     sp.add_argument("model", metavar="ROBOT.urdf")
     g = sp.add_mutually_exclusive_group()
     g.add_argument(
-        "--density", type=density, default=1000.0, help="kg/m^3 or material (default water, 1000)"
+        "--density",
+        type=density,
+        help="kg/m^3 or material (without it: water, 1000, said on standard error)",
     )
     g.add_argument("--material", type=density, help="a material name (same as --density NAME)")
     sp.add_argument(
