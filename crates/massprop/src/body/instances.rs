@@ -143,11 +143,14 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
     let mut out = finish(g, &req, &r)?;
     if req.parts.list {
         if let Some(p) = out.properties.as_mut() {
-            let placed = Placed {
-                bounds: &bounds,
-                areas: &areas,
-            };
-            p.parts = items(scene, &shapes, &placed, r.scale, p.density, p.unit)?;
+            p.parts = items(
+                scene,
+                &shapes,
+                (&bounds, &areas),
+                r.scale,
+                p.density,
+                p.unit,
+            )?;
             record_item_overlaps(scene, &mut p.parts, &overlapping);
         }
     }
@@ -189,11 +192,7 @@ fn integrate_shape(s: &crate::mesh::scene::Shape) -> Option<Integrated> {
     }
     let prep = prepare(&view, &Default::default()).ok()?;
     let unit = MassProperties::of_prepared(&view, &prep, 1.0).ok()?;
-    let surface = match &prep.mesh {
-        Some(m) => m.clone(),
-        None if prep.negate => view.to_mesh().flipped(),
-        None => view.to_mesh(),
-    };
+    let surface = prep.surface(&view);
     let sv = surface.try_view().ok()?;
     let origin = frame::local_origin(&sv);
     let low = low_order_sums(&sv, origin);
@@ -331,12 +330,6 @@ fn times(p: &Poly, f: &Poly, exps: &[[usize; 3]]) -> Poly {
     out.map(Sum2::normalized)
 }
 
-/// Each placement's exact box and area.
-struct Placed<'a> {
-    bounds: &'a [Aabb],
-    areas: &'a [f64],
-}
-
 /// Sums of chunks, merged in order.
 fn merged(chunks: &[([Sum2; MONOMIALS], Sum2)]) -> ([Sum2; MONOMIALS], f64) {
     let mut total = [Sum2::default(); MONOMIALS];
@@ -384,16 +377,21 @@ fn placement_name(scene: &Scene, k: usize) -> String {
 
 /// The warnings of each shape, once, naming where it is placed.
 fn shape_warnings(scene: &Scene, shapes: &[Integrated]) -> Vec<String> {
+    // each shape's first placement and its number of placements, in one pass (a scan
+    // of the placements per shape would be quadratic in a scene of many meshes)
+    let mut uses: Vec<(usize, usize)> = vec![(usize::MAX, 0); shapes.len()];
+    for (k, p) in scene.placements.iter().enumerate() {
+        let u = &mut uses[p.shape];
+        u.0 = u.0.min(k);
+        u.1 += 1;
+    }
     let mut out = Vec::new();
-    for (s, shape) in shapes.iter().enumerate() {
-        if shape.warnings.is_empty() {
+    for (shape, &(first, n)) in shapes.iter().zip(&uses) {
+        if shape.warnings.is_empty() || n == 0 {
             continue;
         }
-        let uses: Vec<usize> = (0..scene.placements.len())
-            .filter(|&k| scene.placements[k].shape == s)
-            .collect();
-        let name = placement_name(scene, uses[0]);
-        let placed = match uses.len() {
+        let name = placement_name(scene, first);
+        let placed = match n {
             1 => name,
             n => format!("{name} and {} more placements of its mesh", n - 1),
         };
@@ -571,7 +569,7 @@ fn reference(scene: &Scene, shapes: &[Integrated], whole: &Aabb) -> Reference {
 fn items(
     scene: &Scene,
     shapes: &[Integrated],
-    placed: &Placed<'_>,
+    (boxes, areas): (&[Aabb], &[f64]),
     scale: f64,
     density: f64,
     unit: Option<crate::mesh::units::UnitChoice>,
@@ -588,19 +586,14 @@ fn items(
         let first = &scene.placements[start];
         // about a point near the item: its first placement's mapped origin
         let point = apply(&first.transform, shapes[first.shape].origin);
-        let bounds = placed.bounds[range.clone()]
-            .iter()
-            .fold(EMPTY, |a, b| union(&a, b));
+        let bounds = boxes[range.clone()].iter().fold(EMPTY, |a, b| union(&a, b));
         let faces: usize = range
             .clone()
             .map(|j| shapes[scene.placements[j].shape].normals.len())
             .sum();
         let sums = sum(range.clone().map(|j| {
             let p = &scene.placements[j];
-            (
-                carried(&shapes[p.shape], &p.transform, point),
-                placed.areas[j],
-            )
+            (carried(&shapes[p.shape], &p.transform, point), areas[j])
         }));
         let moments = Moments::from_parts(3, point, Region::Solid, sums.0.to_vec());
         let properties = from_moments(&moments, sums.1.value(), 1.0, Vec::new()).map(|p| {

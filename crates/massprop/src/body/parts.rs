@@ -357,11 +357,7 @@ fn integrate_prepared(
 ) -> Result<Integrated> {
     let mut unit_props = MassProperties::of_prepared(part, prep, 1.0)?;
     unit_props.warnings.extend(overlaps_by_component(prep));
-    let surface = match &prep.mesh {
-        Some(m) => m.clone(),
-        None if prep.negate => part.to_mesh().flipped(),
-        None => part.to_mesh(),
-    };
+    let surface = prep.surface(part);
     let low = low_order_sums(&surface.try_view()?, o);
     Ok(Integrated {
         unit_props,

@@ -74,6 +74,18 @@ pub struct Prepared {
     pub overlaps: Vec<[(usize, u32); 2]>,
 }
 
+impl Prepared {
+    /// The surface as integrated, as a mesh of its own: the repaired copy, else the
+    /// input (`input`, the mesh this was prepared from), turned over when `negate`.
+    pub(crate) fn surface<I: FaceIndex>(&self, input: &MeshView<'_, I>) -> Mesh {
+        match &self.mesh {
+            Some(m) => m.clone(),
+            None if self.negate => input.to_mesh().flipped(),
+            None => input.to_mesh(),
+        }
+    }
+}
+
 /// How many pairs an overlap warning names; the rest are counted.
 const OVERLAP_EXAMPLES: usize = 3;
 
