@@ -616,17 +616,15 @@ def test_bad_input_and_usage(tmp_path):
     assert run("doctor", tmp_path / "none.urdf").returncode == 1
 
 
-def test_includes_are_refused_with_what_to_do(tmp_path, capsys):
+def test_sdf_includes_are_refused_with_what_to_do(tmp_path, capsys):
+    # (MJCF includes are followed: tests/test_doctor_bodies.py)
     sdf = tmp_path / "world.sdf"
     sdf.write_text(
         "<sdf version='1.9'><world name='w'><include><uri>model://arm</uri></include></world></sdf>"
     )
-    mjcf = tmp_path / "scene.xml"
-    mjcf.write_text("<mujoco><include file='arm.xml'/><worldbody/></mujoco>")
-    for path, what in ((sdf, "model://arm"), (mjcf, "arm.xml")):
-        assert main(["doctor", str(path)]) == 1
-        err = capsys.readouterr().err
-        assert what in err and "run massprop doctor on the included" in err and str(path) in err
+    assert main(["doctor", str(sdf)]) == 1
+    err = capsys.readouterr().err
+    assert "model://arm" in err and "run massprop doctor on the included" in err and str(sdf) in err
 
 
 def test_json_has_the_documented_keys(capsys):
@@ -849,8 +847,8 @@ MODELS = [
 
 @pytest.mark.parametrize("which", range(len(MODELS)))
 def test_mutated_models_never_crash(tmp_path, capsys, which):
-    """Numbers, names and tags mangled at random: the doctor reports or refuses (exit 0
-    or 1, a message naming the file), never raises."""
+    """Numbers, names and tags mangled at random: the doctor reports or refuses (exit 0,
+    1 or 3, a message naming the file), never raises."""
     from hypothesis import HealthCheck, given, settings
     from hypothesis import strategies as st
 
@@ -886,7 +884,7 @@ def test_mutated_models_never_crash(tmp_path, capsys, which):
         for extra in ([], ["--fix", str(tmp_path / "out.xml")]):
             code = main(["doctor", str(target), *flags, *extra])
             err = capsys.readouterr().err
-            assert code in (0, 1), err
+            assert code in (0, 1, 3), err
             for line in err.splitlines():
                 assert line.startswith("massprop: "), line
 
@@ -926,5 +924,9 @@ def test_a_size_that_underflows_is_not_computed_rather_than_a_crash(tmp_path, ca
     captured = capsys.readouterr()
     assert code == 1, captured.err
     links = json.loads(captured.out)["links"]
-    (bad,) = [r for r in links if any("too small to scale" in n for n in r["notes"])]
-    assert bad["computed"] is None and bad["consistent"] is False
+    (bad,) = [r for r in links if any("too small to scale" in n for n in r["unchecked"])]
+    # not computed: the comparison with the geometry is unchecked, and what is found
+    # without the geometry (the tutorial's 1 × identity tensor) still stands
+    assert bad["computed"] is None
+    assert [c["cause"] for c in bad["causes"]] == ["placeholder"]
+    assert bad["consistent"] is False and bad["status"] == "inconsistent"

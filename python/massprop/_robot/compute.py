@@ -39,6 +39,12 @@ class Geometry:
         # its visual geometry and all of it, which share their shapes
         self._done: dict[int, tuple[Shape, Optional[Rigid]]] = {}
 
+    def with_policies(self, **policies: object) -> Geometry:
+        """The same density with other policies, sharing the meshes already read."""
+        out = Geometry(self.density, **{**self.policies, **policies})
+        out._meshes = self._meshes
+        return out
+
     def link(
         self, link: Link, source: str = "collision", everything: bool = False
     ) -> Optional[Rigid]:

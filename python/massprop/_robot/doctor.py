@@ -64,23 +64,40 @@ def options(model: Model) -> Options:
     return o
 
 
+#: the exit code when nothing is wrong but something could not be checked
+UNCHECKED_EXIT = 3
+
+
 @dataclass
 class LinkReport:
-    """One link's examination."""
+    """One link's examination. ``consistent`` is None when it could not be checked:
+    ``unchecked`` says why, ``checkable`` what would make it checkable."""
 
     link: Link
     computed: Optional[Rigid]
     valid: bool
-    consistent: bool
+    consistent: Optional[bool]
     causes: list[Cause]
     simulators: dict[str, Verdict]
     notes: list[str] = field(default_factory=list)
     #: the computation failed (the notes say why)
     failed: bool = False
+    unchecked: list[str] = field(default_factory=list)
+    checkable: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
-        return self.valid and self.consistent
+        """Valid, and checked and consistent with its geometry."""
+        return self.valid and self.consistent is True
+
+    @property
+    def status(self) -> str:
+        """The worst of ``invalid``, ``inconsistent``, ``unchecked``, else ``ok``."""
+        if not self.valid:
+            return "invalid"
+        if self.consistent is False:
+            return "inconsistent"
+        return "unchecked" if self.consistent is None else "ok"
 
     def to_dict(self) -> dict[str, Any]:
         a = self.link.authored
@@ -95,10 +112,13 @@ class LinkReport:
             }
         return {
             "link": self.link.name,
+            "status": self.status,
             "authored": authored,
             "computed": self.computed.to_dict() if self.computed is not None else None,
             "valid": self.valid,
             "consistent": self.consistent,
+            "unchecked": self.unchecked,
+            "checkable": self.checkable,
             "causes": [c.to_dict() for c in self.causes],
             "simulators": {k: v.action for k, v in self.simulators.items()},
             "why": {k: v.why for k, v in self.simulators.items() if v.why},
@@ -116,8 +136,30 @@ class Report:
     source: str
 
     @property
+    def unread(self) -> list[str]:
+        """What the simulator creates that was not read, and an empty model."""
+        if not self.links and not self.model.unread:
+            return [f"the {self.model.kind.upper()} has no links: nothing was checked"]
+        return self.model.unread
+
+    @property
     def ok(self) -> bool:
-        return all(r.ok for r in self.links)
+        """Every link ok and nothing left unread."""
+        return not self.unread and all(r.ok for r in self.links)
+
+    def exit_code(self) -> int:
+        """0: all checked and right; 1: something is wrong; 3: nothing found wrong, but
+        something was not checked (:data:`UNCHECKED_EXIT`)."""
+        if any(r.status in ("invalid", "inconsistent") for r in self.links):
+            return 1
+        return 0 if self.ok else UNCHECKED_EXIT
+
+    def counts(self) -> dict[str, int]:
+        """Links by status."""
+        out = {k: 0 for k in ("ok", "invalid", "inconsistent", "unchecked")}
+        for r in self.links:
+            out[r.status] += 1
+        return out
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -125,6 +167,9 @@ class Report:
             "format": self.model.kind,
             "mass": "from the model" if self.mass_from_model else "from the density",
             "geometry": self.source,
+            "ok": self.ok,
+            "counts": self.counts(),
+            "unread": self.unread,
             "links": [r.to_dict() for r in self.links],
         }
 
@@ -148,7 +193,7 @@ def examine(
     opts = options(model)
     for link in model.links:
         r, c = _examine_link(model, link, geometry, source, by_mass, opts)
-        if c is not None:
+        if c is not None and not r.unchecked:
             computed[link.name] = c
         reports.append(r)
     # twins that disagree: when one of them already disagrees with its geometry, it is
@@ -168,18 +213,20 @@ def _examine_link(
 ) -> tuple[LinkReport, Optional[Rigid]]:
     """One link's report, and its computed inertial at the density (for the twins)."""
     notes: list[str] = []
-    failed = False
-    try:
-        c = geometry.link(link, source)
-    except MassPropError as err:
-        c = None
-        notes.append(f"not computed: {err}")
-        failed = True
-    if c is not None and not finite(c):
-        notes.append(
-            "not computed: its geometry gives numbers too large for a float (sizes or scales out of range?)"
-        )
-        c, failed = None, True
+    unchecked = [f"not read: {u}" for u in link.unread]
+    checkable: list[str] = []
+    c: Optional[Rigid] = None
+    if not unchecked:
+        try:
+            c = geometry.link(link, source)
+        except MassPropError as err:
+            unchecked.append(f"not computed: {err}")
+            checkable = _checkable(link, source, geometry, str(err))
+        if c is not None and not finite(c):
+            unchecked.append(
+                "not computed: its geometry gives numbers too large for a float (sizes or scales out of range?)"
+            )
+            c = None
     # the other geometry and all of it only serve as evidence: unreadable, it is noted
     other = everything = None
     if c is not None:
@@ -204,14 +251,19 @@ def _examine_link(
             if c is None:
                 # a volume so small (a size that underflows) that scaling it to the
                 # authored mass overflows: nothing left to compare
-                notes.append(
+                unchecked.append(
                     f"not computed: its geometry's mass at the density ({own:.3g} kg) is too small to scale to the authored {a.rigid.mass:.6g} kg (a size that underflows?)"
                 )
-                failed = True
+    if a is not None and not unchecked and (c is None or c.mass <= 0):
+        unchecked.append(
+            "no geometry to compare the authored inertial with"
+            if c is None
+            else "its geometry weighs nothing (mass or density 0): nothing to compare the authored inertial with"
+        )
     sims = verdicts(link, model.kind, opts)
     if a is not None:
         valid, why = physically_valid(a.rigid.mass, a.rigid.inertia)
-        if not valid and not link.moving and a.rigid.mass == 0 and not np.any(a.rigid.inertia):
+        if not valid and massless_frame(link):
             valid = True  # a massless fixed frame (a URDF "world" or sensor link)
         if not valid:
             notes.append(f"invalid: {why}")
@@ -224,8 +276,51 @@ def _examine_link(
     )
     notes.extend(said)
     valid = valid and all(v.action != "reject" for v in sims.values())
-    report = LinkReport(link, c, valid, consistent and not failed, causes, sims, notes, failed)
+    # a disagreement found without the geometry (a placeholder) stands; agreement does not
+    state: Optional[bool] = consistent if consistent is False or not unchecked else None
+    report = LinkReport(
+        link, c, valid, state, causes, sims, notes, bool(unchecked), unchecked, checkable
+    )
     return report, at_density
+
+
+def massless_frame(link: Link) -> bool:
+    """A fixed link with mass 0 and no inertia: a frame (a URDF ``world``, a tool or
+    sensor frame), which every simulator takes (see :mod:`.rules`)."""
+    a = link.authored
+    return (
+        a is not None
+        and not link.moving
+        and a.rigid.mass == 0
+        and not bool(np.any(a.rigid.inertia))
+    )
+
+
+#: what may make an open mesh closed, tried in this order when one fails
+REMEDIES = (
+    ({"weld_tolerance": 1e-6}, "--weld-tolerance 1e-6 (its holes are seams of vertices apart by less than 1 µm)"),
+    ({"close_holes": True}, "--close-holes (its holes are filled by fans of triangles)"),
+    ({"hull": True}, "--hull (its convex hull is used instead)"),
+)
+
+
+def _checkable(link: Link, source: str, geometry: Geometry, error: str) -> list[str]:
+    """What makes a link whose mesh is not closed checkable: each remedy the user did
+    not ask for is tried, and the first that works is said (a missing file is said as
+    it is)."""
+    if "closed surface" not in error:
+        return []
+    for extra, said in REMEDIES:
+        key = next(iter(extra))
+        if geometry.policies.get(key):
+            continue
+        trial = geometry.with_policies(**extra)
+        try:
+            if trial.link(link, source) is not None:
+                return [f"checkable with {said}"]
+        except MassPropError:
+            continue
+    return []
 
 
 def _legacy_meshes(link: Link, geometry: Geometry) -> list[str]:

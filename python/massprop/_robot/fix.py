@@ -93,10 +93,8 @@ def fill(
     computed: dict[str, Optional[Rigid]] = {}
     results: list[tuple[str, Optional[Rigid], str, bool]] = []
     for link in model.links:
-        left_out = [n for n in link.notes if "left out" in n]
-        if left_out:
-            reason = left_out[0].split("left out: ", 1)[-1]
-            results.append((link.name, None, f"left as it is: {reason}", True))
+        if link.unread:
+            results.append((link.name, None, f"left as it is: {link.unread[0]}", True))
             continue
         try:
             r = geometry.link(link, source)

@@ -3,24 +3,29 @@
 diaginertia|fullinertia>`` (``fullinertia`` is ``ixx iyy izz ixy ixz iyz``) and
 ``<geom>``s (``sphere``, ``capsule``, ``ellipsoid``, ``cylinder``, ``box`` with half
 sizes, ``mesh``; ``fromto``; ``density``, default 1000, or ``mass``). Read as MuJoCo
-reads it: ``<compiler angle eulerseq meshdir assetdir inertiafromgeom>``, ``<default>``
-classes (nested, ``class`` and ``childclass``), ``<asset><mesh file scale inertia>``.
+reads it: ``<include>`` files assembled first, ``<frame>``s composed into what they hold,
+``<replicate>`` repeated (names suffixed as MuJoCo does), ``<attach>`` of a body of a
+``<model>`` asset (or of this model) with its prefix; ``<compiler angle eulerseq meshdir
+assetdir inertiafromgeom inertiagrouprange settotalmass>``, ``<default>`` classes (nested,
+``class`` and ``childclass``), ``<asset><mesh file|vertex face scale inertia>``.
 A body without ``<inertial>`` gets its inertial from its geoms (unless
 ``inertiafromgeom="false"``), visual ones included: MuJoCo counts every geom whose
-density or mass is not zero. A geom with ``contype`` and ``conaffinity`` both 0 is a
-visual geom; the others are collision geoms."""
+density or mass is not zero and whose group is in ``inertiagrouprange``. A geom with
+``contype`` and ``conaffinity`` both 0 is a visual geom; the others are collision geoms.
+What MuJoCo creates and this reader does not read (``<composite>``, ``<flexcomp>``,
+``type="sdf"`` geoms, built-in meshes) is named in ``Model.unread`` / ``Link.unread``."""
 
 from __future__ import annotations
 
 import math
 import os
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
 
 from .._core import MassPropError
+from .mjcf_doc import Document
 from .model import (
     Authored,
     Link,
@@ -33,109 +38,165 @@ from .model import (
     tensor,
 )
 
-
-@dataclass
-class Compiler:
-    """``<compiler>``'s settings that change what the numbers mean."""
-
-    degrees: bool = True
-    eulerseq: str = "xyz"
-    meshdir: str = ""
-    inertiafromgeom: str = "auto"
+#: a placement: rotation, translation
+Pose = tuple[np.ndarray, np.ndarray]
+IDENTITY: Pose = (np.eye(3), np.zeros(3))
+#: elements that make bodies MuJoCo creates and this reader does not read
+UNREAD = {
+    "composite": "<composite> makes bodies MuJoCo generates (a cable, a grid...)",
+    "flexcomp": "<flexcomp> makes the bodies of a flexible object",
+}
 
 
 def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Model:
     """The model of an MJCF document already parsed."""
     del packages  # MJCF names its files by path
-    base = os.path.dirname(os.path.abspath(path))
-    for inc in root.iter("include"):
-        # the included file's bodies would have no place in this file's text to fix
-        raise MassPropError(
-            f'<include file="{inc.get("file", "")}"> is not followed: run massprop doctor on the included file'
-        )
-    comp = _compiler(root, base)
-    defaults = _defaults(root)
-    meshes = _meshes(root, comp, defaults)
-    links: list[Link] = []
-    world = root.find("worldbody")
-    if world is None:
+    doc = Document(path, root)
+    worlds = list(doc.find_all(root, "worldbody"))
+    if not worlds:
         raise MassPropError("the MJCF has no <worldbody>")
-    reader = _Reader(comp, defaults, meshes, links)
-    for body in world.findall("body"):
-        reader.body(body, "main")
-    return Model(path, "mjcf", text, root, links)
+    model = Model(path, "mjcf", text, root, [])
+    c = doc.compiler
+    model.total_mass = c.settotalmass if c.settotalmass > 0 else None
+    reader = _Reader(doc, model)
+    for world in worlds:
+        reader.contents(world, None, "main", IDENTITY, IDENTITY, "", "")
+    return model
 
 
-def _compiler(root: ET.Element, base: str) -> Compiler:
-    c = Compiler()
-    for e in root.iter("compiler"):
-        if e.get("angle"):
-            c.degrees = e.get("angle") != "radian"
-        c.eulerseq = e.get("eulerseq", c.eulerseq)
-        folder = e.get("meshdir") or e.get("assetdir")
-        if folder is not None:
-            c.meshdir = folder
-        c.inertiafromgeom = e.get("inertiafromgeom", c.inertiafromgeom)
-    c.meshdir = os.path.join(base, c.meshdir)
-    return c
-
-
-def _defaults(root: ET.Element) -> dict[str, dict[str, dict[str, str]]]:
-    """Class → element kind → attributes, each class's inherited from its parents'."""
-    out: dict[str, dict[str, dict[str, str]]] = {"main": {}}
-
-    def walk(e: ET.Element, inherited: dict[str, dict[str, str]]) -> None:
-        name = e.get("class", "main")
-        own = {k: dict(v) for k, v in inherited.items()}
-        for child in e:
-            if child.tag != "default":
-                own.setdefault(child.tag, {}).update(child.attrib)
-        out[name] = own
-        for child in e.findall("default"):
-            walk(child, own)
-
-    for top in root.findall("default"):
-        walk(top, {})
-    return out
-
-
-def _attrs(
-    e: ET.Element, kind: str, cls: str, defaults: dict[str, dict[str, dict[str, str]]]
-) -> dict[str, str]:
-    chosen = e.get("class", cls)
-    if chosen not in defaults:
-        raise MassPropError(f"<{kind}> uses class '{chosen}', which no <default> defines")
-    merged = dict(defaults[chosen].get(kind, {}))
-    merged.update(e.attrib)
-    return merged
-
-
-def _meshes(
-    root: ET.Element, comp: Compiler, defaults: dict[str, dict[str, dict[str, str]]]
-) -> dict[str, dict[str, str]]:
-    out = {}
-    for asset in root.findall("asset"):
-        for m in asset.findall("mesh"):
-            a = _attrs(m, "mesh", "main", defaults)
-            file = a.get("file")
-            if not file:
-                continue  # a mesh given by vertices in the XML: not read
-            name = a.get("name") or os.path.splitext(os.path.basename(file))[0]
-            a["path"] = os.path.join(comp.meshdir, file)
-            out[name] = a
-    return out
+def compose(a: Pose, b: Pose) -> Pose:
+    """``b`` placed in ``a``: the pose of a frame given in ``a``'s frame."""
+    return a[0] @ b[0], a[0] @ b[1] + a[1]
 
 
 class _Reader:
-    def __init__(
-        self,
-        comp: Compiler,
-        defaults: dict[str, dict[str, dict[str, str]]],
-        meshes: dict[str, dict[str, str]],
-        links: list[Link],
-    ) -> None:
-        self.comp, self.defaults, self.meshes, self.links = comp, defaults, meshes, links
+    def __init__(self, doc: Document, model: Model) -> None:
+        self.doc, self.model, self.comp = doc, model, doc.compiler
         self.count = 0
+        #: the documents of <model> assets, read once
+        self._assets: Optional[dict[str, str]] = None
+
+    def contents(
+        self,
+        e: ET.Element,
+        link: Optional[Link],
+        cls: str,
+        world: Pose,
+        frame: Pose,
+        prefix: str,
+        suffix: str,
+    ) -> None:
+        """What ``e`` (a body, the world, a frame or a replicate) holds: geoms go to
+        ``link`` (None: the world, whose geoms weigh nothing), placed by ``frame`` in the
+        link's frame, which is ``world`` in the root frame; bodies become links."""
+        for c in self.doc.children(e):
+            if c.tag == "geom" and link is not None:
+                self.geom_into(link, c, cls, frame)
+            elif c.tag == "body":
+                self.body(c, cls, world, frame, prefix, suffix)
+            elif c.tag == "frame":
+                inner = compose(frame, self.pose(c, "<frame>"))
+                self.contents(c, link, c.get("childclass", cls), world, inner, prefix, suffix)
+            elif c.tag == "replicate":
+                self.replicate(c, link, cls, world, frame, prefix, suffix)
+            elif c.tag == "attach":
+                self.attach(c, link, cls, world, frame, prefix, suffix)
+            elif c.tag in UNREAD:
+                where = f"body '{link.name}'" if link is not None else "the world"
+                self.model.unread.append(f"{where}: {UNREAD[c.tag]}; not read")
+
+    def pose(self, e: ET.Element, what: str) -> Pose:
+        a = dict(e.attrib)
+        name = e.get("name")
+        label = f"{what} '{name}'" if name else what
+        pos = np.array(numbers(a.get("pos"), 3, f"{label} pos", 0.0))
+        rot, _ = self.orientation(a, label)
+        return rot, pos
+
+    def replicate(
+        self,
+        e: ET.Element,
+        link: Optional[Link],
+        cls: str,
+        world: Pose,
+        frame: Pose,
+        prefix: str,
+        suffix: str,
+    ) -> None:
+        """``count`` copies of what ``e`` holds, the i-th moved by i offsets and turned by
+        i times ``euler``, its names suffixed by ``sep`` and i padded to the digits of
+        ``count`` (MuJoCo's ``xml_native_reader.cc``); an outer replicate's suffix comes
+        after an inner one's."""
+        count = int(numbers(e.get("count"), 1, "<replicate> count")[0])
+        offset = np.array(numbers(e.get("offset"), 3, "<replicate> offset", 0.0))
+        euler = numbers(e.get("euler"), 3, "<replicate> euler", 0.0)
+        k = math.pi / 180 if self.comp.degrees else 1.0
+        sep = e.get("sep", "")
+        digits = len(str(count))
+        pos = np.zeros(3)
+        for i in range(count):
+            angles = (i * euler[0] * k, i * euler[1] * k, i * euler[2] * k)
+            rot = euler_matrix(angles, self.comp.eulerseq)
+            inner = compose(frame, (rot, pos.copy()))
+            name = sep + str(i).rjust(digits, "0")
+            self.contents(e, link, e.get("childclass", cls), world, inner, prefix, name + suffix)
+            pos = pos + rot @ offset
+
+    def attach(
+        self,
+        e: ET.Element,
+        link: Optional[Link],
+        cls: str,
+        world: Pose,
+        frame: Pose,
+        prefix: str,
+        suffix: str,
+    ) -> None:
+        """A body (or the world's contents) of a ``<model>`` asset, or of this model,
+        placed here with the names prefixed: read with its own file's compiler, classes
+        and meshes."""
+        pre = prefix + e.get("prefix", "")
+        asset = e.get("model")
+        doc = self.doc
+        if asset is not None:
+            path = self.assets().get(asset)
+            if path is None:
+                raise MassPropError(f'<attach model="{asset}">: no <model name="{asset}"> in <asset>')
+            doc = Document.open(path)
+        reader = self if doc is self.doc else _Reader(doc, self.model)
+        reader.count = self.count
+        body, frame_name = e.get("body"), e.get("frame")
+        worlds = list(doc.find_all(doc.root, "worldbody"))
+        if body is None and frame_name is None:
+            if asset is None:
+                raise MassPropError("<attach> of this model names no body or frame")
+            for w in worlds:
+                reader.contents(w, link, "main", world, frame, pre, suffix)
+        else:
+            tag, wanted = ("body", body) if body is not None else ("frame", frame_name)
+            found = next(
+                (b for w in worlds for b in doc.iter(w, tag) if b.get("name") == wanted), None
+            )
+            if found is None:
+                raise MassPropError(f'<attach {tag}="{wanted}">: no such {tag} in {doc.path}')
+            if tag == "body":
+                reader.body(found, "main", world, frame, pre, suffix)
+            else:
+                inner = compose(frame, reader.pose(found, "<frame>"))
+                reader.contents(found, link, found.get("childclass", cls), world, inner, pre, suffix)
+        self.count = reader.count
+
+    def assets(self) -> dict[str, str]:
+        """``<model>`` asset name → its file; a model without a name is known by its
+        file's ``<mujoco model>``, as MuJoCo knows it."""
+        if self._assets is None:
+            self._assets = {}
+            for asset in self.doc.find_all(self.doc.root, "asset"):
+                for m in self.doc.find_all(asset, "model"):
+                    path = os.path.join(self.doc.base, m.get("file", ""))
+                    name = m.get("name") or Document.open(path).root.get("model", "MuJoCo Model")
+                    self._assets[name] = path
+        return self._assets
 
     def orientation(self, a: dict[str, str], what: str) -> tuple[np.ndarray, bool]:
         """The rotation an element's quat / axisangle / euler / xyaxes / zaxis gives."""
@@ -175,13 +236,21 @@ class _Reader:
             return axis_angle_matrix(axis, math.atan2(s, c)), True
         return np.eye(3), False
 
-    def body(self, e: ET.Element, cls: str) -> None:
+    def body(
+        self, e: ET.Element, cls: str, parent: Pose, frame: Pose, prefix: str, suffix: str
+    ) -> None:
+        """A ``<body>`` placed by ``frame`` in its parent, whose pose is ``parent``."""
         self.count += 1
-        name = e.get("name") or f"body {self.count}"
+        own = e.get("name")
+        name = f"{prefix}{own}{suffix}" if own else f"body {self.count}"
         cls = e.get("childclass", cls)
         link = Link(name, e, None)
-        link.moving = e.find("joint") is not None or e.find("freejoint") is not None
-        inertial = e.find("inertial")
+        link.file = self.doc.file_of(e) or (self.doc.path if self.doc.root is not self.model.root else None)
+        pose = compose(parent, compose(frame, self.pose(e, f"body '{name}'")))
+        link.pose = pose
+        kids = list(self.doc.children(e))
+        link.moving = any(k.tag in ("joint", "freejoint") for k in kids)
+        inertial = next((k for k in kids if k.tag == "inertial"), None)
         if self.comp.inertiafromgeom == "true":
             # MuJoCo ignores every <inertial> and weighs the geoms
             link.from_geoms = True
@@ -193,17 +262,39 @@ class _Reader:
             link.authored = self.inertial(inertial, name)
         elif self.comp.inertiafromgeom != "false":
             link.from_geoms = True
-        for g in e.findall("geom"):
-            try:
-                shape = self.geom(g, cls, name)
-            except MassPropError as err:
-                link.notes.append(f"geom '{g.get('name', '?')}' left out: {err}")
-                continue
-            if shape is not None:
-                link.shapes.append(shape)
-        self.links.append(link)
-        for child in e.findall("body"):
-            self.body(child, cls)
+        self.model.links.append(link)
+        self.contents(e, link, cls, pose, IDENTITY, prefix, suffix)
+
+    def geom_into(self, link: Link, g: ET.Element, cls: str, frame: Pose) -> None:
+        """A geom of ``link``, placed by ``frame``; one that cannot be read is named in
+        ``link.unread`` (and its weight is then not known)."""
+        try:
+            shape = self.geom(g, cls, link.name)
+        except MassPropError as err:
+            if self._weightless(g, cls):
+                link.notes.append(f"geom '{g.get('name', '?')}' not read (it weighs nothing): {err}")
+            else:
+                link.unread.append(str(err))
+            return
+        if shape is None:
+            return
+        shape.rotation, shape.translation = compose(frame, (shape.rotation, shape.translation))
+        link.shapes.append(shape)
+
+    def _weightless(self, g: ET.Element, cls: str) -> bool:
+        """MuJoCo gives the geom no weight: mass or density 0, or a group outside
+        ``inertiagrouprange``."""
+        try:
+            a = self.doc.attrs(g, "geom", cls)
+            group = int(float(a.get("group", "0")))
+            lo, hi = self.comp.inertiagrouprange
+            return (
+                a.get("mass") in ("0", "0.0")
+                or (a.get("mass") is None and a.get("density") in ("0", "0.0"))
+                or not lo <= group <= hi
+            )
+        except (MassPropError, ValueError, OverflowError):
+            return False
 
     def inertial(self, e: ET.Element, name: str) -> Authored:
         what = f"body '{name}' inertial"
@@ -220,15 +311,19 @@ class _Reader:
         return Authored.of(mass, com, written, six, layout, rot, rotated, e, "the MJCF")
 
     def geom(self, g: ET.Element, cls: str, body: str) -> Optional[Shape]:
-        a = _attrs(g, "geom", cls, self.defaults)
+        a = self.doc.attrs(g, "geom", cls)
         kind = a.get("type", "sphere")
         what = f"body '{body}' geom '{a.get('name', '?')}'"
         visual = a.get("contype", "1") == "0" and a.get("conaffinity", "1") == "0"
         role = "visual" if visual else "collision"
         density = numbers(a.get("density"), 1, f"{what} density", 1000.0)[0]
         mass = numbers(a["mass"], 1, f"{what} mass")[0] if "mass" in a else None
-        if kind in ("plane", "hfield", "sdf"):
-            return None
+        group = int(numbers(a.get("group"), 1, f"{what} group", 0.0)[0])
+        lo, hi = self.comp.inertiagrouprange
+        if kind in ("plane", "hfield") or not lo <= group <= hi:
+            return None  # MuJoCo gives it no mass
+        if kind == "sdf":
+            raise MassPropError(f"{what}: a type=\"sdf\" geom (a plugin's signed distance field) is not read")
         rot, _ = self.orientation(a, what)
         pos = np.array(numbers(a.get("pos"), 3, f"{what} pos", 0.0))
         size = a.get("size", "")
@@ -255,12 +350,15 @@ class _Reader:
             elif kind == "ellipsoid":
                 shape.size = (sizes[0], sizes[1], sizes[2])
             elif kind == "mesh":
-                m = self.meshes.get(a.get("mesh", ""))
+                m = self.doc.meshes.get(a.get("mesh", ""))
                 if m is None:
                     raise MassPropError(f"{what}: mesh '{a.get('mesh', '')}' is not in <asset>")
-                shape.mesh = m["path"]
-                shape.scale = numbers(m.get("scale"), 3, f"mesh '{a.get('mesh')}' scale", 1.0)  # type: ignore[assignment]
-                shape.inertia = m.get("inertia", "legacy")
+                if m.unread is not None:
+                    raise MassPropError(f"{what}: {m.unread}")
+                shape.mesh = m.path or f"<mesh name=\"{m.name}\"> in the XML"
+                shape.arrays = m.arrays
+                shape.scale = m.scale
+                shape.inertia = m.inertia
             else:
                 raise MassPropError(f"{what}: geom type '{kind}' is not read")
         except IndexError:

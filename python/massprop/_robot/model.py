@@ -94,6 +94,15 @@ class Link:
     notes: list[str] = field(default_factory=list)
     #: MJCF: MuJoCo computes this body's inertial from its geoms (no <inertial>)
     from_geoms: bool = False
+    #: pieces of its geometry that could not be read, each with why: while one remains,
+    #: what is computed is not the link's whole geometry, so the link is "unchecked"
+    unread: list[str] = field(default_factory=list)
+    #: the link frame in the model's root frame at the zero configuration (rotation,
+    #: translation in m); None when the reader cannot place it
+    pose: Optional[tuple[np.ndarray, np.ndarray]] = None
+    #: the file its inertial is written in, when not the model's own (an MJCF <include>
+    #: or <attach>): --fix edits only the model's own text
+    file: Optional[str] = None
 
 
 @dataclass
@@ -110,6 +119,12 @@ class Model:
     packages: dict[str, str] = field(default_factory=dict)
     #: the opened USD stage
     stage: Any = None
+    #: what the simulator creates that the reader did not read (a body, a plugin), each
+    #: with why: while one remains the model is not fully checked
+    unread: list[str] = field(default_factory=list)
+    #: MJCF <compiler settotalmass>: MuJoCo scales every body to this total (kg); None
+    #: when not set
+    total_mass: Optional[float] = None
 
 
 def rpy_matrix(r: float, p: float, y: float) -> np.ndarray:

@@ -43,7 +43,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
             try:
                 link.authored = _inertial(e, name)
             except MassPropError as err:
-                link.notes.append(str(err))
+                link.unread.append(f"its <inertial>: {err}")
             inertial = e.find("inertial")
             if inertial is not None and inertial.get("auto") in ("true", "1"):
                 link.from_geoms = True
@@ -54,7 +54,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
                     try:
                         shape = _shape(g, role, name, base, packages)
                     except MassPropError as err:
-                        link.notes.append(f"{role} '{g.get('name', '?')}' left out: {err}")
+                        link.unread.append(f"{role} '{g.get('name', '?')}': {err}")
                         continue
                     if shape is not None:
                         if shape.density is None and default:

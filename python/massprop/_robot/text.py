@@ -22,7 +22,13 @@ def _link(r: LinkReport) -> list[str]:
         "ok"
         if r.ok
         else ", ".join(
-            w for w, bad in (("INVALID", not r.valid), ("INCONSISTENT", not r.consistent)) if bad
+            w
+            for w, bad in (
+                ("INVALID", not r.valid),
+                ("INCONSISTENT", r.consistent is False),
+                ("UNCHECKED", r.consistent is None),
+            )
+            if bad
         )
     )
     lines = [f"link '{r.link.name}': {state}"]
@@ -38,6 +44,10 @@ def _link(r: LinkReport) -> list[str]:
             lines.append(f"    {k}: {v.why}")
     for c in r.causes:
         lines.append(f"  cause {c.cause}: {c.evidence}")
+    for u in r.unchecked:
+        lines.append(f"  unchecked: {u}")
+    for c in r.checkable:
+        lines.append(f"  {c}")
     for n in r.link.notes + r.notes:
         lines.append(f"  note: {n}")
     return lines
@@ -52,13 +62,17 @@ def render(report: Report) -> str:
     ]
     for r in report.links:
         out.extend(_link(r) if not r.ok else [f"link '{r.link.name}': ok"])
+    for u in report.unread:
+        out.append(f"not read: {u}")
     bad = [r for r in report.links if not r.ok]
-    invalid = sum(not r.valid for r in report.links)
-    inconsistent = sum(not r.consistent for r in report.links)
+    n = report.counts()
     if bad:
         out.append(
-            f"{len(bad)} of {len(report.links)} links need attention: {invalid} invalid, {inconsistent} inconsistent with their geometry"
+            f"{len(bad)} of {len(report.links)} links need attention: {n['invalid']} invalid, "
+            f"{n['inconsistent']} inconsistent with their geometry, {n['unchecked']} unchecked"
         )
-    else:
+    elif report.links:
         out.append(f"all {len(report.links)} links are valid and consistent with their geometry")
+    if report.unread:
+        out.append(f"the model was not fully read ({len(report.unread)} thing(s) not read): not every body was checked")
     return "\n".join(out) + "\n"

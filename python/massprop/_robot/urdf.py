@@ -36,7 +36,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
                 try:
                     shape = _shape(g, role, name, base, packages)
                 except MassPropError as err:
-                    link.notes.append(f"{role} geometry left out: {err}")
+                    link.unread.append(f"{role} geometry: {err}")
                     continue
                 if shape is not None:
                     link.shapes.append(shape)

@@ -69,13 +69,13 @@ def read(path: str) -> Model:
         try:
             link.authored = _authored(body, metres, kilograms)
         except MassPropError as err:
-            link.notes.append(str(err))
+            link.unread.append(f"its mass properties: {err}")
         link.from_geoms = link.authored is None
         for shape, note in _shapes(body, metres, UsdGeom, UsdPhysics, Usd):
             if shape is not None:
                 link.shapes.append(shape)
             if note:
-                link.notes.append(note)
+                link.unread.append(note)
         links.append(link)
     return Model(path, "usd", "", None, links, stage=stage)
 
@@ -156,7 +156,7 @@ def _shapes(
         try:
             out.append((_shape(prim, linear, shift, metres, role, density, UsdGeom, t), ""))
         except MassPropError as err:
-            out.append((None, f"{role} {prim.GetPath()} left out: {err}"))
+            out.append((None, f"{role} {prim.GetPath()}: {err}"))
     return out
 
 

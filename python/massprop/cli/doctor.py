@@ -1,8 +1,9 @@
 """``massprop doctor``: audit every inertial of a URDF, SDFormat or MJCF model against
 its geometry and each simulator's rules; ``--fix OUT`` writes the model repaired.
 
-Exit codes: 0 every link valid and consistent; 1 something is wrong (or a file could not
-be read); 2 usage."""
+Exit codes: 0 every link valid and consistent with its geometry, and every body read; 1
+something is wrong (or a file could not be read); 2 usage; 3 nothing found wrong, but a
+link or a body could not be checked (the report says which and why)."""
 
 from __future__ import annotations
 
@@ -21,7 +22,8 @@ def add(sub: Any) -> None:
         help="audit the inertials of a URDF, SDF or MJCF model (and fix them)",
         description="Each link's authored inertial beside the one computed from its geometry, "
         "each simulator's verdict (MuJoCo, Drake, Bullet, PhysX, Gazebo) and the likely cause "
-        "of what is wrong. Exit 0: all valid and consistent; 1: something is wrong; 2: usage.",
+        "of what is wrong. Exit 0: all valid and consistent; 1: something is wrong; 2: usage; "
+        "3: nothing found wrong, but something could not be checked.",
     )
     sp.add_argument("model", metavar="MODEL")
     add_model_flags(sp)
@@ -127,4 +129,4 @@ def run(args: argparse.Namespace) -> int:
             print(f"massprop: {n}", file=sys.stderr)
         if not save(editor, args.fix):
             return 1
-    return 0 if report.ok else 1
+    return report.exit_code()
