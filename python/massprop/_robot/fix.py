@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from typing import Optional, Union
 
-from .doctor import Report, finite
+import numpy as np
+
+from .doctor import LinkReport, Report, finite
 from .model import Model
 from .rigid import Rigid
 from .rules import physically_valid
@@ -24,45 +26,62 @@ def repaired(report: Report, *, minimal: bool = False) -> tuple[Edits, list[str]
     """The model with every link that is not right replaced by its computed inertial
     (``minimal``: every invalid tensor moved to the nearest valid one), and a note per
     change; ``save`` the editor to write it."""
+    from .._core import MassPropError
+
     editor = editor_of(report.model)
     notes = []
     for r in report.links:
-        name = r.link.name
         if r.ok:
             continue
-        a = r.link.authored
-        if minimal:
-            if r.valid or a is None:
-                continue
-            if a.rigid.mass <= 0:
-                notes.append(
-                    f"link '{name}': mass {a.rigid.mass:g} is not positive: --minimal keeps the mass, so it is left as it is"
-                )
-                continue
-            new, change = nearest_valid(a.written)
-            editor.minimal(r.link, new)
-            notes.append(
-                f"link '{name}': tensor moved to the nearest valid one (principal moments changed by {change:.3g} of the tensor's Frobenius norm)"
-            )
-            continue
-        if r.computed is None:
-            if not (r.link.from_geoms and report.model.kind in ("mjcf", "sdf", "usd")):
-                notes.append(f"link '{name}': left as it is (no geometry to compute it from)")
-            continue
-        if report.model.kind == "mjcf" and r.link.from_geoms:
-            notes.append(
-                f"link '{name}': left as it is (MuJoCo weighs it from its geoms: give its visual geoms density=\"0\")"
-            )
-            continue
-        ok, why = physically_valid(r.computed.mass, r.computed.inertia)
-        if not ok:
-            notes.append(
-                f"link '{name}': left as it is: the computed inertial is not valid either ({why}: check its meshes)"
-            )
-            continue
-        editor.replace(r.link, r.computed)
-        notes.append(f"link '{name}': inertial replaced by the computed one ({r.computed.source})")
+        try:
+            note = _repair(editor, report, r, minimal)
+        except MassPropError as err:
+            note = f"link '{r.link.name}': left as it is: {err}"
+        if note:
+            notes.append(note)
     return editor, notes
+
+
+def _repair(editor: Edits, report: Report, r: LinkReport, minimal: bool) -> Optional[str]:
+    """One link repaired, and what was done (None: nothing to say)."""
+    name = r.link.name
+    a = r.link.authored
+    if r.link.file is not None:
+        return f"link '{name}': left as it is: it is written in {r.link.file} (an <include> or <attach>), which --fix does not write: run massprop doctor --fix on that file"
+    if minimal:
+        if r.valid or a is None:
+            return None
+        if a.rigid.mass <= 0:
+            return f"link '{name}': mass {a.rigid.mass:g} is not positive: --minimal keeps the mass, so it is left as it is"
+        if not np.any(a.written):
+            return _zero_tensor(editor, r)
+        new, change = nearest_valid(a.written)
+        editor.minimal(r.link, new)
+        return f"link '{name}': tensor moved to the nearest valid one (principal moments changed by {change:.3g} of the tensor's Frobenius norm)"
+    if r.computed is None:
+        if r.link.from_geoms and report.model.kind in ("mjcf", "sdf", "usd"):
+            return None
+        why = "; ".join(r.unchecked) or "no geometry to compute it from"
+        return f"link '{name}': left as it is ({why})"
+    if report.model.kind == "mjcf" and r.link.from_geoms:
+        return f"link '{name}': left as it is (MuJoCo weighs it from its geoms: give its visual geoms density=\"0\")"
+    ok, why = physically_valid(r.computed.mass, r.computed.inertia)
+    if not ok:
+        return f"link '{name}': left as it is: the computed inertial is not valid either ({why}: check its meshes)"
+    editor.replace(r.link, r.computed)
+    return f"link '{name}': inertial replaced by the computed one ({r.computed.source})"
+
+
+def _zero_tensor(editor: Edits, r: LinkReport) -> str:
+    """--minimal on a zero tensor: no valid tensor is nearest (every positive multiple of
+    the identity is nearer than the last), so the geometry's tensor at the authored mass
+    is written when there is one; a tiny one would be subnormal, which simulators
+    refuse as they refuse zero."""
+    name = r.link.name
+    if r.computed is None or not physically_valid(r.computed.mass, r.computed.inertia)[0]:
+        return f"link '{name}': left as it is: its tensor is zero, which has no nearest valid tensor, and there is no geometry to compute one from"
+    editor.replace(r.link, r.computed)
+    return f"link '{name}': its tensor is zero, which has no nearest valid tensor: the inertial computed from its geometry at the authored mass is written ({r.computed.source})"
 
 
 def filled(model: Model, computed: dict[str, Optional[Rigid]]) -> Edits:

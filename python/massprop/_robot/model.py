@@ -100,6 +100,13 @@ class Link:
     #: the link frame in the model's root frame at the zero configuration (rotation,
     #: translation in m); None when the reader cannot place it
     pose: Optional[tuple[np.ndarray, np.ndarray]] = None
+    #: URDF: how the link hangs from its parent: "root" (no parent joint), "lumped" (a
+    #: fixed joint the URDF→SDF conversion reduces, merging the link into its parent) or
+    #: "joint" (any other); None for the other formats
+    parent: Optional[str] = None
+    #: URDF: links with mass merged into it by reduced fixed joints (the conversion then
+    #: gives a massless link their mass)
+    merged_mass: bool = False
     #: the file its inertial is written in, when not the model's own (an MJCF <include>
     #: or <attach>): --fix edits only the model's own text
     file: Optional[str] = None

@@ -96,7 +96,7 @@ def verdicts(link: Link, kind: str, options: Optional[Options] = None) -> dict[s
         "drake": _drake(m, lam),
         "bullet": _bullet(link, m, lam),
         "physx": _physx(m, lam),
-        "gazebo": _gazebo(m, lam),
+        "gazebo": _urdf_massless(link) if kind == "urdf" and m <= 0 else _gazebo(m, lam),
     }
 
 
@@ -140,12 +140,9 @@ def _missing(link: Link, kind: str) -> dict[str, Verdict]:
             "alter",
             "no inertial: PhysX computes mass and inertia from the colliders (density 1000)",
         ),
-        "gazebo": Verdict(
-            "alter",
-            "no <inertial>: SDFormat's default, mass 1 and inertia diag(1, 1, 1)"
-            if kind == "sdf"
-            else "no <inertial>: the URDF→SDF conversion drops or merges the link",
-        ),
+        "gazebo": Verdict("alter", "no <inertial>: SDFormat's default, mass 1 and inertia diag(1, 1, 1)")
+        if kind == "sdf"
+        else _urdf_massless(link),
     }
 
 
@@ -221,6 +218,30 @@ def _physx(m: float, lam: np.ndarray) -> Verdict:
         ""
         if triangle_gap(lam) >= 0
         else "accepted, though the triangle inequality fails (PhysX does not check it)",
+    )
+
+
+def _urdf_massless(link: Link) -> Verdict:
+    """Gazebo loads a URDF through sdformat's URDF→SDF conversion (``parser_urdf.cc``,
+    ``CreateSDF``): a link without an inertial or with mass ≤ 0 is merged into its
+    parent when its fixed joint is reduced (a frame: accepted), kept when it is the
+    ``world`` link; otherwise it is "not modeled in sdf", with the joints and links below
+    it."""
+    if link.name == "world" or link.parent == "lumped":
+        why = (
+            "the world link"
+            if link.name == "world"
+            else "massless on a fixed joint: merged into its parent (fixed-joint reduction)"
+        )
+        return Verdict("accept", why)
+    if link.merged_mass:
+        return Verdict(
+            "alter", "massless, it takes the mass of the links merged into it by fixed joints"
+        )
+    where = "the root link" if link.parent == "root" else "on a joint that is not reduced"
+    return Verdict(
+        "alter",
+        f"massless ({where}): the URDF→SDF conversion leaves it and everything below it out ('urdf2sdf: link[{link.name}] is not modeled in sdf')",
     )
 
 

@@ -22,15 +22,29 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     """The model of a URDF document already parsed."""
     base = os.path.dirname(os.path.abspath(path))
     moving = set()
-    for j in root.iter("joint"):
+    parents: dict[str, str] = {}
+    reduced_children: dict[str, list[str]] = {}
+    kept = _preserved_joints(root)
+    for j in root.findall("joint"):
         child = j.find("child")
-        if child is not None and j.get("type") != "fixed":
+        if child is None:
+            continue
+        if j.get("type") != "fixed":
             moving.add(child.get("link"))
+        reduced = j.get("type") == "fixed" and j.get("name") not in kept
+        parents[child.get("link", "")] = "lumped" if reduced else "joint"
+        if reduced:
+            parent = j.find("parent")
+            if parent is not None:
+                reduced_children.setdefault(parent.get("link", ""), []).append(
+                    child.get("link", "")
+                )
     links = []
     for e in root.findall("link"):
         name = e.get("name", "?")
         link = Link(name, e, _inertial(e, name))
         link.moving = name in moving
+        link.parent = parents.get(name, "root")
         for role in ("collision", "visual"):
             for g in e.findall(role):
                 try:
@@ -41,7 +55,40 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
                 if shape is not None:
                     link.shapes.append(shape)
         links.append(link)
+    _merged_mass(links, reduced_children)
     return Model(path, "urdf", text, root, links, packages)
+
+
+def _merged_mass(links: list[Link], reduced: dict[str, list[str]]) -> None:
+    """Marks each link that links with mass are merged into by reduced fixed joints."""
+    by_name = {link.name: link for link in links}
+
+    def gains(name: str, seen: set[str]) -> bool:
+        if name in seen:
+            return False  # a cycle: the URDF is broken, the conversion refuses it
+        seen.add(name)
+        for c in reduced.get(name, []):
+            child = by_name.get(c)
+            if child is None:
+                continue
+            a = child.authored
+            if (a is not None and a.rigid.mass > 0) or gains(c, seen):
+                return True
+        return False
+
+    for link in links:
+        link.merged_mass = gains(link.name, set())
+
+
+def _preserved_joints(root: ET.Element) -> set[str]:
+    """Fixed joints the URDF→SDF conversion keeps (``<gazebo reference="J">`` with
+    ``<preserveFixedJoint>`` or ``<disableFixedJointLumping>`` true)."""
+    out = set()
+    for g in root.findall("gazebo"):
+        for tag in ("preserveFixedJoint", "disableFixedJointLumping"):
+            if (g.findtext(tag) or "").strip() in ("true", "1") and g.get("reference"):
+                out.add(g.get("reference", ""))
+    return out
 
 
 def origin(e: Optional[ET.Element], what: str) -> tuple[np.ndarray, np.ndarray, bool]:

@@ -43,6 +43,19 @@ class Editor:
     def _span(self, e: object) -> Span:
         return self.spans[id(e)]
 
+    def _edit(self, link: Link, start: int, end: int, new: str) -> None:
+        """One replacement; the same one twice is one (the copies of a body an MJCF
+        <replicate> makes share its element), two different ones at one place are
+        refused."""
+        for a, b, text in self.edits:
+            if (a, b) == (start, end):
+                if text != new:
+                    raise MassPropError(
+                        f"link '{link.name}' shares its element with another link (a <replicate> copy) whose new inertial differs"
+                    )
+                return
+        self.edits.append((start, end, new))
+
     def replace(self, link: Link, r: Rigid) -> None:
         """``link``'s inertial becomes ``r``."""
         text = self.model.text
@@ -50,7 +63,7 @@ class Editor:
         if a is not None and a.element is not None:
             s = self._span(a.element)
             indent = indent_at(text, s.start)
-            self.edits.append((s.start, s.end, element(self.model.kind, r, indent)))
+            self._edit(link, s.start, s.end, element(self.model.kind, r, indent))
             return
         s = self._span(link.element)
         indent = indent_at(text, s.start)
@@ -60,12 +73,12 @@ class Editor:
             # a self-closing <link .../>: open it
             tag = text[s.start : s.end]
             name = link.element.tag
-            self.edits.append(
-                (s.start, s.end, f"{tag[:-2].rstrip()}>\n{inner}{new}\n{indent}</{name}>")
+            self._edit(
+                link, s.start, s.end, f"{tag[:-2].rstrip()}>\n{inner}{new}\n{indent}</{name}>"
             )
             return
         # first thing inside the element (MJCF wants no order; URDF and SDF take any)
-        self.edits.append((s.tag_end, s.tag_end, f"\n{inner}{new}"))
+        self._edit(link, s.tag_end, s.tag_end, f"\n{inner}{new}")
 
     def minimal(self, link: Link, written: np.ndarray) -> None:
         """Only the tensor's numbers of ``link``'s inertial change, to ``written`` (in the
@@ -86,7 +99,7 @@ class Editor:
                 (w[0, 0], w[0, 1], w[0, 2], w[1, 1], w[1, 2], w[2, 2]),
             ):
                 tag = _set_attr(tag, k, _n(v))
-            self.edits.append((s.start, s.tag_end, tag))
+            self._edit(link, s.start, s.tag_end, tag)
         elif self.model.kind == "sdf":
             inertia = a.element.find("inertia")
             if inertia is None:
@@ -99,7 +112,7 @@ class Editor:
                 if e is None:
                     raise MassPropError(f"link '{link.name}' <inertia> has no <{k}> to change")
                 s = self._span(e)
-                self.edits.append((s.tag_end, s.close, _n(v)))
+                self._edit(link, s.tag_end, s.close, _n(v))
         else:
             s = self._span(a.element)
             tag = text[s.start : s.tag_end]
@@ -111,7 +124,7 @@ class Editor:
                 )
             else:
                 tag = _set_attr(tag, "diaginertia", _join(np.diag(w)))
-            self.edits.append((s.start, s.tag_end, tag))
+            self._edit(link, s.start, s.tag_end, tag)
 
     def save(self, out: Optional[str]) -> None:
         """Writes the edited text to ``out`` (standard output when None); raises OSError."""

@@ -129,4 +129,32 @@ def run(args: argparse.Namespace) -> int:
             print(f"massprop: {n}", file=sys.stderr)
         if not save(editor, args.fix):
             return 1
+        if not loads(args.fix, pk):
+            return 1
     return report.exit_code()
+
+
+def loads(path: str, pk: dict[str, str]) -> bool:
+    """Whether every simulator loads the model --fix wrote; each link that still makes
+    one refuse it is said, with why."""
+    from .._robot.doctor import options, read_model
+    from .._robot.rules import verdicts
+
+    try:
+        model = read_model(path, pk)
+    except MassPropError as err:
+        fail(path, err)
+        return False
+    opts = options(model)
+    refused = [
+        (link.name, sim, v.why)
+        for link in model.links
+        for sim, v in verdicts(link, model.kind, opts).items()
+        if v.action == "reject"
+    ]
+    for name, sim, why in refused:
+        print(
+            f"massprop: {path}: link '{name}' still makes {sim} refuse the model: {why}",
+            file=sys.stderr,
+        )
+    return not refused
