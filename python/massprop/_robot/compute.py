@@ -33,6 +33,9 @@ class Geometry:
 
     def __init__(self, density: Optional[Density] = None, **policies: object) -> None:
         self.density = density
+        #: MuJoCo's "legacy" mesh inertia computed as MuJoCo does (what MuJoCo loads),
+        #: instead of the exact solid
+        self.legacy = False
         self.policies = policies
         self._meshes: dict[str, Mesh] = {}
         # each shape integrated once: the doctor asks for a link's collision geometry,
@@ -42,6 +45,7 @@ class Geometry:
     def with_policies(self, **policies: object) -> Geometry:
         """The same density with other policies, sharing the meshes already read."""
         out = Geometry(self.density, **{**self.policies, **policies})
+        out.legacy = self.legacy
         out._meshes = self._meshes
         return out
 
@@ -113,6 +117,12 @@ class Geometry:
                 mesh = self._meshes[path]
             k = _unit_metres(mesh.unit)
             scale = np.asarray(s.scale, dtype=float) * k
+            if self.legacy and s.inertia == "legacy":
+                from .mujoco_mesh import legacy
+
+                out = legacy(mesh.vertices, mesh.faces, scale, density_value(density))
+                out.source = os.path.basename(path)
+                return out
             faces = mesh.faces if np.prod(np.sign(scale)) > 0 else mesh.faces[:, ::-1]
             placed = Mesh(mesh.vertices * scale, faces)
             options = dict(self.policies)

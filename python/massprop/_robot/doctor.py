@@ -14,9 +14,12 @@ from .._core import MassPropError
 from . import mjcf, sdf, urdf
 from .causes import Cause, diagnose, mirror_mismatches
 from .compute import Density, Geometry
+from .loaded import Loaded
+from .loaded import mujoco as mujoco_loaded
 from .model import Link, Model, numbers
 from .rigid import Rigid
 from .rules import Options, Verdict, physically_valid, verdicts
+from .whole import Total, total
 
 KINDS = {"robot": "urdf", "sdf": "sdf", "mujoco": "mjcf"}
 
@@ -53,6 +56,9 @@ def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
 def options(model: Model) -> Options:
     """MuJoCo's compiler settings the model carries (MJCF, or a URDF's <mujoco>)."""
     o = Options()
+    c = model.compiler
+    if c is not None:
+        return Options(c.balanceinertia, c.boundmass, c.boundinertia)
     if model.root is None:
         return o
     for c in model.root.iter("compiler"):
@@ -84,6 +90,8 @@ class LinkReport:
     failed: bool = False
     unchecked: list[str] = field(default_factory=list)
     checkable: list[str] = field(default_factory=list)
+    #: simulator → what it loads for the link (None with why when not known)
+    as_loaded: dict[str, tuple[Optional[Rigid], str]] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -119,6 +127,10 @@ class LinkReport:
             "consistent": self.consistent,
             "unchecked": self.unchecked,
             "checkable": self.checkable,
+            "as_loaded": {
+                sim: {"inertial": _rigid_dict(r), "from": why}
+                for sim, (r, why) in self.as_loaded.items()
+            },
             "causes": [c.to_dict() for c in self.causes],
             "simulators": {k: v.action for k, v in self.simulators.items()},
             "why": {k: v.why for k, v in self.simulators.items() if v.why},
@@ -134,13 +146,51 @@ class Report:
     links: list[LinkReport]
     mass_from_model: bool
     source: str
+    #: what was not read beyond the model's own list (a scale that is not known)
+    also_unread: list[str] = field(default_factory=list)
 
     @property
     def unread(self) -> list[str]:
         """What the simulator creates that was not read, and an empty model."""
         if not self.links and not self.model.unread:
             return [f"the {self.model.kind.upper()} has no links: nothing was checked"]
-        return self.model.unread
+        return self.model.unread + self.also_unread
+
+    def totals(self) -> list[Total]:
+        """The whole robot, per column: authored, computed, and each simulator's."""
+        links = [r.link for r in self.links]
+        out = [
+            total(
+                "authored",
+                links,
+                [
+                    (r.link.authored.rigid, "")
+                    if r.link.authored is not None
+                    else (None, "no inertial")
+                    for r in self.links
+                ],
+            ),
+            total(
+                "computed",
+                links,
+                [
+                    (r.computed, "")
+                    if r.computed is not None
+                    else (None, "; ".join(r.unchecked) or "no geometry")
+                    for r in self.links
+                ],
+            ),
+        ]
+        sims = {s for r in self.links for s in r.as_loaded}
+        for sim in sorted(sims):
+            out.append(
+                total(
+                    f"{sim} as loaded",
+                    links,
+                    [r.as_loaded.get(sim, (None, "not known")) for r in self.links],
+                )
+            )
+        return out
 
     @property
     def ok(self) -> bool:
@@ -170,6 +220,7 @@ class Report:
             "ok": self.ok,
             "counts": self.counts(),
             "unread": self.unread,
+            "whole": {t.column: t.to_dict() for t in self.totals()},
             "links": [r.to_dict() for r in self.links],
         }
 
@@ -191,8 +242,14 @@ def examine(
     reports = []
     computed: dict[str, Rigid] = {}
     opts = options(model)
-    for link in model.links:
-        r, c = _examine_link(model, link, geometry, source, by_mass, opts)
+    loaded, also_unread = _as_loaded(model, geometry, opts)
+    for i, link in enumerate(model.links):
+        scaled = model.total_mass is not None and link.from_geoms and "mujoco" in loaded
+        own = loaded["mujoco"][i][0] if scaled else None
+        r, c = _examine_link(
+            model, link, geometry, source, by_mass, opts, own.mass if own is not None else None
+        )
+        r.as_loaded = {sim: rows[i] for sim, rows in loaded.items()}
         if c is not None and not r.unchecked:
             computed[link.name] = c
         reports.append(r)
@@ -205,13 +262,53 @@ def examine(
         if ok[twin] or not ok[name]:
             by_name[name].causes.append(cause)
             by_name[name].consistent = False
-    return Report(model, reports, by_mass, source)
+    return Report(model, reports, by_mass, source, also_unread)
+
+
+def _as_loaded(
+    model: Model, geometry: Geometry, opts: Options
+) -> tuple[dict[str, Loaded], list[str]]:
+    """What each simulator modelled loads, per link; MJCF's settotalmass applied to the
+    authored inertials (what MuJoCo uses), with a note on each."""
+    if model.kind != "mjcf":
+        return {}, []
+    rows, k = mujoco_loaded(model, geometry, opts)
+    if model.total_mass is None:
+        return {"mujoco": rows}, []
+    if k is None:
+        return {"mujoco": rows}, [
+            f'<compiler settotalmass="{model.total_mass:g}">: the scale MuJoCo applies to every body is not known (a body could not be weighed), so no mass is checked'
+        ]
+    for link in model.links:
+        a = link.authored
+        if a is not None and not link.from_geoms:
+            link.authored = replace(a, rigid=a.rigid.with_mass(a.rigid.mass * k))
+            link.notes.append(
+                f'<compiler settotalmass="{model.total_mass:g}">: MuJoCo scales every body by {k:.6g}; the authored inertial is shown scaled (as written: mass {a.rigid.mass:.6g} kg)'
+            )
+    return {"mujoco": rows}, []
+
+
+def _rigid_dict(r: Optional[Rigid]) -> Optional[dict[str, Any]]:
+    if r is None:
+        return None
+    d = r.to_dict()
+    del d["volume"], d["source"]
+    return d
 
 
 def _examine_link(
-    model: Model, link: Link, geometry: Geometry, source: str, by_mass: bool, opts: Options
+    model: Model,
+    link: Link,
+    geometry: Geometry,
+    source: str,
+    by_mass: bool,
+    opts: Options,
+    model_mass: Optional[float] = None,
 ) -> tuple[LinkReport, Optional[Rigid]]:
-    """One link's report, and its computed inertial at the density (for the twins)."""
+    """One link's report, and its computed inertial at the density (for the twins).
+    ``model_mass``: the mass the simulator gives a body it weighs from its geoms (MJCF
+    with settotalmass), kept when masses come from the model."""
     notes: list[str] = []
     unchecked = [f"not read: {u}" for u in link.unread]
     checkable: list[str] = []
@@ -245,7 +342,15 @@ def _examine_link(
     a = link.authored
     if c is not None:
         notes.extend(c.notes)
-        if by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
+        if by_mass and model_mass and c.mass > 0:
+            # MuJoCo weighs every geom: the whole is scaled to its mass, the parts with it
+            k = model_mass / (everything.mass if everything is not None else c.mass)
+            c, other, everything = (_scaled(x, k) for x in (c, other, everything))
+            if c is not None:
+                c.notes.append(
+                    f"mass scaled by {k:.6g} to what MuJoCo loads (settotalmass applied)"
+                )
+        if c is not None and by_mass and a is not None and a.rigid.mass > 0 and c.mass > 0:
             own = c.mass
             c, other, everything = (_same_mass(x, a.rigid.mass) for x in (c, other, everything))
             if c is None:
@@ -298,7 +403,10 @@ def massless_frame(link: Link) -> bool:
 
 #: what may make an open mesh closed, tried in this order when one fails
 REMEDIES = (
-    ({"weld_tolerance": 1e-6}, "--weld-tolerance 1e-6 (its holes are seams of vertices apart by less than 1 µm)"),
+    (
+        {"weld_tolerance": 1e-6},
+        "--weld-tolerance 1e-6 (its holes are seams of vertices apart by less than 1 µm)",
+    ),
     ({"close_holes": True}, "--close-holes (its holes are filled by fans of triangles)"),
     ({"hull": True}, "--hull (its convex hull is used instead)"),
 )
@@ -368,6 +476,11 @@ def _same_mass(r: Optional[Rigid], mass: float) -> Optional[Rigid]:
         return None
     out.source = r.source
     return out
+
+
+def _scaled(r: Optional[Rigid], k: float) -> Optional[Rigid]:
+    """``r`` with its mass times ``k``."""
+    return None if r is None else _same_mass(r, r.mass * k)
 
 
 def _has(link: Link, role: str) -> bool:

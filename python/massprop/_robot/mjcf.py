@@ -58,6 +58,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     model = Model(path, "mjcf", text, root, [])
     c = doc.compiler
     model.total_mass = c.settotalmass if c.settotalmass > 0 else None
+    model.compiler = c
     reader = _Reader(doc, model)
     for world in worlds:
         reader.contents(world, None, "main", IDENTITY, IDENTITY, "", "")
@@ -161,7 +162,9 @@ class _Reader:
         if asset is not None:
             path = self.assets().get(asset)
             if path is None:
-                raise MassPropError(f'<attach model="{asset}">: no <model name="{asset}"> in <asset>')
+                raise MassPropError(
+                    f'<attach model="{asset}">: no <model name="{asset}"> in <asset>'
+                )
             doc = Document.open(path)
         reader = self if doc is self.doc else _Reader(doc, self.model)
         reader.count = self.count
@@ -183,7 +186,9 @@ class _Reader:
                 reader.body(found, "main", world, frame, pre, suffix)
             else:
                 inner = compose(frame, reader.pose(found, "<frame>"))
-                reader.contents(found, link, found.get("childclass", cls), world, inner, pre, suffix)
+                reader.contents(
+                    found, link, found.get("childclass", cls), world, inner, pre, suffix
+                )
         self.count = reader.count
 
     def assets(self) -> dict[str, str]:
@@ -245,7 +250,9 @@ class _Reader:
         name = f"{prefix}{own}{suffix}" if own else f"body {self.count}"
         cls = e.get("childclass", cls)
         link = Link(name, e, None)
-        link.file = self.doc.file_of(e) or (self.doc.path if self.doc.root is not self.model.root else None)
+        link.file = self.doc.file_of(e) or (
+            self.doc.path if self.doc.root is not self.model.root else None
+        )
         pose = compose(parent, compose(frame, self.pose(e, f"body '{name}'")))
         link.pose = pose
         kids = list(self.doc.children(e))
@@ -272,7 +279,9 @@ class _Reader:
             shape = self.geom(g, cls, link.name)
         except MassPropError as err:
             if self._weightless(g, cls):
-                link.notes.append(f"geom '{g.get('name', '?')}' not read (it weighs nothing): {err}")
+                link.notes.append(
+                    f"geom '{g.get('name', '?')}' not read (it weighs nothing): {err}"
+                )
             else:
                 link.unread.append(str(err))
             return
@@ -323,7 +332,9 @@ class _Reader:
         if kind in ("plane", "hfield") or not lo <= group <= hi:
             return None  # MuJoCo gives it no mass
         if kind == "sdf":
-            raise MassPropError(f"{what}: a type=\"sdf\" geom (a plugin's signed distance field) is not read")
+            raise MassPropError(
+                f'{what}: a type="sdf" geom (a plugin\'s signed distance field) is not read'
+            )
         rot, _ = self.orientation(a, what)
         pos = np.array(numbers(a.get("pos"), 3, f"{what} pos", 0.0))
         size = a.get("size", "")
@@ -355,7 +366,7 @@ class _Reader:
                     raise MassPropError(f"{what}: mesh '{a.get('mesh', '')}' is not in <asset>")
                 if m.unread is not None:
                     raise MassPropError(f"{what}: {m.unread}")
-                shape.mesh = m.path or f"<mesh name=\"{m.name}\"> in the XML"
+                shape.mesh = m.path or f'<mesh name="{m.name}"> in the XML'
                 shape.arrays = m.arrays
                 shape.scale = m.scale
                 shape.inertia = m.inertia

@@ -229,7 +229,9 @@ def _inline(a: dict[str, str], what: str) -> tuple[np.ndarray, np.ndarray]:
     if not np.all(np.isfinite(vertices)):
         raise MassPropError(f"{what}: a vertex is not finite")
     if faces.size and (faces.min() < 0 or faces.max() >= len(vertices)):
-        raise MassPropError(f"{what}: a face index is out of range (it has {len(vertices)} vertices)")
+        raise MassPropError(
+            f"{what}: a face index is out of range (it has {len(vertices)} vertices)"
+        )
     if not faces.size:
         return _hull(vertices, what)
     return vertices, faces

@@ -129,6 +129,8 @@ class Model:
     #: what the simulator creates that the reader did not read (a body, a plugin), each
     #: with why: while one remains the model is not fully checked
     unread: list[str] = field(default_factory=list)
+    #: MJCF: the <compiler> settings (:class:`.mjcf_doc.Compiler`)
+    compiler: Any = None
     #: MJCF <compiler settotalmass>: MuJoCo scales every body to this total (kg); None
     #: when not set
     total_mass: Optional[float] = None

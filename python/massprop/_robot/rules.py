@@ -123,10 +123,17 @@ def _missing(link: Link, kind: str) -> dict[str, Verdict]:
         mj = Verdict(
             "reject" if link.moving else "accept", 'no <inertial> and inertiafromgeom="false"'
         )
-    else:
+    elif any(s.role == "collision" for s in link.shapes):
         mj = Verdict(
             "alter", "no <inertial>: MuJoCo computes it from the collision geoms (density 1000)"
         )
+    elif link.moving:
+        mj = Verdict(
+            "reject",
+            "no <inertial> and no collision geometry (MuJoCo discards a URDF's visuals): mass 0, and mass and inertia of moving bodies must be larger than mjMINVAL",
+        )
+    else:
+        mj = Verdict("accept", "no <inertial>: a fixed massless frame, fused into its parent")
     zero = "no <inertial>: mass 0 and no inertia, the format's default"
     return {
         "mujoco": mj,
@@ -140,9 +147,14 @@ def _missing(link: Link, kind: str) -> dict[str, Verdict]:
             "alter",
             "no inertial: PhysX computes mass and inertia from the colliders (density 1000)",
         ),
-        "gazebo": Verdict("alter", "no <inertial>: SDFormat's default, mass 1 and inertia diag(1, 1, 1)")
-        if kind == "sdf"
-        else _urdf_massless(link),
+        "gazebo": _urdf_massless(link)
+        if kind == "urdf"
+        else Verdict(
+            "alter",
+            "no <inertial>: SDFormat's default, mass 1 and inertia diag(1, 1, 1)"
+            if kind == "sdf"
+            else "no <inertial>: a conversion to SDFormat drops or merges the link",
+        ),
     }
 
 

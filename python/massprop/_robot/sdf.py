@@ -41,6 +41,10 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
             link = Link(name, e, None)
             link.moving = name in moving
             try:
+                link.pose = _link_pose(e, name)
+            except MassPropError:
+                link.pose = None
+            try:
                 link.authored = _inertial(e, name)
             except MassPropError as err:
                 link.unread.append(f"its <inertial>: {err}")
@@ -64,6 +68,15 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
                         link.shapes.append(shape)
             links.append(link)
     return Model(path, "sdf", text, root, links, packages)
+
+
+def _link_pose(e: ET.Element, name: str) -> Optional[tuple[np.ndarray, np.ndarray]]:
+    """The link's pose in its model's frame (None: relative to another frame)."""
+    p = e.find("pose")
+    if p is not None and p.get("relative_to", "__model__") not in ("", "__model__"):
+        return None
+    rot, xyz, _ = pose(p, f"link '{name}'", name)
+    return rot, xyz
 
 
 def pose(e: Optional[ET.Element], what: str, frame: str) -> tuple[np.ndarray, np.ndarray, bool]:

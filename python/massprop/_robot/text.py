@@ -37,6 +37,10 @@ def _link(r: LinkReport) -> list[str]:
     if r.computed is not None:
         lines.append(f"  computed   {_rigid(r.computed)}")
         lines.append(f"             from {r.computed.source}")
+    for sim, (inertial, why) in r.as_loaded.items():
+        said = _rigid(inertial) if inertial is not None else "not known"
+        lines.append(f"  as loaded  by {sim}: {said}")
+        lines.append(f"             {why}")
     sims = " · ".join(f"{k} {v.action}" for k, v in r.simulators.items())
     lines.append(f"  simulators {sims}")
     for k, v in r.simulators.items():
@@ -46,11 +50,33 @@ def _link(r: LinkReport) -> list[str]:
         lines.append(f"  cause {c.cause}: {c.evidence}")
     for u in r.unchecked:
         lines.append(f"  unchecked: {u}")
-    for c in r.checkable:
-        lines.append(f"  {c}")
+    for remedy in r.checkable:
+        lines.append(f"  {remedy}")
     for n in r.link.notes + r.notes:
         lines.append(f"  note: {n}")
     return lines
+
+
+def _whole(report: Report) -> list[str]:
+    """The whole robot, a line per column, and the heaviest links' shares."""
+    if not report.links:
+        return []
+    out = ["whole robot (root frame, every joint at zero):"]
+    heaviest: dict[str, float] = {}
+    for t in report.totals():
+        if not t.counted:
+            out.append(f"  {t.column:<17} none of the {len(report.links)} links has one")
+            continue
+        com = _v(t.com) + " m" if t.com is not None else "not known (a link cannot be placed)"
+        line = f"  {t.column:<17} mass {t.mass:.6g} kg, centre of mass {com}"
+        if t.left_out:
+            line += f"; {len(t.left_out)} of {len(report.links)} links left out"
+        out.append(line)
+        heaviest = heaviest or t.shares
+    if heaviest:
+        top = sorted(heaviest.items(), key=lambda kv: -kv[1])[:5]
+        out.append("  heaviest: " + ", ".join(f"{k} {100 * v:.1f} %" for k, v in top))
+    return out
 
 
 def render(report: Report) -> str:
@@ -62,6 +88,7 @@ def render(report: Report) -> str:
     ]
     for r in report.links:
         out.extend(_link(r) if not r.ok else [f"link '{r.link.name}': ok"])
+    out.extend(_whole(report))
     for u in report.unread:
         out.append(f"not read: {u}")
     bad = [r for r in report.links if not r.ok]
@@ -74,5 +101,7 @@ def render(report: Report) -> str:
     elif report.links:
         out.append(f"all {len(report.links)} links are valid and consistent with their geometry")
     if report.unread:
-        out.append(f"the model was not fully read ({len(report.unread)} thing(s) not read): not every body was checked")
+        out.append(
+            f"the model was not fully read ({len(report.unread)} thing(s) not read): not every body was checked"
+        )
     return "\n".join(out) + "\n"

@@ -56,7 +56,35 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
                     link.shapes.append(shape)
         links.append(link)
     _merged_mass(links, reduced_children)
+    _place(links, root)
     return Model(path, "urdf", text, root, links, packages)
+
+
+def _place(links: list[Link], root: ET.Element) -> None:
+    """Each link's pose in its root link's frame at the zero configuration: the joint
+    origins composed from the root; a joint's origin that cannot be read leaves its
+    subtree unplaced."""
+    by_name = {link.name: link for link in links}
+    below: dict[str, list[tuple[str, ET.Element]]] = {}
+    children = set()
+    for j in root.findall("joint"):
+        p, c = j.find("parent"), j.find("child")
+        if p is not None and c is not None:
+            below.setdefault(p.get("link", ""), []).append((c.get("link", ""), j))
+            children.add(c.get("link", ""))
+    todo = [(link.name, np.eye(3), np.zeros(3)) for link in links if link.name not in children]
+    while todo:
+        name, rot, pos = todo.pop()
+        link = by_name.get(name)
+        if link is None or link.pose is not None:
+            continue  # a joint to a link that is not there, or a cycle
+        link.pose = (rot, pos)
+        for child, j in below.get(name, []):
+            try:
+                r, t, _ = origin(j.find("origin"), f"joint '{j.get('name', '?')}'")
+            except MassPropError:
+                continue
+            todo.append((child, rot @ r, rot @ t + pos))
 
 
 def _merged_mass(links: list[Link], reduced: dict[str, list[str]]) -> None:

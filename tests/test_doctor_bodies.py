@@ -1,0 +1,355 @@
+"""Every body the simulator creates is read, and nothing not read is called "ok": MJCF
+``<include>``, ``<frame>``, ``<replicate>``, ``<attach>`` and inline meshes read as MuJoCo
+reads them (the body names and the compiled inertials compared with the installed
+MuJoCo), what cannot be read named with exit 3, the MuJoCo "as loaded" column and the
+whole robot equal to what MuJoCo compiles, open meshes "unchecked" with what makes them
+checkable, and massless fixed frames judged as each simulator does."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from massprop.cli import main
+
+pytestmark = pytest.mark.integration
+
+ROBOTS = Path(__file__).resolve().parent.parent / "data" / "robots"
+OMX = ROBOTS / "open_manipulator_x"
+
+MAIN = """<mujoco model="t">
+  <compiler angle="degree" boundmass="0.001" balanceinertia="true"/>
+  <include file="parts/arm.xml"/>
+  <asset>
+    <mesh name="tet" vertex="0 0 0  0.1 0 0  0 0.1 0  0 0 0.1" face="0 2 1  0 1 3  0 3 2  1 2 3"/>
+    <mesh name="cloud" vertex="0 0 0  .2 0 0  0 .2 0  0 0 .2  .2 .2 .2  .05 .05 .05" scale="1 2 1"/>
+    <model name="hand" file="hand.xml"/>
+  </asset>
+  <worldbody>
+    <frame pos="1 0 0" euler="0 0 90">
+      <body name="a" pos="0 1 0">
+        <joint type="hinge"/>
+        <geom type="box" size=".1 .2 .3"/>
+        <frame pos="0 0 .5" euler="30 0 0">
+          <geom type="capsule" size=".05 .2"/>
+          <geom type="mesh" mesh="tet" density="2000"/>
+        </frame>
+      </body>
+    </frame>
+    <replicate count="12" offset="0.3 0 0" euler="0 0 10" sep="-">
+      <body name="r" pos="0 0 1">
+        <freejoint/>
+        <geom type="sphere" size=".05" density="500"/>
+        <replicate count="2" offset="0 0 .1">
+          <geom type="mesh" mesh="cloud"/>
+        </replicate>
+      </body>
+    </replicate>
+    <body name="b" pos="0 0 2">
+      <joint type="slide"/>
+      <inertial pos="0 0 0.1" mass="2" fullinertia="1 1 3 0 0 0"/>
+      <attach model="hand" body="palm" prefix="h_"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+ARM = """<mujoco><worldbody>
+  <body name="inc" pos="0 0 3"><joint/><geom type="cylinder" size=".1 .2"/></body>
+</worldbody></mujoco>
+"""
+HAND = """<mujoco model="hand"><compiler angle="radian"/><worldbody>
+  <body name="palm" pos="0 .1 0" euler="0 0 1.5707963">
+    <joint/><geom type="ellipsoid" size=".1 .05 .02"/>
+    <body name="finger" pos=".1 0 0">
+      <joint/><geom type="cylinder" fromto="0 0 0 .1 0 0" size=".01"/>
+    </body>
+  </body>
+</worldbody></mujoco>
+"""
+
+
+def doctor(capsys, *args):
+    code = main(["doctor", *map(str, args), "--format", "json"])
+    out = capsys.readouterr()
+    return json.loads(out.out), code, out.err
+
+
+@pytest.fixture()
+def scene(tmp_path):
+    (tmp_path / "parts").mkdir()
+    (tmp_path / "parts" / "arm.xml").write_text(ARM)
+    (tmp_path / "hand.xml").write_text(HAND)
+    path = tmp_path / "main.xml"
+    path.write_text(MAIN)
+    return path
+
+
+def compiled(path):
+    """MuJoCo's bodies (world excluded): name → (mass, ipos, sorted principal moments)."""
+    m = mujoco.MjModel.from_xml_path(str(path))
+    return m, {
+        m.body(i).name: (float(m.body_mass[i]), m.body_ipos[i].copy(), np.sort(m.body_inertia[i]))
+        for i in range(1, m.nbody)
+    }
+
+
+def test_every_body_mujoco_creates_is_read_with_what_mujoco_loads(capsys, scene):
+    m, bodies = compiled(scene)
+    rep, code, err = doctor(capsys, scene)
+    reported = {r["link"]: r for r in rep["links"]}
+    # 1 framed body, 12 replicas named r-00 ... r-11, a body and the attached hand, the
+    # included body: the names MuJoCo gives them
+    assert set(reported) == set(bodies)
+    assert {f"r-{i:02d}" for i in range(12)} <= set(reported)
+    assert {"h_palm", "h_finger", "inc"} <= set(reported)
+    for name, (mass, ipos, lam) in bodies.items():
+        got = reported[name]["as_loaded"]["mujoco"]["inertial"]
+        assert got is not None, name
+        # float32 mesh storage in MuJoCo: 1e-6 where a mesh is in the body
+        tol = 1e-6 if name.startswith(("a", "r-")) else 1e-12
+        assert got["mass"] == pytest.approx(mass, rel=tol), name
+        assert np.allclose(got["center_of_mass"], ipos, rtol=tol, atol=tol * 1e-3), name
+        ours = np.sort(np.linalg.eigvalsh(np.array(got["inertia"])))
+        assert np.allclose(ours, lam, rtol=tol, atol=1e-15), name
+    # b's fullinertia fails A + B >= C: balanceinertia sets the three to their mean
+    assert np.allclose(bodies["b"][2], [5 / 3] * 3)
+    assert rep["counts"]["unchecked"] == 0 and not rep["unread"], rep["unread"]
+
+
+def test_the_whole_robot_is_what_mujoco_weighs(capsys, scene):
+    m, _ = compiled(scene)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    rep, _, _ = doctor(capsys, scene)
+    whole = rep["whole"]["mujoco as loaded"]
+    assert whole["mass"] == pytest.approx(mujoco.mj_getTotalmass(m), rel=1e-9)
+    # the world's subtree centre of mass at qpos0 (every joint at zero)
+    assert np.allclose(whole["center_of_mass"], d.subtree_com[0], rtol=1e-7, atol=1e-9)
+    assert sum(whole["shares"].values()) == pytest.approx(1.0)
+
+
+def test_settotalmass_scales_every_body_as_mujoco_does(capsys, tmp_path):
+    path = tmp_path / "cheetah_like.xml"
+    path.write_text(
+        """<mujoco><compiler settotalmass="14"/><worldbody>
+        <body name="torso"><freejoint/><geom type="capsule" fromto="-.5 0 0 .5 0 0" size=".046"/>
+          <body name="leg" pos=".5 0 0">
+            <joint/><geom type="capsule" size=".04 .1" density="700"/>
+          </body>
+          <body name="head" pos="-.5 0 0"><joint/>
+            <inertial pos="0 0 .1" mass="3" diaginertia=".1 .2 .25"/></body>
+        </body></worldbody></mujoco>"""
+    )
+    m, bodies = compiled(path)
+    rep, code, _ = doctor(capsys, path)
+    reported = {r["link"]: r for r in rep["links"]}
+    for name, (mass, _, lam) in bodies.items():
+        got = reported[name]["as_loaded"]["mujoco"]["inertial"]
+        assert got["mass"] == pytest.approx(mass, rel=1e-12)
+        assert np.allclose(np.sort(np.linalg.eigvalsh(got["inertia"])), lam, rtol=1e-12)
+    assert rep["whole"]["mujoco as loaded"]["mass"] == pytest.approx(14.0, rel=1e-12)
+    # the authored inertial is shown as MuJoCo uses it, and says the scale
+    head = reported["head"]
+    assert head["authored"]["mass"] == pytest.approx(bodies["head"][0], rel=1e-12)
+    assert any("settotalmass" in n for n in head["notes"])
+
+
+def test_legacy_mesh_inertia_is_what_mujoco_loads(capsys, tmp_path):
+    # the OpenMANIPULATOR-X's meshes use MuJoCo's default "legacy" inertia; link2.stl is
+    # not convex, so legacy is not the exact solid: the column still equals MuJoCo's
+    shutil.copytree(OMX, tmp_path / "omx")
+    xml = tmp_path / "omx" / "open_manipulator_x.xml"
+    text = xml.read_text()
+    # every body weighed from its geoms, as MuJoCo does without <inertial>
+    import re
+
+    xml.write_text(re.sub(r"<inertial[^>]*/>", "", text))
+    _, bodies = compiled(xml)
+    rep, _, _ = doctor(capsys, xml)
+    reported = {r["link"]: r for r in rep["links"]}
+    for name, (mass, ipos, lam) in bodies.items():
+        got = reported[name]["as_loaded"]["mujoco"]["inertial"]
+        assert got["mass"] == pytest.approx(mass, rel=1e-6), name
+        assert np.allclose(got["center_of_mass"], ipos, rtol=1e-5, atol=1e-8), name
+        assert np.allclose(np.sort(np.linalg.eigvalsh(got["inertia"])), lam, rtol=1e-5), name
+
+
+@pytest.mark.parametrize(
+    "body, what",
+    [
+        (
+            '<composite type="particle" count="3 3 1" spacing=".1"><geom size=".01"/></composite>',
+            "<composite>",
+        ),
+        ('<body name="s"><joint/><geom type="mesh" mesh="bag"/></body>', "built-in"),
+    ],
+)
+def test_what_is_not_read_is_named_and_exits_3(capsys, tmp_path, body, what):
+    path = tmp_path / "m.xml"
+    path.write_text(
+        f"""<mujoco><asset><mesh name="bag" builtin="sphere" params="3"/></asset><worldbody>
+        <body name="ok"><joint/><geom type="box" size=".1 .1 .1"/></body>{body}
+        </worldbody></mujoco>"""
+    )
+    rep, code, _ = doctor(capsys, path)
+    assert code == 3
+    said = json.dumps(rep["unread"]) + json.dumps([r["unchecked"] for r in rep["links"]])
+    assert what in said
+    text_code = main(["doctor", str(path)])
+    out = capsys.readouterr().out
+    assert text_code == 3 and "all 2 links are valid" not in out
+
+
+def test_an_empty_model_is_not_all_valid(capsys, tmp_path):
+    path = tmp_path / "empty.urdf"
+    path.write_text('<robot name="r"/>')
+    rep, code, _ = doctor(capsys, path)
+    assert code == 3 and rep["unread"] == ["the URDF has no links: nothing was checked"]
+
+
+def box_faces():
+    v = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=float) * 0.1
+    f = [
+        [0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
+        [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3],
+    ]  # fmt: skip
+    return v, np.array(f)
+
+
+def write_stl(path, v, f):
+    """Binary STL (what MuJoCo reads): float32 vertices, zero normals."""
+    import struct
+
+    with open(path, "wb") as fh:
+        fh.write(b"massprop test".ljust(80, b" ") + struct.pack("<I", len(f)))
+        for t in f:
+            corners = [float(c) for i in t for c in v[i]]
+            fh.write(struct.pack("<12fH", 0.0, 0.0, 0.0, *corners, 0))
+
+
+def one_mesh_urdf(tmp_path, mesh):
+    path = tmp_path / "r.urdf"
+    path.write_text(
+        f"""<robot name="r"><link name="base"/>
+        <link name="l"><inertial><mass value="2.7"/>
+          <inertia ixx="0.0045" ixy="0" ixz="0" iyy="0.0045" iyz="0" izz="0.0045"/></inertial>
+          <collision><geometry><mesh filename="{mesh}"/></geometry></collision></link>
+        <joint name="j" type="revolute"><parent link="base"/><child link="l"/>
+          <axis xyz="0 0 1"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>"""
+    )
+    return path
+
+
+@pytest.mark.parametrize(
+    "break_it, remedy",
+    [
+        ("hole", "--close-holes"),
+        ("seam", "--weld-tolerance 1e-6"),
+    ],
+)
+def test_an_open_mesh_is_unchecked_with_what_makes_it_checkable(capsys, tmp_path, break_it, remedy):
+    v, f = box_faces()
+    if break_it == "hole":
+        f = f[1:]  # one triangle missing
+    else:
+        # the faces of the top side use copies of its vertices moved by 1e-7 m (more than
+        # float32's spacing there, less than the 1 µm weld): a seam
+        top = sorted({int(i) for t in f for i in t if v[i][2] > 0})
+        copies = {i: len(v) + k for k, i in enumerate(top)}
+        v = np.vstack([v, v[top] + 1e-7])
+        f = np.array([[copies[i] for i in t] if all(v[i][2] > 0 for i in t) else t for t in f])
+    write_stl(tmp_path / "m.stl", v, f)
+    urdf = one_mesh_urdf(tmp_path, "m.stl")
+    rep, code, _ = doctor(capsys, urdf)
+    link = {r["link"]: r for r in rep["links"]}["l"]
+    assert link["status"] == "unchecked" and link["consistent"] is None
+    assert link["computed"] is None and "not computed" in link["unchecked"][0]
+    assert len(link["checkable"]) == 1, link
+    assert link["checkable"][0].startswith(f"checkable with {remedy}")
+    assert code == 3
+    # the remedy said does make it checked (the box's tensor is right at its mass)
+    rep, code, _ = doctor(capsys, urdf, *remedy.split())
+    link = {r["link"]: r for r in rep["links"]}["l"]
+    assert link["consistent"] is not None and link["computed"] is not None
+
+
+FRAMES = """<robot name="arm">
+  <link name="base"/>
+  <link name="shoulder"><inertial><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="tool0"><inertial><mass value="0"/>
+    <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+  <link name="free"/>
+  <joint name="base_joint" type="fixed"><parent link="base"/><child link="shoulder"/></joint>
+  <joint name="tool_joint" type="fixed"><parent link="shoulder"/><child link="tool0"/>
+    <origin xyz="0 0 0.5"/></joint>
+  <joint name="spin" type="revolute"><parent link="shoulder"/><child link="free"/>
+    <axis xyz="0 0 1"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+</robot>"""
+
+
+def test_massless_fixed_frames_are_valid_and_gazebo_merges_them(capsys, tmp_path):
+    path = tmp_path / "arm.urdf"
+    path.write_text(FRAMES)
+    rep, _, _ = doctor(capsys, path)
+    r = {x["link"]: x for x in rep["links"]}
+    # tool0: mass 0 on a fixed joint: sdformat's URDF conversion merges it into its parent
+    assert r["tool0"]["valid"] and r["tool0"]["simulators"]["gazebo"] == "accept"
+    assert "merged into its parent" in r["tool0"]["why"]["gazebo"]
+    # base: the massless root takes the mass merged into it by the fixed joint below it
+    assert r["base"]["simulators"]["gazebo"] == "alter"
+    assert "takes the mass" in r["base"]["why"]["gazebo"]
+    # free: massless and moving: dropped by the conversion, refused by MuJoCo
+    assert r["free"]["simulators"]["gazebo"] == "alter"
+    assert "not modeled in sdf" in r["free"]["why"]["gazebo"]
+    assert r["free"]["simulators"]["mujoco"] == "reject"
+    assert r["base"]["simulators"]["mujoco"] == r["tool0"]["simulators"]["mujoco"] == "accept"
+    # MuJoCo agrees: with the moving massless link the model is refused, without it (tool0
+    # and base fused as static bodies) it loads
+    with pytest.raises(ValueError, match="mjMINVAL"):
+        mujoco.MjModel.from_xml_path(str(path))
+    mujoco.MjModel.from_xml_path(str(_without_free(tmp_path)))
+
+
+def _without_free(tmp_path):
+    p = tmp_path / "frames_only.urdf"
+    text = FRAMES.replace('<link name="free"/>', "")
+    at = text.index('<joint name="spin"')
+    p.write_text(text[:at] + "</robot>")
+    return p
+
+
+def test_minimal_fix_of_a_zero_tensor_writes_the_geometry_not_a_subnormal(capsys, tmp_path):
+    v, f = box_faces()
+    write_stl(tmp_path / "m.stl", v, f)
+    urdf = one_mesh_urdf(tmp_path, "m.stl")
+    text = urdf.read_text()
+    for k in ("ixx", "iyy", "izz"):
+        text = text.replace(f'{k}="0.0045"', f'{k}="0"')
+    urdf.write_text(text)
+    fixed = tmp_path / "fixed.urdf"
+    code = main(["doctor", str(urdf), "--fix", str(fixed), "--minimal"])
+    err = capsys.readouterr().err
+    assert code == 1 and "no nearest valid tensor" in err
+    text = fixed.read_text()
+    assert "e-309" not in text and "e-30" not in text
+    # a 0.1 m cube of 2.7 kg: I = m a² / 6 about its centre
+    m = mujoco.MjModel.from_xml_path(str(fixed))
+    assert np.allclose(m.body("l").inertia, 2.7 * 0.01 / 6, rtol=1e-9)
+
+
+def test_fix_leaves_the_bodies_of_included_files_and_says_so(capsys, scene, tmp_path):
+    arm = scene.parent / "parts" / "arm.xml"
+    bad = '<joint/><inertial pos="0 0 0" mass="-1" diaginertia="1 1 1"/>'
+    arm.write_text(ARM.replace("<joint/>", bad))
+    out = tmp_path / "fixed.xml"
+    code = main(["doctor", str(scene), "--fix", str(out)])
+    err = capsys.readouterr().err
+    assert code == 1
+    assert f"link 'inc': left as it is: it is written in {arm}" in err
+    assert "still makes mujoco refuse the model" in err
