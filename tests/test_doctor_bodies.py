@@ -353,3 +353,43 @@ def test_fix_leaves_the_bodies_of_included_files_and_says_so(capsys, scene, tmp_
     assert code == 1
     assert f"link 'inc': left as it is: it is written in {arm}" in err
     assert "still makes mujoco refuse the model" in err
+
+
+def test_a_body_mujoco_weighs_by_its_visual_geoms_alone_is_examined(capsys, tmp_path):
+    path = tmp_path / "v.xml"
+    path.write_text(
+        """<mujoco><worldbody><body name="b"><joint/>
+        <geom type="box" size=".1 .1 .1" mass="0"/>
+        <geom type="sphere" size=".3" contype="0" conaffinity="0"/>
+        </body></worldbody></mujoco>"""
+    )
+    m, bodies = compiled(path)
+    rep, code, _ = doctor(capsys, path)
+    b = rep["links"][0]
+    assert b["status"] == "inconsistent" and code == 1
+    assert [c["cause"] for c in b["causes"]] == ["visual_counted"]
+    # the mass said is MuJoCo's: the visual sphere at 1000 kg/m³
+    assert bodies["b"][0] == pytest.approx(1000 * 4 / 3 * np.pi * 0.3**3, rel=1e-12)
+    assert f"{bodies['b'][0]:.6g} kg" in b["causes"][0]["evidence"]
+
+
+def test_an_sdf_with_gz_elements_is_read_and_fixed_in_place(capsys, tmp_path):
+    path = tmp_path / "m.sdf"
+    text = """<?xml version="1.0"?>
+<sdf version="1.9"><model name="m">
+  <link name="l"><inertial><mass>-1</mass></inertial>
+    <collision name="c"><geometry><box><size>0.1 0.2 0.3</size></box></geometry></collision>
+    <gz:annotation>kept</gz:annotation></link>
+  <plugin filename="x" name="y"><gz:param gz:kind="a">1</gz:param></plugin>
+</model></sdf>
+"""
+    path.write_text(text)
+    fixed = tmp_path / "fixed.sdf"
+    rep, code, _ = doctor(capsys, path, "--density", "1000", "--fix", fixed)
+    assert code == 1 and rep["links"][0]["status"] == "invalid"
+    out = fixed.read_text()
+    # the gz: elements kept byte for byte, no declaration added, the inertial replaced
+    assert "<gz:annotation>kept</gz:annotation>" in out and "xmlns:gz" not in out
+    import re
+
+    assert float(re.search(r"<mass>([^<]*)</mass>", out).group(1)) == pytest.approx(6.0)

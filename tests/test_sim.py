@@ -331,7 +331,9 @@ def test_urdf_fill_fills_what_it_can_and_says_what_it_left(tmp_path):
         """<?xml version="1.0"?>
 <robot name="r">
   <link name="good"><collision><geometry>
-    <mesh filename="package:///cow.stl" scale="0.001 0.001 0.001"/></geometry></collision></link>
+    <mesh filename="cow.stl" scale="0.001 0.001 0.001"/></geometry></collision></link>
+  <link name="malformed"><collision><geometry>
+    <mesh filename="package:///cow.stl"/></geometry></collision></link>
   <link name="gone"><collision><geometry>
     <mesh filename="missing.stl"/></geometry></collision></link>
   <link name="kept"><inertial><mass value="2"/>
@@ -344,9 +346,12 @@ def test_urdf_fill_fills_what_it_can_and_says_what_it_left(tmp_path):
     # the missing mesh: one warning naming it once, the link left as it was
     assert "link 'gone': left as it is" in r.stderr
     assert r.stderr.count("missing.stl") == 1 and "no such file" in r.stderr
+    # package:/// names no package (ROS refuses it): said as malformed, once
+    assert r.stderr.count("package:///cow.stl") == 1
+    assert "a malformed URI" in r.stderr and "did you mean 'package://cow.stl'" in r.stderr
     root = ET.fromstring(out.read_text())
     links = {link.get("name"): link for link in root.findall("link")}
-    # package:/// is the URDF's own folder: the good link is filled
+    # a path relative to the URDF: the good link is filled
     cow = massprop.mass_properties(
         (
             massprop.load(tmp_path / "cow.stl").vertices * 0.001,
@@ -358,6 +363,7 @@ def test_urdf_fill_fills_what_it_can_and_says_what_it_left(tmp_path):
     mass = float(links["good"].find("inertial/mass").get("value"))
     assert mass == pytest.approx(cow.mass, rel=1e-12)
     assert links["gone"].find("inertial") is None
+    assert links["malformed"].find("inertial") is None
     assert links["kept"].find("inertial/mass").get("value") == "2"
 
 

@@ -435,10 +435,18 @@ def _geoms_counted(
     link: Link, computed: Optional[Rigid], everything: Optional[Rigid]
 ) -> tuple[bool, list[Cause]]:
     """An MJCF body MuJoCo weighs from its geoms: wrong when visual geoms weigh too."""
-    if computed is None or everything is None or everything.mass <= computed.mass * (1 + 1e-9):
-        return True, []
     visual = [s for s in link.shapes if s.role == "visual" and s.mass != 0 and s.density != 0]
     names = ", ".join(sorted({s.mesh.rsplit("/", 1)[-1] if s.mesh else s.kind for s in visual}))
+    collides = any(s.role == "collision" for s in link.shapes)
+    if computed is None and everything is not None and everything.mass > 0 and collides:
+        return False, [
+            Cause(
+                "visual_counted",
+                f"MuJoCo weighs this body by its visual geoms alone ({names}: {everything.mass:.6g} kg): its collision geoms have mass or density 0, so the body weighs what its visual meshes weigh",
+            )
+        ]
+    if computed is None or everything is None or everything.mass <= computed.mass * (1 + 1e-9):
+        return True, []
     return False, [
         Cause(
             "visual_counted",

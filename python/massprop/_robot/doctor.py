@@ -4,6 +4,7 @@ geometry, each simulator's verdict, and the likely causes of what is wrong."""
 from __future__ import annotations
 
 import os
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
 from typing import Any, Optional
@@ -38,7 +39,7 @@ def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
     except OSError as err:
         raise MassPropError(f"{path}: {err.strerror or err}") from None
     try:
-        root = ET.fromstring(text)
+        root = parse_xml(text)
     except ET.ParseError as err:
         raise MassPropError(f"{path}: not valid XML: {err}") from None
     kind = KINDS.get(root.tag)
@@ -51,6 +52,26 @@ def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
         return reader(path, text, root, packages or {})
     except MassPropError as err:
         raise MassPropError(f"{path}: {err}") from None
+
+
+_PREFIX = re.compile(r"</?([A-Za-z_][\w.-]*):|\s([A-Za-z_][\w.-]*):[\w.-]+\s*=")
+
+
+def parse_xml(text: str) -> ET.Element:
+    """The document's root. Prefixes the document uses without declaring them (Gazebo's
+    ``gz:`` elements, as gz-sim reads them) are declared for the parse only: the text
+    the writer edits stays as it is, with as many elements."""
+    try:
+        return ET.fromstring(text)
+    except ET.ParseError as err:
+        if "unbound prefix" not in str(err):
+            raise
+    used = {p for m in _PREFIX.finditer(text) for p in m.groups() if p} - {"xml", "xmlns"}
+    root = re.search(r"<(?![?!])[^\s/>]+", text)
+    if root is None:
+        raise ET.ParseError("no root element")
+    declared = "".join(f' xmlns:{p}="urn:massprop:undeclared:{p}"' for p in sorted(used))
+    return ET.fromstring(text[: root.end()] + declared + text[root.end() :])
 
 
 def options(model: Model) -> Options:
@@ -336,6 +357,12 @@ def _examine_link(
                 everything = geometry.link(link, everything=True)
         except MassPropError as err:
             notes.append(f"the {role} geometry was not read (it only serves as evidence): {err}")
+    if c is None and not unchecked and model.kind == "mjcf" and link.from_geoms:
+        # the collision geoms weigh nothing: MuJoCo weighs what else there is
+        try:
+            everything = geometry.link(link, everything=True)
+        except MassPropError as err:
+            unchecked.append(f"not computed: {err}")
     if c is not None and model.kind == "mjcf" and link.from_geoms:
         notes.extend(_legacy_meshes(link, geometry))
     at_density = c

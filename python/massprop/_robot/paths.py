@@ -30,8 +30,11 @@ def _package(name: str, scheme: str, uri: str, base: str, packages: dict[str, st
     if name in packages:
         return packages[name]
     if name == "":
-        # `package:///rel` names no package: the model's own folder
-        return base
+        # ROS's resource_retriever refuses `package:///rel`: the package name is empty
+        rel = uri[len(scheme) :].lstrip("/")
+        raise MassPropError(
+            f"mesh '{uri}': a malformed URI: {scheme}NAME/path names its package first, and this one's name is empty (did you mean '{scheme}{rel}'?)"
+        )
     if scheme == "model://":
         for var in _MODEL_PATHS:
             for folder in os.environ.get(var, "").split(os.pathsep):
