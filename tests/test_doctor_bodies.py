@@ -393,3 +393,34 @@ def test_an_sdf_with_gz_elements_is_read_and_fixed_in_place(capsys, tmp_path):
     import re
 
     assert float(re.search(r"<mass>([^<]*)</mass>", out).group(1)) == pytest.approx(6.0)
+
+
+def test_a_model_written_elsewhere_still_finds_its_files(tmp_path, capsys):
+    shutil.copytree(OMX, tmp_path / "omx")
+    elsewhere = tmp_path / "out" / "deeper"
+    elsewhere.mkdir(parents=True)
+    # MJCF with <compiler meshdir="assets/">: filled into another folder, it loads there
+    out = elsewhere / "filled.xml"
+    src = tmp_path / "omx" / "open_manipulator_x.xml"
+    assert main(["fill", str(src), "--mass-from-model", "-o", str(out)]) == 0
+    m = mujoco.MjModel.from_xml_path(str(out))
+    assert m.nbody == mujoco.MjModel.from_xml_path(str(src)).nbody
+    # an MJCF naming no folder: an assetdir is added
+    bare = tmp_path / "omx" / "bare.xml"
+    bare.write_text(
+        src.read_text().replace('meshdir="assets/"', "").replace('file="', 'file="assets/')
+    )
+    mujoco.MjModel.from_xml_path(str(bare))
+    out = elsewhere / "bare_fixed.xml"
+    assert main(["fill", str(bare), "--mass-from-model", "-o", str(out)]) == 0
+    mujoco.MjModel.from_xml_path(str(out))
+    # URDF: a relative mesh filename is rewritten; the fixed model is examined there
+    v, f = box_faces()
+    write_stl(tmp_path / "m.stl", v, f)
+    urdf = one_mesh_urdf(tmp_path, "m.stl")
+    out = elsewhere / "r.urdf"
+    assert main(["fill", str(urdf), "--density", "1000", "-o", str(out)]) == 0
+    capsys.readouterr()
+    assert 'filename="../../m.stl"' in out.read_text()
+    rep, code, _ = doctor(capsys, out, "--density", "1000")
+    assert code == 0, rep

@@ -19,6 +19,7 @@ from .._core import MassPropError
 from .._sim import _join, _n, mjcf_element, sdf_element, urdf_element
 from .model import Link, Model
 from .rigid import Rigid
+from .relocate import relocate
 from .xmlspan import Span, indent_at, locate
 
 
@@ -127,7 +128,21 @@ class Editor:
             self._edit(link, s.start, s.tag_end, tag)
 
     def save(self, out: Optional[str]) -> None:
-        """Writes the edited text to ``out`` (standard output when None); raises OSError."""
+        """Writes the edited text to ``out`` (standard output when None), its relative
+        file references rewritten for where it is written (:mod:`.relocate`); raises
+        OSError."""
+        if out is not None:
+            self.edits.extend(
+                relocate(
+                    self.model.kind,
+                    self.model.root,
+                    self.model.text,
+                    self.spans,  # type: ignore[arg-type]
+                    self.model.path,
+                    out,
+                    _set_attr,
+                )
+            )
         text = self.text()
         if out is None:
             sys.stdout.write(text)
