@@ -18,8 +18,8 @@ import numpy as np
 from .._core import MassPropError
 from .._sim import _join, _n, mjcf_element, sdf_element, urdf_element
 from .model import Link, Model
-from .rigid import Rigid
 from .relocate import relocate
+from .rigid import Rigid
 from .xmlspan import Span, indent_at, locate
 
 
