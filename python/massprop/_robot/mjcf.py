@@ -74,6 +74,8 @@ class _Reader:
     def __init__(self, doc: Document, model: Model) -> None:
         self.doc, self.model, self.comp = doc, model, doc.compiler
         self.count = 0
+        #: the body being read (the parent of the bodies found in it)
+        self._parent: Optional[str] = None
         #: the documents of <model> assets, read once
         self._assets: Optional[dict[str, str]] = None
 
@@ -168,6 +170,7 @@ class _Reader:
             doc = Document.open(path)
         reader = self if doc is self.doc else _Reader(doc, self.model)
         reader.count = self.count
+        reader._parent = link.name if link is not None else None
         body, frame_name = e.get("body"), e.get("frame")
         worlds = list(doc.find_all(doc.root, "worldbody"))
         if body is None and frame_name is None:
@@ -269,8 +272,11 @@ class _Reader:
             link.authored = self.inertial(inertial, name)
         elif self.comp.inertiafromgeom != "false":
             link.from_geoms = True
+        link.parent_link = self._parent
         self.model.links.append(link)
+        outer, self._parent = self._parent, name
         self.contents(e, link, cls, pose, IDENTITY, prefix, suffix)
+        self._parent = outer
 
     def geom_into(self, link: Link, g: ET.Element, cls: str, frame: Pose) -> None:
         """A geom of ``link``, placed by ``frame``; one that cannot be read is named in

@@ -104,6 +104,9 @@ class Link:
     #: fixed joint the URDF→SDF conversion reduces, merging the link into its parent) or
     #: "joint" (any other); None for the other formats
     parent: Optional[str] = None
+    #: the link it hangs from (URDF: its parent joint's parent; MJCF: the enclosing
+    #: body); None for a root or when the reader does not know
+    parent_link: Optional[str] = None
     #: URDF: links with mass merged into it by reduced fixed joints (the conversion then
     #: gives a massless link their mass)
     merged_mass: bool = False

@@ -24,6 +24,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     moving = set()
     parents: dict[str, str] = {}
     reduced_children: dict[str, list[str]] = {}
+    parent_of: dict[str, str] = {}
     kept = _preserved_joints(root)
     for j in root.findall("joint"):
         child = j.find("child")
@@ -33,6 +34,9 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
             moving.add(child.get("link"))
         reduced = j.get("type") == "fixed" and j.get("name") not in kept
         parents[child.get("link", "")] = "lumped" if reduced else "joint"
+        parent = j.find("parent")
+        if parent is not None:
+            parent_of[child.get("link", "")] = parent.get("link", "")
         if reduced:
             parent = j.find("parent")
             if parent is not None:
@@ -45,6 +49,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
         link = Link(name, e, _inertial(e, name))
         link.moving = name in moving
         link.parent = parents.get(name, "root")
+        link.parent_link = parent_of.get(name)
         for role in ("collision", "visual"):
             for g in e.findall(role):
                 try:

@@ -32,6 +32,18 @@ def add(sub: Any) -> None:
         "--fix", metavar="OUT", help="write the model with every wrong inertial replaced"
     )
     sp.add_argument(
+        "--against",
+        metavar="OTHER",
+        help="compare the model link by link with another description of the same robot "
+        "(URDF, SDF, MJCF or USD): mass, centre of mass and tensor, with the cause of each "
+        "difference; exit 0 when they agree",
+    )
+    sp.add_argument(
+        "--map",
+        metavar="FILE",
+        help="with --against: link renames, lines 'NAME_IN_MODEL NAME_IN_OTHER' or a JSON object",
+    )
+    sp.add_argument(
         "--minimal",
         action="store_true",
         help="with --fix: only make invalid tensors valid, by the smallest change of their "
@@ -96,6 +108,12 @@ def run(args: argparse.Namespace) -> int:
     if args.minimal and not args.fix:
         print("massprop: error: --minimal goes with --fix OUT", file=sys.stderr)
         return 2
+    if args.against and args.fix:
+        print("massprop: error: --against compares two models; --fix repairs one", file=sys.stderr)
+        return 2
+    if args.map and not args.against:
+        print("massprop: error: --map goes with --against OTHER", file=sys.stderr)
+        return 2
     try:
         pk = packages(args.package_path)
     except ValueError as err:
@@ -113,6 +131,8 @@ def run(args: argparse.Namespace) -> int:
     except (MassPropError, OSError) as err:
         fail(args.model, err)
         return 1
+    if args.against:
+        return _against(args, report, pk)
     if args.format == "json":
         sys.stdout.write(json.dumps(report.to_dict(), indent=1) + "\n")
     else:
@@ -132,6 +152,39 @@ def run(args: argparse.Namespace) -> int:
         if not loads(args.fix, pk):
             return 1
     return report.exit_code()
+
+
+def _against(args: argparse.Namespace, report: Any, pk: dict[str, str]) -> int:
+    """The model compared with --against OTHER: 0 when they agree, 1 when not."""
+    from .._robot.against import compare, read_mapping, render
+    from .._robot.doctor import examine, read_model
+
+    try:
+        mapping = read_mapping(args.map) if args.map else None
+    except MassPropError as err:
+        fail(args.map, err)
+        return 1
+    try:
+        other = examine(
+            read_model(args.against, pk),
+            density=args.material or args.density,
+            mass_from_model=True if args.mass_from_model else None,
+            source=args.source,
+            **policies(args),
+        )
+    except (MassPropError, OSError) as err:
+        fail(args.against, err)
+        return 1
+    try:
+        result = compare(report, other, mapping)
+    except MassPropError as err:
+        fail(args.map or args.against, err)
+        return 1
+    if args.format == "json":
+        sys.stdout.write(json.dumps(result.to_dict(), indent=1) + "\n")
+    else:
+        sys.stdout.write(render(result))
+    return 0 if result.same else 1
 
 
 def loads(path: str, pk: dict[str, str]) -> bool:

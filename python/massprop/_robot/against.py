@@ -1,0 +1,469 @@
+"""``massprop doctor A --against B``: one robot in two descriptions (URDF, SDFormat,
+MJCF, USD in any pair, as converters and hand ports make them) compared link by link.
+
+Links are matched by name (exactly, then ignoring case and a ``_link`` suffix), or by a
+mapping file. Each side's inertial is what its simulator takes (the authored one; for a
+body MuJoCo weighs from its geoms, what MuJoCo loads; else the computed one). B's is
+turned into A's link axes (the two root frames aligned on the first matched link, each
+link placed at the zero configuration), so a link frame that is rotated in one
+description does not read as a different tensor; a link frame that moved is said
+separately. Each difference gets the cause whose forward model explains it."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from .._core import MassPropError
+from .doctor import LinkReport, Report
+from .rigid import Rigid
+from .rules import moments
+
+#: relative mass difference taken as equal
+MASS_TOL = 1e-3
+#: centre-of-mass difference taken as equal (m), or this fraction of the link's gyration
+COM_TOL = 1e-4
+#: relative tensor difference (Frobenius) taken as equal
+TENSOR_TOL = 1e-3
+#: a link frame moved by more than this (m) or turned by more than this (rad) is said
+FRAME_TOL = (1e-6, 1e-6)
+
+
+@dataclass
+class Difference:
+    """``cause`` (a short id) with ``evidence`` (the numbers that decided)."""
+
+    cause: str
+    evidence: str
+
+    def to_dict(self) -> dict[str, str]:
+        return {"cause": self.cause, "evidence": self.evidence}
+
+
+@dataclass
+class Pair:
+    """One link in both descriptions: their inertials (B's in A's link axes)."""
+
+    a: str
+    b: str
+    mass: tuple[float, float]
+    com: tuple[np.ndarray, np.ndarray]
+    inertia: tuple[np.ndarray, np.ndarray]
+    differences: list[Difference] = field(default_factory=list)
+    frame: Optional[str] = None
+    #: the links of one side merged into this one to match the other: (side, names)
+    merged: Optional[tuple[str, list[str]]] = None
+
+    @property
+    def same(self) -> bool:
+        return not self.differences
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "a": self.a,
+            "b": self.b,
+            "same": self.same,
+            "mass": list(self.mass),
+            "center_of_mass": [[float(x) for x in c] for c in self.com],
+            "inertia": [[[float(x) for x in row] for row in t] for t in self.inertia],
+            "differences": [d.to_dict() for d in self.differences],
+            "frame": self.frame,
+            "merged": None
+            if self.merged is None
+            else {"side": self.merged[0], "links": self.merged[1]},
+        }
+
+
+@dataclass
+class Comparison:
+    """The two descriptions compared."""
+
+    a: Report
+    b: Report
+    pairs: list[Pair]
+    only_a: dict[str, Optional[float]]
+    only_b: dict[str, Optional[float]]
+    #: matched links one side has no inertial for, with why
+    unknown: dict[str, str]
+
+    def totals(self) -> tuple[float, float]:
+        """Each description's total of the inertials used (kg)."""
+        return (_sum(self.a), _sum(self.b))
+
+    def merged_into(self) -> dict[str, str]:
+        """Links found on one side only, merged into a matched link: name → that link."""
+        return {n: p.a for p in self.pairs if p.merged for n in p.merged[1]}
+
+    @property
+    def same(self) -> bool:
+        merged = self.merged_into()
+        heavy = [
+            m for n, m in (*self.only_a.items(), *self.only_b.items()) if m and n not in merged
+        ]
+        return all(p.same for p in self.pairs) and not heavy and not self.unknown
+
+    def to_dict(self) -> dict[str, Any]:
+        ta, tb = self.totals()
+        return {
+            "a": self.a.model.path,
+            "b": self.b.model.path,
+            "same": self.same,
+            "total_mass": [ta, tb],
+            "links": [p.to_dict() for p in self.pairs],
+            "only_in_a": self.only_a,
+            "only_in_b": self.only_b,
+            "not_compared": self.unknown,
+        }
+
+
+def read_mapping(path: str) -> dict[str, str]:
+    """A renaming of A's links to B's: a JSON object, or lines ``A_NAME B_NAME``
+    (``#`` starts a comment)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+    except OSError as err:
+        raise MassPropError(f"{path}: {err.strerror or err}") from None
+    if text.lstrip().startswith("{"):
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as err:
+            raise MassPropError(f"{path}: not valid JSON: {err}") from None
+        if not all(isinstance(k, str) and isinstance(v, str) for k, v in data.items()):
+            raise MassPropError(f"{path}: the mapping maps names to names")
+        return dict(data)
+    out = {}
+    for n, line in enumerate(text.splitlines(), start=1):
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if len(words) != 2:
+            raise MassPropError(f"{path}: line {n}: want 'A_NAME B_NAME', got '{line.strip()}'")
+        out[words[0]] = words[1]
+    return out
+
+
+def compare(a: Report, b: Report, mapping: Optional[dict[str, str]] = None) -> Comparison:
+    """A's and B's links matched and compared."""
+    matched = _match(a, b, mapping or {})
+    by_a = {r.link.name: r for r in a.links}
+    by_b = {r.link.name: r for r in b.links}
+    align = _alignment(a, b, matched)
+    pairs, unknown = [], {}
+    for na, nb in matched:
+        ra, rb = by_a[na], by_b[nb]
+        ia, ib = used(ra), used(rb)
+        if ia is None or ib is None:
+            unknown[na] = f"no inertial in {'A' if ia is None else 'B'}"
+            continue
+        pairs.append(_pair(ra, rb, ia, ib, align, b))
+    seen_a = {x for x, _ in matched}
+    seen_b = {y for _, y in matched}
+    only_a = {r.link.name: _mass(r) for r in a.links if r.link.name not in seen_a}
+    only_b = {r.link.name: _mass(r) for r in b.links if r.link.name not in seen_b}
+    for p in pairs:
+        if not p.same:
+            _merged(p, by_a, by_b, set(only_a), set(only_b), align)
+    return Comparison(a, b, pairs, only_a, only_b, unknown)
+
+
+def _merged(
+    p: Pair,
+    by_a: dict[str, LinkReport],
+    by_b: dict[str, LinkReport],
+    only_a: set[str],
+    only_b: set[str],
+    align: Optional[Pose],
+) -> None:
+    """A difference that disappears when one side's links found only on that side and
+    hanging below the link are added to it: the other description fused them (a fixed
+    joint merged, as MuJoCo's fusestatic and the URDF→SDF conversion do)."""
+    for side, (own, others, only) in (("A", (by_a, by_b, only_a)), ("B", (by_b, by_a, only_b))):
+        name = p.a if side == "A" else p.b
+        below = [n for n in only if _descends(own, n, name)]
+        if not below:
+            continue
+        base = own[name]
+        merged = used(base)
+        if merged is None or base.link.pose is None:
+            continue
+        for n in below:
+            extra, pose = used(own[n]), own[n].link.pose
+            if extra is None or pose is None:
+                break
+            # the extra link in the base link's frame
+            rot = base.link.pose[0].T @ pose[0]
+            shift = base.link.pose[0].T @ (pose[1] - base.link.pose[1])
+            merged = merged + extra.moved(rot, shift)
+        else:
+            other = others[p.b if side == "A" else p.a]
+            target = Rigid(p.mass[1], p.com[1], p.inertia[1]) if side == "A" else None
+            mine = Rigid(p.mass[0], p.com[0], p.inertia[0])
+            left = (
+                causes(merged, target, other) if target is not None else causes(mine, merged, other)
+            )
+            if not left:
+                # the same mass distribution, cut into bodies differently
+                p.differences, p.merged = [], (side, below)
+                return
+
+
+def _descends(links: dict[str, LinkReport], name: str, ancestor: str) -> bool:
+    seen = set()
+    cur = links[name].link.parent_link if name in links else None
+    while cur is not None and cur not in seen:
+        if cur == ancestor:
+            return True
+        seen.add(cur)
+        cur = links[cur].link.parent_link if cur in links else None
+    return False
+
+
+def used(r: LinkReport) -> Optional[Rigid]:
+    """The inertial the link's simulator takes: authored, else loaded, else computed."""
+    if r.link.authored is not None and not r.link.from_geoms:
+        return r.link.authored.rigid
+    for loaded, _ in r.as_loaded.values():
+        if loaded is not None:
+            return loaded
+    return r.computed
+
+
+def _mass(r: LinkReport) -> Optional[float]:
+    i = used(r)
+    return None if i is None else i.mass
+
+
+def _sum(report: Report) -> float:
+    return float(sum(m for m in (_mass(r) for r in report.links) if m))
+
+
+def _key(name: str) -> str:
+    k = name.lower()
+    return k[: -len("_link")] if k.endswith("_link") else k
+
+
+def _match(a: Report, b: Report, mapping: dict[str, str]) -> list[tuple[str, str]]:
+    names_b = [r.link.name for r in b.links]
+    exact = set(names_b)
+    loose: dict[str, str] = {}
+    for n in names_b:
+        loose.setdefault(_key(n), n)
+    out, taken = [], set()
+    for r in a.links:
+        n = r.link.name
+        if n in mapping:
+            target = mapping[n]
+            if target not in exact:
+                raise MassPropError(f"the mapping names '{target}', which B has no link called")
+        elif n in exact:
+            target = n
+        else:
+            target = loose.get(_key(n), "")
+        if target and target not in taken:
+            out.append((n, target))
+            taken.add(target)
+    return out
+
+
+Pose = tuple[np.ndarray, np.ndarray]
+
+
+def _alignment(a: Report, b: Report, matched: list[tuple[str, str]]) -> Optional[Pose]:
+    """The map from B's root frame to A's that makes the first matched link with known
+    poses coincide; None when no matched link is placed in both."""
+    pa = {r.link.name: r.link.pose for r in a.links}
+    pb = {r.link.name: r.link.pose for r in b.links}
+    for na, nb in matched:
+        x, y = pa.get(na), pb.get(nb)
+        if x is not None and y is not None:
+            rot = x[0] @ y[0].T
+            return rot, x[1] - rot @ y[1]
+    return None
+
+
+def _pair(
+    ra: LinkReport, rb: LinkReport, ia: Rigid, ib: Rigid, align: Optional[Pose], b: Report
+) -> Pair:
+    rel = np.eye(3)
+    frame = None
+    pa, pb = ra.link.pose, rb.link.pose
+    if align is not None and pa is not None and pb is not None:
+        # B's link axes in A's: root B → root A → link A
+        rot_b = align[0] @ pb[0]
+        origin_b = align[0] @ pb[1] + align[1]
+        rel = pa[0].T @ rot_b
+        moved = float(np.linalg.norm(pa[0].T @ (origin_b - pa[1])))
+        turned = _angle(rel)
+        if moved > FRAME_TOL[0] or turned > FRAME_TOL[1]:
+            frame = f"B's link frame is {1000 * moved:.4g} mm and {math.degrees(turned):.4g}° from A's (at the zero configuration)"
+    com_b = rel @ ib.com
+    inertia_b = rel @ ib.inertia @ rel.T
+    p = Pair(
+        ra.link.name,
+        rb.link.name,
+        (ia.mass, ib.mass),
+        (ia.com, com_b),
+        (ia.inertia, inertia_b),
+        frame=frame,
+    )
+    p.differences = causes(ia, Rigid(ib.mass, com_b, inertia_b, ib.volume), rb)
+    return p
+
+
+def _angle(r: np.ndarray) -> float:
+    return math.acos(max(-1.0, min(1.0, (float(np.trace(r)) - 1) / 2)))
+
+
+def _rel(x: np.ndarray, y: np.ndarray) -> float:
+    scale = max(float(np.linalg.norm(x)), float(np.linalg.norm(y)), 1e-300)
+    return float(np.linalg.norm(x - y)) / scale
+
+
+def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Difference]:
+    """What differs between A's inertial and B's (in A's axes), with the cause whose
+    forward model makes one from the other; empty when they agree."""
+    dm = abs(a.mass - b.mass) / max(abs(a.mass), abs(b.mass), 1e-300)
+    gyration = math.sqrt(max(float(np.trace(a.inertia)), 0.0) / max(a.mass, 1e-300))
+    dc = float(np.linalg.norm(a.com - b.com))
+    com_same = dc <= max(COM_TOL, 1e-3 * gyration)
+    dt = _rel(a.inertia, b.inertia)
+    per_kg = _rel(a.inertia / max(a.mass, 1e-300), b.inertia / max(b.mass, 1e-300))
+    if dm <= MASS_TOL and com_same and dt <= TENSOR_TOL:
+        return []
+    out: list[Difference] = []
+    said = f"mass {a.mass:.6g} → {b.mass:.6g} kg ({100 * (b.mass / a.mass - 1) if a.mass else math.inf:+.3g} %)"
+    unit = _unit(a, b)
+    if unit:
+        return [unit]
+    if dm > MASS_TOL:
+        if dt <= TENSOR_TOL:
+            out.append(
+                Difference(
+                    "mass_only",
+                    f"{said} with the tensor unchanged (within {dt:.2g}): one side's mass was edited without its tensor",
+                )
+            )
+        elif per_kg <= TENSOR_TOL:
+            out.append(
+                Difference(
+                    "same_shape_other_mass",
+                    f"{said}, the tensor scaled with it (per kg within {per_kg:.2g}): the same shape at another density or total mass",
+                )
+            )
+        else:
+            out.append(Difference("mass", said))
+        density = _default_density(rb, b)
+        if density:
+            out.append(density)
+    if not com_same:
+        out.append(
+            Difference(
+                "center_of_mass",
+                f"centre of mass {_v(a.com)} → {_v(b.com)} m ({1000 * dc:.4g} mm apart)",
+            )
+        )
+    if dt > TENSOR_TOL and not (dm > MASS_TOL and per_kg <= TENSOR_TOL):
+        la, lb = moments(a.inertia), moments(b.inertia)
+        ka, kb = la / max(a.mass, 1e-300), lb / max(b.mass, 1e-300)
+        if _rel(ka, kb) <= TENSOR_TOL or _rel(la, lb) <= TENSOR_TOL:
+            out.append(
+                Difference(
+                    "inertial_rotation",
+                    f"the same principal moments {_v(la)} and {_v(lb)} kg·m² about other axes ({100 * dt:.3g} % apart in the link axes): an inertial frame's rotation dropped or changed",
+                )
+            )
+        else:
+            out.append(
+                Difference(
+                    "tensor",
+                    f"principal moments {_v(la)} → {_v(lb)} kg·m² ({100 * dt:.3g} % apart)",
+                )
+            )
+    return out
+
+
+def _unit(a: Rigid, b: Rigid) -> Optional[Difference]:
+    """A unit slip: B is A with its mass ×1e±3 (g), or its lengths ×1e±3 (mm), or its
+    tensor ×1e±3/±6/±9 (g·mm², kg·mm²), every other number equal."""
+    if a.mass <= 0 or b.mass <= 0:
+        return None
+    for km in (1.0, 1e3, 1e-3):
+        for kl in (1.0, 1e3, 1e-3):
+            for kt in (1.0, 1e3, 1e-3, 1e6, 1e-6, 1e9, 1e-9):
+                if km == kl == kt == 1.0:
+                    continue
+                ok = abs(a.mass * km - b.mass) <= MASS_TOL * b.mass
+                ok = ok and _rel(a.com * kl, b.com) <= 1e-3 if np.any(a.com) else ok
+                ok = ok and _rel(a.inertia * km * kt, b.inertia) <= TENSOR_TOL
+                if ok:
+                    return Difference(
+                        "units",
+                        f"B is A with its mass ×{km:g}, lengths ×{kl:g} and tensor ×{km * kt:g}: a unit slip (g, mm, g·mm² or kg·mm²)",
+                    )
+    return None
+
+
+def _default_density(rb: LinkReport, b: Rigid) -> Optional[Difference]:
+    """B's mass is its geometry's volume at 1000 kg/m³ (water: a tool's default)."""
+    c = rb.computed
+    volume = c.volume if c is not None else None
+    if not volume or volume <= 0:
+        return None
+    rho = b.mass / volume
+    if abs(rho - 1000.0) <= 1e-6 * 1000.0:
+        return Difference(
+            "default_density",
+            f"B's mass is its geometry's volume ({volume:.6g} m³) at exactly {rho:.9g} kg/m³: a default density (water), not the part's material",
+        )
+    return None
+
+
+def _v(x: np.ndarray) -> str:
+    return "(" + ", ".join(f"{float(c):.6g}" for c in x) + ")"
+
+
+def render(c: Comparison) -> str:
+    """The comparison as text: a line per link that agrees, a paragraph per one that
+    does not, the links in one description only, and the totals."""
+    a, b = c.a.model, c.b.model
+    out = [
+        f"A {a.path} ({a.kind.upper()}, {len(c.a.links)} links) against B {b.path} "
+        f"({b.kind.upper()}, {len(c.b.links)} links): {len(c.pairs) + len(c.unknown)} matched"
+    ]
+    for p in c.pairs:
+        name = p.a if p.a == p.b else f"{p.a} = {p.b}"
+        if p.same:
+            merged = ""
+            if p.merged:
+                other = "B" if p.merged[0] == "A" else "A"
+                merged = f", once {p.merged[0]}'s {', '.join(p.merged[1])} is merged into it as {other} does"
+            out.append(f"link '{name}': same{merged}" + (f" ({p.frame})" if p.frame else ""))
+            continue
+        out.append(f"link '{name}': DIFFERS")
+        for d in p.differences:
+            out.append(f"  {d.cause}: {d.evidence}")
+        if p.frame:
+            out.append(f"  frame: {p.frame}")
+    for name, why in c.unknown.items():
+        out.append(f"link '{name}': not compared ({why})")
+    merged = c.merged_into()
+    for side, only in (("A", c.only_a), ("B", c.only_b)):
+        rest = {k: m for k, m in only.items() if k not in merged}
+        if rest:
+            items = ", ".join(
+                f"{k} ({'no inertial' if m is None else f'{m:.6g} kg'})" for k, m in rest.items()
+            )
+            out.append(f"only in {side}: {items}")
+    ta, tb = c.totals()
+    diff = f" ({100 * (tb / ta - 1):+.3g} %)" if ta else ""
+    out.append(f"total mass: A {ta:.6g} kg, B {tb:.6g} kg{diff}")
+    n = sum(not p.same for p in c.pairs)
+    out.append(
+        "the two descriptions agree" if c.same else f"{n} of {len(c.pairs)} matched links differ"
+    )
+    return "\n".join(out) + "\n"

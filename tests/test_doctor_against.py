@@ -1,0 +1,198 @@
+"""``massprop doctor A --against B``: one robot in two descriptions compared link by
+link. A planted difference of each kind is found with its cause; the same robot written
+as URDF and as MJCF agrees; a renaming is followed through a mapping file; real public
+pairs (vendored, data/robots/pairs) show what hand ports and converters do."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from massprop.cli import main
+
+pytestmark = pytest.mark.integration
+
+PAIRS = Path(__file__).resolve().parent.parent / "data" / "robots" / "pairs"
+
+#: (name, mass, com, ixx iyy izz ixy ixz iyz) of the two moving links
+ARM = [
+    ("upper", 2.0, (0.0, 0.0, 0.15), (0.02, 0.021, 0.004, 0.001, 0.0, 0.0005)),
+    ("lower", 1.2, (0.01, 0.0, 0.1), (0.008, 0.0085, 0.0015, 0.0, 0.0002, 0.0)),
+]
+
+
+def urdf(links=ARM, extra=""):
+    """A base, two links on revolute joints 0.3 m apart, in URDF."""
+    out = ['<robot name="arm"><link name="base"/>']
+    parent, z = "base", 0.0
+    for name, m, c, (xx, yy, zz, xy, xz, yz) in links:
+        out.append(
+            f'<link name="{name}"><inertial><origin xyz="{c[0]} {c[1]} {c[2]}"/>'
+            f'<mass value="{m}"/><inertia ixx="{xx}" iyy="{yy}" izz="{zz}" ixy="{xy}" '
+            f'ixz="{xz}" iyz="{yz}"/></inertial></link>'
+            f'<joint name="j_{name}" type="revolute"><parent link="{parent}"/>'
+            f'<child link="{name}"/><origin xyz="0 0 {z}"/><axis xyz="0 1 0"/>'
+            '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        )
+        parent, z = name, 0.3
+    return "".join(out) + extra + "</robot>"
+
+
+def mjcf(links=ARM, body_extra=None, names=None):
+    """The same arm in MJCF (fullinertia: ixx iyy izz ixy ixz iyz)."""
+    body_extra = body_extra or {}
+    names = names or {}
+    inner = ""
+    for i, (name, m, c, (xx, yy, zz, xy, xz, yz)) in reversed(
+        list(enumerate(ARM if links is None else links))
+    ):
+        z = 0.0 if i == 0 else 0.3
+        inertial = body_extra.get(
+            name,
+            f'<inertial pos="{c[0]} {c[1]} {c[2]}" mass="{m}" '
+            f'fullinertia="{xx} {yy} {zz} {xy} {xz} {yz}"/>',
+        )
+        inner = (
+            f'<body name="{names.get(name, name)}" pos="0 0 {z}"><joint axis="0 1 0"/>'
+            f"{inertial}{inner}</body>"
+        )
+    return f"<mujoco><worldbody>{inner}</worldbody></mujoco>"
+
+
+def against(capsys, tmp_path, a_text, b_text, *flags, a_name="a.urdf", b_name="b.xml"):
+    a, b = tmp_path / a_name, tmp_path / b_name
+    a.write_text(a_text)
+    b.write_text(b_text)
+    code = main(["doctor", str(a), "--against", str(b), "--format", "json", *map(str, flags)])
+    out = capsys.readouterr()
+    rep = json.loads(out.out)
+    return rep, code, {p["a"]: p for p in rep["links"]}
+
+
+def causes(pair):
+    return [d["cause"] for d in pair["differences"]]
+
+
+def test_the_same_arm_in_urdf_and_mjcf_agrees(capsys, tmp_path):
+    rep, code, pairs = against(capsys, tmp_path, urdf(), mjcf())
+    assert code == 0 and rep["same"], rep
+    assert set(pairs) == {"upper", "lower"}
+    # 'base' has no inertial in A and no body in B: listed, and it weighs nothing
+    assert rep["only_in_a"] == {"base": None}
+    assert rep["total_mass"] == [pytest.approx(3.2), pytest.approx(3.2)]
+
+
+def planted(index, **change):
+    links = [list(x) for x in ARM]
+    for key, value in change.items():
+        links[index][{"mass": 1, "com": 2, "tensor": 3}[key]] = value
+    return [tuple(x) for x in links]
+
+
+@pytest.mark.parametrize(
+    "links, cause",
+    [
+        (planted(0, mass=2000.0, tensor=tuple(1000 * x for x in ARM[0][3])), "units"),
+        (planted(0, mass=2.6), "mass_only"),
+        (planted(0, mass=2.6, tensor=tuple(1.3 * x for x in ARM[0][3])), "same_shape_other_mass"),
+        (planted(1, com=(0.01, 0.0, 0.13)), "center_of_mass"),
+        (planted(1, tensor=(0.009, 0.0085, 0.0015, 0.0, 0.0002, 0.0)), "tensor"),
+    ],
+)
+def test_a_planted_difference_is_found_with_its_cause(capsys, tmp_path, links, cause):
+    rep, code, pairs = against(capsys, tmp_path, urdf(), mjcf(links))
+    assert code == 1 and not rep["same"]
+    changed = [p for p in pairs.values() if not p["same"]]
+    assert len(changed) == 1 and causes(changed[0])[0] == cause, changed
+
+
+def test_a_dropped_inertial_rotation_is_told_apart_from_another_tensor(capsys, tmp_path):
+    # A's inertial frame is turned 30° about z; B (a converter that dropped the rpy)
+    # writes the same diagonal in the link axes
+    a = urdf().replace(
+        '<origin xyz="0.0 0.0 0.15"/>', '<origin xyz="0.0 0.0 0.15" rpy="0 0 0.5235987755982988"/>'
+    )
+    a = a.replace('ixy="0.001"', 'ixy="0"').replace('iyz="0.0005"', 'iyz="0"')
+    b = mjcf(
+        body_extra={"upper": '<inertial pos="0 0 0.15" mass="2" diaginertia="0.02 0.021 0.004"/>'}
+    )
+    rep, code, pairs = against(capsys, tmp_path, a, b)
+    assert code == 1
+    assert causes(pairs["upper"]) == ["inertial_rotation"], pairs["upper"]
+
+
+def test_a_default_density_is_named(capsys, tmp_path):
+    # B weighs 'lower' from a box geom at MuJoCo's default 1000 kg/m³
+    box = '<geom type="box" size="0.05 0.05 0.1" pos="0 0 0.1"/>'
+    rep, code, pairs = against(capsys, tmp_path, urdf(), mjcf(body_extra={"lower": box}))
+    assert code == 1
+    assert "default_density" in causes(pairs["lower"]), pairs["lower"]
+    assert pairs["lower"]["mass"][1] == pytest.approx(1000 * 0.1 * 0.1 * 0.2, rel=1e-12)
+
+
+def test_links_fused_into_one_body_are_matched_as_merged(capsys, tmp_path):
+    # A has a 0.3 kg tool on a fixed joint 0.3 m down 'lower'; B has it fused into 'lower'
+    tool = (
+        '<link name="tool"><inertial><origin xyz="0 0 0.02"/><mass value="0.3"/>'
+        '<inertia ixx="1e-4" iyy="1e-4" izz="5e-5" ixy="0" ixz="0" iyz="0"/></inertial></link>'
+        '<joint name="j_tool" type="fixed"><parent link="lower"/><child link="tool"/>'
+        '<origin xyz="0 0 0.3"/></joint>'
+    )
+    m1, c1, t1 = ARM[1][1], np.array(ARM[1][2]), ARM[1][3]
+    i1 = np.array([[t1[0], t1[3], t1[4]], [t1[3], t1[1], t1[5]], [t1[4], t1[5], t1[2]]])
+    m2, c2 = 0.3, np.array([0.0, 0.0, 0.32])
+    i2 = np.diag([1e-4, 1e-4, 5e-5])
+    m = m1 + m2
+    c = (m1 * c1 + m2 * c2) / m
+
+    def shift(i, mass, p):
+        d = p - c
+        return i + mass * (d @ d * np.eye(3) - np.outer(d, d))
+
+    t = shift(i1, m1, c1) + shift(i2, m2, c2)
+    six = [float(t[i, j]) for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))]
+    pos = " ".join(repr(float(x)) for x in c)
+    full = " ".join(repr(x) for x in six)
+    fused = f'<inertial pos="{pos}" mass="{m!r}" fullinertia="{full}"/>'
+    rep, code, pairs = against(
+        capsys, tmp_path, urdf(extra=tool), mjcf(body_extra={"lower": fused})
+    )
+    assert pairs["lower"]["same"] and pairs["lower"]["merged"] == {"side": "A", "links": ["tool"]}
+    assert code == 0, rep
+
+
+def test_renamed_links_follow_a_mapping_file(capsys, tmp_path):
+    b = mjcf(names={"upper": "link1", "lower": "link2"})
+    rep, code, pairs = against(capsys, tmp_path, urdf(), b)
+    assert code == 1 and not pairs and set(rep["only_in_b"]) == {"link1", "link2"}
+    mapping = tmp_path / "map.txt"
+    mapping.write_text("# A B\nupper link1\nlower link2\n")
+    rep, code, pairs = against(capsys, tmp_path, urdf(), b, "--map", mapping)
+    assert code == 0 and pairs["upper"]["b"] == "link1"
+    mapping.write_text("upper nowhere\n")
+    assert (
+        main(
+            [
+                "doctor",
+                str(tmp_path / "a.urdf"),
+                "--against",
+                str(tmp_path / "b.xml"),
+                "--map",
+                str(mapping),
+            ]
+        )
+        == 1
+    )
+    assert "'nowhere'" in capsys.readouterr().err
+
+
+def test_against_usage_errors(capsys, tmp_path):
+    (tmp_path / "a.urdf").write_text(urdf())
+    a = str(tmp_path / "a.urdf")
+    assert main(["doctor", a, "--against", a, "--fix", str(tmp_path / "o.urdf")]) == 2
+    assert main(["doctor", a, "--map", a]) == 2
+    assert main(["doctor", a, "--against", str(tmp_path / "none.xml")]) == 1
+    assert "none.xml" in capsys.readouterr().err
