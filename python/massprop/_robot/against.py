@@ -438,11 +438,11 @@ def render(c: Comparison) -> str:
     for p in c.pairs:
         name = p.a if p.a == p.b else f"{p.a} = {p.b}"
         if p.same:
-            merged = ""
+            fused = ""
             if p.merged:
                 other = "B" if p.merged[0] == "A" else "A"
-                merged = f", once {p.merged[0]}'s {', '.join(p.merged[1])} is merged into it as {other} does"
-            out.append(f"link '{name}': same{merged}" + (f" ({p.frame})" if p.frame else ""))
+                fused = f", once {p.merged[0]}'s {', '.join(p.merged[1])} is merged into it as {other} does"
+            out.append(f"link '{name}': same{fused}" + (f" ({p.frame})" if p.frame else ""))
             continue
         out.append(f"link '{name}': DIFFERS")
         for d in p.differences:
