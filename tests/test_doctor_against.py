@@ -196,3 +196,135 @@ def test_against_usage_errors(capsys, tmp_path):
     assert main(["doctor", a, "--map", a]) == 2
     assert main(["doctor", a, "--against", str(tmp_path / "none.xml")]) == 1
     assert "none.xml" in capsys.readouterr().err
+
+
+def real(capsys, folder, a, b, *flags):
+    code = main(
+        [
+            "doctor",
+            str(PAIRS / folder / a),
+            "--against",
+            str(PAIRS / folder / b),
+            "--format",
+            "json",
+            *map(str, flags),
+        ]
+    )
+    rep = json.loads(capsys.readouterr().out)
+    return rep, code, {p["a"]: p for p in rep["links"]}
+
+
+def test_unitree_a1_urdf_against_its_menagerie_mjcf(capsys):
+    rep, code, pairs = real(capsys, "unitree_a1", "a1.urdf", "a1.xml")
+    assert code == 1
+    # the trunk: 6.0 kg in the URDF, 4.713 kg in the MJCF, the same six tensor numbers
+    assert causes(pairs["trunk"]) == ["mass_only"]
+    assert pairs["trunk"]["mass"] == [6.0, 4.713]
+    # the MJCF fuses each foot (0.06 kg, fixed joint) into its calf: 0.166 + 0.06 = 0.226
+    for leg in ("FR", "FL", "RR", "RL"):
+        p = pairs[f"{leg}_calf"]
+        assert p["same"] and p["merged"] == {"side": "A", "links": [f"{leg}_foot"]}
+        assert p["mass"] == [pytest.approx(0.226), 0.226]
+    # the totals differ by the trunk and the URDF-only IMU and base
+    ta, tb = rep["total_mass"]
+    assert ta - tb == pytest.approx(6.0 - 4.713 + 0.001 + 1e-6)
+    assert rep["only_in_a"]["imu_link"] == 0.001
+
+
+def test_anymal_c_urdf_against_its_menagerie_mjcf(capsys):
+    rep, code, pairs = real(capsys, "anymal_c", "anymal.urdf", "anymal_c.xml")
+    legs = [p for n, p in pairs.items() if n != "base"]
+    # every leg body is the URDF's link with its drive and fixed frames merged in
+    assert len(legs) == 12 and all(p["same"] and p["merged"]["side"] == "A" for p in legs)
+    # the base: the URDF's base (no inertial) with its shells, cameras, drives... fused
+    # weighs 26.37 kg, the MJCF's base 19.20 kg
+    base = pairs["base"]
+    assert not base["same"] and base["merged"]["side"] == "A"
+    assert base["mass"][0] == pytest.approx(26.37317, abs=1e-5) and base["mass"][1] == 19.2035
+    assert code == 1
+
+
+def test_panda_urdf_against_its_menagerie_mjcf_with_the_renames(capsys):
+    rep, code, pairs = real(
+        capsys, "panda", "panda.urdf", "panda.xml", "--map", PAIRS / "panda" / "panda.map"
+    )
+    assert code == 0 and rep["same"] and len(pairs) == 12
+    assert rep["total_mass"][0] == pytest.approx(rep["total_mass"][1], rel=1e-12)
+
+
+def plant(tmp_path, body, edit):
+    """The Menagerie Panda with one body's <inertial> edited; ``edit`` None: the body
+    weighed by MuJoCo from one box geom at its default density instead (its <inertial>
+    and its mesh geoms taken out)."""
+    import re
+
+    text = (PAIRS / "panda" / "panda.xml").read_text()
+    at = text.index(f'<body name="{body}"')
+    m = re.compile(r"<inertial[^>]*/>", re.S).search(text, at)
+    if edit is None:
+        end = text.index("<body", m.end())
+        own = re.sub(r"<geom[^>]*/>", "", text[m.end() : end])
+        new = '<geom type="box" size="0.05 0.05 0.1"/>' + own
+        text = text[: m.start()] + new + text[end:]
+    else:
+        text = text[: m.start()] + edit(m.group(0)) + text[m.end() :]
+    out = tmp_path / "planted.xml"
+    out.write_text(text)
+    return out
+
+
+@pytest.mark.parametrize(
+    "body, edit, cause",
+    [
+        ("link3", lambda e: _scale(e, mass=1000, inertia=1000), "units"),
+        ("link4", lambda e: _scale(e, mass=1.5), "mass_only"),
+        ("link5", lambda e: _scale(e, mass=1.5, inertia=1.5), "same_shape_other_mass"),
+        (
+            "link6",
+            lambda e: e.replace("pos=", 'quat="0.9238795 0 0 0.3826834" pos='),
+            "inertial_rotation",
+        ),
+        ("link2", lambda e: _move(e), "center_of_mass"),
+        ("link1", None, "default_density"),
+    ],
+)
+def test_a_difference_planted_in_a_real_pair_is_found(capsys, tmp_path, body, edit, cause):
+    b = plant(tmp_path, body, edit)
+    code = main(
+        [
+            "doctor",
+            str(PAIRS / "panda" / "panda.urdf"),
+            "--against",
+            str(b),
+            "--map",
+            str(PAIRS / "panda" / "panda.map"),
+            "--format",
+            "json",
+        ]
+    )
+    rep = json.loads(capsys.readouterr().out)
+    changed = [p for p in rep["links"] if not p["same"]]
+    assert code == 1 and len(changed) == 1 and changed[0]["b"] == body
+    assert cause in causes(changed[0]), changed[0]
+
+
+def _scale(element, mass=1.0, inertia=1.0):
+    import re
+
+    def times(m, k):
+        return " ".join(repr(float(x) * k) for x in m.split())
+
+    out = re.sub(r'mass="([^"]*)"', lambda m: f'mass="{times(m.group(1), mass)}"', element)
+    return re.sub(
+        r'fullinertia="([^"]*)"', lambda m: f'fullinertia="{times(m.group(1), inertia)}"', out
+    )
+
+
+def _move(element):
+    import re
+
+    def moved(m):
+        x, y, z = (float(v) for v in m.group(1).split())
+        return f'pos="{x + 0.02!r} {y!r} {z!r}"'
+
+    return re.sub(r'pos="([^"]*)"', moved, element, count=1)

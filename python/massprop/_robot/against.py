@@ -153,21 +153,24 @@ def compare(a: Report, b: Report, mapping: Optional[dict[str, str]] = None) -> C
     by_a = {r.link.name: r for r in a.links}
     by_b = {r.link.name: r for r in b.links}
     align = _alignment(a, b, matched)
-    pairs, unknown = [], {}
-    for na, nb in matched:
-        ra, rb = by_a[na], by_b[nb]
-        ia, ib = used(ra), used(rb)
-        if ia is None or ib is None:
-            unknown[na] = f"no inertial in {'A' if ia is None else 'B'}"
-            continue
-        pairs.append(_pair(ra, rb, ia, ib, align, b))
     seen_a = {x for x, _ in matched}
     seen_b = {y for _, y in matched}
     only_a = {r.link.name: _mass(r) for r in a.links if r.link.name not in seen_a}
     only_b = {r.link.name: _mass(r) for r in b.links if r.link.name not in seen_b}
-    for p in pairs:
-        if not p.same:
-            _merged(p, by_a, by_b, set(only_a), set(only_b), align)
+    pairs, unknown = [], {}
+    zero = Rigid(0.0, np.zeros(3), np.zeros((3, 3)))
+    for na, nb in matched:
+        ra, rb = by_a[na], by_b[nb]
+        ia, ib = used(ra), used(rb)
+        p = _pair(ra, rb, ia or zero, ib or zero, align, b)
+        if ia is None or ib is None:
+            # no inertial of its own: its mass may be in links the other side fused
+            if not _merged(p, by_a, by_b, set(only_a), set(only_b), partial=True):
+                unknown[na] = f"no inertial in {'A' if ia is None else 'B'}"
+                continue
+        elif not p.same:
+            _merged(p, by_a, by_b, set(only_a), set(only_b))
+        pairs.append(p)
     return Comparison(a, b, pairs, only_a, only_b, unknown)
 
 
@@ -177,20 +180,20 @@ def _merged(
     by_b: dict[str, LinkReport],
     only_a: set[str],
     only_b: set[str],
-    align: Optional[Pose],
-) -> None:
-    """A difference that disappears when one side's links found only on that side and
-    hanging below the link are added to it: the other description fused them (a fixed
-    joint merged, as MuJoCo's fusestatic and the URDF→SDF conversion do)."""
-    for side, (own, others, only) in (("A", (by_a, by_b, only_a)), ("B", (by_b, by_a, only_b))):
+    partial: bool = False,
+) -> bool:
+    """Whether a difference disappears when one side's links found only on that side,
+    hanging below the link, are added to it: the other description fused them (fixed
+    joints merged, as MuJoCo's fusestatic and the URDF→SDF conversion do). ``partial``
+    (a side with no inertial of its own): the merged inertial is compared whatever
+    the outcome. The pair is updated when the merge is taken."""
+    for side, own, others, only in (("A", by_a, by_b, only_a), ("B", by_b, by_a, only_b)):
         name = p.a if side == "A" else p.b
-        below = [n for n in only if _descends(own, n, name)]
-        if not below:
-            continue
+        below = [n for n in only if _hangs_from(own, n, name, only)]
         base = own[name]
-        merged = used(base)
-        if merged is None or base.link.pose is None:
+        if not below or base.link.pose is None:
             continue
+        merged = used(base) or Rigid(0.0, np.zeros(3), np.zeros((3, 3)))
         for n in below:
             extra, pose = used(own[n]), own[n].link.pose
             if extra is None or pose is None:
@@ -200,24 +203,35 @@ def _merged(
             shift = base.link.pose[0].T @ (pose[1] - base.link.pose[1])
             merged = merged + extra.moved(rot, shift)
         else:
+            k = 0 if side == "A" else 1
+            theirs = Rigid(p.mass[1 - k], p.com[1 - k], p.inertia[1 - k])
             other = others[p.b if side == "A" else p.a]
-            target = Rigid(p.mass[1], p.com[1], p.inertia[1]) if side == "A" else None
-            mine = Rigid(p.mass[0], p.com[0], p.inertia[0])
-            left = (
-                causes(merged, target, other) if target is not None else causes(mine, merged, other)
+            left = causes(merged, theirs, other) if k == 0 else causes(theirs, merged, other)
+            if left and not partial:
+                continue
+            # the same mass distribution, cut into bodies differently
+            mass, com, inertia = list(p.mass), list(p.com), list(p.inertia)
+            mass[k], com[k], inertia[k] = merged.mass, merged.com, merged.inertia
+            p.mass, p.com, p.inertia = (
+                (mass[0], mass[1]),
+                (com[0], com[1]),
+                (inertia[0], inertia[1]),
             )
-            if not left:
-                # the same mass distribution, cut into bodies differently
-                p.differences, p.merged = [], (side, below)
-                return
+            p.differences, p.merged = left, (side, below)
+            return True
+    return False
 
 
-def _descends(links: dict[str, LinkReport], name: str, ancestor: str) -> bool:
+def _hangs_from(links: dict[str, LinkReport], name: str, ancestor: str, only: set[str]) -> bool:
+    """``name`` hangs from ``ancestor`` through links found on this side only (a
+    matched link between them is a body of its own in both descriptions)."""
     seen = set()
     cur = links[name].link.parent_link if name in links else None
     while cur is not None and cur not in seen:
         if cur == ancestor:
             return True
+        if cur not in only:
+            return False
         seen.add(cur)
         cur = links[cur].link.parent_link if cur in links else None
     return False
@@ -445,6 +459,11 @@ def render(c: Comparison) -> str:
             out.append(f"link '{name}': same{fused}" + (f" ({p.frame})" if p.frame else ""))
             continue
         out.append(f"link '{name}': DIFFERS")
+        if p.merged:
+            out.append(
+                f"  compared with {p.merged[0]}'s {len(p.merged[1])} link(s) below it merged in "
+                f"({', '.join(p.merged[1][:6])}{', ...' if len(p.merged[1]) > 6 else ''}), as the other description fuses them"
+            )
         for d in p.differences:
             out.append(f"  {d.cause}: {d.evidence}")
         if p.frame:
