@@ -424,3 +424,102 @@ def test_a_model_written_elsewhere_still_finds_its_files(tmp_path, capsys):
     assert 'filename="../../m.stl"' in out.read_text()
     rep, code, _ = doctor(capsys, out, "--density", "1000")
     assert code == 0, rep
+
+
+def loads_everywhere(path):
+    """The model loads in MuJoCo, PyBullet (URDF) and Drake, none of which alters an
+    inertia (PyBullet's "Bad inertia tensor", Drake's warnings)."""
+    import logging
+
+    import pybullet
+    from pydrake.multibody.parsing import Parser
+    from pydrake.multibody.plant import MultibodyPlant
+
+    if str(path).endswith(".urdf"):
+        # the simulators resolve package:// and read mesh formats each its own way: the
+        # inertials are what is loaded here, so the meshes become small boxes
+        import re
+
+        text = re.sub(r"<mesh [^>]*/>", '<box size="0.01 0.01 0.01"/>', Path(path).read_text())
+        path = Path(path).with_name("meshes_as_boxes.urdf")
+        path.write_text(text)
+    mujoco.MjModel.from_xml_path(str(path))
+    if str(path).endswith(".urdf"):
+        client = pybullet.connect(pybullet.DIRECT)
+        try:
+            pybullet.loadURDF(
+                str(path), flags=pybullet.URDF_USE_INERTIA_FROM_FILE, physicsClientId=client
+            )
+        finally:
+            pybullet.disconnect(client)
+    records = []
+
+    class Catch(logging.Handler):
+        def emit(self, record):
+            records.append(record.getMessage())
+
+    if str(path).endswith(".xml"):
+        # Drake's MJCF parser reads only .obj meshes: the inertials are what it loads here
+        import re
+
+        text = re.sub(r"<geom [^>]*mesh=[^>]*/>|<mesh [^>]*/>", "", Path(path).read_text())
+        path = Path(path).with_name("without_meshes.xml")
+        path.write_text(text)
+    handler = Catch()
+    logging.getLogger("drake").addHandler(handler)
+    try:
+        plant = MultibodyPlant(0.0)
+        Parser(plant).AddModels(str(path))
+        plant.Finalize()
+    finally:
+        logging.getLogger("drake").removeHandler(handler)
+    assert not [r for r in records if "inertia" in r.lower() or "mass" in r.lower()], records
+
+
+def test_fix_writes_a_model_every_simulator_loads_even_without_geometry(capsys, tmp_path):
+    # a link whose mesh is missing and whose tensor breaks the triangle inequality, and a
+    # link with a mesh and a negative moment: both fixed, the file loads everywhere
+    v, f = box_faces()
+    write_stl(tmp_path / "m.stl", v, f)
+    path = tmp_path / "r.urdf"
+    path.write_text(
+        """<robot name="r"><link name="base"/>
+        <link name="gone"><inertial><mass value="1"/>
+          <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.5"/></inertial>
+          <collision><geometry><mesh filename="missing.stl"/></geometry></collision></link>
+        <link name="boxed"><inertial><mass value="2.7"/>
+          <inertia ixx="-0.0045" ixy="0" ixz="0" iyy="0.0045" iyz="0" izz="0.0045"/></inertial>
+          <collision><geometry><mesh filename="m.stl"/></geometry></collision></link>
+        <joint name="a" type="revolute"><parent link="base"/><child link="gone"/>
+          <axis xyz="0 0 1"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+        <joint name="b" type="revolute"><parent link="gone"/><child link="boxed"/>
+          <axis xyz="0 0 1"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+        </robot>"""
+    )
+    with pytest.raises(ValueError):
+        mujoco.MjModel.from_xml_path(str(path))
+    fixed = tmp_path / "fixed.urdf"
+    code = main(["doctor", str(path), "--fix", str(fixed)])
+    err = capsys.readouterr().err
+    assert code == 1 and "link 'gone': not computed" in err and "nearest valid" in err
+    assert "still makes" not in err
+    loads_everywhere(fixed)
+
+
+def test_every_vendored_model_fixed_loads_everywhere(capsys, tmp_path):
+    r2d2 = ROBOTS / "urdf_tutorial"
+    shutil.copytree(r2d2, tmp_path / "urdf_tutorial")
+    shutil.copytree(OMX, tmp_path / "omx")
+    models = [
+        (
+            tmp_path / "urdf_tutorial" / "urdf" / "07-physics.urdf",
+            ["--package-path", f"urdf_tutorial={tmp_path / 'urdf_tutorial'}"],
+        ),
+        (tmp_path / "omx" / "open_manipulator_x.xml", []),
+    ]
+    for path, flags in models:
+        fixed = path.with_name("fixed" + path.suffix)
+        main(["doctor", str(path), *flags, "--fix", str(fixed)])
+        err = capsys.readouterr().err
+        assert "still makes" not in err, err
+        loads_everywhere(fixed)

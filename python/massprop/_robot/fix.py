@@ -62,6 +62,12 @@ def _repair(editor: Edits, report: Report, r: LinkReport, minimal: bool) -> Opti
         if r.link.from_geoms and report.model.kind in ("mjcf", "sdf", "usd"):
             return None
         why = "; ".join(r.unchecked) or "no geometry to compute it from"
+        if not r.valid and a is not None and a.rigid.mass > 0 and np.any(a.written):
+            # nothing to compute it from, but an invalid tensor must not stay: the model
+            # would not load; the nearest valid one keeps mass, centre of mass and axes
+            new, change = nearest_valid(a.written)
+            editor.minimal(r.link, new)
+            return f"link '{name}': not computed ({why}): its invalid tensor is moved to the nearest valid one instead (principal moments changed by {change:.3g} of the tensor's Frobenius norm)"
         return f"link '{name}': left as it is ({why})"
     if report.model.kind == "mjcf" and r.link.from_geoms:
         return f"link '{name}': left as it is (MuJoCo weighs it from its geoms: give its visual geoms density=\"0\")"
