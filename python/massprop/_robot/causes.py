@@ -40,6 +40,8 @@ CAUSES = (
     "placeholder",
     "visual_counted",
     "density",
+    "geometry_not_body",
+    "primitive_fit",
 )
 
 
@@ -135,7 +137,7 @@ def diagnose(
         return False, [place], []
     if computed is None or computed.mass <= 0:
         return True, [], []
-    implied = _implied_density(a, computed)
+    implied = _implied_density(a, computed, other)
     if implied:
         causes.append(implied)
     length = _scale(computed)
@@ -169,6 +171,10 @@ def diagnose(
         dens = _density(a, computed, length)
         if dens:
             causes.append(dens)
+    if not causes:
+        fit = _primitive_fit(a, computed)
+        if fit:
+            causes.append(fit)
     return False, _dedupe(causes), []
 
 
@@ -194,8 +200,12 @@ def _mistakes(
     want = expected(a, c)
     t = want.tensor
     out: list[tuple[str, Callable[[], Optional[Written]], Callable[[Written], str]]] = []
+    length = _scale(c)
+    # a length factor shows only in the centre of mass: when both centres are at the
+    # origin (or close), every factor fits it, so none is named
+    com_separates = float(np.linalg.norm(want.com)) * 999 > MATCH * TOLERANCE["com"] * length
     for km, ki, kl in itertools.product((0, 3, -3), (0, 3, -3, 6, -6, 9, -9), (0, 3, -3)):
-        if (km, ki, kl) == (0, 0, 0):
+        if (km, ki, kl) == (0, 0, 0) or (kl and not com_separates):
             continue
 
         def unit(km: int = km, ki: int = ki, kl: int = kl) -> Written:
@@ -210,7 +220,9 @@ def _mistakes(
                     f"inertia ×1e{ki:+d} (trace {_ratio(float(np.trace(a.written)), float(np.trace(t)))} kg·m²)"
                 )
             if kl:
-                bits.append(f"centre of mass ×1e{kl:+d} (lengths in {'mm' if kl == 3 else 'km'}?)")
+                bits.append(
+                    f"centre of mass ×1e{kl:+d} ({_ratio(float(np.linalg.norm(a.rigid.com)), float(np.linalg.norm(want.com)))} m from the origin: lengths in {'mm' if kl == 3 else 'km'}?)"
+                )
             return (
                 "the numbers are "
                 + ", ".join(bits)
@@ -356,6 +368,11 @@ _ROUND = {1.0, 0.1, 0.01, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 10.0, 100.0}
 
 def _placeholder(a: Authored, c: Optional[Rigid]) -> Optional[Cause]:
     w = a.written
+    if w[0, 0] != 0 and bool(np.all(w == w[0, 0])):
+        return Cause(
+            "placeholder",
+            f"all six entries are {w[0, 0]:g}: a tensor of rank one (principal moments {_fmt(moments(w))}), which no body has: a placeholder",
+        )
     d = np.diag(w)
     iso = float(np.abs(w - np.diag(d)).max()) == 0 and d[0] == d[1] == d[2]
     if not iso or float(d[0]) not in _ROUND:
@@ -381,13 +398,31 @@ def _placeholder(a: Authored, c: Optional[Rigid]) -> Optional[Cause]:
 PLAUSIBLE = (1.0, 25000.0)
 
 
-def _implied_density(a: Authored, c: Rigid) -> Optional[Cause]:
-    """The mass for the computed volume gives a density no solid has: a unit factor."""
+def _implied_density(a: Authored, c: Rigid, other: Optional[Rigid] = None) -> Optional[Cause]:
+    """The mass for the computed volume gives a density no solid has: a unit factor,
+    unless the geometry is not the body (the link's other geometry gives a density a
+    solid has, or the authored tensor describes a body much larger than the geometry),
+    which a unit slip in the mass would not explain."""
     if not c.volume or c.volume <= 0 or a.rigid.mass <= 0:
         return None
     rho = a.rigid.mass / c.volume
     if PLAUSIBLE[0] <= rho <= PLAUSIBLE[1]:
         return None
+    said = f"mass {a.rigid.mass:.6g} kg over the computed volume {c.volume:.6g} m³ is a density of {rho:.6g} kg/m³, which no solid has"
+    if other is not None and other.volume and other.volume > 0:
+        rho_other = a.rigid.mass / other.volume
+        if PLAUSIBLE[0] <= rho_other <= PLAUSIBLE[1]:
+            return Cause(
+                "geometry_not_body",
+                f"{said}; over the {other.source} ({other.volume:.6g} m³) it is {rho_other:.6g} kg/m³: the {c.source} does not represent the body (contact shapes?): compute from the other geometry (--from visual)",
+            )
+    k_authored = math.sqrt(max(float(np.trace(a.rigid.inertia)), 0.0) / (2 * a.rigid.mass))
+    k_geometry = _scale(c)
+    if rho > PLAUSIBLE[1] and k_authored > 3 * k_geometry:
+        return Cause(
+            "geometry_not_body",
+            f"{said}, and the authored tensor's radius of gyration ({k_authored:.3g} m) is {k_authored / k_geometry:.3g} times the geometry's ({k_geometry:.3g} m): the authored inertial is of a body much larger than the {c.source}, which does not represent it (a mass in grams would not change the shape)",
+        )
     for k in (3, -3, 6, -6, 9, -9):
         fixed = rho * 10.0**-k
         if PLAUSIBLE[0] <= fixed <= PLAUSIBLE[1]:
@@ -399,6 +434,54 @@ def _implied_density(a: Authored, c: Rigid) -> Optional[Cause]:
         "unit_factor",
         f"mass {a.rigid.mass:.6g} kg over the computed volume {c.volume:.6g} m³ is a density of {rho:.6g} kg/m³, which no solid has",
     )
+
+
+def _primitive_fit(a: Authored, c: Rigid) -> Optional[Cause]:
+    """The authored tensor is a solid cylinder's or box's at the authored mass (what
+    robot-description macros write), of a size far from the geometry's: a primitive
+    approximation with a size off (a decimal slip in a radius or a length)."""
+    m = a.rigid.mass
+    if m <= 0 or c.mass <= 0:
+        return None
+    lam = moments(a.written)
+    if lam[0] <= 0:
+        return None
+    geometry = _box_sides(moments(c.inertia), c.mass)
+    if geometry is None:
+        return None
+    fits = []
+    # a cylinder: two equal moments m(3r² + L²)/12 and the axial one m r²/2
+    for axial, pair in ((0, (1, 2)), (2, (0, 1))):
+        if abs(lam[pair[0]] - lam[pair[1]]) <= 1e-3 * lam[pair[1]]:
+            r2 = 2 * lam[axial] / m
+            l2 = 12 * lam[pair[0]] / m - 3 * r2
+            if l2 >= -1e-12 * r2:
+                r, length = math.sqrt(r2), math.sqrt(max(l2, 0.0))
+                fits.append(
+                    (
+                        f"a solid cylinder of radius {r:.4g} m and length {length:.4g} m",
+                        max(2 * r, length),
+                    )
+                )
+    box = _box_sides(lam, m)
+    if box is not None and not fits:
+        fits.append((f"a solid box of {' × '.join(f'{x:.4g}' for x in box)} m", max(box)))
+    for what, size in fits:
+        ratio = size / max(geometry)
+        if ratio > 3 or ratio < 1 / 3:
+            return Cause(
+                "primitive_fit",
+                f"the authored tensor is exactly that of {what} at the authored mass, {ratio:.3g} times the size of the geometry (whose equivalent box is {' × '.join(f'{x:.4g}' for x in geometry)} m): a primitive approximation with a wrong size (a decimal slip in a radius or a length?)",
+            )
+    return None
+
+
+def _box_sides(lam: np.ndarray, mass: float) -> Optional[list[float]]:
+    """The solid box of ``mass`` with principal moments ``lam`` (m), or None."""
+    sq = [6 * (lam[j] + lam[k] - lam[i]) / mass for i, j, k in ((0, 1, 2), (1, 0, 2), (2, 0, 1))]
+    if min(sq) < -1e-12 * max(sq):
+        return None
+    return [math.sqrt(max(x, 0.0)) for x in sq]
 
 
 def _density(a: Authored, c: Rigid, length: float) -> Optional[Cause]:
