@@ -314,7 +314,7 @@ def _pair(
         moved = float(np.linalg.norm(pa[0].T @ (origin_b - pa[1])))
         turned = _angle(rel)
         if moved > FRAME_TOL[0] or turned > FRAME_TOL[1]:
-            frame = f"B's link frame is {1000 * moved:.4g} mm and {math.degrees(turned):.4g}° from A's (at the zero configuration)"
+            frame = f"B's link frame is {1000 * moved:.4g} mm and {math.degrees(turned):.4g}° from A's at the zero configuration"
     com_b = rel @ ib.com
     inertia_b = rel @ ib.inertia @ rel.T
     p = Pair(
