@@ -523,3 +523,103 @@ def test_every_vendored_model_fixed_loads_everywhere(capsys, tmp_path):
         err = capsys.readouterr().err
         assert "still makes" not in err, err
         loads_everywhere(fixed)
+
+
+def random_urdf(rng, folder, n):
+    """A URDF of two links with random primitives and meshes at random places, with or
+    without an inertial (full tensors, rotated frames)."""
+    v, f = box_faces()
+    write_stl(folder / "box.stl", v * rng.uniform(0.5, 2, 3), f)
+    with open(folder / "box.obj", "w") as fh:
+        for p in (v * rng.uniform(0.5, 2, 3)).tolist():
+            fh.write(f"v {p[0]!r} {p[1]!r} {p[2]!r}\n")
+        for t in f:
+            fh.write(f"f {t[0] + 1} {t[1] + 1} {t[2] + 1}\n")
+
+    def origin():
+        xyz = " ".join(repr(float(x)) for x in rng.uniform(-0.2, 0.2, 3))
+        rpy = " ".join(
+            repr(float(x)) for x in (rng.uniform(-3, 3, 3) if rng.random() < 0.6 else [0, 0, 0])
+        )
+        return f'<origin xyz="{xyz}" rpy="{rpy}"/>'
+
+    def geometry():
+        k = rng.integers(6)
+        x = rng.uniform(0.02, 0.3, 3).tolist()
+        return [
+            f'<box size="{x[0]!r} {x[1]!r} {x[2]!r}"/>',
+            f'<sphere radius="{x[0]!r}"/>',
+            f'<cylinder radius="{x[0]!r}" length="{x[1]!r}"/>',
+            f'<capsule radius="{x[0]!r}" length="{x[1]!r}"/>',
+            f'<mesh filename="box.stl" scale="{x[0] * 5!r} {x[1] * 5!r} {x[2] * 5!r}"/>',
+            '<mesh filename="box.obj"/>',
+        ][k]
+
+    links = []
+    for i in range(2):
+        inertial = ""
+        if rng.random() < 0.85:
+            a = rng.normal(size=(3, 3))
+            t = a @ a.T * 0.01 + np.eye(3) * 0.001
+            if rng.random() < 0.2:
+                t = np.diag([0.01, 0.01, 0.05])  # breaks the triangle inequality
+            six = dict(
+                zip(
+                    ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
+                    (t[0, 0], t[0, 1], t[0, 2], t[1, 1], t[1, 2], t[2, 2]),
+                )
+            )
+            values = " ".join(f'{k}="{float(v)!r}"' for k, v in six.items())
+            mass = float(rng.uniform(0.1, 5))
+            at = origin() if rng.random() < 0.7 else ""
+            inertial = f'<inertial>{at}<mass value="{mass!r}"/><inertia {values}/></inertial>'
+        shapes = ""
+        for _ in range(rng.integers(0, 4)):
+            at = origin() if rng.random() < 0.7 else ""
+            shapes += f"<collision>{at}<geometry>{geometry()}</geometry></collision>"
+        links.append(f'<link name="l{i}">{inertial}{shapes}</link>')
+    joint = (
+        '<joint name="j" type="revolute"><parent link="l0"/><child link="l1"/>'
+        '<origin xyz="0 0 0.5"/><axis xyz="0 0 1"/>'
+        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+    )
+    path = folder / f"random{n}.urdf"
+    path.write_text(f'<robot name="r">{"".join(links)}{joint}</robot>')
+    return path
+
+
+def test_what_pybullet_loads_is_what_the_doctor_says(capsys, tmp_path):
+    import pybullet
+
+    rng = np.random.default_rng(7)
+    compared = 0
+    for n in range(40):
+        path = random_urdf(rng, tmp_path, n)
+        rep, _, _ = doctor(capsys, path)
+        reported = {r["link"]: r["as_loaded"] for r in rep["links"]}
+        for flag, key in (
+            (0, "pybullet"),
+            (pybullet.URDF_USE_INERTIA_FROM_FILE, "pybullet_inertia_from_file"),
+        ):
+            client = pybullet.connect(pybullet.DIRECT)
+            try:
+                body = pybullet.loadURDF(str(path), flags=flag, physicsClientId=client)
+                infos = [pybullet.getDynamicsInfo(body, i, physicsClientId=client) for i in (-1, 0)]
+            finally:
+                pybullet.disconnect(client)
+            for name, info in zip(("l0", "l1"), infos):
+                ours = reported[name][key]["inertial"]
+                r = np.array(pybullet.getMatrixFromQuaternion(info[4])).reshape(3, 3)
+                tensor = r @ np.diag(info[2]) @ r.T
+                assert ours["mass"] == pytest.approx(info[0], rel=1e-12), (path, name, key)
+                assert np.allclose(ours["center_of_mass"], info[3], rtol=0, atol=1e-12)
+                scale = max(np.abs(tensor).max(), 1e-300)
+                assert np.allclose(ours["inertia"], tensor, rtol=0, atol=1e-12 * scale), (
+                    path.read_text(),
+                    name,
+                    key,
+                    ours["inertia"],
+                    tensor,
+                )
+                compared += 1
+    assert compared == 160

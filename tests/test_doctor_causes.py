@@ -126,3 +126,17 @@ def test_all_equal_entries_are_a_placeholder_not_a_unit_factor(capsys, tmp_path)
     r = link(capsys, path)
     assert [c["cause"] for c in r["causes"]] == ["placeholder"], r["causes"]
     assert "rank one" in r["causes"][0]["evidence"]
+
+
+def test_every_cause_is_documented_once():
+    # the causes the doctor names (one definition, in causes.py) are each in the table of
+    # docs/robots.md, and the table names no other
+    import re
+    from pathlib import Path
+
+    from massprop._robot.causes import CAUSES
+
+    doc = (Path(__file__).resolve().parent.parent / "docs" / "robots.md").read_text()
+    table = doc[doc.index("## Causes") : doc.index("## Simulators' rules")]
+    named = re.findall(r"^\| `([a-z_]+)` \|", table, re.M)
+    assert sorted(named) == sorted(CAUSES)

@@ -291,6 +291,13 @@ def _as_loaded(
 ) -> tuple[dict[str, Loaded], list[str]]:
     """What each simulator modelled loads, per link; MJCF's settotalmass applied to the
     authored inertials (what MuJoCo uses), with a note on each."""
+    if model.kind == "urdf":
+        from .bullet import loaded as bullet_loaded
+
+        return {
+            "pybullet": [bullet_loaded(link, False) for link in model.links],
+            "pybullet_inertia_from_file": [bullet_loaded(link, True) for link in model.links],
+        }, []
     if model.kind != "mjcf":
         return {}, []
     rows, k = mujoco_loaded(model, geometry, opts)

@@ -63,12 +63,14 @@ def _whole(report: Report) -> list[str]:
         return []
     out = ["whole robot (root frame, every joint at zero):"]
     heaviest: dict[str, float] = {}
-    for t in report.totals():
+    totals = report.totals()
+    width = max(len(t.column) for t in totals)
+    for t in totals:
         if not t.counted:
-            out.append(f"  {t.column:<17} none of the {len(report.links)} links has one")
+            out.append(f"  {t.column:<{width}} none of the {len(report.links)} links has one")
             continue
         com = _v(t.com) + " m" if t.com is not None else "not known (a link cannot be placed)"
-        line = f"  {t.column:<17} mass {t.mass:.6g} kg, centre of mass {com}"
+        line = f"  {t.column:<{width}} mass {t.mass:.6g} kg, centre of mass {com}"
         if t.left_out:
             line += f"; {len(t.left_out)} of {len(report.links)} links left out"
         out.append(line)
