@@ -13,7 +13,9 @@ from Bullet's sources (bullet3 at pybullet 3.2.7's build: ``UrdfParser.cpp``,
   vertices, the box of their bounds grown by three collision margins of 1 mm); any other
   case the solid box of the union of the shapes' bounds in the inertial frame, grown by
   one margin. Mesh vertices are float32; an STL's hull vertices are snapped to Bullet's
-  hull-computer grid (a 1/10216 of the extent per axis) first.
+  hull-computer grid (a 1/10216 of the extent per axis) first. (Some STL meshes keep
+  their points unsnapped in PyBullet, for a reason not found: on public robots, 34 of
+  3011 links differ by up to 3e-4 of the tensor.)
 - ``<contact><inertia_scaling value>`` scales the tensor.
 COLLADA and other mesh formats are not modelled (said as not known)."""
 
@@ -201,6 +203,8 @@ class _Bounds:
         used = mesh.vertices[np.unique(mesh.faces)]
         points = used.astype(np.float32).astype(np.float64) * np.asarray(s.scale, dtype=float)
         if ext == ".stl":
+            # the hull computer snaps the points to its grid (a few meshes keep their
+            # points as they are: a detail not modelled, up to 3e-4 of the tensor)
             return cls._hull(_snapped(points), snapped=True)
         # an OBJ is a compound of hulls: their bounds are the points' grown by two margins
         low, high = points.min(axis=0) - 2 * MARGIN, points.max(axis=0) + 2 * MARGIN
