@@ -525,9 +525,10 @@ def test_every_vendored_model_fixed_loads_everywhere(capsys, tmp_path):
         loads_everywhere(fixed)
 
 
-def random_urdf(rng, folder, n):
+def random_urdf(rng, folder, n, bad_tensors=True):
     """A URDF of two links with random primitives and meshes at random places, with or
-    without an inertial (full tensors, rotated frames)."""
+    without an inertial (full tensors, rotated frames; ``bad_tensors``: some that break
+    the triangle inequality)."""
     v, f = box_faces()
     write_stl(folder / "box.stl", v * rng.uniform(0.5, 2, 3), f)
     with open(folder / "box.obj", "w") as fh:
@@ -561,7 +562,16 @@ def random_urdf(rng, folder, n):
         if rng.random() < 0.85:
             a = rng.normal(size=(3, 3))
             t = a @ a.T * 0.01 + np.eye(3) * 0.001
-            if rng.random() < 0.2:
+            if not bad_tensors:
+                # a box's moments about random axes: always physically valid
+                sides = rng.uniform(0.05, 0.5, 3) ** 2
+                q, _ = np.linalg.qr(a)
+                t = (
+                    q
+                    @ np.diag([sides[1] + sides[2], sides[0] + sides[2], sides[0] + sides[1]])
+                    @ q.T
+                )
+            elif rng.random() < 0.2:
                 t = np.diag([0.01, 0.01, 0.05])  # breaks the triangle inequality
             six = dict(
                 zip(
@@ -623,3 +633,38 @@ def test_what_pybullet_loads_is_what_the_doctor_says(capsys, tmp_path):
                 )
                 compared += 1
     assert compared == 160
+
+
+def test_what_mujoco_loads_of_a_urdf_is_what_the_doctor_says(capsys, tmp_path):
+    # MuJoCo's URDF import: inertials as written, links without one weighed from their
+    # collision geoms, links on fixed joints fused into their parents
+    rng = np.random.default_rng(11)
+    compared = 0
+    for n in range(30):
+        path = random_urdf(rng, tmp_path, n, bad_tensors=False)
+        if n % 3 == 0:
+            # a third with a fixed joint: l1 fused into l0
+            path.write_text(path.read_text().replace('type="revolute"', 'type="fixed"'))
+        try:
+            m = mujoco.MjModel.from_xml_path(str(path))
+        except ValueError:
+            continue  # MuJoCo refuses it (a bad tensor): the verdicts' business
+        rep, _, _ = doctor(capsys, path)
+        rows = {r["link"]: r["as_loaded"]["mujoco"] for r in rep["links"]}
+        bodies = {m.body(i).name: i for i in range(1, m.nbody)}
+        for name, row in rows.items():
+            if row["inertial"] is None:
+                assert name not in bodies, (name, row["from"])  # fused, as said
+                continue
+            i = bodies[name]
+            got = row["inertial"]
+            assert got["mass"] == pytest.approx(m.body_mass[i], rel=1e-6), (path.read_text(), name)
+            assert np.allclose(got["center_of_mass"], m.body_ipos[i], rtol=1e-6, atol=1e-9)
+            lam = np.sort(np.linalg.eigvalsh(np.array(got["inertia"])))
+            assert np.allclose(lam, np.sort(m.body_inertia[i]), rtol=1e-5, atol=1e-12), (
+                name,
+                lam,
+                m.body_inertia[i],
+            )
+            compared += 1
+    assert compared >= 15

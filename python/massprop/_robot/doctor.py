@@ -293,8 +293,10 @@ def _as_loaded(
     authored inertials (what MuJoCo uses), with a note on each."""
     if model.kind == "urdf":
         from .bullet import loaded as bullet_loaded
+        from .mujoco_urdf import loaded as mujoco_urdf
 
         return {
+            "mujoco": mujoco_urdf(model, geometry, opts),
             "pybullet": [bullet_loaded(link, False) for link in model.links],
             "pybullet_inertia_from_file": [bullet_loaded(link, True) for link in model.links],
         }, []

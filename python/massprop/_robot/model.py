@@ -107,6 +107,8 @@ class Link:
     #: the link it hangs from (URDF: its parent joint's parent; MJCF: the enclosing
     #: body); None for a root or when the reader does not know
     parent_link: Optional[str] = None
+    #: URDF: the type of the joint it is the child of (None for a root)
+    joint_type: Optional[str] = None
     #: URDF: links with mass merged into it by reduced fixed joints (the conversion then
     #: gives a massless link their mass)
     merged_mass: bool = False

@@ -38,8 +38,10 @@ def _link(r: LinkReport) -> list[str]:
         lines.append(f"  computed   {_rigid(r.computed)}")
         lines.append(f"             from {r.computed.source}")
     for sim, (inertial, why) in r.as_loaded.items():
-        said = _rigid(inertial) if inertial is not None else "not known"
-        lines.append(f"  as loaded  by {sim}: {said}")
+        if inertial is None:
+            lines.append(f"  as loaded  by {sim}: {why}")
+            continue
+        lines.append(f"  as loaded  by {sim}: {_rigid(inertial)}")
         lines.append(f"             {why}")
     sims = " · ".join(f"{k} {v.action}" for k, v in r.simulators.items())
     lines.append(f"  simulators {sims}")

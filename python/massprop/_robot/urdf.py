@@ -25,6 +25,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     parents: dict[str, str] = {}
     reduced_children: dict[str, list[str]] = {}
     parent_of: dict[str, str] = {}
+    joint_of: dict[str, str] = {}
     kept = _preserved_joints(root)
     for j in root.findall("joint"):
         child = j.find("child")
@@ -37,6 +38,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
         parent = j.find("parent")
         if parent is not None:
             parent_of[child.get("link", "")] = parent.get("link", "")
+        joint_of[child.get("link", "")] = j.get("type", "")
         if reduced:
             parent = j.find("parent")
             if parent is not None:
@@ -50,6 +52,7 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
         link.moving = name in moving
         link.parent = parents.get(name, "root")
         link.parent_link = parent_of.get(name)
+        link.joint_type = joint_of.get(name)
         for role in ("collision", "visual"):
             for g in e.findall(role):
                 try:
