@@ -668,3 +668,24 @@ def test_what_mujoco_loads_of_a_urdf_is_what_the_doctor_says(capsys, tmp_path):
             )
             compared += 1
     assert compared >= 15
+
+
+def test_a_float32_seam_of_one_step_is_welded_with_a_note(capsys, tmp_path):
+    # the top face's copies of its vertices are one float32 step from the others: in a
+    # binary STL two roundings of one vertex; welded at that step, it is the closed box
+    v, f = box_faces()
+    v = v + 10.0  # far from the origin, where a float32 step is about 1e-6 m
+    top = sorted({int(i) for t in f for i in t if v[i][2] > 10.05})
+    copies = {i: len(v) + k for k, i in enumerate(top)}
+    moved = np.nextafter(v[top].astype(np.float32), np.float32(20)).astype(np.float64)
+    v = np.vstack([v, moved])
+    f = np.array([[copies[i] for i in t] if all(v[i][2] > 10.05 for i in t) else t for t in f])
+    write_stl(tmp_path / "m.stl", v, f)
+    urdf = one_mesh_urdf(tmp_path, "m.stl")
+    link = {r["link"]: r for r in doctor(capsys, urdf)[0]["links"]}["l"]
+    assert link["computed"] is not None and link["status"] != "unchecked", link
+    assert any("float32" in n and "one vertex" in n for n in link["notes"]), link["notes"]
+    # a real hole is not welded away
+    write_stl(tmp_path / "m.stl", v, f[1:])
+    link = {r["link"]: r for r in doctor(capsys, urdf)[0]["links"]}["l"]
+    assert link["status"] == "unchecked"

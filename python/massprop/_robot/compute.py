@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import replace
-from typing import TYPE_CHECKING, Optional, Union
+from typing import TYPE_CHECKING, Any, Optional, Union
 
 import numpy as np
 
@@ -105,7 +105,6 @@ class Geometry:
 
     def _mesh(self, s: Shape, density: Density) -> Rigid:
         from .._mesh import Mesh, load
-        from .._props import mass_properties
 
         path = s.mesh or ""
         try:
@@ -131,9 +130,9 @@ class Geometry:
             if s.inertia == "shell":
                 options["mode"] = "shell"
                 options["areal_density"] = density_value(density)
-                p = mass_properties(placed, unit="m", **options)  # type: ignore[arg-type]
             else:
-                p = mass_properties(placed, density=density, unit="m", **options)  # type: ignore[arg-type]
+                options["density"] = density
+            p, welded = _integrated(placed, mesh.storage, options)
         except (MassPropError, OSError) as err:
             reason = "no such file" if isinstance(err, FileNotFoundError) else str(err)
             raise MassPropError(f"{path}: {reason.removeprefix(f'{path}: ')}") from None
@@ -145,7 +144,35 @@ class Geometry:
             os.path.basename(path),
         )
         out.notes.extend(p.warnings)
+        if welded:
+            out.notes.append(
+                f"{os.path.basename(path)} stores float32 coordinates: its vertices within {welded:.3g} m (one float32 step at its size) are one vertex, which closes it"
+            )
         return out
+
+
+def _integrated(
+    mesh: Mesh, storage: Optional[str], options: dict[str, object]
+) -> tuple[Any, float]:
+    """The mesh's mass properties, and the weld tolerance used (0: none). A float32
+    file's mesh that is open only by seams one float32 step wide (two copies of a vertex
+    rounded apart) is welded at that step before being called open."""
+    from .._props import mass_properties
+
+    try:
+        return mass_properties(mesh, unit="m", **options), 0.0  # type: ignore[arg-type]
+    except MassPropError as err:
+        if (
+            storage != "float32"
+            or options.get("weld_tolerance")
+            or "closed surface" not in str(err)
+        ):
+            raise
+        step = 2.0 * float(np.abs(mesh.vertices).max()) * 2.0**-23
+        try:
+            return mass_properties(mesh, unit="m", **{**options, "weld_tolerance": step}), step  # type: ignore[arg-type]
+        except MassPropError:
+            raise err from None
 
 
 def _primitive(s: Shape, rho: float) -> Rigid:
