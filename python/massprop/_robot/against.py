@@ -238,13 +238,16 @@ def _hangs_from(links: dict[str, LinkReport], name: str, ancestor: str, only: se
 
 
 def used(r: LinkReport) -> Optional[Rigid]:
-    """The inertial the link's simulator takes: authored, else loaded, else computed."""
+    """The inertial the link's simulator takes: the authored one; for a body its format
+    weighs from its geometry (MJCF without <inertial>, SDFormat auto, USD without mass),
+    what MuJoCo loads, else the computed one; None for a link without an inertial
+    (each simulator then does something else: see the verdicts)."""
     if r.link.authored is not None and not r.link.from_geoms:
         return r.link.authored.rigid
-    for loaded, _ in r.as_loaded.values():
-        if loaded is not None:
-            return loaded
-    return r.computed
+    if not r.link.from_geoms:
+        return None
+    loaded = r.as_loaded.get("mujoco", (None, ""))[0]
+    return loaded if loaded is not None else r.computed
 
 
 def _mass(r: LinkReport) -> Optional[float]:
