@@ -328,3 +328,59 @@ def _move(element):
         return f'pos="{x + 0.02!r} {y!r} {z!r}"'
 
     return re.sub(r'pos="([^"]*)"', moved, element, count=1)
+
+
+def test_mapping_mistakes_are_said(capsys, tmp_path):
+    (tmp_path / "a.urdf").write_text(urdf())
+    (tmp_path / "b.xml").write_text(mjcf())
+    a, b = str(tmp_path / "a.urdf"), str(tmp_path / "b.xml")
+    mapping = tmp_path / "map.txt"
+    for text, said in (
+        ("nosuch upper\n", "'nosuch', which A has no link called"),
+        ("upper lower\nlower lower\n", "maps two links of A to 'lower'"),
+    ):
+        mapping.write_text(text)
+        assert main(["doctor", a, "--against", b, "--map", str(mapping)]) == 1
+        assert said in capsys.readouterr().err
+
+
+def test_what_was_not_compared_is_exit_3_not_agreement(capsys, tmp_path):
+    empty = tmp_path / "e.xml"
+    empty.write_text("<mujoco><worldbody/></mujoco>")
+    assert main(["doctor", str(empty), "--against", str(empty)]) == 3
+    assert "not read" in capsys.readouterr().out
+
+
+def test_a_massless_frame_below_does_not_stop_a_merge(capsys, tmp_path):
+    tool = (
+        '<link name="tool"><inertial><origin xyz="0 0 0"/><mass value="0.3"/>'
+        '<inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>'
+        '<joint name="j_tool" type="fixed"><parent link="lower"/><child link="tool"/></joint>'
+        '<link name="tcp"/><joint name="j_tcp" type="fixed"><parent link="tool"/><child link="tcp"/>'
+        '<origin xyz="0 0 0.1"/></joint>'
+    )
+    m1, c1, t1 = ARM[1][1], np.array(ARM[1][2]), ARM[1][3]
+    m = m1 + 0.3
+    c = m1 * c1 / m
+    i1 = np.array([[t1[0], t1[3], t1[4]], [t1[3], t1[1], t1[5]], [t1[4], t1[5], t1[2]]])
+
+    def shift(i, mass, p):
+        d = p - c
+        return i + mass * (d @ d * np.eye(3) - np.outer(d, d))
+
+    t = shift(i1, m1, c1) + shift(np.eye(3) * 1e-4, 0.3, np.zeros(3))
+    six = [float(t[i, j]) for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))]
+    pos = " ".join(repr(float(x)) for x in c)
+    fused = f'<inertial pos="{pos}" mass="{m!r}" fullinertia="{" ".join(map(repr, six))}"/>'
+    rep, code, pairs = against(
+        capsys, tmp_path, urdf(extra=tool), mjcf(body_extra={"lower": fused})
+    )
+    assert pairs["lower"]["same"] and pairs["lower"]["merged"]["links"] == ["tool", "tcp"]
+
+
+def test_a_moved_centre_of_mass_is_not_called_a_unit_when_a_is_at_the_origin(capsys, tmp_path):
+    # A's 'upper' centred on its origin; B's in grams (×1000 mass and tensor) and 0.3 m off
+    at_origin = planted(0, com=(0.0, 0.0, 0.0))
+    grams = planted(0, com=(0.3, 0.0, 0.0), mass=2000.0, tensor=tuple(1000 * x for x in ARM[0][3]))
+    rep, code, pairs = against(capsys, tmp_path, urdf(at_origin), mjcf(grams))
+    assert "units" not in causes(pairs["upper"]) and "center_of_mass" in causes(pairs["upper"])

@@ -153,10 +153,66 @@ def test_settotalmass_scales_every_body_as_mujoco_does(capsys, tmp_path):
         assert got["mass"] == pytest.approx(mass, rel=1e-12)
         assert np.allclose(np.sort(np.linalg.eigvalsh(got["inertia"])), lam, rtol=1e-12)
     assert rep["whole"]["mujoco as loaded"]["mass"] == pytest.approx(14.0, rel=1e-12)
-    # the authored inertial is shown as MuJoCo uses it, and says the scale
+    # the authored inertial is checked as written (what --fix writes back), with the scale
+    # said; what MuJoCo uses is its column
     head = reported["head"]
-    assert head["authored"]["mass"] == pytest.approx(bodies["head"][0], rel=1e-12)
+    assert head["authored"]["mass"] == 3.0
     assert any("settotalmass" in n for n in head["notes"])
+
+
+def test_settotalmass_leaves_right_inertials_right(capsys, tmp_path):
+    # two 0.2 m boxes of 1 kg with the right tensors, scaled by MuJoCo to 20 kg in all
+    six = " ".join(["0.006666666666666667"] * 3)
+    body = (
+        '<body name="{}" pos="{} 0 0"><joint/><inertial pos="0 0 0" mass="1" diaginertia="{}"/>'
+        '<geom type="box" size=".1 .1 .1"/></body>'
+    )
+    bodies_xml = body.format("a", 0, six) + body.format("b", 1, six)
+    path = tmp_path / "stm.xml"
+    path.write_text(
+        f'<mujoco><compiler settotalmass="20"/><worldbody>{bodies_xml}</worldbody></mujoco>'
+    )
+    rep, code, _ = doctor(capsys, path)
+    assert code == 0 and rep["counts"]["ok"] == 2, rep["links"][0]
+    _, bodies = compiled(path)
+    assert [r["as_loaded"]["mujoco"]["inertial"]["mass"] for r in rep["links"]] == [
+        pytest.approx(bodies["a"][0]),
+        pytest.approx(bodies["b"][0]),
+    ]
+    out = tmp_path / "fixed.xml"
+    assert main(["doctor", str(path), "--fix", str(out)]) == 0
+    assert 'mass="1"' in out.read_text()  # nothing to fix: the masses stay as written
+
+
+def test_a_moving_body_weighed_from_nothing_is_refused_as_mujoco_refuses_it(capsys, tmp_path):
+    path = tmp_path / "zero.xml"
+    path.write_text(
+        '<mujoco><worldbody><body name="v"><joint/><geom size=".1" density="0"/></body>'
+        "</worldbody></mujoco>"
+    )
+    with pytest.raises(ValueError, match="mjMINVAL"):
+        mujoco.MjModel.from_xml_path(str(path))
+    rep, code, _ = doctor(capsys, path)
+    assert code == 1 and rep["links"][0]["simulators"]["mujoco"] == "reject"
+    assert rep["links"][0]["status"] == "invalid"
+
+
+def test_numbers_out_of_float_range_are_not_known_not_a_crash(capsys, tmp_path):
+    path = tmp_path / "big.xml"
+    path.write_text(
+        '<mujoco><worldbody><body name="e"><joint/>'
+        '<geom type="ellipsoid" size="1e200 1e200 1e200"/></body></worldbody></mujoco>'
+    )
+    code = main(["doctor", str(path)])
+    out = capsys.readouterr()
+    assert code in (1, 3) and "Traceback" not in out.err
+    main(["doctor", str(path), "--format", "json"])
+
+    def refuse(constant):
+        raise AssertionError(f"{constant} is not JSON")
+
+    rep = json.loads(capsys.readouterr().out, parse_constant=refuse)
+    assert rep["links"][0]["as_loaded"]["mujoco"]["inertial"] is None
 
 
 def test_legacy_mesh_inertia_is_what_mujoco_loads(capsys, tmp_path):
@@ -689,3 +745,117 @@ def test_a_float32_seam_of_one_step_is_welded_with_a_note(capsys, tmp_path):
     write_stl(tmp_path / "m.stl", v, f[1:])
     link = {r["link"]: r for r in doctor(capsys, urdf)[0]["links"]}["l"]
     assert link["status"] == "unchecked"
+
+
+def test_a_model_whose_compiler_is_in_an_included_file_is_relocated(capsys, tmp_path):
+    # scene.xml includes parts/robot.xml, which holds <compiler meshdir="assets"> (MuJoCo
+    # takes it relative to the main file's folder) and a body with a mesh
+    (tmp_path / "assets").mkdir()
+    (tmp_path / "parts").mkdir()
+    v, f = box_faces()
+    write_stl(tmp_path / "assets" / "cube.stl", v, f)
+    (tmp_path / "parts" / "robot.xml").write_text(
+        '<mujoco><compiler meshdir="assets"/><asset><mesh file="cube.stl"/></asset>'
+        '<worldbody><body name="b"><joint/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>'
+        '<geom type="mesh" mesh="cube"/></body></worldbody></mujoco>'
+    )
+    scene = tmp_path / "scene.xml"
+    scene.write_text('<mujoco><include file="parts/robot.xml"/></mujoco>')
+    mujoco.MjModel.from_xml_path(str(scene))  # as published, it loads
+    out = tmp_path / "out" / "scene.xml"
+    out.parent.mkdir()
+    main(["doctor", str(scene), "--fix", str(out)])
+    capsys.readouterr()
+    m = mujoco.MjModel.from_xml_path(str(out))  # finds the include and the mesh
+    assert m.nbody == 2
+
+
+def test_a_body_that_attaches_itself_is_copied_once(capsys, tmp_path):
+    path = tmp_path / "self.xml"
+    path.write_text(
+        '<mujoco><worldbody><body name="x"><joint/><geom size=".1"/>'
+        '<attach body="x" prefix="p"/></body></worldbody></mujoco>'
+    )
+    _, bodies = compiled(path)
+    rep, code, _ = doctor(capsys, path)
+    assert {r["link"] for r in rep["links"]} == set(bodies) == {"x", "px"}
+
+
+def test_an_attached_body_keeps_the_class_its_own_model_gives_it(capsys, tmp_path):
+    (tmp_path / "child.xml").write_text(
+        '<mujoco model="c"><default><default class="heavy"><geom density="5000"/></default>'
+        '</default><worldbody><body name="k" childclass="heavy"><body name="in"><joint/>'
+        '<geom size=".1"/></body></body></worldbody></mujoco>'
+    )
+    path = tmp_path / "main.xml"
+    path.write_text(
+        '<mujoco><asset><model name="c" file="child.xml"/></asset><worldbody>'
+        '<body name="b"><joint/><geom size=".1"/><attach model="c" body="in" prefix="c-"/></body>'
+        "</worldbody></mujoco>"
+    )
+    _, bodies = compiled(path)
+    rep, _, _ = doctor(capsys, path)
+    got = {r["link"]: r["as_loaded"]["mujoco"]["inertial"]["mass"] for r in rep["links"]}
+    assert got["c-in"] == pytest.approx(bodies["c-in"][0], rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "replicate, said",
+    [
+        ('<replicate count="1000000" offset="1 0 0">', "more than the doctor reads"),
+        (
+            '<replicate count="400" offset="1 0 0"><replicate count="400" offset="0 1 0">',
+            "160000 copies",
+        ),
+        ('<replicate count="1.5" offset="1 0 0">', "not a whole number"),
+    ],
+)
+def test_replicates_that_mujoco_or_memory_refuse_are_refused_at_once(
+    capsys, tmp_path, replicate, said
+):
+    close = "</replicate>" * replicate.count("<replicate")
+    path = tmp_path / "r.xml"
+    path.write_text(
+        f'<mujoco><worldbody>{replicate}<body name="b"><joint/><geom size=".1"/></body>{close}'
+        "</worldbody></mujoco>"
+    )
+    assert main(["doctor", str(path)]) == 1
+    assert said in capsys.readouterr().err
+
+
+def test_two_links_of_one_name_are_refused_as_mujoco_refuses_them(capsys, tmp_path):
+    path = tmp_path / "dup.xml"
+    path.write_text(
+        '<mujoco><worldbody><body name="a"><joint/><geom size=".1"/></body>'
+        '<body name="a"><joint/><geom size=".1"/></body></worldbody></mujoco>'
+    )
+    with pytest.raises(ValueError, match="repeated name"):
+        mujoco.MjModel.from_xml_path(str(path))
+    assert main(["doctor", str(path)]) == 1
+    assert "two links are named 'a'" in capsys.readouterr().err
+
+
+def test_an_include_beside_the_including_file_is_found_as_mujoco_finds_it(capsys, tmp_path):
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "a.xml").write_text('<mujoco><include file="b.xml"/></mujoco>')
+    (tmp_path / "sub" / "b.xml").write_text(
+        '<mujoco><worldbody><body name="n"><joint/><geom size=".1"/></body></worldbody></mujoco>'
+    )
+    path = tmp_path / "main.xml"
+    path.write_text('<mujoco><include file="sub/a.xml"/></mujoco>')
+    _, bodies = compiled(path)
+    rep, code, _ = doctor(capsys, path)
+    assert code == 0 and {r["link"] for r in rep["links"]} == set(bodies) == {"n"}
+
+
+def test_a_zero_tensor_with_a_mass_too_small_is_left_with_a_note(capsys, tmp_path):
+    path = tmp_path / "sub.xml"
+    path.write_text(
+        '<mujoco><worldbody><body name="s"><joint/><inertial pos="0 0 0" mass="1e-310" '
+        'diaginertia="0 0 0"/><geom type="box" size=".1 .1 .1"/></body></worldbody></mujoco>'
+    )
+    out = tmp_path / "out.xml"
+    assert main(["doctor", str(path), "--fix", str(out), "--minimal"]) == 1
+    err = capsys.readouterr().err
+    # no tensor of 1e-310 × the box's (a subnormal around 6.7e-313) is written
+    assert "below what simulators take" in err and "e-313" not in out.read_text()

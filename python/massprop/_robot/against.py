@@ -98,13 +98,30 @@ class Comparison:
         """Links found on one side only, merged into a matched link: name → that link."""
         return {n: p.a for p in self.pairs if p.merged for n in p.merged[1]}
 
-    @property
-    def same(self) -> bool:
+    def unread(self) -> list[str]:
+        """What either description's simulator creates that was not read."""
+        return [f"A: {u}" for u in self.a.unread] + [f"B: {u}" for u in self.b.unread]
+
+    def exit_code(self) -> int:
+        """0: they agree and all was compared; 1: they differ; 3: nothing found to
+        differ, but something was not compared (a link without an inertial, a body not
+        read)."""
+        if not self.same_compared():
+            return 1
+        return 3 if self.unknown or self.unread() else 0
+
+    def same_compared(self) -> bool:
+        """Every compared link agrees and no link with mass is in one only."""
         merged = self.merged_into()
         heavy = [
             m for n, m in (*self.only_a.items(), *self.only_b.items()) if m and n not in merged
         ]
-        return all(p.same for p in self.pairs) and not heavy and not self.unknown
+        return all(p.same for p in self.pairs) and not heavy
+
+    @property
+    def same(self) -> bool:
+        """The two agree, and everything was compared."""
+        return self.exit_code() == 0
 
     def to_dict(self) -> dict[str, Any]:
         ta, tb = self.totals()
@@ -117,6 +134,7 @@ class Comparison:
             "only_in_a": self.only_a,
             "only_in_b": self.only_b,
             "not_compared": self.unknown,
+            "unread": self.unread(),
         }
 
 
@@ -196,7 +214,9 @@ def _merged(
         merged = used(base) or Rigid(0.0, np.zeros(3), np.zeros((3, 3)))
         for n in below:
             extra, pose = used(own[n]), own[n].link.pose
-            if extra is None or pose is None:
+            if extra is None:
+                continue  # no inertial: it adds nothing
+            if pose is None:
                 break
             # the extra link in the base link's frame
             rot = base.link.pose[0].T @ pose[0]
@@ -270,6 +290,14 @@ def _match(a: Report, b: Report, mapping: dict[str, str]) -> list[tuple[str, str
     loose: dict[str, str] = {}
     for n in names_b:
         loose.setdefault(_key(n), n)
+    names_a = {r.link.name for r in a.links}
+    unknown = sorted(set(mapping) - names_a)
+    if unknown:
+        raise MassPropError(f"the mapping names '{unknown[0]}', which A has no link called")
+    targets = list(mapping.values())
+    twice = sorted({t for t in targets if targets.count(t) > 1})
+    if twice:
+        raise MassPropError(f"the mapping maps two links of A to '{twice[0]}'")
     out, taken = [], set()
     for r in a.links:
         n = r.link.name
@@ -414,8 +442,11 @@ def _unit(a: Rigid, b: Rigid) -> Optional[Difference]:
             for kt in (1.0, 1e3, 1e-3, 1e6, 1e-6, 1e9, 1e-9):
                 if km == kl == kt == 1.0:
                     continue
+                if kl != 1.0 and not np.any(a.com):
+                    continue  # a length factor cannot show at the origin: not named
                 ok = abs(a.mass * km - b.mass) <= MASS_TOL * b.mass
-                ok = ok and _rel(a.com * kl, b.com) <= 1e-3 if np.any(a.com) else ok
+                if np.any(a.com) or np.any(b.com):
+                    ok = ok and _rel(a.com * kl, b.com) <= 1e-3
                 ok = ok and _rel(a.inertia * km * kt, b.inertia) <= TENSOR_TOL
                 if ok:
                     return Difference(
@@ -484,8 +515,16 @@ def render(c: Comparison) -> str:
     ta, tb = c.totals()
     diff = f" ({100 * (tb / ta - 1):+.3g} %)" if ta else ""
     out.append(f"total mass: A {ta:.6g} kg, B {tb:.6g} kg{diff}")
+    for u in c.unread():
+        out.append(f"not read: {u}")
     n = sum(not p.same for p in c.pairs)
-    out.append(
-        "the two descriptions agree" if c.same else f"{n} of {len(c.pairs)} matched links differ"
-    )
+    code = c.exit_code()
+    if code == 0:
+        out.append("the two descriptions agree")
+    elif code == 3:
+        out.append(
+            f"no difference found in what was compared, but {len(c.unknown)} matched link(s) were not compared and {len(c.unread())} thing(s) not read"
+        )
+    else:
+        out.append(f"{n} of {len(c.pairs)} compared links differ")
     return "\n".join(out) + "\n"

@@ -101,7 +101,9 @@ class Geometry:
             r = _primitive(s, rho)
         if s.mass is not None:
             r = r.with_mass(s.mass)
-        return r.moved(s.rotation, s.translation)
+        # sizes out of float range give inf and NaN here: the callers check finite()
+        with np.errstate(over="ignore", invalid="ignore"):
+            return r.moved(s.rotation, s.translation)
 
     def _mesh(self, s: Shape, density: Density) -> Rigid:
         from .._mesh import Mesh, load

@@ -19,7 +19,7 @@ from .loaded import Loaded
 from .loaded import mujoco as mujoco_loaded
 from .model import Link, Model, numbers
 from .rigid import Rigid
-from .rules import Options, Verdict, physically_valid, verdicts
+from .rules import MJ_MINVAL, Options, Verdict, physically_valid, verdicts
 from .whole import Total, total
 
 KINDS = {"robot": "urdf", "sdf": "sdf", "mujoco": "mjcf"}
@@ -49,9 +49,25 @@ def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
         )
     reader = {"urdf": urdf.read, "sdf": sdf.read, "mjcf": mjcf.read}[kind]
     try:
-        return reader(path, text, root, packages or {})
+        model = reader(path, text, root, packages or {})
+        _unique_names(model)
     except MassPropError as err:
         raise MassPropError(f"{path}: {err}") from None
+    return model
+
+
+def _unique_names(model: Model) -> None:
+    """Simulators refuse two links of one name (MuJoCo: "repeated name"; urdfdom); an
+    SDFormat world may hold two models with links of one name."""
+    if model.kind not in ("urdf", "mjcf"):
+        return
+    seen: set[str] = set()
+    for link in model.links:
+        if link.name in seen:
+            raise MassPropError(
+                f"two links are named '{link.name}' (the simulators refuse a repeated name)"
+            )
+        seen.add(link.name)
 
 
 _PREFIX = re.compile(r"</?([A-Za-z_][\w.-]*):|\s([A-Za-z_][\w.-]*):[\w.-]+\s*=")
@@ -264,6 +280,7 @@ def examine(
     computed: dict[str, Rigid] = {}
     opts = options(model)
     loaded, also_unread = _as_loaded(model, geometry, opts)
+    loaded = _finite_rows(loaded)
     for i, link in enumerate(model.links):
         scaled = model.total_mass is not None and link.from_geoms and "mujoco" in loaded
         own = loaded["mujoco"][i][0] if scaled else None
@@ -271,6 +288,8 @@ def examine(
             model, link, geometry, source, by_mass, opts, own.mass if own is not None else None
         )
         r.as_loaded = {sim: rows[i] for sim, rows in loaded.items()}
+        if model.kind == "mjcf":
+            _mujoco_weighs(r, opts)
         if c is not None and not r.unchecked:
             computed[link.name] = c
         reports.append(r)
@@ -310,13 +329,43 @@ def _as_loaded(
             f'<compiler settotalmass="{model.total_mass:g}">: the scale MuJoCo applies to every body is not known (a body could not be weighed), so no mass is checked'
         ]
     for link in model.links:
-        a = link.authored
-        if a is not None and not link.from_geoms:
-            link.authored = replace(a, rigid=a.rigid.with_mass(a.rigid.mass * k))
-            link.notes.append(
-                f'<compiler settotalmass="{model.total_mass:g}">: MuJoCo scales every body by {k:.6g}; the authored inertial is shown scaled (as written: mass {a.rigid.mass:.6g} kg)'
-            )
+        # the file's numbers are checked as written (what --fix writes back); what MuJoCo
+        # uses, scaled, is its column
+        link.notes.append(
+            f'<compiler settotalmass="{model.total_mass:g}">: MuJoCo scales every body by {k:.6g} (its "as loaded" column)'
+        )
     return {"mujoco": rows}, []
+
+
+def _finite_rows(loaded: dict[str, Loaded]) -> dict[str, Loaded]:
+    """Each column with its rows out of float range said as not known."""
+    out: dict[str, Loaded] = {}
+    for sim, rows in loaded.items():
+        out[sim] = [
+            (r, why)
+            if r is None or finite(r)
+            else (
+                None,
+                "not known: its numbers are out of float range (sizes or scales too large?)",
+            )
+            for r, why in rows
+        ]
+    return out
+
+
+def _mujoco_weighs(r: LinkReport, opts: Options) -> None:
+    """A moving MJCF body MuJoCo weighs from its geoms is refused when what it weighs is
+    below mjMINVAL (no geom with mass, or only weightless ones)."""
+    loaded, _ = r.as_loaded.get("mujoco", (None, ""))
+    if loaded is None or not r.link.moving or not r.link.from_geoms:
+        return
+    lam = np.linalg.eigvalsh((loaded.inertia + loaded.inertia.T) / 2)
+    if loaded.mass < MJ_MINVAL or lam[0] < MJ_MINVAL:
+        r.simulators["mujoco"] = Verdict(
+            "reject",
+            f"weighed from its geoms: mass {loaded.mass:.6g} kg, smallest moment {lam[0]:.6g} kg·m²; mass and inertia of moving bodies must be larger than mjMINVAL = {MJ_MINVAL:g}",
+        )
+        r.valid = False
 
 
 def _rigid_dict(r: Optional[Rigid]) -> Optional[dict[str, Any]]:

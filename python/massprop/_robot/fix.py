@@ -10,7 +10,7 @@ import numpy as np
 from .doctor import LinkReport, Report, finite
 from .model import Model
 from .rigid import Rigid
-from .rules import physically_valid
+from .rules import MJ_MINVAL, physically_valid
 from .usd import UsdEditor
 from .write import Editor, nearest_valid
 
@@ -30,9 +30,15 @@ def repaired(report: Report, *, minimal: bool = False) -> tuple[Edits, list[str]
 
     editor = editor_of(report.model)
     notes = []
+    seen: set[int] = set()
     for r in report.links:
         if r.ok:
             continue
+        if r.link.element is not None and not isinstance(r.link.element, str):
+            # the copies a <replicate> makes share one element: one edit, one note
+            if id(r.link.element) in seen:
+                continue
+            seen.add(id(r.link.element))
         try:
             note = _repair(editor, report, r, minimal)
         except MassPropError as err:
@@ -84,6 +90,9 @@ def _zero_tensor(editor: Edits, r: LinkReport) -> str:
     is written when there is one; a tiny one would be subnormal, which simulators
     refuse as they refuse zero."""
     name = r.link.name
+    a = r.link.authored
+    if a is not None and r.link.moving and a.rigid.mass < MJ_MINVAL:
+        return f"link '{name}': left as it is: its tensor is zero and its mass {a.rigid.mass:.3g} kg is below what simulators take for a moving body (MuJoCo's mjMINVAL, {MJ_MINVAL:g}): give it a mass (or fix with --density)"
     if r.computed is None or not physically_valid(r.computed.mass, r.computed.inertia)[0]:
         return f"link '{name}': left as it is: its tensor is zero, which has no nearest valid tensor, and there is no geometry to compute one from"
     editor.replace(r.link, r.computed)

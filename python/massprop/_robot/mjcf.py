@@ -41,6 +41,9 @@ from .model import (
 #: a placement: rotation, translation
 Pose = tuple[np.ndarray, np.ndarray]
 IDENTITY: Pose = (np.eye(3), np.zeros(3))
+#: the most copies replicates may make of what they hold (nested ones multiplied): a
+#: model past it is refused rather than read for minutes into gigabytes
+MAX_COPIES = 100_000
 #: elements that make bodies MuJoCo creates and this reader does not read
 UNREAD = {
     "composite": "<composite> makes bodies MuJoCo generates (a cable, a grid...)",
@@ -70,9 +73,22 @@ def compose(a: Pose, b: Pose) -> Pose:
     return a[0] @ b[0], a[0] @ b[1] + a[1]
 
 
+class _Shared:
+    """What the readers of one model (its own and its attached models') share."""
+
+    def __init__(self) -> None:
+        #: model asset documents, read once
+        self.docs: dict[str, Document] = {}
+        #: the (file, element) being attached, to cut a body that attaches itself
+        self.attaching: set[tuple[str, int]] = set()
+        #: the copies the replicates being read make, multiplied
+        self.copies = 1
+
+
 class _Reader:
-    def __init__(self, doc: Document, model: Model) -> None:
+    def __init__(self, doc: Document, model: Model, shared: Optional[_Shared] = None) -> None:
         self.doc, self.model, self.comp = doc, model, doc.compiler
+        self.shared = shared or _Shared()
         self.count = 0
         #: the body being read (the parent of the bodies found in it)
         self._parent: Optional[str] = None
@@ -130,7 +146,32 @@ class _Reader:
         i times ``euler``, its names suffixed by ``sep`` and i padded to the digits of
         ``count`` (MuJoCo's ``xml_native_reader.cc``); an outer replicate's suffix comes
         after an inner one's."""
-        count = int(numbers(e.get("count"), 1, "<replicate> count")[0])
+        value = numbers(e.get("count"), 1, "<replicate> count")[0]
+        if value != int(value) or value < 0:
+            raise MassPropError(f'<replicate count="{e.get("count")}">: not a whole number')
+        count = int(value)
+        if self.shared.copies * count > MAX_COPIES:
+            raise MassPropError(
+                f'<replicate count="{count}"> makes {self.shared.copies * count} copies with the replicates around it, more than the doctor reads ({MAX_COPIES})'
+            )
+        outer = self.shared.copies
+        self.shared.copies = outer * max(count, 1)
+        try:
+            self._copies(e, link, cls, world, frame, prefix, suffix, count)
+        finally:
+            self.shared.copies = outer
+
+    def _copies(
+        self,
+        e: ET.Element,
+        link: Optional[Link],
+        cls: str,
+        world: Pose,
+        frame: Pose,
+        prefix: str,
+        suffix: str,
+        count: int,
+    ) -> None:
         offset = np.array(numbers(e.get("offset"), 3, "<replicate> offset", 0.0))
         euler = numbers(e.get("euler"), 3, "<replicate> euler", 0.0)
         k = math.pi / 180 if self.comp.degrees else 1.0
@@ -167,8 +208,10 @@ class _Reader:
                 raise MassPropError(
                     f'<attach model="{asset}">: no <model name="{asset}"> in <asset>'
                 )
-            doc = Document.open(path)
-        reader = self if doc is self.doc else _Reader(doc, self.model)
+            if path not in self.shared.docs:
+                self.shared.docs[path] = Document.open(path)
+            doc = self.shared.docs[path]
+        reader = self if doc is self.doc else _Reader(doc, self.model, self.shared)
         reader.count = self.count
         reader._parent = link.name if link is not None else None
         body, frame_name = e.get("body"), e.get("frame")
@@ -185,13 +228,21 @@ class _Reader:
             )
             if found is None:
                 raise MassPropError(f'<attach {tag}="{wanted}">: no such {tag} in {doc.path}')
-            if tag == "body":
-                reader.body(found, "main", world, frame, pre, suffix)
-            else:
-                inner = compose(frame, reader.pose(found, "<frame>"))
-                reader.contents(
-                    found, link, found.get("childclass", cls), world, inner, pre, suffix
-                )
+            key = (doc.path, id(found))
+            if key in self.shared.attaching:
+                return  # a body attaching itself: MuJoCo copies it once, without this attach
+            self.shared.attaching.add(key)
+            try:
+                inherited = doc.inherited_class(found)
+                if tag == "body":
+                    reader.body(found, inherited, world, frame, pre, suffix)
+                else:
+                    inner = compose(frame, reader.pose(found, "<frame>"))
+                    reader.contents(
+                        found, link, found.get("childclass", inherited), world, inner, pre, suffix
+                    )
+            finally:
+                self.shared.attaching.discard(key)
         self.count = reader.count
 
     def assets(self) -> dict[str, str]:
@@ -301,15 +352,13 @@ class _Reader:
         ``inertiagrouprange``."""
         try:
             a = self.doc.attrs(g, "geom", cls)
-            group = int(float(a.get("group", "0")))
-            lo, hi = self.comp.inertiagrouprange
-            return (
-                a.get("mass") in ("0", "0.0")
-                or (a.get("mass") is None and a.get("density") in ("0", "0.0"))
-                or not lo <= group <= hi
-            )
-        except (MassPropError, ValueError, OverflowError):
+            group = numbers(a.get("group"), 1, "group", 0.0)[0]
+            mass = numbers(a["mass"], 1, "mass")[0] if "mass" in a else None
+            density = numbers(a.get("density"), 1, "density", 1000.0)[0]
+        except MassPropError:
             return False
+        lo, hi = self.comp.inertiagrouprange
+        return mass == 0 or (mass is None and density == 0) or not lo <= group <= hi
 
     def inertial(self, e: ET.Element, name: str) -> Authored:
         what = f"body '{name}' inertial"
@@ -333,7 +382,10 @@ class _Reader:
         role = "visual" if visual else "collision"
         density = numbers(a.get("density"), 1, f"{what} density", 1000.0)[0]
         mass = numbers(a["mass"], 1, f"{what} mass")[0] if "mass" in a else None
-        group = int(numbers(a.get("group"), 1, f"{what} group", 0.0)[0])
+        group_value = numbers(a.get("group"), 1, f"{what} group", 0.0)[0]
+        if group_value != int(group_value) or abs(group_value) > 2**31:
+            raise MassPropError(f"{what}: group '{a.get('group')}' is not a whole number")
+        group = int(group_value)
         lo, hi = self.comp.inertiagrouprange
         if kind in ("plane", "hfield") or not lo <= group <= hi:
             return None  # MuJoCo gives it no mass

@@ -51,6 +51,7 @@ class Document:
         # the parsed roots are kept so that the ids of their elements stay theirs
         self._roots: list[ET.Element] = []
         self._seen: set[str] = set()
+        self._parents: Optional[dict[int, ET.Element]] = None
         self.compiler = self._compiler()
         self.defaults = self._defaults()
         self.meshes = self._meshes()
@@ -86,6 +87,25 @@ class Document:
                 yield c
             yield from self.iter(c, tag)
 
+    def inherited_class(self, e: ET.Element) -> str:
+        """The class ``e``'s enclosing bodies, frames and replicates give it (their
+        nearest ``childclass``), as when it is read in place: "main" when none."""
+        if self._parents is None:
+            self._parents = {}
+            self._index(self.root)
+        cur = self._parents.get(id(e))
+        while cur is not None:
+            if cur.get("childclass"):
+                return cur.get("childclass", "main")
+            cur = self._parents.get(id(cur))
+        return "main"
+
+    def _index(self, e: ET.Element) -> None:
+        assert self._parents is not None
+        for c in self.children(e):
+            self._parents[id(c)] = e
+            self._index(c)
+
     def file_of(self, e: ET.Element) -> Optional[str]:
         """The included file ``e`` was written in; None: the document's own file."""
         return self.origin.get(id(e))
@@ -105,6 +125,12 @@ class Document:
         if not file:
             raise MassPropError("an <include> has no file")
         path = os.path.normpath(os.path.join(self.base, file))
+        including = self.origin.get(id(inc))
+        if not os.path.exists(path) and including is not None:
+            # MuJoCo looks beside the including file too
+            beside = os.path.normpath(os.path.join(os.path.dirname(including), file))
+            if os.path.exists(beside):
+                path = beside
         if path in self._seen:
             raise MassPropError(
                 f'<include file="{file}">: the file is included twice (MuJoCo includes a file at most once)'

@@ -59,22 +59,11 @@ def relocate(
                 f = e.get("file", "")
                 if moved(f) != f:
                     attr(e, "file", moved(f))
-        compilers = list(root.iter("compiler"))
-        named = [
-            (c, k)
-            for c in compilers
-            for k in ("meshdir", "texturedir", "assetdir")
-            if k in c.attrib
-        ]
-        for c, k in named:
-            attr(c, k, moved(c.get(k, "")) or os.path.relpath(src, dst))
-        if not named:
-            here = os.path.relpath(src, dst)
-            if compilers:
-                attr(compilers[0], "assetdir", here)
-            else:
-                s = spans[id(root)]
-                edits.append((s.tag_end, s.tag_end, f'\n  <compiler assetdir="{here}"/>'))  # type: ignore[attr-defined]
+        mesh, texture = _asset_dirs(source, root)
+        s = spans[id(root)]
+        # a last <compiler> wins over the others, those of included files too
+        last = f'\n  <compiler meshdir="{moved_dir(mesh, src, dst)}" texturedir="{moved_dir(texture, src, dst)}"/>'
+        edits.append((s.close, s.close, last + "\n"))  # type: ignore[attr-defined]
     for e, values in changes.values():
         s = spans[id(e)]
         tag = text[s.start : s.tag_end]  # type: ignore[attr-defined]
@@ -82,3 +71,27 @@ def relocate(
             tag = set_attr(tag, key, value)
         edits.append((s.start, s.tag_end, tag))  # type: ignore[attr-defined]
     return edits
+
+
+def _asset_dirs(source: str, root: ET.Element) -> tuple[str, str]:
+    """The mesh and texture folders MuJoCo uses (as the compilers give them, in order,
+    includes followed; relative to the model's folder)."""
+    from .mjcf_doc import Document
+
+    mesh = texture = ""
+    doc = Document(source, root)
+    for c in doc.iter(root, "compiler"):
+        if "assetdir" in c.attrib:
+            mesh = texture = c.get("assetdir", "")
+        mesh = c.get("meshdir", mesh)
+        texture = c.get("texturedir", texture)
+    return mesh, texture
+
+
+def moved_dir(folder: str, src: str, dst: str) -> str:
+    """``folder`` (relative to ``src``, or absolute) as seen from ``dst``, ending with a
+    separator as MuJoCo joins it."""
+    if os.path.isabs(folder):
+        return folder
+    out = os.path.relpath(os.path.join(src, folder), dst)
+    return out if out.endswith(os.sep) else out + os.sep

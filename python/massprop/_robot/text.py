@@ -71,7 +71,11 @@ def _whole(report: Report) -> list[str]:
         if not t.counted:
             out.append(f"  {t.column:<{width}} none of the {len(report.links)} links has one")
             continue
-        com = _v(t.com) + " m" if t.com is not None else "not known (a link cannot be placed)"
+        com = (
+            _v(t.com) + " m"
+            if t.com is not None
+            else ("none (no mass)" if t.mass <= 0 else "not known (a link cannot be placed)")
+        )
         line = f"  {t.column:<{width}} mass {t.mass:.6g} kg, centre of mass {com}"
         if t.left_out:
             line += f"; {len(t.left_out)} of {len(report.links)} links left out"

@@ -40,6 +40,8 @@ class Editor:
         self.model = model
         self.spans = locate(model.root, model.text)
         self.edits: list[tuple[int, int, str]] = []
+        #: each edit by its span, so that the copies of one element are edited once
+        self._at: dict[tuple[int, int], str] = {}
 
     def _span(self, e: object) -> Span:
         return self.spans[id(e)]
@@ -48,13 +50,14 @@ class Editor:
         """One replacement; the same one twice is one (the copies of a body an MJCF
         <replicate> makes share its element), two different ones at one place are
         refused."""
-        for a, b, text in self.edits:
-            if (a, b) == (start, end):
-                if text != new:
-                    raise MassPropError(
-                        f"link '{link.name}' shares its element with another link (a <replicate> copy) whose new inertial differs"
-                    )
-                return
+        done = self._at.get((start, end))
+        if done is not None:
+            if done != new:
+                raise MassPropError(
+                    f"link '{link.name}' shares its element with another link (a <replicate> copy) whose new inertial differs"
+                )
+            return
+        self._at[(start, end)] = new
         self.edits.append((start, end, new))
 
     def replace(self, link: Link, r: Rigid) -> None:

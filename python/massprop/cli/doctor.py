@@ -184,7 +184,7 @@ def _against(args: argparse.Namespace, report: Any, pk: dict[str, str]) -> int:
         sys.stdout.write(json.dumps(result.to_dict(), indent=1) + "\n")
     else:
         sys.stdout.write(render(result))
-    return 0 if result.same else 1
+    return result.exit_code()
 
 
 def loads(path: str, pk: dict[str, str]) -> bool:
