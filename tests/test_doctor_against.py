@@ -356,8 +356,8 @@ def test_a_massless_frame_below_does_not_stop_a_merge(capsys, tmp_path):
         '<link name="tool"><inertial><origin xyz="0 0 0"/><mass value="0.3"/>'
         '<inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>'
         '<joint name="j_tool" type="fixed"><parent link="lower"/><child link="tool"/></joint>'
-        '<link name="tcp"/><joint name="j_tcp" type="fixed"><parent link="tool"/><child link="tcp"/>'
-        '<origin xyz="0 0 0.1"/></joint>'
+        '<link name="tcp"/><joint name="j_tcp" type="fixed"><parent link="tool"/>'
+        '<child link="tcp"/><origin xyz="0 0 0.1"/></joint>'
     )
     m1, c1, t1 = ARM[1][1], np.array(ARM[1][2]), ARM[1][3]
     m = m1 + 0.3

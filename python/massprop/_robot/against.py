@@ -207,7 +207,8 @@ def _merged(
     the outcome. The pair is updated when the merge is taken."""
     for side, own, others, only in (("A", by_a, by_b, only_a), ("B", by_b, by_a, only_b)):
         name = p.a if side == "A" else p.b
-        below = [n for n in only if _hangs_from(own, n, name, only)]
+        # in the description's order (the set of names has none)
+        below = [n for n in own if n in only and _hangs_from(own, n, name, only)]
         base = own[name]
         if not below or base.link.pose is None:
             continue
