@@ -384,3 +384,37 @@ def test_a_moved_centre_of_mass_is_not_called_a_unit_when_a_is_at_the_origin(cap
     grams = planted(0, com=(0.3, 0.0, 0.0), mass=2000.0, tensor=tuple(1000 * x for x in ARM[0][3]))
     rep, code, pairs = against(capsys, tmp_path, urdf(at_origin), mjcf(grams))
     assert "units" not in causes(pairs["upper"]) and "center_of_mass" in causes(pairs["upper"])
+
+
+def test_a_hull_against_the_mesh_is_named(capsys, tmp_path):
+    # A (URDF) authors the OpenMANIPULATOR-X link2 mesh's exact inertial (a part that is
+    # not convex); B (MJCF) lets MuJoCo weigh it with inertia="convex": its hull's
+    import shutil
+
+    import massprop
+
+    stl = tmp_path / "link2.stl"
+    shutil.copy(PAIRS.parent / "open_manipulator_x" / "assets" / "link2.stl", stl)
+    p = massprop.mass_properties(massprop.load(stl), density=1000.0, unit="m")
+    c, t = [float(x) for x in p.center_of_mass], np.asarray(p.inertia)
+    six = dict(
+        zip(
+            ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
+            (t[0, 0], t[0, 1], t[0, 2], t[1, 1], t[1, 2], t[2, 2]),
+        )
+    )
+    values = " ".join(f'{k}="{float(v)!r}"' for k, v in six.items())
+    a = (
+        '<robot name="r"><link name="base"/><link name="l"><inertial>'
+        f'<origin xyz="{c[0]!r} {c[1]!r} {c[2]!r}"/><mass value="{p.mass!r}"/>'
+        f'<inertia {values}/></inertial><collision><geometry><mesh filename="link2.stl"/>'
+        "</geometry></collision></link>"
+        '<joint name="j" type="revolute"><parent link="base"/><child link="l"/><axis xyz="0 0 1"/>'
+        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>'
+    )
+    b = (
+        '<mujoco><asset><mesh name="m" file="link2.stl" inertia="convex"/></asset><worldbody>'
+        '<body name="l"><joint/><geom type="mesh" mesh="m"/></body></worldbody></mujoco>'
+    )
+    rep, code, pairs = against(capsys, tmp_path, a, b)
+    assert code == 1 and causes(pairs["l"]) == ["hull_against_mesh"], pairs["l"]["differences"]

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Optional
 
 import numpy as np
@@ -357,8 +357,52 @@ def _pair(
         (ia.inertia, inertia_b),
         frame=frame,
     )
-    p.differences = causes(ia, Rigid(ib.mass, com_b, inertia_b, ib.volume), rb)
+    b_in_a = Rigid(ib.mass, com_b, inertia_b, ib.volume)
+    p.differences = causes(ia, b_in_a, rb)
+    if p.differences:
+        hull = _hull_or_mesh(ra, rb, ia, ib)
+        if hull is not None:
+            p.differences = [hull]
     return p
+
+
+def _hull_or_mesh(ra: LinkReport, rb: LinkReport, ia: Rigid, ib: Rigid) -> Optional[Difference]:
+    """One side's inertial is the link's meshes as solids and the other's their convex
+    hulls' (MuJoCo's convex mesh inertia, a converter that fits hulls, a tool that
+    integrates the collision hull): each side compared, in its own link frame, with its
+    own link's geometry integrated both ways at its own mass."""
+    from .compute import Geometry
+
+    def both(r: LinkReport, mass: float) -> Optional[tuple[Rigid, Rigid]]:
+        if not any(s.kind == "mesh" for s in r.link.shapes):
+            return None
+        # the meshes as solids whatever the model asks (an MJCF mesh may say "convex")
+        link = replace(r.link, shapes=[replace(s, inertia="exact") for s in r.link.shapes])
+        g = Geometry(None)
+        try:
+            solid, hull = g.link(link), g.with_policies(hull=True).link(link)
+        except MassPropError:
+            return None
+        if solid is None or hull is None or solid.mass <= 0 or hull.mass <= 0:
+            return None
+        return solid.with_mass(mass), hull.with_mass(mass)
+
+    got_a, got_b = both(ra, ia.mass), both(rb, ib.mass)
+    if got_a is None or got_b is None:
+        return None
+    (solid_a, hull_a), (solid_b, hull_b) = got_a, got_b
+    agree = lambda x, y: not causes(x, y, rb)  # noqa: E731
+    if agree(ia, solid_a) and agree(ib, hull_b) and not agree(ib, solid_b):
+        return Difference(
+            "hull_against_mesh",
+            "A's inertial is its meshes' as solids, B's their convex hulls' (a convex mesh inertia or fitted hulls): the hull is larger than a part that is not convex",
+        )
+    if agree(ib, solid_b) and agree(ia, hull_a) and not agree(ia, solid_a):
+        return Difference(
+            "hull_against_mesh",
+            "B's inertial is its meshes' as solids, A's their convex hulls' (a convex mesh inertia or fitted hulls): the hull is larger than a part that is not convex",
+        )
+    return None
 
 
 def _angle(r: np.ndarray) -> float:
