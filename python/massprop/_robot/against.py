@@ -391,7 +391,10 @@ def _hull_or_mesh(ra: LinkReport, rb: LinkReport, ia: Rigid, ib: Rigid) -> Optio
     if got_a is None or got_b is None:
         return None
     (solid_a, hull_a), (solid_b, hull_b) = got_a, got_b
-    agree = lambda x, y: not causes(x, y, rb)  # noqa: E731
+
+    def agree(x: Rigid, y: Rigid) -> bool:
+        return not causes(x, y, rb)
+
     if agree(ia, solid_a) and agree(ib, hull_b) and not agree(ib, solid_b):
         return Difference(
             "hull_against_mesh",
