@@ -286,13 +286,8 @@ class _Reader:
             y = y / np.linalg.norm(y)
             return np.column_stack([x, y, np.cross(x, y)]), True
         if "zaxis" in a:
-            raw = np.array(numbers(a["zaxis"], 3, f"{what} zaxis"))
-            z = raw / np.linalg.norm(raw)
-            axis = np.cross([0.0, 0.0, 1.0], z)
-            s, c = float(np.linalg.norm(axis)), float(z[2])
-            if s < 1e-15:
-                return (np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])), c < 0
-            return axis_angle_matrix(axis, math.atan2(s, c)), True
+            r = _z_to(np.array(numbers(a["zaxis"], 3, f"{what} zaxis")))
+            return r, not np.array_equal(r, np.eye(3))
         return np.eye(3), False
 
     def body(
