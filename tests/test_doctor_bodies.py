@@ -859,3 +859,28 @@ def test_a_zero_tensor_with_a_mass_too_small_is_left_with_a_note(capsys, tmp_pat
     err = capsys.readouterr().err
     # no tensor of 1e-310 × the box's (a subnormal around 6.7e-313) is written
     assert "below what simulators take" in err and "e-313" not in out.read_text()
+
+
+@pytest.mark.parametrize(
+    "geom",
+    [
+        'type="capsule" fromto="0 0 0 0 0 0" size=".1"',
+        'class="nope" size=".1"',
+        'type="box" size=".1"',
+        'size=".1" quat="0 0 0 0"',
+        'size=""',
+        'size="-1"',
+        'type="fluid" size=".1"',
+    ],
+)
+def test_a_geom_mujoco_refuses_makes_the_link_invalid(capsys, tmp_path, geom):
+    path = tmp_path / "g.xml"
+    path.write_text(
+        f'<mujoco><worldbody><body name="b"><joint/><geom {geom}/></body></worldbody></mujoco>'
+    )
+    with pytest.raises(ValueError):
+        mujoco.MjModel.from_xml_path(str(path))
+    rep, code, _ = doctor(capsys, path)
+    link = rep["links"][0]
+    assert code == 1 and link["status"] == "invalid" and link["simulators"]["mujoco"] == "reject"
+    assert "refuses the model" in link["why"]["mujoco"]

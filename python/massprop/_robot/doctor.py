@@ -465,6 +465,10 @@ def _examine_link(
         link, c, with_mass=not by_mass, other=other, everything=everything, kind=model.kind
     )
     notes.extend(said)
+    if link.refused:
+        sims["mujoco"] = Verdict(
+            "reject", f"MuJoCo's compiler refuses the model: {link.refused[0]}"
+        )
     valid = valid and all(v.action != "reject" for v in sims.values())
     # a disagreement found without the geometry (a placeholder) stands; agreement does not
     state: Optional[bool] = consistent if consistent is False or not unchecked else None

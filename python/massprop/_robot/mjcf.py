@@ -51,6 +51,14 @@ UNREAD = {
 }
 
 
+class NotReadError(MassPropError):
+    """A geom MuJoCo takes that this reader does not read (it is not an error)."""
+
+
+#: the geom types MuJoCo knows
+GEOM_TYPES = ("plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh", "sdf")
+
+
 def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Model:
     """The model of an MJCF document already parsed."""
     del packages  # MJCF names its files by path
@@ -329,13 +337,18 @@ class _Reader:
         ``link.unread`` (and its weight is then not known)."""
         try:
             shape = self.geom(g, cls, link.name)
-        except MassPropError as err:
+        except NotReadError as err:
             if self._weightless(g, cls):
                 link.notes.append(
                     f"geom '{g.get('name', '?')}' not read (it weighs nothing): {err}"
                 )
             else:
                 link.unread.append(str(err))
+            return
+        except MassPropError as err:
+            # MuJoCo's compiler refuses the model for it, whatever it weighs
+            link.refused.append(str(err))
+            link.unread.append(str(err))
             return
         if shape is None:
             return
@@ -384,8 +397,10 @@ class _Reader:
         lo, hi = self.comp.inertiagrouprange
         if kind in ("plane", "hfield") or not lo <= group <= hi:
             return None  # MuJoCo gives it no mass
+        if kind not in GEOM_TYPES:
+            raise MassPropError(f"{what}: geom type '{kind}' is not one MuJoCo knows")
         if kind == "sdf":
-            raise MassPropError(
+            raise NotReadError(
                 f'{what}: a type="sdf" geom (a plugin\'s signed distance field) is not read'
             )
         rot, _ = self.orientation(a, what)
@@ -398,7 +413,9 @@ class _Reader:
             pos = (p0 + p1) / 2
             axis = p1 - p0
             half = float(np.linalg.norm(axis)) / 2
-            rot = _z_to(axis) if half > 0 else np.eye(3)
+            if half < 1e-15:
+                raise MassPropError(f"{what}: fromto points too close (MuJoCo refuses it)")
+            rot = _z_to(axis)
             if kind in ("capsule", "cylinder"):
                 sizes = (sizes[0], half)
             else:
@@ -418,15 +435,16 @@ class _Reader:
                 if m is None:
                     raise MassPropError(f"{what}: mesh '{a.get('mesh', '')}' is not in <asset>")
                 if m.unread is not None:
-                    raise MassPropError(f"{what}: {m.unread}")
+                    raise NotReadError(f"{what}: {m.unread}")
                 shape.mesh = m.path or f'<mesh name="{m.name}"> in the XML'
                 shape.arrays = m.arrays
                 shape.scale = m.scale
                 shape.inertia = m.inertia
-            else:
-                raise MassPropError(f"{what}: geom type '{kind}' is not read")
         except IndexError:
             raise MassPropError(f"{what}: size '{size}' has too few numbers for a {kind}") from None
+        for i, x in enumerate(shape.size):
+            if not x > 0:
+                raise MassPropError(f"{what}: size {i} must be positive (MuJoCo refuses {x:g})")
         return shape
 
 

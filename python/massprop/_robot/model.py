@@ -97,6 +97,9 @@ class Link:
     #: pieces of its geometry that could not be read, each with why: while one remains,
     #: what is computed is not the link's whole geometry, so the link is "unchecked"
     unread: list[str] = field(default_factory=list)
+    #: what in it makes the simulator refuse the model (MJCF: a geom MuJoCo's compiler
+    #: refuses), each with why
+    refused: list[str] = field(default_factory=list)
     #: the link frame in the model's root frame at the zero configuration (rotation,
     #: translation in m); None when the reader cannot place it
     pose: Optional[tuple[np.ndarray, np.ndarray]] = None
