@@ -123,8 +123,6 @@ class LinkReport:
     causes: list[Cause]
     simulators: dict[str, Verdict]
     notes: list[str] = field(default_factory=list)
-    #: the computation failed (the notes say why)
-    failed: bool = False
     unchecked: list[str] = field(default_factory=list)
     checkable: list[str] = field(default_factory=list)
     #: simulator → what it loads for the link (None with why when not known)
@@ -472,9 +470,7 @@ def _examine_link(
     valid = valid and all(v.action != "reject" for v in sims.values())
     # a disagreement found without the geometry (a placeholder) stands; agreement does not
     state: Optional[bool] = consistent if consistent is False or not unchecked else None
-    report = LinkReport(
-        link, c, valid, state, causes, sims, notes, bool(unchecked), unchecked, checkable
-    )
+    report = LinkReport(link, c, valid, state, causes, sims, notes, unchecked, checkable)
     return report, at_density
 
 
