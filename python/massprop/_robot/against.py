@@ -19,6 +19,7 @@ from typing import Any, Optional
 import numpy as np
 
 from .._core import MassPropError
+from .causes import Cause
 from .doctor import LinkReport, Report
 from .rigid import Rigid
 from .rules import moments
@@ -34,17 +35,6 @@ FRAME_TOL = (1e-6, 1e-6)
 
 
 @dataclass
-class Difference:
-    """``cause`` (a short id) with ``evidence`` (the numbers that decided)."""
-
-    cause: str
-    evidence: str
-
-    def to_dict(self) -> dict[str, str]:
-        return {"cause": self.cause, "evidence": self.evidence}
-
-
-@dataclass
 class Pair:
     """One link in both descriptions: their inertials (B's in A's link axes)."""
 
@@ -53,7 +43,7 @@ class Pair:
     mass: tuple[float, float]
     com: tuple[np.ndarray, np.ndarray]
     inertia: tuple[np.ndarray, np.ndarray]
-    differences: list[Difference] = field(default_factory=list)
+    differences: list[Cause] = field(default_factory=list)
     frame: Optional[str] = None
     #: the links of one side merged into this one to match the other: (side, names)
     merged: Optional[tuple[str, list[str]]] = None
@@ -366,7 +356,7 @@ def _pair(
     return p
 
 
-def _hull_or_mesh(ra: LinkReport, rb: LinkReport, ia: Rigid, ib: Rigid) -> Optional[Difference]:
+def _hull_or_mesh(ra: LinkReport, rb: LinkReport, ia: Rigid, ib: Rigid) -> Optional[Cause]:
     """One side's inertial is the link's meshes as solids and the other's their convex
     hulls' (MuJoCo's convex mesh inertia, a converter that fits hulls, a tool that
     integrates the collision hull): each side compared, in its own link frame, with its
@@ -396,12 +386,12 @@ def _hull_or_mesh(ra: LinkReport, rb: LinkReport, ia: Rigid, ib: Rigid) -> Optio
         return not causes(x, y, rb)
 
     if agree(ia, solid_a) and agree(ib, hull_b) and not agree(ib, solid_b):
-        return Difference(
+        return Cause(
             "hull_against_mesh",
             "A's inertial is its meshes' as solids, B's their convex hulls' (a convex mesh inertia or fitted hulls): the hull is larger than a part that is not convex",
         )
     if agree(ib, solid_b) and agree(ia, hull_a) and not agree(ia, solid_a):
-        return Difference(
+        return Cause(
             "hull_against_mesh",
             "B's inertial is its meshes' as solids, A's their convex hulls' (a convex mesh inertia or fitted hulls): the hull is larger than a part that is not convex",
         )
@@ -417,7 +407,7 @@ def _rel(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.linalg.norm(x - y)) / scale
 
 
-def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Difference]:
+def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Cause]:
     """What differs between A's inertial and B's (in A's axes), with the cause whose
     forward model makes one from the other; empty when they agree."""
     dm = abs(a.mass - b.mass) / max(abs(a.mass), abs(b.mass), 1e-300)
@@ -428,7 +418,7 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Difference]:
     per_kg = _rel(a.inertia / max(a.mass, 1e-300), b.inertia / max(b.mass, 1e-300))
     if dm <= MASS_TOL and com_same and dt <= TENSOR_TOL:
         return []
-    out: list[Difference] = []
+    out: list[Cause] = []
     said = f"mass {a.mass:.6g} → {b.mass:.6g} kg ({100 * (b.mass / a.mass - 1) if a.mass else math.inf:+.3g} %)"
     unit = _unit(a, b)
     if unit:
@@ -436,26 +426,26 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Difference]:
     if dm > MASS_TOL:
         if dt <= TENSOR_TOL:
             out.append(
-                Difference(
+                Cause(
                     "mass_only",
                     f"{said} with the tensor unchanged (within {dt:.2g}): one side's mass was edited without its tensor",
                 )
             )
         elif per_kg <= TENSOR_TOL:
             out.append(
-                Difference(
+                Cause(
                     "same_shape_other_mass",
                     f"{said}, the tensor scaled with it (per kg within {per_kg:.2g}): the same shape at another density or total mass",
                 )
             )
         else:
-            out.append(Difference("mass", said))
+            out.append(Cause("mass", said))
         density = _default_density(rb, b)
         if density:
             out.append(density)
     if not com_same:
         out.append(
-            Difference(
+            Cause(
                 "center_of_mass",
                 f"centre of mass {_v(a.com)} → {_v(b.com)} m ({1000 * dc:.4g} mm apart)",
             )
@@ -465,14 +455,14 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Difference]:
         ka, kb = la / max(a.mass, 1e-300), lb / max(b.mass, 1e-300)
         if _rel(ka, kb) <= TENSOR_TOL or _rel(la, lb) <= TENSOR_TOL:
             out.append(
-                Difference(
+                Cause(
                     "inertial_rotation",
                     f"the same principal moments {_v(la)} and {_v(lb)} kg·m² about other axes ({100 * dt:.3g} % apart in the link axes): an inertial frame's rotation dropped or changed",
                 )
             )
         else:
             out.append(
-                Difference(
+                Cause(
                     "tensor",
                     f"principal moments {_v(la)} → {_v(lb)} kg·m² ({100 * dt:.3g} % apart)",
                 )
@@ -480,7 +470,7 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Difference]:
     return out
 
 
-def _unit(a: Rigid, b: Rigid) -> Optional[Difference]:
+def _unit(a: Rigid, b: Rigid) -> Optional[Cause]:
     """A unit slip: B is A with its mass ×1e±3 (g), or its lengths ×1e±3 (mm), or its
     tensor ×1e±3/±6/±9 (g·mm², kg·mm²), every other number equal."""
     if a.mass <= 0 or b.mass <= 0:
@@ -497,14 +487,14 @@ def _unit(a: Rigid, b: Rigid) -> Optional[Difference]:
                     ok = ok and _rel(a.com * kl, b.com) <= 1e-3
                 ok = ok and _rel(a.inertia * km * kt, b.inertia) <= TENSOR_TOL
                 if ok:
-                    return Difference(
+                    return Cause(
                         "units",
                         f"B is A with its mass ×{km:g}, lengths ×{kl:g} and tensor ×{km * kt:g}: a unit slip (g, mm, g·mm² or kg·mm²)",
                     )
     return None
 
 
-def _default_density(rb: LinkReport, b: Rigid) -> Optional[Difference]:
+def _default_density(rb: LinkReport, b: Rigid) -> Optional[Cause]:
     """B's mass is its geometry's volume at 1000 kg/m³ (water: a tool's default)."""
     c = rb.computed
     volume = c.volume if c is not None else None
@@ -512,7 +502,7 @@ def _default_density(rb: LinkReport, b: Rigid) -> Optional[Difference]:
         return None
     rho = b.mass / volume
     if abs(rho - 1000.0) <= 1e-6 * 1000.0:
-        return Difference(
+        return Cause(
             "default_density",
             f"B's mass is its geometry's volume ({volume:.6g} m³) at exactly {rho:.9g} kg/m³: a default density (water), not the part's material",
         )

@@ -47,7 +47,8 @@ CAUSES = (
 
 @dataclass
 class Cause:
-    """``cause`` is one of :data:`CAUSES`; ``evidence`` the numbers that show it."""
+    """``cause`` is one of :data:`CAUSES` (for ``--against``, of its own table);
+    ``evidence`` the numbers that show it."""
 
     cause: str
     evidence: str
