@@ -10,10 +10,13 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .._core import MassPropError
 from ._flags import add_policies, density, fail, policies, save
+
+if TYPE_CHECKING:
+    from .._robot.doctor import Report
 
 
 def add(sub: Any) -> None:
@@ -102,7 +105,6 @@ def checked(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from .._robot.doctor import examine, read_model
     from .._robot.text import render
 
     if args.minimal and not args.fix:
@@ -120,14 +122,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"massprop: error: {err}", file=sys.stderr)
         return 2
     try:
-        model = read_model(args.model, pk)
-        report = examine(
-            model,
-            density=args.material or args.density,
-            mass_from_model=True if args.mass_from_model else None,
-            source=args.source,
-            **policies(args),
-        )
+        report = examined(args.model, args, pk)
     except (MassPropError, OSError) as err:
         fail(args.model, err)
         return 1
@@ -154,10 +149,22 @@ def run(args: argparse.Namespace) -> int:
     return report.exit_code()
 
 
+def examined(path: str, args: argparse.Namespace, pk: dict[str, str]) -> Report:
+    """The doctor's report on the model at ``path`` with the command line's flags."""
+    from .._robot.doctor import examine, read_model
+
+    return examine(
+        read_model(path, pk),
+        density=args.material or args.density,
+        mass_from_model=True if args.mass_from_model else None,
+        source=args.source,
+        **policies(args),
+    )
+
+
 def _against(args: argparse.Namespace, report: Any, pk: dict[str, str]) -> int:
     """The model compared with --against OTHER: 0 when they agree, 1 when not."""
     from .._robot.against import compare, read_mapping, render
-    from .._robot.doctor import examine, read_model
 
     try:
         mapping = read_mapping(args.map) if args.map else None
@@ -165,13 +172,7 @@ def _against(args: argparse.Namespace, report: Any, pk: dict[str, str]) -> int:
         fail(args.map, err)
         return 1
     try:
-        other = examine(
-            read_model(args.against, pk),
-            density=args.material or args.density,
-            mass_from_model=True if args.mass_from_model else None,
-            source=args.source,
-            **policies(args),
-        )
+        other = examined(args.against, args, pk)
     except (MassPropError, OSError) as err:
         fail(args.against, err)
         return 1
