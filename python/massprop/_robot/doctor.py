@@ -4,8 +4,6 @@ geometry, each simulator's verdict, and the likely causes of what is wrong."""
 from __future__ import annotations
 
 import os
-import re
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
 from typing import Any, Optional
 
@@ -21,6 +19,7 @@ from .model import Link, Model, numbers
 from .rigid import Rigid
 from .rules import MJ_MINVAL, Options, Verdict, physically_valid, verdicts
 from .whole import Total, total
+from .xmlfile import parse_xml, read_xml
 
 KINDS = {"robot": "urdf", "sdf": "sdf", "mujoco": "mjcf"}
 
@@ -31,17 +30,7 @@ def read_model(path: str, packages: Optional[dict[str, str]] = None) -> Model:
 
     if path.lower().endswith(usd.EXTENSIONS):
         return usd.read(path)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
-    except UnicodeDecodeError:
-        raise MassPropError(f"{path}: not a text file (a robot description is XML)") from None
-    except OSError as err:
-        raise MassPropError(f"{path}: {err.strerror or err}") from None
-    try:
-        root = parse_xml(text)
-    except ET.ParseError as err:
-        raise MassPropError(f"{path}: not valid XML: {err}") from None
+    text, root = read_xml(path, path, parse_xml)
     kind = KINDS.get(root.tag)
     if kind is None:
         raise MassPropError(
@@ -68,26 +57,6 @@ def _unique_names(model: Model) -> None:
                 f"two links are named '{link.name}' (the simulators refuse a repeated name)"
             )
         seen.add(link.name)
-
-
-_PREFIX = re.compile(r"</?([A-Za-z_][\w.-]*):|\s([A-Za-z_][\w.-]*):[\w.-]+\s*=")
-
-
-def parse_xml(text: str) -> ET.Element:
-    """The document's root. Prefixes the document uses without declaring them (Gazebo's
-    ``gz:`` elements, as gz-sim reads them) are declared for the parse only: the text
-    the writer edits stays as it is, with as many elements."""
-    try:
-        return ET.fromstring(text)
-    except ET.ParseError as err:
-        if "unbound prefix" not in str(err):
-            raise
-    used = {p for m in _PREFIX.finditer(text) for p in m.groups() if p} - {"xml", "xmlns"}
-    root = re.search(r"<(?![?!])[^\s/>]+", text)
-    if root is None:
-        raise ET.ParseError("no root element")
-    declared = "".join(f' xmlns:{p}="urn:massprop:undeclared:{p}"' for p in sorted(used))
-    return ET.fromstring(text[: root.end()] + declared + text[root.end() :])
 
 
 def options(model: Model) -> Options:

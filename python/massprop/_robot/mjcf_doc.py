@@ -16,6 +16,7 @@ import numpy as np
 
 from .._core import MassPropError
 from .model import numbers
+from .xmlfile import read_xml
 
 Defaults = dict[str, dict[str, dict[str, str]]]
 
@@ -59,14 +60,7 @@ class Document:
     @classmethod
     def open(cls, path: str) -> Document:
         """The MJCF file at ``path`` (an ``<attach>``'s model asset)."""
-        try:
-            with open(path, encoding="utf-8") as fh:
-                root = ET.fromstring(fh.read())
-        except OSError as err:
-            raise MassPropError(f"{path}: {err.strerror or err}") from None
-        except ET.ParseError as err:
-            raise MassPropError(f"{path}: not valid XML: {err}") from None
-        return cls(path, root)
+        return cls(path, read_xml(path, path)[1])
 
     def children(self, e: ET.Element) -> Iterator[ET.Element]:
         """``e``'s child elements, each ``<include>`` replaced by the included ones."""
@@ -136,13 +130,7 @@ class Document:
                 f'<include file="{file}">: the file is included twice (MuJoCo includes a file at most once)'
             )
         self._seen.add(path)
-        try:
-            with open(path, encoding="utf-8") as fh:
-                root = ET.fromstring(fh.read())
-        except OSError as err:
-            raise MassPropError(f'<include file="{file}">: {err.strerror or err}') from None
-        except ET.ParseError as err:
-            raise MassPropError(f'<include file="{file}">: not valid XML: {err}') from None
+        root = read_xml(path, f'<include file="{file}">')[1]
         self._roots.append(root)
         for el in root.iter():
             self.origin[id(el)] = path
