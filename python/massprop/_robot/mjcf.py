@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 import os
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass, replace
 from typing import Optional
 
 import numpy as np
@@ -72,13 +73,38 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     model.compiler = c
     reader = _Reader(doc, model)
     for world in worlds:
-        reader.contents(world, None, "main", IDENTITY, IDENTITY, "", "")
+        reader.contents(world, Place(None, "main", IDENTITY, IDENTITY))
     return model
 
 
 def compose(a: Pose, b: Pose) -> Pose:
     """``b`` placed in ``a``: the pose of a frame given in ``a``'s frame."""
     return a[0] @ b[0], a[0] @ b[1] + a[1]
+
+
+@dataclass(frozen=True)
+class Place:
+    """Where what is being read goes: the body it belongs to (``link``; None: the world,
+    whose geoms weigh nothing) and the class it takes; that body's pose in the root frame
+    (``world``) and the frame it is placed by in the body (``frame``); the prefix and
+    suffix its names take (an ``<attach>``'s, a ``<replicate>``'s)."""
+
+    link: Optional[Link]
+    cls: str
+    world: Pose
+    frame: Pose
+    prefix: str = ""
+    suffix: str = ""
+
+    def within(self, pose: Pose, cls: Optional[str] = None, suffix: Optional[str] = None) -> Place:
+        """A place inside this one: placed by ``pose`` in its frame, with class ``cls``
+        and names suffixed by ``suffix`` (this one's when None)."""
+        return replace(
+            self,
+            frame=compose(self.frame, pose),
+            cls=cls or self.cls,
+            suffix=self.suffix if suffix is None else suffix,
+        )
 
 
 class _Shared:
@@ -98,38 +124,25 @@ class _Reader:
         self.doc, self.model, self.comp = doc, model, doc.compiler
         self.shared = shared or _Shared()
         self.count = 0
-        #: the body being read (the parent of the bodies found in it)
-        self._parent: Optional[str] = None
         #: the documents of <model> assets, read once
         self._assets: Optional[dict[str, str]] = None
 
-    def contents(
-        self,
-        e: ET.Element,
-        link: Optional[Link],
-        cls: str,
-        world: Pose,
-        frame: Pose,
-        prefix: str,
-        suffix: str,
-    ) -> None:
-        """What ``e`` (a body, the world, a frame or a replicate) holds: geoms go to
-        ``link`` (None: the world, whose geoms weigh nothing), placed by ``frame`` in the
-        link's frame, which is ``world`` in the root frame; bodies become links."""
+    def contents(self, e: ET.Element, at: Place) -> None:
+        """What ``e`` (a body, the world, a frame or a replicate) holds, read at ``at``:
+        geoms go to its link, bodies become links."""
         for c in self.doc.children(e):
-            if c.tag == "geom" and link is not None:
-                self.geom_into(link, c, cls, frame)
+            if c.tag == "geom" and at.link is not None:
+                self.geom_into(at.link, c, at.cls, at.frame)
             elif c.tag == "body":
-                self.body(c, cls, world, frame, prefix, suffix)
+                self.body(c, at)
             elif c.tag == "frame":
-                inner = compose(frame, self.pose(c, "<frame>"))
-                self.contents(c, link, c.get("childclass", cls), world, inner, prefix, suffix)
+                self.contents(c, at.within(self.pose(c, "<frame>"), c.get("childclass")))
             elif c.tag == "replicate":
-                self.replicate(c, link, cls, world, frame, prefix, suffix)
+                self.replicate(c, at)
             elif c.tag == "attach":
-                self.attach(c, link, cls, world, frame, prefix, suffix)
+                self.attach(c, at)
             elif c.tag in UNREAD:
-                where = f"body '{link.name}'" if link is not None else "the world"
+                where = f"body '{at.link.name}'" if at.link is not None else "the world"
                 self.model.unread.append(f"{where}: {UNREAD[c.tag]}; not read")
 
     def pose(self, e: ET.Element, what: str) -> Pose:
@@ -140,16 +153,7 @@ class _Reader:
         rot, _ = self.orientation(a, label)
         return rot, pos
 
-    def replicate(
-        self,
-        e: ET.Element,
-        link: Optional[Link],
-        cls: str,
-        world: Pose,
-        frame: Pose,
-        prefix: str,
-        suffix: str,
-    ) -> None:
+    def replicate(self, e: ET.Element, at: Place) -> None:
         """``count`` copies of what ``e`` holds, the i-th moved by i offsets and turned by
         i times ``euler``, its names suffixed by ``sep`` and i padded to the digits of
         ``count`` (MuJoCo's ``xml_native_reader.cc``); an outer replicate's suffix comes
@@ -165,21 +169,11 @@ class _Reader:
         outer = self.shared.copies
         self.shared.copies = outer * max(count, 1)
         try:
-            self._copies(e, link, cls, world, frame, prefix, suffix, count)
+            self._copies(e, at, count)
         finally:
             self.shared.copies = outer
 
-    def _copies(
-        self,
-        e: ET.Element,
-        link: Optional[Link],
-        cls: str,
-        world: Pose,
-        frame: Pose,
-        prefix: str,
-        suffix: str,
-        count: int,
-    ) -> None:
+    def _copies(self, e: ET.Element, at: Place, count: int) -> None:
         offset = np.array(numbers(e.get("offset"), 3, "<replicate> offset", 0.0))
         euler = numbers(e.get("euler"), 3, "<replicate> euler", 0.0)
         k = math.pi / 180 if self.comp.degrees else 1.0
@@ -189,25 +183,17 @@ class _Reader:
         for i in range(count):
             angles = (i * euler[0] * k, i * euler[1] * k, i * euler[2] * k)
             rot = euler_matrix(angles, self.comp.eulerseq)
-            inner = compose(frame, (rot, pos.copy()))
             name = sep + str(i).rjust(digits, "0")
-            self.contents(e, link, e.get("childclass", cls), world, inner, prefix, name + suffix)
+            self.contents(
+                e, at.within((rot, pos.copy()), e.get("childclass"), suffix=name + at.suffix)
+            )
             pos = pos + rot @ offset
 
-    def attach(
-        self,
-        e: ET.Element,
-        link: Optional[Link],
-        cls: str,
-        world: Pose,
-        frame: Pose,
-        prefix: str,
-        suffix: str,
-    ) -> None:
+    def attach(self, e: ET.Element, at: Place) -> None:
         """A body (or the world's contents) of a ``<model>`` asset, or of this model,
         placed here with the names prefixed: read with its own file's compiler, classes
         and meshes."""
-        pre = prefix + e.get("prefix", "")
+        there = replace(at, prefix=at.prefix + e.get("prefix", ""))
         asset = e.get("model")
         doc = self.doc
         if asset is not None:
@@ -221,14 +207,13 @@ class _Reader:
             doc = self.shared.docs[path]
         reader = self if doc is self.doc else _Reader(doc, self.model, self.shared)
         reader.count = self.count
-        reader._parent = link.name if link is not None else None
         body, frame_name = e.get("body"), e.get("frame")
         worlds = list(doc.find_all(doc.root, "worldbody"))
         if body is None and frame_name is None:
             if asset is None:
                 raise MassPropError("<attach> of this model names no body or frame")
             for w in worlds:
-                reader.contents(w, link, "main", world, frame, pre, suffix)
+                reader.contents(w, replace(there, cls="main"))
         else:
             tag, wanted = ("body", body) if body is not None else ("frame", frame_name)
             found = next(
@@ -243,12 +228,10 @@ class _Reader:
             try:
                 inherited = doc.inherited_class(found)
                 if tag == "body":
-                    reader.body(found, inherited, world, frame, pre, suffix)
+                    reader.body(found, replace(there, cls=inherited))
                 else:
-                    inner = compose(frame, reader.pose(found, "<frame>"))
-                    reader.contents(
-                        found, link, found.get("childclass", inherited), world, inner, pre, suffix
-                    )
+                    pose = reader.pose(found, "<frame>")
+                    reader.contents(found, there.within(pose, found.get("childclass", inherited)))
             finally:
                 self.shared.attaching.discard(key)
         self.count = reader.count
@@ -298,19 +281,17 @@ class _Reader:
             return r, not np.array_equal(r, np.eye(3))
         return np.eye(3), False
 
-    def body(
-        self, e: ET.Element, cls: str, parent: Pose, frame: Pose, prefix: str, suffix: str
-    ) -> None:
-        """A ``<body>`` placed by ``frame`` in its parent, whose pose is ``parent``."""
+    def body(self, e: ET.Element, at: Place) -> None:
+        """A ``<body>`` read at ``at``: placed by its frame in the body it is in."""
         self.count += 1
         own = e.get("name")
-        name = f"{prefix}{own}{suffix}" if own else f"body {self.count}"
-        cls = e.get("childclass", cls)
+        name = f"{at.prefix}{own}{at.suffix}" if own else f"body {self.count}"
+        cls = e.get("childclass", at.cls)
         link = Link(name, e, None)
         link.file = self.doc.file_of(e) or (
             self.doc.path if self.doc.root is not self.model.root else None
         )
-        pose = compose(parent, compose(frame, self.pose(e, f"body '{name}'")))
+        pose = compose(at.world, compose(at.frame, self.pose(e, f"body '{name}'")))
         link.pose = pose
         kids = list(self.doc.children(e))
         link.moving = any(k.tag in ("joint", "freejoint") for k in kids)
@@ -326,11 +307,9 @@ class _Reader:
             link.authored = self.inertial(inertial, name)
         elif self.comp.inertiafromgeom != "false":
             link.from_geoms = True
-        link.parent_link = self._parent
+        link.parent_link = at.link.name if at.link is not None else None
         self.model.links.append(link)
-        outer, self._parent = self._parent, name
-        self.contents(e, link, cls, pose, IDENTITY, prefix, suffix)
-        self._parent = outer
+        self.contents(e, Place(link, cls, pose, IDENTITY, at.prefix, at.suffix))
 
     def geom_into(self, link: Link, g: ET.Element, cls: str, frame: Pose) -> None:
         """A geom of ``link``, placed by ``frame``; one that cannot be read is named in
