@@ -19,8 +19,9 @@ from typing import Any, Optional
 import numpy as np
 
 from .._core import MassPropError
-from .causes import Cause
+from .causes import Cause, _fmt
 from .doctor import LinkReport, Report
+from .model import Pose, compose, relative
 from .rigid import Rigid
 from .rules import moments
 
@@ -209,10 +210,7 @@ def _merged(
                 continue  # no inertial: it adds nothing
             if pose is None:
                 break
-            # the extra link in the base link's frame
-            rot = base.link.pose[0].T @ pose[0]
-            shift = base.link.pose[0].T @ (pose[1] - base.link.pose[1])
-            merged = merged + extra.moved(rot, shift)
+            merged = merged + extra.moved(*relative(base.link.pose, pose))
         else:
             k = 0 if side == "A" else 1
             theirs = Rigid(p.mass[1 - k], p.com[1 - k], p.inertia[1 - k])
@@ -306,9 +304,6 @@ def _match(a: Report, b: Report, mapping: dict[str, str]) -> list[tuple[str, str
     return out
 
 
-Pose = tuple[np.ndarray, np.ndarray]
-
-
 def _alignment(a: Report, b: Report, matched: list[tuple[str, str]]) -> Optional[Pose]:
     """The map from B's root frame to A's that makes the first matched link with known
     poses coincide; None when no matched link is placed in both."""
@@ -329,11 +324,9 @@ def _pair(
     frame = None
     pa, pb = ra.link.pose, rb.link.pose
     if align is not None and pa is not None and pb is not None:
-        # B's link axes in A's: root B → root A → link A
-        rot_b = align[0] @ pb[0]
-        origin_b = align[0] @ pb[1] + align[1]
-        rel = pa[0].T @ rot_b
-        moved = float(np.linalg.norm(pa[0].T @ (origin_b - pa[1])))
+        # B's link frame in A's: root B → root A → link A
+        rel, offset = relative(pa, compose(align, pb))
+        moved = float(np.linalg.norm(offset))
         turned = _angle(rel)
         if moved > FRAME_TOL[0] or turned > FRAME_TOL[1]:
             frame = f"B's link frame is {1000 * moved:.4g} mm and {math.degrees(turned):.4g}° from A's at the zero configuration"
@@ -447,7 +440,7 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Cause]:
         out.append(
             Cause(
                 "center_of_mass",
-                f"centre of mass {_v(a.com)} → {_v(b.com)} m ({1000 * dc:.4g} mm apart)",
+                f"centre of mass {_fmt(a.com)} → {_fmt(b.com)} m ({1000 * dc:.4g} mm apart)",
             )
         )
     if dt > TENSOR_TOL and not (dm > MASS_TOL and per_kg <= TENSOR_TOL):
@@ -457,14 +450,14 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Cause]:
             out.append(
                 Cause(
                     "inertial_rotation",
-                    f"the same principal moments {_v(la)} and {_v(lb)} kg·m² about other axes ({100 * dt:.3g} % apart in the link axes): an inertial frame's rotation dropped or changed",
+                    f"the same principal moments {_fmt(la)} and {_fmt(lb)} kg·m² about other axes ({100 * dt:.3g} % apart in the link axes): an inertial frame's rotation dropped or changed",
                 )
             )
         else:
             out.append(
                 Cause(
                     "tensor",
-                    f"principal moments {_v(la)} → {_v(lb)} kg·m² ({100 * dt:.3g} % apart)",
+                    f"principal moments {_fmt(la)} → {_fmt(lb)} kg·m² ({100 * dt:.3g} % apart)",
                 )
             )
     return out
@@ -507,10 +500,6 @@ def _default_density(rb: LinkReport, b: Rigid) -> Optional[Cause]:
             f"B's mass is its geometry's volume ({volume:.6g} m³) at exactly {rho:.9g} kg/m³: a default density (water), not the part's material",
         )
     return None
-
-
-def _v(x: np.ndarray) -> str:
-    return "(" + ", ".join(f"{float(c):.6g}" for c in x) + ")"
 
 
 def render(c: Comparison) -> str:

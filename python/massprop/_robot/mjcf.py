@@ -28,20 +28,20 @@ import numpy as np
 from .._core import MassPropError
 from .mjcf_doc import Document
 from .model import (
+    IDENTITY,
     Authored,
     Link,
     Model,
+    Pose,
     Shape,
     axis_angle_matrix,
+    compose,
     euler_matrix,
     numbers,
     quat_matrix,
     tensor,
 )
 
-#: a placement: rotation, translation
-Pose = tuple[np.ndarray, np.ndarray]
-IDENTITY: Pose = (np.eye(3), np.zeros(3))
 #: the most copies replicates may make of what they hold (nested ones multiplied): a
 #: model past it is refused rather than read for minutes into gigabytes
 MAX_COPIES = 100_000
@@ -75,11 +75,6 @@ def read(path: str, text: str, root: ET.Element, packages: dict[str, str]) -> Mo
     for world in worlds:
         reader.contents(world, Place(None, "main", IDENTITY, IDENTITY))
     return model
-
-
-def compose(a: Pose, b: Pose) -> Pose:
-    """``b`` placed in ``a``: the pose of a frame given in ``a``'s frame."""
-    return a[0] @ b[0], a[0] @ b[1] + a[1]
 
 
 @dataclass(frozen=True)

@@ -144,6 +144,21 @@ class Model:
     total_mass: Optional[float] = None
 
 
+#: a placement: rotation (columns: the placed frame's axes), translation (m)
+Pose = tuple[np.ndarray, np.ndarray]
+IDENTITY: Pose = (np.eye(3), np.zeros(3))
+
+
+def compose(a: Pose, b: Pose) -> Pose:
+    """``b`` placed in ``a``: the pose of a frame given in ``a``'s frame."""
+    return a[0] @ b[0], a[0] @ b[1] + a[1]
+
+
+def relative(base: Pose, other: Pose) -> Pose:
+    """``other``'s pose in ``base``'s frame, both given in one frame."""
+    return base[0].T @ other[0], base[0].T @ (other[1] - base[1])
+
+
 def rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
     """``Rz(y) Ry(p) Rx(r)``: URDF and SDFormat's fixed-axis roll, pitch, yaw."""
     out: np.ndarray = _rz(y) @ _ry(p) @ _rx(r)

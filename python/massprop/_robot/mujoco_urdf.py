@@ -17,7 +17,7 @@ import numpy as np
 from .._core import MassPropError
 from .compute import Geometry
 from .loaded import Loaded, _bounded
-from .model import Link, Model
+from .model import Link, Model, relative
 from .rigid import Rigid
 from .rules import Options
 
@@ -121,8 +121,6 @@ def _fused(
         r, w = own[e.name]
         if r is None or e.pose is None:
             return None, f"not known: '{e.name}', fused into it: {w}"
-        rot = link.pose[0].T @ e.pose[0]
-        shift = link.pose[0].T @ (e.pose[1] - link.pose[1])
-        total = total + r.moved(rot, shift)
+        total = total + r.moved(*relative(link.pose, e.pose))
         names.append(e.name)
     return total, f"{why}, with {', '.join(names)} fused into it (fusestatic)"

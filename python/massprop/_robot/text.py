@@ -2,19 +2,14 @@
 
 from __future__ import annotations
 
-import numpy as np
-
+from .causes import _fmt
 from .doctor import LinkReport, Report
 from .rigid import Rigid
 from .rules import moments
 
 
-def _v(x: np.ndarray) -> str:
-    return "(" + ", ".join(f"{float(c):.6g}" for c in x) + ")"
-
-
 def _rigid(r: Rigid) -> str:
-    return f"mass {r.mass:.6g} kg, centre of mass {_v(r.com)} m, principal moments {_v(moments(r.inertia))} kg·m²"
+    return f"mass {r.mass:.6g} kg, centre of mass {_fmt(r.com)} m, principal moments {_fmt(moments(r.inertia))} kg·m²"
 
 
 def _link(r: LinkReport) -> list[str]:
@@ -72,7 +67,7 @@ def _whole(report: Report) -> list[str]:
             out.append(f"  {t.column:<{width}} none of the {len(report.links)} links has one")
             continue
         com = (
-            _v(t.com) + " m"
+            _fmt(t.com) + " m"
             if t.com is not None
             else ("none (no mass)" if t.mass <= 0 else "not known (a link cannot be placed)")
         )
