@@ -28,6 +28,9 @@ class Compiler:
     degrees: bool = True
     eulerseq: str = "xyz"
     meshdir: str = ""
+    #: the mesh and texture folders as the compilers write them, in order (relative to
+    #: the model's folder, or absolute): what a copy written elsewhere must name
+    folders: tuple[str, str] = ("", "")
     inertiafromgeom: str = "auto"
     #: geoms whose group is outside it weigh nothing
     inertiagrouprange: tuple[int, int] = (0, 5)
@@ -145,6 +148,10 @@ class Document:
             folder = e.get("meshdir") or e.get("assetdir")
             if folder is not None:
                 c.meshdir = folder
+            mesh, texture = c.folders
+            if "assetdir" in e.attrib:
+                mesh = texture = e.get("assetdir", "")
+            c.folders = (e.get("meshdir", mesh), e.get("texturedir", texture))
             c.inertiafromgeom = e.get("inertiafromgeom", c.inertiafromgeom)
             if e.get("inertiagrouprange"):
                 lo, hi = numbers(e.get("inertiagrouprange"), 2, "<compiler inertiagrouprange>")

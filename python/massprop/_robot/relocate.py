@@ -1,9 +1,9 @@
 """A model written to another folder than its own keeps finding its files: every
 relative file reference is rewritten relative to the new folder (URDF ``<mesh
-filename>``, SDFormat ``<uri>``; MJCF ``<include file>``, ``<model file>`` and the asset
-folders: ``<compiler meshdir texturedir assetdir>``, or an ``assetdir`` added when the
-model names none, since MuJoCo then looks beside the model file). ``package://``,
-``model://``, ``file://`` and absolute paths stay as they are."""
+filename>``, SDFormat ``<uri>``; MJCF ``<include file>``, ``<model file>``, and a last
+``<compiler meshdir texturedir>`` naming the folders MuJoCo used, those of every compiler,
+included files' too, in order, or the model's own folder; being last, it wins).
+``package://``, ``model://``, ``file://`` and absolute paths stay as they are."""
 
 from __future__ import annotations
 
@@ -23,8 +23,10 @@ def relocate(
     source: str,
     target: str,
     set_attr: Callable[[str, str, str], str],
+    folders: tuple[str, str] = ("", ""),
 ) -> list[Edit]:
-    """The edits that make ``text`` (the model at ``source``) right at ``target``."""
+    """The edits that make ``text`` (the model at ``source``) right at ``target``;
+    ``folders``: an MJCF's mesh and texture folders as its compilers name them."""
     src = os.path.dirname(os.path.abspath(source))
     dst = os.path.dirname(os.path.abspath(target))
     if src == dst:
@@ -59,7 +61,7 @@ def relocate(
                 f = e.get("file", "")
                 if moved(f) != f:
                     attr(e, "file", moved(f))
-        mesh, texture = _asset_dirs(source, root)
+        mesh, texture = folders
         s = spans[id(root)]
         # a last <compiler> wins over the others, those of included files too
         last = f'\n  <compiler meshdir="{moved_dir(mesh, src, dst)}" texturedir="{moved_dir(texture, src, dst)}"/>'
@@ -71,21 +73,6 @@ def relocate(
             tag = set_attr(tag, key, value)
         edits.append((s.start, s.tag_end, tag))  # type: ignore[attr-defined]
     return edits
-
-
-def _asset_dirs(source: str, root: ET.Element) -> tuple[str, str]:
-    """The mesh and texture folders MuJoCo uses (as the compilers give them, in order,
-    includes followed; relative to the model's folder)."""
-    from .mjcf_doc import Document
-
-    mesh = texture = ""
-    doc = Document(source, root)
-    for c in doc.iter(root, "compiler"):
-        if "assetdir" in c.attrib:
-            mesh = texture = c.get("assetdir", "")
-        mesh = c.get("meshdir", mesh)
-        texture = c.get("texturedir", texture)
-    return mesh, texture
 
 
 def moved_dir(folder: str, src: str, dst: str) -> str:

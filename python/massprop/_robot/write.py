@@ -144,6 +144,7 @@ class Editor:
                     self.model.path,
                     out,
                     _set_attr,
+                    self.model.compiler.folders if self.model.compiler is not None else ("", ""),
                 )
             )
         text = self.text()
