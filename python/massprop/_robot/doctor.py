@@ -73,6 +73,8 @@ def options(model: Model) -> Options:
         o.boundinertia = numbers(
             c.get("boundinertia"), 1, "<compiler boundinertia>", o.boundinertia
         )[0]
+        if c.get("fusestatic") is not None:
+            o.fusestatic = c.get("fusestatic") != "false"
     return o
 
 

@@ -30,7 +30,7 @@ def loaded(model: Model, geometry: Geometry, opts: Options) -> Loaded:
     g = Geometry(1000.0)
     g.legacy = True
     g._meshes = geometry._meshes
-    fuse = _fusestatic(model)
+    fuse = opts.fusestatic
     by_name = {link.name: link for link in model.links}
     own = {link.name: _bounded(_own(link, g), opts) for link in model.links}
     host = {link.name: _host(link, by_name, fuse) for link in model.links}
@@ -56,15 +56,6 @@ def loaded(model: Model, geometry: Geometry, opts: Options) -> Loaded:
             )
         )
     return out
-
-
-def _fusestatic(model: Model) -> bool:
-    root = model.root
-    value = None
-    if root is not None:
-        for c in root.iter("compiler"):
-            value = c.get("fusestatic", value)
-    return value != "false"
 
 
 def _host(link: Link, by_name: dict[str, Link], fuse: bool) -> str:

@@ -38,6 +38,8 @@ class Options:
     balanceinertia: bool = False
     boundmass: float = 0.0
     boundinertia: float = 0.0
+    #: bodies without joints fused into their parents (MuJoCo's default for a URDF)
+    fusestatic: bool = True
 
 
 def moments(inertia: np.ndarray) -> np.ndarray:
