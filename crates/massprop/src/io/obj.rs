@@ -118,21 +118,7 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
         let mut tok = line.split_whitespace();
         match tok.next() {
             Some("v") => {
-                let mut p = [0.0; 3];
-                for c in p.iter_mut() {
-                    let t = tok
-                        .next()
-                        .ok_or_else(|| format!("line {lineno}: 'v' needs 3 coordinates"))?;
-                    *c = t
-                        .parse::<f64>()
-                        .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(t)))?;
-                    if !c.is_finite() {
-                        return Err(format!(
-                            "line {lineno}: non-finite coordinate '{}'",
-                            excerpt(t)
-                        ));
-                    }
-                }
+                let p = crate::io::text::three_coordinates(&mut tok, "v", lineno)?;
                 mesh.vertices.extend_from_slice(&p);
                 n_vertices += 1;
             }

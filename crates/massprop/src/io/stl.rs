@@ -186,21 +186,7 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, String> {
                 if !in_loop {
                     return Err(format!("line {lineno}: 'vertex' outside 'outer loop'"));
                 }
-                let mut p = [0.0; 3];
-                for c in p.iter_mut() {
-                    let t = tok
-                        .next()
-                        .ok_or_else(|| format!("line {lineno}: 'vertex' needs 3 coordinates"))?;
-                    *c = t
-                        .parse::<f64>()
-                        .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(t)))?;
-                    if !c.is_finite() {
-                        return Err(format!(
-                            "line {lineno}: non-finite coordinate '{}'",
-                            excerpt(t)
-                        ));
-                    }
-                }
+                let p = crate::io::text::three_coordinates(&mut tok, "vertex", lineno)?;
                 loop_pts.push(p);
             }
             "endloop" => {

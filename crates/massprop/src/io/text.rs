@@ -51,6 +51,31 @@ pub(crate) fn excerpt(value: &str) -> String {
 
 /// The lines of `text` with `\`-continued lines joined (OBJ), each with the number of
 /// its first line.
+/// The three coordinates that follow a keyword (`v` in OBJ, `vertex` in ASCII STL) on
+/// line `lineno`: each a number and finite, else the reason, naming the line.
+pub(crate) fn three_coordinates<'a>(
+    tok: &mut impl Iterator<Item = &'a str>,
+    keyword: &str,
+    lineno: usize,
+) -> Result<[f64; 3], String> {
+    let mut p = [0.0; 3];
+    for c in p.iter_mut() {
+        let t = tok
+            .next()
+            .ok_or_else(|| format!("line {lineno}: '{keyword}' needs 3 coordinates"))?;
+        *c = t
+            .parse::<f64>()
+            .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(t)))?;
+        if !c.is_finite() {
+            return Err(format!(
+                "line {lineno}: non-finite coordinate '{}'",
+                excerpt(t)
+            ));
+        }
+    }
+    Ok(p)
+}
+
 pub(crate) fn logical_lines(text: &str) -> impl Iterator<Item = (usize, Cow<'_, str>)> {
     let mut lines = text.lines().enumerate().peekable();
     std::iter::from_fn(move || {
