@@ -138,21 +138,40 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
     return None
 
 
-def test_no_import_circles_in_the_package():
-    # the finder must find a circle where there is one, or the check below cannot fail
-    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
-    assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
+def _graph() -> dict[str, set[str]]:
     modules = {}
     for p in PACKAGE.rglob("*.py"):
         rel = p.relative_to(PACKAGE).with_suffix("")
         parts = [x for x in rel.parts if x != "__init__"]
         modules[".".join(["massprop", *parts])] = p
-    graph = {m: _imports(p, m) for m, p in modules.items()}
+    return {m: _imports(p, m) for m, p in modules.items()}
+
+
+def test_no_import_circles_in_the_package():
+    # the finder must find a circle where there is one, or the check below cannot fail
+    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
+    graph = _graph()
     # the scan sees the imports that matter, lazy ones included
     assert graph["massprop._props"] >= {"massprop._sim", "massprop._picture", "massprop._core"}
     assert "massprop._report" in graph["massprop.cli.picture"]
     cycle = find_cycle(graph)
     assert cycle is None, "import circle: " + " -> ".join(cycle or [])
+
+
+def test_the_stated_rules_of_the_layout_hold():
+    graph = _graph()
+    # ARCHITECTURE.md: the exporters take any result and never import _props (the result
+    # class imports them, for its to_urdf and view methods)
+    for exporter in ("massprop._sim", "massprop._picture", "massprop._render"):
+        assert "massprop._props" not in graph[exporter], exporter
+    # inner modules import each other, never the package's façade
+    for module, imports in graph.items():
+        assert "massprop" not in imports, f"{module} imports the façade"
+    # the robot tooling and the batch runner stand beside the API, not under it
+    for module, imports in graph.items():
+        if module.startswith("massprop._robot"):
+            assert not {"massprop._batch", "massprop._records"} & imports, module
 
 
 def test_batch_columns_are_read_from_the_result_types(part):
@@ -193,8 +212,8 @@ def test_printing_the_numbers_of_a_file_imports_no_numpy():
 
 
 def test_every_public_name_resolves_and_is_listed():
-    # the package imports its names on first use: `__all__`, the lazy table and the
-    # typing imports list them apart, so a name left out of one fails here
+    # the package imports its names on first use, from the one list in __init__.pyi:
+    # every name there resolves, and `__all__` and the lazy table are that list
     import subprocess
     import sys
 
@@ -202,8 +221,8 @@ def test_every_public_name_resolves_and_is_listed():
         "import massprop\n"
         "missing = [n for n in massprop.__all__ if getattr(massprop, n, None) is None]\n"
         "assert not missing, missing\n"
-        "extra = set(massprop._WHERE) - set(massprop.__all__)\n"
-        "assert not extra, extra\n"
+        "assert set(massprop._WHERE) == set(massprop.__all__)\n"
+        "assert {'Mesh', 'mass_properties', 'MassPropError', 'batch'} <= set(massprop.__all__)\n"
         "assert set(massprop.__all__) <= set(dir(massprop))\n"
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

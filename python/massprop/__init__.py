@@ -9,69 +9,28 @@ of mass in the mesh axes (``Ixy = −∫ x y dm``), principal moments ascending,
 axes the columns of a proper rotation.
 """
 
-from typing import TYPE_CHECKING, Any
+import os
+from typing import Any
 
-from ._core import MassPropError, MeshError, MeshFormatError, Part, __version__, simd_path
+
+def _public_names() -> dict[str, str]:
+    """{name: its module} as ``__init__.pyi`` lists them (``from .M import N as N``, one a
+    line): the names are written once, there."""
+    stub = os.path.join(os.path.dirname(__file__), "__init__.pyi")
+    with open(stub, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    where = {}
+    for line in lines:
+        if line.startswith("from .") and " import " in line:
+            module, _, names = line[len("from .") :].partition(" import ")
+            where[names.split(" as ")[0].strip()] = module
+    return where
+
 
 # Each name is imported from its module when first used (PEP 562), so that a command
 # that only prints numbers starts without numpy (``python -X importtime -m massprop``).
-_WHERE = {
-    "batch": "_batch",
-    "Mesh": "_mesh",
-    "convex_hull": "_mesh",
-    "load": "_mesh",
-    "PartProperties": "_parts",
-    "mass_properties_per_part": "_parts",
-    "split_parts": "_parts",
-    "Gradients": "_gradients",
-    "gradients": "_gradients",
-    "Motions": "_gradients",
-    "moment_gradients": "_gradients",
-    "vjp": "_gradients",
-    "Picture": "_picture",
-    "EquivalentBox": "_primitives",
-    "EquivalentEllipsoid": "_primitives",
-    "equivalent_box": "_primitives",
-    "equivalent_ellipsoid": "_primitives",
-    "CheckReport": "_props",
-    "ErrorBounds": "_props",
-    "InputSensitivity": "_props",
-    "MassProperties": "_props",
-    "check": "_props",
-    "mass_properties": "_props",
-    "moments": "_props",
-    "view": "_props",
-    "read_results": "_results",
-    "write_batch": "_results",
-    "MATERIALS": "_units",
-    "save": "formats",
-}
-
-if TYPE_CHECKING:
-    from ._batch import batch
-    from ._gradients import Gradients, Motions, gradients, moment_gradients, vjp
-    from ._mesh import Mesh, convex_hull, load
-    from ._parts import PartProperties, mass_properties_per_part, split_parts
-    from ._picture import Picture
-    from ._primitives import (
-        EquivalentBox,
-        EquivalentEllipsoid,
-        equivalent_box,
-        equivalent_ellipsoid,
-    )
-    from ._props import (
-        CheckReport,
-        ErrorBounds,
-        InputSensitivity,
-        MassProperties,
-        check,
-        mass_properties,
-        moments,
-        view,
-    )
-    from ._results import read_results, write_batch
-    from ._units import MATERIALS
-    from .formats import save
+_WHERE = _public_names()
+__all__ = sorted(_WHERE)
 
 
 def __getattr__(name: str) -> Any:
@@ -91,42 +50,3 @@ def __getattr__(name: str) -> Any:
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(__all__))
-
-
-__all__ = [
-    "CheckReport",
-    "EquivalentBox",
-    "EquivalentEllipsoid",
-    "ErrorBounds",
-    "Gradients",
-    "InputSensitivity",
-    "MATERIALS",
-    "MassPropError",
-    "MassProperties",
-    "Mesh",
-    "Motions",
-    "Part",
-    "PartProperties",
-    "Picture",
-    "MeshError",
-    "MeshFormatError",
-    "__version__",
-    "batch",
-    "check",
-    "convex_hull",
-    "equivalent_box",
-    "equivalent_ellipsoid",
-    "gradients",
-    "load",
-    "mass_properties",
-    "mass_properties_per_part",
-    "moment_gradients",
-    "moments",
-    "read_results",
-    "save",
-    "simd_path",
-    "split_parts",
-    "view",
-    "vjp",
-    "write_batch",
-]

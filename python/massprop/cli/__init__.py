@@ -17,8 +17,7 @@ import sys
 from collections.abc import Sequence
 from typing import Any, Optional
 
-from .. import __version__
-from .._core import MassPropError
+from .._core import MassPropError, __version__
 from .._units import MATERIALS, UNITS
 from . import batch, check, doctor, fill, fit, moments, parts, picture, props, urdf_fill
 from ._flags import request, validate
