@@ -120,7 +120,9 @@ BODIES = {
 def test_the_bound_holds(body, seed, far, unit, mass, density):
     v, f = BODIES[body]()
     v = placed(v, seed, far)
-    p = massprop.mass_properties((v, f), unit=unit, density=density, mass=mass, error_bounds=True)
+    # a mass sets the density: the two are not given together
+    given = {"mass": mass} if mass is not None else {"density": density}
+    p = massprop.mass_properties((v, f), unit=unit, **given, error_bounds=True)
     got = actual_errors(p, exact(v, f, unit, density, mass))
     bound = bounds_of(p)
     for k in KEYS:

@@ -22,7 +22,6 @@ export function classic(source) {
 
 const worker = [
   classic(read("src/errors.mjs")),
-  classic(read("src/robot.mjs")),
   classic(read("src/api.mjs")),
   read("src/worker.js"),
 ].join("\n");

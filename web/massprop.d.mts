@@ -8,37 +8,53 @@ export class MassPropError extends Error {
 export class MeshError extends MassPropError {}
 export class MeshFormatError extends MassPropError {}
 
-export interface Options {
-  /** The file's extension ("stl", "obj", "ply", "off", "glb", "3mf", "dae") when the content does not tell. */
-  format?: string;
-  /** A file name for messages (its extension is used like `format`). */
-  name?: string;
-  /** The mesh's length unit: "m", "cm", "mm", "um", "in", "ft". */
+/** Every option the module takes: the core's request schema, in JavaScript's spelling
+ * (massprop::record::request::KEYS; tests/test_schema.py holds this interface to it). */
+export interface Request {
+  /** The mesh's length unit: "m", "cm", "mm", "um", "in", "ft"; with one, results are SI. */
   unit?: string;
-  /** M/L³ (kg/m³ with a unit), or a material name ("steel", "PLA", ...). */
-  density?: number | string;
-  /** A material name (needs a unit). */
+  /** M/L³ (kg/m³ with a unit) or a material name ("steel", "PLA", ...); or one per part name. */
+  density?: number | string | Record<string, number | string>;
+  /** A material name, as density takes one (needs a unit). */
   material?: string;
-  /** The body's mass; the density follows. */
-  mass?: number;
+  /** With a density per part: the density of the parts it does not name. */
+  default?: number | string;
+  /** The body's mass (the density follows; not with density), or one per part name. */
+  mass?: number | Record<string, number>;
+  /** Also each part on its own (the file's parts, else its solid bodies): `parts`. */
+  perPart?: boolean;
   /** "solid" (default) or "shell" (mass on the surface). */
   mode?: "solid" | "shell";
   /** A shell's wall thickness, mesh units. */
   thickness?: number;
   /** A shell's mass per area. */
   arealDensity?: number;
+  /** Check the surface first (default true). */
+  check?: boolean;
   /** Close each hole by a fan of triangles before integrating. */
   closeHoles?: boolean;
   /** Use the convex hull of the vertices. */
   hull?: boolean;
-  /** Check the surface first (default true). */
-  check?: boolean;
   /** Vertices closer than this (mesh units) count as one for the checks. */
   weldTolerance?: number;
-  /** Also certify the results (error_bounds). */
+  /** Also certify the results (the `*_error_bound` fields). */
   errorBounds?: boolean;
-  /** Also each part on its own (the file's parts, else its solid bodies): `parts`. */
-  perPart?: boolean;
+  /** Also how far each result moves for the coordinates' precision: true (the file's
+   * storage), "float32" / "float64" / "text", or an uncertainty in mesh units. */
+  inputSensitivity?: boolean | number | string;
+  /** The moments' order (moments() sets it). */
+  order?: number;
+  /** The moments' point (moments() sets it). */
+  about?: "origin" | "centroid" | [number, number, number];
+  /** Also fit the equivalent box and ellipsoid (equivalentBox() sets it). */
+  primitives?: "density" | "mass";
+}
+
+export interface Options extends Omit<Request, "order" | "about" | "primitives"> {
+  /** The file's extension ("stl", "obj", "ply", "off", "glb", "3mf", "dae") when the content does not tell. */
+  format?: string;
+  /** A file name for messages (its extension is used like `format`). */
+  name?: string;
 }
 
 export interface CheckReport {
@@ -94,14 +110,32 @@ export interface MassProperties {
   principal_rpy: Vec3;
   /** The principal frame as a unit quaternion (w, x, y, z), w ≥ 0 (MJCF's order). */
   principal_quat: [number, number, number, number];
-  error_bounds?: {
-    volume: number;
-    mass: number;
-    center_of_mass: Vec3;
-    inertia: Mat3;
-    principal_moments: Vec3;
-    principal_axes: [number | null, number | null, number | null];
+  /** With errorBounds: bounds on |returned − exact| of each result, in its units; an
+   * axis whose moment is not separated from another has none (null). */
+  volume_error_bound?: number;
+  mass_error_bound?: number;
+  center_of_mass_error_bound?: Vec3;
+  inertia_error_bound?: Mat3;
+  principal_moments_error_bound?: Vec3;
+  principal_axes_error_bound?: [number | null, number | null, number | null];
+  /** "argument" or "file": where the unit came from. */
+  unit_source: string | null;
+  /** How each principal axis's sign was chosen. */
+  sign_rule: [string, string, string];
+  /** What was repaired: holes closed, faces added, area added, faces re-oriented,
+   * components flipped, and the hull's [vertices, faces] when the hull was used. */
+  repairs: {
+    holes_closed: number;
+    faces_added: number;
+    area_added: number;
+    faces_reoriented: number;
+    components_flipped: number;
+    hull: [number, number] | null;
   };
+  /** These are the properties of the convex hull of the vertices. */
+  hull: boolean;
+  /** The conventions of the figures, as sentences. */
+  conventions: Record<"units" | "inertia" | "principal", string>;
   check: CheckReport | null;
   warnings: string[];
   /** With `perPart`: each part on its own. */

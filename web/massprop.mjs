@@ -14,7 +14,6 @@
 import { bind } from "./src/api.mjs";
 
 export { MassPropError, MeshError, MeshFormatError } from "./src/errors.mjs";
-export { toUrdf, toSdf, toMjcf } from "./src/robot.mjs";
 
 async function instantiate() {
   const url = new URL("./dist/massprop.wasm", import.meta.url);
@@ -55,3 +54,15 @@ export const equivalentBox = api.equivalentBox;
 
 /** The ellipsoid with the body's principal moments (semi-axes); as equivalentBox. */
 export const equivalentEllipsoid = api.equivalentEllipsoid;
+
+/** The URDF <inertial> of a result (origin at the centre of mass; frame "principal"
+ * puts the principal rotation in rpy), or with `full` and `meshFile` a robot with one
+ * link; written by the core, the bytes the Python package writes. */
+export const toUrdf = api.toUrdf;
+
+/** The SDFormat <inertial>, or with `full` an SDF 1.9 model with one link. */
+export const toSdf = api.toSdf;
+
+/** The MJCF <inertial> (fullinertia, or with `principal` quat and diaginertia), or with
+ * `full` a MuJoCo model with the mesh asset and one free body. */
+export const toMjcf = api.toMjcf;

@@ -2,12 +2,12 @@
 :mod:`massprop` instead: they accept meshes in every form and return these values."""
 
 import os
-from collections.abc import Sequence
-from typing import Any, Optional, Union, final
+from collections.abc import Mapping, Sequence
+from typing import Any, Optional, TypedDict, Union, final
 
 import numpy as np
 import numpy.typing as npt
-from typing_extensions import disjoint_base
+from typing_extensions import Unpack, disjoint_base
 
 __all__ = [
     "CheckReport",
@@ -24,26 +24,37 @@ __all__ = [
     "_check_report_from_dict",
     "_counters",
     "_register_result_class",
+    "arrow_tips",
     "body_labels",
     "boundary_edges",
+    "center_in_mesh",
     "check",
     "compute",
     "compute_file",
     "convex_hull",
+    "display_mesh",
     "encode",
     "equivalent_primitive",
     "exponents",
+    "format_exact",
     "gradients",
+    "inertial_element",
     "load",
     "material_density",
     "materials",
     "modes",
     "moment_gradients",
+    "overlay_colors",
+    "overlays",
     "parse",
     "parts",
+    "primitive_segments",
     "quat_from_matrix",
+    "request_keys",
+    "robot_document",
     "rpy_from_matrix",
     "simd_path",
+    "simulator_meshes",
     "supported_extensions",
     "unit",
     "units",
@@ -67,6 +78,33 @@ _Faces = Union[
     npt.NDArray[np.uint32], npt.NDArray[np.int32], npt.NDArray[np.int64], npt.NDArray[np.uint64]
 ]
 _F64 = npt.NDArray[np.float64]
+
+class _Request(TypedDict, total=False):
+    """Every keyword ``compute``, ``compute_file``, ``parts`` and ``validate_request``
+    take: the core's request schema (``massprop::record::request::KEYS``, listed by
+    ``request_keys()``; tests/test_schema.py holds this class to it). None: not given."""
+
+    unit: str | None
+    declared_unit: str | None
+    declared_storage: str | None
+    density: float | str | Mapping[str, float | str] | None
+    default: float | str | None
+    mass: float | Mapping[str, float] | None
+    parts: bool | None
+    mesh_parts: Sequence[Part | tuple[str, int, int]] | None
+    mode: str | None
+    thickness: float | None
+    areal_density: float | None
+    check: bool | None
+    close_holes: bool | None
+    hull: bool | None
+    weld_tolerance: float | None
+    error_bounds: bool | None
+    input_sensitivity: bool | float | str | None
+    properties: bool | None
+    order: int | None
+    about: str | Sequence[float] | None
+
 _PartRow = tuple[
     str,
     int,
@@ -278,13 +316,46 @@ class EquivalentPrimitive:
     def mesh(self) -> tuple[_F64, npt.NDArray[np.uint32]]: ...
 
 def compute(
-    vertices: _F64, faces: _Faces, **request: Any
+    vertices: _F64, faces: _Faces, **request: Unpack[_Request]
 ) -> tuple[Optional[MassProperties], Optional[Moments], Optional[CheckReport], list[str]]: ...
 def compute_file(
-    path: Union[str, os.PathLike[str]], **request: Any
+    path: Union[str, os.PathLike[str]], **request: Unpack[_Request]
 ) -> tuple[Optional[MassProperties], Optional[Moments], Optional[CheckReport], list[str]]: ...
-def validate_request(**request: Any) -> None: ...
-def parts(vertices: _F64, faces: _Faces, **request: Any) -> list[_PartRow]: ...
+def validate_request(spelling: str = "python", **request: Unpack[_Request]) -> None: ...
+def request_keys() -> list[dict[str, Optional[str]]]: ...
+def robot_document(
+    props: MassProperties,
+    format: str,
+    *,
+    frame: str = "mesh",
+    full: bool = False,
+    collision: str = "mesh",
+    name: str = "part",
+    mesh_file: Optional[str] = None,
+) -> str: ...
+def inertial_element(
+    format: str,
+    mass: float,
+    com: Sequence[float],
+    inertia: Sequence[Sequence[float]],
+    rpy: Sequence[float],
+    indent: str = "",
+) -> str: ...
+def format_exact(x: float) -> str: ...
+def display_mesh(
+    vertices: _F64, faces: _Faces, limit: int
+) -> tuple[_F64, npt.NDArray[np.uint32], bool]: ...
+def overlays(
+    props: MassProperties, shape: str, match: str
+) -> list[tuple[str, list[float], list[float]]]: ...
+def arrow_tips(props: MassProperties) -> list[list[float]]: ...
+def center_in_mesh(props: MassProperties) -> list[float]: ...
+def primitive_segments(
+    props: MassProperties, shape: str, match: str
+) -> list[list[list[float]]]: ...
+def overlay_colors() -> tuple[list[list[float]], list[float], list[float]]: ...
+def simulator_meshes() -> list[tuple[str, list[str]]]: ...
+def parts(vertices: _F64, faces: _Faces, **request: Unpack[_Request]) -> list[_PartRow]: ...
 def _register_result_class(cls: type[MassProperties]) -> None: ...
 def _check_report_from_dict(d: dict[str, Any]) -> CheckReport: ...
 def check(vertices: _F64, faces: _Faces, weld_tolerance: float = 0.0) -> CheckReport: ...

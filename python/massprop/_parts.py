@@ -4,13 +4,11 @@ component with the cavities inside it)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
 from . import _core
-from ._core import MassPropError
 from ._mesh import Mesh, as_arrays
 from ._props import PartProperties
 from ._request import request_of
@@ -37,9 +35,7 @@ def mass_properties_per_part(mesh: Mesh, **options: Any) -> list[PartProperties]
     integrated on its own, with :func:`mass_properties`' options (``density`` may map
     part names to densities). A part that cannot be integrated (open, say) gets its error
     message; the others are still computed. One call into the core."""
-    mass = options.get("mass")
-    if mass is not None and not isinstance(mass, Mapping):
-        raise MassPropError("mass= sets one body's mass; it does not apply part by part")
     v, f = as_arrays(mesh)
-    rows = _core.parts(v, f, **request_of(mesh, **options))
+    # each part is listed: a mass for the whole is refused by the core, as for parts=True
+    rows = _core.parts(v, f, **request_of(mesh, **{**options, "parts": True}))
     return [PartProperties._of_row(r) for r in rows]

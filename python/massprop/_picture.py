@@ -13,16 +13,18 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
+from . import _core
 from ._core import MassPropError, MassProperties
 from ._mesh import MeshLike, as_arrays
 from ._render import Camera, boundary_edges, rasterize, view_rotation
-from ._units import metres_per_input_unit
 
 COM_COLOR = (1.0, 0.0, 0.0)
-AXIS_COLORS = ((0.55, 0.0, 0.8), (0.0, 0.6, 0.0), (0.0, 0.3, 1.0))
-BOUNDARY_COLOR = (1.0, 0.55, 0.0)
+# the overlays' colours are the core's (the report and the page draw them too); the
+# picture's wireframe is darker, under its translucency
+_AXES, _BOUNDARY, _ = _core.overlay_colors()
+AXIS_COLORS = tuple(tuple(c) for c in _AXES)
+BOUNDARY_COLOR = tuple(_BOUNDARY)
 PRIMITIVE_COLOR = (0.1, 0.1, 0.1)
-ARROW_RADII = 1.5
 CAPTION_PX = 56
 
 
@@ -61,39 +63,27 @@ class Picture:
         return buf.getvalue()
 
 
-def mesh_lengths(p: MassProperties) -> float:
-    """Mesh units per result length unit: results with a unit are in metres, and the
-    overlays are drawn over the mesh's own coordinates."""
-    return 1.0 / metres_per_input_unit(p)
-
-
 def center_in_mesh(p: MassProperties) -> np.ndarray:
-    """(3,) the centre of mass in mesh coordinates."""
-    c: np.ndarray = p.center_of_mass * mesh_lengths(p)
-    return c
+    """(3,) the centre of mass in mesh coordinates (results with a unit are in metres,
+    and the overlays are drawn over the mesh's own coordinates)."""
+    return np.array(_core.center_in_mesh(p))
+
+
+def primitive_match(p: MassProperties) -> str:
+    """What the drawn primitive shares with the body: a shell's density is per area."""
+    return "mass" if p.mode == "shell" else "density"
 
 
 def _primitive_segments(p: MassProperties, shape: str) -> list[np.ndarray]:
-    """The equivalent primitive's edges (box) or principal ellipses, mesh coordinates."""
-    from ._primitives import equivalent_box, equivalent_ellipsoid
-
-    k = mesh_lengths(p)
-    match = "mass" if p.mode == "shell" else "density"
-    if shape == "box":
-        b = equivalent_box(p, match=match)
-        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-        pts = b.center + (corners * b.size / 2) @ b.rotation.T
-        edges = [(a, c) for a in range(8) for c in range(a + 1, 8) if bin(a ^ c).count("1") == 1]
-        return [k * pts[[a, c]] for a, c in edges]
-    e = equivalent_ellipsoid(p, match=match)
-    t = np.linspace(0, 2 * np.pi, 97)
-    out = []
-    for i, j in ((0, 1), (1, 2), (2, 0)):
-        local = np.zeros((len(t), 3))
-        local[:, i] = e.semi_axes[i] * np.cos(t)
-        local[:, j] = e.semi_axes[j] * np.sin(t)
-        out.append(k * (e.center + local @ e.rotation.T))
-    return out
+    """The equivalent primitive's edges (box) or principal ellipses as (k, 3) polylines,
+    mesh coordinates: the core's segments, each run of touching ones joined."""
+    lines: list[list[list[float]]] = []
+    for a, b in _core.primitive_segments(p, shape, primitive_match(p)):
+        if lines and lines[-1][-1] == a:
+            lines[-1].append(b)
+        else:
+            lines.append([a, b])
+    return [np.array(line) for line in lines]
 
 
 def arrow_tips(p: Optional[MassProperties]) -> np.ndarray:
@@ -102,9 +92,7 @@ def arrow_tips(p: Optional[MassProperties]) -> np.ndarray:
     coordinates."""
     if p is None:
         return np.zeros((0, 3))
-    reach = ARROW_RADII * (p.principal_axes * p.radii_of_gyration).T
-    tips: np.ndarray = center_in_mesh(p) + mesh_lengths(p) * reach
-    return tips
+    return np.array(_core.arrow_tips(p))
 
 
 def _units(p: Optional[MassProperties]) -> dict[str, str]:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Optional, Union, cast
 
 from . import _core
-from ._core import CheckReport, ErrorBounds, InputSensitivity, MassPropError, MeshError
+from ._core import CheckReport, ErrorBounds, InputSensitivity, MeshError
 from ._request import Density, request_of
 
 # numpy, the arrays and the pictures are imported where they are used: a command that
@@ -272,7 +272,7 @@ def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
 def mass_properties(
     mesh: MeshLike,
     *,
-    density: Union[Density, Mapping[str, Density]] = 1.0,
+    density: Union[None, Density, Mapping[str, Density]] = None,
     mass: Union[None, float, Mapping[str, float]] = None,
     default: Optional[Density] = None,
     parts: bool = False,
@@ -297,12 +297,14 @@ def mass_properties(
         from outside. A path (``str`` or ``os.PathLike``) is read by the core with its
         parts and declared unit, as :func:`massprop.load` reads it (``"-"``: standard
         input), without making arrays.
-    density : float, str, or dict of str to float or str, default 1.0
-        ``M/L³``: a number, or a material name (``"steel"``, ``"aluminium"``, ``"PLA"``...
-        see ``massprop.MATERIALS``, kg/m³, which needs a unit). Ignored when ``mass`` is
-        given. A dict gives each part its own (``{"#a0a0a0": "steel", "grip": 1100}``):
-        the parts are the file's (``mesh.parts``), else the solid bodies of the mesh
-        (``"body 0"``, ``"body 1"``...); every name must be a part's.
+    density : float, str, or dict of str to float or str, optional
+        ``M/L³`` (1 when neither it nor ``mass`` is given): a number, or a material name
+        (``"steel"``, ``"aluminium"``, ``"PLA"``... see ``massprop.MATERIALS``, kg/m³,
+        which needs a unit). Not with a mass for the whole body, which sets the density
+        (give one or the other). A dict gives each part its own
+        (``{"#a0a0a0": "steel", "grip": 1100}``): the parts are the file's
+        (``mesh.parts``), else the solid bodies of the mesh (``"body 0"``,
+        ``"body 1"``...); every name must be a part's.
     mass : float or dict of str to float, optional
         Sets the mass (``M``); the density becomes ``mass / volume``. A dict gives the
         known masses of some parts (their densities follow).
@@ -311,8 +313,9 @@ def mass_properties(
         every part must be named).
     parts : bool
         Also integrate each part on its own (``props.parts``), when they share one
-        density. Parts touching along faces or edges are fine; parts whose volumes
-        overlap are warned about by name.
+        density (not with a mass for the whole body: give a mass per part). Parts
+        touching along faces or edges are fine; parts whose volumes overlap are warned
+        about by name.
     unit : {"m", "cm", "mm", "um", "in", "ft"}, optional
         The mesh's length unit. With a unit (given, or declared by a glTF or 3MF file)
         results are SI (m, kg, kg·m²) and ``density`` is kg/m³.
@@ -450,8 +453,6 @@ def moments_with_warnings(
 
     from ._mesh import as_arrays
 
-    if not isinstance(order, (int, np.integer)) or isinstance(order, bool) or order < 0:
-        raise MassPropError(f"order must be a non-negative integer, got {order!r}")
     v, f = as_arrays(mesh)
     point = about if isinstance(about, str) else [float(x) for x in np.asarray(about).reshape(-1)]
     _, m, _, notes = _core.compute(
@@ -460,9 +461,9 @@ def moments_with_warnings(
         check=check,
         close_holes=close_holes,
         hull=hull,
-        weld_tolerance=float(weld_tolerance),
+        weld_tolerance=weld_tolerance,
         properties=False,
-        order=int(order),
+        order=order,
         about=point,
     )
     return cast(_core.Moments, m).to_dict(), list(notes)

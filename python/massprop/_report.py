@@ -17,15 +17,10 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
+from . import _core
 from ._core import MassPropError, MeshError
 from ._mesh import Mesh
-from ._picture import (
-    AXIS_COLORS,
-    BOUNDARY_COLOR,
-    _primitive_segments,
-    arrow_tips,
-    center_in_mesh,
-)
+from ._picture import BOUNDARY_COLOR, center_in_mesh, primitive_match
 from ._props import MassProperties, check, mass_properties, view
 from ._render import boundary_edges
 
@@ -37,27 +32,11 @@ VIEWER_JS = (Path(__file__).with_name("viewer.js")).read_text(encoding="utf-8")
 
 def display_mesh(
     v: np.ndarray, f: np.ndarray, limit: int = DISPLAY_TRIANGLES
-) -> tuple[np.ndarray, np.ndarray]:
-    """The mesh, or a vertex-clustered simplification with about ``limit`` faces."""
-    if len(f) <= limit:
-        used, inv = np.unique(f.reshape(-1), return_inverse=True)
-        return v[used], inv.reshape(-1, 3)
-    lo, hi = v.min(axis=0), v.max(axis=0)
-    cells = int(np.sqrt(limit / 2)) + 1
-    for _ in range(8):
-        q = np.floor((v - lo) / np.maximum(hi - lo, 1e-300) * cells).astype(np.int64)
-        key = (q[:, 0] * (cells + 1) + q[:, 1]) * (cells + 1) + q[:, 2]
-        uk, cid = np.unique(key, return_inverse=True)
-        g = cid[f]
-        keep = (g[:, 0] != g[:, 1]) & (g[:, 1] != g[:, 2]) & (g[:, 0] != g[:, 2])
-        g = np.unique(g[keep], axis=0)
-        if len(g) <= limit:
-            break
-        cells = int(cells * 0.8)
-    centers = np.zeros((len(uk), 3))
-    np.add.at(centers, cid, v)
-    centers /= np.bincount(cid, minlength=len(uk))[:, None]
-    return centers, g
+) -> tuple[np.ndarray, np.ndarray, bool]:
+    """The mesh over the vertices it uses, or past ``limit`` faces a vertex-clustered
+    simplification (the core's, so the page draws the same), and whether it was
+    simplified."""
+    return _core.display_mesh(np.ascontiguousarray(v, dtype=float), f, limit)
 
 
 def _b64(a: np.ndarray, dtype: str) -> str:
@@ -76,18 +55,9 @@ def _segments(
         )
     if p is None:
         return out
-    c = center_in_mesh(p)
-    for k, tip in enumerate(arrow_tips(p)):
-        out.append({"color": list(AXIS_COLORS[k]), "points": [*c.tolist(), *tip.tolist()]})
-    if shape != "none":
-        try:
-            pts = []
-            for s in _primitive_segments(p, shape):
-                for a, b in zip(s[:-1], s[1:]):
-                    pts += [*a.tolist(), *b.tolist()]
-            out.append({"color": [0.2, 0.2, 0.2], "points": pts})
-        except MassPropError:
-            pass
+    # the axes' arrows and the primitive's wireframe, as the page draws them
+    for _, color, points in _core.overlays(p, shape, primitive_match(p)):
+        out.append({"color": list(color), "points": points})
     return out
 
 
@@ -161,13 +131,13 @@ def report_html(mesh: Mesh, *, name: str = "mesh", shape: str = "ellipsoid", **o
     report = p.check if p is not None and p.check is not None else check(mesh)
     pic = view(mesh, p, shape=shape, size=(900, 620), title=os.path.basename(name))
     png = base64.b64encode(pic.png()).decode()
-    dv, df = display_mesh(v, f)
+    dv, df, simplified = display_mesh(v, f)
     data = {
         "positions": _b64(dv, "<f4"),
         "indices": _b64(df, "<u4"),
         "lines": _segments(p, v, f, shape),
         "com": center_in_mesh(p).tolist() if p is not None else None,
-        "simplified": len(df) < len(f),
+        "simplified": simplified,
     }
     problems = "".join(f"<li>{html.escape(x)}</li>" for x in report.problems) or "<li>none</li>"
     flags = ", ".join(

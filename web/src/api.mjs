@@ -38,11 +38,12 @@ export function bind(core) {
     return [ptr, bytes.length];
   }
 
-  /** Runs entry point `fn` on the inputs; the answer's bytes (a view into the module). */
-  function raw(fn, inputs) {
+  /** Runs entry point `fn` on the inputs (and the numbers `extra` after them); the
+   * answer's bytes (a view into the module). */
+  function raw(fn, inputs, ...extra) {
     const args = inputs.map(put);
     try {
-      const len = core[fn](...args.flat());
+      const len = core[fn](...args.flat(), ...extra);
       return new Uint8Array(core.memory.buffer, core.massprop_result_ptr(), len);
     } finally {
       for (const [ptr, len] of args) core.massprop_free(ptr, len);
@@ -76,6 +77,15 @@ export function bind(core) {
     return p;
   }
 
+  /** The robot description of a result `p`, written by the core from its record (the
+   * bytes the Python package writes). */
+  function robot(p, options) {
+    const inputs = [encoder.encode(JSON.stringify(p)), encoder.encode(JSON.stringify(options))];
+    const answer = JSON.parse(decoder.decode(raw("massprop_robot", inputs)));
+    if (answer.error) throw new KINDS[answer.error.kind](answer.error.message);
+    return answer.ok;
+  }
+
   function primitive(bytes, options, shape) {
     const fit = analyse(bytes, options, "density")[shape];
     if (fit.error) throw failure(split(options)[0], fit.error);
@@ -102,18 +112,42 @@ export function bind(core) {
     catalogue: () => JSON.parse(decoder.decode(raw("massprop_catalogue", []))).ok,
     equivalentBox: (bytes, options) => primitive(bytes, options, "box"),
     equivalentEllipsoid: (bytes, options) => primitive(bytes, options, "ellipsoid"),
-    displayMesh(bytes, options) {
+    /** The URDF <inertial> (or with `full` and `meshFile` a one-link robot). */
+    toUrdf: (p, { frame = "mesh", full = false, link = "part", meshFile } = {}) =>
+      robot(p, { format: "urdf", frame, full, name: link, meshFile }),
+    /** The SDFormat <inertial> (or with `full` and `meshFile` an SDF 1.9 model). */
+    toSdf: (p, { frame = "mesh", full = false, link = "part", meshFile } = {}) =>
+      robot(p, { format: "sdf", frame, full, name: link, meshFile }),
+    /** The MJCF <inertial> (fullinertia, or `principal`: quat and diaginertia; or with
+     * `full` and `meshFile` a MuJoCo model with one free body). */
+    toMjcf: (p, { principal = false, full = false, body = "part", meshFile } = {}) =>
+      robot(p, { format: "mjcf", frame: principal ? "principal" : "mesh", full, name: body, meshFile }),
+    /** The mesh to draw (the core's simplification past `limit` faces, as the report
+     * draws it) and, with `boundary`, its boundary edges as segments. */
+    displayMesh(bytes, { limit = 200000, boundary = false, ...options } = {}) {
       const [name] = split(options);
-      const out = raw("massprop_display_mesh", [encoder.encode(name), toBytes(bytes)]);
+      const out = raw("massprop_display_mesh", [encoder.encode(name), toBytes(bytes)], limit, boundary ? 1 : 0);
       if (decoder.decode(out.subarray(0, 4)) !== "MESH") throw failure(name, JSON.parse(decoder.decode(out)).error);
-      const head = new DataView(out.buffer, out.byteOffset + 4, 8);
-      const nv = head.getUint32(0, true), nf = head.getUint32(4, true);
+      const head = new DataView(out.buffer, out.byteOffset + 4, 20);
+      const [nv, nf, faces, simplified, nb] = [0, 4, 8, 12, 16].map((at) => head.getUint32(at, true));
       // copied out (each to its own buffer): the module's memory may move with its next
       // allocation
+      const at = [24, 24 + 12 * nv, 24 + 12 * nv + 12 * nf, 24 + 12 * nv + 12 * nf + 24 * nb];
       return {
-        positions: new Float32Array(out.slice(12, 12 + 12 * nv).buffer),
-        indices: new Uint32Array(out.slice(12 + 12 * nv, 12 + 12 * nv + 12 * nf).buffer),
+        positions: new Float32Array(out.slice(at[0], at[1]).buffer),
+        indices: new Uint32Array(out.slice(at[1], at[2]).buffer),
+        boundary: new Float32Array(out.slice(at[2], at[3]).buffer),
+        faces,
+        simplified: simplified === 1,
       };
+    },
+    /** The lines over a result `p`'s mesh: the principal axes' arrows and the
+     * equivalent `shape`'s wireframe, mesh coordinates. */
+    overlays(p, shape = "none", match = "density") {
+      const inputs = [encoder.encode(JSON.stringify(p)), encoder.encode(JSON.stringify({ shape, match }))];
+      const answer = JSON.parse(decoder.decode(raw("massprop_overlays", inputs)));
+      if (answer.error) throw new KINDS[answer.error.kind](answer.error.message);
+      return answer.ok;
     },
   };
 }

@@ -10,7 +10,6 @@ import path from "node:path";
 import {
   massProperties, moments, equivalentBox, equivalentEllipsoid, toUrdf, toSdf, toMjcf, MassPropError,
 } from "../massprop.mjs";
-import { pyRepr, quoteAttr } from "../src/robot.mjs";
 import { meshes, meshNames as names, python } from "./python.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -20,23 +19,6 @@ const reference = JSON.parse(
     maxBuffer: 1 << 28,
   }),
 );
-
-test("pyRepr writes doubles as Python's repr", () => {
-  const cases = JSON.parse(
-    execFileSync(python, ["-c", `
-import json, random, struct
-random.seed(7)
-xs = [0.0, -0.0, 1.0, -2.5, 100.0, 1e15, 1e16, 1.5e16, 123456789012345678.0, 1e-4, 1e-5,
-      0.00012345, 5e-324, 1.7976931348623157e308, 0.1, 1/3, -1e-300, 2.0**60]
-xs += [struct.unpack("<d", struct.pack("<Q", random.getrandbits(63)))[0] for _ in range(2000)]
-xs = [x for x in xs if x == x]
-print(json.dumps([[x, repr(0.0 if x == 0 else x)] for x in xs]))
-`], { encoding: "utf8", maxBuffer: 1 << 26 }),
-  );
-  for (const [x, want] of cases) assert.equal(pyRepr(x), want, String(x));
-  assert.equal(quoteAttr(`a"b`), `'a"b'`);
-  assert.equal(quoteAttr(`a"b'<&`), `"a&quot;b'&lt;&amp;"`);
-});
 
 for (const name of names) {
   test(`${name}: snippets, primitives and moments as the Python package's`, () => {

@@ -113,3 +113,36 @@ test("per part: each part's numbers as the Python package's, also when the whole
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test("the answer is the Python package's record, key for key and bit for bit", () => {
+  // one definition of the result (crates/massprop/src/record/result.rs): every key the
+  // JavaScript answer has, the command line's JSON has with the same value, and the
+  // only keys it has besides are its own (the file, the mesh's check)
+  for (const name of ["cow.obj", "spot.obj", "rocker-arm.obj"]) {
+    const file = path.join(meshes, name);
+    const want = pythonProps(file, "--unit", "mm", "--density", "PLA", "--digits").ok;
+    const got = massProperties(readFileSync(file), {
+      name, unit: "mm", material: "PLA", errorBounds: true, inputSensitivity: true,
+    });
+    const { check, ...record } = got;
+    assert.ok(check.ok, name);
+    for (const [key, value] of Object.entries(record)) assert.deepStrictEqual(value, want[key], `${name}: ${key}`);
+    const extra = Object.keys(want).filter((k) => !(k in record)).sort();
+    assert.deepStrictEqual(extra, ["file", "mesh"], name);
+  }
+});
+
+test("densities per part and a default, as the Python package's", () => {
+  const file = path.join(meshes, "..", "assemblies", "hammer.ply");
+  const want = pythonProps(file, "--unit", "mm", "--density", "#a0a0a0=steel", "--density", "1000").ok;
+  const got = massProperties(readFileSync(file), {
+    name: "hammer.ply", unit: "mm", density: { "#a0a0a0": "steel" }, default: 1000, perPart: true,
+  });
+  assert.equal(got.mass, want.mass);
+  assert.deepStrictEqual(got.parts.map((p) => [p.name, p.density]), want.parts.map((p) => [p.name, p.density]));
+  // the rules between options are the core's, spelled as JavaScript spells them
+  assert.throws(() => massProperties(readFileSync(file), { name: "hammer.ply", mass: 2, perPart: true }),
+    /mass sets one body's mass; it cannot go with perPart \(give a mass per part: mass: \{part: value\}\)/);
+  assert.throws(() => massProperties(readFileSync(file), { name: "hammer.ply", mass: 2, density: 3 }),
+    /mass sets the density: give mass or density, not both/);
+});

@@ -1,6 +1,5 @@
 //! Certified error bounds as a frozen Python value around the core's.
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
 use crate::arrays::{mat3, vec3};
 
@@ -58,29 +57,6 @@ impl ErrorBounds {
             b.principal_axes.iter().fold(0.0f64, |m, x| m.max(*x)),
         )
     }
-}
-
-/// The JSON keys of the bounds (``volume_error_bound``, ...) set into a result's dict.
-pub(crate) fn set_items(d: &Bound<'_, PyDict>, b: &massprop::ErrorBounds) -> PyResult<()> {
-    d.set_item("volume_error_bound", b.volume)?;
-    d.set_item("mass_error_bound", b.mass)?;
-    d.set_item("center_of_mass_error_bound", b.center_of_mass.to_vec())?;
-    d.set_item(
-        "inertia_error_bound",
-        b.inertia.map(|r| r.to_vec()).to_vec(),
-    )?;
-    d.set_item(
-        "principal_moments_error_bound",
-        b.principal_moments.to_vec(),
-    )?;
-    // JSON has no infinity: an undefined axis is null
-    let axes: Vec<Option<f64>> = b
-        .principal_axes
-        .iter()
-        .map(|&x| x.is_finite().then_some(x))
-        .collect();
-    d.set_item("principal_axes_error_bound", axes)?;
-    Ok(())
 }
 
 /// How far each result can move when every coordinate is uncertain by the precision the
@@ -141,28 +117,4 @@ impl InputSensitivity {
             s.inertia.iter().flatten().fold(0.0f64, |m, x| m.max(*x)),
         )
     }
-}
-
-/// The JSON keys of the input sensitivity (``volume_input_sensitivity``, ...).
-pub(crate) fn set_sensitivity_items(
-    d: &Bound<'_, PyDict>,
-    s: &massprop::body::sensitivity::InputSensitivity,
-) -> PyResult<()> {
-    d.set_item("coordinate_precision", s.coordinate)?;
-    d.set_item("coordinate_storage", s.storage.map(|x| x.name()))?;
-    d.set_item("volume_input_sensitivity", s.volume)?;
-    d.set_item("mass_input_sensitivity", s.mass)?;
-    d.set_item(
-        "center_of_mass_input_sensitivity",
-        s.center_of_mass.to_vec(),
-    )?;
-    d.set_item(
-        "inertia_input_sensitivity",
-        s.inertia.map(|r| r.to_vec()).to_vec(),
-    )?;
-    d.set_item(
-        "principal_moments_input_sensitivity",
-        s.principal_moments.to_vec(),
-    )?;
-    Ok(())
 }

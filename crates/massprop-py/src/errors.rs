@@ -4,7 +4,7 @@
 //! A refusal of a surface carries its check as `.report` and the remedies as
 //! `.remedies` (names: `per_part`, `close_holes`, `shell`, `hull`).
 use massprop::{Error, Remedy};
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::report::CheckReport;
@@ -59,6 +59,10 @@ pub(crate) fn to_py(e: Error) -> PyErr {
             reason,
         } => PyFileNotFoundError::new_err((2, reason, path)),
         Error::Io { .. } => PyOSError::new_err(message),
+        // as Python refuses a keyword a function does not take
+        Error::UnknownOption { key, .. } => {
+            PyTypeError::new_err(format!("unexpected keyword argument '{key}'"))
+        }
         _ => MassPropError::new_err(message),
     }
 }

@@ -13,6 +13,7 @@ use pyo3::prelude::*;
 mod arrays;
 mod bounds;
 mod counters;
+mod display;
 mod errors;
 mod gradients;
 mod io;
@@ -24,8 +25,10 @@ mod primitives;
 mod properties;
 mod report;
 mod request;
+mod robot;
 mod surface;
 mod units;
+mod values;
 
 /// The code path of the integration kernel in use: "avx512", "avx2" or "portable"
 /// (AVX2 when the CPU has it, unless the MASSPROP_ISA environment variable names another).
@@ -51,6 +54,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(request::compute, m)?)?;
     m.add_function(wrap_pyfunction!(request::compute_file, m)?)?;
     m.add_function(wrap_pyfunction!(request::validate_request, m)?)?;
+    m.add_function(wrap_pyfunction!(request::request_keys, m)?)?;
     m.add_function(wrap_pyfunction!(parts::parts, m)?)?;
     m.add_function(wrap_pyfunction!(properties::_register_result_class, m)?)?;
     m.add_function(wrap_pyfunction!(report::check, m)?)?;
@@ -70,6 +74,16 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(io::supported_extensions, m)?)?;
     m.add_function(wrap_pyfunction!(io::writable_extensions, m)?)?;
     m.add_function(wrap_pyfunction!(orientation::rpy_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::robot_document, m)?)?;
+    m.add_function(wrap_pyfunction!(display::display_mesh, m)?)?;
+    m.add_function(wrap_pyfunction!(display::overlays, m)?)?;
+    m.add_function(wrap_pyfunction!(display::arrow_tips, m)?)?;
+    m.add_function(wrap_pyfunction!(display::center_in_mesh, m)?)?;
+    m.add_function(wrap_pyfunction!(display::primitive_segments, m)?)?;
+    m.add_function(wrap_pyfunction!(display::overlay_colors, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::inertial_element, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::format_exact, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::simulator_meshes, m)?)?;
     m.add_function(wrap_pyfunction!(orientation::quat_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(units::unit, m)?)?;
     m.add_function(wrap_pyfunction!(units::units, m)?)?;

@@ -1,10 +1,10 @@
 //! An assembly's parts as Python values: one tuple per part, which the package turns
-//! into `massprop.PartProperties`, and their JSON-ready dicts.
+//! into `massprop.PartProperties` (their dicts are the core's record, in `to_dict`).
 use massprop::body::parts::PartProperties;
 use massprop::body::request::compute_parts;
 use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyDict;
 
 use crate::arrays::{with_arrays, Faces};
 use crate::counters::crossing;
@@ -46,33 +46,6 @@ pub(crate) fn rows(py: Python<'_>, parts: &[PartProperties]) -> PyResult<Vec<Par
             ))
         })
         .collect()
-}
-
-/// The parts as JSON-ready dicts: name, faces, closed, bounds, material, overlaps,
-/// and the part's own properties (or its error).
-pub(crate) fn dicts<'py>(
-    py: Python<'py>,
-    parts: &[PartProperties],
-) -> PyResult<Bound<'py, PyList>> {
-    let out = PyList::empty(py);
-    for p in parts {
-        let d = match &p.properties {
-            Ok(q) => MassProperties::plain(q.clone())?.to_dict(py)?,
-            Err(e) => {
-                let d = PyDict::new(py);
-                d.set_item("error", e)?;
-                d
-            }
-        };
-        d.set_item("name", &p.name)?;
-        d.set_item("faces", p.faces)?;
-        d.set_item("closed", p.closed)?;
-        d.set_item("bounds", [p.bounds.0.to_vec(), p.bounds.1.to_vec()])?;
-        d.set_item("material", p.material.clone())?;
-        d.set_item("overlaps", p.overlaps.clone())?;
-        out.append(d)?;
-    }
-    Ok(out)
 }
 
 /// parts(vertices, faces, **request) -> [PartRow]: each part of the mesh on its own,

@@ -1,9 +1,9 @@
 //! Mass properties as a frozen Python value around the core's.
-use massprop::{Region, SignRule};
+use massprop::Region;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyList, PyType};
+use pyo3::types::{PyDict, PyType};
 
 use crate::arrays::{mat3, py_result, vec3, vector};
 use crate::counters::crossing;
@@ -70,11 +70,6 @@ impl MassProperties {
             .get_or_try_init(py, || Arrays::of(py, &self.inner))
     }
 
-    /// A result of the base class, for a dict that is not handed out.
-    pub(crate) fn plain(inner: massprop::MassProperties) -> PyResult<Self> {
-        Self::build(inner, None)
-    }
-
     /// A result as an instance of the registered class.
     pub(crate) fn new_object(
         py: Python<'_>,
@@ -95,14 +90,6 @@ impl MassProperties {
 
     fn shell(&self) -> bool {
         self.inner.region == Region::Surface
-    }
-}
-
-fn sign_rule_name(r: &SignRule) -> &'static str {
-    match r {
-        SignRule::Skewness => "skewness",
-        SignRule::LargestComponent => "largest_component",
-        SignRule::Handedness => "handedness",
     }
 }
 
@@ -211,9 +198,9 @@ impl MassProperties {
     fn sign_rule(&self) -> (&'static str, &'static str, &'static str) {
         let r = &self.inner.principal.sign_rule;
         (
-            sign_rule_name(&r[0]),
-            sign_rule_name(&r[1]),
-            sign_rule_name(&r[2]),
+            massprop::record::result::sign_rule(&r[0]),
+            massprop::record::result::sign_rule(&r[1]),
+            massprop::record::result::sign_rule(&r[2]),
         )
     }
     /// The principal moments are all positive.
@@ -371,53 +358,15 @@ impl MassProperties {
         Ok(d)
     }
 
-    /// JSON-ready dict; ``principal_axes`` is the list of the three axes (columns).
+    /// JSON-ready dict; ``principal_axes`` is the list of the three axes (columns). The
+    /// keys are the core's one result record (``massprop::record::result``), as the
+    /// JavaScript package's answers.
     pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let p = &self.inner;
-        let d = PyDict::new(py);
-        d.set_item("mode", self.mode())?;
-        d.set_item("hull", self.hull())?;
-        d.set_item("volume", self.volume())?;
-        d.set_item("area", p.area)?;
-        d.set_item("mass", p.mass)?;
-        d.set_item("density", p.density)?;
-        d.set_item("center_of_mass", p.center_of_mass.to_vec())?;
-        d.set_item("inertia", p.inertia.map(|r| r.to_vec()).to_vec())?;
-        d.set_item("principal_moments", p.principal.moments.to_vec())?;
-        let axes: Vec<Vec<f64>> = (0..3).map(|k| p.principal.axis(k).to_vec()).collect();
-        d.set_item("principal_axes", axes)?;
-        d.set_item("radii_of_gyration", p.radii_of_gyration().to_vec())?;
-        d.set_item("repeated_moments", p.principal.repeated.to_vec())?;
-        d.set_item("sign_rule", PyList::new(py, self.sign_rule_list())?)?;
-        d.set_item("positive_definite", self.positive_definite())?;
-        d.set_item("triangle_inequality", self.triangle_inequality())?;
-        d.set_item("warnings", p.warnings.clone())?;
-        d.set_item("repairs", self.repairs(py)?)?;
-        d.set_item("units", self.units(py)?)?;
-        d.set_item("input_unit", self.input_unit())?;
-        d.set_item("unit_source", self.unit_source())?;
-        d.set_item("conventions", conventions(py)?)?;
-        if let Some(t) = p.thickness {
-            d.set_item("thickness", t)?;
-        }
-        if let Some(b) = &p.error_bounds {
-            crate::bounds::set_items(&d, b)?;
-        }
-        if let Some(s) = &p.input_sensitivity {
-            crate::bounds::set_sensitivity_items(&d, s)?;
-        }
-        if !p.parts.is_empty() {
-            d.set_item("parts", crate::parts::dicts(py, &p.parts)?)?;
-        }
-        if let Some(c) = &self.check {
-            let c = c.get();
-            let mesh = PyDict::new(py);
-            mesh.set_item("vertices", c.inner.vertices)?;
-            mesh.set_item("faces", c.inner.faces)?;
-            mesh.set_item("check", c.to_dict(py)?)?;
-            d.set_item("mesh", mesh)?;
-        }
-        Ok(d)
+        let check = self.check.as_ref().map(|c| &c.get().inner);
+        crate::values::record(
+            py,
+            &massprop::record::result::properties(&self.inner, check),
+        )
     }
 
     fn __repr__(&self) -> String {
@@ -435,37 +384,6 @@ impl MassProperties {
             p.center_of_mass[2],
         )
     }
-}
-
-impl MassProperties {
-    fn sign_rule_list(&self) -> Vec<&'static str> {
-        self.inner
-            .principal
-            .sign_rule
-            .iter()
-            .map(sign_rule_name)
-            .collect()
-    }
-}
-
-/// The conventions every JSON result states.
-pub(crate) fn conventions(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item(
-        "units",
-        "see 'units': SI when a length unit is declared, else mesh units",
-    )?;
-    d.set_item(
-        "inertia",
-        "I = integral of (|r|^2 E - r r^T) dm about the centre of mass, mesh axes; \
-         off-diagonal entries are -integral(x y dm)",
-    )?;
-    d.set_item(
-        "principal",
-        "moments ascending; principal_axes lists the three axes, one list each: the \
-         columns of a rotation R, det +1, I = R diag(moments) R^T",
-    )?;
-    Ok(d)
 }
 
 /// _register_result_class(cls): results are made as instances of ``cls`` (a subclass

@@ -167,52 +167,10 @@ impl CheckReport {
         self.inner.degenerate_face_examples.clone()
     }
 
-    /// Every field, JSON-ready (edge examples as lists of two).
+    /// Every field, JSON-ready (edge examples as lists of two): the core's record
+    /// (``massprop::record::result::check_report``).
     pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let r = &self.inner;
-        let lists =
-            |v: &[[usize; 2]]| -> Vec<Vec<usize>> { v.iter().map(|e| e.to_vec()).collect() };
-        let d = PyDict::new(py);
-        d.set_item("vertices", r.vertices)?;
-        d.set_item("faces", r.faces)?;
-        d.set_item("welded_vertices", r.welded_vertices)?;
-        d.set_item("watertight", r.watertight)?;
-        d.set_item("consistently_oriented", r.consistently_oriented)?;
-        d.set_item("closed", r.closed)?;
-        d.set_item("outward", r.outward)?;
-        d.set_item("manifold", r.manifold)?;
-        d.set_item("boundary_edges", r.boundary_edges)?;
-        d.set_item("nonmanifold_edges", r.nonmanifold_edges)?;
-        d.set_item("nonmanifold_vertices", r.nonmanifold_vertices)?;
-        d.set_item("inconsistent_edges", r.inconsistent_edges)?;
-        d.set_item("unbalanced_edges", r.unbalanced_edges)?;
-        d.set_item("odd_edges", r.odd_edges)?;
-        d.set_item("degenerate_faces", r.degenerate_faces)?;
-        d.set_item("components", r.components)?;
-        d.set_item("unreferenced_vertices", r.unreferenced_vertices)?;
-        d.set_item("signed_volume", r.signed_volume)?;
-        d.set_item("weld_gap", r.weld_gap)?;
-        d.set_item("suggested_weld_tolerance", r.suggested_weld_tolerance())?;
-        d.set_item("ok", r.ok())?;
-        d.set_item("problems", r.problems())?;
-        d.set_item("boundary_edge_examples", lists(&r.boundary_edge_examples))?;
-        d.set_item(
-            "nonmanifold_edge_examples",
-            lists(&r.nonmanifold_edge_examples),
-        )?;
-        d.set_item(
-            "inconsistent_edge_examples",
-            lists(&r.inconsistent_edge_examples),
-        )?;
-        d.set_item(
-            "unbalanced_edge_examples",
-            lists(&r.unbalanced_edge_examples),
-        )?;
-        d.set_item(
-            "degenerate_face_examples",
-            r.degenerate_face_examples.clone(),
-        )?;
-        Ok(d)
+        crate::values::record(py, &massprop::record::result::check_report(&self.inner))
     }
 
     fn __repr__(&self) -> String {

@@ -9,21 +9,18 @@
 //! `{"ok": {...}}` or `{"error": {"kind": ..., "message": ...}}`: errors are values, never
 //! traps, so a broken file cannot bring the module down.
 //!
-//! Options (JSON): `unit`, `density` (number or material name), `mass`, `mode`
-//! (`"solid"`/`"shell"`), `thickness`, `arealDensity`, `closeHoles`, `hull`, `check`,
-//! `weldTolerance`, `errorBounds`; for the moments `order` and `about` (`"origin"`,
-//! `"centroid"` or three numbers); `primitives` (`"density"` or `"mass"`): the answer
+//! Options (JSON): the JavaScript spelling of the core's request keys
+//! (`massprop::record::request::KEYS`: `unit`, `density`, `material`, `mass`, `mode`,
+//! `weldTolerance`, `perPart`, ...); `primitives` (`"density"` or `"mass"`): the answer
 //! also carries the equivalent box and ellipsoid fitted with that match; `perPart`:
 //! each part's properties too (`parts`), also beside the error when the whole has none.
 #![warn(missing_docs)]
 use std::cell::RefCell;
 
-use massprop::body::materials::Density;
-use massprop::body::request::About;
-use massprop::body::request::{compute_loaded, compute_loaded_parts, Mode, Request};
+use massprop::body::request::{compute_loaded, compute_loaded_parts, Request};
+use massprop::record::{self, request::Spelling, result, robot, value::Value};
 use massprop::Error;
 use massprop::{Match, Shape};
-use serde_json::{json, Map, Value};
 
 mod answer;
 
@@ -74,7 +71,7 @@ unsafe fn bytes<'a>(ptr: *const u8, len: usize) -> &'a [u8] {
 }
 
 fn answer(v: Value) -> usize {
-    let text = v.to_string().into_bytes();
+    let text = v.to_json().into_bytes();
     let n = text.len();
     RESULT.with(|r| *r.borrow_mut() = text);
     n
@@ -100,12 +97,14 @@ unsafe fn on_file(
             work(&mesh, &opts)
         });
     answer(match result {
-        Ok(v) => json!({ "ok": v }),
-        Err(Failure { error, parts: None }) => json!({ "error": answer::error(&error) }),
-        Err(Failure {
-            error,
-            parts: Some(parts),
-        }) => json!({ "error": answer::error(&error), "parts": parts }),
+        Ok(v) => Value::map([("ok", v)]),
+        Err(Failure { error, parts }) => {
+            let mut d = Value::map([("error", answer::error(&error))]);
+            if let Some(parts) = parts {
+                d.set("parts", parts);
+            }
+            d
+        }
     })
 }
 
@@ -149,18 +148,18 @@ pub unsafe extern "C" fn massprop_mass_properties(
                     .list
                     .then(|| compute_loaded_parts(mesh, req))
                     .and_then(Result::ok)
-                    .map(|parts| answer::parts(&parts));
+                    .map(|parts| result::parts(&parts));
                 Failure { error, parts }
             })?;
             let mut v = answer::outcome(&out, opts.check);
             if req.parts.list {
                 if let Some(p) = &out.properties {
-                    v["parts"] = answer::parts(&p.parts);
+                    v.set("parts", result::parts(&p.parts));
                 }
             }
             if let (Some(m), Some(p)) = (opts.primitives, &out.properties) {
-                v["box"] = answer::primitive(p, Shape::Box, m);
-                v["ellipsoid"] = answer::primitive(p, Shape::Ellipsoid, m);
+                v.set("box", answer::primitive(p, Shape::Box, m));
+                v.set("ellipsoid", answer::primitive(p, Shape::Ellipsoid, m));
             }
             Ok(v)
         },
@@ -197,22 +196,28 @@ pub unsafe extern "C" fn massprop_moments(
             let m = out.moments.as_ref().expect("an order asks for the moments");
             let rows: Vec<Value> = m
                 .iter()
-                .map(|(e, x)| json!([e[0], e[1], e[2], x]))
+                .map(|(e, x)| {
+                    let [p, q, r] = e.map(Value::from);
+                    Value::List(vec![p, q, r, x.into()])
+                })
                 .collect();
-            Ok(json!({
-                "order": m.order(),
-                "about": m.about(),
-                "moments": rows,
-                "warnings": out.warnings,
-            }))
+            Ok(Value::map([
+                ("order", m.order().into()),
+                ("about", m.about().into()),
+                ("moments", Value::List(rows)),
+                ("warnings", out.warnings.into()),
+            ]))
         },
     )
 }
 
-/// The mesh of the file `name` for display: the answer is binary, not JSON: the four
-/// bytes `MESH`, `u32` vertex count `n`, `u32` face count `m`, then `3n` `f32` positions and `3m`
-/// `u32` indices, little-endian, as the file gives them (unwelded for STL). A file that
-/// cannot be read answers with the usual JSON error, which starts with `{`.
+/// The mesh of the file `name` for display, as the core simplifies it past `limit`
+/// faces (the report draws the same), with its boundary edges when `boundary` is not 0.
+/// The answer is binary, not JSON: the four bytes `MESH`, then `u32` vertex count `n`,
+/// face count `m`, the file's face count, 1 when simplified, boundary segment count
+/// `b`; then `3n` `f32` positions, `3m` `u32` indices and `6b` `f32` segment ends,
+/// little-endian. A file that cannot be read answers with the usual JSON error, which
+/// starts with `{`.
 ///
 /// # Safety
 /// Each (pointer, length) pair must describe initialised memory of this module.
@@ -222,27 +227,95 @@ pub unsafe extern "C" fn massprop_display_mesh(
     name_len: usize,
     data: *const u8,
     data_len: usize,
+    limit: usize,
+    boundary: u32,
 ) -> usize {
     let name = String::from_utf8_lossy(bytes(name, name_len)).into_owned();
-    match massprop::io::parse(&name, bytes(data, data_len)) {
-        Err(e) => answer(json!({ "error": answer::error(&e) })),
-        Ok(mesh) => {
-            let (v, f) = (&mesh.vertices, &mesh.faces);
-            let mut out = Vec::with_capacity(12 + 4 * v.len() + 4 * f.len());
+    let drawn = massprop::io::parse(&name, bytes(data, data_len)).and_then(|mesh| {
+        let view = mesh.try_view()?;
+        let shown = massprop::mesh::display::display_mesh(&view, limit);
+        let edges = if boundary != 0 {
+            // on positions, so the edges of an unwelded STL meet
+            massprop::surface::topology::boundary_edges(&view, 0.0)
+        } else {
+            Vec::new()
+        };
+        let lines = massprop::record::overlay::boundary(view.vertices(), &edges);
+        Ok((shown, view.face_count(), lines.points))
+    });
+    match drawn {
+        Err(e) => answer(Value::map([("error", answer::error(&e))])),
+        Ok((shown, given, segments)) => {
+            let (v, f) = (&shown.positions, &shown.indices);
+            let mut out = Vec::with_capacity(24 + 4 * (v.len() + f.len() + segments.len()));
             out.extend(b"MESH");
-            out.extend((v.len() as u32 / 3).to_le_bytes());
-            out.extend((f.len() as u32 / 3).to_le_bytes());
-            for x in v {
-                out.extend((*x as f32).to_le_bytes());
+            for n in [
+                v.len() / 3,
+                f.len() / 3,
+                given,
+                usize::from(shown.simplified),
+                segments.len() / 6,
+            ] {
+                out.extend((n as u32).to_le_bytes());
             }
-            for i in f {
-                out.extend(i.to_le_bytes());
-            }
+            out.extend(v.iter().flat_map(|x| (*x as f32).to_le_bytes()));
+            out.extend(f.iter().flat_map(|i| i.to_le_bytes()));
+            out.extend(segments.iter().flat_map(|x| (*x as f32).to_le_bytes()));
             let n = out.len();
             RESULT.with(|r| *r.borrow_mut() = out);
             n
         }
     }
+}
+
+/// The lines drawn over a result's mesh: the principal axes' arrows and the equivalent
+/// primitive's wireframe. Inputs: the result's record (JSON) and the options (JSON:
+/// `shape` "box", "ellipsoid" or "none"; `match` "density" or "mass"). The answer is
+/// `{"ok": {"lines": [{"kind", "color", "points"}], "center": [x, y, z]}}`, mesh
+/// coordinates (`center`: the centre of mass). Returns its length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_overlays(
+    record: *const u8,
+    record_len: usize,
+    options: *const u8,
+    options_len: usize,
+) -> usize {
+    let lines = (|| -> Result<Value, Error> {
+        let record = json_value(bytes(record, record_len), "the result")?;
+        let o = json_value(bytes(options, options_len), "options")?;
+        let shape = match o.get("shape").and_then(Value::as_str) {
+            Some("box") => Some(Shape::Box),
+            Some("ellipsoid") => Some(Shape::Ellipsoid),
+            _ => None,
+        };
+        let matched = match o.get("match").and_then(Value::as_str) {
+            Some("mass") => Match::Mass,
+            _ => Match::Density,
+        };
+        let b = robot::Described::from_record(&record)?;
+        let lines = massprop::record::overlay::overlays(&b, shape, matched);
+        let lines = lines.into_iter().map(|l| {
+            Value::map([
+                ("kind", l.kind.into()),
+                ("color", l.color.into()),
+                ("points", l.points.into()),
+            ])
+        });
+        Ok(Value::map([
+            ("lines", Value::List(lines.collect())),
+            (
+                "center",
+                massprop::record::overlay::center_in_mesh(&b).into(),
+            ),
+        ]))
+    })();
+    answer(match lines {
+        Ok(v) => Value::map([("ok", v)]),
+        Err(e) => Value::map([("error", answer::error(&e))]),
+    })
 }
 
 /// The surface check of the file `name` whose bytes are given, with the options'
@@ -266,7 +339,7 @@ pub unsafe extern "C" fn massprop_check(
         |mesh, opts| {
             let tolerance = opts.req.solid.weld_tolerance;
             let report = massprop::surface::topology::check_welded(&mesh.try_view()?, tolerance);
-            Ok(answer::report(&report))
+            Ok(result::check_report(&report))
         },
     )
 }
@@ -281,159 +354,118 @@ struct Options {
     primitives: Option<Match>,
 }
 
-/// The options (JSON object; empty: the defaults).
+/// The options (a JSON object, spelled as `massprop.d.mts` says; empty: the defaults),
+/// read by the core's one request schema (`massprop::record::request`) and validated.
 fn options_of(options: &[u8]) -> Result<Options, Error> {
-    let mut req = Request::default();
     if options.is_empty() {
         return Ok(Options {
-            req,
+            req: Request::default(),
             check: false,
             primitives: None,
         });
     }
-    let bad = |m: String| Error::InvalidArgument(m);
-    let v: Value = serde_json::from_slice(options).map_err(|e| bad(format!("options: {e}")))?;
-    let Value::Object(map) = v else {
-        return Err(bad("options must be an object".into()));
+    let v: serde_json::Value = serde_json::from_slice(options)
+        .map_err(|e| Error::InvalidArgument(format!("options: {e}")))?;
+    let Value::Map(entries) = answer::from_json(v) else {
+        return Err(Error::InvalidArgument("options must be an object".into()));
     };
-    let num = |map: &Map<String, Value>, k: &str| -> Result<Option<f64>, Error> {
-        match map.get(k) {
-            None | Some(Value::Null) => Ok(None),
-            Some(Value::Number(n)) => Ok(n.as_f64()),
-            Some(other) => Err(bad(format!("{k} must be a number, got {other}"))),
-        }
-    };
-    let flag = |map: &Map<String, Value>, k: &str| -> Result<Option<bool>, Error> {
-        match map.get(k) {
-            None | Some(Value::Null) => Ok(None),
-            Some(Value::Bool(b)) => Ok(Some(*b)),
-            Some(other) => Err(bad(format!("{k} must be true or false, got {other}"))),
-        }
-    };
-    for key in map.keys() {
-        const KNOWN: [&str; 16] = [
-            "unit",
-            "density",
-            "material",
-            "mass",
-            "mode",
-            "thickness",
-            "arealDensity",
-            "closeHoles",
-            "hull",
-            "check",
-            "weldTolerance",
-            "errorBounds",
-            "order",
-            "about",
-            "primitives",
-            "perPart",
-        ];
-        if !KNOWN.contains(&key.as_str()) {
-            return Err(bad(format!(
-                "unknown option '{key}' (known: {})",
-                KNOWN.join(", ")
-            )));
-        }
-    }
-    if let Some(u) = map.get("unit").and_then(Value::as_str) {
-        req.unit = Some(u.to_string());
-    }
-    match (map.get("density"), map.get("material")) {
-        (Some(Value::Number(n)), _) => req.density = Density::Value(n.as_f64().unwrap_or(f64::NAN)),
-        (Some(Value::String(s)), _) | (None, Some(Value::String(s))) => {
-            req.density = Density::Named(s.clone())
-        }
-        (None | Some(Value::Null), None | Some(Value::Null)) => {}
-        (d, m) => {
-            return Err(bad(format!(
-                "density must be a number or a material name, got {:?}",
-                d.or(m)
-            )))
-        }
-    }
-    req.mass = num(&map, "mass")?;
-    if let Some(m) = map.get("mode").and_then(Value::as_str) {
-        req.mode = Mode::parse(m)?;
-    }
-    req.thickness = num(&map, "thickness")?;
-    req.areal_density = num(&map, "arealDensity")?;
-    req.solid.close_holes = flag(&map, "closeHoles")?.unwrap_or(false);
-    req.solid.hull = flag(&map, "hull")?.unwrap_or(false);
-    req.check = flag(&map, "check")?.unwrap_or(true);
-    req.solid.weld_tolerance = num(&map, "weldTolerance")?.unwrap_or(0.0);
-    req.error_bounds = flag(&map, "errorBounds")?.unwrap_or(false);
-    req.parts.list = flag(&map, "perPart")?.unwrap_or(false);
-    req.order = match map.get("order") {
-        None | Some(Value::Null) => None,
-        Some(v) => match v.as_u64() {
-            Some(order) => Some(order as usize),
-            None => {
-                return Err(bad(format!(
-                    "order must be a non-negative integer, got {v}"
-                )))
-            }
-        },
-    };
-    req.about = about(map.get("about"))?;
-    let primitives = match map.get("primitives") {
-        None | Some(Value::Null) => None,
-        Some(Value::String(s)) if s == "density" => Some(Match::Density),
-        Some(Value::String(s)) if s == "mass" => Some(Match::Mass),
-        Some(other) => {
-            return Err(bad(format!(
-                "primitives (match) must be 'density' or 'mass', got {other}"
-            )))
-        }
-    };
-    req.validate()?;
+    let parsed = record::request::options(&entries, Spelling::JavaScript)?;
+    parsed.request.validate()?;
     Ok(Options {
-        req,
+        req: parsed.request,
         check: true,
-        primitives,
+        primitives: parsed.primitives,
     })
 }
 
-/// The point of the `about` option.
-fn about(v: Option<&Value>) -> Result<About, Error> {
-    let bad = || {
-        Error::InvalidArgument(format!(
-            "about must be 'origin', 'centroid' or three numbers, got {}",
-            v.map_or("nothing".into(), Value::to_string)
-        ))
-    };
-    match v {
-        None | Some(Value::Null) => Ok(About::Origin),
-        Some(Value::String(s)) if s == "origin" => Ok(About::Origin),
-        Some(Value::String(s)) if s == "centroid" => Ok(About::Centroid),
-        Some(Value::Array(a)) if a.len() == 3 => {
-            let p: Vec<f64> = a.iter().filter_map(Value::as_f64).collect();
-            if p.len() == 3 {
-                Ok(About::Point([p[0], p[1], p[2]]))
-            } else {
-                Err(bad())
+/// A robot description of a result: the result's record (JSON, as
+/// `massprop_mass_properties` answered it) and the options (JSON: `format` "urdf", "sdf"
+/// or "mjcf"; `frame` "mesh" or "principal"; `full`; `collision`; `name`; `meshFile`,
+/// written as given). The answer is `{"ok": text}`, written by the core as the Python
+/// package writes it. Returns the answer's length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_robot(
+    record: *const u8,
+    record_len: usize,
+    options: *const u8,
+    options_len: usize,
+) -> usize {
+    let written = (|| -> Result<String, Error> {
+        let record = json_value(bytes(record, record_len), "the result")?;
+        let o = json_value(bytes(options, options_len), "options")?;
+        let text = |key: &str, default: &str| -> Result<String, Error> {
+            match o.get(key) {
+                None | Some(Value::Null) => Ok(default.to_string()),
+                Some(Value::Text(s)) => Ok(s.clone()),
+                Some(other) => Err(Error::InvalidArgument(format!(
+                    "{key} must be text, got {}",
+                    other.to_json()
+                ))),
             }
-        }
-        Some(_) => Err(bad()),
-    }
+        };
+        let document = robot::Document {
+            format: Some(robot::Format::parse(&text("format", "urdf")?)?),
+            frame: robot::Frame::parse(&text("frame", "mesh")?)?,
+            full: matches!(o.get("full"), Some(Value::Bool(true))),
+            collision: robot::Collision::parse(&text("collision", "mesh")?)?,
+            name: text("name", "part")?,
+            mesh_file: o
+                .get("meshFile")
+                .and_then(Value::as_str)
+                .map(str::to_string),
+        };
+        robot::document(&robot::Described::from_record(&record)?, &document)
+    })();
+    answer(match written {
+        Ok(text) => Value::map([("ok", text.into())]),
+        Err(e) => Value::map([("error", answer::error(&e))]),
+    })
+}
+
+/// JSON bytes as the core's value (`what` names them in the error).
+fn json_value(text: &[u8], what: &str) -> Result<Value, Error> {
+    serde_json::from_slice(text)
+        .map(answer::from_json)
+        .map_err(|e| Error::InvalidArgument(format!("{what}: {e}")))
 }
 
 /// What the page's choices are made of: `{"ok": {"units": [[symbol, metres]],
-/// "materials": [[name, kg/m³, source]], "extensions": [...]}}`. Returns the answer's
-/// length.
+/// "materials": [[name, kg/m³, source]], "extensions": [...], "colors": {"axes",
+/// "boundary", "primitive"}}}` (the overlays' colours). Returns the answer's length.
 #[no_mangle]
 pub extern "C" fn massprop_catalogue() -> usize {
     let units: Vec<Value> = massprop::LengthUnit::ALL
         .iter()
-        .map(|u| json!([u.symbol(), u.metres()]))
+        .map(|u| Value::List(vec![u.symbol().into(), u.metres().into()]))
         .collect();
     let materials: Vec<Value> = massprop::body::materials::MATERIALS
         .iter()
-        .map(|m| json!([m.name, m.density, m.source]))
+        .map(|m| Value::List(vec![m.name.into(), m.density.into(), m.source.into()]))
         .collect();
-    answer(json!({ "ok": {
-        "units": units,
-        "materials": materials,
-        "extensions": massprop::io::supported_extensions(),
-    }}))
+    let extensions: Vec<Value> = massprop::io::supported_extensions()
+        .iter()
+        .map(|&e| e.into())
+        .collect();
+    answer(Value::map([(
+        "ok",
+        Value::map([
+            ("units", Value::List(units)),
+            ("materials", Value::List(materials)),
+            ("extensions", Value::List(extensions)),
+            (
+                "colors",
+                Value::map([
+                    ("axes", massprop::record::overlay::AXIS_COLORS.into()),
+                    ("boundary", massprop::record::overlay::BOUNDARY_COLOR.into()),
+                    (
+                        "primitive",
+                        massprop::record::overlay::PRIMITIVE_COLOR.into(),
+                    ),
+                ]),
+            ),
+        ]),
+    )]))
 }

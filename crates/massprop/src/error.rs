@@ -68,6 +68,21 @@ pub enum Error {
     /// An argument out of its domain that is not a number (unknown unit, material,
     /// option...).
     InvalidArgument(String),
+    /// An inertia tensor simulators reject, asked to be written into a robot
+    /// description.
+    InvalidInertia {
+        /// Its principal moments, ascending.
+        principal_moments: [f64; 3],
+        /// Whether they are all positive (if so, they break the triangle inequality).
+        positive_definite: bool,
+    },
+    /// A request key the front end does not take.
+    UnknownOption {
+        /// The key as given.
+        key: String,
+        /// The keys it takes, as it spells them.
+        known: Vec<&'static str>,
+    },
 }
 
 /// A policy that gives a defined answer for a surface that does not bound a solid.
@@ -149,6 +164,24 @@ impl Error {
                 remedies,
                 after,
             } => not_a_solid(report, remedies, *after, spell),
+            Error::InvalidInertia {
+                principal_moments: m,
+                positive_definite,
+            } => format!(
+                "refusing to write an inertia that {} (principal moments {}, {}, {}): \
+                 simulators reject it. It usually comes from an open, self-intersecting or \
+                 inside-out mesh: check the mesh, {} or {}",
+                if *positive_definite {
+                    "breaks the triangle inequality"
+                } else {
+                    "is not positive definite"
+                },
+                crate::numeric::decimal::exact(m[0]),
+                crate::numeric::decimal::exact(m[1]),
+                crate::numeric::decimal::exact(m[2]),
+                spelled(Remedy::CloseHoles, spell),
+                spelled(Remedy::Hull, spell)
+            ),
             Error::MaterialNeedsUnit { material, density } => format!(
                 "the density of '{material}' is {density} kg/m^3: {} so it can be applied",
                 spelled(Remedy::DeclareUnit, spell)
@@ -207,14 +240,17 @@ impl fmt::Display for Error {
             | Error::Topology(m)
             | Error::InvalidArgument(m)
             | Error::Undefined { reason: m, .. } => f.write_str(m),
-            Error::NotASolid { .. } | Error::MaterialNeedsUnit { .. } => {
-                f.write_str(&self.message_with(&|_| None))
-            }
+            Error::NotASolid { .. }
+            | Error::MaterialNeedsUnit { .. }
+            | Error::InvalidInertia { .. } => f.write_str(&self.message_with(&|_| None)),
             Error::BadValue { what, value, limit } => {
                 write!(f, "{what} must be {limit}, got {value}")
             }
             Error::Format { path, reason } => write!(f, "{path}: {reason}"),
             Error::Io { path, reason, .. } => write!(f, "{path}: {reason}"),
+            Error::UnknownOption { key, known } => {
+                write!(f, "unknown option '{key}' (known: {})", known.join(", "))
+            }
         }
     }
 }

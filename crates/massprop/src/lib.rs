@@ -50,7 +50,7 @@
 // Index loops over x, y, z read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
-// The layers, lowest first; a layer imports only the layers above it in this list
+// The layers, lowest first; a layer imports only the layers before it in this list
 // (tests/layering.rs enforces it). `error` sits outside them: every layer returns it.
 pub mod body;
 mod error;
@@ -59,6 +59,7 @@ pub mod io;
 pub mod kernels;
 pub mod mesh;
 pub mod numeric;
+pub mod record;
 pub mod surface;
 
 pub use body::error_bounds::ErrorBounds;

@@ -1,4 +1,4 @@
-//! The core's layers import downwards only: numeric < mesh < kernels < surface < body < io.
+//! The core's layers import downwards only: numeric < mesh < kernels < surface < body < record < io.
 //!
 //! Every `crate::` path in every source file (test modules included, comments excluded)
 //! is resolved to the layer it names, root re-exports included, and must not name a layer
@@ -7,7 +7,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-const LAYERS: [&str; 6] = ["numeric", "mesh", "kernels", "surface", "body", "io"];
+const LAYERS: [&str; 7] = [
+    "numeric", "mesh", "kernels", "surface", "body", "record", "io",
+];
 
 /// The layer of a name at the crate root: a layer itself, or a re-export of one.
 fn root_layer(name: &str) -> Option<usize> {

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any, Callable, Optional
 from .. import _core
 from .._core import MassPropError
 from .._request import request_of
-from .._units import MODES, UNITS, material_density
+from .._units import MODES, UNITS
 
 if TYPE_CHECKING:
     from .._mesh import Mesh
@@ -43,14 +43,10 @@ def whole(text: str) -> int:
 
 
 def density(text: str) -> Any:
-    """A number, or a material name the core knows."""
+    """A number, or a material name (the core checks it, once, with the request)."""
     try:
         return float(text)
     except ValueError:
-        try:
-            material_density(text)
-        except MassPropError as err:
-            raise argparse.ArgumentTypeError(str(err)) from None
         return text
 
 
@@ -164,7 +160,11 @@ def add_body(sp: argparse.ArgumentParser, *, material: bool = False) -> None:
         metavar="FILE",
         help="densities and masses per part (TOML or JSON: default, [density], [mass])",
     )
-    sp.add_argument("--unit", choices=list(UNITS), help="the mesh's length unit; results are SI")
+    sp.add_argument(
+        "--unit",
+        metavar="UNIT",
+        help=f"the mesh's length unit ({', '.join(UNITS)}); results are SI",
+    )
     sp.add_argument(
         "--mode",
         choices=list(MODES),
@@ -183,44 +183,48 @@ def add_format(sp: argparse.ArgumentParser, extra: Sequence[str] = ()) -> None:
 def densities(args: argparse.Namespace) -> dict[str, Any]:
     """``density``, ``default`` and ``mass`` for :func:`massprop.mass_properties`: one
     value each, or a mapping of part names (from --density NAME=..., --mass NAME=... and
-    --density-file; the command line wins over the file)."""
+    --density-file; the command line wins over the file). The rules between them (a
+    mass with a density) are the core's, checked with the request."""
     doc = density_file(args.density_file) if getattr(args, "density_file", None) else {}
     given = [v for n, v in args.density or [] if n is None]
     masses = [v for n, v in args.mass or [] if n is None]
     body = getattr(args, "material", None) or (given[-1] if given else doc.get("default"))
-    if masses and (body is not None or getattr(args, "material", None)):
-        raise MassPropError("--mass sets the density: give --mass or --density, not both")
     per_density = {**doc.get("density", {}), **{n: v for n, v in args.density or [] if n}}
     per_mass = {**doc.get("mass", {}), **{n: v for n, v in args.mass or [] if n}}
-    if masses and (per_density or per_mass):
+    if masses and per_mass:
+        # one key carries both forms of the flag: this is its syntax, not a rule
         raise MassPropError(
-            "--mass KG sets the whole body's mass; with densities or masses per part give "
-            "--mass NAME=KG"
+            "--mass KG is the whole body's mass and --mass NAME=KG a part's: give one form"
         )
+    mass = per_mass or (masses[-1] if masses else None)
     if per_density:
-        return {"density": per_density, "default": body, "mass": per_mass or None}
-    return {
-        "density": 1.0 if body is None else body,
-        "mass": per_mass or (masses[-1] if masses else None),
-    }
+        return {"density": per_density, "default": body, "mass": mass}
+    return {"density": body, "mass": mass}
 
 
 def request(args: argparse.Namespace) -> dict[str, Any]:
-    """The keywords of :func:`massprop.mass_properties` the body flags give."""
-    return {
-        **densities(args),
-        "unit": args.unit,
-        "mode": args.mode,
-        "thickness": args.thickness,
-        "areal_density": args.areal_density,
-        **policies(args),
-    }
+    """The keywords of :func:`massprop.mass_properties` the body flags give, made once
+    per call (a --density-file is read once)."""
+    made: Optional[dict[str, Any]] = getattr(args, "_request", None)
+    if made is None:
+        made = {
+            **densities(args),
+            "unit": args.unit,
+            "mode": args.mode,
+            "thickness": args.thickness,
+            "areal_density": args.areal_density,
+            **policies(args),
+        }
+        if hasattr(args, "per_part"):
+            made["parts"] = args.per_part
+        args._request = made
+    return dict(made)
 
 
 def validate(parser: argparse.ArgumentParser, **req: Any) -> None:
     """A usage error (exit 2) for a value the core would refuse."""
     try:
-        _core.validate_request(**request_of(None, **req))
+        _core.validate_request("cli", **request_of(None, **req))
     except MassPropError as err:
         parser.error(str(err))
 

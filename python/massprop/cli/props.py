@@ -70,14 +70,9 @@ def run(args: argparse.Namespace) -> int:
     if args.format in ("urdf", "sdf", "mjcf"):
         return _robot(args)
     opts = request(args)
+    # a mass for the whole with --per-part was refused with the request (exit 2)
     per_part = args.per_part or any(isinstance(opts.get(k), dict) for k in ("density", "mass"))
-    if per_part and not isinstance(opts.get("mass"), (dict, type(None))):
-        print(
-            "massprop: error: --mass KG sets one body's mass; it cannot go with --per-part "
-            "(give --mass NAME=KG for a part)",
-            file=sys.stderr,
-        )
-        return 2
+    opts["parts"] = per_part
     # the input sensitivity is measured on the surface as stored, not on a repaired one
     sensitive = bool(getattr(args, "digits", False)) and not (opts["close_holes"] or opts["hull"])
     docs: list[dict[str, Any]] = []
@@ -88,9 +83,7 @@ def run(args: argparse.Namespace) -> int:
         parts: Optional[list[PartProperties]] = None
         try:
             # the file is read by the core: printing the numbers needs no arrays
-            whole = mass_properties(
-                path, **opts, parts=per_part, error_bounds=True, input_sensitivity=sensitive
-            )
+            whole = mass_properties(path, **opts, error_bounds=True, input_sensitivity=sensitive)
             parts = whole.parts if per_part else None
         except (MassPropError, OSError) as err:
             fail(path, err)
@@ -165,7 +158,7 @@ def _robot(args: argparse.Namespace) -> int:
     for path in args.files:
         try:
             mesh = load(path)
-            p = mass_properties(mesh, **request(args), parts=args.per_part)
+            p = mass_properties(mesh, **request(args))
             if p.unit is None:
                 print(
                     f"massprop: warning: {path}: no --unit given; the mesh units are written "

@@ -31,9 +31,10 @@ pub enum Match {
     Mass,
 }
 
-/// What a fit reads of a body: its principal frame, centre of mass, mass and density.
+/// What a fit reads of a body: its principal frame, centre of mass, mass and density
+/// (a result's record has them, so a front end that holds only the record can fit).
 #[derive(Debug, Clone, PartialEq)]
-struct Body {
+pub struct PrincipalBody {
     /// Principal moments, ascending (mass × L²).
     pub moments: [f64; 3],
     /// Principal axes as the columns of a rotation, row-major.
@@ -86,18 +87,18 @@ impl EquivalentPrimitive {
                     .into(),
             ));
         }
-        let body = Body {
+        let body = PrincipalBody {
             moments: props.principal.moments,
             axes: props.principal.axes,
             center: props.center_of_mass,
             mass: props.mass,
             density: props.density,
         };
-        Self::fit_body(&body, shape, matched)
+        Self::fit_principal(&body, shape, matched)
     }
 
     /// Fits the primitive to a body given by its principal data.
-    fn fit_body(props: &Body, shape: Shape, matched: Match) -> Result<Self> {
+    pub fn fit_principal(props: &PrincipalBody, shape: Shape, matched: Match) -> Result<Self> {
         let lam = props.moments;
         let tr = lam[0] + lam[1] + lam[2];
         let tol = VALIDITY_TOLERANCE * tr.abs();

@@ -8,6 +8,7 @@
 //! Imports `numeric` only.
 pub mod budget;
 pub(crate) mod dedup;
+pub mod display;
 pub(crate) mod distinct;
 pub(crate) mod fasthash;
 pub mod frame;

@@ -1,5 +1,7 @@
 //! Layer 0, numbers: compensated (double-double) sums, the parallel reductions in a fixed
-//! order, and 3-vectors. Imports nothing else of the crate.
+//! order, 3-vectors, orientations, and numbers as text. Imports nothing else of the
+//! crate.
 pub mod accumulate;
+pub mod decimal;
 pub mod orientation;
 pub(crate) mod vector;
