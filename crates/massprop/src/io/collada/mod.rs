@@ -19,13 +19,19 @@
 //! is +z.
 use std::collections::HashMap;
 
-use quick_xml::events::Event;
-
 use crate::io::text::excerpt;
 use crate::mesh::budget::PLACEMENT_BYTES;
 use crate::mesh::scene::{Affine as SceneAffine, Material, Placement, Scene, Shape};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
+
+mod transform;
+mod tree;
+mod write;
+
+use transform::{mul, rotation, Affine, IDENTITY};
+use tree::Doc;
+pub use write::to_text;
 
 /// What the reader does with `<up_axis>`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -38,17 +44,8 @@ pub enum UpAxis {
     ToZ,
 }
 
-/// A column-vector affine transform: `p' = m · [p 1]`, rows of four.
-type Affine = [[f64; 4]; 3];
-
-const IDENTITY: Affine = [
-    [1.0, 0.0, 0.0, 0.0],
-    [0.0, 1.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 0.0],
-];
-
 /// The deepest node tree (or chain of `<instance_node>`s) that is followed.
-const MAX_DEPTH: usize = 256;
+pub(crate) const MAX_DEPTH: usize = 256;
 
 /// Parses a COLLADA document, keeping the file's axes (see the module docs).
 pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
@@ -700,265 +697,6 @@ fn matrix(doc: &Doc, e: usize) -> Result<Affine, String> {
         [m[4], m[5], m[6], m[7]],
         [m[8], m[9], m[10], m[11]],
     ])
-}
-
-/// `<rotate>`: axis x y z, angle in degrees.
-fn rotation([x, y, z, degrees]: [f64; 4]) -> Result<Affine, String> {
-    let n = (x * x + y * y + z * z).sqrt();
-    if n == 0.0 {
-        if degrees == 0.0 {
-            return Ok(IDENTITY);
-        }
-        return Err("<rotate> about a zero axis".into());
-    }
-    let (x, y, z) = (x / n, y / n, z / n);
-    let (s, c) = libm::sincos(degrees.to_radians());
-    let t = 1.0 - c;
-    Ok([
-        [t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0.0],
-        [t * x * y + s * z, t * y * y + c, t * y * z - s * x, 0.0],
-        [t * x * z - s * y, t * y * z + s * x, t * z * z + c, 0.0],
-    ])
-}
-
-fn mul(a: &Affine, b: &Affine) -> Affine {
-    let mut out = [[0.0; 4]; 3];
-    for r in 0..3 {
-        for c in 0..4 {
-            out[r][c] =
-                (0..3).map(|k| a[r][k] * b[k][c]).sum::<f64>() + if c == 3 { a[r][3] } else { 0.0 };
-        }
-    }
-    out
-}
-
-/// The mesh as a COLLADA 1.4.1 document: a `<geometry>` and a `<node>` per part (the
-/// whole mesh when it has none), coordinates written to round-trip exactly, the
-/// declared unit (metre when none) in `<unit meter>`, `Z_UP`.
-pub fn to_text(mesh: &Mesh) -> String {
-    use std::fmt::Write;
-    let unit = mesh.unit.unwrap_or(LengthUnit::M);
-    let whole = [crate::Part {
-        name: "mesh".into(),
-        faces: 0..mesh.faces.len() / 3,
-    }];
-    let parts = if mesh.parts.is_empty() {
-        &whole[..]
-    } else {
-        &mesh.parts[..]
-    };
-    let mut geometries = String::new();
-    let mut nodes = String::new();
-    for (k, part) in parts.iter().enumerate() {
-        let faces = &mesh.faces[3 * part.faces.start..3 * part.faces.end];
-        // the part's own vertices, in order of first use
-        let mut local = HashMap::new();
-        let mut points = String::new();
-        let mut p = String::new();
-        for &v in faces {
-            let next = local.len();
-            let i = *local.entry(v).or_insert_with(|| {
-                let q = &mesh.vertices[3 * v as usize..3 * v as usize + 3];
-                let _ = write!(points, "{:?} {:?} {:?} ", q[0], q[1], q[2]);
-                next
-            });
-            let _ = write!(p, "{i} ");
-        }
-        let name = xml_escape(&part.name);
-        let n = local.len();
-        let _ = write!(
-            geometries,
-            "  <geometry id=\"g{k}\" name=\"{name}\"><mesh>\n   <source id=\"g{k}-p\"><float_array \
-             id=\"g{k}-a\" count=\"{}\">{}</float_array>\n    <technique_common><accessor \
-             source=\"#g{k}-a\" count=\"{n}\" stride=\"3\"><param name=\"X\" type=\"float\"/><param \
-             name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common>\n   \
-             </source>\n   <vertices id=\"g{k}-v\"><input semantic=\"POSITION\" source=\"#g{k}-p\"/></vertices>\n   \
-             <triangles count=\"{}\"><input semantic=\"VERTEX\" source=\"#g{k}-v\" offset=\"0\"/><p>{}</p></triangles>\n  \
-             </mesh></geometry>\n",
-            3 * n,
-            points.trim_end(),
-            faces.len() / 3,
-            p.trim_end()
-        );
-        let _ = writeln!(
-            nodes,
-            "   <node id=\"n{k}\" name=\"{name}\"><instance_geometry url=\"#g{k}\"/></node>"
-        );
-    }
-    format!(
-        "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" \
-         version=\"1.4.1\">\n <asset><contributor><authoring_tool>massprop</authoring_tool></contributor>\
-         <unit name=\"{}\" meter=\"{:?}\"/><up_axis>Z_UP</up_axis></asset>\n <library_geometries>\n{geometries} \
-         </library_geometries>\n <library_visual_scenes><visual_scene id=\"scene\">\n{nodes} \
-         </visual_scene></library_visual_scenes>\n <scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n",
-        unit.symbol(),
-        unit.metres()
-    )
-}
-
-fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// A small element tree of the document (names without namespace prefix).
-struct Doc {
-    nodes: Vec<Element>,
-    root: usize,
-}
-
-struct Element {
-    name: String,
-    attrs: Vec<(String, String)>,
-    text: String,
-    children: Vec<usize>,
-}
-
-impl Doc {
-    fn parse(text: &str) -> Result<Doc, String> {
-        let mut reader = quick_xml::Reader::from_str(text);
-        let mut nodes: Vec<Element> = Vec::new();
-        let mut stack: Vec<usize> = Vec::new();
-        let mut root = None;
-        let open = |e: &quick_xml::events::BytesStart,
-                    nodes: &mut Vec<Element>|
-         -> Result<usize, String> {
-            let name = String::from_utf8_lossy(e.local_name().as_ref()).into_owned();
-            let mut attrs = Vec::new();
-            for a in e.attributes() {
-                let a = a.map_err(|err| format!("bad attribute in <{}>: {err}", excerpt(&name)))?;
-                let value = a
-                    .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                    .map_err(|err| format!("bad attribute value in <{}>: {err}", excerpt(&name)))?;
-                attrs.push((
-                    String::from_utf8_lossy(a.key.local_name().as_ref()).into_owned(),
-                    value.into_owned(),
-                ));
-            }
-            nodes.push(Element {
-                name,
-                attrs,
-                text: String::new(),
-                children: Vec::new(),
-            });
-            Ok(nodes.len() - 1)
-        };
-        loop {
-            let at = reader.buffer_position();
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("not well-formed XML near byte {at}: {e}"))?;
-            match event {
-                Event::Start(e) | Event::Empty(e) if stack.is_empty() && root.is_some() => {
-                    let _ = e;
-                    return Err("more than one root element".into());
-                }
-                Event::Start(e) => {
-                    if stack.len() > 4 * MAX_DEPTH {
-                        return Err(format!("elements nest more than {} deep", 4 * MAX_DEPTH));
-                    }
-                    let k = open(&e, &mut nodes)?;
-                    attach(&mut nodes, &stack, k, &mut root);
-                    stack.push(k);
-                }
-                Event::Empty(e) => {
-                    let k = open(&e, &mut nodes)?;
-                    attach(&mut nodes, &stack, k, &mut root);
-                }
-                Event::End(_) => {
-                    stack.pop();
-                }
-                Event::Text(t) => {
-                    if let Some(&top) = stack.last() {
-                        let s = t.decode().map_err(|e| format!("bad text: {e}"))?;
-                        nodes[top].text.push_str(&s);
-                    }
-                }
-                Event::CData(t) => {
-                    if let Some(&top) = stack.last() {
-                        nodes[top].text.push_str(&String::from_utf8_lossy(&t));
-                    }
-                }
-                Event::Eof => break,
-                _ => {}
-            }
-        }
-        if !stack.is_empty() {
-            return Err("the document ends inside an element (truncated?)".into());
-        }
-        let root = root.ok_or_else(|| "not XML: no root element".to_string())?;
-        Ok(Doc { nodes, root })
-    }
-
-    fn is(&self, e: usize, name: &str) -> bool {
-        self.nodes[e].name == name
-    }
-
-    fn attr(&self, e: usize, name: &str) -> Option<&str> {
-        self.nodes[e]
-            .attrs
-            .iter()
-            .find(|(k, _)| k == name)
-            .map(|(_, v)| v.as_str())
-    }
-
-    fn children<'a>(&'a self, e: usize, name: &'a str) -> impl Iterator<Item = usize> + 'a {
-        self.nodes[e]
-            .children
-            .iter()
-            .copied()
-            .filter(move |&c| self.nodes[c].name == name)
-    }
-
-    fn child(&self, e: usize, name: &str) -> Option<usize> {
-        self.children(e, name).next()
-    }
-
-    /// Every element by its `id`.
-    fn ids(&self) -> HashMap<&str, usize> {
-        let mut out = HashMap::new();
-        for (k, n) in self.nodes.iter().enumerate() {
-            if let Some((_, id)) = n.attrs.iter().find(|(a, _)| a == "id") {
-                out.entry(id.as_str()).or_insert(k);
-            }
-        }
-        out
-    }
-
-    /// The element a `#id` URL points to.
-    fn target_any(&self, ids: &HashMap<&str, usize>, url: &str) -> Result<usize, String> {
-        let Some(id) = url.strip_prefix('#') else {
-            return Err(format!(
-                "reference '{}' is not to this document ('#id'): external references are not read",
-                excerpt(url)
-            ));
-        };
-        ids.get(id)
-            .copied()
-            .ok_or_else(|| format!("reference '{}' names no element", excerpt(url)))
-    }
-
-    /// [`Doc::target_any`], which must be a `<kind>`.
-    fn target(&self, ids: &HashMap<&str, usize>, url: &str, kind: &str) -> Result<usize, String> {
-        let t = self.target_any(ids, url)?;
-        if !self.is(t, kind) {
-            return Err(format!(
-                "reference '{}' names a <{}>, not a <{kind}>",
-                excerpt(url),
-                self.nodes[t].name
-            ));
-        }
-        Ok(t)
-    }
-}
-
-fn attach(nodes: &mut [Element], stack: &[usize], k: usize, root: &mut Option<usize>) {
-    match stack.last() {
-        Some(&parent) => nodes[parent].children.push(k),
-        None => *root = Some(k),
-    }
 }
 
 #[cfg(test)]
