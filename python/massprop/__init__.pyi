@@ -11,6 +11,7 @@ from ._core import MeshFormatError as MeshFormatError
 from ._core import Part as Part
 from ._core import __version__ as __version__
 from ._core import simd_path as simd_path
+from ._core import Uncertainty as Uncertainty
 from ._batch import batch as batch
 from ._gradients import Gradients as Gradients
 from ._gradients import Motions as Motions

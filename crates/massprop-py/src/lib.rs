@@ -45,8 +45,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MeshFormatError", py.get_type::<errors::MeshFormatError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<properties::MassProperties>()?;
-    m.add_class::<bounds::ErrorBounds>()?;
-    m.add_class::<bounds::InputSensitivity>()?;
+    m.add_class::<bounds::Uncertainty>()?;
+    // one record, under the names results have always used
+    let uncertainty = m.getattr("Uncertainty")?;
+    m.add("ErrorBounds", &uncertainty)?;
+    m.add("InputSensitivity", &uncertainty)?;
     m.add_class::<report::CheckReport>()?;
     m.add_class::<moments::Moments>()?;
     m.add_class::<primitives::EquivalentPrimitive>()?;

@@ -124,18 +124,18 @@ impl MassProperties {
     /// Certified bounds on the error of each result (``massprop.ErrorBounds``), when
     /// they were asked for and the body is one solid; else None.
     #[getter]
-    fn error_bounds(&self) -> Option<crate::bounds::ErrorBounds> {
+    fn error_bounds(&self) -> Option<crate::bounds::Uncertainty> {
         self.inner
             .error_bounds
-            .map(|inner| crate::bounds::ErrorBounds { inner })
+            .map(|inner| crate::bounds::Uncertainty { inner })
     }
     /// How far each result can move with the coordinates uncertain by the precision
     /// they were stored with (``massprop.InputSensitivity``), when it was asked for.
     #[getter]
-    fn input_sensitivity(&self) -> Option<crate::bounds::InputSensitivity> {
+    fn input_sensitivity(&self) -> Option<crate::bounds::Uncertainty> {
         self.inner
             .input_sensitivity
-            .map(|inner| crate::bounds::InputSensitivity { inner })
+            .map(|inner| crate::bounds::Uncertainty { inner })
     }
     /// Surface area, ``L²``.
     #[getter]

@@ -59,7 +59,8 @@ class Uncertainty:
     def axis(self, p: MassProperties, k: int) -> float:
         """Of each component of principal axis ``k``: its angle, the certified one plus
         the first-order turn ``‖ΔI‖_F / gap`` the input precision can give it."""
-        angle = 0.0 if self.bounds is None else float(self.bounds.principal_axes[k])
+        axes = None if self.bounds is None else self.bounds.principal_axes
+        angle = 0.0 if axes is None else float(axes[k])
         if self.sens is not None:
             lam = [float(x) for x in p.principal_moments]
             gap = min(abs(lam[k] - lam[j]) for j in range(3) if j != k)

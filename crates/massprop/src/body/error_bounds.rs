@@ -28,24 +28,7 @@ use crate::numeric::accumulate::{det3_dd, two_prod, Sum2};
 /// The unit roundoff of f64, `2⁻⁵³`.
 const U: f64 = f64::EPSILON / 2.0;
 
-/// Bounds on `|returned − exact|` for each result of a solid, in the result's units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ErrorBounds {
-    /// Volume, `L³`.
-    pub volume: f64,
-    /// Mass, `M`.
-    pub mass: f64,
-    /// Each coordinate of the centre of mass, `L`.
-    pub center_of_mass: [f64; 3],
-    /// Each entry of the inertia tensor about the centre of mass, `M·L²`.
-    pub inertia: [[f64; 3]; 3],
-    /// Each principal moment (ascending, as returned), `M·L²`.
-    pub principal_moments: [f64; 3],
-    /// The angle between each returned principal axis and the exact one (either
-    /// sign), radians; infinite when the moment is not separated from the others by
-    /// more than their bounds (a repeated moment has no defined axis).
-    pub principal_axes: [f64; 3],
-}
+pub use crate::body::uncertainty::ErrorBounds;
 
 /// The pairs `(p, q)` of the second moments, in the order xx, xy, xz, yy, yz, zz.
 const PAIRS: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
@@ -252,7 +235,9 @@ impl Reference {
             center_of_mass: center_bound,
             inertia: inertia_bound,
             principal_moments: moments.map(safe),
-            principal_axes: axes.map(safe),
+            principal_axes: Some(axes.map(safe)),
+            coordinate: None,
+            storage: None,
         })
     }
 }
@@ -358,7 +343,10 @@ mod tests {
         assert!((Sum2::new(p.inertia[2][2]) - izz).value().abs() <= b.inertia[2][2]);
         assert!((p.center_of_mass[0] - 4.0).abs() <= b.center_of_mass[0]);
         // distinct moments: every axis is bounded, and tightly
-        assert!(b.principal_axes.iter().all(|a| *a < 1e-14), "{b:?}");
+        assert!(
+            b.principal_axes.unwrap().iter().all(|a| *a < 1e-14),
+            "{b:?}"
+        );
     }
 
     #[test]

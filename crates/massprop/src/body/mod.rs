@@ -13,4 +13,5 @@ pub mod primitives;
 pub mod principal;
 pub mod request;
 pub mod sensitivity;
+pub mod uncertainty;
 mod unit_names;

@@ -7,29 +7,12 @@
 //! `δ / L`, below 10⁻⁷ even for float32.) The principal moments take their Jacobian
 //! where they are simple, and Weyl's bound `‖ΔI‖_F` where it is smaller or undefined.
 use crate::body::gradients::gradients;
-use crate::mesh::storage::Storage;
 use crate::mesh::{FaceIndex, MeshView};
 use crate::Result;
 
 /// How far each result can move, per unit density in mesh units (see the module), or
 /// in the result's units once [`InputSensitivity::in_units`] scaled it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct InputSensitivity {
-    /// Volume, `L³`.
-    pub volume: f64,
-    /// Mass, `M` (0 when the mass was given).
-    pub mass: f64,
-    /// Each coordinate of the centre of mass, `L`.
-    pub center_of_mass: [f64; 3],
-    /// Each entry of the inertia tensor about the centre of mass, `M·L²`.
-    pub inertia: [[f64; 3]; 3],
-    /// Each principal moment, ascending, `M·L²`.
-    pub principal_moments: [f64; 3],
-    /// The largest coordinate uncertainty, `L`.
-    pub coordinate: f64,
-    /// The storage the uncertainty is that of (`None`: one given in mesh units).
-    pub storage: Option<Storage>,
-}
+pub use crate::body::uncertainty::InputSensitivity;
 
 /// The sensitivity of the solid `mesh` bounds, at unit density in mesh units, to
 /// coordinates uncertain by `precision` (one per coordinate, `L`).
@@ -45,7 +28,8 @@ pub fn input_sensitivity<I: FaceIndex>(
         center_of_mass: [0.0; 3],
         inertia: [[0.0; 3]; 3],
         principal_moments: [0.0; 3],
-        coordinate: precision.iter().fold(0.0, |m, x| m.max(*x)),
+        principal_axes: None,
+        coordinate: Some(precision.iter().fold(0.0, |m, x| m.max(*x))),
         storage: None,
     };
     let mut principal_defined = [true; 3];
@@ -81,7 +65,7 @@ pub fn input_sensitivity<I: FaceIndex>(
     Ok(s)
 }
 
-impl InputSensitivity {
+impl crate::body::uncertainty::Uncertainty {
     /// In result units: lengths times `scale`, masses times `density` (or, with the
     /// mass given, `mass` fixed and the density `mass / volume` moving with the volume).
     pub fn in_units(
@@ -118,7 +102,8 @@ impl InputSensitivity {
                 let largest = inertia.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
                 self.principal_moments.map(|x| tensor(x, largest))
             },
-            coordinate: self.coordinate * s,
+            principal_axes: None,
+            coordinate: self.coordinate.map(|c| c * s),
             storage: self.storage,
         }
     }

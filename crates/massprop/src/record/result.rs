@@ -167,6 +167,7 @@ pub fn conventions() -> Value {
 pub fn error_bounds(b: &ErrorBounds) -> Value {
     let axes: Vec<Value> = b
         .principal_axes
+        .unwrap_or([f64::INFINITY; 3])
         .iter()
         .map(|&x| x.is_finite().then_some(x).into())
         .collect();
