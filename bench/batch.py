@@ -14,8 +14,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 import massprop
-from massprop._discovery import discover
-from massprop._records import Options, process_file
+from massprop._batch.discovery import discover
+from massprop._batch.records import Options, process_file
 
 SETS = [("small", 600, 8, 32), ("large", 30, 150, 160)]  # name, files, rings from, to
 

@@ -171,14 +171,14 @@ def test_the_stated_rules_of_the_layout_hold():
     # the robot tooling and the batch runner stand beside the API, not under it
     for module, imports in graph.items():
         if module.startswith("massprop._robot"):
-            assert not {"massprop._batch", "massprop._records"} & imports, module
+            assert not {"massprop._batch", "massprop._batch.records"} & imports, module
 
 
 def test_batch_columns_are_read_from_the_result_types(part):
     # the record is a published schema, listed once in _records; every check column is
     # an attribute of CheckReport and every repair column a key of MassProperties.repairs,
     # so renaming a field of a result fails here, not silently in a results file
-    from massprop._records import CHECK_FIELDS, REPAIR_FIELDS, _check_fields, _props_fields
+    from massprop._batch.records import CHECK_FIELDS, REPAIR_FIELDS, _check_fields, _props_fields
 
     mesh, _ = part
     # as the batch computes it: with the error bounds, whose columns are checked too

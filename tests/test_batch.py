@@ -261,7 +261,7 @@ def test_batch_takes_the_body_flags_of_every_computing_command(tmp_path):
 
 @pytest.mark.parametrize("ext", ["jsonl", "csv", "parquet"])
 def test_resume_after_a_file_changed_keeps_one_record_per_file(tmp_path, ext):
-    from massprop._results import read_results, write_batch
+    from massprop._batch.results import read_results, write_batch
 
     a, b = tmp_path / "a.obj", tmp_path / "b.obj"
     v, f = box()
@@ -316,7 +316,7 @@ def test_a_run_that_does_nothing_useful_says_so(tmp_path):
 
 
 def test_a_file_past_the_timeout_gets_a_timeout_record(tmp_path, monkeypatch):
-    import massprop._records as records
+    import massprop._batch.records as records
 
     v, f = box()
     write_obj(tmp_path / "slow.obj", v, f)
@@ -337,8 +337,8 @@ def test_a_file_past_the_timeout_gets_a_timeout_record(tmp_path, monkeypatch):
 
 
 def test_a_run_that_died_blames_its_file_and_resume_retries_it_alone(tmp_path):
-    from massprop._records import started_record
-    from massprop._results import read_results, write_batch
+    from massprop._batch.records import started_record
+    from massprop._batch.results import read_results, write_batch
 
     v, f = box()
     a, b = tmp_path / "a.obj", tmp_path / "b.obj"

@@ -13,7 +13,7 @@ from writers import _gltf_doc
 
 import massprop
 from massprop import _core
-from massprop._records import Options, process_file
+from massprop._batch.records import Options, process_file
 
 
 def test_weld_tolerance_was_not_checked_on_the_shell_body_label_and_boundary_paths():

@@ -37,7 +37,7 @@ from ._props import check as check
 from ._props import mass_properties as mass_properties
 from ._props import moments as moments
 from ._props import view as view
-from ._results import read_results as read_results
-from ._results import write_batch as write_batch
+from ._batch.results import read_results as read_results
+from ._batch.results import write_batch as write_batch
 from ._units import MATERIALS as MATERIALS
 from .formats import save as save

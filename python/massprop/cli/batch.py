@@ -44,7 +44,7 @@ def add(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from .._results import read_results, write_batch
+    from .._batch.results import read_results, write_batch
 
     if args.jobs is not None and args.jobs < 1:
         print(f"massprop: error: --jobs must be at least 1, got {args.jobs}", file=sys.stderr)

@@ -15,12 +15,12 @@ import os
 from collections.abc import Iterator, Sequence
 from typing import Any, Optional
 
-from . import _core
-from ._core import MassPropError
-from ._discovery import discover, stat
-from ._executors import LocalPool, dask_task, threaded
-from ._records import STATUSES, Options, columns, normalized, record_key, to_json_line
-from ._request import request_of
+from .. import _core
+from .._core import MassPropError
+from .._request import request_of
+from .discovery import discover, stat
+from .executors import LocalPool, dask_task, threaded
+from .records import STATUSES, Options, columns, normalized, record_key, to_json_line
 
 __all__ = [
     "STATUSES",

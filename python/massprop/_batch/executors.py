@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from typing import Any, Optional
 
-from ._records import Options, failure_record, process_file, started_record, timeout_record
+from .records import Options, failure_record, process_file, started_record, timeout_record
 
 
 def _worker(conn: Connection, options: Options) -> None:

@@ -8,7 +8,7 @@ import time
 from collections import Counter
 from typing import Optional, TextIO
 
-from ._batch import STATUSES
+from . import STATUSES
 
 
 class Progress:

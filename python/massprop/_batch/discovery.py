@@ -7,9 +7,9 @@ import glob
 import os
 from collections.abc import Sequence
 
-from . import _core
-from ._core import MassPropError
-from ._mesh import Mesh, load, parse
+from .. import _core
+from .._core import MassPropError
+from .._mesh import Mesh, load, parse
 
 
 def stat(path: str) -> tuple[int, float]:

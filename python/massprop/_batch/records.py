@@ -10,10 +10,10 @@ import json
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from . import _core
-from ._core import MassPropError, MeshError
-from ._discovery import is_url, read_mesh, stat
-from ._request import request_of
+from .. import _core
+from .._core import MassPropError, MeshError
+from .._request import request_of
+from .discovery import is_url, read_mesh, stat
 
 STATUSES = ("ok", "repaired", "refused", "error", "timeout")
 

@@ -16,9 +16,9 @@ from collections import Counter
 from collections.abc import Sequence
 from typing import Any, Optional
 
-from ._batch import batch, columns, discover, normalized, record_key, stat
-from ._core import MassPropError
-from ._progress import Progress
+from .._core import MassPropError
+from . import batch, columns, discover, normalized, record_key, stat
+from .progress import Progress
 
 FORMATS = {
     ".parquet": "parquet",
