@@ -153,8 +153,12 @@ def test_no_import_circles_in_the_package():
     assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
     graph = _graph()
     # the scan sees the imports that matter, lazy ones included
-    assert graph["massprop._props"] >= {"massprop._sim", "massprop._picture", "massprop._core"}
-    assert "massprop._report" in graph["massprop.cli.picture"]
+    assert graph["massprop._props"] >= {
+        "massprop._sim",
+        "massprop._pictures.picture",
+        "massprop._core",
+    }
+    assert "massprop._pictures.report" in graph["massprop.cli.picture"]
     cycle = find_cycle(graph)
     assert cycle is None, "import circle: " + " -> ".join(cycle or [])
 
@@ -163,7 +167,7 @@ def test_the_stated_rules_of_the_layout_hold():
     graph = _graph()
     # ARCHITECTURE.md: the exporters take any result and never import _props (the result
     # class imports them, for its to_urdf and view methods)
-    for exporter in ("massprop._sim", "massprop._picture", "massprop._render"):
+    for exporter in ("massprop._sim", "massprop._pictures.picture", "massprop._pictures.render"):
         assert "massprop._props" not in graph[exporter], exporter
     # inner modules import each other, never the package's façade
     for module, imports in graph.items():

@@ -15,7 +15,7 @@ import pytest
 from conftest import MESHES, box
 
 import massprop
-from massprop._picture import AXIS_COLORS, COM_COLOR
+from massprop._pictures.picture import AXIS_COLORS, COM_COLOR
 
 pytestmark = pytest.mark.integration
 
@@ -106,7 +106,7 @@ def test_with_a_unit_the_overlays_stay_on_the_mesh():
     fit = np.vstack([v, np.array([5.0, -2.0, 1.0]) + 1.5 * np.diag(r)])
     expect = iso_pixels([[5.0, -2.0, 1.0]], fit, w, h)[0]
     np.testing.assert_allclose(pixels_of(pic.image, COM_COLOR).mean(axis=0), expect, atol=1.5)
-    from massprop._picture import _primitive_segments
+    from massprop._pictures.picture import _primitive_segments
 
     corners = np.vstack(_primitive_segments(p, "box"))
     np.testing.assert_allclose(corners.min(axis=0), v.min(axis=0), atol=1e-9)
@@ -117,7 +117,7 @@ def test_an_off_centre_torus_shows_its_axis_and_centre():
     p = massprop.mass_properties((v, f))
     pic = p.plot((v, f), shape="ellipsoid")
     w, h = 900, 700 - 56
-    from massprop._picture import arrow_tips
+    from massprop._pictures.picture import arrow_tips
 
     fit = np.vstack([v, arrow_tips(p)])
     expect = iso_pixels([[3.0, -1.0, 2.0]], fit, w, h)[0]
@@ -257,7 +257,7 @@ def test_report_opens_in_headless_chromium(tmp_path, name):
 
 
 def test_long_thin_triangles_are_filled_by_their_pixels():
-    from massprop._render import Camera, rasterize
+    from massprop._pictures.render import Camera, rasterize
 
     # one sliver across the whole picture, 2 pixels wide at its base
     v = np.array([[0.0, 0.0, 0.0], [100.0, 1.0, 0.0], [0.0, 3.0, 0.0]])

@@ -29,7 +29,7 @@ const wasm = readFileSync(path.join(here, "dist", "massprop.wasm")).toString("ba
 // "</script" may not appear inside an inline script
 const inline = (js) => `<script>\n${js.replace(/<\/script/gi, "<\\/script")}\n</script>`;
 const scripts = [
-  inline(read("../python/massprop/viewer.js")),
+  inline(read("../python/massprop/_pictures/viewer.js")),
   inline(`"use strict";\nconst WORKER_SOURCE = ${JSON.stringify(worker)};\nconst WASM_BASE64 = "${wasm}";`),
   inline(read("src/page.js")),
 ].join("\n");

@@ -24,7 +24,7 @@ from ._mesh import load as load
 from ._parts import PartProperties as PartProperties
 from ._parts import mass_properties_per_part as mass_properties_per_part
 from ._parts import split_parts as split_parts
-from ._picture import Picture as Picture
+from ._pictures.picture import Picture as Picture
 from ._primitives import EquivalentBox as EquivalentBox
 from ._primitives import EquivalentEllipsoid as EquivalentEllipsoid
 from ._primitives import equivalent_box as equivalent_box

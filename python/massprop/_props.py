@@ -26,7 +26,7 @@ from ._request import Density, request_of
 # only prints numbers (``massprop props FILE``) never loads them
 if TYPE_CHECKING:
     from ._mesh import MeshLike
-    from ._picture import Picture
+    from ._pictures.picture import Picture
 
 __all__ = [
     "CheckReport",
@@ -499,7 +499,7 @@ def view(
         Also save as PNG.
     """
     from ._mesh import as_arrays
-    from ._picture import draw
+    from ._pictures.picture import draw
 
     if len(as_arrays(mesh)[1]) == 0:
         raise MeshError("the mesh has no faces: there is nothing to draw")

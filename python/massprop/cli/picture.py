@@ -65,7 +65,7 @@ def run_view(args: argparse.Namespace) -> int:
 
 
 def run_report(args: argparse.Namespace) -> int:
-    from .._report import write_report
+    from .._pictures.report import write_report
 
     mesh = mesh_or_fail(args.file)
     if mesh is None:

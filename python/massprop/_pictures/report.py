@@ -17,12 +17,12 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
-from . import _core
-from ._core import MassPropError, MeshError
-from ._mesh import Mesh
-from ._picture import BOUNDARY_COLOR, center_in_mesh, primitive_match
-from ._props import MassProperties, check, mass_properties, view
-from ._render import boundary_edges
+from .. import _core
+from .._core import MassPropError, MeshError
+from .._mesh import Mesh
+from .._props import MassProperties, check, mass_properties, view
+from .picture import BOUNDARY_COLOR, center_in_mesh, primitive_match
+from .render import boundary_edges
 
 DISPLAY_TRIANGLES = 200_000
 

@@ -184,7 +184,7 @@ def _scanline_fragments(
 def boundary_edges(vertices: Float, faces: npt.NDArray[np.integer]) -> npt.NDArray[np.int64]:
     """(k, 2) vertex index pairs of the edges with one face, after welding equal
     positions (the edges an open mesh's holes are made of), from the core's check."""
-    from . import _core
+    from .. import _core
 
     f = np.ascontiguousarray(faces, dtype=np.int64)
     out: npt.NDArray[np.int64] = _core.boundary_edges(vertices, f).astype(np.int64)

@@ -13,10 +13,10 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
-from . import _core
-from ._core import MassPropError, MassProperties
-from ._mesh import MeshLike, as_arrays
-from ._render import Camera, boundary_edges, rasterize, view_rotation
+from .. import _core
+from .._core import MassPropError, MassProperties
+from .._mesh import MeshLike, as_arrays
+from .render import Camera, boundary_edges, rasterize, view_rotation
 
 COM_COLOR = (1.0, 0.0, 0.0)
 # the overlays' colours are the core's (the report and the page draw them too); the
