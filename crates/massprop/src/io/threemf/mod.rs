@@ -12,7 +12,7 @@
 //! and its longest run without a tag.
 use crate::io::text::excerpt;
 use std::collections::HashMap;
-use std::io::{Read, Seek};
+use std::io::Read;
 
 use quick_xml::events::{BytesStart, Event};
 
@@ -21,6 +21,12 @@ use crate::Mesh;
 
 use crate::mesh::budget::PLACEMENT_BYTES;
 use crate::mesh::scene::{Affine, Placement, Scene, Shape, IDENTITY};
+
+mod archive;
+use archive::{bomb, inflate_cap, model_part_name, Lines};
+
+mod write;
+pub use write::to_bytes;
 
 /// The most bytes a model part may inflate to (a guard against zip bombs).
 const MAX_MODEL_BYTES: u64 = 4 << 30;
@@ -155,131 +161,6 @@ fn expansion(
     }
     memo.insert(id, Some(n));
     Ok(n)
-}
-
-fn model_part_name<R: Read + Seek>(zip: &mut zip::ZipArchive<R>) -> Result<String, String> {
-    if let Ok(rels) = read_entry(zip, "_rels/.rels") {
-        let text = String::from_utf8_lossy(&rels);
-        let mut reader = quick_xml::Reader::from_str(&text);
-        loop {
-            match reader.read_event() {
-                Ok(Event::Empty(e)) | Ok(Event::Start(e))
-                    if e.local_name().as_ref() == b"Relationship" =>
-                {
-                    let kind = attr(&e, b"Type").unwrap_or_default();
-                    if kind.ends_with("/3dmodel") {
-                        if let Some(t) = attr(&e, b"Target") {
-                            return Ok(t.trim_start_matches('/').to_string());
-                        }
-                    }
-                }
-                Ok(Event::Eof) | Err(_) => break,
-                _ => {}
-            }
-        }
-    }
-    zip.file_names()
-        .find(|n| n.to_ascii_lowercase().ends_with(".model"))
-        .map(str::to_string)
-        .ok_or_else(|| "the package has no 3D model part (no '.model' file)".to_string())
-}
-
-fn read_entry<R: Read + Seek>(zip: &mut zip::ZipArchive<R>, name: &str) -> Result<Vec<u8>, String> {
-    let mut f = zip
-        .by_name(name)
-        .map_err(|e| format!("cannot open '{name}' in the package: {e}"))?;
-    let cap = inflate_cap(f.compressed_size());
-    let mut out = Vec::new();
-    f.by_ref()
-        .take(cap + 1)
-        .read_to_end(&mut out)
-        .map_err(|e| format!("cannot inflate '{name}': {e}"))?;
-    if out.len() as u64 > cap {
-        return Err(bomb(name, cap, f.compressed_size()));
-    }
-    Ok(out)
-}
-
-/// A zip bomb inflates a little into a lot: the most a part of `compressed` bytes may
-/// inflate to.
-fn inflate_cap(compressed: u64) -> u64 {
-    MAX_MODEL_BYTES.min(MAX_RATIO.saturating_mul(compressed.max(1 << 20)))
-}
-
-fn bomb(name: &str, cap: u64, compressed: u64) -> String {
-    format!(
-        "'{name}' inflates past {cap} bytes from {compressed} compressed (more than \
-         {MAX_RATIO} times, or past {MAX_MODEL_BYTES} bytes): refused as a zip bomb"
-    )
-}
-
-/// The inflated model part as it streams to the XML parser, counting bytes and keeping
-/// where the lines of the last stretch start, so a message can name the line of an
-/// error without the whole part in memory.
-struct Lines<R> {
-    inner: R,
-    total: std::rc::Rc<std::cell::Cell<u64>>,
-    /// Lines before `recent`'s first entry, and the offsets of recent line ends.
-    before: u64,
-    recent: std::collections::VecDeque<u64>,
-    /// Bytes since the last `<` or `>`: a run of text the parser would buffer whole.
-    run: u64,
-}
-
-/// The longest text between two tags a model part may hold (3MF has none to speak of;
-/// a bomb of whitespace would otherwise be buffered whole by the parser).
-const MAX_TEXT_RUN: u64 = 16 << 20;
-
-/// Line ends remembered for messages (older ones are only counted).
-const RECENT_LINES: usize = 1 << 16;
-
-impl<R: Read> Lines<R> {
-    fn new(inner: R) -> Self {
-        Lines {
-            inner,
-            total: Default::default(),
-            before: 0,
-            recent: Default::default(),
-            run: 0,
-        }
-    }
-
-    /// `line N` of byte offset `pos`, or `byte N` when its line is no longer known.
-    fn place(&self, pos: u64) -> String {
-        match self.recent.front() {
-            Some(&first) if pos <= first && self.before > 0 => format!("byte {pos}"),
-            _ => {
-                let ends = self.recent.partition_point(|&e| e < pos) as u64;
-                format!("line {}", 1 + self.before + ends)
-            }
-        }
-    }
-}
-
-impl<R: Read> Read for Lines<R> {
-    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buf)?;
-        let start = self.total.get();
-        self.run = match buf[..n].iter().rposition(|&b| b == b'<' || b == b'>') {
-            Some(i) => (n - 1 - i) as u64,
-            None => self.run + n as u64,
-        };
-        if self.run > MAX_TEXT_RUN {
-            return Err(std::io::Error::other(format!(
-                "more than {MAX_TEXT_RUN} bytes without any XML tag near byte {start} \
-                 (a zip bomb of padding?)"
-            )));
-        }
-        for (i, _) in buf[..n].iter().enumerate().filter(|(_, &b)| b == b'\n') {
-            if self.recent.len() == RECENT_LINES {
-                self.recent.pop_front();
-                self.before += 1;
-            }
-            self.recent.push_back(start + i as u64);
-        }
-        self.total.set(start + n as u64);
-        Ok(n)
-    }
 }
 
 fn attr(e: &BytesStart, key: &[u8]) -> Option<String> {
@@ -516,76 +397,10 @@ impl Placed<'_> {
     }
 }
 
-/// A 3MF package of the mesh as one object and one build item with `transform` (12
-/// numbers, row-vector convention) in `unit`: for tests and for slicers.
-pub fn to_bytes(mesh: &Mesh, unit: LengthUnit, transform: Option<[f64; 12]>) -> Vec<u8> {
-    let name = match unit {
-        LengthUnit::M => "meter",
-        LengthUnit::Cm => "centimeter",
-        LengthUnit::Mm => "millimeter",
-        LengthUnit::Um => "micron",
-        LengthUnit::In => "inch",
-        LengthUnit::Ft => "foot",
-    };
-    let mut model = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"{name}\" xml:lang=\"en-US\" \
-         xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n<resources>\n\
-         <object id=\"1\" type=\"model\" name=\"part\">\n<mesh>\n<vertices>\n"
-    );
-    for p in mesh.vertices.chunks_exact(3) {
-        model.push_str(&format!(
-            "<vertex x=\"{:?}\" y=\"{:?}\" z=\"{:?}\"/>\n",
-            p[0], p[1], p[2]
-        ));
-    }
-    model.push_str("</vertices>\n<triangles>\n");
-    for f in mesh.faces.chunks_exact(3) {
-        model.push_str(&format!(
-            "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"/>\n",
-            f[0], f[1], f[2]
-        ));
-    }
-    let t = transform
-        .map(|t| format!(" transform=\"{}\"", t.map(|x| format!("{x:?}")).join(" ")))
-        .unwrap_or_default();
-    model.push_str(&format!(
-        "</triangles>\n</mesh>\n</object>\n</resources>\n<build>\n<item objectid=\"1\"{t}/>\n</build>\n</model>\n"
-    ));
-    package(&model)
-}
-
-/// A 3MF package holding `model` as its model part.
-fn package(model: &str) -> Vec<u8> {
-    use std::io::Write;
-    let rels = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Relationships \
-        xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\"><Relationship \
-        Target=\"/3D/3dmodel.model\" Id=\"rel0\" \
-        Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/></Relationships>";
-    let types = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Types \
-        xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\"><Default \
-        Extension=\"rels\" ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\
-        <Default Extension=\"model\" ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/></Types>";
-    let mut buf = std::io::Cursor::new(Vec::new());
-    {
-        let mut w = zip::ZipWriter::new(&mut buf);
-        let opt = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated);
-        for (n, body) in [
-            ("[Content_Types].xml", types),
-            ("_rels/.rels", rels),
-            ("3D/3dmodel.model", model),
-        ] {
-            // writing to memory cannot fail
-            let _ = w.start_file(n, opt);
-            let _ = w.write_all(body.as_bytes());
-        }
-        let _ = w.finish();
-    }
-    buf.into_inner()
-}
-
 #[cfg(test)]
 mod tests {
+    use super::archive::read_entry;
+    use super::write::package;
     use super::*;
 
     fn model_of(xml: &[u8]) -> Result<Model, String> {
