@@ -17,10 +17,11 @@
 //! request asks nothing that needs the expanded surface (a repair of the whole, a shell,
 //! moments of a chosen order, densities per part, the input sensitivity); otherwise
 //! [`compute_scene`] says so with `None` and the caller expands the scene.
+use crate::body::compute::{outcome_in_result_units, UnitGeometry};
 use crate::body::error_bounds::Reference;
 use crate::body::inertia::{from_moments, MassProperties};
 use crate::body::parts::{record_overlaps, surfaces_overlap, PartProperties, MAX_OVERLAP_WORK};
-use crate::body::request::{finish, resolve, Geometry, Mode, Request};
+use crate::body::request::{resolve, Mode, Request};
 use crate::kernels::low_order::low_order_sums;
 use crate::kernels::moments::{Moments, Region};
 use crate::kernels::monomials;
@@ -132,7 +133,7 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
     props.repairs = repairs(scene, &shapes);
     let reference =
         (req.error_bounds && req.properties).then(|| reference(scene, &shapes, &whole_box));
-    let g = Geometry {
+    let g = UnitGeometry {
         props: req.properties.then_some(props),
         reference,
         sensitivity: None,
@@ -140,7 +141,7 @@ pub fn compute_scene(scene: &Scene, req: &Request) -> Result<Option<Outcome>> {
         report: Some(report(scene, &shapes)),
         warnings,
     };
-    let mut out = finish(g, &req, &r)?;
+    let mut out = outcome_in_result_units(g, &req, &r)?;
     if req.parts.list {
         if let Some(p) = out.properties.as_mut() {
             p.parts = items(

@@ -2,6 +2,7 @@
 //! principal frame, the equivalent primitives and assemblies of disjoint bodies.
 //! Imports every layer below it.
 pub mod assembly;
+pub mod compute;
 pub mod error_bounds;
 pub mod gradients;
 pub mod inertia;
