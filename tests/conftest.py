@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -245,3 +246,41 @@ def cube_stl(tmp_path):
     p = tmp_path / "cube.stl"
     write_binary_stl(p, v, f)
     return p
+
+
+# --- the doctor's models (tests/doctoring.py has its helpers) ----------------------------
+
+_ROBOTS = Path(__file__).resolve().parent.parent / "data" / "robots"
+
+
+def _cli_main(argv):
+    from massprop.cli import main
+
+    return main(argv)
+
+
+@pytest.fixture()
+def r2d2(tmp_path):
+    """urdf_tutorial's 07-physics.urdf with its meshes, its inertials filled by massprop
+    (aluminium): the model every URDF fault is planted in."""
+    shutil.copytree(_ROBOTS / "urdf_tutorial", tmp_path / "urdf_tutorial")
+    urdf = tmp_path / "urdf_tutorial" / "urdf" / "07-physics.urdf"
+    filled = tmp_path / "filled.urdf"
+    pk = f"urdf_tutorial={tmp_path / 'urdf_tutorial'}"
+    assert (
+        _cli_main(
+            ["fill", str(urdf), "--package-path", pk, "--material", "aluminium", "-o", str(filled)]
+        )
+        == 0
+    )
+    return filled, pk
+
+
+@pytest.fixture()
+def omx(tmp_path):
+    """ROBOTIS OpenMANIPULATOR-X (MJCF, MuJoCo Menagerie layout) filled by massprop."""
+    shutil.copytree(_ROBOTS / "open_manipulator_x", tmp_path / "omx")
+    xml = tmp_path / "omx" / "open_manipulator_x.xml"
+    filled = tmp_path / "omx" / "filled.xml"
+    assert _cli_main(["fill", str(xml), "--mass-from-model", "-o", str(filled)]) == 0
+    return filled
