@@ -4,6 +4,7 @@
 //! `kernels`.
 pub(crate) mod boxes;
 pub(crate) mod clean;
+pub(crate) mod consistent;
 pub(crate) mod copies;
 pub(crate) mod half_edges;
 pub mod holes;
