@@ -161,3 +161,15 @@ def test_the_command_line_request_reaches_the_core_whole():
     # the named part has its material, the others the default (--density without a name)
     steel = _core.material_density("steel")
     assert densities == {"#a0a0a0": steel, "#c81e0a": 1000.0, "#141414": 1000.0}
+
+
+def test_a_parts_record_is_the_same_from_the_whole_and_on_its_own():
+    # one definition of a part's record (massprop::record::result::part)
+    mesh = massprop.load(HAMMER)
+    whole = massprop.mass_properties(mesh, unit="mm", density={"#a0a0a0": "steel"}, default=1000.0)
+    listed = whole.to_dict()["parts"]
+    assert [p.to_dict() for p in whole.parts] == listed
+    alone = massprop.mass_properties_per_part(mesh, unit="mm", density="steel")
+    assert [list(p.to_dict())[-6:] for p in alone] == [
+        ["name", "faces", "closed", "bounds", "material", "overlaps"]
+    ] * len(alone)

@@ -116,6 +116,7 @@ _PartRow = tuple[
     Optional[MassProperties],
     Optional[str],
     list[int],
+    dict[str, Any],
 ]
 
 @final

@@ -11,15 +11,16 @@ Conventions (see ``docs/conventions.md``): lengths in the mesh unit ``L``, densi
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import warnings
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Optional, Union, cast
 
 from . import _core
-from ._core import CheckReport, ErrorBounds, InputSensitivity, MeshError
+from ._core import CheckReport, ErrorBounds, InputSensitivity, MassPropError, MeshError
 from ._request import Density, request_of
 
 # numpy, the arrays and the pictures are imported where they are used: a command that
@@ -231,26 +232,22 @@ class PartProperties:
     material: Optional[str] = None
     bounds: Optional[tuple[tuple[float, ...], tuple[float, ...]]] = None
     overlaps: tuple[int, ...] = ()
+    #: the core's record of the part (``massprop::record::result::part``)
+    _record: Optional[dict[str, Any]] = field(default=None, repr=False, compare=False)
 
     @classmethod
     def _of_row(cls, row: Any) -> PartProperties:
-        name, faces, closed, lo, hi, material, props, error, overlaps = row
+        name, faces, closed, lo, hi, material, props, error, overlaps, record = row
         bounds = (tuple(lo), tuple(hi))
-        return cls(name, faces, props, error, closed, material, bounds, tuple(overlaps))
+        return cls(name, faces, props, error, closed, material, bounds, tuple(overlaps), record)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict: name, faces, closed, bounds, material, overlaps, and the
-        part's own properties (or ``error``)."""
-        d: dict[str, Any] = {"name": self.name, "faces": self.faces}
-        d.update({"closed": self.closed, "material": self.material})
-        if self.bounds is not None:
-            d["bounds"] = [list(self.bounds[0]), list(self.bounds[1])]
-        d["overlaps"] = list(self.overlaps)
-        if self.properties is not None:
-            d.update(self.properties.to_dict())
-        else:
-            d["error"] = self.error
-        return d
+        """JSON-ready dict: the part's own properties (or ``error``), then its name,
+        faces, closed, bounds, material and overlaps: the core's record of the part, the
+        same as the whole's ``to_dict()["parts"]`` lists."""
+        if self._record is None:
+            raise MassPropError("this PartProperties was not made by massprop: it has no record")
+        return copy.deepcopy(self._record)
 
 
 def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:

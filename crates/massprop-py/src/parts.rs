@@ -11,7 +11,8 @@ use crate::counters::crossing;
 use crate::properties::MassProperties;
 
 /// (name, faces, closed, bounds_min, bounds_max, material, properties | None,
-/// error | None, overlaps).
+/// error | None, overlaps, record): the record is the core's JSON-ready dict of the part
+/// (`massprop::record::result::part`), which its `to_dict` returns.
 pub(crate) type PartRow = (
     String,
     usize,
@@ -22,6 +23,7 @@ pub(crate) type PartRow = (
     Option<Py<PyAny>>,
     Option<String>,
     Vec<usize>,
+    Py<PyDict>,
 );
 
 /// One row per part; each part's properties a `MassProperties` of its own.
@@ -43,6 +45,7 @@ pub(crate) fn rows(py: Python<'_>, parts: &[PartProperties]) -> PyResult<Vec<Par
                 props,
                 error,
                 p.overlaps.clone(),
+                crate::values::record(py, &massprop::record::result::part(p))?.unbind(),
             ))
         })
         .collect()

@@ -222,7 +222,7 @@ def _bound_fields(b: Any) -> dict[str, Any]:
 def part_summary(row: Any) -> dict[str, Any]:
     """A part's line in a record, from the core's row: name, faces, closed, material,
     density, volume, mass, centre of mass (or its error)."""
-    name, faces, closed, _, _, material, q, error, _ = row
+    name, faces, closed, _, _, material, q, error, _, _ = row
     d: dict[str, Any] = {"name": name, "faces": faces, "closed": closed, "material": material}
     if q is None:
         d["error"] = error

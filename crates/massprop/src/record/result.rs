@@ -203,7 +203,9 @@ pub fn parts(parts: &[PartProperties]) -> Value {
     Value::List(parts.iter().map(part).collect())
 }
 
-fn part(p: &PartProperties) -> Value {
+/// One part's record: its properties' fields (or `error`), then its name, faces,
+/// whether it is closed, its bounds, material and the parts it overlaps.
+pub fn part(p: &PartProperties) -> Value {
     let mut d = match &p.properties {
         Ok(q) => properties(q, None),
         Err(why) => Value::map([("error", why.clone().into())]),
