@@ -173,3 +173,12 @@ def test_a_parts_record_is_the_same_from_the_whole_and_on_its_own():
     assert [list(p.to_dict())[-6:] for p in alone] == [
         ["name", "faces", "closed", "bounds", "material", "overlaps"]
     ] * len(alone)
+
+
+def test_the_javascript_types_state_every_field_of_a_check():
+    # the record is the core's; the types say every field of it
+    text = (ROOT / "web" / "massprop.d.mts").read_text()
+    body = re.search(r"export interface CheckReport \{(.*?)\n\}", text, re.S)
+    assert body is not None
+    fields = re.findall(r"^\s+(\w+)\??: ", body.group(1), re.M)
+    assert sorted(fields) == sorted(massprop.check(CUBE).to_dict())

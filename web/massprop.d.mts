@@ -57,21 +57,39 @@ export interface Options extends Omit<Request, "order" | "about" | "primitives">
   name?: string;
 }
 
+/** The surface check: the core's record (the Python package's CheckReport.to_dict). */
 export interface CheckReport {
   vertices: number;
   faces: number;
-  closed: boolean;
+  /** Vertices after welding exactly equal positions. */
+  welded_vertices: number;
   watertight: boolean;
   consistently_oriented: boolean;
+  closed: boolean;
   outward: boolean;
   manifold: boolean;
   boundary_edges: number;
   nonmanifold_edges: number;
+  nonmanifold_vertices: number;
   inconsistent_edges: number;
+  unbalanced_edges: number;
+  odd_edges: number;
   degenerate_faces: number;
   components: number;
+  unreferenced_vertices: number;
+  /** Σ det / 6 about the local origin, mesh units³. */
+  signed_volume: number;
+  /** The gap the boundary's vertices are apart, when welding would close it. */
+  weld_gap: number | null;
+  suggested_weld_tolerance: number | null;
   ok: boolean;
   problems: string[];
+  /** A few of each defect: edges as vertex index pairs, faces as indices. */
+  boundary_edge_examples: [number, number][];
+  nonmanifold_edge_examples: [number, number][];
+  inconsistent_edge_examples: [number, number][];
+  unbalanced_edge_examples: [number, number][];
+  degenerate_face_examples: number[];
 }
 
 export type Vec3 = [number, number, number];
