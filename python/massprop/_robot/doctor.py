@@ -11,13 +11,14 @@ import numpy as np
 
 from .._core import MassPropError
 from . import mjcf, sdf, urdf
-from .causes import Cause, diagnose, mirror_mismatches
+from .causes import Cause, diagnose
 from .compute import Density, Geometry
 from .loaded import Loaded
 from .loaded import mujoco as mujoco_loaded
 from .model import Link, Model, numbers
 from .rigid import Rigid
 from .rules import MJ_MINVAL, Options, Verdict, physically_valid, verdicts
+from .twins import mirror_mismatches
 from .whole import Total, total
 from .xmlfile import parse_xml, read_xml
 
