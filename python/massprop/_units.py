@@ -11,7 +11,6 @@ from __future__ import annotations
 from typing import Union
 
 from . import _core
-from ._core import MassProperties
 
 #: Nominal densities, kg/m³ (``docs/materials.md`` has the table with sources).
 MATERIALS: dict[str, float] = {name: rho for name, rho, _ in _core.materials()}
@@ -35,9 +34,3 @@ def material_density(name: str) -> float:
 def density_value(density: Union[float, str]) -> float:
     """A density given as a number or as a material's name (kg/m³), as a number."""
     return material_density(density) if isinstance(density, str) else float(density)
-
-
-def metres_per_input_unit(p: MassProperties) -> float:
-    """What the mesh's coordinates are multiplied by to give the result's lengths:
-    the metres of its unit when one was given or declared, else 1."""
-    return 1.0 if p.input_unit is None else _core.unit(p.input_unit)[1]

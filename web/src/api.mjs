@@ -77,14 +77,17 @@ export function bind(core) {
     return p;
   }
 
-  /** The robot description of a result `p`, written by the core from its record (the
-   * bytes the Python package writes). */
-  function robot(p, options) {
+  /** Calls entry point `fn` with a result `p` (its record) and the options: what the
+   * core makes of them, such as a robot description (the bytes the Python package
+   * writes) or the overlays. */
+  function onRecord(fn, p, options) {
     const inputs = [encoder.encode(JSON.stringify(p)), encoder.encode(JSON.stringify(options))];
-    const answer = JSON.parse(decoder.decode(raw("massprop_robot", inputs)));
+    const answer = JSON.parse(decoder.decode(raw(fn, inputs)));
     if (answer.error) throw new KINDS[answer.error.kind](answer.error.message);
     return answer.ok;
   }
+
+  const robot = (p, options) => onRecord("massprop_robot", p, options);
 
   function primitive(bytes, options, shape) {
     const fit = analyse(bytes, options, "density")[shape];
@@ -143,11 +146,6 @@ export function bind(core) {
     },
     /** The lines over a result `p`'s mesh: the principal axes' arrows and the
      * equivalent `shape`'s wireframe, mesh coordinates. */
-    overlays(p, shape = "none", match = "density") {
-      const inputs = [encoder.encode(JSON.stringify(p)), encoder.encode(JSON.stringify({ shape, match }))];
-      const answer = JSON.parse(decoder.decode(raw("massprop_overlays", inputs)));
-      if (answer.error) throw new KINDS[answer.error.kind](answer.error.message);
-      return answer.ok;
-    },
+    overlays: (p, shape = "none", match = "density") => onRecord("massprop_overlays", p, { shape, match }),
   };
 }

@@ -9,30 +9,16 @@ use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 use crate::arrays::{py_result, with_arrays, Faces};
-use crate::errors::bad_argument;
 use crate::properties::MassProperties;
 
 /// One line: (kind, (r, g, b), flat points).
 type Line = (&'static str, [f64; 3], Vec<f64>);
 
+/// `box`, `ellipsoid`, or `none` (no wireframe).
 fn shape_of(name: &str) -> PyResult<Option<Shape>> {
     match name {
-        "box" => Ok(Some(Shape::Box)),
-        "ellipsoid" => Ok(Some(Shape::Ellipsoid)),
         "none" => Ok(None),
-        other => Err(bad_argument(format!(
-            "shape must be 'box', 'ellipsoid' or 'none', got '{other}'"
-        ))),
-    }
-}
-
-fn match_of(name: &str) -> PyResult<Match> {
-    match name {
-        "density" => Ok(Match::Density),
-        "mass" => Ok(Match::Mass),
-        other => Err(bad_argument(format!(
-            "match must be 'density' or 'mass', got '{other}'"
-        ))),
+        other => py_result(Shape::parse(other)).map(Some),
     }
 }
 
@@ -69,7 +55,7 @@ pub(crate) fn overlays(
     r#match: &str,
 ) -> PyResult<Vec<Line>> {
     let b = Described::of(&props.inner);
-    let lines = overlay::overlays(&b, shape_of(shape)?, match_of(r#match)?);
+    let lines = overlay::overlays(&b, shape_of(shape)?, py_result(Match::parse(r#match))?);
     Ok(lines
         .into_iter()
         .map(|l| (l.kind, l.color, l.points))
@@ -101,7 +87,11 @@ pub(crate) fn primitive_segments(
         return Ok(Vec::new());
     };
     let b = Described::of(&props.inner);
-    py_result(overlay::primitive_segments(&b, shape, match_of(r#match)?))
+    py_result(overlay::primitive_segments(
+        &b,
+        shape,
+        py_result(Match::parse(r#match))?,
+    ))
 }
 
 /// overlay_colors() -> (axes (3 × rgb), boundary rgb, primitive rgb): the colours the

@@ -4,22 +4,7 @@ use pyo3::prelude::*;
 
 use crate::arrays::{mat3, mesh_arrays, py_result, vec3};
 use crate::counters::crossing;
-use crate::errors::bad_argument;
 use crate::properties::MassProperties;
-
-fn choice<T: Copy>(value: &str, what: &str, options: &[(&str, T)]) -> PyResult<T> {
-    options
-        .iter()
-        .find(|(k, _)| *k == value)
-        .map(|(_, v)| *v)
-        .ok_or_else(|| {
-            let names: Vec<_> = options.iter().map(|(k, _)| format!("'{k}'")).collect();
-            bad_argument(format!(
-                "{what} must be {}, got '{value}'",
-                names.join(" or ")
-            ))
-        })
-}
 
 /// The box (full edges) or ellipsoid (semi-axes) with a body's principal moments,
 /// centred at its centre of mass along its principal axes.
@@ -34,18 +19,12 @@ impl EquivalentPrimitive {
     /// ``"box"`` or ``"ellipsoid"``.
     #[getter]
     fn shape(&self) -> &'static str {
-        match self.fit.shape {
-            Shape::Box => "box",
-            Shape::Ellipsoid => "ellipsoid",
-        }
+        self.fit.shape.name()
     }
     /// ``"density"`` or ``"mass"``: what it shares with the body.
     #[getter]
     fn r#match(&self) -> &'static str {
-        match self.fit.matched {
-            Match::Density => "density",
-            Match::Mass => "mass",
-        }
+        self.fit.matched.name()
     }
     /// (3,) float: mesh frame, ``L``.
     #[getter]
@@ -89,16 +68,8 @@ pub(crate) fn equivalent_primitive(
     segments: usize,
 ) -> PyResult<EquivalentPrimitive> {
     crossing();
-    let shape = choice(
-        shape,
-        "shape",
-        &[("box", Shape::Box), ("ellipsoid", Shape::Ellipsoid)],
-    )?;
-    let matched = choice(
-        matched,
-        "match",
-        &[("density", Match::Density), ("mass", Match::Mass)],
-    )?;
+    let shape = py_result(Shape::parse(shape))?;
+    let matched = py_result(Match::parse(matched))?;
     let fit = py_result(Fit::fit(&props.inner, shape, matched))?;
     let (v, f) = mesh_arrays(py, fit.to_mesh(segments))?;
     Ok(EquivalentPrimitive {

@@ -283,20 +283,17 @@ pub unsafe extern "C" fn massprop_overlays(
     options: *const u8,
     options_len: usize,
 ) -> usize {
-    let lines = (|| -> Result<Value, Error> {
-        let record = json_value(bytes(record, record_len), "the result")?;
-        let o = json_value(bytes(options, options_len), "options")?;
-        let shape = match o.get("shape").and_then(Value::as_str) {
-            Some("box") => Some(Shape::Box),
-            Some("ellipsoid") => Some(Shape::Ellipsoid),
-            _ => None,
-        };
-        let matched = match o.get("match").and_then(Value::as_str) {
-            Some("mass") => Match::Mass,
-            _ => Match::Density,
-        };
-        let b = robot::Described::from_record(&record)?;
-        let lines = massprop::record::overlay::overlays(&b, shape, matched);
+    on_record((record, record_len), (options, options_len), |b, o| {
+        let shape = o
+            .get("shape")
+            .and_then(Value::as_str)
+            .and_then(|s| Shape::parse(s).ok());
+        let matched = o
+            .get("match")
+            .and_then(Value::as_str)
+            .and_then(|s| Match::parse(s).ok())
+            .unwrap_or(Match::Density);
+        let lines = massprop::record::overlay::overlays(b, shape, matched);
         let lines = lines.into_iter().map(|l| {
             Value::map([
                 ("kind", l.kind.into()),
@@ -308,13 +305,9 @@ pub unsafe extern "C" fn massprop_overlays(
             ("lines", Value::List(lines.collect())),
             (
                 "center",
-                massprop::record::overlay::center_in_mesh(&b).into(),
+                massprop::record::overlay::center_in_mesh(b).into(),
             ),
         ]))
-    })();
-    answer(match lines {
-        Ok(v) => Value::map([("ok", v)]),
-        Err(e) => Value::map([("error", answer::error(&e))]),
     })
 }
 
@@ -393,9 +386,7 @@ pub unsafe extern "C" fn massprop_robot(
     options: *const u8,
     options_len: usize,
 ) -> usize {
-    let written = (|| -> Result<String, Error> {
-        let record = json_value(bytes(record, record_len), "the result")?;
-        let o = json_value(bytes(options, options_len), "options")?;
+    on_record((record, record_len), (options, options_len), |b, o| {
         let text = |key: &str, default: &str| -> Result<String, Error> {
             match o.get(key) {
                 None | Some(Value::Null) => Ok(default.to_string()),
@@ -417,10 +408,26 @@ pub unsafe extern "C" fn massprop_robot(
                 .and_then(Value::as_str)
                 .map(str::to_string),
         };
-        robot::document(&robot::Described::from_record(&record)?, &document)
-    })();
-    answer(match written {
-        Ok(text) => Value::map([("ok", text.into())]),
+        robot::document(b, &document).map(Value::from)
+    })
+}
+
+/// Reads a result's record and the options (JSON), and answers with what `work` makes
+/// of the body and the options (or the error). Returns the answer's length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+unsafe fn on_record(
+    record: (*const u8, usize),
+    options: (*const u8, usize),
+    work: impl FnOnce(&robot::Described, &Value) -> Result<Value, Error>,
+) -> usize {
+    let made = json_value(bytes(record.0, record.1), "the result").and_then(|r| {
+        let o = json_value(bytes(options.0, options.1), "options")?;
+        work(&robot::Described::from_record(&r)?, &o)
+    });
+    answer(match made {
+        Ok(v) => Value::map([("ok", v)]),
         Err(e) => Value::map([("error", answer::error(&e))]),
     })
 }

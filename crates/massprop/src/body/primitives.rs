@@ -22,6 +22,29 @@ pub enum Shape {
     Ellipsoid,
 }
 
+impl Shape {
+    /// Every shape, as [`Shape::name`] spells it.
+    pub const ALL: [Shape; 2] = [Shape::Box, Shape::Ellipsoid];
+
+    /// `box` or `ellipsoid`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Shape::Box => "box",
+            Shape::Ellipsoid => "ellipsoid",
+        }
+    }
+
+    /// Parses `box` or `ellipsoid`.
+    pub fn parse(name: &str) -> Result<Shape> {
+        Shape::ALL
+            .into_iter()
+            .find(|s| s.name() == name)
+            .ok_or_else(|| {
+                Error::InvalidArgument(format!("shape must be 'box' or 'ellipsoid', got '{name}'"))
+            })
+    }
+}
+
 /// What the primitive shares with the body besides the principal moments.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Match {
@@ -29,6 +52,29 @@ pub enum Match {
     Density,
     /// Same mass as the body.
     Mass,
+}
+
+impl Match {
+    /// Every match, as [`Match::name`] spells it.
+    pub const ALL: [Match; 2] = [Match::Density, Match::Mass];
+
+    /// `density` or `mass`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Match::Density => "density",
+            Match::Mass => "mass",
+        }
+    }
+
+    /// Parses `density` or `mass`.
+    pub fn parse(name: &str) -> Result<Match> {
+        Match::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                Error::InvalidArgument(format!("match must be 'density' or 'mass', got '{name}'"))
+            })
+    }
 }
 
 /// What a fit reads of a body: its principal frame, centre of mass, mass and density

@@ -14,7 +14,7 @@
 //! let reach: f64 = tips[0].iter().map(|x| x * x).sum::<f64>().sqrt();
 //! assert!((reach - ARROW_RADII * (2.0f64 / 3.0).sqrt()).abs() < 1e-12);
 //! ```
-use crate::body::primitives::{EquivalentPrimitive, Match, PrincipalBody, Shape};
+use crate::body::primitives::{Match, Shape};
 use crate::record::robot::Described;
 use crate::Result;
 
@@ -70,14 +70,7 @@ pub fn primitive_segments(
     shape: Shape,
     matched: Match,
 ) -> Result<Vec<[[f64; 3]; 2]>> {
-    let body = PrincipalBody {
-        moments: b.principal_moments,
-        axes: b.principal_axes,
-        center: b.center_of_mass,
-        mass: b.mass,
-        density: b.density,
-    };
-    let fit = EquivalentPrimitive::fit_principal(&body, shape, matched)?;
+    let fit = b.fit(shape, matched)?;
     let k = mesh_lengths(b);
     let r = fit.rotation;
     let at = |local: [f64; 3]| -> [f64; 3] {

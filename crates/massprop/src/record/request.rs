@@ -366,11 +366,9 @@ fn apply(
         "parts" => req.parts.list = flag(name, v)?,
         "mesh_parts" => req.parts.names = mesh_parts(name, v)?,
         "primitives" => {
-            out.primitives = Some(match text(name, v)? {
-                "density" => Match::Density,
-                "mass" => Match::Mass,
-                other => return Err(wrong(name, "'density' or 'mass'", &Value::from(other))),
-            })
+            out.primitives = Some(
+                Match::parse(text(name, v)?).map_err(|_| wrong(name, "'density' or 'mass'", v))?,
+            )
         }
         "density" | "material" | "default" | "mass" => {}
         other => unreachable!("the key '{other}' of KEYS has no parser"),

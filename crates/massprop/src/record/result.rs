@@ -275,21 +275,13 @@ pub fn primitive(p: &MassProperties, shape: Shape, matched: Match) -> Result<Val
     let fit = EquivalentPrimitive::fit(p, shape, matched)?;
     let r = fit.rotation;
     let axes: Vec<Value> = (0..3).map(|k| [r[0][k], r[1][k], r[2][k]].into()).collect();
-    let (name, dims) = match shape {
-        Shape::Box => ("box", "size"),
-        Shape::Ellipsoid => ("ellipsoid", "semi_axes"),
+    let dims = match shape {
+        Shape::Box => "size",
+        Shape::Ellipsoid => "semi_axes",
     };
     let mut d = Value::map([
-        ("shape", name.into()),
-        (
-            "match",
-            (if matched == Match::Mass {
-                "mass"
-            } else {
-                "density"
-            })
-            .into(),
-        ),
+        ("shape", shape.name().into()),
+        ("match", matched.name().into()),
         ("center", fit.center.into()),
         ("rotation", Value::List(axes)),
         ("mass", fit.mass.into()),

@@ -203,6 +203,19 @@ impl Described {
         }
     }
 
+    /// The equivalent primitive of `shape` (see [`EquivalentPrimitive::fit`]), from the
+    /// principal data, which a record holds too.
+    pub fn fit(&self, shape: Shape, matched: Match) -> Result<EquivalentPrimitive> {
+        let body = PrincipalBody {
+            moments: self.principal_moments,
+            axes: self.principal_axes,
+            center: self.center_of_mass,
+            mass: self.mass,
+            density: self.density,
+        };
+        EquivalentPrimitive::fit_principal(&body, shape, matched)
+    }
+
     /// The body of a result's record ([`crate::record::result::properties`]).
     pub fn from_record(d: &Value) -> Result<Described> {
         let axes = matrix(d, "principal_axes")?;
@@ -508,16 +521,7 @@ pub fn document(b: &Described, d: &Document) -> Result<String> {
     let s = b.metres_per_input_unit.unwrap_or(1.0);
     let scale = join(&[s, s, s]);
     let name = quote_attr(&d.name);
-    let fit = |shape| {
-        let body = PrincipalBody {
-            moments: b.principal_moments,
-            axes: b.principal_axes,
-            center: b.center_of_mass,
-            mass: b.mass,
-            density: b.density,
-        };
-        EquivalentPrimitive::fit_principal(&body, shape, Match::Mass)
-    };
+    let fit = |shape| b.fit(shape, Match::Mass);
     Ok(match format {
         Format::Urdf => {
             let mesh = format!("<mesh filename={} scale=\"{scale}\"/>", quote_attr(file));
