@@ -5,7 +5,8 @@
 //! for coincident copies.
 use massprop::body::instances::compute_scene;
 use massprop::body::request::compute_loaded;
-use massprop::mesh::scene::{Affine, Placement, Scene, Shape, IDENTITY};
+use massprop::mesh::affine::{Affine, IDENTITY};
+use massprop::mesh::scene::{Placement, Scene, Shape};
 use massprop::numeric::orientation::matrix_from_quat;
 use massprop::shapes::box_mesh;
 use massprop::{MassProperties, Mesh, Request};

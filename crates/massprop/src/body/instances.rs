@@ -25,8 +25,9 @@ use crate::body::request::{resolve, Mode, Request};
 use crate::kernels::low_order::low_order_sums;
 use crate::kernels::moments::{Moments, Region};
 use crate::kernels::monomials;
+use crate::mesh::affine::{apply, det, Affine};
 use crate::mesh::frame::exact_origin_on_axis;
-use crate::mesh::scene::{apply, det, Affine, Scene};
+use crate::mesh::scene::Scene;
 use crate::mesh::{frame, Mesh};
 use crate::numeric::accumulate::{map_range, Sum2};
 use crate::surface::boxes::{meeting_pairs, Aabb};
@@ -250,7 +251,7 @@ fn placed_bounds(surface: &Mesh, t: &Affine) -> Aabb {
 /// The area of the placed surface: each face's normal mapped by the cofactor matrix of
 /// the linear part (`(A u) × (A v) = cof(A) (u × v)`).
 fn placed_area(s: &Integrated, t: &Affine) -> f64 {
-    if t[..3] == crate::mesh::scene::IDENTITY[..3] {
+    if t[..3] == crate::mesh::affine::IDENTITY[..3] {
         return s.area;
     }
     let c = [cross(t[1], t[2]), cross(t[2], t[0]), cross(t[0], t[1])];

@@ -6,6 +6,7 @@
 //!
 //! Layer 1: the mesh types, their validation, units, welding and simple shapes.
 //! Imports `numeric` only.
+pub mod affine;
 pub mod budget;
 pub(crate) mod dedup;
 pub mod display;

@@ -4,33 +4,11 @@
 //! place one mesh hundreds of thousands of times: the scene keeps the mesh once and the
 //! placements as transforms, and [`Scene::expand`] makes the one flat [`Mesh`] the rest
 //! of massprop reads when it must (arrays for Python, a repair of the whole surface).
+use crate::mesh::affine::{apply, det, Affine};
 use crate::mesh::labels::parts_by_material;
 use crate::mesh::storage::Storage;
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
-
-/// An affine map in the row-vector convention of 3MF: rows 0 to 2 are the images of the
-/// x, y and z unit vectors (the columns of the linear part `A`), row 3 the translation
-/// `t`, so `p ↦ A p + t` is `q[c] = p₀ a[0][c] + p₁ a[1][c] + p₂ a[2][c] + a[3][c]`.
-pub type Affine = [[f64; 3]; 4];
-
-/// The identity map.
-pub const IDENTITY: Affine = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0; 3]];
-
-/// `a` applied to `p`, summed in this order (every reader rounds a placed vertex so,
-/// which keeps an expanded scene bit-for-bit the mesh the readers always made).
-#[inline]
-pub fn apply(a: &Affine, p: [f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|c| p[0] * a[0][c] + p[1] * a[1][c] + p[2] * a[2][c] + a[3][c])
-}
-
-/// The determinant of the linear part (negative: the map mirrors, and a placed mesh's
-/// faces are wound back so that it stays outward).
-pub fn det(a: &Affine) -> f64 {
-    a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
-        - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
-}
 
 /// A material's name, shared by the faces that have it.
 pub type Material = std::sync::Arc<str>;

@@ -20,16 +20,17 @@
 use std::collections::HashMap;
 
 use crate::io::text::excerpt;
+use crate::mesh::affine::{
+    from_column_vector_rows, rotation, scaling, then, translation, Affine, IDENTITY,
+};
 use crate::mesh::budget::PLACEMENT_BYTES;
-use crate::mesh::scene::{Affine as SceneAffine, Material, Placement, Scene, Shape};
+use crate::mesh::scene::{Material, Placement, Scene, Shape};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
-mod transform;
 mod tree;
 mod write;
 
-use transform::{mul, rotation, Affine, IDENTITY};
 use tree::Doc;
 pub use write::to_text;
 
@@ -89,12 +90,9 @@ pub fn scene_with(bytes: &[u8], up: UpAxis) -> Result<Scene, String> {
     }
     let ids = doc.ids();
     let (unit, scale) = unit_of(&doc, root)?;
-    let mut top = IDENTITY;
-    for (r, row) in top.iter_mut().enumerate() {
-        row[r] = scale;
-    }
+    let mut top = scaling([scale; 3]);
     if up == UpAxis::ToZ {
-        top = mul(&up_rotation(&doc, root)?, &top);
+        top = then(&top, &up_rotation(&doc, root)?);
     }
     let mut out = Placer {
         doc: &doc,
@@ -181,17 +179,17 @@ fn up_rotation(doc: &Doc, root: usize) -> Result<Affine, String> {
     Ok(match axis.as_str() {
         "Z_UP" => IDENTITY,
         // +y → +z, +z → -y
-        "Y_UP" => [
+        "Y_UP" => from_column_vector_rows([
             [1.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, -1.0, 0.0],
             [0.0, 1.0, 0.0, 0.0],
-        ],
+        ]),
         // +x → +z, +z → -x
-        "X_UP" => [
+        "X_UP" => from_column_vector_rows([
             [0.0, 0.0, -1.0, 0.0],
             [0.0, 1.0, 0.0, 0.0],
             [1.0, 0.0, 0.0, 0.0],
-        ],
+        ]),
         other => {
             return Err(format!(
                 "<up_axis> '{}' is not X_UP, Y_UP or Z_UP",
@@ -327,15 +325,12 @@ impl Placer<'_> {
         for &c in &doc.nodes[node].children {
             let step = match doc.nodes[c].name.as_str() {
                 "matrix" => Some(matrix(doc, c)?),
-                "translate" => {
-                    let [x, y, z] = numbers::<3>(doc, c)?;
-                    Some([[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, y], [0.0, 0.0, 1.0, z]])
+                "translate" => Some(translation(numbers::<3>(doc, c)?)),
+                "scale" => Some(scaling(numbers::<3>(doc, c)?)),
+                "rotate" => {
+                    let [x, y, z, degrees] = numbers::<4>(doc, c)?;
+                    Some(rotation([x, y, z], degrees).ok_or("<rotate> about a zero axis")?)
                 }
-                "scale" => {
-                    let [x, y, z] = numbers::<3>(doc, c)?;
-                    Some([[x, 0.0, 0.0, 0.0], [0.0, y, 0.0, 0.0], [0.0, 0.0, z, 0.0]])
-                }
-                "rotate" => Some(rotation(numbers::<4>(doc, c)?)?),
                 "lookat" | "skew" => {
                     return Err(format!(
                         "node '{}': <{}> transforms are not read",
@@ -346,7 +341,9 @@ impl Placer<'_> {
                 _ => None,
             };
             if let Some(s) = step {
-                t = mul(&t, &s);
+                // the node's matrix is its transforms' product in document order: the
+                // later one acts on a point first
+                t = then(&s, &t);
             }
         }
         for &c in &doc.nodes[node].children {
@@ -365,7 +362,7 @@ impl Placer<'_> {
                 "instance_controller" => {
                     let url = doc.attr(c, "url").unwrap_or("");
                     if let Some((g, bind)) = skin_geometry(doc, self.ids, url)? {
-                        self.geometry(g, &name, &mul(&t, &bind), &bound_materials(doc, c))?;
+                        self.geometry(g, &name, &then(&bind, &t), &bound_materials(doc, c))?;
                     }
                 }
                 _ => {}
@@ -414,11 +411,9 @@ impl Placer<'_> {
                 self.scene.shapes.len() - 1
             }
         };
-        // the column-vector rows as the scene's row-vector convention
-        let transform: SceneAffine = std::array::from_fn(|j| std::array::from_fn(|i| t[i][j]));
         self.scene.placements.push(Placement {
             shape,
-            transform,
+            transform: *t,
             item: self.scene.items.len(),
         });
         self.scene.items.push(name.to_string());
@@ -692,11 +687,11 @@ fn matrix(doc: &Doc, e: usize) -> Result<Affine, String> {
             doc.nodes[e].name
         ));
     }
-    Ok([
+    Ok(from_column_vector_rows([
         [m[0], m[1], m[2], m[3]],
         [m[4], m[5], m[6], m[7]],
         [m[8], m[9], m[10], m[11]],
-    ])
+    ]))
 }
 
 #[cfg(test)]

@@ -14,21 +14,13 @@ use base64::Engine;
 use serde_json::Value;
 
 use crate::io::gltf_json::{Document, Fields, Node, Primitive};
-use crate::mesh::scene::{apply, Affine, Placement, Scene, Shape};
+use crate::mesh::affine::{apply, from_columns, then, Affine, IDENTITY};
+use crate::mesh::scene::{Placement, Scene, Shape};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
 mod write;
 pub use write::to_glb;
-
-type Mat4 = [[f64; 4]; 4];
-
-const IDENTITY: Mat4 = [
-    [1.0, 0.0, 0.0, 0.0],
-    [0.0, 1.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 0.0],
-    [0.0, 0.0, 0.0, 1.0],
-];
 
 /// Parses a glTF or GLB file's bytes; external buffers are looked up in `dir`.
 pub fn parse(bytes: &[u8], dir: Option<&Path>) -> Result<Mesh, String> {
@@ -83,7 +75,7 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
     // the shape each glTF mesh became, once read
     let mut shape_of: Vec<Option<usize>> = vec![None; meshes.len()];
     let mut stored: u64 = 0;
-    let mut stack: Vec<(usize, Mat4, usize)> =
+    let mut stack: Vec<(usize, Affine, usize)> =
         roots.into_iter().rev().map(|n| (n, IDENTITY, 0)).collect();
     while let Some((n, parent, depth)) = stack.pop() {
         if n >= nodes.len() {
@@ -95,7 +87,7 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
             ));
         }
         let node = &nodes[n];
-        let world = mul(&parent, &node_matrix(node, n)?);
+        let world = then(&node_matrix(node, n)?, &parent);
         if let Some(k) = node.field("mesh") {
             let k = index(k, meshes.len(), &format!("node {n} mesh"))?;
             let shape = match shape_of[k] {
@@ -139,7 +131,7 @@ pub fn scene(bytes: &[u8], dir: Option<&Path>) -> Result<Scene, String> {
                 check_finite(&scene.shapes[shape], &m, n, k)?;
                 scene.placements.push(Placement {
                     shape,
-                    transform: affine(&m),
+                    transform: m,
                     item,
                 });
             }
@@ -201,9 +193,9 @@ fn instances(
     doc: &Value,
     node: &Node,
     n: usize,
-    world: &Mat4,
+    world: &Affine,
     buffers: &[Vec<u8>],
-) -> Result<Vec<Mat4>, String> {
+) -> Result<Vec<Affine>, String> {
     let Some(ext) = node
         .field("extensions")
         .and_then(|e| e.get("EXT_mesh_gpu_instancing"))
@@ -257,29 +249,23 @@ fn instances(
                 .map_or([1.0; 3], |v| [v[3 * i], v[3 * i + 1], v[3 * i + 2]]),
         )
         .ok_or_else(|| format!("{what}: instance {i} has a zero rotation quaternion"))?;
-        out.push(mul(world, &local));
+        out.push(then(&local, world));
     }
     Ok(out)
 }
 
-/// A node's world matrix as a scene transform (the same numbers: glTF's columns are
-/// the images of the axes).
-fn affine(m: &Mat4) -> Affine {
-    std::array::from_fn(|c| [m[c][0], m[c][1], m[c][2]])
-}
-
 /// Refuses a placement whose transform takes a vertex of the mesh to infinity (or NaN).
-fn check_finite(shape: &Shape, world: &Mat4, n: usize, k: usize) -> Result<(), String> {
+fn check_finite(shape: &Shape, world: &Affine, n: usize, k: usize) -> Result<(), String> {
     if world.iter().flatten().any(|x| !x.is_finite()) {
         return Err(format!(
             "node {n} places mesh {k} with a transform that is not finite"
         ));
     }
-    let t = affine(world);
-    let bad = shape
-        .vertices
-        .chunks_exact(3)
-        .any(|p| apply(&t, [p[0], p[1], p[2]]).iter().any(|c| !c.is_finite()));
+    let bad = shape.vertices.chunks_exact(3).any(|p| {
+        apply(world, [p[0], p[1], p[2]])
+            .iter()
+            .any(|c| !c.is_finite())
+    });
     if bad {
         return Err(format!(
             "node {n} places mesh {k} so that a position is not finite"
@@ -518,8 +504,8 @@ fn percent_decode(s: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-/// The node's local transform (column-major in glTF; `m[col][row]` here) in f64.
-fn node_matrix(node: &Node, index: usize) -> Result<Mat4, String> {
+/// The node's local transform in f64 (glTF stores a `matrix` by columns).
+fn node_matrix(node: &Node, index: usize) -> Result<Affine, String> {
     let nums = |key: &str, n: usize| -> Result<Option<Vec<f64>>, String> {
         match node.field(key) {
             None => Ok(None),
@@ -535,9 +521,14 @@ fn node_matrix(node: &Node, index: usize) -> Result<Mat4, String> {
         }
     };
     if let Some(m) = nums("matrix", 16)? {
-        return Ok(std::array::from_fn(|c| {
-            std::array::from_fn(|r| m[4 * c + r])
-        }));
+        let columns = std::array::from_fn(|c| std::array::from_fn(|r| m[4 * c + r]));
+        return from_columns(columns).ok_or_else(|| {
+            format!(
+                "node {index}: 'matrix' is not affine (its last row is {} {} {} {}, not 0 0 0 \
+                 1; glTF node matrices are translation, rotation and scale)",
+                m[3], m[7], m[11], m[15]
+            )
+        });
     }
     let t = nums("translation", 3)?.unwrap_or(vec![0.0; 3]);
     let q = nums("rotation", 4)?.unwrap_or(vec![0.0, 0.0, 0.0, 1.0]);
@@ -550,22 +541,16 @@ fn node_matrix(node: &Node, index: usize) -> Result<Mat4, String> {
     .ok_or_else(|| format!("node {index}: the rotation quaternion is zero"))
 }
 
-/// `M = T R S`, stored by columns, from a translation, a rotation quaternion as glTF
-/// stores it (x, y, z, w) and a scale; `None` for a zero quaternion.
-fn trs(t: [f64; 3], q: [f64; 4], s: [f64; 3]) -> Option<Mat4> {
+/// `M = T R S` from a translation, a rotation quaternion as glTF stores it (x, y, z, w)
+/// and a scale; `None` for a zero quaternion.
+fn trs(t: [f64; 3], q: [f64; 4], s: [f64; 3]) -> Option<Affine> {
     let r = crate::numeric::orientation::matrix_from_quat([q[3], q[0], q[1], q[2]])?;
     let mut m = IDENTITY;
     for c in 0..3 {
-        for row in 0..3 {
-            m[c][row] = r[row][c] * s[c];
-        }
+        m[c] = std::array::from_fn(|row| r[row][c] * s[c]);
     }
-    m[3] = [t[0], t[1], t[2], 1.0];
+    m[3] = t;
     Some(m)
-}
-
-fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
-    std::array::from_fn(|c| std::array::from_fn(|r| (0..4).map(|k| a[k][r] * b[c][k]).sum()))
 }
 
 fn add_primitive(
@@ -796,5 +781,13 @@ mod tests {
         assert!(parse(b"{not json", None)
             .unwrap_err()
             .contains("invalid glTF"));
+        // a projective node matrix (last row 0 0 0.5 1) names no placement
+        let projective = r#"{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+            "nodes":[{"matrix":[1,0,0,0, 0,1,0,0, 0,0,1,0.5, 0,0,0,1]}]}"#;
+        let e = parse(projective.as_bytes(), None).unwrap_err();
+        assert!(
+            e.contains("node 0: 'matrix' is not affine (its last row is 0 0 0.5 1"),
+            "{e}"
+        );
     }
 }

@@ -19,8 +19,9 @@ use quick_xml::events::{BytesStart, Event};
 use crate::mesh::units::LengthUnit;
 use crate::Mesh;
 
+use crate::mesh::affine::{then, Affine, IDENTITY};
 use crate::mesh::budget::PLACEMENT_BYTES;
-use crate::mesh::scene::{Affine, Placement, Scene, Shape, IDENTITY};
+use crate::mesh::scene::{Placement, Scene, Shape};
 
 mod archive;
 use archive::{bomb, inflate_cap, model_part_name, Lines};
@@ -321,18 +322,6 @@ fn transform(e: &BytesStart) -> Result<Affine, String> {
     Ok(std::array::from_fn(|r| {
         std::array::from_fn(|c| v[3 * r + c])
     }))
-}
-
-/// `a` then `b`, for row vectors: `p · A · B`.
-fn then(a: &Affine, b: &Affine) -> Affine {
-    let mut m = [[0.0; 3]; 4];
-    for r in 0..4 {
-        for c in 0..3 {
-            m[r][c] =
-                (0..3).map(|k| a[r][k] * b[k][c]).sum::<f64>() + if r == 3 { b[3][c] } else { 0.0 };
-        }
-    }
-    m
 }
 
 /// The build being placed: the scene so far, and the shape each mesh object became
