@@ -153,8 +153,8 @@ def test_no_import_circles_in_the_package():
     assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
     graph = _graph()
     # the scan sees the imports that matter, lazy ones included
-    assert graph["massprop._props"] >= {
-        "massprop._sim",
+    assert graph["massprop._result"] >= {
+        "massprop._export.robot",
         "massprop._pictures.picture",
         "massprop._core",
     }
@@ -165,10 +165,16 @@ def test_no_import_circles_in_the_package():
 
 def test_the_stated_rules_of_the_layout_hold():
     graph = _graph()
-    # ARCHITECTURE.md: the exporters take any result and never import _props (the result
-    # class imports them, for its to_urdf and view methods)
-    for exporter in ("massprop._sim", "massprop._pictures.picture", "massprop._pictures.render"):
-        assert "massprop._props" not in graph[exporter], exporter
+    # ARCHITECTURE.md: the exporters take any result and never import the result class
+    # or the API (the result class imports them, for its to_urdf and plot methods)
+    exporters = [m for m in graph if m.startswith(("massprop._export", "massprop._pictures"))]
+    assert {"massprop._export.robot", "massprop._export.mesh", "massprop._pictures.render"} <= set(
+        exporters
+    )
+    for exporter in exporters:
+        if exporter == "massprop._pictures.report":
+            continue  # the report computes what it shows: it is a front end, as cli/ is
+        assert not {"massprop._props", "massprop._result"} & graph[exporter], exporter
     # inner modules import each other, never the package's façade
     for module, imports in graph.items():
         assert "massprop" not in imports, f"{module} imports the façade"

@@ -64,7 +64,7 @@ def usd_robot(path, *, arm_factor=1.0):
     api.CreateMassAttr(right.mass)
     api.CreateCenterOfMassAttr(Gf.Vec3f(*(c * 100 for c in right.center_of_mass)))
     api.CreateDiagonalInertiaAttr(Gf.Vec3f(*(v * 1e4 * arm_factor for v in lam)))
-    from massprop._sim import quat_from_matrix
+    from massprop._export.robot import quat_from_matrix
 
     w, x, y, z = quat_from_matrix(np.asarray(axes).T)
     api.CreatePrincipalAxesAttr(Gf.Quatf(w, x, y, z))

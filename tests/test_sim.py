@@ -16,8 +16,8 @@ import pytest
 from conftest import MESHES, box
 
 import massprop
+from massprop._export.robot import quat_from_matrix, rpy_from_matrix
 from massprop._robot.model import rpy_matrix
-from massprop._sim import quat_from_matrix, rpy_from_matrix
 
 pytestmark = pytest.mark.integration
 

@@ -5,6 +5,9 @@ name per line, ``from .MODULE import NAME as NAME`` (so no import sorting here).
 
 # ruff: noqa: I001
 
+from ._core import CheckReport as CheckReport
+from ._core import ErrorBounds as ErrorBounds
+from ._core import InputSensitivity as InputSensitivity
 from ._core import MassPropError as MassPropError
 from ._core import MeshError as MeshError
 from ._core import MeshFormatError as MeshFormatError
@@ -21,7 +24,6 @@ from ._gradients import vjp as vjp
 from ._mesh import Mesh as Mesh
 from ._mesh import convex_hull as convex_hull
 from ._mesh import load as load
-from ._parts import PartProperties as PartProperties
 from ._parts import mass_properties_per_part as mass_properties_per_part
 from ._parts import split_parts as split_parts
 from ._pictures.picture import Picture as Picture
@@ -29,10 +31,8 @@ from ._primitives import EquivalentBox as EquivalentBox
 from ._primitives import EquivalentEllipsoid as EquivalentEllipsoid
 from ._primitives import equivalent_box as equivalent_box
 from ._primitives import equivalent_ellipsoid as equivalent_ellipsoid
-from ._props import CheckReport as CheckReport
-from ._props import ErrorBounds as ErrorBounds
-from ._props import InputSensitivity as InputSensitivity
-from ._props import MassProperties as MassProperties
+from ._result import MassProperties as MassProperties
+from ._result import PartProperties as PartProperties
 from ._props import check as check
 from ._props import mass_properties as mass_properties
 from ._props import moments as moments

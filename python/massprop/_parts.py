@@ -10,8 +10,8 @@ import numpy as np
 
 from . import _core
 from ._mesh import Mesh, as_arrays
-from ._props import PartProperties
 from ._request import request_of
+from ._result import PartProperties
 
 __all__ = ["PartProperties", "mass_properties_per_part", "split_parts"]
 

@@ -1,22 +1,6 @@
-"""Mesh writers, by extension: binary STL (with normals, float32 as the format stores),
-OBJ, OFF and ASCII PLY (coordinates written to round-trip exactly), GLB and 3MF (metres)."""
+"""Mesh writers, by extension: ``save(mesh, path)`` writes binary STL, OBJ, OFF, ASCII
+PLY, GLB or 3MF, and ``WRITABLE`` lists the extensions (see ``massprop._export.mesh``)."""
 
-from __future__ import annotations
+from ._export.mesh import WRITABLE, save
 
-import os
-from typing import Union
-
-from . import _core
-from ._mesh import Mesh
-
-#: The extensions the core writes.
-WRITABLE: tuple[str, ...] = tuple(_core.writable_extensions())
-
-
-def save(mesh: Mesh, path: Union[str, os.PathLike[str]]) -> None:
-    """Writes ``mesh`` in the format its extension names (.stl, .obj, .ply, .off, .glb,
-    .3mf)."""
-    p = os.fspath(path)
-    data = _core.encode(mesh.vertices, mesh.faces, p)
-    with open(p, "wb") as fh:
-        fh.write(data)
+__all__ = ["WRITABLE", "save"]

@@ -8,7 +8,7 @@ import json
 import sys
 
 import massprop
-from massprop import _sim
+from massprop._export import robot as _sim
 
 out = {}
 for path in sys.argv[1:]:

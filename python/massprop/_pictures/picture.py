@@ -14,7 +14,7 @@ from typing import Any, Optional, Union
 import numpy as np
 
 from .. import _core
-from .._core import MassPropError, MassProperties
+from .._core import MassPropError, MassProperties, MeshError
 from .._mesh import MeshLike, as_arrays
 from .render import Camera, boundary_edges, rasterize, view_rotation
 
@@ -130,6 +130,8 @@ def draw(
     if width < 64 or height < 64 + CAPTION_PX:
         raise MassPropError(f"size must be at least 64 x {64 + CAPTION_PX} pixels, got {size}")
     v, f = as_arrays(mesh)
+    if len(f) == 0:
+        raise MeshError("the mesh has no faces: there is nothing to draw")
     used = np.unique(f.reshape(-1))
     p = props
     edges = boundary_edges(v, f)

@@ -20,7 +20,8 @@ import numpy as np
 from .. import _core
 from .._core import MassPropError, MeshError
 from .._mesh import Mesh
-from .._props import MassProperties, check, mass_properties, view
+from .._props import check, mass_properties, view
+from .._result import MassProperties
 from .picture import BOUNDARY_COLOR, center_in_mesh, primitive_match
 from .render import boundary_edges
 

@@ -268,7 +268,7 @@ def write(model: Model, computed: dict[str, Rigid], out: str) -> None:
     axes, in the stage's units) and saves the stage as ``out``."""
     pxr = _pxr()
     Gf, UsdGeom, UsdPhysics = pxr.Gf, pxr.UsdGeom, pxr.UsdPhysics
-    from .._sim import quat_from_matrix
+    from .._export.robot import quat_from_matrix
 
     stage = model.stage
     metres = UsdGeom.GetStageMetersPerUnit(stage)

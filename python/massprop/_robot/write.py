@@ -16,7 +16,7 @@ from typing import Optional
 import numpy as np
 
 from .._core import MassPropError
-from .._sim import _join, _n, mjcf_element, sdf_element, urdf_element
+from .._export.robot import _join, _n, mjcf_element, sdf_element, urdf_element
 from .model import Link, Model
 from .relocate import relocate
 from .rigid import Rigid

@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 from typing import Any, Optional
 
-from .._props import MassProperties
+from .._result import MassProperties
 
 STORED = {
     "float32": "as float32 (binary STL, glTF, binary PLY float)",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from .._core import CheckReport
-from .._props import MassProperties, PartProperties
+from .._result import MassProperties, PartProperties
 from ._digits import Uncertainty, meaningful, note
 
 

@@ -10,7 +10,8 @@ import sys
 from typing import Any, Optional
 
 from .._core import MassPropError
-from .._props import MassProperties, PartProperties, mass_properties
+from .._props import mass_properties
+from .._result import MassProperties, PartProperties
 from ._flags import add_body, add_format, emit, fail, request
 from ._text import part_text, props_text
 
@@ -151,8 +152,8 @@ def _robot(args: argparse.Namespace) -> int:
     if args.output and len(args.files) > 1:
         print("massprop: error: --output takes one input file", file=sys.stderr)
         return 2
+    from .._export.robot import document
     from .._mesh import load
-    from .._sim import document
 
     status = 0
     for path in args.files:
@@ -191,7 +192,7 @@ def _loadable(args: argparse.Namespace, path: str, mesh: Any) -> tuple[str, bool
     """The mesh file a full robot file refers to, and whether that path is relative to
     the output: the input when the simulator reads its format, else an STL copy written
     beside the output (the working folder for standard output)."""
-    from .._sim import SIMULATOR_MESHES
+    from .._export.robot import SIMULATOR_MESHES
     from ..formats import save
 
     out_dir = os.path.dirname(os.path.abspath(args.output)) if args.output else os.getcwd()

@@ -17,8 +17,8 @@ from typing import Optional, Union
 
 import numpy as np
 
-from . import _core
-from ._core import MassPropError, MassProperties
+from .. import _core
+from .._core import MassPropError, MassProperties
 
 FORMATS = ("urdf", "sdf", "mjcf")
 
