@@ -10,7 +10,7 @@ import logging
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from massprop._robot.causes import CAUSES
+from massprop._robot.cause import CAUSES
 from massprop.cli import main
 
 ROBOTS = Path(__file__).resolve().parent.parent / "data" / "robots"

@@ -129,12 +129,12 @@ def test_all_equal_entries_are_a_placeholder_not_a_unit_factor(capsys, tmp_path)
 
 
 def test_every_cause_is_documented_once():
-    # the causes the doctor names (one definition, in causes.py) are each in the table of
+    # the causes the doctor names (one definition, in cause.py) are each in the table of
     # docs/robots.md, and the table names no other
     import re
     from pathlib import Path
 
-    from massprop._robot.causes import CAUSES
+    from massprop._robot.cause import CAUSES
 
     doc = (Path(__file__).resolve().parent.parent / "docs" / "robots.md").read_text()
     table = doc[doc.index("## Causes") : doc.index("## Simulators' rules")]

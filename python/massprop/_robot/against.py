@@ -19,7 +19,7 @@ from typing import Any, Optional
 import numpy as np
 
 from .._core import MassPropError
-from .causes import Cause, _fmt
+from .cause import Cause, vector
 from .doctor import LinkReport, Report
 from .model import Pose, compose, relative
 from .rigid import Rigid
@@ -440,7 +440,7 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Cause]:
         out.append(
             Cause(
                 "center_of_mass",
-                f"centre of mass {_fmt(a.com)} → {_fmt(b.com)} m ({1000 * dc:.4g} mm apart)",
+                f"centre of mass {vector(a.com)} → {vector(b.com)} m ({1000 * dc:.4g} mm apart)",
             )
         )
     if dt > TENSOR_TOL and not (dm > MASS_TOL and per_kg <= TENSOR_TOL):
@@ -450,14 +450,14 @@ def causes(a: Rigid, b: Rigid, rb: LinkReport) -> list[Cause]:
             out.append(
                 Cause(
                     "inertial_rotation",
-                    f"the same principal moments {_fmt(la)} and {_fmt(lb)} kg·m² about other axes ({100 * dt:.3g} % apart in the link axes): an inertial frame's rotation dropped or changed",
+                    f"the same principal moments {vector(la)} and {vector(lb)} kg·m² about other axes ({100 * dt:.3g} % apart in the link axes): an inertial frame's rotation dropped or changed",
                 )
             )
         else:
             out.append(
                 Cause(
                     "tensor",
-                    f"principal moments {_fmt(la)} → {_fmt(lb)} kg·m² ({100 * dt:.3g} % apart)",
+                    f"principal moments {vector(la)} → {vector(lb)} kg·m² ({100 * dt:.3g} % apart)",
                 )
             )
     return out

@@ -11,7 +11,8 @@ import numpy as np
 
 from .._core import MassPropError
 from . import mjcf, sdf, urdf
-from .causes import Cause, diagnose
+from .cause import Cause
+from .causes import diagnose
 from .compute import Density, Geometry
 from .loaded import Loaded
 from .loaded import mujoco as mujoco_loaded

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from .causes import _fmt
+from .cause import vector
 from .doctor import LinkReport, Report
 from .rigid import Rigid
 from .rules import moments
 
 
 def _rigid(r: Rigid) -> str:
-    return f"mass {r.mass:.6g} kg, centre of mass {_fmt(r.com)} m, principal moments {_fmt(moments(r.inertia))} kg·m²"
+    return f"mass {r.mass:.6g} kg, centre of mass {vector(r.com)} m, principal moments {vector(moments(r.inertia))} kg·m²"
 
 
 def _link(r: LinkReport) -> list[str]:
@@ -67,7 +67,7 @@ def _whole(report: Report) -> list[str]:
             out.append(f"  {t.column:<{width}} none of the {len(report.links)} links has one")
             continue
         com = (
-            _fmt(t.com) + " m"
+            vector(t.com) + " m"
             if t.com is not None
             else ("none (no mass)" if t.mass <= 0 else "not known (a link cannot be placed)")
         )

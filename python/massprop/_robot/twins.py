@@ -10,7 +10,7 @@ from typing import Optional
 
 import numpy as np
 
-from .causes import Cause, _fmt
+from .cause import Cause, vector
 from .model import Link
 from .rigid import Rigid
 from .rules import moments
@@ -61,8 +61,8 @@ def mirror_mismatches(
         moments_off = not np.allclose(pa / max(ma, 1e-300), pb / max(mb, 1e-300), rtol=0.1)
         if mass_off or moments_off:
             ev = (
-                f"'{lk.name}' and '{twin}' mirror each other (computed principal moments per kg {_fmt(la)} and {_fmt(lb)}), "
-                f"but their authored inertials differ: mass {ma:.6g} vs {mb:.6g} kg, principal moments {_fmt(pa)} vs {_fmt(pb)}"
+                f"'{lk.name}' and '{twin}' mirror each other (computed principal moments per kg {vector(la)} and {vector(lb)}), "
+                f"but their authored inertials differ: mass {ma:.6g} vs {mb:.6g} kg, principal moments {vector(pa)} vs {vector(pb)}"
             )
             out[lk.name] = (twin, Cause("mirror_mismatch", ev))
             out[twin] = (lk.name, Cause("mirror_mismatch", ev))
