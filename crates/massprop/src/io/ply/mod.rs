@@ -5,13 +5,17 @@
 //! programs write them to mark bodies) become a part per colour, named `#rrggbb`; faces
 //! with an integer part id (`part`, `part_id`, `body`, `object`, `label`, `segment`,
 //! `material_index`...) a part per id, named `name value`.
-use crate::io::text::excerpt;
 use crate::mesh::labels::{group_by_label, hex_colour};
 use crate::mesh::storage::Storage;
 use crate::Mesh;
 
+mod header;
+mod rows;
 mod write;
 pub use write::to_bytes;
+
+use header::{parse_header, Encoding, Header, Scalar};
+use rows::{AsciiRows, BinaryRows, Rows};
 
 /// Integer face properties that say which part a face belongs to.
 const PART_IDS: [&str; 12] = [
@@ -28,74 +32,6 @@ const PART_IDS: [&str; 12] = [
     "material",
     "material_index",
 ];
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Scalar {
-    I8,
-    U8,
-    I16,
-    U16,
-    I32,
-    U32,
-    F32,
-    F64,
-}
-
-impl Scalar {
-    fn parse(name: &str) -> Option<Scalar> {
-        Some(match name {
-            "char" | "int8" => Scalar::I8,
-            "uchar" | "uint8" => Scalar::U8,
-            "short" | "int16" => Scalar::I16,
-            "ushort" | "uint16" => Scalar::U16,
-            "int" | "int32" => Scalar::I32,
-            "uint" | "uint32" => Scalar::U32,
-            "float" | "float32" => Scalar::F32,
-            "double" | "float64" => Scalar::F64,
-            _ => return None,
-        })
-    }
-
-    fn size(self) -> usize {
-        match self {
-            Scalar::I8 | Scalar::U8 => 1,
-            Scalar::I16 | Scalar::U16 => 2,
-            Scalar::I32 | Scalar::U32 | Scalar::F32 => 4,
-            Scalar::F64 => 8,
-        }
-    }
-}
-
-#[derive(Debug)]
-struct Property {
-    name: String,
-    /// `Some(count type)` for a list property.
-    list: Option<Scalar>,
-    value: Scalar,
-}
-
-#[derive(Debug)]
-struct Element {
-    name: String,
-    count: usize,
-    properties: Vec<Property>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Encoding {
-    Ascii,
-    Little,
-    Big,
-}
-
-struct Header {
-    encoding: Encoding,
-    elements: Vec<Element>,
-    /// Byte offset of the first data byte.
-    data_start: usize,
-    /// Lines in the header, so ASCII data lines can be numbered.
-    lines: usize,
-}
 
 /// How the coordinates are stored: text, or the coarsest of the x, y, z types (integer
 /// coordinates are exact: taken as float32's grid at worst would overstate; they count
@@ -162,11 +98,7 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, String> {
     let mut id = 0u32;
     let mut reader: Box<dyn Rows> = match header.encoding {
         Encoding::Ascii => Box::new(AsciiRows::new(bytes, &header)),
-        e => Box::new(BinaryRows {
-            bytes,
-            pos: header.data_start,
-            big: e == Encoding::Big,
-        }),
+        e => Box::new(BinaryRows::new(bytes, &header, e == Encoding::Big)),
     };
     let mut mesh = Mesh {
         storage: Some(storage_of(&header, vertex, xyz)),
@@ -271,269 +203,6 @@ fn channel(x: f64, t: Scalar) -> u8 {
         _ => x,
     };
     v.clamp(0.0, 255.0) as u8
-}
-
-fn parse_header(bytes: &[u8]) -> Result<Header, String> {
-    let end_marker = b"end_header";
-    let end = bytes
-        .windows(end_marker.len())
-        .take(1 << 20)
-        .position(|w| w == end_marker)
-        .ok_or("not a PLY file: no 'end_header' in the first MiB")?;
-    let mut data_start = end + end_marker.len();
-    // the header ends with the newline after end_header (\n or \r\n)
-    if bytes.get(data_start) == Some(&b'\r') {
-        data_start += 1;
-    }
-    if bytes.get(data_start) == Some(&b'\n') {
-        data_start += 1;
-    }
-    // comments may be Latin-1: only the keywords matter
-    let text = String::from_utf8_lossy(&bytes[..end]);
-    let mut lines = text.lines().enumerate();
-    match lines.next() {
-        Some((_, l)) if l.trim() == "ply" => {}
-        _ => return Err("not a PLY file: it does not start with 'ply'".into()),
-    }
-    let mut encoding = None;
-    let mut elements: Vec<Element> = Vec::new();
-    let mut count = 1;
-    for (i, line) in lines {
-        count = i + 1;
-        let lineno = i + 1;
-        let tok: Vec<&str> = line.split_whitespace().collect();
-        match tok.as_slice() {
-            [] | ["comment", ..] | ["obj_info", ..] => {}
-            ["format", f, _version] => {
-                encoding = Some(match *f {
-                    "ascii" => Encoding::Ascii,
-                    "binary_little_endian" => Encoding::Little,
-                    "binary_big_endian" => Encoding::Big,
-                    other => {
-                        return Err(format!(
-                            "line {lineno}: unknown PLY format '{}'",
-                            excerpt(other)
-                        ))
-                    }
-                })
-            }
-            ["element", name, n] => {
-                let count = n.parse::<usize>().map_err(|_| {
-                    format!(
-                        "line {lineno}: element count '{}' is not a number",
-                        excerpt(n)
-                    )
-                })?;
-                elements.push(Element {
-                    name: name.to_string(),
-                    count,
-                    properties: Vec::new(),
-                });
-            }
-            ["property", "list", ct, vt, name] => {
-                let el = elements
-                    .last_mut()
-                    .ok_or(format!("line {lineno}: property before any element"))?;
-                let (Some(c), Some(v)) = (Scalar::parse(ct), Scalar::parse(vt)) else {
-                    return Err(format!("line {lineno}: unknown list types '{ct} {vt}'"));
-                };
-                if matches!(c, Scalar::F32 | Scalar::F64) {
-                    return Err(format!(
-                        "line {lineno}: a list length cannot be '{}'",
-                        excerpt(ct)
-                    ));
-                }
-                el.properties.push(Property {
-                    name: name.to_string(),
-                    list: Some(c),
-                    value: v,
-                });
-            }
-            ["property", t, name] => {
-                let el = elements
-                    .last_mut()
-                    .ok_or(format!("line {lineno}: property before any element"))?;
-                let v = Scalar::parse(t).ok_or(format!(
-                    "line {lineno}: unknown property type '{}'",
-                    excerpt(t)
-                ))?;
-                el.properties.push(Property {
-                    name: name.to_string(),
-                    list: None,
-                    value: v,
-                });
-            }
-            _ => {
-                return Err(format!(
-                    "line {lineno}: unexpected header line '{}'",
-                    excerpt(line)
-                ))
-            }
-        }
-    }
-    let encoding = encoding.ok_or("the PLY header has no 'format' line")?;
-    Ok(Header {
-        encoding,
-        elements,
-        data_start,
-        lines: count + 1,
-    })
-}
-
-/// Reads element rows value by value.
-trait Rows {
-    fn start_row(&mut self, element: &str, row: usize) -> Result<(), String>;
-    fn value(&mut self, t: Scalar, element: &str, row: usize) -> Result<f64, String>;
-    fn end_row(&mut self, element: &str, row: usize) -> Result<(), String>;
-    fn finish(&mut self) -> Result<(), String>;
-}
-
-struct BinaryRows<'a> {
-    bytes: &'a [u8],
-    pos: usize,
-    big: bool,
-}
-
-impl Rows for BinaryRows<'_> {
-    fn start_row(&mut self, _: &str, _: usize) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn value(&mut self, t: Scalar, element: &str, row: usize) -> Result<f64, String> {
-        let n = t.size();
-        let Some(b) = self.bytes.get(self.pos..self.pos + n) else {
-            return Err(format!(
-                "truncated: the file ends at byte {} inside {element} {row} (the header's \
-                 counts promise more data)",
-                self.bytes.len()
-            ));
-        };
-        self.pos += n;
-        let mut a = [0u8; 8];
-        a[..n].copy_from_slice(b);
-        if self.big {
-            a[..n].reverse();
-        }
-        Ok(match t {
-            Scalar::I8 => a[0] as i8 as f64,
-            Scalar::U8 => a[0] as f64,
-            Scalar::I16 => i16::from_le_bytes([a[0], a[1]]) as f64,
-            Scalar::U16 => u16::from_le_bytes([a[0], a[1]]) as f64,
-            Scalar::I32 => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            Scalar::U32 => u32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            Scalar::F32 => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            Scalar::F64 => f64::from_le_bytes(a),
-        })
-    }
-
-    fn end_row(&mut self, _: &str, _: usize) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn finish(&mut self) -> Result<(), String> {
-        let rest = self.bytes.len() - self.pos;
-        // a trailing newline or two is common and harmless
-        if rest > 2 {
-            return Err(format!(
-                "{rest} bytes follow the last element declared in the header (from byte {}): \
-                 the header's counts are wrong",
-                self.pos
-            ));
-        }
-        Ok(())
-    }
-}
-
-struct AsciiRows<'a> {
-    lines: std::iter::Enumerate<std::str::Lines<'a>>,
-    first_line: usize,
-    lineno: usize,
-    tokens: std::str::SplitWhitespace<'a>,
-    bad_utf8: Option<usize>,
-}
-
-impl<'a> AsciiRows<'a> {
-    fn new(bytes: &'a [u8], h: &Header) -> Self {
-        let data = &bytes[h.data_start.min(bytes.len())..];
-        let (text, bad_utf8) = match std::str::from_utf8(data) {
-            Ok(t) => (t, None),
-            Err(e) => (
-                // read what is valid; report the rest when it is reached
-                std::str::from_utf8(&data[..e.valid_up_to()]).unwrap_or(""),
-                Some(h.data_start + e.valid_up_to()),
-            ),
-        };
-        AsciiRows {
-            lines: text.lines().enumerate(),
-            first_line: h.lines + 1,
-            lineno: h.lines,
-            tokens: "".split_whitespace(),
-            bad_utf8,
-        }
-    }
-
-    fn ended(&self, element: &str, row: usize) -> String {
-        match self.bad_utf8 {
-            Some(b) => format!("byte {b}: ASCII PLY data is not text (in {element} {row})"),
-            None => format!(
-                "the file ends at line {} before {element} {row} (the header's counts \
-                 promise more rows)",
-                self.lineno
-            ),
-        }
-    }
-}
-
-impl Rows for AsciiRows<'_> {
-    fn start_row(&mut self, element: &str, row: usize) -> Result<(), String> {
-        loop {
-            let Some((i, line)) = self.lines.next() else {
-                return Err(self.ended(element, row));
-            };
-            self.lineno = self.first_line + i;
-            if !line.trim().is_empty() {
-                self.tokens = line.split_whitespace();
-                return Ok(());
-            }
-        }
-    }
-
-    fn value(&mut self, t: Scalar, element: &str, row: usize) -> Result<f64, String> {
-        let lineno = self.lineno;
-        let tok = self
-            .tokens
-            .next()
-            .ok_or_else(|| format!("line {lineno}: {element} {row} has too few values"))?;
-        let v: f64 = tok
-            .parse()
-            .map_err(|_| format!("line {lineno}: '{}' is not a number", excerpt(tok)))?;
-        if !matches!(t, Scalar::F32 | Scalar::F64) && v.fract() != 0.0 {
-            return Err(format!(
-                "line {lineno}: '{}' is not an integer",
-                excerpt(tok)
-            ));
-        }
-        Ok(v)
-    }
-
-    fn end_row(&mut self, _: &str, _: usize) -> Result<(), String> {
-        // values past the declared properties (an undeclared colour, say) are skipped,
-        // as other readers do; a row is one line
-        Ok(())
-    }
-
-    fn finish(&mut self) -> Result<(), String> {
-        for (i, line) in self.lines.by_ref() {
-            if !line.trim().is_empty() {
-                return Err(format!(
-                    "line {}: data after the last element declared in the header: the \
-                     header's counts are wrong",
-                    self.first_line + i
-                ));
-            }
-        }
-        Ok(())
-    }
 }
 
 #[cfg(test)]
