@@ -184,22 +184,36 @@ def test_the_stated_rules_of_the_layout_hold():
             assert not {"massprop._batch", "massprop._batch.records"} & imports, module
 
 
-def test_batch_columns_are_read_from_the_result_types(part):
-    # the record is a published schema, listed once in _records; every check column is
-    # an attribute of CheckReport and every repair column a key of MassProperties.repairs,
-    # so renaming a field of a result fails here, not silently in a results file
-    from massprop._batch.records import CHECK_FIELDS, REPAIR_FIELDS, _check_fields, _props_fields
-
+def test_batch_columns_are_read_from_the_result_records(part):
+    # the record is a published schema, listed once in the core (record::flat) and read
+    # from the result's records by their keys: a renamed field of a result would leave
+    # its column empty, so every column of a full result is filled here, with the value
+    # of the attribute it names
     mesh, _ = part
     # as the batch computes it: with the error bounds, whose columns are checked too
     p = massprop.mass_properties(mesh, unit="mm", mass=2.0, error_bounds=True)
-    assert all(isinstance(getattr(p.check, name), (int, bool)) for name in CHECK_FIELDS)
-    assert set(REPAIR_FIELDS) <= set(p.repairs)
-    record = {**_check_fields(p.check), **_props_fields(p)}
-    names = {name for name, _ in massprop._batch.columns(None)}
-    assert set(record) <= names
-    # "parts" is filled for assemblies only (densities per part)
-    assert names - set(record) == {"file", "size", "mtime", "status", "error", "parts"}
+    m = massprop._core.compute(mesh.vertices, mesh.faces, properties=False, order=2)[1]
+    record = massprop._core.batch_fields(p, p.check, m)
+    names = [name for name, _ in massprop._batch.columns(2)]
+    assert list(record) == [n for n in names if n in record]
+    # the runner's own columns; "parts" is filled for assemblies only
+    assert set(names) - set(record) == {"file", "size", "mtime", "error", "parts"}
+    empty = [name for name, value in record.items() if value is None]
+    assert empty == [], empty
+    for name in ("watertight", "boundary_edges", "components", "unbalanced_edges"):
+        assert record[name] == getattr(p.check, name)
+    assert record["check_ok"] is True and record["status"] == "ok"
+    assert [record[f"com_{a}"] for a in "xyz"] == list(p.center_of_mass)
+    assert record["iyz"] == p.inertia[1, 2] and record["izz"] == p.inertia[2, 2]
+    assert [record[f"axis_3_{a}"] for a in "xyz"] == list(p.principal_axes[:, 2])
+    assert record["radius_2"] == p.radii_of_gyration[1]
+    assert record["ixy_error_bound"] == p.error_bounds.inertia[0, 1]
+    assert record["axis_1_error_bound"] == p.error_bounds.principal_axes[0]
+    assert record["m_2_0_0"] == m.to_dict()[(2, 0, 0)]
+    types = dict(massprop._batch.columns(2))
+    kinds = {"float": float, "int": int, "bool": bool, "str": str, "list": list}
+    for name, value in record.items():
+        assert isinstance(value, kinds[types[name]]), (name, value)
 
 
 def test_printing_the_numbers_of_a_file_imports_no_numpy():

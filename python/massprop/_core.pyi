@@ -26,6 +26,9 @@ __all__ = [
     "_counters",
     "_register_result_class",
     "arrow_tips",
+    "batch_columns",
+    "batch_fields",
+    "batch_statuses",
     "body_labels",
     "boundary_edges",
     "center_in_mesh",
@@ -66,6 +69,7 @@ __all__ = [
 ]
 
 __version__: str
+batch_statuses: list[str]
 
 class MassPropError(ValueError): ...
 
@@ -350,6 +354,12 @@ def primitive_segments(
 ) -> list[list[list[float]]]: ...
 def overlay_colors() -> tuple[list[list[float]], list[float], list[float]]: ...
 def simulator_meshes() -> list[tuple[str, list[str]]]: ...
+def batch_columns(order: Optional[int] = None) -> list[tuple[str, str]]: ...
+def batch_fields(
+    props: Optional[MassProperties] = None,
+    report: Optional[CheckReport] = None,
+    moments: Optional[Moments] = None,
+) -> dict[str, Any]: ...
 def parts(vertices: _F64, faces: _Faces, **request: Unpack[_Request]) -> list[_PartRow]: ...
 def _register_result_class(cls: type[MassProperties]) -> None: ...
 def _check_report_from_dict(d: dict[str, Any]) -> CheckReport: ...

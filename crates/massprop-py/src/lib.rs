@@ -11,6 +11,7 @@
 use pyo3::prelude::*;
 
 mod arrays;
+mod batch;
 mod bounds;
 mod counters;
 mod display;
@@ -87,6 +88,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(robot::inertial_element, m)?)?;
     m.add_function(wrap_pyfunction!(robot::format_exact, m)?)?;
     m.add_function(wrap_pyfunction!(robot::simulator_meshes, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::batch_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::batch_fields, m)?)?;
+    m.add("batch_statuses", massprop::record::flat::STATUSES.to_vec())?;
     m.add_function(wrap_pyfunction!(orientation::quat_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(units::unit, m)?)?;
     m.add_function(wrap_pyfunction!(units::units, m)?)?;

@@ -9,7 +9,7 @@ use crate::arrays::{frozen, vec3, vector};
 /// The moments ``∫ (x − P)^α dV`` for every ``|α| ≤ order``, in graded order, mesh units.
 #[pyclass(frozen, module = "massprop._core", name = "Moments")]
 pub(crate) struct Moments {
-    inner: massprop::Moments,
+    pub(crate) inner: massprop::Moments,
 }
 
 impl From<massprop::Moments> for Moments {

@@ -56,6 +56,12 @@ impl Arrays {
 }
 
 impl MassProperties {
+    /// The core's record of this result, with the check it ran.
+    pub(crate) fn record(&self) -> massprop::record::value::Value {
+        let check = self.check.as_ref().map(|c| &c.get().inner);
+        massprop::record::result::properties(&self.inner, check)
+    }
+
     fn build(inner: massprop::MassProperties, check: Option<Py<CheckReport>>) -> PyResult<Self> {
         Ok(MassProperties {
             inner,
@@ -362,11 +368,7 @@ impl MassProperties {
     /// keys are the core's one result record (``massprop::record::result``), as the
     /// JavaScript package's answers.
     pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let check = self.check.as_ref().map(|c| &c.get().inner);
-        crate::values::record(
-            py,
-            &massprop::record::result::properties(&self.inner, check),
-        )
+        crate::values::record(py, &self.record())
     }
 
     fn __repr__(&self) -> String {

@@ -2,7 +2,9 @@
 //! names in Python and JavaScript, their types, the rules between them) and a result's
 //! fields, as trees of [`value::Value`] that each binding only translates (a Python
 //! dict, a JavaScript object, JSON); and the outputs derived from a result that every
-//! front end writes the same (robot descriptions, the lines drawn over a mesh).
+//! front end writes the same (robot descriptions, the lines drawn over a mesh, the batch
+//! record's flat columns).
+pub mod flat;
 pub mod overlay;
 pub mod request;
 pub mod result;
