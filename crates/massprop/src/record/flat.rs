@@ -58,7 +58,7 @@ enum Source {
     /// A field of the check record.
     Check(&'static str),
     /// A field of the properties record, then indices into its lists.
-    Field(&'static str, Vec<usize>),
+    Field(String, Vec<usize>),
     /// A count of the properties record's `repairs`.
     Repair(&'static str),
     /// The central moment of this index, in the graded order.
@@ -120,13 +120,44 @@ const ENTRIES: [(&str, usize, usize); 6] = [
     ("yz", 1, 2),
 ];
 
+/// The vectors and the tensor of a result as columns: `(name, record key, indices)`,
+/// for the centre of mass, the six tensor entries and the principal moments.
+fn vectors() -> Vec<(String, &'static str, Vec<usize>)> {
+    let mut out = Vec::new();
+    for (k, a) in AXES.iter().enumerate() {
+        out.push((format!("com_{a}"), "center_of_mass", vec![k]));
+    }
+    for (e, r, c) in ENTRIES {
+        out.push((format!("i{e}"), "inertia", vec![r, c]));
+    }
+    for k in 0..3 {
+        out.push((format!("principal_{}", k + 1), "principal_moments", vec![k]));
+    }
+    out
+}
+
+/// The columns with a certified error bound (`<name>_error_bound`, read from the
+/// record's `<key>_error_bound`, same unit): the axes' is one angle per axis, in
+/// radians, and null when the moment is repeated.
+fn bounded() -> Vec<(String, &'static str, Vec<usize>)> {
+    let mut out = vec![
+        ("volume".to_string(), "volume", vec![]),
+        ("mass".to_string(), "mass", vec![]),
+    ];
+    out.extend(vectors());
+    for k in 0..3 {
+        out.push((format!("axis_{}", k + 1), "principal_axes", vec![k]));
+    }
+    out
+}
+
 /// Every column of the record, in order; with `order`, the central moments per unit
 /// density `m_p_q_r` up to that order too.
 pub fn columns(order: Option<usize>) -> Vec<Column> {
     let mut out = Vec::new();
     let mut add =
         |name: String, kind: Kind, source: Source| out.push(Column { name, kind, source });
-    let field = |key: &'static str, at: &[usize]| Source::Field(key, at.to_vec());
+    let field = |key: &str, at: &[usize]| Source::Field(key.to_string(), at.to_vec());
     for (name, kind) in [
         ("file", Kind::Str),
         ("size", Kind::Int),
@@ -145,81 +176,25 @@ pub fn columns(order: Option<usize>) -> Vec<Column> {
     for name in ["volume", "area", "mass", "density"] {
         add(name.into(), Kind::Float, field(name, &[]));
     }
-    for (k, a) in AXES.iter().enumerate() {
-        add(
-            format!("com_{a}"),
-            Kind::Float,
-            field("center_of_mass", &[k]),
-        );
-    }
-    for (e, r, c) in ENTRIES {
-        add(format!("i{e}"), Kind::Float, field("inertia", &[r, c]));
-    }
-    for k in 0..3 {
-        let key = "principal_moments";
-        add(
-            format!("principal_{}", k + 1),
-            Kind::Float,
-            field(key, &[k]),
-        );
+    for (name, key, at) in vectors() {
+        add(name, Kind::Float, field(key, &at));
     }
     for k in 0..3 {
         for (j, a) in AXES.iter().enumerate() {
-            let key = "principal_axes";
-            add(
-                format!("axis_{}_{a}", k + 1),
-                Kind::Float,
-                field(key, &[k, j]),
-            );
+            let name = format!("axis_{}_{a}", k + 1);
+            add(name, Kind::Float, field("principal_axes", &[k, j]));
         }
     }
     for k in 0..3 {
-        let key = "radii_of_gyration";
-        add(format!("radius_{}", k + 1), Kind::Float, field(key, &[k]));
+        let name = format!("radius_{}", k + 1);
+        add(name, Kind::Float, field("radii_of_gyration", &[k]));
     }
     for name in ["positive_definite", "triangle_inequality"] {
         add(name.into(), Kind::Bool, field(name, &[]));
     }
-    for name in ["volume", "mass"] {
-        let key = if name == "volume" {
-            "volume_error_bound"
-        } else {
-            "mass_error_bound"
-        };
-        add(format!("{name}_error_bound"), Kind::Float, field(key, &[]));
-    }
-    for (k, a) in AXES.iter().enumerate() {
-        let key = "center_of_mass_error_bound";
-        add(
-            format!("com_{a}_error_bound"),
-            Kind::Float,
-            field(key, &[k]),
-        );
-    }
-    for (e, r, c) in ENTRIES {
-        let key = "inertia_error_bound";
-        add(
-            format!("i{e}_error_bound"),
-            Kind::Float,
-            field(key, &[r, c]),
-        );
-    }
-    for k in 0..3 {
-        let key = "principal_moments_error_bound";
-        add(
-            format!("principal_{}_error_bound", k + 1),
-            Kind::Float,
-            field(key, &[k]),
-        );
-    }
-    for k in 0..3 {
-        // an angle in radians; null when the moment is repeated
-        let key = "principal_axes_error_bound";
-        add(
-            format!("axis_{}_error_bound", k + 1),
-            Kind::Float,
-            field(key, &[k]),
-        );
+    for (name, key, at) in bounded() {
+        let source = field(&format!("{key}_error_bound"), &at);
+        add(format!("{name}_error_bound"), Kind::Float, source);
     }
     for (name, kind) in REPAIRS {
         add(name.into(), kind, Source::Repair(name));
