@@ -4,8 +4,10 @@
 //! dict, a JavaScript object, JSON); and the outputs derived from a result that every
 //! front end writes the same (robot descriptions, the lines drawn over a mesh, the batch
 //! record's flat columns).
+pub mod figures;
 pub mod flat;
 pub mod overlay;
+pub mod readable;
 pub mod request;
 pub mod result;
 pub mod robot;
