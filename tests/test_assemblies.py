@@ -226,7 +226,7 @@ def test_parts_then_props_with_densities_on_the_command_line(tmp_path):
     assert d["mass"] == pytest.approx(mass, rel=1e-6)
     assert [p["material"] for p in d["parts"]] == ["steel", "aluminium", "rubber"]
     text = run("props", path, "--unit", "mm", *flags, code=0).stdout
-    assert "mean density" in text and f"part '{HEX['grip']}' (12 faces, rubber)" in text
+    assert "mean density" in text and f"  '{HEX['grip']}' (12 faces, rubber)  " in text
     # a typo names the parts; --mass KG with densities per part is a usage error
     r = run("props", path, "--unit", "mm", "--density", "#a0a0a1=steel", code=1)
     assert "no part is named '#a0a0a1'" in r.stderr and HEX["head"] in r.stderr
@@ -307,7 +307,7 @@ def test_robot_outputs_and_the_report_list_the_parts(tmp_path):
     html_path = tmp_path / "r.html"
     run("report", path, "-o", html_path, "--unit", "mm", *flags, code=0)
     text = html_path.read_text()
-    assert "<h2>Parts</h2>" in text and "rubber" in text and "mean density" in text
+    assert "3 part(s): density (g/mm³)" in text and "rubber" in text and "mean density" in text
 
 
 def test_the_bundled_hammer_is_the_one_its_writer_makes(tmp_path):

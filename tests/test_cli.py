@@ -47,8 +47,9 @@ def test_props_json_keys_and_values(cube_stl):
 
 def test_props_text_states_units(cube_stl):
     out = run("props", cube_stl, check_code=0).stdout
-    assert "volume             24 L^3" in out
-    assert "M*L^2" in out and "-∫xy dm" in out
+    # not a terminal: ASCII units; one figure a row, the points aligned
+    assert "  volume             24  L^3\n" in out and "  surface area       52  L^2\n" in out
+    assert "M*L^2" in out and "-integral of xy dm" in out and out.isascii()
 
 
 def test_several_files_give_an_array_and_a_bad_one_costs_one_line(tmp_path, cube_stl):
@@ -191,7 +192,9 @@ def test_units_and_materials_on_the_command_line(cube_stl):
     assert d["input_unit"] == "mm" and d["unit_source"] == "argument"
     assert d["mass"] == pytest.approx(24e-9 * 7850, rel=1e-14)
     text = run("props", cube_stl, "--unit", "mm", "--density", "steel", check_code=0).stdout
-    assert "kg*m^2" in text and "mesh unit mm (--unit), results in SI" in text
+    # a part in millimetres reads in millimetres and grams (24 mm³ of steel: 0.1884 g)
+    assert "mesh unit mm (given), shown in mm and g" in text
+    assert "  mass                0.1884   g\n" in text and "g*mm^2" in text
     bad = run("props", cube_stl, "--density", "unobtainium", check_code=2)
     assert "unknown material 'unobtainium'" in bad.stderr
     bad = run("props", cube_stl, "--density", "steel", check_code=1)
@@ -239,18 +242,29 @@ def test_per_part_lists_parts_and_the_whole(tmp_path):
     assert [(p["name"], p["volume"]) for p in d["parts"]] == [("left", 1.0), ("right", 8.0)]
     assert d["volume"] == 9.0
     text = run("props", path, "--per-part", check_code=0).stdout
-    assert "part 'left' (12 faces): density 1 M/L^3, volume 1 L^3" in text
+    assert "2 part(s): density (M/L^3), volume (L^3), mass (M), centre of mass (L):" in text
+    rows = {
+        line.split(")")[0].strip(): line.split(")")[1].split()
+        for line in text.splitlines()
+        if line.startswith("  '")
+    }
+    # density, volume, mass, centre of mass: the JSON's, to the digits printed
+    for part in d["parts"]:
+        figures = [float(x) for x in rows[f"'{part['name']}' (12 faces"]]
+        want = [part["density"], part["volume"], part["mass"], *part["center_of_mass"]]
+        np.testing.assert_allclose(figures, want, atol=5e-6)
     # one open part: listed with its error, the others still computed, exit 1
     write_obj_parts(path, np.vstack([a, b]), [("left", fa[2:]), ("right", fb + 8)])
     r = run("props", path, "--per-part", check_code=1)
-    assert "part 'left' (10 faces): not integrated" in r.stdout
+    assert "'left' (10 faces): not integrated" in r.stdout
     assert len(r.stderr.splitlines()) == 1  # the whole's refusal, once
-    assert "part 'right' (12 faces): density 1 M/L^3, volume 8 L^3" in r.stdout
+    right = next(line for line in r.stdout.splitlines() if line.startswith("  'right'"))
+    assert [float(x) for x in right.split(")")[1].split()][:3] == [1.0, 8.0, 8.0]
     # a closed box whose two parts are open halves: the whole is integrated, the parts
     # are not, and exit 1 comes with its one line on stderr
     write_obj_parts(path, a, [("half a", fa[:6]), ("half b", fa[6:])])
     r = run("props", path, "--per-part", check_code=1)
-    assert " 1 L^3\n" in r.stdout  # the whole's volume
+    assert ["volume", "1", "L^3"] in [line.split() for line in r.stdout.splitlines()]
     (line,) = r.stderr.splitlines()
     assert line.startswith(f"massprop: error: {path}: 2 of 2 parts have no properties (part ")
 

@@ -51,9 +51,12 @@ __all__ = [
     "overlay_colors",
     "overlays",
     "parse",
+    "parse_report_units",
     "parts",
     "primitive_segments",
     "quat_from_matrix",
+    "readable",
+    "readable_parts",
     "request_keys",
     "robot_document",
     "rpy_from_matrix",
@@ -354,6 +357,20 @@ def primitive_segments(
 ) -> list[list[list[float]]]: ...
 def overlay_colors() -> tuple[list[list[float]], list[float], list[float]]: ...
 def simulator_meshes() -> list[tuple[str, list[str]]]: ...
+def readable(
+    props: MassProperties,
+    *,
+    report_units: Optional[str] = None,
+    digits: bool = False,
+    unicode: bool = True,
+) -> dict[str, Any]: ...
+def parse_report_units(text: str) -> tuple[Optional[str], Optional[str]]: ...
+def readable_parts(
+    parts: Sequence[Mapping[str, Any]],
+    *,
+    report_units: Optional[str] = None,
+    unicode: bool = True,
+) -> dict[str, Any]: ...
 def batch_columns(order: Optional[int] = None) -> list[tuple[str, str]]: ...
 def batch_fields(
     props: Optional[MassProperties] = None,

@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import json
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Optional, Union
 
@@ -108,6 +109,43 @@ class MassProperties(_core.MassProperties):
     def parts(self) -> list[PartProperties]:
         """An assembly's parts, each on its own (see :class:`PartProperties`)."""
         return [PartProperties._of_row(r) for r in self._parts]
+
+    def to_text(
+        self,
+        report_units: Union[None, str, Sequence[str]] = None,
+        *,
+        digits: bool = False,
+        ascii: bool = False,
+    ) -> str:
+        """The figures as a person reads them, as ``massprop props`` prints them.
+
+        Parameters
+        ----------
+        report_units : str or (str, str), optional
+            A length unit (m, cm, mm, um, in, ft) and a mass unit (kg, g, lb):
+            ``"mm,g"`` or ``("in", "lb")``; either may be left out. By default, lengths
+            in the mesh's unit and grams below 1 kg, else kilograms (only for a result
+            with a unit; without one the figures are in mesh units).
+        digits : bool
+            Each figure to the decimal place of its uncertainty (compute with
+            ``error_bounds=True`` and ``input_sensitivity=True``); else 6 significant
+            digits. ``to_dict`` has every digit, in SI.
+        ascii : bool
+            ``mm^3`` and ``g*mm^2`` instead of ``mm³`` and ``g·mm²``.
+        """
+        return str(self._table(report_units, digits, ascii)["text"])
+
+    def to_tsv(self, report_units: Union[None, str, Sequence[str]] = None) -> str:
+        """The same table as tab-separated values (label, figures, unit), the figures
+        as numbers a spreadsheet reads, in the report units (see :meth:`to_text`)."""
+        return str(self._table(report_units, False, False)["tsv"])
+
+    def _table(
+        self, report_units: Union[None, str, Sequence[str]], digits: bool, ascii: bool
+    ) -> dict[str, Any]:
+        if report_units is not None and not isinstance(report_units, str):
+            report_units = ",".join(report_units)
+        return _core.readable(self, report_units=report_units, digits=digits, unicode=not ascii)
 
     def to_json(self, **kwargs: Any) -> str:
         """``json.dumps(self.to_dict())``; floats are written to round-trip exactly."""

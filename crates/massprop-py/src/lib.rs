@@ -24,6 +24,7 @@ mod part;
 mod parts;
 mod primitives;
 mod properties;
+mod readable;
 mod report;
 mod request;
 mod robot;
@@ -90,6 +91,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(robot::simulator_meshes, m)?)?;
     m.add_function(wrap_pyfunction!(batch::batch_columns, m)?)?;
     m.add_function(wrap_pyfunction!(batch::batch_fields, m)?)?;
+    m.add_function(wrap_pyfunction!(readable::readable, m)?)?;
+    m.add_function(wrap_pyfunction!(readable::readable_parts, m)?)?;
+    m.add_function(wrap_pyfunction!(readable::parse_report_units, m)?)?;
     m.add("batch_statuses", massprop::record::flat::STATUSES.to_vec())?;
     m.add_function(wrap_pyfunction!(orientation::quat_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(units::unit, m)?)?;

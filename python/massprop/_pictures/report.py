@@ -62,65 +62,28 @@ def _segments(
     return out
 
 
-def _rows(p: MassProperties) -> str:
-    u = p.units()
-
-    def vec(x: Any) -> str:
-        return " ".join(f"{float(t):.9g}" for t in x)
-
-    rows = [
-        ("body", f"{p.mode}{' (convex hull)' if p.hull else ''}", ""),
-        ("volume", "—" if p.volume is None else f"{p.volume:.12g}", u["volume"]),
-        ("surface area", f"{p.area:.12g}", u["area"]),
-        ("mean density" if p.parts else "density", f"{p.density:.12g}", u["density"]),
-        ("mass", f"{p.mass:.12g}", u["mass"]),
-        ("centre of mass", vec(p.center_of_mass), u["length"]),
-        (
-            "inertia (about the centre of mass, mesh axes; off-diagonal = −∫xy dm)",
-            "<br>".join(vec(r) for r in p.inertia),
-            u["inertia"],
-        ),
-        ("principal moments (ascending)", vec(p.principal_moments), u["inertia"]),
-        ("principal axes (one per row)", "<br>".join(vec(a) for a in p.principal_axes.T), ""),
-        ("radii of gyration", vec(p.radii_of_gyration), u["length"]),
-    ]
-    return "\n".join(
-        f"<tr><th>{html.escape(a)}</th><td class='num' id='v-{i}'>{b}</td><td>{html.escape(c)}</td></tr>"
-        for i, (a, b, c) in enumerate(rows)
+def _figures(p: MassProperties, report_units: Optional[str]) -> str:
+    """The core's table of ``p`` as HTML (the figures the command line prints, in the
+    same units), with a button that copies it as tab-separated values."""
+    table = _core.readable(p, report_units=report_units)
+    return (
+        f"<h2>Mass properties ({html.escape(table['length'])}, {html.escape(table['mass'])})"
+        "</h2>"
+        f"{table['html']}"
+        "<div class='snip'><button onclick=\"copySnippet('tsv', this)\">copy as table</button>"
+        f"<pre id='tsv' hidden>{html.escape(table['tsv'])}</pre></div>"
     )
 
 
-def _parts_table(p: MassProperties) -> str:
-    """An assembly's parts: name, material, density, volume, mass, centre of mass."""
-    if not p.parts:
-        return ""
-    u = p.units()
-    head = (
-        "<h2>Parts</h2><table><tr><th>part</th><th>faces</th><th>material</th>"
-        f"<th>density ({u['density']})</th><th>volume ({u['volume']})</th>"
-        f"<th>mass ({u['mass']})</th><th>centre of mass ({u['length']})</th></tr>"
-    )
-    rows = []
-    for part in p.parts:
-        q = part.properties
-        name = f"<td>{html.escape(part.name)}</td><td class='num'>{part.faces}</td>"
-        name += f"<td>{html.escape(part.material or '')}</td>"
-        if q is None:
-            rows.append(
-                f"<tr>{name}<td colspan='4' class='bad'>{html.escape(part.error or '')}</td></tr>"
-            )
-            continue
-        vol = "—" if q.volume is None else f"{q.volume:.9g}"
-        com = " ".join(f"{x:.9g}" for x in q.center_of_mass)
-        rows.append(
-            f"<tr>{name}<td class='num'>{q.density:.9g}</td><td class='num'>{vol}</td>"
-            f"<td class='num'>{q.mass:.9g}</td><td class='num'>{com}</td></tr>"
-        )
-    return head + "".join(rows) + "</table>"
-
-
-def report_html(mesh: Mesh, *, name: str = "mesh", shape: str = "ellipsoid", **options: Any) -> str:
-    """The report as one HTML string."""
+def report_html(
+    mesh: Mesh,
+    *,
+    name: str = "mesh",
+    shape: str = "ellipsoid",
+    report_units: Optional[str] = None,
+    **options: Any,
+) -> str:
+    """The report as one HTML string; ``report_units`` as ``MassProperties.to_text``."""
     v, f = mesh.vertices, mesh.faces.astype(np.int64)
     p: Optional[MassProperties] = None
     failure = None
@@ -146,7 +109,7 @@ def report_html(mesh: Mesh, *, name: str = "mesh", shape: str = "ellipsoid", **o
         for k in ("closed", "watertight", "consistently_oriented", "outward", "manifold")
     )
     if p is not None:
-        table = f"<table>{_rows(p)}</table>{_parts_table(p)}"
+        table = _figures(p, report_units)
         warnings = "".join(f"<li>{html.escape(w)}</li>" for w in p.warnings) or "<li>none</li>"
         try:
             urdf, mjcf = p.to_urdf(), p.to_mjcf()
@@ -189,7 +152,8 @@ _TEMPLATE = """<!DOCTYPE html>
 <style>
 body {{ font-family: system-ui, sans-serif; margin: 1.5em; color: #222; max-width: 1200px; }}
 table {{ border-collapse: collapse; }} th, td {{ border-bottom: 1px solid #ddd; padding: .3em .6em;
-text-align: left; vertical-align: top; }} td.num {{ font-family: monospace; }}
+text-align: left; vertical-align: top; }} td.num {{ font-family: monospace; text-align: right; }}
+td.note {{ color: #555; }}
 .bad {{ color: #b00; }} .row {{ display: flex; gap: 1.5em; flex-wrap: wrap; }}
 #view3d {{ border: 1px solid #ccc; cursor: grab; background: #fff; }}
 .snip {{ position: relative; }} .snip button {{ position: absolute; right: .4em; top: .4em; }}

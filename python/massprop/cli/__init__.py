@@ -17,7 +17,7 @@ import sys
 from collections.abc import Sequence
 from typing import Any, Optional
 
-from .._core import MassPropError, __version__
+from .._core import MassPropError, __version__, parse_report_units
 from .._units import MATERIALS, UNITS
 from . import batch, check, doctor, fill, fit, moments, parts, picture, props, urdf_fill
 from ._flags import request, validate
@@ -76,6 +76,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     sp = subcommands[args.command]
     try:
         checked = _checked(args)
+        if getattr(args, "report_units", None) is not None:
+            parse_report_units(args.report_units)
     except MassPropError as err:
         sp.error(str(err))
     validate(sp, **checked)

@@ -176,6 +176,17 @@ def add_body(sp: argparse.ArgumentParser, *, material: bool = False) -> None:
     add_policies(sp)
 
 
+def add_report_units(sp: argparse.ArgumentParser) -> None:
+    """``--report-units``: the units a person reads (the core checks the value)."""
+    sp.add_argument(
+        "--report-units",
+        metavar="UNITS",
+        help="the units the figures are shown in: a length (m, cm, mm, um, in, ft) and a "
+        "mass (kg, g, lb), as 'mm,g' (default: the mesh's unit, and g below 1 kg, else kg; "
+        "needs a unit for the mesh); JSON stays SI and names them under report_units",
+    )
+
+
 def add_format(sp: argparse.ArgumentParser, extra: Sequence[str] = ()) -> None:
     sp.add_argument("--format", choices=["text", "json", *extra], default="text")
 

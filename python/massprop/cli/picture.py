@@ -8,7 +8,7 @@ import os
 from typing import Any
 
 from .._core import MassPropError
-from ._flags import add_body, fail, mesh_or_fail, request
+from ._flags import add_body, add_report_units, fail, mesh_or_fail, request
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -36,6 +36,7 @@ def add(sub: Any) -> None:
     sp.add_argument("file", metavar="FILE")
     sp.add_argument("-o", "--output", required=True, metavar="OUT.html")
     sp.add_argument("--shape", choices=["box", "ellipsoid", "none"], default="ellipsoid")
+    add_report_units(sp)
     add_body(sp)
     sp.set_defaults(run=run_report, body=True)
 
@@ -71,7 +72,14 @@ def run_report(args: argparse.Namespace) -> int:
     if mesh is None:
         return 1
     try:
-        write_report(mesh, args.output, name=args.file, shape=args.shape, **request(args))
+        write_report(
+            mesh,
+            args.output,
+            name=args.file,
+            shape=args.shape,
+            report_units=args.report_units,
+            **request(args),
+        )
     except (MassPropError, OSError) as err:
         fail(args.file, err)
         return 1

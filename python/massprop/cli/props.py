@@ -12,8 +12,8 @@ from typing import Any, Optional
 from .._core import MassPropError
 from .._props import mass_properties
 from .._result import MassProperties, PartProperties
-from ._flags import add_body, add_format, emit, fail, request
-from ._text import part_text, props_text
+from ._flags import add_body, add_format, add_report_units, emit, fail, request
+from ._text import parts_alone_text, props_text, report_units
 
 
 def add(sub: Any) -> None:
@@ -33,6 +33,12 @@ def add(sub: Any) -> None:
         "of the larger of its certified error bound and of how far the file's own precision "
         "(float32 in binary STL and glTF, the printed digits of text formats) can move it; "
         "JSON gains the *_input_sensitivity keys",
+    )
+    add_report_units(sp)
+    sp.add_argument(
+        "--ascii",
+        action="store_true",
+        help="units as mm^3 and g*mm^2 (the default when the output is not a terminal)",
     )
     add_format(sp, ("urdf", "sdf", "mjcf"))
     g = sp.add_argument_group("robot description output (--format urdf|sdf|mjcf)")
@@ -78,6 +84,7 @@ def run(args: argparse.Namespace) -> int:
     sensitive = bool(getattr(args, "digits", False)) and not (opts["close_holes"] or opts["hull"])
     docs: list[dict[str, Any]] = []
     texts: list[str] = []
+    unicode = not args.ascii and args.output is None and sys.stdout.isatty()
     status = 0
     for path in args.files:
         whole: Optional[MassProperties] = None
@@ -103,20 +110,28 @@ def run(args: argparse.Namespace) -> int:
         # only what is printed is made: a 200 000-part file's text and JSON each cost
         # seconds
         doc: dict[str, Any] = {}
-        if as_json:
-            doc = {"file": path, **(whole.to_dict() if whole is not None else {})}
         text = ""
-        if not as_json:
-            text = (
-                props_text(path, whole, bool(args.digits))
-                if whole is not None
-                else f"{path}: whole not integrated"
-            )
+        try:
+            if as_json:
+                doc = {"file": path, **(whole.to_dict() if whole is not None else {})}
+                if whole is not None:
+                    # the units the text would print: the JSON's figures stay SI
+                    doc["report_units"] = report_units(whole, args.report_units)
+            elif whole is not None:
+                # the core's table lists the parts, when the whole has them
+                text = props_text(path, whole, bool(args.digits), args.report_units, unicode)
+            else:
+                text = f"{path}: whole not integrated"
+                if parts is not None:
+                    text += "\n" + parts_alone_text(parts, args.report_units, unicode)
+        except MassPropError as err:
+            # --report-units given for a file in mesh units (no unit given or declared)
+            fail(path, err)
+            status = 1
+            continue
         if parts is not None:
             if as_json:
                 doc["parts"] = [p.to_dict() for p in parts]
-            else:
-                text += f"\n  {len(parts)} part(s):\n" + "\n".join(part_text(p) for p in parts)
             failed = [p for p in parts if p.properties is None]
             if failed and whole is not None:
                 # the exit code says a part was not integrated: so does one line (when the

@@ -95,11 +95,12 @@ pub fn block_at_scale(values: &[f64], digits: &Digits, reference: f64) -> Block 
     let exponent = if largest == 0.0 || (1e-4..1e9).contains(&largest) {
         0
     } else {
-        3 * (largest.log10().floor() as i32).div_euclid(3)
+        3 * (libm::log10(largest).floor() as i32).div_euclid(3)
     };
-    let scale = 10f64.powi(exponent);
+    // exact, and the same bits natively and in WebAssembly
+    let scale: f64 = format!("1e{exponent}").parse().unwrap_or(1.0);
     let top = if largest > 0.0 {
-        (largest / scale).log10().floor() as i32
+        libm::log10(largest / scale).floor() as i32
     } else {
         0
     };
@@ -122,7 +123,7 @@ pub fn block_at_scale(values: &[f64], digits: &Digits, reference: f64) -> Block 
                 Digits::Significant(n) => default(*n),
                 Digits::Meaningful(u) => match u.get(k) {
                     Some(&u) if u > 0.0 && u.is_finite() => {
-                        (-(u / scale).log10().floor() as i32).clamp(0, 17) as usize
+                        (-libm::log10(u / scale).floor() as i32).clamp(0, 17) as usize
                     }
                     _ => default(DEFAULT_DIGITS),
                 },

@@ -153,8 +153,24 @@ pub struct Table {
 impl Table {
     /// The table as text: a label column, the figures right-aligned, the unit.
     pub fn text(&self) -> String {
+        // a run of rows shares its label column (18 wide, or its longest label)
+        let mut label_width = vec![18; self.lines.len()];
+        let mut start = 0;
+        for end in 0..=self.lines.len() {
+            if end == self.lines.len() || matches!(self.lines[end], Line::Text(_)) {
+                let widest = self.lines[start..end]
+                    .iter()
+                    .map(|l| match l {
+                        Line::Figures { label, .. } => label.chars().count(),
+                        Line::Text(_) => 0,
+                    })
+                    .fold(18, usize::max);
+                label_width[start..end].iter_mut().for_each(|w| *w = widest);
+                start = end + 1;
+            }
+        }
         let mut out = Vec::new();
-        for line in &self.lines {
+        for (line, &lw) in self.lines.iter().zip(&label_width) {
             match line {
                 Line::Text(t) => out.push(format!("  {t}")),
                 Line::Figures {
@@ -181,7 +197,7 @@ impl Table {
                     let head = if label.is_empty() {
                         "    ".to_string()
                     } else {
-                        format!("  {label:<18} ")
+                        format!("  {label:<lw$} ")
                     };
                     let unit = format!("{scale} {unit}");
                     let line = format!("{head}{}  {}", figures.join("  "), unit.trim());
@@ -212,6 +228,51 @@ impl Table {
         out.join("\n") + "\n"
     }
 
+    /// The table as an HTML `<table class="figures">`: a row per line, the figures in
+    /// cells of class `num` (the page and the HTML report draw this).
+    pub fn html(&self) -> String {
+        let columns = self
+            .lines
+            .iter()
+            .map(|l| match l {
+                Line::Figures { shown, .. } => shown.len(),
+                Line::Text(_) => 0,
+            })
+            .max()
+            .unwrap_or(0)
+            + 2;
+        let mut out = String::from("<table class=\"figures\">\n");
+        for line in &self.lines {
+            match line {
+                Line::Text(t) => out.push_str(&format!(
+                    "<tr><td colspan=\"{columns}\" class=\"note\">{}</td></tr>\n",
+                    escape(t)
+                )),
+                Line::Figures {
+                    label,
+                    shown,
+                    scale,
+                    unit,
+                    ..
+                } => {
+                    out.push_str(&format!("<tr><th>{}</th>", escape(label)));
+                    for f in shown {
+                        out.push_str(&format!("<td class=\"num\">{}</td>", escape(f.trim())));
+                    }
+                    // a short row (a vector beside a part's six figures) ends with one cell
+                    let span = columns - 1 - shown.len();
+                    let unit = format!("{scale} {unit}");
+                    out.push_str(&format!(
+                        "<td colspan=\"{span}\" class=\"unit\">{}</td></tr>\n",
+                        escape(unit.trim())
+                    ));
+                }
+            }
+        }
+        out.push_str("</table>");
+        out
+    }
+
     /// The table as a record: its units and lines (for the page, which draws it as HTML).
     pub fn to_value(&self) -> Value {
         let lines: Vec<Value> = self
@@ -240,8 +301,17 @@ impl Table {
             ("lines", Value::List(lines)),
             ("text", self.text().into()),
             ("tsv", self.tsv().into()),
+            ("html", self.html().into()),
         ])
     }
+}
+
+/// `t` as HTML text.
+fn escape(t: &str) -> String {
+    t.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// The units of a result's figures: `(factor, unit text)` for each dimension.
@@ -319,8 +389,18 @@ impl Units {
             (1, l) => format!("{}/{}", self.mass, power(&self.length, -l)),
             _ => unreachable!("no quantity of another dimension"),
         };
-        let factor = self.per_mass.powi(m) * self.per_length.powi(l);
+        let factor = int_power(self.per_mass, m) * int_power(self.per_length, l);
         (text, factor)
+    }
+}
+
+/// `x` to a small whole power, by products (the same bits on every target).
+fn int_power(x: f64, n: i32) -> f64 {
+    let p = (0..n.abs()).fold(1.0, |p, _| p * x);
+    if n < 0 {
+        1.0 / p
+    } else {
+        p
     }
 }
 
@@ -551,11 +631,122 @@ pub fn table(record: &Value, units: Option<&str>, meaningful: bool, style: Style
         0.0,
     );
     notes(&mut b, meaningful);
+    if let Some(Value::List(parts)) = record.get("parts") {
+        parts_lines(&mut b, parts, size);
+    }
     Ok(Table {
         length,
         mass,
         lines: b.lines,
     })
+}
+
+/// The table of an assembly's parts alone ([`super::result::part`] records), for when
+/// the whole has no properties: in the units its parts' figures take.
+pub fn parts_table(parts: &[Value], units: Option<&str>, style: Style) -> Result<Table> {
+    let first = parts.iter().find(|p| p.get("error").is_none());
+    let mass: f64 = parts
+        .iter()
+        .filter_map(|p| p.get("mass").and_then(Value::as_f64))
+        .sum();
+    let mut record = Value::map([("mass", mass.into())]);
+    for key in ["unit", "input_unit"] {
+        let v = first
+            .and_then(|p| p.get(key))
+            .cloned()
+            .unwrap_or(Value::Null);
+        record.set(key, v);
+    }
+    let units = Units::of(&record, units, style)?;
+    let (length, mass) = (units.length.clone(), units.mass.clone());
+    let mut b = Builder {
+        record: &record,
+        units,
+        meaningful: false,
+        lines: Vec::new(),
+    };
+    parts_lines(&mut b, parts, 0.0);
+    Ok(Table {
+        length,
+        mass,
+        lines: b.lines,
+    })
+}
+
+/// One row per part: density, volume, mass and centre of mass, each column one block
+/// (the centres on the scale of `size` at least); a part without properties says why.
+fn parts_lines(b: &mut Builder<'_>, parts: &[Value], size: f64) {
+    let (d_unit, d) = b.units.dim(1, -3);
+    let (v_unit, v) = b.units.dim(0, 3);
+    let (m_unit, m) = b.units.dim(1, 0);
+    let (l_unit, l) = b.units.dim(0, 1);
+    let ok: Vec<&Value> = parts.iter().filter(|p| p.get("error").is_none()).collect();
+    let one = |p: &Value, k: &str| numbers(p, k).first().copied().unwrap_or(f64::NAN);
+    let column = |k: &str, f: f64| -> Vec<f64> { ok.iter().map(|p| one(p, k) * f).collect() };
+    let digits = Digits::Significant(DEFAULT_DIGITS);
+    let density = block(&column("density", d), &digits);
+    let volume = block(&column("volume", v), &digits);
+    let mass = block(&column("mass", m), &digits);
+    let coms: Vec<f64> = ok
+        .iter()
+        .flat_map(|p| numbers(p, "center_of_mass"))
+        .map(|x| x * l)
+        .collect();
+    let com = block_at_scale(&coms, &digits, size * l);
+    let unicode = b.units.style == Style::Unicode;
+    let with_scale = |blk: &Block, unit: &str| {
+        let scale = blk.scale(unicode);
+        if scale.is_empty() {
+            unit.to_string()
+        } else {
+            format!("{scale} {unit}")
+        }
+    };
+    b.text(format!(
+        "{} part(s): density ({}), volume ({}), mass ({}), centre of mass ({}):",
+        parts.len(),
+        with_scale(&density, &d_unit),
+        with_scale(&volume, &v_unit),
+        with_scale(&mass, &m_unit),
+        with_scale(&com, &l_unit)
+    ));
+    let shown_coms = aligned_columns(&com.figures, 3);
+    let plain_coms = com.plain();
+    let (densities, volumes, masses) = (
+        aligned(&density.figures),
+        aligned(&volume.figures),
+        aligned(&mass.figures),
+    );
+    let mut k = 0;
+    for p in parts {
+        let name = p.get("name").and_then(Value::as_str).unwrap_or("?");
+        let faces = p.get("faces").and_then(Value::as_f64).unwrap_or(0.0);
+        let material = match p.get("material").and_then(Value::as_str) {
+            Some(m) => format!(", {m}"),
+            None => String::new(),
+        };
+        let label = format!("'{name}' ({faces} faces{material})");
+        if let Some(error) = p.get("error").and_then(Value::as_str) {
+            b.text(format!("{label}: not integrated: {error}"));
+            continue;
+        }
+        let mut shown = vec![densities[k].clone(), volumes[k].clone(), masses[k].clone()];
+        shown.extend_from_slice(&shown_coms[3 * k..3 * k + 3]);
+        let mut plain = vec![
+            density.plain()[k].clone(),
+            volume.plain()[k].clone(),
+            mass.plain()[k].clone(),
+        ];
+        plain.extend_from_slice(&plain_coms[3 * k..3 * k + 3]);
+        b.lines.push(Line::Figures {
+            label,
+            shown,
+            plain,
+            scale: String::new(),
+            unit: String::new(),
+        });
+        k += 1;
+    }
 }
 
 fn scaled(d: Digits, factor: f64) -> Digits {
@@ -819,6 +1010,28 @@ mod tests {
         );
         let e = ReportUnits::parse("g kg").unwrap_err();
         assert!(e.to_string().contains("two mass units"), "{e}");
+    }
+
+    #[test]
+    fn the_html_escapes_and_holds_every_figure() {
+        let mut r = steel_box();
+        r.set("warnings", Value::List(vec!["a <b> & c".into()]));
+        let t = table(&r, None, false, Style::Unicode).unwrap();
+        let html = t.html();
+        assert!(html.contains("a &lt;b&gt; &amp; c"), "{html}");
+        assert!(
+            html.contains("<th>mass</th><td class=\"num\">47.1</td>"),
+            "{html}"
+        );
+        let figures: usize = t
+            .lines
+            .iter()
+            .map(|l| match l {
+                Line::Figures { shown, .. } => shown.len(),
+                Line::Text(_) => 0,
+            })
+            .sum();
+        assert_eq!(html.matches("class=\"num\"").count(), figures);
     }
 
     #[test]
