@@ -239,3 +239,28 @@ export function toSdf(p: MassProperties, options?: RobotOptions & { frame?: "mes
 /** The MJCF <inertial> (fullinertia, or with `principal` quat and diaginertia), or with
  * `full` a MuJoCo model with the mesh asset and one free body. */
 export function toMjcf(p: MassProperties, options?: RobotOptions & { principal?: boolean; body?: string }): string;
+
+/** One line of a {@link Table}: a labelled row of figures, or a line of text. */
+export type TableLine =
+  | { label: string; figures: string[]; plain: string[]; scale: string; unit: string }
+  | { text: string };
+
+/** A result as a person reads it (the command line's text, as HTML and as TSV). */
+export interface Table {
+  /** The length unit the figures use ("mm"; "L" in mesh units). */
+  length: string;
+  /** The mass unit ("g"; "M" in mesh units). */
+  mass: string;
+  lines: TableLine[];
+  text: string;
+  tsv: string;
+  html: string;
+}
+
+/** A result in report units: a length (m, cm, mm, um, in, ft) and a mass (kg, g, lb),
+ * as "mm,g"; by default the mesh's unit, and g below 1 kg, else kg. `digits`: each
+ * figure to the place of its uncertainty; `ascii`: mm^3 rather than mm³. */
+export function toTable(
+  p: MassProperties | { parts: Part[] },
+  options?: { reportUnits?: string | null; digits?: boolean; ascii?: boolean },
+): Table;

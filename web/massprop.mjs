@@ -66,3 +66,8 @@ export const toSdf = api.toSdf;
 /** The MJCF <inertial> (fullinertia, or with `principal` quat and diaginertia), or with
  * `full` a MuJoCo model with the mesh asset and one free body. */
 export const toMjcf = api.toMjcf;
+
+/** A result as a person reads it, in report units ("mm,g"; by default the mesh's unit
+ * and g or kg): the core's table as text (what the command line prints), HTML and
+ * tab-separated values. */
+export const toTable = api.toTable;

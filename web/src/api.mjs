@@ -144,6 +144,11 @@ export function bind(core) {
         simplified: simplified === 1,
       };
     },
+    /** A result `p` as a person reads it, in report units (`reportUnits` "mm,g";
+     * by default the mesh's unit and g or kg): the core's table, as the command line
+     * prints it (`text`), as HTML rows (`html`) and as tab-separated values (`tsv`). */
+    toTable: (p, { reportUnits = null, digits = false, ascii = false } = {}) =>
+      onRecord("massprop_readable", p, { reportUnits, digits, ascii }),
     /** The lines over a result `p`'s mesh: the principal axes' arrows and the
      * equivalent `shape`'s wireframe, mesh coordinates. */
     overlays: (p, shape = "none", match = "density") => onRecord("massprop_overlays", p, { shape, match }),

@@ -23,6 +23,7 @@ const handlers = {
   ready({ catalogue }) {
     for (const [symbol, metres] of catalogue.units) {
       $("unit").add(new Option(`${symbol} (${metres} m)`, symbol));
+      $("report-length").add(new Option(symbol, symbol));
     }
     for (const [name, density] of catalogue.materials) {
       $("material").add(new Option(`${name} (${density} kg/m³)`, name));
@@ -40,7 +41,7 @@ const handlers = {
     document.body.dataset.computeMs = String(m.computeMs);
     $("timing").textContent = `computed in ${m.computeMs.toFixed(1)} ms in this browser (${total.toFixed(0)} ms with the transfer)`;
     showReport(m.report);
-    showParts(m.parts);
+    showParts(m.partsTable);
     if (m.error) {
       showError(m.error.message);
       showRemedies(m.error.message);
@@ -49,7 +50,7 @@ const handlers = {
     }
     const p = m.out.properties;
     const result = { file: state.file.name, ...p, equivalent_box: m.out.box, equivalent_ellipsoid: m.out.ellipsoid };
-    showNumbers(p);
+    showNumbers(m.table);
     for (const k of ["urdf", "sdf", "mjcf"]) $(k).textContent = m.snippets[k];
     $("json").textContent = JSON.stringify(result, null, 1);
     $("results").hidden = false;
@@ -99,7 +100,8 @@ function start() {
   for (const id of ["error", "remedies", "results", "snippets", "view-section", "parts-section"]) $(id).hidden = true;
   setState("working");
   const copy = state.bytes.slice(0);
-  worker.postMessage({ type: "run", id: state.run, name: state.file.name, bytes: copy, options: options(), shape: $("shape").value }, [copy]);
+  const reportUnits = [$("report-length").value, $("report-mass").value].filter(Boolean).join(",") || null;
+  worker.postMessage({ type: "run", id: state.run, name: state.file.name, bytes: copy, options: options(), shape: $("shape").value, reportUnits }, [copy]);
 }
 
 async function open(file) {
@@ -114,48 +116,17 @@ async function open(file) {
   start();
 }
 
-function cell(tr, text, cls) {
-  const td = tr.insertCell();
-  td.textContent = text;
-  if (cls) td.className = cls;
-}
-
-/** Ten significant digits, trailing zeros of the mantissa dropped (the JSON below has
- * every digit). */
-function fmt(x) {
-  if (x === null || x === undefined) return "—";
-  const [mantissa, exponent] = Number(x).toPrecision(10).split("e");
-  const short = mantissa.includes(".") ? mantissa.replace(/\.?0+$/, "") : mantissa;
-  return exponent === undefined ? short : `${short}e${exponent}`;
-}
-
-function showNumbers(p) {
-  const u = p.units;
-  const rows = [
-    ["volume", p.volume, u.volume],
-    ["surface area", p.area, u.area],
-    ["mass", p.mass, u.mass],
-    ["density", p.density, u.density],
-    ["centre of mass", p.center_of_mass, u.length],
-    ["inertia tensor (about the centre of mass)", p.inertia, u.inertia],
-    ["principal moments", p.principal_moments, u.inertia],
-    ["principal axes (rows)", p.principal_axes, ""],
-    ["radii of gyration", p.radii_of_gyration, u.length],
-  ];
-  const table = $("numbers");
-  table.replaceChildren();
-  for (const [label, value, unit] of rows) {
-    const tr = table.insertRow();
-    cell(tr, label);
-    const text = Array.isArray(value)
-      ? value.map((r) => (Array.isArray(r) ? r.map(fmt).join("  ") : fmt(r))).join(Array.isArray(value[0]) ? "\n" : "  ")
-      : fmt(value);
-    cell(tr, text, "num");
-    cell(tr, unit);
+/** The core's table of the result: the figures the command line prints, in the same
+ * units, with its notes and warnings. */
+function showNumbers(table) {
+  if (table.error) {
+    $("numbers").replaceChildren(Object.assign(document.createElement("p"), { className: "bad", textContent: table.error }));
+    $("tsv").textContent = "";
+  } else {
+    // the core escapes every text it writes into this HTML
+    $("numbers").innerHTML = table.html;
+    $("tsv").textContent = table.tsv;
   }
-  const warnings = p.warnings.length ? p.warnings : [];
-  $("warnings").replaceChildren(...warnings.map((w) => Object.assign(document.createElement("li"), { textContent: w })));
-  $("warnings-section").hidden = !warnings.length;
 }
 
 function showReport(r) {
@@ -168,31 +139,15 @@ function showReport(r) {
   $("problems").replaceChildren(...problems.map((t) => Object.assign(document.createElement("li"), { textContent: t })));
 }
 
-/** Each part's own numbers (or why it has none), when asked per part. */
-function showParts(parts) {
-  $("parts-section").hidden = !parts;
-  if (!parts) return;
-  const table = $("parts");
-  table.replaceChildren();
-  const head = table.insertRow();
-  for (const h of ["part", "faces", "closed", "volume", "mass", "centre of mass"]) {
-    head.append(Object.assign(document.createElement("th"), { textContent: h }));
-  }
-  for (const part of parts) {
-    const tr = table.insertRow();
-    cell(tr, part.name + (part.material ? ` (${part.material})` : ""));
-    cell(tr, String(part.faces), "num");
-    cell(tr, part.closed ? "yes" : "no");
-    if (part.error) {
-      const td = tr.insertCell();
-      td.colSpan = 3;
-      td.className = "bad";
-      td.textContent = part.error;
-    } else {
-      cell(tr, fmt(part.volume), "num");
-      cell(tr, fmt(part.mass), "num");
-      cell(tr, part.center_of_mass.map(fmt).join("  "), "num");
-    }
+/** Each part's own numbers (or why it has none) when the whole has none: the core's
+ * table of the parts; the whole's table lists its parts itself. */
+function showParts(table) {
+  $("parts-section").hidden = !table;
+  if (!table) return;
+  if (table.error) {
+    $("parts").replaceChildren(Object.assign(document.createElement("p"), { className: "bad", textContent: table.error }));
+  } else {
+    $("parts").innerHTML = table.html;
   }
 }
 
@@ -232,7 +187,7 @@ drop.addEventListener("drop", (e) => {
   drop.classList.remove("over");
   if (e.dataTransfer.files[0]) open(e.dataTransfer.files[0]);
 });
-for (const id of ["unit", "material", "density", "mode", "thickness", "close-holes", "hull", "per-part", "shape"]) {
+for (const id of ["unit", "material", "density", "mode", "thickness", "close-holes", "hull", "per-part", "shape", "report-length", "report-mass"]) {
   $(id).addEventListener("change", () => {
     $("density").hidden = $("material").value !== "custom";
     $("thickness-label").hidden = $("mode").value !== "shell";

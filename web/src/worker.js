@@ -3,7 +3,7 @@
 // lines removed) and loads the result from a Blob URL, which works from file://.
 //
 // Messages in:  {type: "init", wasm}          the module's bytes
-//               {type: "run", id, name, bytes, options, shape}
+//               {type: "run", id, name, bytes, options, shape, reportUnits}
 // Messages out: {type: "ready", catalogue}
 //               {type: "stage", id, text}     what is being done now
 //               {type: "result", id, ...}     the numbers, the check, the snippets
@@ -41,7 +41,7 @@ function stage(id, text) {
   self.postMessage({ type: "stage", id, text });
 }
 
-function run({ id, name, bytes, options, shape }) {
+function run({ id, name, bytes, options, shape, reportUnits }) {
   const data = new Uint8Array(bytes);
   stage(id, "reading the mesh, checking its surface and integrating");
   const t0 = performance.now();
@@ -66,7 +66,10 @@ function run({ id, name, bytes, options, shape }) {
     }
   }
   const snippets = out ? robotSnippets(out.properties) : null;
-  self.postMessage({ type: "result", id, out, error, report, parts, snippets, computeMs });
+  // the figures as the command line prints them: the core's table, in report units
+  const table = out ? readable(out.properties, reportUnits) : null;
+  const partsTable = !out && parts ? readable({ parts }, reportUnits) : null;
+  self.postMessage({ type: "result", id, out, error, report, parts, snippets, table, partsTable, computeMs });
   if (error && error.name !== "MeshError") return;
   stage(id, "preparing the 3D view");
   let mesh;
@@ -90,6 +93,15 @@ function run({ id, name, bytes, options, shape }) {
     { type: "mesh", id, positions: mesh.positions, indices: mesh.indices, faces: mesh.faces, simplified: mesh.simplified, lines, com },
     [mesh.positions.buffer, mesh.indices.buffer],
   );
+}
+
+/** The core's table of a result (or of parts alone), or why there is none. */
+function readable(p, reportUnits) {
+  try {
+    return api.toTable(p, { reportUnits });
+  } catch (e) {
+    return { error: e.message };
+  }
 }
 
 function robotSnippets(p) {

@@ -6,11 +6,11 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import path from "node:path";
 
-import { massProperties, check, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
+import { massProperties, check, toTable, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
 import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 
-import { FIELDS, meshes, meshNames, pythonProps, twoBoxesObj } from "./python.mjs";
+import { FIELDS, meshes, meshNames, pythonProps, pythonText, root, twoBoxesObj } from "./python.mjs";
 
 for (const name of meshNames) {
   test(`${name}: the same bits as the Python package`, () => {
@@ -117,7 +117,8 @@ test("per part: each part's numbers as the Python package's, also when the whole
 test("the answer is the Python package's record, key for key and bit for bit", () => {
   // one definition of the result (crates/massprop/src/record/result.rs): every key the
   // JavaScript answer has, the command line's JSON has with the same value, and the
-  // only keys it has besides are its own (the file, the mesh's check)
+  // only keys it has besides are its own (the file, the mesh's check, the units its
+  // text used)
   for (const name of ["cow.obj", "spot.obj", "rocker-arm.obj"]) {
     const file = path.join(meshes, name);
     const want = pythonProps(file, "--unit", "mm", "--density", "PLA", "--digits").ok;
@@ -128,8 +129,29 @@ test("the answer is the Python package's record, key for key and bit for bit", (
     assert.ok(check.ok, name);
     for (const [key, value] of Object.entries(record)) assert.deepStrictEqual(value, want[key], `${name}: ${key}`);
     const extra = Object.keys(want).filter((k) => !(k in record)).sort();
-    assert.deepStrictEqual(extra, ["file", "mesh"], name);
+    assert.deepStrictEqual(extra, ["file", "mesh", "report_units"], name);
+    // the units the command line's text used are those the package's table uses
+    const table = toTable(got);
+    assert.deepStrictEqual(want.report_units, { length: table.length, mass: table.mass }, name);
   }
+});
+
+test("the table a person reads is the command line's, line for line", () => {
+  // the bundled hammer (millimetres, a material per colour) in the default report units
+  // and in others: the core's table, in the command line's text and TSV and here
+  const file = path.join(root, "data", "assemblies", "hammer.ply");
+  const density = { "#a0a0a0": "steel", "#c81e0a": "oak", "#141414": "rubber" };
+  const flags = ["--unit", "mm", ...Object.entries(density).flatMap(([k, v]) => ["--density", `${k}=${v}`])];
+  const p = massProperties(readFileSync(file), { name: "hammer.ply", unit: "mm", density });
+  for (const units of [null, "in,lb", "m,kg"]) {
+    const more = units ? ["--report-units", units] : [];
+    const text = pythonText(file, ...flags, ...more);
+    const table = toTable(p, { reportUnits: units, ascii: true });
+    assert.equal(table.text + "\n", text.text.split("\n").slice(1).join("\n"), String(units));
+    assert.equal(toTable(p, { reportUnits: units }).tsv, text.tsv, String(units));
+  }
+  assert.match(toTable(p).text, /mass {17}32\.7 +g\n/);
+  assert.throws(() => toTable(p, { reportUnits: "mm,furlong" }), /'furlong' is not one of them/);
 });
 
 test("densities per part and a default, as the Python package's", () => {

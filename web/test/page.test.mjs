@@ -12,7 +12,7 @@ import { tmpdir } from "node:os";
 import path from "node:path";
 
 import { executable, openPage, drop as dropOn, pageUrl, web } from "./chromium.mjs";
-import { FIELDS, meshes, meshNames, pythonProps, twoBoxesObj } from "./python.mjs";
+import { FIELDS, meshes, meshNames, pythonProps, pythonText, twoBoxesObj } from "./python.mjs";
 import { torusStl } from "./torus.mjs";
 
 // `make test` sets MASSPROP_REQUIRE_ALL=1: there a missing Chromium fails the tests
@@ -107,11 +107,16 @@ test("per part: each part's own numbers, also when the whole is refused", { skip
   const got = await drop(file);
   assert.equal(got.state, "error");
   assert.match(got.error, /^two-boxes\.obj: the mesh is not the closed surface/);
-  const rows = await tab.$$eval("#parts tr", (trs) => trs.slice(1).map((r) => [...r.cells].map((c) => c.textContent)));
+  // the core's table of the parts alone: a heading, a row of figures, a refusal
+  const rows = await tab.$$eval("#parts tr", (trs) => trs.map((r) => [...r.cells].map((c) => c.textContent)));
   const want = pythonProps(file, "--per-part").ok.parts;
-  assert.deepStrictEqual(rows.map((r) => r[0]), ["first", "second"]);
-  assert.ok(Math.abs(Number(rows[0][3]) - 2) < 1e-9, rows[0].join());
-  assert.equal(rows[1][3], want[1].error);
+  assert.match(rows[0][0], /^2 part\(s\): density \(M\/L³\), volume \(L³\), mass \(M\), centre of mass \(L\):$/);
+  assert.equal(rows[1][0], "'first' (12 faces)");
+  // density, volume, mass, centre of mass: the Python package's, to the digits shown
+  const figures = rows[1].slice(1, 7).map(Number);
+  const expected = [want[0].density, want[0].volume, want[0].mass, ...want[0].center_of_mass];
+  figures.forEach((x, i) => assert.ok(Math.abs(x - expected[i]) <= 5e-6 * Math.max(1, Math.abs(expected[i])), rows[1].join()));
+  assert.equal(rows[2][0], `'second' (${want[1].faces} faces): not integrated: ${want[1].error}`);
   await tab.uncheck("#per-part");
 });
 
@@ -124,7 +129,7 @@ test("a broken file shows its error, naming it", { skip }, async () => {
   assert.equal(await tab.isHidden("#results"), true);
 });
 
-test("a unit and a material: SI numbers, snippets and the screenshot", { skip }, async () => {
+test("a unit and a material: the figures in mm and g, SI in the JSON, snippets, the screenshot", { skip }, async () => {
   await tab.selectOption("#unit", "mm");
   await tab.selectOption("#material", "pla");
   const file = path.join(meshes, "spot.obj");
@@ -133,16 +138,34 @@ test("a unit and a material: SI numbers, snippets and the screenshot", { skip },
   const want = pythonProps(file, "--unit", "mm", "--density", "PLA").ok;
   const p = JSON.parse(got.json);
   for (const key of FIELDS) assert.deepStrictEqual(p[key], want[key], key);
-  assert.match(await tab.textContent("#numbers"), /kg\*m\^2/);
-  // the table shows ten digits of the same numbers, in the results' units
+  // a millimetre part reads in millimetres and grams: the core's table, as the command
+  // line prints it (the JSON above stays SI)
+  assert.match(await tab.textContent("#numbers"), /g·mm²/);
   const shown = await tab.$$eval("#numbers tr", (rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)));
   const volume = shown.find((r) => r[0] === "volume");
-  assert.equal(volume[2], "m^3");
-  assert.ok(Math.abs(Number(volume[1]) / p.volume - 1) < 1e-9, volume[1]);
-  const inertia = shown.find((r) => r[0].startsWith("inertia"))[1].split(/\s+/).map(Number);
-  assert.ok(inertia.every((x, i) => Math.abs(x - p.inertia[Math.floor(i / 3)][i % 3]) <= 1e-9 * Math.abs(p.inertia[0][0])));
+  assert.equal(volume[2], "mm³");
+  // six significant digits of the same numbers
+  assert.ok(Math.abs(Number(volume[1]) * 1e-9 / p.volume - 1) < 5e-6, volume[1]);
+  const mass = shown.find((r) => r[0] === "mass");
+  assert.equal(mass[2], "g");
+  assert.ok(Math.abs(Number(mass[1]) * 1e-3 / p.mass - 1) < 5e-6, mass[1]);
+  const heading = shown.findIndex((r) => r[0].startsWith("inertia about the centre of mass"));
+  assert.match(shown[heading][0], /g·mm²/);
+  const inertia = shown.slice(heading + 1, heading + 4).flatMap((r) => r.slice(1, 4).map(Number));
+  const largest = Math.max(...p.inertia.flat().map(Math.abs)) * 1e9;
+  assert.ok(inertia.every((x, i) => Math.abs(x - p.inertia[Math.floor(i / 3)][i % 3] * 1e9) <= 5e-6 * largest), inertia.join());
+  // the text is the command line's, figure for figure
+  const cli = pythonText(file, "--unit", "mm", "--density", "PLA");
+  assert.equal(await tab.textContent("#tsv"), cli.tsv);
   assert.match(await tab.textContent("#urdf"), /<inertial>[\s\S]*<mass value="[0-9.e-]+"\/>/);
   assert.match(await tab.textContent("#mjcf"), /fullinertia=/);
+  // the screenshot of docs/browser.md: the bundled hammer, a millimetre part, in PLA: its
+  // 5500 mm³ weigh 5500 × 0.00124 = 6.82 g
+  const hammer = await drop(path.join(web, "..", "data", "assemblies", "hammer.ply"));
+  assert.equal(hammer.state, "done");
+  const rows = await tab.$$eval("#numbers tr", (trs) => trs.map((r) => [...r.cells].map((c) => c.textContent)));
+  assert.deepStrictEqual(rows.find((r) => r[0] === "volume"), ["volume", "5500", "mm³"]);
+  assert.deepStrictEqual(rows.find((r) => r[0] === "mass"), ["mass", "6.82", "g"]);
   await tab.screenshot({ path: path.join(web, "dist", "screenshot.png") });
 });
 

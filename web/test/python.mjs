@@ -33,6 +33,16 @@ export function pythonProps(file, ...flags) {
   }
 }
 
+/** `massprop props FILE` of the Python package as TSV and as (ASCII) text: the core's
+ * table of it. */
+export function pythonText(file, ...flags) {
+  const run = (format) => execFileSync(python, ["-m", "massprop", "props", file, "--format", format, ...flags], {
+    encoding: "utf8",
+    stdio: ["ignore", "pipe", "pipe"],
+  });
+  return { tsv: run("tsv"), text: run("text") };
+}
+
 const BOX_FACES = [[1, 3, 2], [1, 4, 3], [5, 6, 7], [5, 7, 8], [1, 2, 6], [1, 6, 5], [4, 8, 7], [4, 7, 3], [1, 5, 8], [1, 8, 4], [2, 3, 7], [2, 7, 6]];
 
 /** An OBJ of two boxes as two objects, "first" (2 × 1 × 1 at the origin) and "second"

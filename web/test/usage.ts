@@ -1,8 +1,8 @@
 // Compiled (not run) by types.test.mjs: the README's uses of the package type-check
 // against massprop.d.ts.
 import {
-  massProperties, check, moments, equivalentBox, equivalentEllipsoid, toUrdf, toSdf, toMjcf,
-  MassPropError, MeshError, type MassProperties, type Vec3,
+  massProperties, check, moments, equivalentBox, equivalentEllipsoid, toUrdf, toSdf, toMjcf, toTable,
+  MassPropError, MeshError, type MassProperties, type Table, type Vec3,
 } from "../massprop.mjs";
 
 declare const bytes: Uint8Array;
@@ -20,4 +20,6 @@ try {
   if (e instanceof MeshError) console.log(e.message, e.parts?.[0].name);
   else if (e instanceof MassPropError) console.log(e.message);
 }
-console.log(mass, snippets, size, semi, m4, closed, p.parts?.map((q) => q.error ?? q.volume));
+const table: Table = toTable(p, { reportUnits: "mm,g" });
+const tsv: string = table.tsv + table.lines.map((l) => ("text" in l ? l.text : l.figures.join(" "))).join("\n");
+console.log(mass, snippets, size, semi, m4, closed, p.parts?.map((q) => q.error ?? q.volume), tsv);

@@ -412,6 +412,51 @@ pub unsafe extern "C" fn massprop_robot(
     })
 }
 
+/// A result as a person reads it: the core's table (`record::readable`) of a result's
+/// record (JSON; a record with only `parts`: the table of the parts alone), with the
+/// options (JSON: `reportUnits` such as "mm,g", `digits`, `ascii`). The answer is
+/// `{"ok": {"length", "mass", "lines", "text", "tsv", "html"}}`. Returns its length.
+///
+/// # Safety
+/// Each (pointer, length) pair must describe initialised memory of this module.
+#[no_mangle]
+pub unsafe extern "C" fn massprop_readable(
+    record: *const u8,
+    record_len: usize,
+    options: *const u8,
+    options_len: usize,
+) -> usize {
+    use massprop::record::readable::{parts_table, table, Style};
+    let made = json_value(bytes(record, record_len), "the result").and_then(|r| {
+        let o = json_value(bytes(options, options_len), "options")?;
+        let units = match o.get("reportUnits") {
+            None | Some(Value::Null) => None,
+            Some(Value::Text(s)) => Some(s.clone()),
+            Some(other) => {
+                return Err(Error::InvalidArgument(format!(
+                    "reportUnits must be text such as \"mm,g\", got {}",
+                    other.to_json()
+                )))
+            }
+        };
+        let style = if matches!(o.get("ascii"), Some(Value::Bool(true))) {
+            Style::Ascii
+        } else {
+            Style::Unicode
+        };
+        let digits = matches!(o.get("digits"), Some(Value::Bool(true)));
+        let t = match (r.get("mass"), r.get("parts")) {
+            (None, Some(Value::List(parts))) => parts_table(parts, units.as_deref(), style)?,
+            _ => table(&r, units.as_deref(), digits, style)?,
+        };
+        Ok(t.to_value())
+    });
+    answer(match made {
+        Ok(v) => Value::map([("ok", v)]),
+        Err(e) => Value::map([("error", answer::error(&e))]),
+    })
+}
+
 /// Reads a result's record and the options (JSON), and answers with what `work` makes
 /// of the body and the options (or the error). Returns the answer's length.
 ///

@@ -153,7 +153,7 @@ _TEMPLATE = """<!DOCTYPE html>
 body {{ font-family: system-ui, sans-serif; margin: 1.5em; color: #222; max-width: 1200px; }}
 table {{ border-collapse: collapse; }} th, td {{ border-bottom: 1px solid #ddd; padding: .3em .6em;
 text-align: left; vertical-align: top; }} td.num {{ font-family: monospace; text-align: right; }}
-td.note {{ color: #555; }}
+td.note {{ color: #555; }} .figures th, .figures td {{ vertical-align: baseline; }}
 .bad {{ color: #b00; }} .row {{ display: flex; gap: 1.5em; flex-wrap: wrap; }}
 #view3d {{ border: 1px solid #ccc; cursor: grab; background: #fff; }}
 .snip {{ position: relative; }} .snip button {{ position: absolute; right: .4em; top: .4em; }}

@@ -24,9 +24,15 @@ def props_text(
     digits: bool = False,
     units: Optional[str] = None,
     unicode: bool = False,
+    form: str = "text",
 ) -> str:
     """The report of one file: its counts, then the core's table (``record::readable``:
-    report units, aligned figures, the parts when it has them)."""
+    report units, aligned figures, the parts when it has them); ``form="tsv"``: the
+    table as tab-separated values (units written as on a terminal, the figures as
+    numbers a spreadsheet reads)."""
+    if form == "tsv":
+        table = _core.readable(p, report_units=units, digits=digits, unicode=True)
+        return str(table["tsv"]).rstrip("\n")
     c = p.check
     state = ""
     if c is not None:

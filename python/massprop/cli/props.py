@@ -40,7 +40,7 @@ def add(sub: Any) -> None:
         action="store_true",
         help="units as mm^3 and g*mm^2 (the default when the output is not a terminal)",
     )
-    add_format(sp, ("urdf", "sdf", "mjcf"))
+    add_format(sp, ("tsv", "urdf", "sdf", "mjcf"))
     g = sp.add_argument_group("robot description output (--format urdf|sdf|mjcf)")
     g.add_argument(
         "--frame",
@@ -119,7 +119,9 @@ def run(args: argparse.Namespace) -> int:
                     doc["report_units"] = report_units(whole, args.report_units)
             elif whole is not None:
                 # the core's table lists the parts, when the whole has them
-                text = props_text(path, whole, bool(args.digits), args.report_units, unicode)
+                text = props_text(
+                    path, whole, bool(args.digits), args.report_units, unicode, args.format
+                )
             else:
                 text = f"{path}: whole not integrated"
                 if parts is not None:
@@ -144,7 +146,12 @@ def run(args: argparse.Namespace) -> int:
                 )
             if failed:
                 status = 1
-        elif whole is not None and whole.check is not None and whole.check.components > 1:
+        elif (
+            args.format == "text"
+            and whole is not None
+            and whole.check is not None
+            and whole.check.components > 1
+        ):
             text += (
                 f"\n  note: {whole.check.components} connected components (--per-part lists them)"
             )

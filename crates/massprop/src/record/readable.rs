@@ -15,7 +15,8 @@
 //! let cube = massprop::shapes::box_mesh([0.0; 3], [2.0; 3]);
 //! let p = massprop::MassProperties::from_mesh(&cube.view(), 1.0).unwrap();
 //! let t = table(&properties(&p, None), None, false, Style::Unicode).unwrap();
-//! assert!(t.text().contains("volume             8.00000 L³"));
+//! assert!(t.text().contains("volume              8  L³"));
+//! assert!(t.text().contains("surface area       24  L²"));
 //! ```
 use super::figures::{aligned, block, block_at_scale, trimmed, Block, Digits, DEFAULT_DIGITS};
 use super::value::Value;
