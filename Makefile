@@ -131,7 +131,7 @@ bench: build web $(TEST_STAMP) web/node_modules/.package-lock.json
 # (a reader that tried to allocate without bound fails here); FUZZ_CASES=N to set the
 # number of cases per reader test
 fuzz:
-	ulimit -v 4194304 && FUZZ_CASES=$${FUZZ_CASES:-20000} cargo test --release -p massprop --test readers --test hostile
+	ulimit -v 4194304 && FUZZ_CASES=$${FUZZ_CASES:-20000} cargo test --release -p massprop --test integration -- readers:: hostile::
 
 clean:
 	rm -rf target $(VENV) web/node_modules

@@ -1,7 +1,8 @@
 """massprop.gradients and massprop.vjp on real meshes: each Jacobian against central
 differences of massprop.mass_properties (an independent path: the compensated kernel,
 not the gradient code), the vector–Jacobian product against the Jacobian contracted,
-and the errors. The exact-arithmetic checks are in crates/massprop/tests/gradients.rs."""
+and the errors. The exact-arithmetic checks are in
+crates/massprop/tests/integration/gradients.rs."""
 
 from __future__ import annotations
 

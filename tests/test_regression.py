@@ -89,7 +89,7 @@ def test_a_closed_surface_with_no_volume_was_refused_without_its_report():
 
 
 def test_the_core_named_command_line_flags_in_its_messages():
-    # the same refusal from Rust names no flag (crates/massprop/tests/closed_forms.rs);
+    # the same refusal from Rust names no flag (crates/massprop/tests/integration/closed_forms.rs);
     # the Python edge spells each remedy for its users
     v, f = box()
     with pytest.raises(massprop.MeshError) as err:

@@ -51,7 +51,7 @@
 #![allow(clippy::needless_range_loop)]
 
 // The layers, lowest first; a layer imports only the layers before it in this list
-// (tests/layering.rs enforces it). `error` sits outside them: every layer returns it.
+// (tests/integration/layering.rs enforces it). `error` sits outside them: every layer returns it.
 pub mod body;
 mod error;
 #[cfg(feature = "io")]

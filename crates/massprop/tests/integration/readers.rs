@@ -101,8 +101,8 @@ fn all_parsers(bytes: &[u8]) {
     let _ = collada::parse_with(bytes, collada::UpAxis::ToZ);
 }
 
-/// 256 cases per run in `make test`; `FUZZ_CASES=100000 cargo test --test readers` to
-/// fuzz for longer.
+/// 256 cases per run in `make test`; `FUZZ_CASES=100000 cargo test --test integration
+/// readers::` to fuzz for longer.
 fn fuzz_cases() -> u32 {
     std::env::var("FUZZ_CASES")
         .ok()

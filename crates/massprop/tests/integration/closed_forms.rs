@@ -1,6 +1,6 @@
 //! Closed forms, invariances and refusals of the public API.
 #![allow(clippy::needless_range_loop)]
-mod common;
+use crate::common;
 use common::*;
 use massprop::shapes::{box_mesh, uv_sphere};
 use massprop::{

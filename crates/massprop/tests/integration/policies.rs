@@ -1,5 +1,5 @@
 //! The policies for imperfect meshes, each against an independently derived answer.
-mod common;
+use crate::common;
 
 use common::{rotate, rotation, translate, Rng};
 use massprop::shapes::{box_mesh, uv_sphere};

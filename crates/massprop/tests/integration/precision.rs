@@ -2,7 +2,7 @@
 //! relative errors ≤ 1e-15 (volume, centre of mass / size, central inertia, Frobenius)
 //! and ≤ 2e-15 (principal moments / largest), for any placement and rotation.
 #![allow(clippy::needless_range_loop)]
-mod common;
+use crate::common;
 use common::*;
 use massprop::{MassProperties, Mesh, Moments, Region};
 use num_bigint::BigInt;

@@ -1,7 +1,7 @@
 //! Property tests: invariances that hold for any box, any rotation, any offset, and
 //! any symmetric positive definite tensor.
 #![allow(clippy::needless_range_loop)]
-mod common;
+use crate::common;
 use common::*;
 use massprop::body::principal::{principal_frame, third_moment_along};
 use massprop::SignRule;

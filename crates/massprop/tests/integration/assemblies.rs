@@ -2,7 +2,7 @@
 //! an answer, split into their parts; overlaps are warned about. Values are closed
 //! forms (unions of boxes) and exact rational arithmetic on the same float vertices.
 #![allow(clippy::needless_range_loop)]
-mod common;
+use crate::common;
 use common::*;
 use massprop::shapes::box_mesh;
 use massprop::surface::orient::body_labels;

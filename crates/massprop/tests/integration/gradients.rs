@@ -4,7 +4,7 @@
 //! polynomial integrals, O(h⁴) for the ratios); and the invariances (translation,
 //! scaling) and the vector–Jacobian product against the Jacobian.
 #![allow(clippy::needless_range_loop)]
-mod common;
+use crate::common;
 use common::*;
 use massprop::body::gradients::{gradients, vjp, Cotangents, Gradients};
 use massprop::Mesh;
