@@ -256,7 +256,7 @@ def test_per_part_lists_parts_and_the_whole(tmp_path):
     # one open part: listed with its error, the others still computed, exit 1
     write_obj_parts(path, np.vstack([a, b]), [("left", fa[2:]), ("right", fb + 8)])
     r = run("props", path, "--per-part", check_code=1)
-    assert "'left' (10 faces): not integrated" in r.stdout
+    assert "  'left' (10 faces)    not integrated: the mesh is not the closed" in r.stdout
     assert len(r.stderr.splitlines()) == 1  # the whole's refusal, once
     right = next(line for line in r.stdout.splitlines() if line.startswith("  'right'"))
     assert [float(x) for x in right.split(")")[1].split()][:3] == [1.0, 8.0, 8.0]

@@ -130,10 +130,10 @@ def test_the_hammer_reads_in_millimetres_and_grams_figure_for_figure():
     # the parts, one aligned row each: density, volume, mass, centre of mass
     assert "3 part(s): density (g/mm^3), volume (mm^3), mass (g), centre of mass (mm):" in text
     parts = [line.split(")", 1)[1].split() for line in text.splitlines() if line.startswith("  '")]
-    for figures, part in zip(parts, d["parts"]):
+    for figures, part in zip(parts, d["parts"], strict=True):
         want = [part["density"] / 1e6, part["volume"] * 1e9, part["mass"] * 1e3]
         want += [x * 1e3 for x in part["center_of_mass"]]
-        for figure, value in zip(figures, want):
+        for figure, value in zip(figures, want, strict=True):
             assert abs(float(figure) - value) <= half_unit(figure) * 1.000001, (figure, value)
     # the head is 40 × 10 × 10 mm of steel: 31.4 g, to the digits printed
     assert parts[0][:3] == ["0.00785000", "4000.00", "31.4000"]
@@ -164,6 +164,8 @@ def test_text_tsv_api_and_report_show_the_same_figures(tmp_path):
     printed = [f for _, figs, _, _ in rows(text) for f in figs]
     cells = [c for line in tsv.splitlines() for c in line.split("\t")[1:-1]]
     # the TSV holds each figure as a number (its power of ten folded in)
+    # scalars, centre, tensor, moments, axes, radii
+    assert len(printed) == 4 + 3 + 9 + 3 + 9 + 3
     assert [float(c) for c in cells if c][: len(printed)] == [float(f) for f in printed]
     mesh = massprop.load(HAMMER)
     p = massprop.mass_properties(mesh, unit="mm", density=COLOURS, error_bounds=True)
@@ -218,3 +220,53 @@ def test_report_units_are_checked_once_and_need_a_unit(tmp_path, cube_stl):
     assert r.returncode == 1 and "need the mesh's length unit" in r.stderr, r.stderr
     with pytest.raises(massprop.MassPropError, match="two mass units"):
         massprop.mass_properties(cube_stl, unit="mm").to_text("g,kg")
+
+
+def test_meaningful_digits_in_report_units_stop_where_they_stop_in_si(tmp_path):
+    # --digits: each figure to the place of its uncertainty, converted with the figure,
+    # so its last digit stands for the same amount in metres as in millimetres
+    mesh = massprop.load(Path(__file__).resolve().parents[1] / "data" / "meshes" / "cow.obj")
+    path = tmp_path / "cow.stl"
+    massprop.save(mesh, path)
+    p = massprop.mass_properties(
+        path, unit="mm", density="PLA", error_bounds=True, input_sensitivity=True
+    )
+    last_place = {}
+    for units in ("m,kg", "mm,kg"):
+        table = rows("head\n" + p.to_text(units, digits=True, ascii=True))
+        # the value of a unit in each figure's last printed place, in SI: the power of
+        # ten of its decimals, its block's and its unit's
+        last_place[units] = {
+            label: [
+                round(np.log10(scale * si(unit.split(" (")[0])))
+                - (len(f.split(".")[1]) if "." in f else 0)
+                for f in figures
+            ]
+            for label, figures, scale, unit in table
+            if label in ("centre of mass", "radii of gyration", "volume", "mass")
+        }
+    assert len(last_place["mm,kg"]) == 4
+    assert last_place["m,kg"] == last_place["mm,kg"]
+
+
+def test_a_shell_and_a_refused_part_in_the_parts_rows(tmp_path):
+    from writers import write_obj_parts
+
+    a, fa = box()
+    b, fb = box(size=(2, 2, 2), center=(5, 0, 0))
+    path = tmp_path / "two.obj"
+    write_obj_parts(path, np.vstack([a, b]), [("left", fa), ("right", fb + 8)])
+    flags = ["--unit", "mm", "--mode", "shell", "--thickness", "1", "--density", "steel"]
+    text = run("props", path, *flags, "--per-part")
+    d = json.loads(run("props", path, *flags, "--per-part", "--format", "json"))
+    # a shell's parts: an areal density, in g/mm² (7850 kg/m³ × 1 mm = 0.00785 g/mm²)
+    assert "2 part(s): areal density (g/mm^2), volume (mm^3), mass (g)" in text
+    left = next(line for line in text.splitlines() if line.startswith("  'left'"))
+    figures = left.split(")", 1)[1].split()
+    assert float(figures[0]) == pytest.approx(d["parts"][0]["density"] / 1e3, abs=5e-9)
+    assert float(figures[2]) == pytest.approx(d["parts"][0]["mass"] * 1e3, rel=1e-5)
+    # without a thickness a shell has no volume: not a number, said as such
+    shell = ["--unit", "mm", "--mode", "shell", "--areal-density", "2", "--per-part"]
+    text = run("props", path, *shell)
+    left = next(line for line in text.splitlines() if line.startswith("  'left'"))
+    assert left.split(")", 1)[1].split()[1] == "n/a", left

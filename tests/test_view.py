@@ -224,7 +224,12 @@ def test_report_opens_in_headless_chromium(tmp_path, name):
     ink = int(re.search(r'data-ink="(\d+)"', body).group(1))
     assert ink > 0.05 * 560 * 560, body  # the 3D view drew the mesh
     p = massprop.mass_properties(massprop.load(MESHES / f"{name}.obj"), close_holes=True)
-    assert f"{p.volume:.12g}" in dom.stdout  # the volume is shown
+    # the volume is shown, as the command line's table writes it (6 significant digits,
+    # in mesh units: 0.000755198 for the bunny)
+    row = next(r for r in massprop._core.readable(p)["lines"] if r.get("label") == "volume")
+    shown = row["figures"][0].strip()
+    assert abs(float(shown) - p.volume) <= 5e-6 * p.volume, shown
+    assert f'<th>volume</th><td class="num">{shown}</td>' in dom.stdout
     shot = tmp_path / "shot.png"
     subprocess.run(
         [*browser, f"--screenshot={shot}", "--window-size=1500,1100", out.as_uri()],

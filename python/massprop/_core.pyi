@@ -57,6 +57,7 @@ __all__ = [
     "quat_from_matrix",
     "readable",
     "readable_parts",
+    "report_units",
     "request_keys",
     "robot_document",
     "rpy_from_matrix",
@@ -365,6 +366,7 @@ def readable(
     unicode: bool = True,
 ) -> dict[str, Any]: ...
 def parse_report_units(text: str) -> tuple[Optional[str], Optional[str]]: ...
+def report_units(props: MassProperties, report_units: Optional[str] = None) -> tuple[str, str]: ...
 def readable_parts(
     parts: Sequence[Mapping[str, Any]],
     *,

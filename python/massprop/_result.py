@@ -135,17 +135,18 @@ class MassProperties(_core.MassProperties):
         """
         return str(self._table(report_units, digits, ascii)["text"])
 
-    def to_tsv(self, report_units: Union[None, str, Sequence[str]] = None) -> str:
+    def to_tsv(
+        self, report_units: Union[None, str, Sequence[str]] = None, *, digits: bool = False
+    ) -> str:
         """The same table as tab-separated values (label, figures, unit), the figures
         as numbers a spreadsheet reads, in the report units (see :meth:`to_text`)."""
-        return str(self._table(report_units, False, False)["tsv"])
+        return str(self._table(report_units, digits, False)["tsv"])
 
     def _table(
         self, report_units: Union[None, str, Sequence[str]], digits: bool, ascii: bool
     ) -> dict[str, Any]:
-        if report_units is not None and not isinstance(report_units, str):
-            report_units = ",".join(report_units)
-        return _core.readable(self, report_units=report_units, digits=digits, unicode=not ascii)
+        units = report_units_text(report_units)
+        return _core.readable(self, report_units=units, digits=digits, unicode=not ascii)
 
     def to_json(self, **kwargs: Any) -> str:
         """``json.dumps(self.to_dict())``; floats are written to round-trip exactly."""
@@ -224,6 +225,13 @@ class MassProperties(_core.MassProperties):
         return document(
             self, "mjcf", mesh_file, link=body, frame=frame, collision=collision, full=full
         )
+
+
+def report_units_text(units: Union[None, str, Sequence[str]]) -> Optional[str]:
+    """Report units as the core reads them: ``"mm,g"`` from ``"mm,g"`` or ``("mm", "g")``."""
+    if units is None or isinstance(units, str):
+        return units
+    return ",".join(units)
 
 
 # every result the core makes from now on is a MassProperties of this module

@@ -114,9 +114,10 @@ test("per part: each part's own numbers, also when the whole is refused", { skip
   assert.equal(rows[1][0], "'first' (12 faces)");
   // density, volume, mass, centre of mass: the Python package's, to the digits shown
   const figures = rows[1].slice(1, 7).map(Number);
+  assert.equal(figures.length, 6, rows[1].join());
   const expected = [want[0].density, want[0].volume, want[0].mass, ...want[0].center_of_mass];
   figures.forEach((x, i) => assert.ok(Math.abs(x - expected[i]) <= 5e-6 * Math.max(1, Math.abs(expected[i])), rows[1].join()));
-  assert.equal(rows[2][0], `'second' (${want[1].faces} faces): not integrated: ${want[1].error}`);
+  assert.deepStrictEqual(rows[2], [`'second' (${want[1].faces} faces)`, `not integrated: ${want[1].error}`]);
   await tab.uncheck("#per-part");
 });
 

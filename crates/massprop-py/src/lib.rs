@@ -94,6 +94,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(readable::readable, m)?)?;
     m.add_function(wrap_pyfunction!(readable::readable_parts, m)?)?;
     m.add_function(wrap_pyfunction!(readable::parse_report_units, m)?)?;
+    m.add_function(wrap_pyfunction!(readable::report_units, m)?)?;
     m.add("batch_statuses", massprop::record::flat::STATUSES.to_vec())?;
     m.add_function(wrap_pyfunction!(orientation::quat_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(units::unit, m)?)?;

@@ -1,6 +1,8 @@
 //! A result as a person reads it, written by the core (`massprop::record::readable`),
 //! so the command line, the HTML report and the page print the same figures.
-use massprop::record::readable::{parts_table, table, ReportUnits, Style};
+use massprop::record::readable::{
+    parts_table, report_units as units_of, table, ReportUnits, Style,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -21,11 +23,7 @@ pub(crate) fn readable<'py>(
     digits: bool,
     unicode: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let style = if unicode {
-        Style::Unicode
-    } else {
-        Style::Ascii
-    };
+    let style = Style::of(unicode);
     let t = py_result(table(&props.record(), report_units, digits, style))?;
     crate::values::record(py, &t.to_value())
 }
@@ -41,11 +39,7 @@ pub(crate) fn readable_parts<'py>(
     report_units: Option<&str>,
     unicode: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let style = if unicode {
-        Style::Unicode
-    } else {
-        Style::Ascii
-    };
+    let style = Style::of(unicode);
     let records = parts
         .iter()
         .map(crate::values::from_py)
@@ -63,4 +57,16 @@ pub(crate) fn parse_report_units(
 ) -> PyResult<(Option<&'static str>, Option<&'static str>)> {
     let u = py_result(ReportUnits::parse(text))?;
     Ok((u.length.map(|l| l.symbol()), u.mass.map(|m| m.symbol())))
+}
+
+/// report_units(props, report_units=None) -> (length, mass): the units a table of
+/// ``props`` uses (``"mm"``, ``"g"``), without making it: what ``props --format json``
+/// says its text uses.
+#[pyfunction]
+#[pyo3(signature = (props, report_units = None))]
+pub(crate) fn report_units(
+    props: PyRef<'_, MassProperties>,
+    report_units: Option<&str>,
+) -> PyResult<(String, String)> {
+    py_result(units_of(&props.record(), report_units))
 }

@@ -439,11 +439,7 @@ pub unsafe extern "C" fn massprop_readable(
                 )))
             }
         };
-        let style = if matches!(o.get("ascii"), Some(Value::Bool(true))) {
-            Style::Ascii
-        } else {
-            Style::Unicode
-        };
+        let style = Style::of(!matches!(o.get("ascii"), Some(Value::Bool(true))));
         let digits = matches!(o.get("digits"), Some(Value::Bool(true)));
         let t = match (r.get("mass"), r.get("parts")) {
             (None, Some(Value::List(parts))) => parts_table(parts, units.as_deref(), style)?,

@@ -12,6 +12,7 @@ import base64
 import html
 import json
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Optional, Union
 
@@ -21,7 +22,7 @@ from .. import _core
 from .._core import MassPropError, MeshError
 from .._mesh import Mesh
 from .._props import check, mass_properties, view
-from .._result import MassProperties
+from .._result import MassProperties, report_units_text
 from .picture import BOUNDARY_COLOR, center_in_mesh, primitive_match
 from .render import boundary_edges
 
@@ -62,10 +63,11 @@ def _segments(
     return out
 
 
-def _figures(p: MassProperties, report_units: Optional[str]) -> str:
+def _figures(p: MassProperties, report_units: Union[None, str, Sequence[str]]) -> str:
     """The core's table of ``p`` as HTML (the figures the command line prints, in the
-    same units), with a button that copies it as tab-separated values."""
-    table = _core.readable(p, report_units=report_units)
+    same units, its notes and warnings among them), with a button that copies it as
+    tab-separated values."""
+    table = _core.readable(p, report_units=report_units_text(report_units))
     return (
         f"<h2>Mass properties ({html.escape(table['length'])}, {html.escape(table['mass'])})"
         "</h2>"
@@ -80,7 +82,7 @@ def report_html(
     *,
     name: str = "mesh",
     shape: str = "ellipsoid",
-    report_units: Optional[str] = None,
+    report_units: Union[None, str, Sequence[str]] = None,
     **options: Any,
 ) -> str:
     """The report as one HTML string; ``report_units`` as ``MassProperties.to_text``."""
@@ -110,7 +112,6 @@ def report_html(
     )
     if p is not None:
         table = _figures(p, report_units)
-        warnings = "".join(f"<li>{html.escape(w)}</li>" for w in p.warnings) or "<li>none</li>"
         try:
             urdf, mjcf = p.to_urdf(), p.to_mjcf()
         except MassPropError as err:
@@ -122,13 +123,12 @@ def report_html(
         )
     else:
         table = f"<p class='bad'>No mass properties: {html.escape(failure or '')}</p>"
-        warnings, snippets = "<li>none</li>", ""
+        snippets = ""
     title = html.escape(os.path.basename(name))
     note = " (simplified for display)" if data["simplified"] else ""
     return _TEMPLATE.format(
         title=title,
         table=table,
-        warnings=warnings,
         problems=problems,
         flags=html.escape(flags),
         counts=f"{report.vertices} vertices, {report.faces} faces, {report.components} component(s)",
@@ -168,7 +168,6 @@ pre {{ background: #f6f6f6; padding: .8em; overflow-x: auto; font-size: 12px; }}
 <p>Drag to rotate, wheel to zoom. Red: centre of mass; purple, green, blue: principal axes 1, 2, 3;
 orange: boundary edges; grey: equivalent primitive.</p></div>
 </div>
-<h2>Warnings</h2><ul>{warnings}</ul>
 <h2>Surface check</h2><p>{flags}</p><ul>{problems}</ul>
 <h2>Snippets</h2>{snippets}
 <script id="mesh-data" type="application/json">{data}</script>

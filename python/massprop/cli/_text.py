@@ -41,17 +41,21 @@ def props_text(
     return f"{path}{state}\n{table['text']}"
 
 
-def parts_alone_text(parts: list[PartProperties], units: Optional[str], unicode: bool) -> str:
-    """The parts of a file whose whole has no properties, as the core's table."""
+def parts_alone_text(
+    parts: list[PartProperties], units: Optional[str], unicode: bool, form: str = "text"
+) -> str:
+    """The parts of a file whose whole has no properties, as the core's table (its
+    ``text``, or its ``tsv``)."""
     records = [q.to_dict() for q in parts]
-    return str(_core.readable_parts(records, report_units=units, unicode=unicode)["text"])
+    table = _core.readable_parts(records, report_units=units, unicode=unicode)
+    return str(table[form]).rstrip("\n")
 
 
 def report_units(p: MassProperties, units: Optional[str]) -> dict[str, str]:
     """The length and mass units the text of ``p`` uses (``units`` given, or the
     defaults)."""
-    table = _core.readable(p, report_units=units)
-    return {"length": table["length"], "mass": table["mass"]}
+    length, mass = _core.report_units(p, units)
+    return {"length": length, "mass": mass}
 
 
 def parts_text(path: str, parts: list[PartProperties], unit: str) -> str:

@@ -122,10 +122,15 @@ def run(args: argparse.Namespace) -> int:
                 text = props_text(
                     path, whole, bool(args.digits), args.report_units, unicode, args.format
                 )
+            elif args.format == "tsv":
+                # the parts that have figures, when the whole has none
+                text = parts_alone_text(parts or [], args.report_units, True, "tsv")
             else:
                 text = f"{path}: whole not integrated"
                 if parts is not None:
                     text += "\n" + parts_alone_text(parts, args.report_units, unicode)
+            if args.format == "tsv" and len(args.files) > 1:
+                text = f"file\t{path}\n{text}"  # which file each table is of
         except MassPropError as err:
             # --report-units given for a file in mesh units (no unit given or declared)
             fail(path, err)

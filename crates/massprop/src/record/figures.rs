@@ -21,7 +21,8 @@ pub enum Digits {
     /// This many significant digits on the block's largest figure.
     Significant(usize),
     /// Each figure to the decimal place of its uncertainty (same order as the figures;
-    /// zero or not finite: the default digits).
+    /// zero or NaN: the default digits; infinite, as a repeated moment's axes: nothing
+    /// after the point, since not even the first digit is sure).
     Meaningful(Vec<f64>),
 }
 
@@ -110,8 +111,9 @@ pub fn block_at_scale(values: &[f64], digits: &Digits, reference: f64) -> Block 
         .enumerate()
         .map(|(k, &x)| {
             if !x.is_finite() {
+                // NaN: a figure the record does not have (a shell part's volume)
                 return if x.is_nan() {
-                    "nan"
+                    "n/a"
                 } else if x > 0.0 {
                     "inf"
                 } else {
@@ -122,6 +124,7 @@ pub fn block_at_scale(values: &[f64], digits: &Digits, reference: f64) -> Block 
             let decimals = match digits {
                 Digits::Significant(n) => default(*n),
                 Digits::Meaningful(u) => match u.get(k) {
+                    Some(&u) if u == f64::INFINITY => 0,
                     Some(&u) if u > 0.0 && u.is_finite() => {
                         (-libm::log10(u / scale).floor() as i32).clamp(0, 17) as usize
                     }
@@ -207,6 +210,9 @@ mod tests {
     fn each_figure_stops_at_the_digit_its_uncertainty_can_change() {
         let b = block(&[1.23456789, 0.5], &Digits::Meaningful(vec![0.002, 0.0]));
         assert_eq!(b.figures, ["1.235", "0.50000"]);
+        // an axis of a repeated moment: not even its first digit is sure
+        let b = block(&[-0.99, 0.1], &Digits::Meaningful(vec![f64::INFINITY; 2]));
+        assert_eq!(b.figures, ["-1", "0"]);
         let b = block(&[-0.0001], &Digits::Significant(3));
         assert_eq!(b.figures, ["-0.000100"]);
         let b = block(&[-1e-30, 1.0], &Digits::Significant(3));

@@ -77,8 +77,9 @@ pub struct Column {
     source: Source,
 }
 
-/// The status of a computed file: the record's `status` column also takes `refused`,
-/// `error`, `timeout` and `started`, which the runner sets.
+/// A finished record's status: `ok` and `repaired` (a computed file, set here),
+/// `refused`, `error` and `timeout` (set by the runner). A record written when a file's
+/// work begins says `started` until it is replaced; it is not a result, so not listed.
 pub const STATUSES: [&str; 5] = ["ok", "repaired", "refused", "error", "timeout"];
 
 /// The check record's fields that are columns, in order.

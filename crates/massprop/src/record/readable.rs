@@ -120,6 +120,17 @@ pub enum Style {
     Ascii,
 }
 
+impl Style {
+    /// `Unicode` when `unicode`, else `Ascii`.
+    pub fn of(unicode: bool) -> Style {
+        if unicode {
+            Style::Unicode
+        } else {
+            Style::Ascii
+        }
+    }
+}
+
 /// One line of a table.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Line {
@@ -143,7 +154,7 @@ pub enum Line {
 /// A result as a person reads it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
-    /// The length unit the table uses (`mm`, or `L` in mesh units).
+    /// The length unit the table uses, as a symbol (`mm`, `um`; `L` in mesh units).
     pub length: String,
     /// The mass unit (`g`, or `M`).
     pub mass: String,
@@ -317,7 +328,10 @@ fn escape(t: &str) -> String {
 
 /// The units of a result's figures: `(factor, unit text)` for each dimension.
 struct Units {
+    /// The length unit as the figures' units write it (`µm` in Unicode).
     length: String,
+    /// Its symbol (`um`), and the mass unit's (`g`): what the table says it used.
+    length_symbol: String,
     mass: String,
     /// Report units per result unit: of a length, and of a mass.
     per_length: f64,
@@ -339,6 +353,7 @@ impl Units {
             }
             return Ok(Units {
                 length: "L".into(),
+                length_symbol: "L".into(),
                 mass: "M".into(),
                 per_length: 1.0,
                 per_mass: 1.0,
@@ -363,6 +378,7 @@ impl Units {
         };
         Ok(Units {
             length: length_text,
+            length_symbol: length.symbol().into(),
             mass: mass.symbol().into(),
             per_length: 1.0 / length.metres(),
             per_mass: 1.0 / mass.kilograms(),
@@ -455,8 +471,6 @@ impl Builder<'_> {
         }
     }
 
-    /// A row (or, for a matrix, rows) of the record's `key` in the units of dimension
-    /// (m, l), one block.
     /// A row of the record's vector `key` in the units of dimension (m, l), one block
     /// on the scale of `reference` (in the record's units) at least.
     fn figures(&mut self, label: &str, key: &str, dim: (i32, i32), digits: Digits, reference: f64) {
@@ -541,7 +555,7 @@ fn aligned_columns(figures: &[String], cols: usize) -> Vec<String> {
 /// input sensitivity, where the record has them).
 pub fn table(record: &Value, units: Option<&str>, meaningful: bool, style: Style) -> Result<Table> {
     let units = Units::of(record, units, style)?;
-    let (length, mass) = (units.length.clone(), units.mass.clone());
+    let (length, mass) = (units.length_symbol.clone(), units.mass.clone());
     let mut b = Builder {
         record,
         units,
@@ -619,8 +633,8 @@ pub fn table(record: &Value, units: Option<&str>, meaningful: bool, style: Style
     };
     b.push_block("", &axes, "", 3, &digits, 1.0);
     let digits = if meaningful {
-        let (_, f) = b.units.dim(0, 1);
-        Digits::Meaningful((0..3).map(|k| radius_uncertainty(record, k) * f).collect())
+        // in the record's units: `figures` converts them with the radii
+        Digits::Meaningful((0..3).map(|k| radius_uncertainty(record, k)).collect())
     } else {
         Digits::Significant(DEFAULT_DIGITS)
     };
@@ -642,6 +656,14 @@ pub fn table(record: &Value, units: Option<&str>, meaningful: bool, style: Style
     })
 }
 
+/// The length and mass units a table of `record` uses with `units` (None: the
+/// defaults), as symbols (`mm`, `g`; `L`, `M` in mesh units): what a JSON record says
+/// its text used, without making the table.
+pub fn report_units(record: &Value, units: Option<&str>) -> Result<(String, String)> {
+    let u = Units::of(record, units, Style::Ascii)?;
+    Ok((u.length_symbol, u.mass))
+}
+
 /// The table of an assembly's parts alone ([`super::result::part`] records), for when
 /// the whole has no properties: in the units its parts' figures take.
 pub fn parts_table(parts: &[Value], units: Option<&str>, style: Style) -> Result<Table> {
@@ -659,7 +681,7 @@ pub fn parts_table(parts: &[Value], units: Option<&str>, style: Style) -> Result
         record.set(key, v);
     }
     let units = Units::of(&record, units, style)?;
-    let (length, mass) = (units.length.clone(), units.mass.clone());
+    let (length, mass) = (units.length_symbol.clone(), units.mass.clone());
     let mut b = Builder {
         record: &record,
         units,
@@ -675,14 +697,24 @@ pub fn parts_table(parts: &[Value], units: Option<&str>, style: Style) -> Result
 }
 
 /// One row per part: density, volume, mass and centre of mass, each column one block
-/// (the centres on the scale of `size` at least); a part without properties says why.
+/// (the centres on the scale of `size` at least); a part without properties says why on
+/// its row. A shell's parts have an areal density, and no volume without a thickness.
 fn parts_lines(b: &mut Builder<'_>, parts: &[Value], size: f64) {
-    let (d_unit, d) = b.units.dim(1, -3);
+    let ok: Vec<&Value> = parts.iter().filter(|p| p.get("error").is_none()).collect();
+    let shell = ok
+        .iter()
+        .any(|p| p.get("mode").and_then(Value::as_str) == Some("shell"));
+    let (density_label, density_dim) = if shell {
+        ("areal density", (1, -2))
+    } else {
+        ("density", (1, -3))
+    };
+    let (d_unit, d) = b.units.dim(density_dim.0, density_dim.1);
     let (v_unit, v) = b.units.dim(0, 3);
     let (m_unit, m) = b.units.dim(1, 0);
     let (l_unit, l) = b.units.dim(0, 1);
-    let ok: Vec<&Value> = parts.iter().filter(|p| p.get("error").is_none()).collect();
-    let one = |p: &Value, k: &str| numbers(p, k).first().copied().unwrap_or(f64::NAN);
+    // a figure a part's record does not have (a shell's volume) is NaN: shown as such
+    let one = |p: &Value, k: &str| p.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     let column = |k: &str, f: f64| -> Vec<f64> { ok.iter().map(|p| one(p, k) * f).collect() };
     let digits = Digits::Significant(DEFAULT_DIGITS);
     let density = block(&column("density", d), &digits);
@@ -690,26 +722,25 @@ fn parts_lines(b: &mut Builder<'_>, parts: &[Value], size: f64) {
     let mass = block(&column("mass", m), &digits);
     let coms: Vec<f64> = ok
         .iter()
-        .flat_map(|p| numbers(p, "center_of_mass"))
+        .flat_map(|p| {
+            let c = numbers(p, "center_of_mass");
+            if c.len() == 3 {
+                c
+            } else {
+                vec![f64::NAN; 3]
+            }
+        })
         .map(|x| x * l)
         .collect();
     let com = block_at_scale(&coms, &digits, size * l);
-    let unicode = b.units.style == Style::Unicode;
-    let with_scale = |blk: &Block, unit: &str| {
-        let scale = blk.scale(unicode);
-        if scale.is_empty() {
-            unit.to_string()
-        } else {
-            format!("{scale} {unit}")
-        }
-    };
+    let style = b.units.style;
     b.text(format!(
-        "{} part(s): density ({}), volume ({}), mass ({}), centre of mass ({}):",
+        "{} part(s): {density_label} ({}), volume ({}), mass ({}), centre of mass ({}):",
         parts.len(),
-        with_scale(&density, &d_unit),
-        with_scale(&volume, &v_unit),
-        with_scale(&mass, &m_unit),
-        with_scale(&com, &l_unit)
+        unit_after(&density, &d_unit, style),
+        unit_after(&volume, &v_unit, style),
+        unit_after(&mass, &m_unit, style),
+        unit_after(&com, &l_unit, style)
     ));
     let shown_coms = aligned_columns(&com.figures, 3);
     let plain_coms = com.plain();
@@ -728,7 +759,14 @@ fn parts_lines(b: &mut Builder<'_>, parts: &[Value], size: f64) {
         };
         let label = format!("'{name}' ({faces} faces{material})");
         if let Some(error) = p.get("error").and_then(Value::as_str) {
-            b.text(format!("{label}: not integrated: {error}"));
+            // a row of its own, so that the rows around it keep their label column
+            b.lines.push(Line::Figures {
+                label,
+                shown: Vec::new(),
+                plain: Vec::new(),
+                scale: String::new(),
+                unit: format!("not integrated: {error}"),
+            });
             continue;
         }
         let mut shown = vec![densities[k].clone(), volumes[k].clone(), masses[k].clone()];
@@ -866,9 +904,10 @@ fn axis_uncertainty(record: &Value, k: usize) -> f64 {
     let sens = numbers(record, "inertia_input_sensitivity");
     if !sens.is_empty() {
         let lam = numbers(record, "principal_moments");
+        let at = |j: usize| lam.get(j).copied().unwrap_or(f64::NAN);
         let gap = (0..3)
             .filter(|&j| j != k)
-            .map(|j| (lam[k] - lam[j]).abs())
+            .map(|j| (at(k) - at(j)).abs())
             .fold(f64::INFINITY, f64::min);
         let norm = sens.iter().map(|x| x * x).sum::<f64>().sqrt();
         angle += if gap > 0.0 { norm / gap } else { f64::INFINITY };
