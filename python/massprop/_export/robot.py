@@ -30,13 +30,15 @@ Vector = Union[Sequence[float], np.ndarray]
 SIMULATOR_MESHES = dict(_core.simulator_meshes())
 
 
-def _n(x: float) -> str:
-    """A float as the shortest text that reads back exactly (no '-0')."""
+def exact_number(x: float) -> str:
+    """A float as the shortest text that reads back exactly (no '-0'), as the robot
+    files write their numbers."""
     return _core.format_exact(float(x))
 
 
-def _join(xs: Vector) -> str:
-    return " ".join(_n(x) for x in xs)
+def exact_numbers(xs: Vector) -> str:
+    """Numbers as a robot file's attribute lists them: exact, separated by spaces."""
+    return " ".join(exact_number(x) for x in xs)
 
 
 def rpy_from_matrix(r: np.ndarray) -> tuple[float, float, float]:

@@ -16,7 +16,13 @@ from typing import Optional
 import numpy as np
 
 from .._core import MassPropError
-from .._export.robot import _join, _n, mjcf_element, sdf_element, urdf_element
+from .._export.robot import (
+    exact_number,
+    exact_numbers,
+    mjcf_element,
+    sdf_element,
+    urdf_element,
+)
 from .model import Link, Model
 from .relocate import relocate
 from .rigid import Rigid
@@ -102,7 +108,7 @@ class Editor:
                 ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
                 (w[0, 0], w[0, 1], w[0, 2], w[1, 1], w[1, 2], w[2, 2]),
             ):
-                tag = _set_attr(tag, k, _n(v))
+                tag = _set_attr(tag, k, exact_number(v))
             self._edit(link, s.start, s.tag_end, tag)
         elif self.model.kind == "sdf":
             inertia = a.element.find("inertia")
@@ -116,7 +122,7 @@ class Editor:
                 if e is None:
                     raise MassPropError(f"link '{link.name}' <inertia> has no <{k}> to change")
                 s = self._span(e)
-                self._edit(link, s.tag_end, s.close, _n(v))
+                self._edit(link, s.tag_end, s.close, exact_number(v))
         else:
             s = self._span(a.element)
             tag = text[s.start : s.tag_end]
@@ -124,10 +130,10 @@ class Editor:
                 tag = _set_attr(
                     tag,
                     "fullinertia",
-                    _join((w[0, 0], w[1, 1], w[2, 2], w[0, 1], w[0, 2], w[1, 2])),
+                    exact_numbers((w[0, 0], w[1, 1], w[2, 2], w[0, 1], w[0, 2], w[1, 2])),
                 )
             else:
-                tag = _set_attr(tag, "diaginertia", _join(np.diag(w)))
+                tag = _set_attr(tag, "diaginertia", exact_numbers(np.diag(w)))
             self._edit(link, s.start, s.tag_end, tag)
 
     def save(self, out: Optional[str]) -> None:
