@@ -10,9 +10,10 @@ the central inertia tensor (Frobenius, relative to its norm).
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from fractions import Fraction
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 

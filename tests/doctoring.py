@@ -56,7 +56,7 @@ def urdf_six(e):
 
 
 def set_six(i, six):
-    for k, v in zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), six):
+    for k, v in zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), six, strict=True):
         i.set(k, repr(float(v)))
 
 
@@ -78,7 +78,7 @@ def rewritten(order, signs=(1, 1, 1, 1, 1, 1)):
 
     def change(e):
         i, six = urdf_six(e)
-        set_six(i, [s * six[k] for k, s in zip(order, signs)])
+        set_six(i, [s * six[k] for k, s in zip(order, signs, strict=True)])
 
     return change
 
@@ -86,7 +86,7 @@ def rewritten(order, signs=(1, 1, 1, 1, 1, 1)):
 def one_link_urdf(path, mass, six, inertial=True):
     """A URDF with one moving link ``l`` (a revolute joint to the base)."""
     values = " ".join(
-        f'{k}="{v!r}"' for k, v in zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), six)
+        f'{k}="{v!r}"' for k, v in zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), six, strict=True)
     )
     ine = f'<inertial><mass value="{mass!r}"/><inertia {values}/></inertial>' if inertial else ""
     path.write_text(

@@ -46,9 +46,9 @@ def closed_form(unit_m: float = 1e-3):
         centres.append(np.array(centre) * unit_m)
         own.append(m / 12 * np.diag([b * b + c * c, a * a + c * c, a * a + b * b]))
     total = sum(masses)
-    com = sum(m * c for m, c in zip(masses, centres)) / total
+    com = sum(m * c for m, c in zip(masses, centres, strict=True)) / total
     inertia = np.zeros((3, 3))
-    for m, c, i in zip(masses, centres, own):
+    for m, c, i in zip(masses, centres, own, strict=True):
         d = c - com
         inertia += i + m * (d @ d * np.eye(3) - np.outer(d, d))
     return total, com, inertia
@@ -67,7 +67,7 @@ def write_solidworks_ply(path):
     """Binary PLY as SolidWorks writes it: CRLF header, float xyz, int indices, and an
     RGBA colour per face marking the body."""
     v, fs = joined()
-    faces = [(t, COLOURS[name]) for (name, _, _), f in zip(pieces(), fs) for t in f]
+    faces = [(t, COLOURS[name]) for (name, _, _), f in zip(pieces(), fs, strict=True) for t in f]
     header = (
         "ply\r\nformat binary_little_endian 1.0\r\ncomment SOLIDWORKS generated\r\n"
         f"element vertex {len(v)}\r\nproperty float x\r\nproperty float y\r\n"
@@ -100,7 +100,7 @@ def write_hammer(fmt, tmp_path):
     if fmt == "obj":
         v, fs = joined()
         path = tmp_path / "hammer.obj"
-        write_obj_parts(path, v, [(n, f) for (n, _, _), f in zip(pieces(), fs)])
+        write_obj_parts(path, v, [(n, f) for (n, _, _), f in zip(pieces(), fs, strict=True)])
     elif fmt == "ascii-stl":
         path = tmp_path / "hammer.stl"
         write_ascii_stl_solids(path, pieces())

@@ -401,6 +401,7 @@ def test_a_hull_against_the_mesh_is_named(capsys, tmp_path):
         zip(
             ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
             (t[0, 0], t[0, 1], t[0, 2], t[1, 1], t[1, 2], t[2, 2]),
+            strict=True,
         )
     )
     values = " ".join(f'{k}="{float(v)!r}"' for k, v in six.items())

@@ -633,6 +633,7 @@ def random_urdf(rng, folder, n, bad_tensors=True):
                 zip(
                     ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
                     (t[0, 0], t[0, 1], t[0, 2], t[1, 1], t[1, 2], t[2, 2]),
+                    strict=True,
                 )
             )
             values = " ".join(f'{k}="{float(v)!r}"' for k, v in six.items())
@@ -673,7 +674,7 @@ def test_what_pybullet_loads_is_what_the_doctor_says(capsys, tmp_path):
                 infos = [pybullet.getDynamicsInfo(body, i, physicsClientId=client) for i in (-1, 0)]
             finally:
                 pybullet.disconnect(client)
-            for name, info in zip(("l0", "l1"), infos):
+            for name, info in zip(("l0", "l1"), infos, strict=True):
                 ours = reported[name][key]["inertial"]
                 r = np.array(pybullet.getMatrixFromQuaternion(info[4])).reshape(3, 3)
                 tensor = r @ np.diag(info[2]) @ r.T

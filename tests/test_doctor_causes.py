@@ -18,7 +18,7 @@ pytestmark = pytest.mark.integration
 
 def urdf(tmp_path, mass, six, collision, visual="", com=(0.0, 0.0, 0.0)):
     values = " ".join(
-        f'{k}="{v!r}"' for k, v in zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), six)
+        f'{k}="{v!r}"' for k, v in zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), six, strict=True)
     )
     path = tmp_path / "r.urdf"
     vis = f"<visual><geometry>{visual}</geometry></visual>" if visual else ""

@@ -53,7 +53,7 @@ def actual_errors(p, want) -> dict[str, np.ndarray]:
     for col, k in enumerate(order):
         q = [mpmath.mpf(float(p.principal_axes[i, col])) for i in range(3)]
         e = [vec[i, k] for i in range(3)]
-        dot = abs(sum(a * b for a, b in zip(q, e)))
+        dot = abs(sum(a * b for a, b in zip(q, e, strict=True)))
         cross = mpmath.sqrt(
             (q[1] * e[2] - q[2] * e[1]) ** 2
             + (q[2] * e[0] - q[0] * e[2]) ** 2

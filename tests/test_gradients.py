@@ -155,7 +155,9 @@ def test_the_stand_example_converges():
         float(line.split("distance ")[1].split()[0]) for line in lines if "distance" in line
     ]
     # the objective falls at every step, to within 1e-9 of the feet's middle
-    assert all(b < a for a, b in zip(distances, distances[1:])) and distances[-1] < 1e-9
+    assert (
+        all(b < a for a, b in zip(distances, distances[1:], strict=False)) and distances[-1] < 1e-9
+    )
 
 
 def test_moment_jacobians_of_order_4_are_the_exact_derivatives():

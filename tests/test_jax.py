@@ -50,7 +50,7 @@ def test_values_and_gradients_match_jax_on_its_own(spot):
     w = jnp.asarray(np.random.default_rng(1).normal(size=14))
     ours = mass_properties(v, f, 2.5)
     theirs = reference(jnp.asarray(v), f, 2.5)
-    for a, b in zip(ours, theirs):
+    for a, b in zip(ours, theirs, strict=True):
         np.testing.assert_allclose(a, b, rtol=1e-11, atol=1e-14)
     g = jax.grad(lambda x: loss(mass_properties(x, f, 2.5), w))(jnp.asarray(v))
     h = jax.grad(lambda x: loss(reference(x, f, 2.5), w))(jnp.asarray(v))

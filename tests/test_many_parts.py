@@ -251,7 +251,7 @@ def test_a_mesh_placed_by_many_nodes_equals_the_same_scene_copied(tmp_path):
     # (half an ulp of 5 is 4.4e-16 of the box): the two agree to a few of those
     assert_same_body(a, b, rtol=4e-15)
     assert [p["name"] for p in a["parts"]] == [p["name"] for p in b["parts"]]
-    for p, q in zip(a["parts"], b["parts"]):
+    for p, q in zip(a["parts"], b["parts"], strict=True):
         assert p["bounds"] == q["bounds"] and p["faces"] == q["faces"] == 12
         assert_same_body(p, q, rtol=4e-15)
     # the volumes are the box's times |det| of each map: 1 1 1 3 0.375 1 1, each map's
@@ -276,7 +276,9 @@ def components_3mf(path, shared: bool) -> None:
     maps = ["1 0 0 0 1 0 0 0 1 0 0 0", "0 1 0 -1 0 0 0 0 1 3 0 0", "-1 0 0 0 2 0 0 0 1 0 5 0"]
     ids = [1, 1, 1] if shared else [1, 2, 3]
     objects = "".join(f'<object id="{i}" type="model">{mesh}</object>' for i in sorted(set(ids)))
-    components = "".join(f'<component objectid="{i}" transform="{m}"/>' for i, m in zip(ids, maps))
+    components = "".join(
+        f'<component objectid="{i}" transform="{m}"/>' for i, m in zip(ids, maps, strict=True)
+    )
     model = (
         '<?xml version="1.0" encoding="UTF-8"?><model unit="millimeter" '
         'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"><resources>'
@@ -335,7 +337,7 @@ def test_real_instanced_files_equal_their_expansion(name):
     flat = massprop.mass_properties(mesh, parts=True).to_dict()
     assert_same_body(placed, flat, rtol=1e-14)
     assert [p["name"] for p in placed["parts"]] == [q.name for q in mesh.parts]
-    for p, q in zip(placed["parts"], flat["parts"]):
+    for p, q in zip(placed["parts"], flat["parts"], strict=True):
         assert p["faces"] == q["faces"] and p["bounds"] == q["bounds"]
         assert_same_body(p, q, rtol=1e-14)
 

@@ -37,7 +37,9 @@ def closed_copy(v: np.ndarray, f: np.ndarray, how: str) -> tuple[np.ndarray, np.
         if how == "centroid":
             c = len(v)
             v = np.vstack([v, v[ring[0]] + (v[ring] - v[ring[0]]).mean(axis=0)])
-            faces.append(np.array([[b, a, c] for a, b in zip(ring, np.roll(ring, -1))]))
+            faces.append(
+                np.array([[b, a, c] for a, b in zip(ring, np.roll(ring, -1), strict=True)])
+            )
         else:
             faces.append(
                 np.array([[ring[0], ring[k + 1], ring[k]] for k in range(1, len(ring) - 1)])

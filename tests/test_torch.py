@@ -49,7 +49,7 @@ def test_values_and_gradients_match_torch_on_its_own(spot):
     x = torch.tensor(v, dtype=torch.float64, requires_grad=True)
     y = torch.tensor(v, dtype=torch.float64, requires_grad=True)
     ours, theirs = mass_properties(x, f, 2.5), reference(y, f, 2.5)
-    for a, b in zip(ours, theirs):
+    for a, b in zip(ours, theirs, strict=True):
         np.testing.assert_allclose(a.detach(), b.detach(), rtol=1e-11, atol=1e-14)
     loss(ours, w).backward()
     loss(theirs, w).backward()

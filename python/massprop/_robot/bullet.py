@@ -150,7 +150,7 @@ def _from_shapes(link: Link, rot: np.ndarray, com: np.ndarray, mass: float) -> n
         if np.array_equal(r, np.eye(3)) and not np.any(t):
             return b.inertia(mass)
     if children:
-        lows, highs = zip(*(b.placed(r, t) for r, t, b in children))
+        lows, highs = zip(*(b.placed(r, t) for r, t, b in children), strict=True)
         half = (np.max(highs, axis=0) - np.min(lows, axis=0)) / 2
     else:
         half = np.zeros(3)

@@ -202,7 +202,7 @@ def euler_matrix(angles: tuple[float, float, float], seq: str) -> np.ndarray:
     """MuJoCo's ``euler`` with ``<compiler eulerseq>``: lower-case axes rotate with the
     frame (intrinsic, multiplied on the right), upper-case stay fixed (on the left)."""
     out = np.eye(3)
-    for a, axis in zip(angles, seq):
+    for a, axis in zip(angles, seq, strict=True):
         r = {"x": _rx, "y": _ry, "z": _rz}[axis.lower()](a)
         out = out @ r if axis.islower() else r @ out
     return out

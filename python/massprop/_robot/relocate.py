@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import xml.etree.ElementTree as ET
-from typing import Callable
+from collections.abc import Callable
 
 #: an edit: start, end, replacement
 Edit = tuple[int, int, str]

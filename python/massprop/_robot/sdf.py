@@ -116,7 +116,9 @@ def _inertial(link: ET.Element, name: str) -> Optional[Authored]:
     mass = _value(e, "mass", f"{what} mass", 1.0)  # SDFormat's default mass is 1
     keys = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
     defaults = (1.0, 0.0, 0.0, 1.0, 0.0, 1.0)
-    six = tuple(_value(e, f"inertia/{k}", f"{what} {k}", d) for k, d in zip(keys, defaults))
+    six = tuple(
+        _value(e, f"inertia/{k}", f"{what} {k}", d) for k, d in zip(keys, defaults, strict=True)
+    )
     written = tensor(*six)
     return Authored.of(mass, com, written, six, "sdf", rot, rotated, e, "the SDF")
 

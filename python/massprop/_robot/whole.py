@@ -42,7 +42,7 @@ def total(column: str, links: list[Link], inertials: list[tuple[Optional[Rigid],
     placed = True
     left_out: dict[str, str] = {}
     masses: dict[str, float] = {}
-    for link, (r, why) in zip(links, inertials):
+    for link, (r, why) in zip(links, inertials, strict=True):
         if r is None:
             left_out[link.name] = why
             continue

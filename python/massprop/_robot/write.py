@@ -107,6 +107,7 @@ class Editor:
             for k, v in zip(
                 ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
                 (w[0, 0], w[0, 1], w[0, 2], w[1, 1], w[1, 2], w[2, 2]),
+                strict=True,
             ):
                 tag = _set_attr(tag, k, exact_number(v))
             self._edit(link, s.start, s.tag_end, tag)
@@ -117,6 +118,7 @@ class Editor:
             for k, v in zip(
                 ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"),
                 (w[0, 0], w[0, 1], w[0, 2], w[1, 1], w[1, 2], w[2, 2]),
+                strict=True,
             ):
                 e = inertia.find(k)
                 if e is None:

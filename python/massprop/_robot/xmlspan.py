@@ -68,7 +68,7 @@ def locate(root: ET.Element, text: str) -> dict[int, Span]:
             f"could not map the elements to the text ({len(elements)} parsed, "
             f"{len(found)} tags found)"
         )
-    return {id(e): s for e, s in zip(elements, found)}
+    return {id(e): s for e, s in zip(elements, found, strict=True)}
 
 
 def indent_at(text: str, at: int) -> str:
