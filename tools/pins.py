@@ -1,7 +1,7 @@
 """The Python tool and test dependencies, pinned in one place.
 
 pyproject.toml says *what* the project needs (its build requirements, its dependencies and
-the ``lint``, ``test`` and ``bench`` extras, with the ranges a user may install); this
+the ``lint``, ``test``, ``dist`` and ``bench`` dependency groups, with the ranges); this
 script turns that into the exact versions that ``make`` installs, kept in
 ``pins/python.txt`` (every distribution of the environment, transitive ones included), and
 checks that an environment holds nothing else.
@@ -39,7 +39,7 @@ def canonical(name: str) -> str:
 def groups() -> dict[str, list[str]]:
     """The requirement strings of each group, from pyproject.toml."""
     project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
-    extras = project["project"]["optional-dependencies"]
+    extras = project["dependency-groups"]
     # setuptools comes with every venv at the interpreter's version; pinning it keeps the
     # build environment equal to the test one (torch needs a newer one)
     build = [*project["build-system"]["requires"], *project["project"]["dependencies"]]
@@ -47,6 +47,7 @@ def groups() -> dict[str, list[str]]:
         "build": [*build, "setuptools"],
         "lint": extras["lint"],
         "test": extras["test"],
+        "dist": extras["dist"],
         "bench": extras["bench"],
     }
 
@@ -109,8 +110,8 @@ def freeze(venv: str) -> int:
     print(
         f"# Every Python distribution that `make` installs, at its exact version.\n"
         f"# Made by `make update-pins` on {date.today().isoformat()} from the groups of\n"
-        f"# tools/pins.py (pyproject.toml's build requirements and its lint, test and bench\n"
-        f"# extras), resolved for CPython {python} on Linux x86_64; to move one pin,\n"
+        f"# tools/pins.py (pyproject.toml's build requirements and its lint, test, dist and\n"
+        f"# bench groups), resolved for CPython {python} on Linux x86_64; to move one pin,\n"
         f"# edit its line and run `make test`."
     )
     print("\n".join(lines))

@@ -264,3 +264,6 @@ export function toTable(
   p: MassProperties | { parts: Part[] },
   options?: { reportUnits?: string | null; digits?: boolean; ascii?: boolean },
 ): Table;
+
+/** The version of massprop this package is (its core's, as `massprop --version`). */
+export const version: string;

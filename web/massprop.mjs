@@ -30,6 +30,10 @@ async function instantiate() {
 
 const api = bind(await instantiate());
 
+/** The version of massprop this package is (its core's: the Python package and the
+ * Rust crate of the same version give the same bits). */
+export const version = api.catalogue().version;
+
 /**
  * Mass properties of the solid (or shell) a mesh file's bytes describe.
  * @param {Uint8Array|ArrayBuffer} bytes the file

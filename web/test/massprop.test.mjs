@@ -6,7 +6,7 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import path from "node:path";
 
-import { massProperties, check, toTable, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
+import { massProperties, check, toTable, version, MassPropError, MeshError, MeshFormatError } from "../massprop.mjs";
 import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 
@@ -167,4 +167,10 @@ test("densities per part and a default, as the Python package's", () => {
     /mass sets one body's mass; it cannot go with perPart \(give a mass per part: mass: \{part: value\}\)/);
   assert.throws(() => massProperties(readFileSync(file), { name: "hammer.ply", mass: 2, density: 3 }),
     /mass sets the density: give mass or density, not both/);
+});
+
+test("the package's version is the core's, Cargo.toml's one", () => {
+  const cargo = readFileSync(path.join(root, "Cargo.toml"), "utf8");
+  const [, want] = cargo.match(/^\[workspace\.package\]\nversion = "([^"]+)"/m);
+  assert.equal(version, want);
 });

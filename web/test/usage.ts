@@ -1,7 +1,7 @@
 // Compiled (not run) by types.test.mjs: the README's uses of the package type-check
 // against massprop.d.ts.
 import {
-  massProperties, check, moments, equivalentBox, equivalentEllipsoid, toUrdf, toSdf, toMjcf, toTable,
+  massProperties, check, moments, equivalentBox, equivalentEllipsoid, toUrdf, toSdf, toMjcf, toTable, version,
   MassPropError, MeshError, type MassProperties, type Table, type Vec3,
 } from "../massprop.mjs";
 
@@ -14,6 +14,7 @@ const size: Vec3 = equivalentBox(bytes, { unit: "mm", match: "mass" }).size;
 const semi: Vec3 = equivalentEllipsoid(bytes).semi_axes;
 const m4: number = moments(bytes, 4, "centroid").moments[0][3];
 const closed: boolean = check(bytes, { name: "part.stl" }).closed;
+const release: string = version;
 try {
   massProperties(bytes);
 } catch (e) {

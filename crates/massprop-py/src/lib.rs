@@ -45,7 +45,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MassPropError", py.get_type::<errors::MassPropError>())?;
     m.add("MeshError", py.get_type::<errors::MeshError>())?;
     m.add("MeshFormatError", py.get_type::<errors::MeshFormatError>())?;
-    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("__version__", massprop::VERSION)?;
     m.add_class::<properties::MassProperties>()?;
     m.add_class::<bounds::Uncertainty>()?;
     // one record, under the names results have always used

@@ -480,7 +480,7 @@ fn json_value(text: &[u8], what: &str) -> Result<Value, Error> {
         .map_err(|e| Error::InvalidArgument(format!("{what}: {e}")))
 }
 
-/// What the page's choices are made of: `{"ok": {"units": [[symbol, metres]],
+/// What the page's choices are made of: `{"ok": {"version": "0.1.0", "units": [[symbol, metres]],
 /// "materials": [[name, kg/m³, source]], "extensions": [...], "colors": {"axes",
 /// "boundary", "primitive"}}}` (the overlays' colours). Returns the answer's length.
 #[no_mangle]
@@ -500,6 +500,7 @@ pub extern "C" fn massprop_catalogue() -> usize {
     answer(Value::map([(
         "ok",
         Value::map([
+            ("version", massprop::VERSION.into()),
             ("units", Value::List(units)),
             ("materials", Value::List(materials)),
             ("extensions", Value::List(extensions)),

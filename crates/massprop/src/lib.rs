@@ -74,3 +74,16 @@ pub use mesh::units::LengthUnit;
 pub use mesh::{FaceIndex, Mesh, MeshView, Part};
 pub use surface::report::CheckReport;
 pub use surface::solid::{Repairs, SolidOptions};
+
+/// The version of massprop: this crate's, which the Python package (`massprop
+/// --version`, `massprop.__version__`) and the JavaScript package (`version`) report too.
+///
+/// ```
+/// assert_eq!(massprop::VERSION.split('.').count(), 3);
+/// ```
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+// the crate's README (its page on crates.io) is tested as the docs are
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
