@@ -16,6 +16,7 @@ from ._core import __version__ as __version__
 from ._core import simd_path as simd_path
 from ._core import Uncertainty as Uncertainty
 from ._batch import batch as batch
+from ._examples import example as example
 from ._gradients import Gradients as Gradients
 from ._gradients import Motions as Motions
 from ._gradients import gradients as gradients

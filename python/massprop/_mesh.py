@@ -131,9 +131,12 @@ MeshLike = Union[Mesh, "tuple[Any, Any]", Any]
 
 
 def as_arrays(mesh: MeshLike) -> tuple[FloatArray, IndexArray]:
-    """The (vertices, faces) arrays of a Mesh, a ``(vertices, faces)`` pair, or any object
+    """The (vertices, faces) arrays of a Mesh, a ``(vertices, faces)`` pair, any object
     with ``.vertices`` and ``.faces`` (a ``trimesh.Trimesh``, say), without copying where
-    the dtypes allow."""
+    the dtypes allow, or of a mesh file's path (``str`` or ``os.PathLike``, read by
+    :func:`load`), so that every function taking a mesh takes a file as well."""
+    if isinstance(mesh, (str, os.PathLike)):
+        mesh = load(mesh)
     if isinstance(mesh, Mesh):
         return mesh.vertices, mesh.faces
     if isinstance(mesh, tuple) and len(mesh) == 2:

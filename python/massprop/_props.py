@@ -31,7 +31,8 @@ __all__ = ["check", "mass_properties", "moments", "moments_with_warnings", "view
 
 
 def check(mesh: MeshLike, *, weld_tolerance: float = 0.0) -> CheckReport:
-    """Checks that a mesh is the closed, outward surface of a solid.
+    """Checks that a mesh (a Mesh, mesh-like arrays or a file's path) is the closed,
+    outward surface of a solid.
 
     ``ok`` is true when the solid's mass properties are well defined as given: the
     surface is ``closed`` (a closed cycle: every edge is run as often in one direction as
@@ -183,8 +184,8 @@ def moments(
 
     Parameters
     ----------
-    mesh : Mesh or mesh-like
-        The closed, outward surface of a solid.
+    mesh : Mesh, mesh-like or path
+        The closed, outward surface of a solid (a file's path is read by :func:`load`).
     order : int
         Highest total degree, 0 to 40.
     about : "origin", "centroid" or (3,) float

@@ -1,6 +1,6 @@
 """The ``massprop`` command: ``props``, ``parts``, ``moments``, ``fit``, ``check``, ``view``,
-``report``, ``batch``, ``doctor`` and ``fill`` (``urdf-fill``), one module each; the flags
-they share are in ``_flags`` and the text they print in ``_text``.
+``report``, ``batch``, ``doctor``, ``fill`` (``urdf-fill``) and ``examples``, one module
+each; the flags they share are in ``_flags`` and the text they print in ``_text``.
 
 Units: with ``--unit`` (or a unit the file declares: glTF, 3MF) every figure is SI
 (m, kg, kg*m^2) and ``--density`` is kg/m^3; otherwise figures are in mesh units.
@@ -19,7 +19,19 @@ from typing import Any, Optional
 
 from .._core import MassPropError, __version__, parse_report_units
 from .._units import MATERIALS, UNITS
-from . import batch, check, doctor, fill, fit, moments, parts, picture, props, urdf_fill
+from . import (
+    batch,
+    check,
+    doctor,
+    examples,
+    fill,
+    fit,
+    moments,
+    parts,
+    picture,
+    props,
+    urdf_fill,
+)
 from ._flags import request, validate
 
 EPILOG = (
@@ -29,7 +41,7 @@ EPILOG = (
 )
 
 #: The subcommands, in the order ``--help`` lists them.
-COMMANDS = (props, parts, moments, fit, picture, batch, doctor, fill, urdf_fill, check)
+COMMANDS = (props, parts, moments, fit, picture, batch, doctor, fill, urdf_fill, check, examples)
 
 
 def parser() -> tuple[argparse.ArgumentParser, dict[str, argparse.ArgumentParser]]:
@@ -54,6 +66,8 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
         return doctor.checked(args)
     if args.command == "fill":
         return fill.checked(args)
+    if args.command == "examples":
+        return {}
     if args.body:
         out = request(args)
     else:

@@ -1,0 +1,1 @@
+../../../../data/robots/urdf_tutorial/package.xml

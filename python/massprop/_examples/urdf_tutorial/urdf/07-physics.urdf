@@ -1,0 +1,1 @@
+../../../../../data/robots/urdf_tutorial/urdf/07-physics.urdf
