@@ -14,7 +14,7 @@ PINS := pins/python.txt
 # the requirements of pyproject.toml's groups (one a line), installed under the pins
 REQUIREMENTS = -r <(python3 tools/pins.py requirements $(1))
 
-.PHONY: toolchain web web-test web-test-fast web-test-integration run test test-fast \
+.PHONY: dist dist-test toolchain web web-test web-test-fast web-test-integration run test test-fast \
 	test-integration build lint rust-test py-test py-test-fast py-test-integration bench \
 	fuzz clean update-pins
 
@@ -30,7 +30,7 @@ $(STAMP): pyproject.toml $(PINS) tools/pins.py
 # the check comes once every group is installed: a moved pin of a test dependency is
 # installed here, after the build tools
 $(TEST_STAMP): $(STAMP)
-	$(PIP) install -c $(PINS) $(call REQUIREMENTS,test)
+	$(PIP) install -c $(PINS) $(call REQUIREMENTS,test dist)
 	$(PY) tools/pins.py check
 	bash tools/ensure-chromium.sh
 	touch $(TEST_STAMP)
@@ -97,12 +97,34 @@ web-test-fast: web build $(TEST_STAMP) web/node_modules/.package-lock.json
 web-test-integration: web build $(TEST_STAMP) web/node_modules/.package-lock.json
 	cd web && bash ../tools/node-test.sh $(WEB_INTEGRATION)
 
+# the three packages a user installs, into dist/: the sdist and one abi3 wheel (its
+# manylinux tag checked by maturin's own auditwheel check, never renamed), the npm tarball
+# and the crate; the version is Cargo.toml's [workspace.package] one, in all three
+DIST := dist
+VERSION = $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -1)
+MANYLINUX := manylinux_2_34
+
+dist: build web
+	rm -rf $(DIST) && mkdir -p $(DIST)
+	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin build \
+		--release -q --auditwheel check --compatibility $(MANYLINUX) -o $(DIST)
+	$(VENV)/bin/maturin sdist -o $(DIST)
+	node tools/dist/npm-package.mjs $(DIST)
+	cargo package --locked -q -p massprop --allow-dirty --no-verify
+	cp target/package/massprop-$(VERSION).crate $(DIST)/
+	@ls -l $(DIST)
+
+# the packages installed as users install them, with no source tree and no Rust
+# toolchain beside the wheel: tools/dist/dist_test.py says each step
+dist-test: dist $(TEST_STAMP)
+	$(PY) tools/dist/dist_test.py $(DIST)
+
 test-fast: rust-test py-test-fast web-test-fast
 
 test-integration: py-test-integration web-test-integration
 
 test: export MASSPROP_REQUIRE_ALL := 1
-test: lint test-fast test-integration
+test: lint test-fast test-integration dist-test
 
 # refreshes every pin (the newest versions pyproject.toml's ranges allow, resolved together
 # in a scratch venv), then runs the suite; review `git diff pins/` and commit both. To move
@@ -110,7 +132,7 @@ test: lint test-fast test-integration
 # the channel in rust-toolchain.toml; npm's are moved by `npm install PKG@VERSION` in web/.
 update-pins:
 	rm -rf .venv-pins && python3 -m venv .venv-pins
-	.venv-pins/bin/pip --disable-pip-version-check -q install $(call REQUIREMENTS,build lint test bench)
+	.venv-pins/bin/pip --disable-pip-version-check -q install $(call REQUIREMENTS,build lint test dist bench)
 	python3 tools/pins.py freeze .venv-pins > $(PINS).new && mv $(PINS).new $(PINS)
 	rm -rf .venv-pins
 	$(MAKE) test
