@@ -30,6 +30,7 @@ const handlers = {
     }
     $("file").accept = catalogue.extensions.map((e) => `.${e}`).join(",");
     $("formats").textContent = catalogue.extensions.join(", ");
+    $("version").textContent = catalogue.version;
     setState("idle");
   },
   stage({ id, text }) {

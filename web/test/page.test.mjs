@@ -130,6 +130,12 @@ test("a broken file shows its error, naming it", { skip }, async () => {
   assert.equal(await tab.isHidden("#results"), true);
 });
 
+test("the page shows its version, the core's", { skip }, async () => {
+  const cargo = readFileSync(path.join(web, "..", "Cargo.toml"), "utf8");
+  const [, want] = cargo.match(/^\[workspace\.package\]\nversion = "([^"]+)"/m);
+  assert.equal(await tab.textContent("#version"), want);
+});
+
 test("a unit and a material: the figures in mm and g, SI in the JSON, snippets, the screenshot", { skip }, async () => {
   await tab.selectOption("#unit", "mm");
   await tab.selectOption("#material", "pla");
