@@ -21,17 +21,16 @@
 //! bound within a small factor of the actual error.
 use crate::body::inertia::MassProperties;
 use crate::kernels::moments::Region;
+use crate::kernels::reference::{reference_sums, reference_sums_of, ReferenceSums, PAIRS};
+use crate::kernels::simd::Isa;
 use crate::mesh::frame::exact_origin;
 use crate::mesh::{FaceIndex, MeshView};
-use crate::numeric::accumulate::{det3_dd, two_prod, Sum2};
+use crate::numeric::accumulate::{two_prod, Sum2};
 
 /// The unit roundoff of f64, `2⁻⁵³`.
 const U: f64 = f64::EPSILON / 2.0;
 
 pub use crate::body::uncertainty::ErrorBounds;
-
-/// The pairs `(p, q)` of the second moments, in the order xx, xy, xz, yy, yz, zz.
-const PAIRS: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
 
 /// The integrals of a solid per unit density in mesh units about an exact origin, in
 /// double-double, with bounds on their own errors.
@@ -48,8 +47,9 @@ pub struct Reference {
 impl Reference {
     /// Integrates `mesh` (turned over when `flip`) face by face in double-double.
     pub fn of<I: FaceIndex>(mesh: &MeshView<'_, I>, flip: bool) -> Reference {
-        let faces = (0..mesh.face_count()).map(|f| mesh.triangle(f));
-        Self::of_triangles(exact_origin(mesh), mesh.face_count(), faces, flip)
+        let o = exact_origin(mesh);
+        let sums = reference_sums(Isa::active(), mesh, o);
+        Self::from_sums(o, mesh.face_count(), sums, flip)
     }
 
     /// As [`Reference::of`], of `n` triangles about `o`, an origin the shift to is
@@ -60,41 +60,12 @@ impl Reference {
         triangles: impl Iterator<Item = [[f64; 3]; 3]>,
         flip: bool,
     ) -> Reference {
-        let mut m0 = Sum2::default();
-        let mut m1 = [Sum2::default(); 3];
-        let mut m2 = [Sum2::default(); 6];
-        let mut abs = [0.0f64; 3];
-        for t in triangles {
-            // exact: see `exact_origin`
-            let w: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|k| t[i][k] - o[k]));
-            let det = det3_dd(w[0], w[1], w[2]);
-            let d = abs_det(&w);
-            let rho: f64 = w
-                .iter()
-                .map(|p| p.iter().fold(0.0f64, |m, x| m.max(x.abs())))
-                .sum();
-            abs[0] += d;
-            abs[1] += d * rho;
-            abs[2] += 2.0 * d * rho * rho;
-            m0.merge(det);
-            let s: [Sum2; 3] = std::array::from_fn(|k| {
-                let mut x = Sum2::new(w[0][k]);
-                x.add(w[1][k]);
-                x.add(w[2][k]);
-                x.normalized()
-            });
-            for k in 0..3 {
-                m1[k].merge(det * s[k]);
-            }
-            for (j, &(p, q)) in PAIRS.iter().enumerate() {
-                let mut x = s[p] * s[q];
-                for corner in &w {
-                    let (h, l) = two_prod(corner[p], corner[q]);
-                    x.merge(Sum2 { hi: h, lo: l });
-                }
-                m2[j].merge(det * x.normalized());
-            }
-        }
+        Self::from_sums(o, n, reference_sums_of(Isa::active(), o, triangles), flip)
+    }
+
+    /// The reference of the running sums of `n` faces.
+    fn from_sums(o: [f64; 3], n: usize, sums: ReferenceSums, flip: bool) -> Reference {
+        let ReferenceSums { m0, m1, m2, abs } = sums;
         let sign = if flip { -1.0 } else { 1.0 };
         let scale = |x: Sum2, d: f64| (x / Sum2::new(d)).mul_f64(sign);
         let n = n as f64;
@@ -243,13 +214,6 @@ impl Reference {
 }
 
 /// The sum of the magnitudes of the six triple products of `a · (b × c)`.
-fn abs_det(w: &[[f64; 3]; 3]) -> f64 {
-    let [a, b, c] = w.map(|p| p.map(f64::abs));
-    a[0] * (b[1] * c[2] + b[2] * c[1])
-        + a[1] * (b[2] * c[0] + b[0] * c[2])
-        + a[2] * (b[0] * c[1] + b[1] * c[0])
-}
-
 /// Bounds on the principal moments and axes of `p` given entrywise bounds on its
 /// tensor's error: Weyl and Ostrowski for the moments, Davis–Kahan for the axes, from
 /// the residual `R = J Q − Q Λ` of the returned frame and `η = ‖QᵀQ − I‖`.

@@ -5,4 +5,5 @@ pub(crate) mod general;
 pub(crate) mod low_order;
 pub mod moments;
 pub mod monomials;
+pub(crate) mod reference;
 pub mod simd;

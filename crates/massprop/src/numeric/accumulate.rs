@@ -59,8 +59,8 @@ pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
 /// `a · (b × c)` as a double-double: the six triple products are formed exactly to
 /// second order, so the result is right to ~1 ulp however much the terms cancel (thin
 /// bodies far from the local origin, long slivers). Scalar: the reference the vector
-/// kernels are tested against, and the error bounds' reference pass.
-#[inline(always)]
+/// kernels are tested against (`kernels::reference` forms it per lane).
+#[cfg(test)]
 pub(crate) fn det3_dd(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> Sum2 {
     let mut s = Sum2::default();
     let mut term = |x: f64, y: f64, z: f64| {
