@@ -1,6 +1,7 @@
 """The performance targets of the checked path, each measured in this run and printed
 with "met" or "not met": the checked path against the unchecked kernel at every size,
-small meshes against libigl, the command line, batch runs over a generated dataset, and
+small meshes against libigl, the certified bounds against the checked call, a thin body
+against a thick one, the command line, batch runs over a generated dataset, and
 the cost per triangle from 1 k to 10 M triangles.
 
     python bench/targets.py     # or: make bench (after the other benchmarks)
@@ -92,6 +93,42 @@ def checked_against_unchecked() -> None:
                 f"{g[1] / c[1]:.2f}x libigl's speed",
                 c[1] <= 2 * g[1],
             )
+
+
+def call(v: np.ndarray, f: np.ndarray, **options: Any) -> Callable[[], Any]:
+    """``mass_properties`` of one mesh with ``options``, to be timed."""
+    return lambda: massprop.mass_properties((v, f), **options)
+
+
+def bounds_and_thin_parts() -> None:
+    """The double-double pass: error_bounds=True within 1.5x of the checked call from 1 k
+    to 10 M triangles, and a body past the thin-part threshold (the noisy blob, whose
+    determinants cancel: Σ|det| = 9.3 V) within 3x of one below it (1 % noise)."""
+    print("\n## Certified bounds against the checked call (torus), ms: min / median / max\n")
+    print("| triangles | checked | error_bounds=True | bounds / checked |")
+    print("| ---: | ---: | ---: | ---: |")
+    for n in (1_000, 10_000, 200_000, 2_000_000, 10_000_000):
+        v, f = torus(n)
+        runs = RUNS if n < 2_000_000 else max(3, RUNS // (2 + n // 2_000_000))
+        c = spread(call(v, f), runs)
+        b = spread(call(v, f, error_bounds=True), runs)
+        ratio = b[1] / c[1]
+        print(f"| {len(f)} | {ms(c)} | {ms(b)} | {ratio:.2f}x |")
+        verdict(
+            f"error bounds within 1.5x of the checked call, {len(f)} triangles",
+            f"{ratio:.2f}x",
+            ratio <= 1.5,
+        )
+    print("\n## Past the thin-part threshold, 2 M triangles, unchecked, ms\n")
+    print("| torus | time |")
+    print("| --- | ---: |")
+    times = {}
+    for label, noise in (("1 % noise (below the threshold)", 0.01), ("5 % noise (past it)", 0.05)):
+        v, f = torus(2_000_000, noise)
+        times[noise] = spread(call(v, f, check=False), RUNS)
+        print(f"| {label} | {ms(times[noise])} |")
+    ratio = times[0.05][1] / times[0.01][1]
+    verdict("a thin body within 3x of one below the threshold, 2 M", f"{ratio:.2f}x", ratio <= 3)
 
 
 def wall(cmd: list[str], runs: int = RUNS) -> tuple[float, float, float]:
@@ -233,6 +270,7 @@ def main() -> None:
         f"{massprop.simd_path()}, {RUNS} runs per figure"
     )
     checked_against_unchecked()
+    bounds_and_thin_parts()
     with tempfile.TemporaryDirectory() as folder:
         command_line(folder)
         batch_runs(folder)
