@@ -178,3 +178,34 @@ def test_a_planted_error_is_covered_and_measured():
     assert massprop.mass_properties((v, f)).error_bounds is None
     shell = massprop.mass_properties((v, f), mode="shell", thickness=0.01, error_bounds=True)
     assert shell.error_bounds is None
+
+
+@pytest.mark.parametrize("inside_out", [False, True])
+def test_a_thin_body_asking_for_bounds_has_the_bits_of_one_that_does_not(inside_out):
+    # a thin body's moments come from the double-double pass; asking for the bounds
+    # makes that pass once and shares it, which must not change a bit (inside out: the
+    # turned-over surface's reference, through the prepared path)
+    v, f = bracket(thickness=0.05)
+    v = v + [1e4, -3e3, 7.0]
+    if inside_out:
+        f = f[:, ::-1].copy()
+    d = np.einsum(
+        "ij,ij->i", v[f[:, 0]] - v.mean(0), np.cross(v[f[:, 1]] - v.mean(0), v[f[:, 2]] - v.mean(0))
+    )
+    assert np.abs(d).sum() > 8 * abs(d.sum())  # past the thin-part threshold
+    plain = massprop.mass_properties((v, f), density=2700.0)
+    bounded = massprop.mass_properties((v, f), density=2700.0, error_bounds=True)
+    assert bounded.error_bounds is not None and plain.error_bounds is None
+    assert plain.volume > 0 and bool(plain.warnings) == inside_out == bool(bounded.warnings)
+    pairs = [(plain, bounded)]
+    if not inside_out:  # and unchecked, the caller vouching for the surface
+        pairs.append(
+            (
+                massprop.mass_properties((v, f), density=2700.0, check=False),
+                massprop.mass_properties((v, f), density=2700.0, check=False, error_bounds=True),
+            )
+        )
+    for p, q in pairs:
+        a, b = p.to_dict(), q.to_dict()
+        for key in ("volume", "mass", "center_of_mass", "inertia", "principal_moments"):
+            assert a[key] == b[key], key

@@ -194,13 +194,16 @@ fn integrate_as_given<I: FaceIndex>(
     region: Region,
 ) -> Result<UnitGeometry> {
     let shell = region == Region::Surface;
+    // made once: the bounds' reference is also a thin body's integral
+    let reference =
+        (req.error_bounds && !shell && req.properties).then(|| Reference::of(mesh, false));
     let props = req
         .properties
         .then(|| {
             if shell {
                 MassProperties::of_shell(mesh, 1.0)
             } else {
-                MassProperties::from_mesh_unchecked(mesh, 1.0)
+                MassProperties::from_mesh_unchecked_with(mesh, 1.0, reference.as_ref())
             }
         })
         .transpose()?;
@@ -210,8 +213,7 @@ fn integrate_as_given<I: FaceIndex>(
     };
     Ok(UnitGeometry {
         sensitivity,
-        reference: (req.error_bounds && !shell && req.properties)
-            .then(|| Reference::of(mesh, false)),
+        reference,
         report: shell.then(|| check_welded(mesh, req.solid.weld_tolerance)),
         props,
         moments: req
@@ -225,9 +227,15 @@ fn integrate_as_given<I: FaceIndex>(
 /// A solid under the surface policies: checked and prepared once, then integrated.
 fn integrate_prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Result<UnitGeometry> {
     let prep = prepare(mesh, &req.solid)?;
+    // the surface the properties integrate, made once (see `integrate_as_given`)
+    let reference = match (req.error_bounds && req.properties, &prep.mesh) {
+        (false, _) => None,
+        (true, Some(fixed)) => Some(Reference::of(&fixed.try_view()?, false)),
+        (true, None) => Some(Reference::of(mesh, prep.negate)),
+    };
     let mut props = req
         .properties
-        .then(|| MassProperties::of_prepared(mesh, &prep, 1.0))
+        .then(|| MassProperties::of_prepared_with(mesh, &prep, 1.0, reference.as_ref()))
         .transpose()?;
     // an assembly names its overlapping parts itself
     let overlaps = if req.parts.active() {
@@ -246,11 +254,6 @@ fn integrate_prepared<I: FaceIndex>(mesh: &MeshView<'_, I>, req: &Request) -> Re
             let m = Moments::of_mesh(mesh, n, Region::Solid)?;
             Some(if prep.negate { m.flipped() } else { m })
         }
-    };
-    let reference = match (req.error_bounds && req.properties, &prep.mesh) {
-        (false, _) => None,
-        (true, Some(fixed)) => Some(Reference::of(&fixed.try_view()?, false)),
-        (true, None) => Some(Reference::of(mesh, prep.negate)),
     };
     let sensitivity = match (&props, &prep.mesh, req.input_precision) {
         (_, _, None) | (None, _, _) => None,

@@ -100,10 +100,22 @@ impl MassProperties {
         prep: &Prepared,
         density: f64,
     ) -> Result<Self> {
+        Self::of_prepared_with(mesh, prep, density, None)
+    }
+
+    /// [`MassProperties::of_prepared`], given the double-double reference of the
+    /// surface it integrates (as `prepared_reference` makes it) when the caller has one:
+    /// a thin body takes its moments from it instead of making it again.
+    pub(crate) fn of_prepared_with<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        prep: &Prepared,
+        density: f64,
+        reference: Option<&Reference>,
+    ) -> Result<Self> {
         let w = prep.warnings.clone();
         let mut p = match &prep.mesh {
-            Some(m) => Self::integrate(&m.try_view()?, density, false, w)?,
-            None => Self::integrate(mesh, density, prep.negate, w)?,
+            Some(m) => Self::integrate(&m.try_view()?, density, false, w, reference)?,
+            None => Self::integrate(mesh, density, prep.negate, w, reference)?,
         };
         p.repairs = prep.repairs.clone();
         Ok(p)
@@ -125,15 +137,29 @@ impl MassProperties {
     /// Integrates without any topology check: the caller vouches that the mesh is the
     /// closed, outward boundary of a solid (otherwise the numbers depend on the origin).
     pub fn from_mesh_unchecked<I: FaceIndex>(mesh: &MeshView<'_, I>, density: f64) -> Result<Self> {
-        validate_density(density)?;
-        Self::integrate(mesh, density, false, Vec::new())
+        Self::from_mesh_unchecked_with(mesh, density, None)
     }
 
+    /// [`MassProperties::from_mesh_unchecked`], given `Reference::of(mesh, false)` when
+    /// the caller has it (see [`MassProperties::of_prepared_with`]).
+    pub(crate) fn from_mesh_unchecked_with<I: FaceIndex>(
+        mesh: &MeshView<'_, I>,
+        density: f64,
+        reference: Option<&Reference>,
+    ) -> Result<Self> {
+        validate_density(density)?;
+        Self::integrate(mesh, density, false, Vec::new(), reference)
+    }
+
+    /// `reference`, when given, is `Reference::of(mesh, flip)`: the moments of a thin
+    /// body are read from it (its values are exactly those of `Reference::of(mesh,
+    /// false)` with the sign of `flip`, rounding being symmetric).
     pub(crate) fn integrate<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         density: f64,
         flip: bool,
         warnings: Vec<String>,
+        reference: Option<&Reference>,
     ) -> Result<Self> {
         if mesh.face_count() == 0 {
             return Err(Error::InvalidMesh("the mesh has no faces".into()));
@@ -146,10 +172,13 @@ impl MassProperties {
             // thin walls: the faces' determinants cancel, and the terms of the first and
             // second moments, each rounded in plain double, would lose as many digits;
             // they are integrated again in double-double
-            let accurate = Reference::of(mesh, false).moments_about(o);
-            for (v, m) in values.iter_mut().zip(accurate) {
-                *v = m.mul_f64(sign);
-            }
+            let accurate = match reference {
+                Some(r) => r.moments_about(o),
+                None => Reference::of(mesh, false)
+                    .moments_about(o)
+                    .map(|m| m.mul_f64(sign)),
+            };
+            values[..accurate.len()].copy_from_slice(&accurate);
         }
         let moments = Moments::from_parts(3, o, Region::Solid, values);
         let size = frame::half_diagonal(mesh);
