@@ -40,6 +40,14 @@ def test_bad_input_and_usage(tmp_path):
         r.returncode == 1
         and "not a URDF (<robot>), SDFormat (<sdf>) or MJCF (<mujoco>)" in r.stderr
     )
+    # an Euler sequence MuJoCo would refuse: named, not a traceback
+    seq = tmp_path / "seq.xml"
+    seq.write_text(
+        '<mujoco><compiler eulerseq="xy"/><worldbody><body euler="0 0 0">'
+        '<inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/></body></worldbody></mujoco>'
+    )
+    r = run("doctor", seq)
+    assert r.returncode == 1 and "<compiler eulerseq='xy'>: expected three of x, y, z" in r.stderr
     # alone in a folder, the URDF's package cannot be found: said, and the links not computed
     alone = tmp_path / "07-physics.urdf"
     shutil.copy(R2D2 / "urdf" / "07-physics.urdf", alone)

@@ -189,9 +189,8 @@ def test_a_thin_body_asking_for_bounds_has_the_bits_of_one_that_does_not(inside_
     v = v + [1e4, -3e3, 7.0]
     if inside_out:
         f = f[:, ::-1].copy()
-    d = np.einsum(
-        "ij,ij->i", v[f[:, 0]] - v.mean(0), np.cross(v[f[:, 1]] - v.mean(0), v[f[:, 2]] - v.mean(0))
-    )
+    c = (v.min(0) + v.max(0)) / 2  # the kernel's local origin: the bounding box's centre
+    d = np.einsum("ij,ij->i", v[f[:, 0]] - c, np.cross(v[f[:, 1]] - c, v[f[:, 2]] - c))
     assert np.abs(d).sum() > 8 * abs(d.sum())  # past the thin-part threshold
     plain = massprop.mass_properties((v, f), density=2700.0)
     bounded = massprop.mass_properties((v, f), density=2700.0, error_bounds=True)

@@ -44,19 +44,24 @@ def test_the_examples_command_copies_every_file_and_refuses_to_overwrite(tmp_pat
     written = sorted(
         Path(line).relative_to(tmp_path / "ex").as_posix() for line in r.stdout.split()
     )
-    assert written == sorted([*SOURCES, "README.md"])
+    assert written == sorted([*SOURCES, "EXAMPLES.md"])
     for name, source in SOURCES.items():
         assert (tmp_path / "ex" / name).read_bytes() == (ROOT / source).read_bytes(), name
     (tmp_path / "ex" / "hammer.ply").write_bytes(b"mine")
     again = cli("examples", tmp_path / "ex")
     assert again.returncode == 1 and again.stdout == ""
-    assert again.stderr.startswith(f"massprop: error: {tmp_path / 'ex'}: already holds README.md")
+    assert again.stderr.startswith(f"massprop: error: {tmp_path / 'ex'}: already holds EXAMPLES.md")
     assert (tmp_path / "ex" / "hammer.ply").read_bytes() == b"mine"  # nothing overwritten
 
 
-def test_the_default_folder_is_massprop_examples(tmp_path):
+def test_the_default_folder_is_massprop_examples_and_a_readme_there_is_no_obstacle(tmp_path):
     assert cli("examples", cwd=tmp_path).returncode == 0
     assert (tmp_path / "massprop-examples" / "rocker-arm.obj").is_file()
+    # a project folder has a README of its own: the examples' note has another name
+    (tmp_path / "here").mkdir()
+    (tmp_path / "here" / "README.md").write_text("mine")
+    assert cli("examples", ".", cwd=tmp_path / "here").returncode == 0
+    assert (tmp_path / "here" / "README.md").read_text() == "mine"
 
 
 def test_an_example_by_name_is_the_shipped_file():

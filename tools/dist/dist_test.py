@@ -72,7 +72,12 @@ def interpreter(v: str) -> str:
     """A CPython ``v``: one of pyenv's, or on PATH (pyenv's shims excepted: they answer
     only for the version pyenv has selected)."""
     pyenv = Path(os.environ.get("PYENV_ROOT", Path.home() / ".pyenv")) / "versions"
-    for candidate in sorted(pyenv.glob(f"{v}.*/bin/python{v}"), reverse=True):
+    # the newest patch release first (3.10.14 before 3.10.9)
+    for candidate in sorted(
+        pyenv.glob(f"{v}.*/bin/python{v}"),
+        key=lambda p: [int(x) if x.isdigit() else -1 for x in p.parts[-3].split(".")],
+        reverse=True,
+    ):
         return str(candidate)
     path = os.pathsep.join(d for d in os.environ["PATH"].split(os.pathsep) if "shims" not in d)
     found = shutil.which(f"python{v}", path=path)
@@ -86,11 +91,18 @@ def interpreter(v: str) -> str:
 
 def quickstart() -> dict[str, list[str]]:
     """The README's Quickstart section: its console commands, and its Python, JavaScript
-    and Rust snippets, each as written."""
+    and Rust snippets, each as written. Every fenced block is one of these (a block of
+    another language fails the test rather than go unrun)."""
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     section = text.split("\n## Quickstart\n", 1)[1].split("\n## ", 1)[0]
     blocks: dict[str, list[str]] = {"console": [], "python": [], "js": [], "rust": []}
-    for lang, body in re.findall(r"^```(\w+)\n(.*?)^```$", section, flags=re.M | re.S):
+    fences = re.findall(r"^```([^\n]*)\n(.*?)^```$", section, flags=re.M | re.S)
+    if section.count("```") != 2 * len(fences):
+        raise Failed("the README's Quickstart has a fence this test does not read")
+    for info, body in fences:
+        lang = info.split(",")[0].strip()
+        if lang not in blocks:
+            raise Failed(f"the README's Quickstart has a ```{info} block, which is not run")
         if lang == "console":
             blocks[lang] += [ln[2:] for ln in body.splitlines() if ln.startswith("$ ")]
         else:
@@ -98,6 +110,22 @@ def quickstart() -> dict[str, list[str]]:
     if not all(blocks.values()):
         raise Failed(f"the README's Quickstart lacks a block: {sorted(blocks)}")
     return blocks
+
+
+def shown_outputs() -> dict[str, str]:
+    """{command: the start of its output as the README shows it}, for each console
+    command followed by its output (up to the README's `...`, whitespace folded)."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text.split("\n## Quickstart\n", 1)[1].split("\n## ", 1)[0]
+    shown: dict[str, str] = {}
+    for body in re.findall(r"^```console\n(.*?)^```$", section, flags=re.M | re.S):
+        command = None
+        for line in body.splitlines():
+            if line.startswith("$ "):
+                command = line[2:].split("  #")[0].strip()
+            elif command is not None:
+                shown[command] = f"{shown.get(command, '')} {line}".strip()
+    return {c: " ".join(out.split(" ... ")[0].split()) for c, out in shown.items()}
 
 
 def without_rust() -> dict[str, str]:
@@ -125,10 +153,13 @@ def the_commands(commands: list[str], env: dict[str, str], tmp: Path) -> None:
         line = cmd.split("  #")[0].strip()
         code = int((tmp / f"cmd{n}.rc").read_text())
         err = (tmp / f"cmd{n}.err").read_text()
+        out = (tmp / f"cmd{n}.out").read_text()
         if code != EXPECTED_EXIT.get(line, 0) or "Traceback" in err:
-            out = (tmp / f"cmd{n}.out").read_text()
             raise Failed(f"$ {cmd}\nexited {code}\n--- stdout\n{out[-2000:]}\n--- stderr\n{err}")
-        print(f"  ok  $ {line}  (exit {code})")
+        want = shown_outputs().get(line)
+        if want is not None and not " ".join((err + out).split()).startswith(want):
+            raise Failed(f"$ {cmd}\nprinted\n{err}{out[:2000]}\nwhere the README shows\n{want}")
+        print(f"  ok  $ {line}  (exit {code}{', as the README shows' if want else ''})")
 
 
 def wheel(dist: Path, tmp: Path, v: str) -> str:

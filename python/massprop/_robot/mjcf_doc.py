@@ -145,6 +145,11 @@ class Document:
             if e.get("angle"):
                 c.degrees = e.get("angle") != "radian"
             c.eulerseq = e.get("eulerseq", c.eulerseq)
+            if len(c.eulerseq) != 3 or not set(c.eulerseq) <= set("xyzXYZ"):
+                raise MassPropError(
+                    f"<compiler eulerseq={c.eulerseq!r}>: expected three of x, y, z "
+                    "(lower case rotating with the frame, upper case fixed), as MuJoCo does"
+                )
             folder = e.get("meshdir") or e.get("assetdir")
             if folder is not None:
                 c.meshdir = folder

@@ -213,7 +213,6 @@ impl Reference {
     }
 }
 
-/// The sum of the magnitudes of the six triple products of `a · (b × c)`.
 /// Bounds on the principal moments and axes of `p` given entrywise bounds on its
 /// tensor's error: Weyl and Ostrowski for the moments, Davis–Kahan for the axes, from
 /// the residual `R = J Q − Q Λ` of the returned frame and `η = ‖QᵀQ − I‖`.

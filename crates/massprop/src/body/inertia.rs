@@ -104,8 +104,9 @@ impl MassProperties {
     }
 
     /// [`MassProperties::of_prepared`], given the double-double reference of the
-    /// surface it integrates (as `prepared_reference` makes it) when the caller has one:
-    /// a thin body takes its moments from it instead of making it again.
+    /// surface it integrates (`Reference::of` of the repaired copy, or of the input
+    /// turned over when `negate`) when the caller has one: a thin body takes its moments
+    /// from it instead of making it again.
     pub(crate) fn of_prepared_with<I: FaceIndex>(
         mesh: &MeshView<'_, I>,
         prep: &Prepared,
