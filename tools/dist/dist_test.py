@@ -233,8 +233,10 @@ def npm(dist: Path, tmp: Path, v: str) -> None:
         print(f"  ok  npm {tgz.name}: version {said}, the README's JavaScript snippet {n + 1}")
 
 
-def crate(dist: Path, tmp: Path, mass: str) -> None:
-    """Builds the README's Rust snippet against the crate unpacked from its ``.crate``."""
+def crate_build(dist: Path, tmp: Path) -> tuple[subprocess.Popen[str], list[str], dict[str, str]]:
+    """Starts building the README's Rust snippet against the crate unpacked from its
+    ``.crate`` (it runs beside the wheel's and the npm package's steps, which use one
+    core); returns the build and how to run the program."""
     (packed,) = dist.glob("massprop-*.crate")
     with tarfile.open(packed) as tar:
         tar.extractall(tmp / "crate", filter="data")
@@ -257,10 +259,23 @@ def crate(dist: Path, tmp: Path, mass: str) -> None:
         encoding="utf-8",
     )
     env = dict(os.environ, CARGO_TARGET_DIR=str(tmp / "rust-target"))
-    out = run(["cargo", "run", "--quiet", "--manifest-path", str(program / "Cargo.toml")],
-              env=env, cwd=tmp / "massprop-examples").strip()
+    cargo = ["cargo", "build", "--quiet", "--manifest-path", str(program / "Cargo.toml")]
+    build = subprocess.Popen(
+        cargo, cwd=tmp, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+    )
+    return build, ["cargo", "run", *cargo[2:]], env
+
+
+def crate(dist: Path, tmp: Path, mass: str, started: tuple[subprocess.Popen[str], list[str], dict[str, str]]) -> None:
+    """The README's Rust snippet, built against the crate alone, gives the wheel's mass."""
+    build, command, env = started
+    log, _ = build.communicate()
+    if build.returncode != 0:
+        raise Failed(f"the README's Rust snippet does not build against the packaged crate:\n{log}")
+    out = run(command, env=env, cwd=tmp / "massprop-examples").strip()
     if float(out) != float(mass):
         raise Failed(f"the crate's README program gives mass {out}, the wheel {mass}")
+    (packed,) = dist.glob("massprop-*.crate")
     print(f"  ok  crate {packed.name}: the README's Rust snippet, mass {out} kg as the wheel's")
 
 
@@ -272,9 +287,14 @@ def main(argv: list[str]) -> int:
         files = sorted(str(p) for p in dist.glob("massprop-*") if p.suffix in (".whl", ".gz"))
         run([sys.executable, "-m", "twine", "check", "--strict", *files], cwd=tmp)
         print(f"twine check --strict: {', '.join(Path(f).name for f in files)}")
-        mass = wheel(dist, tmp, v)
-        npm(dist, tmp, v)
-        crate(dist, tmp, mass)
+        started = crate_build(dist, tmp)
+        try:
+            mass = wheel(dist, tmp, v)
+            npm(dist, tmp, v)
+        except BaseException:
+            started[0].kill()  # the wheel or the package failed: no need for the crate
+            raise
+        crate(dist, tmp, mass, started)
     except Failed as failure:
         print(f"massprop: dist-test: {failure}", file=sys.stderr)
         return 1
