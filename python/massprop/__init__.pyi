@@ -27,6 +27,8 @@ from ._mesh import convex_hull as convex_hull
 from ._mesh import load as load
 from ._parts import mass_properties_per_part as mass_properties_per_part
 from ._parts import split_parts as split_parts
+from ._step.model import StepModel as StepModel
+from ._step.model import read_step as read_step
 from ._pictures.picture import Picture as Picture
 from ._primitives import EquivalentBox as EquivalentBox
 from ._primitives import EquivalentEllipsoid as EquivalentEllipsoid

@@ -101,6 +101,7 @@ class _Request(TypedDict, total=False):
     mass: float | Mapping[str, float] | None
     parts: bool | None
     mesh_parts: Sequence[Part | tuple[str, int, int]] | None
+    part_moments: Sequence[tuple[str, str, Sequence[float]]] | None
     mode: str | None
     thickness: float | None
     areal_density: float | None

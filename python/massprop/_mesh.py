@@ -167,7 +167,8 @@ def convex_hull(mesh: MeshLike) -> Mesh:
 def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     """Reads a mesh file: STL (binary or ASCII, several solids), OBJ, PLY (ASCII or
     binary), OFF, glTF 2.0 (``.gltf`` with its buffers, or ``.glb``), 3MF or COLLADA
-    (``.dae``).
+    (``.dae``); STEP (``.step``, ``.stp``) with the ``step`` extra, as
+    :func:`massprop.read_step` reads it (a :class:`StepModel`).
 
     The content decides the format when it is recognisable (a PLY file named ``.stl`` is
     read as PLY), else the extension. Polygons are fan-triangulated; equal positions in
@@ -189,6 +190,13 @@ def load(path: Union[str, os.PathLike[str]]) -> Mesh:
     if name == "-":
         # standard input: the content alone decides the format
         return parse("-", sys.stdin.buffer.read())
+    from ._step import is_step, read_options
+
+    if is_step(name):
+        from ._step.model import read_step
+
+        # a StepModel carries the arrays, parts and unit every mesh reader uses
+        return read_step(name, **read_options())  # type: ignore[return-value]
     return _from_reader(*_core.load(name))
 
 

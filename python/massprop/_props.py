@@ -138,10 +138,13 @@ def mass_properties(
         before the mesh is read).
     """
     path = os.fspath(mesh) if isinstance(mesh, (str, os.PathLike)) else None
-    if path == "-":
+    from ._step import is_step
+
+    if path is not None and (path == "-" or is_step(path)):
         from ._mesh import load
 
-        mesh, path = load(path), None  # standard input, as load reads it
+        # standard input, as load reads it; a STEP file, as read_step does
+        mesh, path = load(path), None
     request = request_of(
         None if path is not None else mesh,
         density=density,

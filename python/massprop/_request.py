@@ -14,9 +14,13 @@ Density = Union[float, str]
 def request_of(mesh: Any, **options: Any) -> dict[str, Any]:
     """The core's keywords for :func:`mass_properties`' ``options`` on ``mesh`` (None: a
     request checked before any mesh is read, or a path the core reads itself)."""
+    file_materials = getattr(mesh, "with_file_materials", None)
+    if file_materials is not None:
+        options = file_materials(options)  # a STEP file's materials
     return {
         **options,
         "declared_unit": getattr(mesh, "unit", None),
         "declared_storage": getattr(mesh, "storage", None),
         "mesh_parts": list(getattr(mesh, "parts", None) or []) or None,
+        "part_moments": getattr(mesh, "part_moments", None),
     }

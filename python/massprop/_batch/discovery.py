@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from .. import _core
 from .._core import MassPropError
 from .._mesh import Mesh, load, parse
+from .._step import EXTENSIONS as STEP_EXTENSIONS
 
 
 def stat(path: str) -> tuple[int, float]:
@@ -54,7 +55,7 @@ def read_mesh(path: str) -> Mesh:
 def discover(inputs: Sequence[str]) -> list[str]:
     """Files named, matched by a glob, or found (recursively, by known mesh extension)
     under a directory; URLs are passed through. Sorted within each input, deduplicated."""
-    exts = tuple(_core.supported_extensions())
+    exts = tuple(_core.supported_extensions()) + STEP_EXTENSIONS
     out: list[str] = []
     seen = set()
 

@@ -14,6 +14,7 @@ from typing import Any, Optional
 from .. import _core
 from .._core import MassPropError, MeshError
 from .._request import request_of
+from .._step import is_step, read_options
 from .discovery import is_url, read_mesh, stat
 
 #: A record's status: "ok" and "repaired" for a computed file, "refused" (not a solid),
@@ -35,6 +36,8 @@ class Options:
     request: dict[str, Any] = field(default_factory=dict)
     order: Optional[int] = None
     timeout: float = 60.0
+    #: how STEP files are read (``read_step``'s keywords: ``--from``, ``--deflection``)
+    step: dict[str, Any] = field(default_factory=read_options)
 
 
 def process_file(path: str, options: Options) -> dict[str, Any]:
@@ -47,8 +50,10 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
         moments = {"order": options.order, "about": "centroid"}
     request = {**options.request, "error_bounds": True, **moments}
     try:
-        if is_url(path):
-            mesh = read_mesh(path)
+        if is_url(path) or is_step(path):
+            from .._step.model import read_step
+
+            mesh = read_step(path, **options.step) if is_step(path) else read_mesh(path)
             p, m, report, _ = _core.compute(
                 mesh.vertices, mesh.faces, **request_of(mesh, **request)
             )

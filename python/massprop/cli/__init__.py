@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from typing import Any, Optional
 
 from .._core import MassPropError, __version__, parse_report_units
+from .._step import set_read_options
 from .._units import MATERIALS, UNITS
 from . import (
     batch,
@@ -32,7 +33,7 @@ from . import (
     props,
     urdf_fill,
 )
-from ._flags import request, validate
+from ._flags import add_step, request, validate
 
 EPILOG = (
     "Without --unit, L = mesh length unit and M = mass unit of the density (M/L^3); with "
@@ -55,6 +56,9 @@ def parser() -> tuple[argparse.ArgumentParser, dict[str, argparse.ArgumentParser
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for command in COMMANDS:
         command.add(sub)
+    for name, sp in sub.choices.items():
+        if name != "examples":
+            add_step(sp)
     return p, sub.choices
 
 
@@ -95,6 +99,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except MassPropError as err:
         sp.error(str(err))
     validate(sp, **checked)
+    set_read_options(
+        source=getattr(args, "step_from", None), deflection=getattr(args, "deflection", None)
+    )
     try:
         code: int = args.run(args)
         return code

@@ -176,6 +176,31 @@ def add_body(sp: argparse.ArgumentParser, *, material: bool = False) -> None:
     add_policies(sp)
 
 
+def add_step(sp: argparse.ArgumentParser) -> None:
+    """How a STEP file is read (``massprop.read_step``): the source of the figures and
+    the tessellation's deflection."""
+    g = sp.add_argument_group("STEP files (.step, .stp; pip install 'massprop[step]')")
+    # the robot commands' --from is the collision or visual geometry: there, --step-from
+    taken = "--from" in sp._option_string_actions
+    g.add_argument(
+        *(("--step-from",) if taken else ("--from", "--step-from")),
+        dest="step_from",
+        choices=["brep", "mesh"],
+        default=None,
+        help="the source of volume, area, centre of mass and inertia: the B-rep's integral "
+        "by OpenCASCADE (default) or massprop's exact one of the tessellation; the other is "
+        "shown beside it",
+    )
+    g.add_argument(
+        "--deflection",
+        type=number,
+        default=None,
+        metavar="FRACTION",
+        help="the tessellation's largest distance from the B-rep, as a fraction of each "
+        "solid's size (default 1e-3)",
+    )
+
+
 def add_report_units(sp: argparse.ArgumentParser) -> None:
     """``--report-units``: the units a person reads (the core checks the value)."""
     sp.add_argument(

@@ -23,12 +23,37 @@ def run(args: argparse.Namespace) -> int:
     results, status = each(
         args.files, lambda path, mesh: (path, check(mesh, weld_tolerance=args.weld_tolerance))
     )
+    validated = {path: _validation(path) for path, _ in results}
     if args.format == "json":
-        docs = [{"file": path, **r.to_dict()} for path, r in results]
+        docs = [{"file": path, **r.to_dict(), **validated[path][0]} for path, r in results]
         if docs:
             print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
     else:
-        print("\n".join(check_text(path, r) for path, r in results))
+        print("\n".join(check_text(path, r) + validated[path][1] for path, r in results))
     if any(not r.ok for _, r in results):
         status = 1
+    if any(validated[path][2] for path, _ in results):
+        status = 1
     return status
+
+
+def _validation(path: str) -> tuple[dict[str, Any], str, bool]:
+    """A STEP file's validation properties against its B-rep: the JSON keys, the text
+    lines and whether they disagree (nothing for another file)."""
+    from .._step import is_step
+
+    if not is_step(path):
+        return {}, "", False
+    from .._mesh import load
+    from .._step.compare import validation, validation_failures
+
+    model = load(path)
+    rows = validation(model)  # type: ignore[arg-type]
+    failures = validation_failures(model)  # type: ignore[arg-type]
+    if not rows:
+        text = "\n  validation properties: none in the file (nothing to compare)"
+    elif failures:
+        text = "".join(f"\n  FAILED: {line}" for line in failures)
+    else:
+        text = f"\n  validation properties: {len(rows)} solid(s) agree with the B-rep"
+    return {"validation": rows}, text, bool(failures)

@@ -129,6 +129,8 @@ def run(args: argparse.Namespace) -> int:
                 text = f"{path}: whole not integrated"
                 if parts is not None:
                     text += "\n" + parts_alone_text(parts, args.report_units, unicode)
+            if args.format == "text" and whole is not None:
+                text += _step_text(path, bool(opts.get("density") or opts.get("mass")))
             if args.format == "tsv" and len(args.files) > 1:
                 text = f"file\t{path}\n{text}"  # which file each table is of
         except MassPropError as err:
@@ -236,3 +238,15 @@ def _loadable(args: argparse.Namespace, path: str, mesh: Any) -> tuple[str, bool
     if args.output:
         return os.path.relpath(target, out_dir), True
     return (target if target != os.path.abspath(path) else path), False
+
+
+def _step_text(path: str, density_given: bool) -> str:
+    """For a STEP file, where the figures come from and how far the other source is."""
+    from .._step import is_step
+
+    if not is_step(path):
+        return ""
+    from .._mesh import load
+    from .._step.compare import text
+
+    return "\n" + text(load(path), density_given)  # type: ignore[arg-type]

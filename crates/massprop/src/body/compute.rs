@@ -144,7 +144,11 @@ fn integrate_assembly<I: FaceIndex>(
                 ));
             }
             let report = check_welded(mesh, req.solid.weld_tolerance);
-            let mut whole = whole;
+            let mut whole = match req.mass {
+                // one mass for the whole (parts composed for their given moments)
+                Some(m) => whole.with_fresh_frame().with_mass(m)?,
+                None => whole,
+            };
             whole
                 .warnings
                 .extend(crate::surface::solid::touching(&report));
@@ -181,7 +185,10 @@ fn integrate_assembly<I: FaceIndex>(
                 }
             }
         }
-        p.parts = parts;
+        // parts active only for their given moments are not listed unless asked
+        if req.parts.list || req.parts.per_part() {
+            p.parts = parts;
+        }
     }
     Ok(out)
 }

@@ -4,6 +4,7 @@
 pub mod assembly;
 pub mod compute;
 pub mod error_bounds;
+pub mod given;
 pub mod gradients;
 pub mod inertia;
 pub mod instances;

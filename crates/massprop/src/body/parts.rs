@@ -9,6 +9,7 @@
 //! without parts. When they do not, the whole is the sum of the parts' moments about
 //! one origin near them, each weighted by its density, in double-double: the same
 //! precision promise as one body, wherever the assembly sits.
+use crate::body::given::GivenMoments;
 use crate::body::inertia::{from_moments, overlaps_by_component, MassProperties};
 use crate::body::materials::Density;
 use crate::body::request::{Mode, Request};
@@ -38,16 +39,20 @@ pub struct PartRequest {
     pub default: bool,
     /// Return each part's properties, also when they share one density.
     pub list: bool,
+    /// Moments of order ≤ 2 of some parts from another source (a B-rep), by name: they
+    /// take the place of the meshes' (see [`crate::body::given`]), and the whole is
+    /// composed from the parts.
+    pub given: Vec<GivenMoments>,
 }
 
 impl PartRequest {
     /// Whether the request is about parts at all.
     pub fn active(&self) -> bool {
-        self.list || !self.density.is_empty() || !self.mass.is_empty()
+        self.list || self.per_part() || !self.given.is_empty()
     }
 
     /// Whether the parts may have different densities.
-    fn per_part(&self) -> bool {
+    pub(crate) fn per_part(&self) -> bool {
         !self.density.is_empty() || !self.mass.is_empty()
     }
 }
@@ -128,15 +133,31 @@ pub(crate) fn integrate_parts<I: FaceIndex>(
             "densities per part apply to solids; a shell takes one areal density".into(),
         ));
     }
+    if !req.parts.given.is_empty() && (req.solid.hull || req.mode == Mode::Shell) {
+        return Err(Error::InvalidArgument(format!(
+            "the moments from {} are the solid's: the {} is the mesh's alone",
+            req.parts.given[0].source,
+            if req.solid.hull {
+                "convex hull"
+            } else {
+                "shell"
+            }
+        )));
+    }
     let specs = assign(split(mesh, req)?, req, unit)?;
+    let given = given_by_part(&specs, &req.parts.given)?;
     let o = frame::local_origin(mesh);
     let mut parts = Vec::with_capacity(specs.len());
     let mut integrated = Vec::with_capacity(specs.len());
-    for spec in specs.iter() {
+    for (spec, given) in specs.iter().zip(&given) {
         let own = compact(mesh, &spec.faces);
         let v = own.try_view()?;
         let (lo, hi) = v.bounds();
         let (closed, result) = integrate_one(&v, req, o);
+        let result = result.map(|i| match given {
+            Some(g) => i.with_given(g, o),
+            None => i,
+        });
         let properties = result.and_then(|i| {
             let p = in_units(&i.unit_props, scale, spec, unit)?;
             integrated.push((parts.len(), i));
@@ -153,8 +174,10 @@ pub(crate) fn integrate_parts<I: FaceIndex>(
         });
     }
     let overlaps = overlap_warnings(&mut parts, &integrated);
-    let uniform =
-        req.parts.mass.is_empty() && specs.windows(2).all(|w| w[0].density == w[1].density);
+    // given moments are not the mesh's: the whole is theirs, composed
+    let uniform = req.parts.mass.is_empty()
+        && req.parts.given.is_empty()
+        && specs.windows(2).all(|w| w[0].density == w[1].density);
     if uniform || !whole {
         let common_density = specs.first().and_then(|s| s.density);
         return Ok(Assembly {
@@ -294,6 +317,26 @@ fn assign(
     Ok(specs)
 }
 
+/// Each part's given moments, when it has some; every name checked against the parts.
+fn given_by_part<'a>(
+    specs: &[Spec],
+    given: &'a [GivenMoments],
+) -> Result<Vec<Option<&'a GivenMoments>>> {
+    for g in given {
+        g.validate()?;
+        if !specs.iter().any(|s| s.name == g.name) {
+            return Err(Error::InvalidArgument(format!(
+                "moments are given for part '{}', but no part has that name",
+                g.name
+            )));
+        }
+    }
+    Ok(specs
+        .iter()
+        .map(|s| given.iter().find(|g| g.name == s.name))
+        .collect())
+}
+
 /// The material a density names, if it is a name and not a number.
 fn material_name(d: &Density) -> Option<String> {
     match d {
@@ -348,6 +391,16 @@ fn integrate_one(
     };
     let closed = prep.report.closed;
     (closed, integrate_prepared(part, &prep, o))
+}
+
+impl Integrated {
+    /// The part with moments of order ≤ 2 from another source in place of its mesh's.
+    fn with_given(mut self, g: &GivenMoments, o: [f64; 3]) -> Integrated {
+        self.unit_props = g.properties(&self.unit_props);
+        g.replace_sums(&mut self.sums, o);
+        self.area = g.area;
+        self
+    }
 }
 
 fn integrate_prepared(

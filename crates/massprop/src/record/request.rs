@@ -16,6 +16,7 @@
 //! let bad = [("weld_tolerance".to_string(), Value::from(1e-6))];
 //! assert!(options(&bad, Spelling::JavaScript).is_err());
 //! ```
+use crate::body::given::GivenMoments;
 use crate::body::materials::Density;
 use crate::body::primitives::Match;
 use crate::body::request::{About, InputPrecision, Mode, Request};
@@ -181,6 +182,13 @@ pub const KEYS: &[Key] = &[
         "mesh_parts",
         "Sequence[Part | tuple[str, int, int]]",
         "the mesh's named parts as face ranges",
+    ),
+    python_only(
+        "part_moments",
+        "Sequence[tuple[str, str, Sequence[float]]]",
+        "moments of order ≤ 2 of parts from another source (a B-rep): [name, source, \
+         [volume, area, cx, cy, cz, Sxx, Syy, Szz, Sxy, Syz, Szx]] per unit density in L, \
+         S = ∫ r rᵀ dV about the centroid",
     ),
     both(
         "mode",
@@ -365,6 +373,7 @@ fn apply(
         "about" => req.about = about(name, v)?,
         "parts" => req.parts.list = flag(name, v)?,
         "mesh_parts" => req.parts.names = mesh_parts(name, v)?,
+        "part_moments" => req.parts.given = part_moments(name, v)?,
         "primitives" => {
             out.primitives = Some(
                 Match::parse(text(name, v)?).map_err(|_| wrong(name, "'density' or 'mass'", v))?,
@@ -562,6 +571,38 @@ fn mesh_parts(key: &str, v: &Value) -> Result<Vec<Part>> {
             },
             _ => Err(wrong(key, usage, item)),
         })
+        .collect()
+}
+
+/// Parts' moments from another source: `[name, source, [volume, area, cx, cy, cz, Sxx,
+/// Syy, Szz, Sxy, Syz, Szx]]` lists.
+fn part_moments(key: &str, v: &Value) -> Result<Vec<GivenMoments>> {
+    let usage = "a list of [name, source, [volume, area, cx, cy, cz, Sxx, Syy, Szz, Sxy, \
+                 Syz, Szx]]";
+    let Value::List(items) = v else {
+        return Err(wrong(key, usage, v));
+    };
+    let one = |item: &Value| -> Option<GivenMoments> {
+        let Value::List(p) = item else { return None };
+        let [Value::Text(name), Value::Text(source), Value::List(x)] = p.as_slice() else {
+            return None;
+        };
+        let x: Vec<f64> = x.iter().map(Value::as_f64).collect::<Option<_>>()?;
+        let [volume, area, cx, cy, cz, xx, yy, zz, xy, yz, zx] = x[..] else {
+            return None;
+        };
+        Some(GivenMoments {
+            name: name.clone(),
+            source: source.clone(),
+            volume,
+            area,
+            center: [cx, cy, cz],
+            second: [[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]],
+        })
+    };
+    items
+        .iter()
+        .map(|item| one(item).ok_or_else(|| wrong(key, usage, item)))
         .collect()
 }
 

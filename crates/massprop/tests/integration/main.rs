@@ -9,6 +9,7 @@ mod common;
 mod assemblies;
 mod closed_forms;
 mod copies;
+mod given;
 mod gradients;
 mod hostile;
 mod instances;

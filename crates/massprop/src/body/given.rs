@@ -1,0 +1,124 @@
+//! Moments of order ≤ 2 of a part measured by another source than its mesh: a CAD
+//! kernel's integral of the B-rep that the mesh tessellates (STEP files).
+//!
+//! The mesh is still checked as any part's is (a tessellation that is not closed is
+//! refused), and still gives what the other source does not: its third moments, which
+//! fix the signs of the principal axes. The volume, area, centre of mass and inertia
+//! are the given ones; density, mass, unit and the assembly's composition are applied
+//! to them exactly as to a mesh's, once, here.
+use crate::body::inertia::{from_parts, MassProperties};
+use crate::kernels::monomials::index;
+use crate::numeric::accumulate::Sum2;
+use crate::{Error, Result};
+
+/// A part's moments per unit density in mesh units, from another source.
+///
+/// `second` is `∫ r rᵀ dV` with `r = x − center` (not the inertia tensor: its trace
+/// gives it, `I = tr(S) E − S`), so the three sources of a tensor cannot be confused.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GivenMoments {
+    /// The part's name, as in [`crate::body::parts::PartRequest::names`].
+    pub name: String,
+    /// Volume, `L³`.
+    pub volume: f64,
+    /// Surface area, `L²`.
+    pub area: f64,
+    /// Centroid, mesh frame, `L`.
+    pub center: [f64; 3],
+    /// Central second moments `∫ r rᵀ dV`, mesh axes, `L⁵`.
+    pub second: [[f64; 3]; 3],
+    /// What the moments come from, for the part's warnings (`"the B-rep"`).
+    pub source: String,
+}
+
+impl GivenMoments {
+    /// Checks that the values describe a solid: finite, a positive volume and area, a
+    /// symmetric second moment.
+    pub fn validate(&self) -> Result<()> {
+        let all = [self.volume, self.area]
+            .into_iter()
+            .chain(self.center)
+            .chain(self.second.iter().flatten().copied());
+        if let Some(x) = all.into_iter().find(|x| !x.is_finite()) {
+            return Err(self.bad(format!("a value is not finite ({x})")));
+        }
+        if self.volume <= 0.0 {
+            return Err(self.bad(format!(
+                "its volume is {:e}, not positive: the solid is inside out or not closed",
+                self.volume
+            )));
+        }
+        if self.area <= 0.0 {
+            return Err(self.bad(format!("its area is {:e}, not positive", self.area)));
+        }
+        let s = &self.second;
+        let scale = s[0][0].abs() + s[1][1].abs() + s[2][2].abs();
+        let asymmetric = [(0, 1), (0, 2), (1, 2)]
+            .into_iter()
+            .any(|(i, j)| (s[i][j] - s[j][i]).abs() > 1e-12 * scale);
+        if asymmetric {
+            return Err(self.bad("its second moments are not symmetric".into()));
+        }
+        Ok(())
+    }
+
+    fn bad(&self, why: String) -> Error {
+        Error::InvalidArgument(format!(
+            "the moments of part '{}' from {} do not describe a solid: {why}",
+            self.name, self.source
+        ))
+    }
+
+    /// The inertia tensor about the centroid per unit density: `tr(S) E − S`.
+    fn inertia(&self) -> [[f64; 3]; 3] {
+        let s = &self.second;
+        let trace = s[0][0] + s[1][1] + s[2][2];
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| if i == j { trace - s[i][i] } else { -s[i][j] })
+        })
+    }
+
+    /// The part's properties per unit density in mesh units: these moments, with the
+    /// mesh's third central moments (`mesh`: the part's mesh integrated) for the axes'
+    /// signs, and its repairs and warnings (the front end that gave the moments says
+    /// where they come from, once for the file rather than once a part).
+    pub(crate) fn properties(&self, mesh: &MassProperties) -> MassProperties {
+        let mut p = from_parts(
+            mesh.region,
+            self.volume,
+            self.area,
+            1.0,
+            self.center,
+            self.inertia(),
+            mesh.central_third,
+            mesh.warnings.clone(),
+        );
+        p.repairs = mesh.repairs.clone();
+        p
+    }
+
+    /// `sums` (moments of order ≤ 3 about `o` per unit density, in monomial order) with
+    /// those of order ≤ 2 replaced by these moments moved to `o`.
+    pub(crate) fn replace_sums(&self, sums: &mut [Sum2], o: [f64; 3]) {
+        let v = self.volume;
+        let d: [f64; 3] = std::array::from_fn(|k| self.center[k] - o[k]);
+        let unit = |k: usize| {
+            let mut e = [0; 3];
+            e[k] = 1;
+            e
+        };
+        sums[index(0, 0, 0)] = Sum2::new(v);
+        for k in 0..3 {
+            let [p, q, r] = unit(k);
+            sums[index(p, q, r)] = Sum2::new(v * d[k]);
+        }
+        for i in 0..3 {
+            for j in i..3 {
+                let (a, b) = (unit(i), unit(j));
+                let mut s = Sum2::new(self.second[i][j]);
+                s.add(v * d[i] * d[j]);
+                sums[index(a[0] + b[0], a[1] + b[1], a[2] + b[2])] = s;
+            }
+        }
+    }
+}

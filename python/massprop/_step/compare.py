@@ -1,0 +1,181 @@
+"""The two integrals of a STEP file's solids side by side (the B-rep's by OpenCASCADE,
+the tessellation's by massprop), and the file's own validation properties against the
+B-rep: relative differences, unit-free, one row a solid."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .model import StepModel, StepSolid
+
+#: how far the exporting system's validation properties may be from OpenCASCADE's
+#: B-rep integral (relative; the centroid relative to the solid's size) before ``check``
+#: fails. Both integrate the same surfaces to their own tolerances: CAD systems print
+#: these figures to 6 to 13 digits, and the CAx-IF recommended practices accept
+#: deviations of this order between systems.
+VALIDATION_TOLERANCE = 1e-4
+
+
+@dataclass
+class Difference:
+    """Relative differences of one solid: volume and area (|a − b| / |b|), centroid
+    (distance / the solid's size) and inertia (largest entry of the difference / the
+    largest principal moment); None where one side has no figure."""
+
+    name: str
+    volume: Optional[float]
+    area: Optional[float]
+    centroid: Optional[float]
+    inertia: Optional[float] = None
+
+    def worst(self) -> float:
+        return max(x for x in (self.volume, self.area, self.centroid, 0.0) if x is not None)
+
+
+def _rel(a: Optional[float], b: float) -> Optional[float]:
+    return None if a is None else abs(a - b) / abs(b) if b else abs(a - b)
+
+
+def mesh_against_brep(model: StepModel) -> list[Difference]:
+    """Each solid's tessellation (integrated exactly) against its B-rep."""
+    from .._mesh import Mesh
+    from .._parts import mass_properties_per_part
+
+    # the tessellation alone, per unit density in mm, as the B-rep's figures are
+    mesh = Mesh._of_core(model.vertices, model.faces, parts=model.parts)
+    rows = []
+    parts = mass_properties_per_part(mesh, check=True)
+    for s, p in zip(model.solids, parts, strict=True):
+        q = p.properties
+        if q is None or q.volume is None:
+            rows.append(Difference(s.name, None, None, None))
+            continue
+        b = s.brep
+        brep_inertia = np.trace(b.second) * np.eye(3) - b.second
+        scale = float(np.max(np.abs(np.linalg.eigvalsh(brep_inertia))))
+        rows.append(
+            Difference(
+                s.name,
+                _rel(q.volume, b.volume),
+                _rel(q.area, b.area),
+                float(np.linalg.norm(np.asarray(q.center_of_mass) - b.centroid)) / s.size,
+                float(np.max(np.abs(np.asarray(q.inertia) - brep_inertia))) / scale,
+            )
+        )
+    return rows
+
+
+def declared_against_brep(s: StepSolid) -> Optional[Difference]:
+    """What the file says of a solid against its B-rep (None: it says nothing)."""
+    d = s.declared
+    if d is None:
+        return None
+    b = s.brep
+    centroid = None
+    if d.centroid is not None:
+        centroid = float(np.linalg.norm(np.subtract(d.centroid, b.centroid))) / s.size
+    return Difference(s.name, _rel(d.volume, b.volume), _rel(d.area, b.area), centroid)
+
+
+def _pct(x: Optional[float]) -> str:
+    return "-" if x is None else f"{x:.1e}"
+
+
+def text(model: StepModel, density_given: bool = False) -> str:
+    """The lines ``props`` prints under a STEP file's figures (``density_given``: the
+    command gave a density or a mass, so a missing material needs no remedy)."""
+    record = "the B-rep" if model.source == "brep" else "the mesh"
+    other = "mesh" if model.source == "brep" else "B-rep"
+    unit = model.file_unit or "not stated"
+    lines = [
+        f"  STEP: the figures are {record}'s (--from {model.source}): "
+        + (
+            "OpenCASCADE's integral of the solids, relative tolerance 1e-9"
+            if model.source == "brep"
+            else "massprop's exact integral of the tessellation"
+        ),
+        f"  file unit {unit}, read in mm; tessellation {len(model.faces)} triangles at "
+        f"deflection {model.deflection:g} of each solid's size",
+        f"  {other} against {record}, relative (centre: of the solid's size; inertia: of "
+        "its largest principal moment):",
+        f"    {'solid':24} {'volume':>9} {'area':>9} {'centre':>9} {'inertia':>9}",
+    ]
+    for r in mesh_against_brep(model):
+        lines.append(
+            f"    {r.name[:24]:24} {_pct(r.volume):>9} {_pct(r.area):>9} "
+            f"{_pct(r.centroid):>9} {_pct(r.inertia):>9}"
+        )
+    declared = [(s, declared_against_brep(s)) for s in model.solids]
+    shown = [(s, d) for s, d in declared if d is not None]
+    if shown:
+        lines.append(
+            "  the file's validation properties against the B-rep, relative "
+            f"(check fails beyond {VALIDATION_TOLERANCE:g}):"
+        )
+        for s, d in shown:
+            assert d is not None
+            lines.append(
+                f"    {s.name[:24]:24} {_pct(d.volume):>9} {_pct(d.area):>9} {_pct(d.centroid):>9}"
+            )
+    materials = [s for s in model.solids if s.density is not None]
+    for s in materials:
+        lines.append(
+            f"  part '{s.name}': density {s.density:g} kg/m^3 from the file's material "
+            f"'{s.material or 'unnamed'}'"
+        )
+    if len(materials) < len(model.solids) and not density_given:
+        lines.append(
+            f"  {len(model.solids) - len(materials)} of {len(model.solids)} solids have no "
+            "material in the file: give --density VALUE|MATERIAL, --density NAME=VALUE, "
+            "--density-file or --mass NAME=KG"
+        )
+    return "\n".join(lines)
+
+
+def validation(model: StepModel) -> list[dict[str, object]]:
+    """Each solid's validation properties (the file's, in mm) beside the B-rep's, with
+    their relative differences and whether they agree within VALIDATION_TOLERANCE."""
+    out: list[dict[str, object]] = []
+    for s in model.solids:
+        d = declared_against_brep(s)
+        if d is None:
+            continue
+        out.append(
+            {
+                "part": s.name,
+                "file": {
+                    "volume": s.declared.volume,
+                    "area": s.declared.area,
+                    "centroid": s.declared.centroid,
+                },
+                "brep": {"volume": s.brep.volume, "area": s.brep.area, "centroid": s.brep.centroid},
+                "difference": {"volume": d.volume, "area": d.area, "centroid": d.centroid},
+                "ok": d.worst() <= VALIDATION_TOLERANCE,
+            }
+        )
+    return out
+
+
+def validation_failures(model: StepModel) -> list[str]:
+    """One sentence a solid whose validation properties disagree with its B-rep."""
+    lines = []
+    for row in validation(model):
+        if row["ok"]:
+            continue
+        diff, mine, theirs = row["difference"], row["brep"], row["file"]
+        assert isinstance(diff, dict) and isinstance(mine, dict) and isinstance(theirs, dict)
+        bad = [
+            f"{k} {theirs[k]} in the file, {mine[k]} in the B-rep (relative {diff[k]:.1e})"
+            for k in ("volume", "area", "centroid")
+            if diff[k] is not None and diff[k] > VALIDATION_TOLERANCE
+        ]
+        lines.append(
+            f"part '{row['part']}': the file's validation properties disagree with its "
+            f"geometry beyond {VALIDATION_TOLERANCE:g}: "
+            + "; ".join(bad)
+            + " (a corrupt file, or a bad translation)"
+        )
+    return lines

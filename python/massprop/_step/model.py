@@ -1,0 +1,248 @@
+"""A STEP file as massprop reads it: its solids' tessellation as one mesh with a part
+per solid, and beside it each solid's B-rep mass properties, its material and what the
+file declares of it."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Any, Optional
+
+import numpy as np
+import numpy.typing as npt
+
+from .._core import MeshFormatError, Part
+from .solid import Brep
+
+#: where the volume, area, centre of mass and inertia come from by default
+SOURCES = ("brep", "mesh")
+#: the tessellation's default linear deflection, a fraction of each solid's size (the
+#: diagonal of its bounding box), and its angular deflection (rad)
+DEFLECTION = 1e-3
+ANGULAR = 0.5
+
+
+@dataclass
+class StepSolid:
+    """One solid of the file, in the file's unit ``L`` and frame.
+
+    name : str
+        Its part name (unique in the file).
+    path : str
+        The assembly path of instance and product names above it.
+    faces : slice
+        Its triangles in the model's mesh.
+    brep : Brep
+        OpenCASCADE's mass properties of the B-rep per unit density.
+    deflection : float
+        The tessellation's linear deflection, ``L``.
+    """
+
+    name: str
+    path: str
+    faces: slice
+    brep: Brep
+    deflection: float
+    size: float
+    color: Optional[str] = None
+    material: Optional[str] = None
+    #: kg/m³, from the file's material
+    density: Optional[float] = None
+    declared: Any = None
+    unmeshed: int = 0
+
+
+class StepModel:
+    """A STEP file's solids: their tessellation as a mesh (``vertices`` (n, 3) float,
+    mm; ``faces`` (m, 3) uint32; a part each in ``parts``; every function taking a mesh
+    takes it), with each solid's B-rep properties in :attr:`solids`.
+
+    ``source`` says which integral :func:`massprop.mass_properties` returns for the
+    volume, area, centre of mass and inertia: ``"brep"`` (OpenCASCADE's, of the solid
+    the file models; the default) or ``"mesh"`` (massprop's exact one of the
+    tessellation). Moments of order 3 and more, derivatives, bounds and pictures are
+    always the mesh's.
+    """
+
+    __slots__ = (
+        "vertices",
+        "faces",
+        "parts",
+        "unit",
+        "storage",
+        "path",
+        "solids",
+        "source",
+        "deflection",
+        "angular",
+        "file_unit",
+    )
+
+    vertices: npt.NDArray[np.float64]
+    faces: npt.NDArray[np.uint32]
+    parts: list[Part]
+    unit: Optional[str]
+    storage: Optional[str]
+
+    path: str
+    solids: list[StepSolid]
+    source: str
+    deflection: float
+    angular: float
+    #: the length unit the file declares (its lengths are read in millimetres)
+    file_unit: Optional[str]
+
+    @property
+    def part_moments(self) -> Optional[list[tuple[str, str, list[float]]]]:
+        """The core's ``part_moments`` (None for the mesh as the source)."""
+        if self.source != "brep":
+            return None
+        return [(s.name, "the B-rep", s.brep.moments()) for s in self.solids]
+
+    def file_densities(self) -> dict[str, float]:
+        """{part name: kg/m³} of the solids whose material the file gives."""
+        return {s.name: s.density for s in self.solids if s.density is not None}
+
+    def with_file_materials(self, options: dict[str, Any]) -> dict[str, Any]:
+        """``mass_properties``' options with the file's material densities for the parts
+        the options give none: one density or mass for the whole (``--density 7850``)
+        overrides them all, a density or mass by part name overrides that part's. With
+        no density given, the parts without a material take the default (1)."""
+        given = self.file_densities()
+        density, mass = options.get("density"), options.get("mass")
+        if not given or not isinstance(density, (dict, type(None))):
+            return options
+        if not isinstance(mass, (dict, type(None))):
+            return options
+        by_mass = set(mass or {})
+        merged = {k: v for k, v in given.items() if k not in by_mass}
+        merged.update(density or {})
+        out = {**options, "density": merged}
+        if density is None and options.get("default") is None:
+            out["default"] = 1.0
+        return out
+
+    def __repr__(self) -> str:
+        return f"StepModel({self.path!r}, {len(self.solids)} solids, {len(self.faces)} faces)"
+
+
+def read_step(
+    path: str | os.PathLike[str],
+    *,
+    source: str = "brep",
+    deflection: float = DEFLECTION,
+    angular_deflection: float = ANGULAR,
+) -> StepModel:
+    """Reads a STEP file (AP203, AP214, AP242; ``.step`` or ``.stp``) through
+    OpenCASCADE (``pip install 'massprop[step]'``).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+    source : {"brep", "mesh"}
+        What :func:`massprop.mass_properties` returns for this model's volume, area,
+        centre of mass and inertia: the B-rep's integral (OpenCASCADE, relative
+        tolerance 1e-9) or the tessellation's (exact).
+    deflection : float
+        The tessellation's linear deflection as a fraction of each solid's size (the
+        diagonal of its bounding box): the mesh's volume is short of the B-rep's by
+        about this fraction for curved solids, and exact for flat ones.
+    angular_deflection : float
+        The largest angle (rad) between neighbouring triangles along a curved face.
+
+    Returns
+    -------
+    StepModel
+        A mesh in millimetres (OpenCASCADE converts the file's unit) with one part per
+        solid (product names, made distinct for repeated instances; colours where names
+        are missing).
+
+    Raises
+    ------
+    MeshFormatError
+        When OpenCASCADE is not installed (the message names the extra), cannot read
+        the file, or the file has no solid.
+    """
+    from . import occt
+
+    name = os.fspath(path)
+    if source not in SOURCES:
+        raise ValueError(f"source must be 'brep' or 'mesh', got {source!r}")
+    for what, x in (("deflection", deflection), ("angular_deflection", angular_deflection)):
+        if not (isinstance(x, (int, float)) and np.isfinite(x) and x > 0):
+            raise ValueError(f"{what} must be a positive number, got {x!r}")
+    key = (os.path.realpath(name), _mtime(name), source, float(deflection), angular_deflection)
+    if _LAST and _LAST[0] == key:
+        last: StepModel = _LAST[1]
+        return last
+    occt.require(name)
+    model = _read(name, source, float(deflection), float(angular_deflection))
+    _LAST[:] = [key, model]
+    return model
+
+
+#: the last file read, so that a command asking for it twice reads it once
+_LAST: list[Any] = []
+
+
+def _mtime(path: str) -> float:
+    try:
+        return os.stat(path).st_mtime
+    except OSError:
+        return 0.0
+
+
+def _read(path: str, source: str, deflection: float, angular: float) -> StepModel:
+    from . import occt
+    from .solid import brep, size, tessellate
+    from .tree import solids
+
+    if os.path.isdir(path):
+        raise IsADirectoryError(21, "Is a directory", path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(2, "No such file or directory", path)
+    if os.path.getsize(path) == 0:
+        raise MeshFormatError(f"{path}: the file is empty")
+    doc, file_unit = occt.read_document(path)
+    unit = "mm"  # OpenCASCADE's, whatever the file's
+    found = solids(doc)
+    if not found:
+        raise MeshFormatError(f"{path}: the STEP file has no shape (no product with geometry)")
+    verts, tris, parts, out = [], [], [], []
+    base = start = 0
+    for s in found:
+        d = size(s.shape)
+        with occt.quiet():
+            v, f, unmeshed = tessellate(s.shape, max(deflection * d, 1e-300), angular)
+        verts.append(v)
+        tris.append(f + base)
+        base += len(v)
+        parts.append(Part(s.name, start, start + len(f)))
+        out.append(
+            StepSolid(
+                name=s.name,
+                path=s.path,
+                faces=slice(start, start + len(f)),
+                brep=brep(s.shape),
+                deflection=deflection * d,
+                size=d,
+                color=s.color,
+                material=s.material,
+                # OpenCASCADE keeps a material's density in g/mm³
+                density=None if s.density is None else s.density * 1e6,
+                declared=s.declared,
+                unmeshed=unmeshed,
+            )
+        )
+        start += len(f)
+    v = np.concatenate(verts) if verts else np.zeros((0, 3))
+    f = np.concatenate(tris) if tris else np.zeros((0, 3), dtype=np.int64)
+    model = StepModel.__new__(StepModel)
+    model.vertices = np.ascontiguousarray(v)
+    model.faces = np.ascontiguousarray(f, dtype=np.uint32)
+    model.parts, model.unit, model.storage = parts, unit, None
+    model.path, model.solids, model.source = path, out, source
+    model.deflection, model.angular = deflection, angular
+    model.file_unit = file_unit
+    return model

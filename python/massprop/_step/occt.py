@@ -1,0 +1,103 @@
+"""OpenCASCADE, as the ``step`` extra installs it (``cadquery-ocp-novtk``): imported
+here only, on first use, with its console output kept off the caller's standard output
+and error, and the file's length unit kept (no scaling on reading)."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+from collections.abc import Iterator
+from typing import Any
+
+from .._core import MeshFormatError
+
+#: the STEP unit names OpenCASCADE reports (``FileUnits``), with massprop's name and the
+#: unit's size in metres
+UNITS = {
+    "METRE": ("m", 1.0),
+    "MILLIMETRE": ("mm", 0.001),
+    "CENTIMETRE": ("cm", 0.01),
+    "MICROMETRE": ("um", 1e-6),
+    "INCH": ("in", 0.0254),
+    "FOOT": ("ft", 0.3048),
+}
+
+
+INSTALL = "pip install 'massprop[step]'"
+
+
+def require(path: str) -> None:
+    """Raises a :class:`MeshFormatError` naming the extra when OpenCASCADE is missing."""
+    try:
+        import OCP.STEPCAFControl  # noqa: F401
+    except ImportError:
+        raise MeshFormatError(
+            f"{path}: STEP files are read by OpenCASCADE, which is not installed: "
+            f"{INSTALL} (cadquery-ocp-novtk, about 400 MB)"
+        ) from None
+
+
+@contextlib.contextmanager
+def quiet() -> Iterator[None]:
+    """OpenCASCADE's messages (the transfer statistics, its warnings) written to the
+    process's file descriptors 1 and 2 are dropped while the block runs."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    null = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(null, 1)
+        os.dup2(null, 2)
+        yield
+    finally:
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, null):
+            os.close(fd)
+
+
+def read_document(path: str) -> tuple[Any, str | None]:
+    """The file's XCAF document (names, colours, materials, validation properties), its
+    lengths in millimetres, and the unit the file declares, as massprop names it (None
+    when it names none that massprop knows, or several)."""
+    from OCP.IFSelect import IFSelect_RetDone
+    from OCP.OCP.collections import Sequence_TCollection_AsciiString as Names
+    from OCP.STEPCAFControl import STEPCAFControl_Reader
+    from OCP.TCollection import TCollection_ExtendedString
+    from OCP.TDocStd import TDocStd_Document
+
+    reader = STEPCAFControl_Reader()
+    for mode in ("SetNameMode", "SetColorMode", "SetMatMode", "SetPropsMode", "SetLayerMode"):
+        getattr(reader, mode)(True)
+    with quiet():
+        status = reader.ReadFile(path)
+    if status != IFSelect_RetDone:
+        raise MeshFormatError(
+            f"{path}: OpenCASCADE cannot read it as STEP (ISO 10303-21): {_status(status)}"
+        )
+    length, angle, solid_angle = Names(), Names(), Names()
+    reader.ChangeReader().FileUnits(length, angle, solid_angle)
+    names = {length.Value(i + 1).ToCString().upper() for i in range(length.Length())}
+    unit = UNITS.get(names.pop()) if len(names) == 1 else None
+    doc = TDocStd_Document(TCollection_ExtendedString("MDTV-XCAF"))
+    # OpenCASCADE converts every length to millimetres, its validation properties too,
+    # and a material's density to kg/mm³ (it does not convert those consistently for a
+    # document in another unit, so the document keeps its default)
+    with quiet():
+        done = reader.Transfer(doc)
+    if not done:
+        raise MeshFormatError(f"{path}: OpenCASCADE read the file but could not transfer it")
+    return doc, (unit[0] if unit else None)
+
+
+def _status(status: Any) -> str:
+    from OCP.IFSelect import IFSelect_RetError, IFSelect_RetFail, IFSelect_RetVoid
+
+    if status == IFSelect_RetVoid:
+        return "it holds no entity to transfer (empty or not STEP)"
+    if status == IFSelect_RetError:
+        return "its syntax is wrong (not ISO 10303-21, or cut short)"
+    if status == IFSelect_RetFail:
+        return "the reader failed on it"
+    return f"status {status}"

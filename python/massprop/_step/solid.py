@@ -1,0 +1,126 @@
+"""One solid two ways: OpenCASCADE's integral of its B-rep (volume, area, centroid,
+central second moments, to a relative tolerance) and its tessellation (the triangles
+massprop integrates exactly), both in the file's unit and frame."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+#: the relative tolerance asked of OpenCASCADE's adaptive integration (BRepGProp)
+BREP_TOLERANCE = 1e-9
+
+
+@dataclass
+class Brep:
+    """Per unit density, file unit ``L``: volume (L³), area (L²), centroid (L),
+    ``second`` = ∫ r rᵀ dV about the centroid (L⁵), and OpenCASCADE's estimate of the
+    volume integral's relative error."""
+
+    volume: float
+    area: float
+    centroid: tuple[float, float, float]
+    second: npt.NDArray[np.float64]
+    error: float
+
+    def moments(self) -> list[float]:
+        """The core's ``part_moments`` numbers: volume, area, centroid, then
+        Sxx, Syy, Szz, Sxy, Syz, Szx."""
+        s = self.second
+        return [
+            self.volume,
+            self.area,
+            *self.centroid,
+            s[0, 0],
+            s[1, 1],
+            s[2, 2],
+            s[0, 1],
+            s[1, 2],
+            s[2, 0],
+        ]
+
+
+def brep(shape: Any) -> Brep:
+    """OpenCASCADE's mass properties of the solid at unit density.
+
+    ``GProp_GProps.MatrixOfInertia`` is the inertia tensor about the centroid with
+    products ``−∫ x y dV`` (checked against a box's closed form in the tests), so
+    ``S = tr(I)/2 E − I``.
+    """
+    from OCP.BRepGProp import BRepGProp
+    from OCP.GProp import GProp_GProps
+
+    v = GProp_GProps()
+    error = BRepGProp.VolumeProperties_s(shape, v, BREP_TOLERANCE, False)
+    a = GProp_GProps()
+    BRepGProp.SurfaceProperties_s(shape, a, BREP_TOLERANCE)
+    c = v.CentreOfMass()
+    m = v.MatrixOfInertia()
+    inertia = np.array([[m.Value(i, j) for j in (1, 2, 3)] for i in (1, 2, 3)])
+    second = 0.5 * np.trace(inertia) * np.eye(3) - inertia
+    return Brep(v.Mass(), a.Mass(), (c.X(), c.Y(), c.Z()), second, abs(error))
+
+
+def size(shape: Any) -> float:
+    """The diagonal of the solid's bounding box (L)."""
+    from OCP.Bnd import Bnd_Box
+    from OCP.BRepBndLib import BRepBndLib
+
+    box = Bnd_Box()
+    BRepBndLib.Add_s(shape, box, False)
+    if box.IsVoid():
+        return 0.0
+    lo, hi = box.CornerMin(), box.CornerMax()
+    return float(np.linalg.norm([hi.X() - lo.X(), hi.Y() - lo.Y(), hi.Z() - lo.Z()]))
+
+
+def tessellate(
+    shape: Any, deflection: float, angular: float
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.int64], int]:
+    """The solid's faces as triangles wound outward (a reversed face's turned), its
+    vertices in the file's frame, positions shared by adjacent faces merged when equal
+    to the bit; and the number of faces OpenCASCADE could not mesh.
+
+    ``deflection`` (L) bounds the distance from a triangle to its face, ``angular``
+    (rad) the angle between neighbouring triangles' normals along a curved face.
+    """
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepMesh import BRepMesh_IncrementalMesh
+    from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopLoc import TopLoc_Location
+    from OCP.TopoDS import TopoDS
+
+    BRepMesh_IncrementalMesh(shape, deflection, False, angular, True)
+    points: list[npt.NDArray[np.float64]] = []
+    triangles: list[npt.NDArray[np.int64]] = []
+    base, unmeshed = 0, 0
+    it = TopExp_Explorer(shape, TopAbs_FACE)
+    while it.More():
+        face = TopoDS.Face(it.Current())
+        it.Next()
+        loc = TopLoc_Location()
+        tri = BRep_Tool.Triangulation_s(face, loc)
+        if tri is None or tri.NbTriangles() == 0:
+            unmeshed += 1
+            continue
+        t = loc.Transformation()
+        nodes = [tri.Node(i).Transformed(t) for i in range(1, tri.NbNodes() + 1)]
+        points.append(np.array([(p.X(), p.Y(), p.Z()) for p in nodes], dtype=np.float64))
+        idx = np.array(
+            [tri.Triangle(i).Get() for i in range(1, tri.NbTriangles() + 1)], dtype=np.int64
+        )
+        if face.Orientation() == TopAbs_REVERSED:
+            idx = idx[:, ::-1]
+        triangles.append(idx - 1 + base)
+        base += len(nodes)
+    if not points:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), unmeshed
+    v = np.concatenate(points)
+    f = np.concatenate(triangles)
+    # each face is meshed on its own: the nodes of a shared edge are repeated, equal
+    v, inverse = np.unique(v, axis=0, return_inverse=True)
+    return v, inverse.reshape(-1)[f], unmeshed
