@@ -159,6 +159,7 @@ bench: build web $(TEST_STAMP) web/node_modules/.package-lock.json
 	$(PIP) install -c $(PINS) $(call REQUIREMENTS,bench)
 	$(PY) bench/compare.py
 	$(PY) bench/many_parts.py
+	$(PY) bench/step.py
 	$(PY) bench/targets.py
 	node bench/browser.mjs
 

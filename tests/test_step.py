@@ -16,114 +16,14 @@ import pytest
 
 pytest.importorskip("OCP")
 
+from step_files import box, box_with_hole, cone, cylinder, sphere, torus, write_step  # noqa: E402
+
 import massprop  # noqa: E402
 from massprop._step.compare import mesh_against_brep, validation  # noqa: E402
 from massprop._step.model import read_step  # noqa: E402
 
 pytestmark = pytest.mark.integration
 DATA = os.path.join(os.path.dirname(__file__), "data", "step")
-
-
-def write_step(path, parts, *, material=None, props=False):
-    """A STEP file of ``parts``: (name, shape, colour or None, [placements]) each; a
-    part placed twice is one product instanced twice. ``material``: (name, g/mm³) for
-    the first part; ``props``: write the validation properties."""
-    from OCP.gp import gp_Trsf, gp_Vec
-    from OCP.Quantity import Quantity_Color, Quantity_TOC_RGB
-    from OCP.STEPCAFControl import STEPCAFControl_Writer
-    from OCP.STEPControl import STEPControl_AsIs
-    from OCP.TCollection import TCollection_ExtendedString, TCollection_HAsciiString
-    from OCP.TDataStd import TDataStd_Name
-    from OCP.TDocStd import TDocStd_Document
-    from OCP.TopLoc import TopLoc_Location
-    from OCP.XCAFDoc import XCAFDoc_ColorType, XCAFDoc_DocumentTool
-
-    doc = TDocStd_Document(TCollection_ExtendedString("MDTV-XCAF"))
-    tool = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main())
-    colors = XCAFDoc_DocumentTool.ColorTool_s(doc.Main())
-    top = tool.NewShape()
-    TDataStd_Name.Set_s(top, TCollection_ExtendedString("assembly"))
-    for k, (name, shape, color, placements) in enumerate(parts):
-        label = tool.AddShape(shape, False)
-        if name:
-            TDataStd_Name.Set_s(label, TCollection_ExtendedString(name))
-        if color:
-            colors.SetColor(
-                label, Quantity_Color(*color, Quantity_TOC_RGB), XCAFDoc_ColorType.XCAFDoc_ColorGen
-            )
-        if material and k == 0:
-            mats = XCAFDoc_DocumentTool.MaterialTool_s(doc.Main())
-            m = mats.AddMaterial(
-                TCollection_HAsciiString(material[0]),
-                TCollection_HAsciiString(""),
-                material[1],
-                TCollection_HAsciiString("density measure"),
-                TCollection_HAsciiString("POSITIVE_RATIO_MEASURE"),
-            )
-            mats.SetMaterial(label, m)
-        if props:
-            from OCP.BRepGProp import BRepGProp
-            from OCP.GProp import GProp_GProps
-            from OCP.XCAFDoc import XCAFDoc_Area, XCAFDoc_Centroid, XCAFDoc_Volume
-
-            g, a = GProp_GProps(), GProp_GProps()
-            BRepGProp.VolumeProperties_s(shape, g)
-            BRepGProp.SurfaceProperties_s(shape, a)
-            XCAFDoc_Volume.Set_s(label, g.Mass())
-            XCAFDoc_Area.Set_s(label, a.Mass())
-            XCAFDoc_Centroid.Set_s(label, g.CentreOfMass())
-        for at in placements:
-            t = gp_Trsf()
-            t.SetTranslation(gp_Vec(*at))
-            tool.AddComponent(top, label, TopLoc_Location(t))
-    tool.UpdateAssemblies()
-    w = STEPCAFControl_Writer()
-    w.SetNameMode(True)
-    w.SetColorMode(True)
-    w.SetMaterialMode(True)
-    w.SetPropsMode(props)
-    from massprop._step.occt import quiet
-
-    with quiet():
-        assert w.Transfer(doc, STEPControl_AsIs)
-        w.Write(str(path))
-    return str(path)
-
-
-def sphere(r):
-    from OCP.BRepPrimAPI import BRepPrimAPI_MakeSphere
-
-    return BRepPrimAPI_MakeSphere(r).Shape()
-
-
-def cylinder(r, h):
-    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
-
-    return BRepPrimAPI_MakeCylinder(r, h).Shape()
-
-
-def cone(r, h):
-    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCone
-
-    return BRepPrimAPI_MakeCone(r, 0.0, h).Shape()
-
-
-def torus(R, r):
-    from OCP.BRepPrimAPI import BRepPrimAPI_MakeTorus
-
-    return BRepPrimAPI_MakeTorus(R, r).Shape()
-
-
-def box_with_hole(a, b, c, r):
-    """An a × b × c box from the origin with a through hole of radius r along z at its
-    centre."""
-    from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut
-    from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder
-    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
-
-    box = BRepPrimAPI_MakeBox(a, b, c).Shape()
-    hole = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(a / 2, b / 2, -1), gp_Dir(0, 0, 1)), r, c + 2)
-    return BRepAlgoAPI_Cut(box, hole.Shape()).Shape()
 
 
 # closed forms per unit density, lengths in mm: volume, Izz about the centre of mass
@@ -319,3 +219,93 @@ def test_without_the_extra_the_message_names_it(tmp_path, monkeypatch):
     monkeypatch.setattr(builtins, "__import__", no_ocp)
     with pytest.raises(massprop.MeshFormatError, match=r"massprop\[step\]"):
         occt.require("part.step")
+
+
+def _filled_inertial(urdf, *flags):
+    import xml.etree.ElementTree as ET
+
+    out = subprocess.run(
+        [sys.executable, "-m", "massprop", "fill", str(urdf), "--density", "7850", *flags],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    inertial = ET.fromstring(out.stdout).find("link[@name='l']/inertial")
+    mass = float(inertial.find("mass").get("value"))
+    izz = float(inertial.find("inertia").get("izz"))
+    z = float(inertial.find("origin").get("xyz").split()[2])
+    return mass, izz, z
+
+
+def test_a_robot_link_whose_mesh_is_a_step_file_gets_the_breps_inertial(tmp_path):
+    write_step(tmp_path / "shaft.step", [("shaft", cylinder(5.0, 20.0), None, [(0, 0, 0)])])
+    urdf = tmp_path / "r.urdf"
+    urdf.write_text(
+        '<robot name="r"><link name="base"/><joint name="j" type="revolute">'
+        '<parent link="base"/><child link="l"/><axis xyz="0 0 1"/>'
+        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        '<link name="l"><collision><geometry><mesh filename="shaft.step" scale="2 2 2"/>'
+        "</geometry></collision></link></robot>"
+    )
+    # millimetres to metres, then the URDF's scale of 2: r = 10 mm, h = 40 mm
+    m = 7850 * PI * 0.01**2 * 0.04
+    mass, izz, z = _filled_inertial(urdf)
+    assert mass == pytest.approx(m, rel=1e-9)
+    assert izz == pytest.approx(0.5 * m * 0.01**2, rel=1e-9)
+    assert z == pytest.approx(0.02, rel=1e-9)
+    mesh_mass, _, _ = _filled_inertial(urdf, "--step-from", "mesh")
+    assert 0 < m - mesh_mass < 1e-2 * m  # the inscribed tessellation, a little less
+
+
+def test_props_urdf_of_a_step_file_writes_the_chosen_sources_inertial(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    path = write_step(tmp_path / "c.step", [("can", cylinder(5.0, 20.0), None, [(0, 0, 0)])])
+    out = subprocess.run(
+        [sys.executable, "-m", "massprop", "props", path, "--format", "urdf", "--density", "1000"],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    mass = float(ET.fromstring(out.stdout).find(".//mass").get("value"))
+    assert mass == pytest.approx(1000 * PI * 25 * 20 * 1e-9, rel=1e-9)
+
+
+def test_turned_instances_of_one_product_carry_its_moments_turned(tmp_path):
+    # one 10 × 20 × 30 box, placed as is and turned 90° about z then moved
+    turned = ((100.0, 0.0, 0.0), 90.0)
+    path = write_step(tmp_path / "boxes.step", [("b", box(10, 20, 30), None, [(0, 0, 0), turned])])
+    p = massprop.mass_properties(path, parts=True)
+    first, second = (q.properties for q in p.parts)
+    m = 6000 * 1e-9  # kg at 1 kg/m³
+    ixx, iyy = m * (20**2 + 30**2) / 12 * 1e-6, m * (10**2 + 30**2) / 12 * 1e-6
+    assert first.inertia[0, 0] == pytest.approx(ixx, rel=1e-9)
+    # turned by 90° about z: the x and y moments swap; (5, 10) goes to (-10, 5) + (100, 0)
+    assert second.inertia[0, 0] == pytest.approx(iyy, rel=1e-9)
+    assert second.inertia[1, 1] == pytest.approx(ixx, rel=1e-9)
+    assert np.allclose(second.center_of_mass, [0.090, 0.005, 0.015], rtol=0, atol=1e-12)
+    # its mesh is the prototype's moved the same way
+    v = read_step(path).vertices[read_step(path).faces[read_step(path).solids[1].faces]]
+    assert v[..., 0].min() == pytest.approx(80.0) and v[..., 1].max() == pytest.approx(10.0)
+
+
+def test_products_of_inertia_of_the_brep_carry_massprops_sign(tmp_path):
+    # a box turned 30° about z and 20° about x inside its own product: OpenCASCADE's
+    # matrix of inertia has products there; a box's tessellation is exact, so the mesh
+    # (Ixy = −∫ x y dm, massprop's convention) must give the same tensor to rounding
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_Transform
+    from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt, gp_Trsf, gp_Vec
+
+    t, u = gp_Trsf(), gp_Trsf()
+    t.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), math.radians(30))
+    u.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), math.radians(20))
+    t.Multiply(u)
+    t.SetTranslationPart(gp_Vec(3.0, -7.0, 11.0))
+    shape = BRepBuilderAPI_Transform(box(10, 20, 30), t, True).Shape()
+    path = write_step(tmp_path / "tilted.step", [("b", shape, None, [(0, 0, 0)])])
+    brep = massprop.mass_properties(read_step(path))
+    mesh = massprop.mass_properties(read_step(path, source="mesh"))
+    scale = float(np.max(np.abs(mesh.inertia)))
+    assert abs(mesh.inertia[0, 1]) > 0.1 * scale  # products there are
+    assert np.allclose(brep.inertia, mesh.inertia, rtol=0, atol=1e-9 * scale)
+    assert np.allclose(brep.center_of_mass, mesh.center_of_mass, rtol=0, atol=1e-12)

@@ -14,9 +14,9 @@ Density = Union[float, str]
 def request_of(mesh: Any, **options: Any) -> dict[str, Any]:
     """The core's keywords for :func:`mass_properties`' ``options`` on ``mesh`` (None: a
     request checked before any mesh is read, or a path the core reads itself)."""
-    file_materials = getattr(mesh, "with_file_materials", None)
-    if file_materials is not None:
-        options = file_materials(options)  # a STEP file's materials
+    file_options = getattr(mesh, "with_file_options", None)
+    if file_options is not None:
+        options = file_options(options)  # a STEP file's materials
     return {
         **options,
         "declared_unit": getattr(mesh, "unit", None),

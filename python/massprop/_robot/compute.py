@@ -125,7 +125,9 @@ class Geometry:
                 out.source = os.path.basename(path)
                 return out
             faces = mesh.faces if np.prod(np.sign(scale)) > 0 else mesh.faces[:, ::-1]
-            placed = Mesh(mesh.vertices * scale, faces)
+            scaled = getattr(mesh, "scaled", None)
+            # a STEP file's model keeps its B-rep's moments, moved with the scale
+            placed = scaled(scale) if scaled is not None else Mesh(mesh.vertices * scale, faces)
             options = dict(self.policies)
             if s.inertia == "convex":
                 options["hull"] = True

@@ -120,6 +120,17 @@ def text(model: StepModel, density_given: bool = False) -> str:
             lines.append(
                 f"    {s.name[:24]:24} {_pct(d.volume):>9} {_pct(d.area):>9} {_pct(d.centroid):>9}"
             )
+    for s in model.solids:
+        if s.unmeshed:
+            lines.append(
+                f"  part '{s.name}': OpenCASCADE's mesher left {s.unmeshed} face(s) "
+                "untriangulated: the mesh is open"
+                + (
+                    " (its hole closed for the axes' signs; the figures are the B-rep's)"
+                    if model.source == "brep"
+                    else " (--from brep gives the B-rep's figures)"
+                )
+            )
     materials = [s for s in model.solids if s.density is not None]
     for s in materials:
         lines.append(
@@ -179,3 +190,47 @@ def validation_failures(model: StepModel) -> list[str]:
             + " (a corrupt file, or a bad translation)"
         )
     return lines
+
+
+def record(model: StepModel) -> dict[str, object]:
+    """The ``step`` key of ``props --format json``: the source of the figures, how the
+    file was read and, per solid, its B-rep figures (mm, per unit density), the mesh's
+    relative differences and the file's validation properties."""
+    diffs = {d.name: d for d in mesh_against_brep(model)}
+    checked = {str(r["part"]): r for r in validation(model)}
+    solids = []
+    for s in model.solids:
+        d = diffs[s.name]
+        solids.append(
+            {
+                "part": s.name,
+                "path": s.path,
+                "color": s.color,
+                "material": s.material,
+                "density": s.density,
+                "brep": {
+                    "volume": s.brep.volume,
+                    "area": s.brep.area,
+                    "centroid": list(s.brep.centroid),
+                    "second_moments": s.brep.second.tolist(),
+                    "tolerance": 1e-9,
+                },
+                "mesh_difference": {
+                    "volume": d.volume,
+                    "area": d.area,
+                    "centroid": d.centroid,
+                    "inertia": d.inertia,
+                },
+                "deflection": s.deflection,
+                "untriangulated_faces": s.unmeshed,
+                "validation": checked.get(s.name),
+            }
+        )
+    return {
+        "source": model.source,
+        "file_unit": model.file_unit,
+        "read_unit": "mm",
+        "deflection": model.deflection,
+        "angular_deflection": model.angular,
+        "solids": solids,
+    }

@@ -4,6 +4,7 @@ file declares of it."""
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from dataclasses import dataclass
 from typing import Any, Optional
@@ -18,8 +19,8 @@ from .solid import Brep
 SOURCES = ("brep", "mesh")
 #: the tessellation's default linear deflection, a fraction of each solid's size (the
 #: diagonal of its bounding box), and its angular deflection (rad)
-DEFLECTION = 1e-3
-ANGULAR = 0.5
+DEFLECTION = 1e-4
+ANGULAR = 0.1
 
 
 @dataclass
@@ -103,6 +104,16 @@ class StepModel:
         """{part name: kg/m³} of the solids whose material the file gives."""
         return {s.name: s.density for s in self.solids if s.density is not None}
 
+    def with_file_options(self, options: dict[str, Any]) -> dict[str, Any]:
+        """``mass_properties``' options with what the file adds: its materials (see
+        :meth:`with_file_materials`), and, when the B-rep is the source and
+        OpenCASCADE's mesher left faces untriangulated, ``close_holes`` (the mesh then
+        gives only the axes' signs; the core's warning names the part and the hole)."""
+        options = self.with_file_materials(options)
+        if self.source == "brep" and any(s.unmeshed for s in self.solids):
+            options = {**options, "close_holes": True}
+        return options
+
     def with_file_materials(self, options: dict[str, Any]) -> dict[str, Any]:
         """``mass_properties``' options with the file's material densities for the parts
         the options give none: one density or mass for the whole (``--density 7850``)
@@ -122,8 +133,47 @@ class StepModel:
             out["default"] = 1.0
         return out
 
+    def scaled(self, scale: Any) -> StepModel:
+        """The model under ``p ↦ diag(scale) p`` (three factors, or one; a negative
+        one mirrors, and the faces are turned to stay outward): what a robot
+        description's ``<mesh scale>`` and the unit to metres make of it, the B-rep's
+        moments moved with it exactly, in the scaled unit (``unit`` None)."""
+        import copy
+
+        s = np.broadcast_to(np.asarray(scale, dtype=np.float64), (3,)).copy()
+        out = copy.copy(self)
+        out.vertices = self.vertices * s
+        out.faces = self.faces if np.prod(np.sign(s)) > 0 else self.faces[:, ::-1].copy()
+        out.unit = None
+        ratios = _area_ratios(self.vertices, out.vertices, self.faces, self.solids)
+        out.solids = [
+            dataclasses.replace(x, brep=x.brep.scaled(s, r), size=x.size * float(np.max(np.abs(s))))
+            for x, r in zip(self.solids, ratios, strict=True)
+        ]
+        return out
+
     def __repr__(self) -> str:
         return f"StepModel({self.path!r}, {len(self.solids)} solids, {len(self.faces)} faces)"
+
+
+def _area_ratios(
+    before: npt.NDArray[np.float64],
+    after: npt.NDArray[np.float64],
+    faces: npt.NDArray[np.uint32],
+    solids: list[StepSolid],
+) -> list[float]:
+    """Each solid's tessellated area after over before."""
+
+    def area(v: npt.NDArray[np.float64], f: npt.NDArray[np.uint32]) -> float:
+        t = v[f.astype(np.int64)]
+        return float(np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1).sum())
+
+    out = []
+    for s in solids:
+        f = faces[s.faces]
+        a = area(before, f)
+        out.append(area(after, f) / a if a > 0 else 1.0)
+    return out
 
 
 def read_step(
@@ -193,9 +243,45 @@ def _mtime(path: str) -> float:
         return 0.0
 
 
+def _rigid(location: Any) -> Optional[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
+    """The rotation and translation of a placement, None when it scales or mirrors."""
+    t = location.Transformation()
+    r = np.array([[t.Value(i, j) for j in (1, 2, 3)] for i in (1, 2, 3)])
+    shift = np.array([t.Value(i, 4) for i in (1, 2, 3)])
+    if not np.allclose(r @ r.T, np.eye(3), atol=1e-12) or np.linalg.det(r) < 0:
+        return None
+    return r, shift
+
+
+def _placed(
+    s: Any, deflection: float, angular: float, prototypes: dict[str, tuple[Any, ...]]
+) -> tuple[Any, ...]:
+    """The tessellation, its unmeshed faces, the B-rep's figures and the size of a
+    placed solid: a product's solid is meshed and integrated once, and each of its
+    instances gets them moved by its placement (``c' = R c + t``, ``S' = R S Rᵀ``)."""
+    from . import occt
+    from .solid import Brep, brep, size, tessellate
+
+    motion = _rigid(s.location)
+    if motion is None or s.key not in prototypes:
+        shape = s.prototype if motion is not None else s.shape
+        d = size(shape)
+        with occt.quiet():
+            v, f, unmeshed = tessellate(shape, max(deflection * d, 1e-300), angular)
+        own = (v, f, unmeshed, brep(shape), d)
+        if motion is None:
+            return own  # integrated where it is placed
+        prototypes[s.key] = own
+    v, f, unmeshed, b, d = prototypes[s.key]
+    r, t = motion
+    moved = Brep(
+        b.volume, b.area, tuple(r @ np.asarray(b.centroid) + t), r @ b.second @ r.T, b.error
+    )
+    return v @ r.T + t, f, unmeshed, moved, d
+
+
 def _read(path: str, source: str, deflection: float, angular: float) -> StepModel:
     from . import occt
-    from .solid import brep, size, tessellate
     from .tree import solids
 
     if os.path.isdir(path):
@@ -211,10 +297,9 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
         raise MeshFormatError(f"{path}: the STEP file has no shape (no product with geometry)")
     verts, tris, parts, out = [], [], [], []
     base = start = 0
+    prototypes: dict[str, tuple[Any, ...]] = {}
     for s in found:
-        d = size(s.shape)
-        with occt.quiet():
-            v, f, unmeshed = tessellate(s.shape, max(deflection * d, 1e-300), angular)
+        v, f, unmeshed, b, d = _placed(s, deflection, angular, prototypes)
         verts.append(v)
         tris.append(f + base)
         base += len(v)
@@ -224,7 +309,7 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
                 name=s.name,
                 path=s.path,
                 faces=slice(start, start + len(f)),
-                brep=brep(s.shape),
+                brep=b,
                 deflection=deflection * d,
                 size=d,
                 color=s.color,

@@ -82,8 +82,8 @@ def read_document(path: str) -> tuple[Any, str | None]:
     unit = UNITS.get(names.pop()) if len(names) == 1 else None
     doc = TDocStd_Document(TCollection_ExtendedString("MDTV-XCAF"))
     # OpenCASCADE converts every length to millimetres, its validation properties too,
-    # and a material's density to kg/mm³ (it does not convert those consistently for a
-    # document in another unit, so the document keeps its default)
+    # and keeps a material's density in g/mm³ (in a document of another unit it does not
+    # convert densities consistently, so the document keeps its default)
     with quiet():
         done = reader.Transfer(doc)
     if not done:

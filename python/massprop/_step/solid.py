@@ -42,6 +42,21 @@ class Brep:
             s[2, 0],
         ]
 
+    def scaled(self, s: npt.NDArray[np.float64], area_ratio: float) -> Brep:
+        """The solid under ``p ↦ diag(s) p`` (a robot description's mesh scale; a
+        negative factor mirrors): ``V' = |det| V``, ``c' = D c``, ``S' = |det| D S D``.
+        An area has no closed form under unequal factors: ``area_ratio`` is the
+        tessellation's own (exact for equal factors, ``s²``)."""
+        det = abs(float(np.prod(s)))
+        d = np.diag(s)
+        return Brep(
+            det * self.volume,
+            area_ratio * self.area,
+            tuple(float(x) for x in s * np.asarray(self.centroid)),  # type: ignore[arg-type]
+            det * d @ self.second @ d,
+            self.error,
+        )
+
 
 def brep(shape: Any) -> Brep:
     """OpenCASCADE's mass properties of the solid at unit density.

@@ -20,11 +20,16 @@ class Declared:
 
 @dataclass
 class Solid:
-    """One solid of the file, placed: ``shape`` is the located OpenCASCADE solid."""
+    """One solid of the file, placed: ``shape`` is the located OpenCASCADE solid, the
+    placement of ``prototype`` (the product's own solid, shared by its instances, named
+    by ``key``) by ``location``."""
 
     name: str
     path: str
     shape: Any
+    prototype: Any
+    location: Any
+    key: str
     color: Optional[str] = None
     material: Optional[str] = None
     #: g/mm³, as OpenCASCADE keeps it (None: the file gives none)
@@ -109,6 +114,11 @@ def _leaf(
         if not TopExp_Explorer(shape, TopAbs_FACE).More():
             return  # construction geometry (points, curves): no surface, no body
         pieces = [shape]
+    from OCP.TCollection import TCollection_AsciiString
+    from OCP.TDF import TDF_Tool
+
+    entry = TCollection_AsciiString()
+    TDF_Tool.Entry_s(label, entry)
     for k, piece in enumerate(pieces):
         base = name or color or "solid"
         out.append(
@@ -116,6 +126,9 @@ def _leaf(
                 name=base if len(pieces) == 1 else f"{base} solid {k + 1}",
                 path="/".join([*path, name or ""]).strip("/"),
                 shape=piece.Moved(loc),
+                prototype=piece,
+                location=loc,
+                key=f"{entry.ToCString()}#{k}",
                 color=color,
                 material=material,
                 density=density,

@@ -197,7 +197,7 @@ def add_step(sp: argparse.ArgumentParser) -> None:
         default=None,
         metavar="FRACTION",
         help="the tessellation's largest distance from the B-rep, as a fraction of each "
-        "solid's size (default 1e-3)",
+        "solid's size (default 1e-4; the angular deflection is 0.1 rad)",
     )
 
 

@@ -117,6 +117,7 @@ def run(args: argparse.Namespace) -> int:
                 if whole is not None:
                     # the units the text would print: the JSON's figures stay SI
                     doc["report_units"] = report_units(whole, args.report_units)
+                    doc.update(_step_record(path))
             elif whole is not None:
                 # the core's table lists the parts, when the whole has them
                 text = props_text(
@@ -250,3 +251,15 @@ def _step_text(path: str, density_given: bool) -> str:
     from .._step.compare import text
 
     return "\n" + text(load(path), density_given)  # type: ignore[arg-type]
+
+
+def _step_record(path: str) -> dict[str, Any]:
+    """For a STEP file, the JSON's ``step`` key (see ``_step.compare.record``)."""
+    from .._step import is_step
+
+    if not is_step(path):
+        return {}
+    from .._mesh import load
+    from .._step.compare import record
+
+    return {"step": record(load(path))}  # type: ignore[arg-type]

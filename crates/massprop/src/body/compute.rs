@@ -152,6 +152,17 @@ fn integrate_assembly<I: FaceIndex>(
             whole
                 .warnings
                 .extend(crate::surface::solid::touching(&report));
+            if let Some(g) = req.parts.given.first() {
+                // said once for the whole, so that every output (text, JSON, batch
+                // records) says where its figures come from
+                whole.warnings.push(format!(
+                    "volume, area, centre of mass and inertia are {}'s ({} of {} parts); the \
+                     mesh's third moments fix the principal axes' signs",
+                    g.source,
+                    req.parts.given.len(),
+                    asm.parts.len()
+                ));
+            }
             Outcome {
                 warnings: whole.warnings.clone(),
                 report: Some(report),

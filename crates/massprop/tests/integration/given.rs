@@ -87,6 +87,12 @@ fn a_part_takes_the_given_moments_and_its_density() {
     assert!(close(p.area, 16.0 * std::f64::consts::PI, 1e-15));
     let part = p.parts[0].properties.as_ref().unwrap();
     assert!(close(part.volume, v, 1e-15));
+    let said = "volume, area, centre of mass and inertia are the B-rep's (1 of 1 parts)";
+    assert!(
+        p.warnings.iter().any(|w| w.starts_with(said)),
+        "{:?}",
+        p.warnings
+    );
 }
 
 #[test]
