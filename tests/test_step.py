@@ -147,6 +147,15 @@ def test_real_exports_read_with_their_names_units_and_validation_properties():
     assert len(rows) == 7 and all(r["ok"] for r in rows)
     # the exporting system's own volumes, to its 13 digits, against OpenCASCADE's
     assert max(r["difference"]["volume"] for r in rows) < 1e-12
+    ideas = read_step(os.path.join(DATA, "cax-if-dm1-id-214.step"))  # I-DEAS, inches
+    # the instances' own names, distinct in the file, name the repeated bolts and nuts
+    assert [s.name for s in ideas.solids] == [
+        "l-bracket", "bolt_3", "bolt_4", "bolt_5", "nut_6", "nut_7", "nut_8"
+    ]  # fmt: skip
+    rows = validation(ideas)
+    # I-DEAS integrates to about 1e-5: within the tolerance, and not to OCCT's digits
+    worst = max(max(x for x in r["difference"].values() if x is not None) for r in rows)
+    assert all(r["ok"] for r in rows) and 1e-7 < worst < 1e-4
     cube = read_step(os.path.join(DATA, "red-cube-blue-cylinder.step"))  # metres
     assert cube.file_unit == "m"
     red = next(s for s in cube.solids if s.name == "red_cube")
@@ -202,6 +211,19 @@ def test_bad_step_input_gets_one_line_and_no_traceback(tmp_path):
         )
         assert says in out.stderr
         assert out.stdout == ""
+
+
+def test_a_step_file_past_the_memory_budget_is_refused_before_it_is_read(tmp_path):
+    huge = tmp_path / "huge.step"
+    with open(huge, "wb") as fh:
+        fh.truncate(2 << 30)  # 2 GiB, sparse: refused on its size alone
+    out = subprocess.run(
+        [sys.executable, "-m", "massprop", "props", str(huge)], capture_output=True, text=True
+    )
+    assert out.returncode == 1 and out.stdout == ""
+    assert "Traceback" not in out.stderr
+    assert "past the budget of 4.0 GiB" in out.stderr, out.stderr
+    assert "MASSPROP_MAX_MEMORY" in out.stderr
 
 
 def test_without_the_extra_the_message_names_it(tmp_path, monkeypatch):
@@ -309,3 +331,24 @@ def test_products_of_inertia_of_the_brep_carry_massprops_sign(tmp_path):
     assert abs(mesh.inertia[0, 1]) > 0.1 * scale  # products there are
     assert np.allclose(brep.inertia, mesh.inertia, rtol=0, atol=1e-9 * scale)
     assert np.allclose(brep.center_of_mass, mesh.center_of_mass, rtol=0, atol=1e-12)
+
+
+def test_a_solid_written_inside_out_is_turned_outward_by_the_reader(tmp_path):
+    # every face of a box flipped in the file's text (ADVANCED_FACE same_sense .F.):
+    # OpenCASCADE's reader orients the shell, so both sources see the box; a B-rep whose
+    # volume stays negative is refused by the core (tests/integration/given.rs)
+    import re
+
+    path = write_step(tmp_path / "box.step", [("b", box(10, 20, 30), None, [(0, 0, 0)])])
+    text = open(path, encoding="latin-1").read()
+
+    def turn(m: re.Match[str]) -> str:
+        return m.group(1) + (".F.)" if m.group(2) == "T" else ".T.)")
+
+    flipped, n = re.subn(r"(ADVANCED_FACE\([^;]*?,)\.([TF])\.\)", turn, text, flags=re.S)
+    assert n == 6
+    inside_out = tmp_path / "inside-out.step"
+    inside_out.write_text(flipped, encoding="latin-1")
+    for source in ("brep", "mesh"):
+        p = massprop.mass_properties(read_step(inside_out, source=source))
+        assert p.volume == pytest.approx(6000e-9, rel=1e-12)

@@ -74,3 +74,10 @@ pub(crate) fn supported_extensions() -> Vec<&'static str> {
 pub(crate) fn writable_extensions() -> Vec<&'static str> {
     massprop::io::writable_extensions()
 }
+
+/// Refuses `bytes` of memory past the budget (`MASSPROP_MAX_MEMORY`) with the core's
+/// message, `what` naming what needs them: for readers outside the core (STEP).
+#[pyfunction]
+pub(crate) fn reserve_memory(bytes: u64, what: String) -> PyResult<()> {
+    massprop::mesh::budget::reserve(bytes, || what).map_err(crate::errors::MeshFormatError::new_err)
+}

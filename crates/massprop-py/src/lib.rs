@@ -78,6 +78,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(io::encode, m)?)?;
     m.add_function(wrap_pyfunction!(io::supported_extensions, m)?)?;
     m.add_function(wrap_pyfunction!(io::writable_extensions, m)?)?;
+    m.add_function(wrap_pyfunction!(io::reserve_memory, m)?)?;
     m.add_function(wrap_pyfunction!(orientation::rpy_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(robot::robot_document, m)?)?;
     m.add_function(wrap_pyfunction!(display::display_mesh, m)?)?;

@@ -21,6 +21,8 @@ SOURCES = ("brep", "mesh")
 #: diagonal of its bounding box), and its angular deflection (rad)
 DEFLECTION = 1e-4
 ANGULAR = 0.1
+#: the memory OpenCASCADE takes per byte of a STEP file, with its tessellation
+MEMORY_PER_BYTE = 10
 
 
 @dataclass
@@ -288,8 +290,17 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
         raise IsADirectoryError(21, "Is a directory", path)
     if not os.path.exists(path):
         raise FileNotFoundError(2, "No such file or directory", path)
-    if os.path.getsize(path) == 0:
+    n = os.path.getsize(path)
+    if n == 0:
         raise MeshFormatError(f"{path}: the file is empty")
+    from .. import _core
+
+    # measured: a 9 MB file of 400 solids took 80 MiB to read, mesh and integrate
+    _core.reserve_memory(
+        MEMORY_PER_BYTE * n,
+        f"{path}: its {n} bytes of STEP, which OpenCASCADE reads in about "
+        f"{MEMORY_PER_BYTE} times their size,",
+    )
     doc, file_unit = occt.read_document(path)
     unit = "mm"  # OpenCASCADE's, whatever the file's
     found = solids(doc)

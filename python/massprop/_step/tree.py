@@ -30,6 +30,8 @@ class Solid:
     prototype: Any
     location: Any
     key: str
+    #: the name of the instance nearest above it (the assembly's component)
+    instance: Optional[str] = None
     color: Optional[str] = None
     material: Optional[str] = None
     #: g/mm³, as OpenCASCADE keeps it (None: the file gives none)
@@ -61,6 +63,7 @@ def _walk(
     color: Optional[str],
     out: list[Solid],
     fallback: Optional[str] = None,
+    instance: Optional[str] = None,
 ) -> None:
     """``fallback``: the name of the product that wraps this shape alone (a product of
     one solid), for a solid the file left unnamed."""
@@ -74,17 +77,17 @@ def _walk(
         ref = TDF_Label()
         Tool.GetReferredShape_s(label, ref)
         inner = loc.Multiplied(Tool.GetLocation_s(label))
-        instance = [name] if name else []
-        _walk(ref, inner, path + instance, color, out, fallback)
+        _walk(ref, inner, path + ([name] if name else []), color, out, fallback, name)
         return
     if Tool.IsAssembly_s(label):
         comps = Labels()
         Tool.GetComponents_s(label, comps)
-        alone = name if comps.Length() == 1 else None
+        bodies = sum(_has_solid(comps.Value(i + 1)) for i in range(comps.Length()))
+        alone = name if bodies == 1 else None
         for i in range(comps.Length()):
             _walk(comps.Value(i + 1), loc, path + ([name] if name else []), color, out, alone)
         return
-    _leaf(label, loc, path, name or fallback, color, out)
+    _leaf(label, loc, path, name or fallback, color, out, instance)
 
 
 def _leaf(
@@ -94,6 +97,7 @@ def _leaf(
     name: Optional[str],
     color: Optional[str],
     out: list[Solid],
+    instance: Optional[str] = None,
 ) -> None:
     """A simple shape: each solid in it (a part may hold several, or a compound of
     them); a shape with no solid (a sheet, a wireframe) is kept as itself, so the mesh
@@ -129,6 +133,7 @@ def _leaf(
                 prototype=piece,
                 location=loc,
                 key=f"{entry.ToCString()}#{k}",
+                instance=instance,
                 color=color,
                 material=material,
                 density=density,
@@ -136,6 +141,21 @@ def _leaf(
                 declared=_placed(declared, loc) if len(pieces) == 1 else None,
             )
         )
+
+
+def _has_solid(component: Any) -> bool:
+    """Whether an assembly's component places a solid (not construction geometry)."""
+    from OCP.TDF import TDF_Label
+    from OCP.TopAbs import TopAbs_SOLID
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.XCAFDoc import XCAFDoc_ShapeTool as Tool
+
+    ref = TDF_Label()
+    if Tool.IsComponent_s(component):
+        Tool.GetReferredShape_s(component, ref)
+    else:
+        ref = component
+    return bool(TopExp_Explorer(Tool.GetShape_s(ref), TopAbs_SOLID).More())
 
 
 def _placed(d: Optional[Declared], loc: Any) -> Optional[Declared]:
@@ -149,7 +169,24 @@ def _placed(d: Optional[Declared], loc: Any) -> Optional[Declared]:
 
 
 def _distinct(out: list[Solid]) -> None:
-    """Repeated names (instances of one product) become ``NAME (2)``, ``NAME (3)``..."""
+    """Repeated names (instances of one product): each instance's own name where the
+    file gives them all a different one (``bolt_3``, ``bolt_4``), else ``NAME``,
+    ``NAME (2)``, ``NAME (3)``... in the tree's order."""
+    by_name: dict[str, list[Solid]] = {}
+    for s in out:
+        by_name.setdefault(s.name, []).append(s)
+    taken = set(by_name)
+    for name, group in by_name.items():
+        own = [s.instance for s in group]
+        if (
+            len(group) > 1
+            and all(i is not None and i != name for i in own)
+            and len(set(own)) == len(own)
+            and not taken.intersection(own)
+        ):
+            for s in group:
+                s.name = str(s.instance)
+            taken.update(str(i) for i in own)
     seen: dict[str, int] = {}
     for s in out:
         seen[s.name] = seen.get(s.name, 0) + 1
