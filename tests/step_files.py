@@ -56,13 +56,14 @@ def write_step(path, parts, *, material=None, props=False):
             XCAFDoc_Area.Set_s(label, a.Mass())
             XCAFDoc_Centroid.Set_s(label, g.CentreOfMass())
         for at in placements:
-            # (x, y, z), or ((x, y, z), an angle about z in degrees)
-            at, turn = (at, 0.0) if len(at) == 3 else at
+            # (x, y, z), or ((x, y, z), degrees about z), or ((x, y, z), degrees, axis)
+            plain = isinstance(at[0], (int, float))
+            at, turn, axis = (at, 0.0, (0, 0, 1)) if plain else (*at, (0, 0, 1))[:3]
             t = gp_Trsf()
             if turn:
                 from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt
 
-                t.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), math.radians(turn))
+                t.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(*axis)), math.radians(turn))
             t.SetTranslationPart(gp_Vec(*at))
             tool.AddComponent(top, label, TopLoc_Location(t))
     tool.UpdateAssemblies()

@@ -21,6 +21,7 @@ from step_files import box, box_with_hole, cone, cylinder, sphere, torus, write_
 import massprop  # noqa: E402
 from massprop._step.compare import mesh_against_brep, validation  # noqa: E402
 from massprop._step.model import read_step  # noqa: E402
+from massprop.cli import main  # noqa: E402
 
 pytestmark = pytest.mark.integration
 DATA = os.path.join(os.path.dirname(__file__), "data", "step")
@@ -198,7 +199,7 @@ def test_bad_step_input_gets_one_line_and_no_traceback(tmp_path):
     for name, says in (
         ("empty.step", "empty"),
         ("junk.step", "cannot read it as STEP"),
-        ("sheet.step", ""),
+        ("sheet.step", "boundary edges"),
     ):
         out = subprocess.run(
             [sys.executable, "-m", "massprop", "props", str(tmp_path / name)],
@@ -311,6 +312,20 @@ def test_turned_instances_of_one_product_carry_its_moments_turned(tmp_path):
     assert v[..., 0].min() == pytest.approx(80.0) and v[..., 1].max() == pytest.approx(10.0)
 
 
+def test_an_instance_turned_about_a_tilted_axis_has_its_moments_turned_right(tmp_path):
+    # 35° about (1, 2, 3): R S Rᵀ and Rᵀ S R differ here; a box's tessellation is exact,
+    # so each instance's B-rep figures must be its mesh's
+    turned = ((5.0, -3.0, 8.0), 35.0, (1.0, 2.0, 3.0))
+    path = write_step(tmp_path / "t.step", [("b", box(10, 20, 30), None, [(0, 0, 0), turned])])
+    brep = massprop.mass_properties(read_step(path), parts=True)
+    mesh = massprop.mass_properties(read_step(path, source="mesh"), parts=True)
+    for b, m in zip(brep.parts, mesh.parts, strict=True):
+        scale = float(np.max(np.abs(m.properties.inertia)))
+        assert np.allclose(b.properties.inertia, m.properties.inertia, atol=1e-12 * scale)
+        assert np.allclose(b.properties.center_of_mass, m.properties.center_of_mass, atol=1e-15)
+    assert abs(mesh.parts[1].properties.inertia[0, 1]) > 1e-3 * scale  # turned: products
+
+
 def test_products_of_inertia_of_the_brep_carry_massprops_sign(tmp_path):
     # a box turned 30° about z and 20° about x inside its own product: OpenCASCADE's
     # matrix of inertia has products there; a box's tessellation is exact, so the mesh
@@ -352,3 +367,77 @@ def test_a_solid_written_inside_out_is_turned_outward_by_the_reader(tmp_path):
     for source in ("brep", "mesh"):
         p = massprop.mass_properties(read_step(inside_out, source=source))
         assert p.volume == pytest.approx(6000e-9, rel=1e-12)
+
+
+def test_a_real_exports_material_and_its_untriangulated_face(capsys):
+    # Fusion 360's part of steel (7850 kg/m³ in the file), one cone face of which
+    # OpenCASCADE's mesher leaves untriangulated
+    path = os.path.join(DATA, "fusion-conical-surface.step")
+    model = read_step(path)
+    (solid,) = model.solids
+    assert solid.material == "Steel" and solid.density == pytest.approx(7850.0, rel=1e-12)
+    assert solid.unmeshed == 1
+    p = massprop.mass_properties(path)  # the B-rep's, the mesh's hole closed
+    assert p.mass == pytest.approx(7850 * solid.brep.volume * 1e-9, rel=1e-12)
+    with pytest.raises(massprop.MeshError, match="boundary"):
+        massprop.mass_properties(read_step(path, source="mesh"))
+    assert main(["props", path]) == 0
+    out = capsys.readouterr().out
+    assert "density 7850 kg/m^3 from the file's material 'Steel'" in out
+    assert "left 1 face(s) untriangulated" in out
+
+
+def test_names_made_distinct_never_collide():
+    from massprop._step.tree import Solid, _distinct
+
+    solids = [Solid(n, "", None, None, None, "") for n in ["bolt", "bolt", "bolt (2)", "bolt"]]
+    _distinct(solids)
+    names = [s.name for s in solids]
+    assert len(set(names)) == 4 and names[0] == "bolt" and names[2] == "bolt (2)"
+
+
+def test_the_hull_of_a_step_file_is_the_meshes_and_says_so(tmp_path):
+    path = write_step(tmp_path / "c.step", [("can", cylinder(5.0, 20.0), None, [(0, 0, 0)])])
+    out = subprocess.run(
+        [sys.executable, "-m", "massprop", "props", path, "--hull"], capture_output=True, text=True
+    )
+    assert out.returncode == 0, out.stderr
+    assert "the figures are the mesh's (--from brep (the hull and shells are the mesh's))" in (
+        out.stdout
+    )
+    bad = subprocess.run(
+        [sys.executable, "-m", "massprop", "props", path, "--deflection", "0"],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 2 and "not a positive number" in bad.stderr
+    assert "Traceback" not in bad.stderr
+
+
+def test_batch_reads_step_files_given_as_file_urls(tmp_path):
+    path = write_step(tmp_path / "c.step", [("can", cylinder(5.0, 20.0), None, [(0, 0, 0)])])
+    out = tmp_path / "out.jsonl"
+    code = subprocess.run(
+        [sys.executable, "-m", "massprop", "batch", f"file://{path}", "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert code.returncode == 0, code.stderr
+    (rec,) = [json.loads(line) for line in out.read_text().splitlines()]
+    assert rec["volume"] == pytest.approx(PI * 25 * 20 * 1e-9, rel=1e-9)
+    assert any("are the B-rep's" in w for w in rec["warnings"])
+
+
+def test_opencascades_process_wide_unit_does_not_change_the_figures(tmp_path):
+    # another OCP user in the process may set xstep.cascade.unit to metres: the
+    # document's own unit (millimetres) still governs
+    path = write_step(tmp_path / "c.step", [("can", cylinder(5.0, 20.0), None, [(0, 0, 0)])])
+    script = (
+        "from OCP.Interface import Interface_Static\n"
+        "Interface_Static.SetCVal_s('xstep.cascade.unit', 'M')\n"
+        "import massprop, sys\n"
+        "print(massprop.mass_properties(sys.argv[1]).volume)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", script, path], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert float(out.stdout) == pytest.approx(PI * 25 * 20 * 1e-9, rel=1e-9)

@@ -21,13 +21,19 @@ def split_parts(mesh: Mesh, *, weld_tolerance: float = 0.0) -> list[tuple[str, M
     solid bodies (``body 0``, ``body 1``..., in order of first face; a body is a
     connected component with the cavities nested in it, so a hollow ball is one body)."""
     if mesh.parts:
-        return [(p.name, mesh.submesh(slice(p.start, p.end))) for p in mesh.parts]
+        return [(p.name, _sub(mesh, slice(p.start, p.end))) for p in mesh.parts]
     labels, n = _core.body_labels(mesh.vertices, mesh.faces, float(weld_tolerance))
     if n <= 1:
         return [("body 0", mesh)]
     order = np.argsort(labels, kind="stable")
     bounds = np.searchsorted(labels[order], np.arange(n + 1))
-    return [(f"body {k}", mesh.submesh(order[bounds[k] : bounds[k + 1]])) for k in range(n)]
+    return [(f"body {k}", _sub(mesh, order[bounds[k] : bounds[k + 1]])) for k in range(n)]
+
+
+def _sub(mesh: Mesh, faces: Any) -> Mesh:
+    """The mesh of some faces, sharing the vertices (as :meth:`Mesh.submesh`, for any
+    mesh with parts: a :class:`Mesh` or a STEP file's model)."""
+    return Mesh(mesh.vertices, mesh.faces[faces], unit=mesh.unit, storage=mesh.storage)
 
 
 def mass_properties_per_part(mesh: Mesh, **options: Any) -> list[PartProperties]:

@@ -16,11 +16,10 @@ def request_of(mesh: Any, **options: Any) -> dict[str, Any]:
     request checked before any mesh is read, or a path the core reads itself)."""
     file_options = getattr(mesh, "with_file_options", None)
     if file_options is not None:
-        options = file_options(options)  # a STEP file's materials
+        options = file_options(options)  # a STEP file's materials and B-rep moments
     return {
         **options,
         "declared_unit": getattr(mesh, "unit", None),
         "declared_storage": getattr(mesh, "storage", None),
         "mesh_parts": list(getattr(mesh, "parts", None) or []) or None,
-        "part_moments": getattr(mesh, "part_moments", None),
     }

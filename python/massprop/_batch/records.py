@@ -14,6 +14,7 @@ from typing import Any, Optional
 from .. import _core
 from .._core import MassPropError, MeshError
 from .._request import request_of
+from .._step import EXTENSIONS as STEP_EXTENSIONS
 from .._step import is_step, read_options
 from .discovery import is_url, read_mesh, stat
 
@@ -50,10 +51,8 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
         moments = {"order": options.order, "about": "centroid"}
     request = {**options.request, "error_bounds": True, **moments}
     try:
-        if is_url(path) or is_step(path):
-            from .._step.model import read_step
-
-            mesh = read_step(path, **options.step) if is_step(path) else read_mesh(path)
+        if is_url(path) or is_step(path.removeprefix("file://")):
+            mesh = _step_or_url(path, options)
             p, m, report, _ = _core.compute(
                 mesh.vertices, mesh.faces, **request_of(mesh, **request)
             )
@@ -75,6 +74,19 @@ def process_file(path: str, options: Options) -> dict[str, Any]:
     # records (the status "ok" or "repaired" with them)
     rec.update(_core.batch_fields(p, report, m))
     return rec
+
+
+def _step_or_url(path: str, options: Options) -> Any:
+    """A STEP file as ``read_step`` reads it (local only: OpenCASCADE reads paths), or a
+    remote mesh as the discovery reads it."""
+    local = path.removeprefix("file://")
+    if is_step(local):
+        from .._step.model import read_step
+
+        return read_step(local, **options.step)
+    if "://" in path and local.lower().endswith(STEP_EXTENSIONS):
+        raise MassPropError(f"{path}: STEP files are read from local paths only")
+    return read_mesh(path)
 
 
 def compute_file(path: str, request: dict[str, Any]) -> Any:

@@ -11,6 +11,13 @@ from typing import Any
 #: the extensions read as STEP
 EXTENSIONS = (".step", ".stp")
 
+#: the tessellation's default linear deflection, a fraction of each solid's size (the
+#: diagonal of its bounding box), and its angular deflection (rad)
+DEFLECTION = 1e-4
+ANGULAR = 0.1
+#: where the volume, area, centre of mass and inertia come from
+SOURCES = ("brep", "mesh")
+
 #: how this process reads STEP files where a path is all it is given (``load``, the
 #: commands): ``read_step``'s keywords, set by ``--from`` and ``--deflection``
 _OPTIONS: dict[str, Any] = {}

@@ -5,11 +5,13 @@ B-rep: relative differences, unit-free, one row a solid."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 
 from .model import StepModel, StepSolid
+from .occt import READ_UNIT
+from .solid import BREP_TOLERANCE
 
 #: how far the exporting system's validation properties may be from OpenCASCADE's
 #: B-rep integral (relative; the centroid relative to the solid's size) before ``check``
@@ -47,9 +49,10 @@ def mesh_against_brep(model: StepModel) -> list[Difference]:
     # the tessellation alone, per unit density in mm, as the B-rep's figures are
     mesh = Mesh._of_core(model.vertices, model.faces, parts=model.parts)
     rows = []
-    parts = mass_properties_per_part(mesh, check=True)
-    for s, p in zip(model.solids, parts, strict=True):
-        q = p.properties
+    parts = {p.name: p for p in mass_properties_per_part(mesh, check=True)}
+    for s in model.solids:
+        p = parts.get(s.name)
+        q = p.properties if p is not None else None
         if q is None or q.volume is None:
             rows.append(Difference(s.name, None, None, None))
             continue
@@ -84,21 +87,25 @@ def _pct(x: Optional[float]) -> str:
     return "-" if x is None else f"{x:.1e}"
 
 
-def text(model: StepModel, density_given: bool = False) -> str:
-    """The lines ``props`` prints under a STEP file's figures (``density_given``: the
-    command gave a density or a mass, so a missing material needs no remedy)."""
-    record = "the B-rep" if model.source == "brep" else "the mesh"
-    other = "mesh" if model.source == "brep" else "B-rep"
+def text(model: StepModel, options: dict[str, Any]) -> str:
+    """The lines ``props`` prints under a STEP file's figures, for ``mass_properties``'
+    ``options`` (which say whether the B-rep applies, and whether a density was given,
+    so that a missing material needs no remedy)."""
+    brep = model.brep_applies(options)
+    record = "the B-rep" if brep else "the mesh"
+    other = "mesh" if brep else "B-rep"
+    why = "" if brep or model.source == "mesh" else " (the hull and shells are the mesh's)"
     unit = model.file_unit or "not stated"
+    density_given = bool(options.get("density") or options.get("mass"))
     lines = [
-        f"  STEP: the figures are {record}'s (--from {model.source}): "
+        f"  STEP: the figures are {record}'s (--from {model.source}{why}): "
         + (
-            "OpenCASCADE's integral of the solids, relative tolerance 1e-9"
-            if model.source == "brep"
+            f"OpenCASCADE's integral of the solids, relative tolerance {BREP_TOLERANCE:g}"
+            if brep
             else "massprop's exact integral of the tessellation"
         ),
-        f"  file unit {unit}, read in mm; tessellation {len(model.faces)} triangles at "
-        f"deflection {model.deflection:g} of each solid's size",
+        f"  file unit {unit}, read in {READ_UNIT}; tessellation {len(model.faces)} triangles "
+        f"at deflection {model.deflection:g} of each solid's size",
         f"  {other} against {record}, relative (centre: of the solid's size; inertia: of "
         "its largest principal moment):",
         f"    {'solid':24} {'volume':>9} {'area':>9} {'centre':>9} {'inertia':>9}",
@@ -121,13 +128,18 @@ def text(model: StepModel, density_given: bool = False) -> str:
                 f"    {s.name[:24]:24} {_pct(d.volume):>9} {_pct(d.area):>9} {_pct(d.centroid):>9}"
             )
     for s in model.solids:
+        if not s.solid:
+            lines.append(
+                f"  part '{s.name}': faces that bound no solid in the file (a sheet or an "
+                "open shell): only its mesh is checked"
+            )
         if s.unmeshed:
             lines.append(
                 f"  part '{s.name}': OpenCASCADE's mesher left {s.unmeshed} face(s) "
                 "untriangulated: the mesh is open"
                 + (
                     " (its hole closed for the axes' signs; the figures are the B-rep's)"
-                    if model.source == "brep"
+                    if brep
                     else " (--from brep gives the B-rep's figures)"
                 )
             )
@@ -192,10 +204,11 @@ def validation_failures(model: StepModel) -> list[str]:
     return lines
 
 
-def record(model: StepModel) -> dict[str, object]:
-    """The ``step`` key of ``props --format json``: the source of the figures, how the
-    file was read and, per solid, its B-rep figures (mm, per unit density), the mesh's
-    relative differences and the file's validation properties."""
+def record(model: StepModel, options: dict[str, Any]) -> dict[str, object]:
+    """The ``step`` key of ``props --format json``: the source of the figures (for
+    ``mass_properties``' ``options``), how the file was read and, per solid, its B-rep
+    figures (mm, per unit density), the mesh's relative differences and the file's
+    validation properties."""
     diffs = {d.name: d for d in mesh_against_brep(model)}
     checked = {str(r["part"]): r for r in validation(model)}
     solids = []
@@ -213,7 +226,7 @@ def record(model: StepModel) -> dict[str, object]:
                     "area": s.brep.area,
                     "centroid": list(s.brep.centroid),
                     "second_moments": s.brep.second.tolist(),
-                    "tolerance": 1e-9,
+                    "tolerance": BREP_TOLERANCE,
                 },
                 "mesh_difference": {
                     "volume": d.volume,
@@ -227,9 +240,10 @@ def record(model: StepModel) -> dict[str, object]:
             }
         )
     return {
-        "source": model.source,
+        "source": "brep" if model.brep_applies(options) else "mesh",
+        "asked": model.source,
         "file_unit": model.file_unit,
-        "read_unit": "mm",
+        "read_unit": READ_UNIT,
         "deflection": model.deflection,
         "angular_deflection": model.angular,
         "solids": solids,

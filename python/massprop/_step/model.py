@@ -5,6 +5,7 @@ file declares of it."""
 from __future__ import annotations
 
 import dataclasses
+import functools
 import os
 from dataclasses import dataclass
 from typing import Any, Optional
@@ -12,15 +13,10 @@ from typing import Any, Optional
 import numpy as np
 import numpy.typing as npt
 
-from .._core import MeshFormatError, Part
+from .._core import MassPropError, MeshFormatError, Part
+from . import ANGULAR, DEFLECTION, SOURCES
 from .solid import Brep
 
-#: where the volume, area, centre of mass and inertia come from by default
-SOURCES = ("brep", "mesh")
-#: the tessellation's default linear deflection, a fraction of each solid's size (the
-#: diagonal of its bounding box), and its angular deflection (rad)
-DEFLECTION = 1e-4
-ANGULAR = 0.1
 #: the memory OpenCASCADE takes per byte of a STEP file, with its tessellation
 MEMORY_PER_BYTE = 10
 
@@ -53,6 +49,9 @@ class StepSolid:
     density: Optional[float] = None
     declared: Any = None
     unmeshed: int = 0
+    #: False for faces that bound no solid in the file (a sheet, an open shell): its
+    #: mesh alone is checked, and refused as open
+    solid: bool = True
 
 
 class StepModel:
@@ -95,12 +94,12 @@ class StepModel:
     #: the length unit the file declares (its lengths are read in millimetres)
     file_unit: Optional[str]
 
-    @property
-    def part_moments(self) -> Optional[list[tuple[str, str, list[float]]]]:
-        """The core's ``part_moments`` (None for the mesh as the source)."""
-        if self.source != "brep":
-            return None
-        return [(s.name, "the B-rep", s.brep.moments()) for s in self.solids]
+    def brep_applies(self, options: dict[str, Any]) -> bool:
+        """Whether the B-rep's figures are the result of record for these options: it is
+        the source, and neither the convex hull nor a shell (which are the mesh's alone)
+        is asked."""
+        hull = bool(options.get("hull"))
+        return self.source == "brep" and not hull and options.get("mode") != "shell"
 
     def file_densities(self) -> dict[str, float]:
         """{part name: kg/m³} of the solids whose material the file gives."""
@@ -112,8 +111,12 @@ class StepModel:
         OpenCASCADE's mesher left faces untriangulated, ``close_holes`` (the mesh then
         gives only the axes' signs; the core's warning names the part and the hole)."""
         options = self.with_file_materials(options)
-        if self.source == "brep" and any(s.unmeshed for s in self.solids):
-            options = {**options, "close_holes": True}
+        if not self.brep_applies(options):
+            return options
+        moments = [(s.name, "the B-rep", s.brep.moments()) for s in self.solids if s.solid]
+        options = {**options, "part_moments": moments}
+        if any(s.unmeshed for s in self.solids):
+            options["close_holes"] = True
         return options
 
     def with_file_materials(self, options: dict[str, Any]) -> dict[str, Any]:
@@ -148,8 +151,11 @@ class StepModel:
         out.faces = self.faces if np.prod(np.sign(s)) > 0 else self.faces[:, ::-1].copy()
         out.unit = None
         ratios = _area_ratios(self.vertices, out.vertices, self.faces, self.solids)
+        k = float(np.max(np.abs(s)))
         out.solids = [
-            dataclasses.replace(x, brep=x.brep.scaled(s, r), size=x.size * float(np.max(np.abs(s))))
+            dataclasses.replace(
+                x, brep=x.brep.scaled(s, r), size=x.size * k, deflection=x.deflection * k
+            )
             for x, r in zip(self.solids, ratios, strict=True)
         ]
         return out
@@ -216,33 +222,40 @@ def read_step(
         When OpenCASCADE is not installed (the message names the extra), cannot read
         the file, or the file has no solid.
     """
+    import copy
+
     from . import occt
 
     name = os.fspath(path)
     if source not in SOURCES:
-        raise ValueError(f"source must be 'brep' or 'mesh', got {source!r}")
+        raise MassPropError(f"source must be 'brep' or 'mesh', got {source!r}")
     for what, x in (("deflection", deflection), ("angular_deflection", angular_deflection)):
         if not (isinstance(x, (int, float)) and np.isfinite(x) and x > 0):
-            raise ValueError(f"{what} must be a positive number, got {x!r}")
-    key = (os.path.realpath(name), _mtime(name), source, float(deflection), angular_deflection)
-    if _LAST and _LAST[0] == key:
-        last: StepModel = _LAST[1]
-        return last
+            raise MassPropError(f"{what} must be a positive number, got {x!r}")
+    key = (_identity(name), source, float(deflection), float(angular_deflection))
+    last = _LAST[0] if _LAST else None
+    if last is not None and last[0] == key:
+        # a copy, so that setting an attribute of one does not change the next
+        return copy.copy(last[1])
     occt.require(name)
     model = _read(name, source, float(deflection), float(angular_deflection))
-    _LAST[:] = [key, model]
-    return model
+    _LAST[:] = [(key, model)]
+    return copy.copy(model)
 
 
-#: the last file read, so that a command asking for it twice reads it once
-_LAST: list[Any] = []
+#: the last file read, as one (key, model) pair, so that a command asking for it twice
+#: reads it once (its arrays are read-only)
+_LAST: list[tuple[Any, StepModel]] = []
 
 
-def _mtime(path: str) -> float:
+def _identity(path: str) -> tuple[Any, ...]:
+    """What tells one version of a file from another: its real path, device, inode,
+    size and modification time in nanoseconds."""
     try:
-        return os.stat(path).st_mtime
+        st = os.stat(path)
     except OSError:
-        return 0.0
+        return (path,)
+    return (os.path.realpath(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
 
 
 def _rigid(location: Any) -> Optional[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
@@ -255,7 +268,7 @@ def _rigid(location: Any) -> Optional[tuple[npt.NDArray[np.float64], npt.NDArray
     return r, shift
 
 
-def _placed(
+def _meshed_and_moved(
     s: Any, deflection: float, angular: float, prototypes: dict[str, tuple[Any, ...]]
 ) -> tuple[Any, ...]:
     """The tessellation, its unmeshed faces, the B-rep's figures and the size of a
@@ -302,15 +315,23 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
         f"{MEMORY_PER_BYTE} times their size,",
     )
     doc, file_unit = occt.read_document(path)
-    unit = "mm"  # OpenCASCADE's, whatever the file's
-    found = solids(doc)
+    found = occt.guarded(path, "walking its assembly tree", lambda: solids(doc))
     if not found:
         raise MeshFormatError(f"{path}: the STEP file has no shape (no product with geometry)")
     verts, tris, parts, out = [], [], [], []
     base = start = 0
     prototypes: dict[str, tuple[Any, ...]] = {}
     for s in found:
-        v, f, unmeshed, b, d = _placed(s, deflection, angular, prototypes)
+        v, f, unmeshed, b, d = occt.guarded(
+            path,
+            f"meshing and integrating part '{s.name}'",
+            functools.partial(_meshed_and_moved, s, deflection, angular, prototypes),
+        )
+        if len(f) == 0:
+            raise MeshFormatError(
+                f"{path}: part '{s.name}': OpenCASCADE's mesher triangulated none of its "
+                f"{unmeshed} faces, so massprop cannot check or integrate it"
+            )
         verts.append(v)
         tris.append(f + base)
         base += len(v)
@@ -329,6 +350,7 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
                 density=None if s.density is None else s.density * 1e6,
                 declared=s.declared,
                 unmeshed=unmeshed,
+                solid=s.solid,
             )
         )
         start += len(f)
@@ -337,7 +359,10 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
     model = StepModel.__new__(StepModel)
     model.vertices = np.ascontiguousarray(v)
     model.faces = np.ascontiguousarray(f, dtype=np.uint32)
-    model.parts, model.unit, model.storage = parts, unit, None
+    # shared by the copies read_step returns: read-only, as the core's readers' are
+    model.vertices.setflags(write=False)
+    model.faces.setflags(write=False)
+    model.parts, model.unit, model.storage = parts, occt.READ_UNIT, None
     model.path, model.solids, model.source = path, out, source
     model.deflection, model.angular = deflection, angular
     model.file_unit = file_unit

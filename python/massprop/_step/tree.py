@@ -32,6 +32,8 @@ class Solid:
     key: str
     #: the name of the instance nearest above it (the assembly's component)
     instance: Optional[str] = None
+    #: False for a shape with faces but no solid (a sheet, an open shell)
+    solid: bool = True
     color: Optional[str] = None
     material: Optional[str] = None
     #: g/mm³, as OpenCASCADE keeps it (None: the file gives none)
@@ -75,7 +77,8 @@ def _walk(
     color = _color(label) or color
     if Tool.IsComponent_s(label):
         ref = TDF_Label()
-        Tool.GetReferredShape_s(label, ref)
+        if not Tool.GetReferredShape_s(label, ref):
+            return  # a component that places nothing
         inner = loc.Multiplied(Tool.GetLocation_s(label))
         _walk(ref, inner, path + ([name] if name else []), color, out, fallback, name)
         return
@@ -114,7 +117,8 @@ def _leaf(
     while it.More():
         pieces.append(it.Current())
         it.Next()
-    if not pieces:
+    sheet = not pieces
+    if sheet:
         if not TopExp_Explorer(shape, TopAbs_FACE).More():
             return  # construction geometry (points, curves): no surface, no body
         pieces = [shape]
@@ -134,11 +138,12 @@ def _leaf(
                 location=loc,
                 key=f"{entry.ToCString()}#{k}",
                 instance=instance,
+                solid=not sheet,
                 color=color,
                 material=material,
                 density=density,
                 # the file's figures are of the product, not of one of its solids
-                declared=_placed(declared, loc) if len(pieces) == 1 else None,
+                declared=_declared_at(declared, loc) if len(pieces) == 1 else None,
             )
         )
 
@@ -152,13 +157,14 @@ def _has_solid(component: Any) -> bool:
 
     ref = TDF_Label()
     if Tool.IsComponent_s(component):
-        Tool.GetReferredShape_s(component, ref)
+        if not Tool.GetReferredShape_s(component, ref):
+            return False
     else:
         ref = component
     return bool(TopExp_Explorer(Tool.GetShape_s(ref), TopAbs_SOLID).More())
 
 
-def _placed(d: Optional[Declared], loc: Any) -> Optional[Declared]:
+def _declared_at(d: Optional[Declared], loc: Any) -> Optional[Declared]:
     """The declared figures of a placed instance: its centroid moved with it."""
     if d is None or d.centroid is None:
         return d
@@ -190,12 +196,19 @@ def _distinct(out: list[Solid]) -> None:
     seen: dict[str, int] = {}
     for s in out:
         seen[s.name] = seen.get(s.name, 0) + 1
-    count: dict[str, int] = {}
+    taken = {s.name for s in out}
+    first: set[str] = set()
     for s in out:
         if seen[s.name] > 1:
-            count[s.name] = count.get(s.name, 0) + 1
-            if count[s.name] > 1:
-                s.name = f"{s.name} ({count[s.name]})"
+            if s.name not in first:
+                first.add(s.name)  # the first keeps the name
+                continue
+            # the next free NAME (k): a product may be named "bolt (2)" already
+            k = 2
+            while f"{s.name} ({k})" in taken:
+                k += 1
+            s.name = f"{s.name} ({k})"
+            taken.add(s.name)
 
 
 #: the names OpenCASCADE gives shapes the file left unnamed: not a part's name
@@ -242,6 +255,8 @@ def _material(label: Any) -> tuple[Optional[str], Optional[float]]:
         return None, None
     node = TDataStd_TreeNode()
     label.FindAttribute(ref, node)
+    if not node.HasFather():
+        return None, None
     mat = node.Father().Label()
     if not mat.IsAttribute(XCAFDoc_Material.GetID_s()):
         return None, None

@@ -31,6 +31,14 @@ def number(text: str) -> float:
         raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
 
 
+def positive(text: str) -> float:
+    """A positive, finite number."""
+    x = number(text)
+    if not (x > 0 and x != float("inf")):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a positive number")
+    return x
+
+
 def whole(text: str) -> int:
     """A whole number ≥ 0 (its upper bound is the core's to check)."""
     try:
@@ -179,25 +187,29 @@ def add_body(sp: argparse.ArgumentParser, *, material: bool = False) -> None:
 def add_step(sp: argparse.ArgumentParser) -> None:
     """How a STEP file is read (``massprop.read_step``): the source of the figures and
     the tessellation's deflection."""
+    from .._step import SOURCES
+
     g = sp.add_argument_group("STEP files (.step, .stp; pip install 'massprop[step]')")
     # the robot commands' --from is the collision or visual geometry: there, --step-from
     taken = "--from" in sp._option_string_actions
     g.add_argument(
         *(("--step-from",) if taken else ("--from", "--step-from")),
         dest="step_from",
-        choices=["brep", "mesh"],
+        choices=list(SOURCES),
         default=None,
         help="the source of volume, area, centre of mass and inertia: the B-rep's integral "
         "by OpenCASCADE (default) or massprop's exact one of the tessellation; the other is "
         "shown beside it",
     )
+    from .._step import ANGULAR, DEFLECTION
+
     g.add_argument(
         "--deflection",
-        type=number,
+        type=positive,
         default=None,
         metavar="FRACTION",
         help="the tessellation's largest distance from the B-rep, as a fraction of each "
-        "solid's size (default 1e-4; the angular deflection is 0.1 rad)",
+        f"solid's size (default {DEFLECTION:g}; the angular deflection is {ANGULAR:g} rad)",
     )
 
 

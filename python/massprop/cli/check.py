@@ -20,36 +20,34 @@ def add(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    results, status = each(
-        args.files, lambda path, mesh: (path, check(mesh, weld_tolerance=args.weld_tolerance))
-    )
-    validated = {path: _validation(path) for path, _ in results}
+    def work(path: str, mesh: Any) -> tuple[str, Any, tuple[dict[str, Any], str, bool]]:
+        return path, check(mesh, weld_tolerance=args.weld_tolerance), _validation(mesh)
+
+    # each file's check and, for a STEP file, its validation properties: a bad file
+    # costs one error line
+    results, status = each(args.files, work)
     if args.format == "json":
-        docs = [{"file": path, **r.to_dict(), **validated[path][0]} for path, r in results]
+        docs = [{"file": path, **r.to_dict(), **v[0]} for path, r, v in results]
         if docs:
             print(json.dumps(docs[0] if len(args.files) == 1 else docs, indent=2))
     else:
-        print("\n".join(check_text(path, r) + validated[path][1] for path, r in results))
-    if any(not r.ok for _, r in results):
-        status = 1
-    if any(validated[path][2] for path, _ in results):
+        print("\n".join(check_text(path, r) + v[1] for path, r, v in results))
+    if any(not r.ok or v[2] for _, r, v in results):
         status = 1
     return status
 
 
-def _validation(path: str) -> tuple[dict[str, Any], str, bool]:
+def _validation(mesh: Any) -> tuple[dict[str, Any], str, bool]:
     """A STEP file's validation properties against its B-rep: the JSON keys, the text
-    lines and whether they disagree (nothing for another file)."""
-    from .._step import is_step
+    lines and whether they disagree (nothing for another file's mesh)."""
+    from .._step.model import StepModel
 
-    if not is_step(path):
+    if not isinstance(mesh, StepModel):
         return {}, "", False
-    from .._mesh import load
     from .._step.compare import validation, validation_failures
 
-    model = load(path)
-    rows = validation(model)  # type: ignore[arg-type]
-    failures = validation_failures(model)  # type: ignore[arg-type]
+    rows = validation(mesh)
+    failures = validation_failures(mesh)
     if not rows:
         text = "\n  validation properties: none in the file (nothing to compare)"
     elif failures:

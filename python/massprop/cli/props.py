@@ -117,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
                 if whole is not None:
                     # the units the text would print: the JSON's figures stay SI
                     doc["report_units"] = report_units(whole, args.report_units)
-                    doc.update(_step_record(path))
+                    doc.update(_step_record(path, opts))
             elif whole is not None:
                 # the core's table lists the parts, when the whole has them
                 text = props_text(
@@ -131,7 +131,7 @@ def run(args: argparse.Namespace) -> int:
                 if parts is not None:
                     text += "\n" + parts_alone_text(parts, args.report_units, unicode)
             if args.format == "text" and whole is not None:
-                text += _step_text(path, bool(opts.get("density") or opts.get("mass")))
+                text += _step_text(path, opts)
             if args.format == "tsv" and len(args.files) > 1:
                 text = f"file\t{path}\n{text}"  # which file each table is of
         except MassPropError as err:
@@ -241,7 +241,7 @@ def _loadable(args: argparse.Namespace, path: str, mesh: Any) -> tuple[str, bool
     return (target if target != os.path.abspath(path) else path), False
 
 
-def _step_text(path: str, density_given: bool) -> str:
+def _step_text(path: str, opts: dict[str, Any]) -> str:
     """For a STEP file, where the figures come from and how far the other source is."""
     from .._step import is_step
 
@@ -250,10 +250,10 @@ def _step_text(path: str, density_given: bool) -> str:
     from .._mesh import load
     from .._step.compare import text
 
-    return "\n" + text(load(path), density_given)  # type: ignore[arg-type]
+    return "\n" + text(load(path), opts)  # type: ignore[arg-type]
 
 
-def _step_record(path: str) -> dict[str, Any]:
+def _step_record(path: str, opts: dict[str, Any]) -> dict[str, Any]:
     """For a STEP file, the JSON's ``step`` key (see ``_step.compare.record``)."""
     from .._step import is_step
 
@@ -262,4 +262,4 @@ def _step_record(path: str) -> dict[str, Any]:
     from .._mesh import load
     from .._step.compare import record
 
-    return {"step": record(load(path))}  # type: ignore[arg-type]
+    return {"step": record(load(path), opts)}  # type: ignore[arg-type]

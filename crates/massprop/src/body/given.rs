@@ -7,7 +7,7 @@
 //! are the given ones; density, mass, unit and the assembly's composition are applied
 //! to them exactly as to a mesh's, once, here.
 use crate::body::inertia::{from_parts, MassProperties};
-use crate::kernels::monomials::index;
+use crate::kernels::monomials::{count, exponents, index};
 use crate::numeric::accumulate::Sum2;
 use crate::{Error, Result};
 
@@ -97,9 +97,12 @@ impl GivenMoments {
         p
     }
 
-    /// `sums` (moments of order ≤ 3 about `o` per unit density, in monomial order) with
-    /// those of order ≤ 2 replaced by these moments moved to `o`.
-    pub(crate) fn replace_sums(&self, sums: &mut [Sum2], o: [f64; 3]) {
+    /// `sums` (moments of order ≤ 3 about `o` per unit density, in monomial order) as
+    /// these moments moved to `o`; those of order 3 from `third`, the mesh's central third
+    /// moments (per unit density, `xxx, xxy, ... zzz`), taken about this centroid, so
+    /// that every order is moved by the same centroid and second moments:
+    /// `∫ xᵢxⱼxₖ = Tᵢⱼₖ + dᵢSⱼₖ + dⱼSᵢₖ + dₖSᵢⱼ + V dᵢdⱼdₖ` with `d` the centroid from `o`.
+    pub(crate) fn replace_sums(&self, sums: &mut [Sum2], o: [f64; 3], third: &[f64; 10]) {
         let v = self.volume;
         let d: [f64; 3] = std::array::from_fn(|k| self.center[k] - o[k]);
         let unit = |k: usize| {
@@ -119,6 +122,21 @@ impl GivenMoments {
                 s.add(v * d[i] * d[j]);
                 sums[index(a[0] + b[0], a[1] + b[1], a[2] + b[2])] = s;
             }
+        }
+        if sums.len() < count(3) {
+            return;
+        }
+        let s = &self.second;
+        for (t, e) in third.iter().zip(exponents(3).into_iter().skip(count(2))) {
+            // the axes of the monomial x^p y^q z^r, p + q + r = 3
+            let ax: Vec<usize> = (0..3).flat_map(|k| std::iter::repeat_n(k, e[k])).collect();
+            let (i, j, k) = (ax[0], ax[1], ax[2]);
+            let mut m = Sum2::new(*t);
+            m.add(d[i] * s[j][k]);
+            m.add(d[j] * s[i][k]);
+            m.add(d[k] * s[i][j]);
+            m.add(v * d[i] * d[j] * d[k]);
+            sums[index(e[0], e[1], e[2])] = m;
         }
     }
 }

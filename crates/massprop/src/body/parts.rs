@@ -324,10 +324,16 @@ fn given_by_part<'a>(
 ) -> Result<Vec<Option<&'a GivenMoments>>> {
     for g in given {
         g.validate()?;
-        if !specs.iter().any(|s| s.name == g.name) {
+        let named = specs.iter().filter(|s| s.name == g.name).count();
+        if named != 1 || given.iter().filter(|h| h.name == g.name).count() > 1 {
             return Err(Error::InvalidArgument(format!(
-                "moments are given for part '{}', but no part has that name",
-                g.name
+                "moments are given for part '{}', but {}",
+                g.name,
+                match named {
+                    0 => "no part has that name".to_string(),
+                    1 => "more than once".to_string(),
+                    n => format!("{n} parts have that name"),
+                }
             )));
         }
     }
@@ -397,7 +403,7 @@ impl Integrated {
     /// The part with moments of order ≤ 2 from another source in place of its mesh's.
     fn with_given(mut self, g: &GivenMoments, o: [f64; 3]) -> Integrated {
         self.unit_props = g.properties(&self.unit_props);
-        g.replace_sums(&mut self.sums, o);
+        g.replace_sums(&mut self.sums, o, &self.unit_props.central_third);
         self.area = g.area;
         self
     }

@@ -6,7 +6,7 @@ use massprop::body::given::GivenMoments;
 use massprop::body::materials::Density;
 use massprop::body::parts::PartRequest;
 use massprop::shapes::{box_mesh, uv_sphere};
-use massprop::{compute, Error, Mesh, Part, Request};
+use massprop::{compute, Error, MassProperties, Mesh, Part, Request};
 
 /// The meshes in one vertex list, each a named part.
 fn parts(named: &[(&str, Mesh)]) -> (Mesh, Vec<Part>) {
@@ -60,6 +60,20 @@ fn request(names: Vec<Part>, given: Vec<GivenMoments>) -> Request {
         },
         ..Request::default()
     }
+}
+
+/// The parts' properties with the given moments, and with the meshes' own.
+fn with_and_without(
+    mesh: &Mesh,
+    names: Vec<Part>,
+    given: GivenMoments,
+) -> (MassProperties, MassProperties) {
+    let with = compute(&mesh.view(), &request(names.clone(), vec![given]));
+    let without = compute(&mesh.view(), &request(names, Vec::new()));
+    (
+        with.unwrap().properties.unwrap(),
+        without.unwrap().properties.unwrap(),
+    )
 }
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -142,14 +156,7 @@ fn moments_equal_to_the_meshes_give_the_meshes_answer() {
         second: [[s(2.0), 0.0, 0.0], [0.0, s(3.0), 0.0], [0.0, 0.0, s(5.0)]],
         source: "the B-rep".into(),
     };
-    let with = compute(&mesh.view(), &request(names.clone(), vec![given]))
-        .unwrap()
-        .properties
-        .unwrap();
-    let without = compute(&mesh.view(), &request(names, Vec::new()))
-        .unwrap()
-        .properties
-        .unwrap();
+    let (with, without) = with_and_without(&mesh, names, given);
     assert!(close(with.volume, without.volume, 1e-15));
     for i in 0..3 {
         assert!(close(
@@ -188,6 +195,21 @@ fn given_moments_that_are_no_solid_or_of_no_part_are_refused() {
         assert!(matches!(err, Error::InvalidArgument(_)), "{err}");
         assert!(err.to_string().contains(says), "{err}");
     }
+    let twice = vec![sphere("ball", [0.0; 3], 1.0), sphere("ball", [0.0; 3], 1.0)];
+    let err = compute(&mesh.view(), &request(names.clone(), twice)).unwrap_err();
+    assert!(err.to_string().contains("more than once"), "{err}");
+    let (two, same) = parts(&[
+        ("ball", sphere_mesh([0.0; 3], 1.0)),
+        ("ball", sphere_mesh([5.0, 0.0, 0.0], 1.0)),
+    ]);
+    let err = compute(
+        &two.view(),
+        &request(same, vec![sphere("ball", [0.0; 3], 1.0)]),
+    );
+    assert!(err
+        .unwrap_err()
+        .to_string()
+        .contains("2 parts have that name"));
     let mut req = request(names, vec![sphere("ball", [0.0; 3], 1.0)]);
     req.solid.hull = true;
     let err = compute(&mesh.view(), &req).unwrap_err();
@@ -215,4 +237,86 @@ fn an_open_tessellation_is_refused_whatever_the_given_moments_say() {
         Err(e) => e.to_string(),
     };
     assert!(why.contains("boundary") || why.contains("open"), "{why}");
+}
+
+#[test]
+fn a_tetrahedron_far_away_with_its_exact_moments_gives_the_meshes_answer_and_axes() {
+    // a generic tetrahedron 1000 units from the origin: its second moments have
+    // products, its third moments fix the axes' signs, and the moments are the closed
+    // form ∫ x xᵀ dV = V/20 (Σ vᵢvᵢᵀ + s sᵀ), s = Σ vᵢ
+    let o = [1000.0, -700.0, 300.0];
+    let corners = [
+        [0.0, 0.0, 0.0],
+        [3.0, 0.5, 0.2],
+        [0.4, 2.0, 0.3],
+        [0.7, 0.6, 1.5],
+    ]
+    .map(|p: [f64; 3]| std::array::from_fn::<f64, 3, _>(|k| p[k] + o[k]));
+    let mesh = Mesh {
+        vertices: corners.iter().flatten().copied().collect(),
+        faces: vec![0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3],
+        ..Mesh::default()
+    };
+    let (mesh, names) = parts(&[("tet", mesh)]);
+    // the closed form about the centroid, from the corners relative to it
+    let c: [f64; 3] = std::array::from_fn(|k| corners.iter().map(|p| p[k]).sum::<f64>() / 4.0);
+    let r: Vec<[f64; 3]> = corners
+        .iter()
+        .map(|p| std::array::from_fn(|k| p[k] - c[k]))
+        .collect();
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let e = |i: usize| std::array::from_fn::<f64, 3, _>(|k| r[i][k] - r[0][k]);
+    let n = cross(e(1), e(2));
+    let v = (0..3).map(|k| n[k] * e(3)[k]).sum::<f64>() / 6.0;
+    let second: [[f64; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| v / 20.0 * r.iter().map(|p| p[i] * p[j]).sum::<f64>())
+    });
+    let area = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
+        .iter()
+        .map(|&(a, b, d)| {
+            let u = std::array::from_fn(|k| r[b][k] - r[a][k]);
+            let w = std::array::from_fn(|k| r[d][k] - r[a][k]);
+            let x = cross(u, w);
+            0.5 * (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+        })
+        .sum();
+    let given = GivenMoments {
+        name: "tet".into(),
+        volume: v.abs(),
+        area,
+        center: c,
+        second: second.map(|row| row.map(|x| x * v.signum())),
+        source: "the B-rep".into(),
+    };
+    let (with, without) = with_and_without(&mesh, names, given);
+    assert!(
+        close(with.volume, without.volume, 1e-12),
+        "{} {}",
+        with.volume,
+        without.volume
+    );
+    let scale = without.principal.moments[2];
+    assert!(
+        without.inertia[0][1].abs() > 1e-3 * scale,
+        "products there are"
+    );
+    for i in 0..3 {
+        assert!((with.center_of_mass[i] - without.center_of_mass[i]).abs() < 1e-12);
+        for j in 0..3 {
+            assert!((with.inertia[i][j] - without.inertia[i][j]).abs() <= 1e-10 * scale);
+            let (a, b) = (with.principal.axes[i][j], without.principal.axes[i][j]);
+            assert!(
+                (a - b).abs() < 1e-8,
+                "{:?} {:?}",
+                with.principal,
+                without.principal
+            );
+        }
+    }
 }
