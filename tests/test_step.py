@@ -441,3 +441,46 @@ def test_opencascades_process_wide_unit_does_not_change_the_figures(tmp_path):
     out = subprocess.run([sys.executable, "-c", script, path], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert float(out.stdout) == pytest.approx(PI * 25 * 20 * 1e-9, rel=1e-9)
+
+
+def test_a_cracked_tessellation_is_made_again_coarser_until_it_closes(tmp_path, monkeypatch):
+    # OpenCASCADE's mesher leaves cracks in some real parts at fine deflections (Prusa's
+    # Inventor exports in the sweep of docs/step.md): here a mesh with a face taken out
+    # stands for it at the two finest deflections
+    from massprop._step import solid
+
+    real = solid.tessellate
+    asked = []
+
+    def cracked_when_fine(shape, deflection, angular):
+        v, f, unmeshed = real(shape, deflection, angular)
+        asked.append(deflection)
+        return (v, f[:-1], unmeshed) if len(asked) <= 2 else (v, f, unmeshed)
+
+    monkeypatch.setattr(solid, "tessellate", cracked_when_fine)
+    path = write_step(tmp_path / "ball.step", [("ball", sphere(10.0), None, [(0, 0, 0)])])
+    model = read_step(path)
+    (s,) = model.solids
+    assert len(asked) == 3 and asked[2] == pytest.approx(5 * asked[0])
+    assert s.deflection == pytest.approx(asked[2]) and not s.cracked
+    assert massprop.check(model).ok
+    from massprop._step.compare import text
+
+    assert "tessellated at deflection 0.0005 of its size" in text(model, {})
+
+
+def test_a_density_read_outside_any_solids_range_is_not_used():
+    from massprop._step.model import _plausible
+
+    assert _plausible(7.85e-3) == pytest.approx(7850.0)  # steel, g/mm³ as OCCT keeps it
+    assert _plausible(1.0) is None  # an Inventor export's 1 g/cm³, read unconverted
+    assert _plausible(None) is None
+
+
+def test_an_assembly_whose_parts_are_in_missing_files_names_them():
+    # CATIA V5's CAx-IF s1 foot: its two parts are separate files, not beside it here
+    path = os.path.join(DATA, "cax-if-s1-foot-assembly.step")
+    with pytest.raises(massprop.MeshFormatError) as err:
+        read_step(path)
+    assert "an assembly whose parts are in other files, not found beside it" in str(err.value)
+    assert "FOOT_FRONT_000.stp, FOOT_BACK_000.stp" in str(err.value)

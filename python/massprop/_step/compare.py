@@ -15,10 +15,11 @@ from .solid import BREP_TOLERANCE
 
 #: how far the exporting system's validation properties may be from OpenCASCADE's
 #: B-rep integral (relative; the centroid relative to the solid's size) before ``check``
-#: fails. Both integrate the same surfaces to their own tolerances: CAD systems print
-#: these figures to 6 to 13 digits, and the CAx-IF recommended practices accept
-#: deviations of this order between systems.
-VALIDATION_TOLERANCE = 1e-4
+#: fails. Both integrate the same surfaces, each to its own tolerance: over 27 real files
+#: with validation properties (the CAx-IF test models among them) Pro/ENGINEER's and
+#: I-DEAS' agree to 1.2e-5, and the least precise exporters' (Datakit's as1-oc, the
+#: -tu- files) to 1.35e-3; a figure 1 % off is a corrupt file or a bad translation.
+VALIDATION_TOLERANCE = 2e-3
 
 
 @dataclass
@@ -133,6 +134,22 @@ def text(model: StepModel, options: dict[str, Any]) -> str:
                 f"  part '{s.name}': faces that bound no solid in the file (a sheet or an "
                 "open shell): only its mesh is checked"
             )
+        if s.deflection > model.deflection * s.size * (1 + 1e-9):
+            lines.append(
+                f"  part '{s.name}': tessellated at deflection "
+                f"{s.deflection / s.size:g} of its size: OpenCASCADE's mesher left cracks "
+                "at the finer ones"
+            )
+        if s.cracked:
+            lines.append(
+                f"  part '{s.name}': OpenCASCADE's mesher left cracks at every deflection "
+                "tried: the mesh is open"
+                + (
+                    " (its holes closed for the axes' signs; the figures are the B-rep's)"
+                    if brep
+                    else " (--from brep gives the B-rep's figures)"
+                )
+            )
         if s.unmeshed:
             lines.append(
                 f"  part '{s.name}': OpenCASCADE's mesher left {s.unmeshed} face(s) "
@@ -142,6 +159,13 @@ def text(model: StepModel, options: dict[str, Any]) -> str:
                     if brep
                     else " (--from brep gives the B-rep's figures)"
                 )
+            )
+    for s in model.solids:
+        if s.density is None and s.density_read is not None:
+            lines.append(
+                f"  part '{s.name}': the file's material '{s.material or 'unnamed'}' reads as "
+                f"{s.density_read:g} kg/m^3, not a solid's density (its unit was not "
+                "converted): not used"
             )
     materials = [s for s in model.solids if s.density is not None]
     for s in materials:
@@ -221,6 +245,7 @@ def record(model: StepModel, options: dict[str, Any]) -> dict[str, object]:
                 "color": s.color,
                 "material": s.material,
                 "density": s.density,
+                "density_read": s.density_read,
                 "brep": {
                     "volume": s.brep.volume,
                     "area": s.brep.area,
@@ -236,6 +261,7 @@ def record(model: StepModel, options: dict[str, Any]) -> dict[str, object]:
                 },
                 "deflection": s.deflection,
                 "untriangulated_faces": s.unmeshed,
+                "cracked": s.cracked,
                 "validation": checked.get(s.name),
             }
         )

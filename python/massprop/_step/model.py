@@ -19,6 +19,20 @@ from .solid import Brep
 
 #: the memory OpenCASCADE takes per byte of a STEP file, with its tessellation
 MEMORY_PER_BYTE = 10
+#: the densities of solids, kg/m³ (foams and aerogels to osmium): a material density
+#: read outside this range is a unit OpenCASCADE did not convert (it keeps g/mm³, but
+#: not from every file: an Inventor export's 1 g/cm³ reads as 1), and is not used
+PLAUSIBLE_DENSITY = (1.0, 25_000.0)
+
+
+def _plausible(g_per_mm3: Optional[float]) -> Optional[float]:
+    """A material density OpenCASCADE read (g/mm³) in kg/m³, None when it is none or not
+    plausible."""
+    if g_per_mm3 is None:
+        return None
+    rho = g_per_mm3 * 1e6
+    lo, hi = PLAUSIBLE_DENSITY
+    return rho if lo <= rho <= hi else None
 
 
 @dataclass
@@ -45,13 +59,18 @@ class StepSolid:
     size: float
     color: Optional[str] = None
     material: Optional[str] = None
-    #: kg/m³, from the file's material
+    #: kg/m³, from the file's material, when it is a plausible density
     density: Optional[float] = None
+    #: kg/m³ as OpenCASCADE read it (None: no material density in the file)
+    density_read: Optional[float] = None
     declared: Any = None
     unmeshed: int = 0
     #: False for faces that bound no solid in the file (a sheet, an open shell): its
     #: mesh alone is checked, and refused as open
     solid: bool = True
+    #: its mesh has cracks at every deflection tried (OpenCASCADE's mesher), though
+    #: every face was triangulated
+    cracked: bool = False
 
 
 class StepModel:
@@ -115,7 +134,10 @@ class StepModel:
             return options
         moments = [(s.name, "the B-rep", s.brep.moments()) for s in self.solids if s.solid]
         options = {**options, "part_moments": moments}
-        if any(s.unmeshed for s in self.solids):
+        # the mesh of a B-rep solid only fixes the axes' signs: its mesher's holes are
+        # closed; not with a sheet in the file, whose holes are its shape
+        sheets = any(not s.solid for s in self.solids)
+        if not sheets and any(s.unmeshed or s.cracked for s in self.solids):
             options["close_holes"] = True
         return options
 
@@ -275,24 +297,42 @@ def _meshed_and_moved(
     placed solid: a product's solid is meshed and integrated once, and each of its
     instances gets them moved by its placement (``c' = R c + t``, ``S' = R S Rᵀ``)."""
     from . import occt
-    from .solid import Brep, brep, size, tessellate
+    from .solid import Brep, brep, closed_tessellation, size
 
     motion = _rigid(s.location)
     if motion is None or s.key not in prototypes:
         shape = s.prototype if motion is not None else s.shape
         d = size(shape)
         with occt.quiet():
-            v, f, unmeshed = tessellate(shape, max(deflection * d, 1e-300), angular)
-        own = (v, f, unmeshed, brep(shape), d)
+            mesh = closed_tessellation(shape, max(deflection * d, 1e-300), angular)
+        own = (mesh, brep(shape), d)
         if motion is None:
             return own  # integrated where it is placed
         prototypes[s.key] = own
-    v, f, unmeshed, b, d = prototypes[s.key]
+    mesh, b, d = prototypes[s.key]
     r, t = motion
     moved = Brep(
         b.volume, b.area, tuple(r @ np.asarray(b.centroid) + t), r @ b.second @ r.T, b.error
     )
-    return v @ r.T + t, f, unmeshed, moved, d
+    return dataclasses.replace(mesh, vertices=mesh.vertices @ r.T + t), moved, d
+
+
+def _why_no_shape(path: str) -> str:
+    """Why a file may hold no shape: the part files an assembly refers to that are not
+    beside it (``DOCUMENT_FILE``), else no solid geometry at all."""
+    import re
+
+    with open(path, "rb") as fh:
+        text = fh.read(64 << 20).decode("latin-1")
+    names = list(dict.fromkeys(re.findall(r"DOCUMENT_FILE\s*\(\s*'([^']+)'", text)))
+    here = os.path.dirname(os.path.abspath(path))
+    missing = [n for n in names if not os.path.exists(os.path.join(here, n))]
+    if missing:
+        shown = ", ".join(missing[:5]) + (
+            f" and {len(missing) - 5} more" if len(missing) > 5 else ""
+        )
+        return f": it is an assembly whose parts are in other files, not found beside it ({shown})"
+    return " (no product with geometry: an analysis model, a drawing, or empty)"
 
 
 def _read(path: str, source: str, deflection: float, angular: float) -> StepModel:
@@ -317,16 +357,17 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
     doc, file_unit = occt.read_document(path)
     found = occt.guarded(path, "walking its assembly tree", lambda: solids(doc))
     if not found:
-        raise MeshFormatError(f"{path}: the STEP file has no shape (no product with geometry)")
+        raise MeshFormatError(f"{path}: the STEP file has no shape{_why_no_shape(path)}")
     verts, tris, parts, out = [], [], [], []
     base = start = 0
     prototypes: dict[str, tuple[Any, ...]] = {}
     for s in found:
-        v, f, unmeshed, b, d = occt.guarded(
+        mesh, b, d = occt.guarded(
             path,
             f"meshing and integrating part '{s.name}'",
             functools.partial(_meshed_and_moved, s, deflection, angular, prototypes),
         )
+        v, f, unmeshed = mesh.vertices, mesh.faces, mesh.unmeshed
         if len(f) == 0:
             raise MeshFormatError(
                 f"{path}: part '{s.name}': OpenCASCADE's mesher triangulated none of its "
@@ -342,15 +383,16 @@ def _read(path: str, source: str, deflection: float, angular: float) -> StepMode
                 path=s.path,
                 faces=slice(start, start + len(f)),
                 brep=b,
-                deflection=deflection * d,
+                deflection=mesh.deflection,
                 size=d,
                 color=s.color,
                 material=s.material,
-                # OpenCASCADE keeps a material's density in g/mm³
-                density=None if s.density is None else s.density * 1e6,
+                density=_plausible(s.density),
+                density_read=None if s.density is None else s.density * 1e6,
                 declared=s.declared,
                 unmeshed=unmeshed,
                 solid=s.solid,
+                cracked=mesh.cracked and not unmeshed,
             )
         )
         start += len(f)

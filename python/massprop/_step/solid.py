@@ -139,3 +139,45 @@ def tessellate(
     # each face is meshed on its own: the nodes of a shared edge are repeated, equal
     v, inverse = np.unique(v, axis=0, return_inverse=True)
     return v, inverse.reshape(-1)[f], unmeshed
+
+
+#: coarser tessellations tried, as (linear, angular) factors of the asked deflections,
+#: when OpenCASCADE's mesher leaves cracks in a closed solid's mesh at the asked one
+COARSER = ((2.0, 1.0), (5.0, 2.0), (10.0, 5.0), (30.0, 5.0))
+
+
+@dataclass
+class Tessellation:
+    """A solid's mesh: vertices (n, 3) float and faces (m, 3) int in the file's frame;
+    the faces OpenCASCADE left untriangulated; the linear deflection used (L); whether
+    the mesh still has cracks (edges of one triangle) where the B-rep has none."""
+
+    vertices: npt.NDArray[np.float64]
+    faces: npt.NDArray[np.int64]
+    unmeshed: int
+    deflection: float
+    cracked: bool
+
+
+def closed_tessellation(shape: Any, deflection: float, angular: float) -> Tessellation:
+    """The solid's tessellation at ``deflection`` (L) and ``angular`` (rad), or, when
+    the mesher leaves cracks there, at the first coarser one of COARSER that has none
+    (the mesher's edges are shared by both faces, but it does not always triangulate
+    every face up to them at fine deflections); the finest, cracked, when none closes."""
+    from OCP.BRepTools import BRepTools
+
+    from .. import _core
+
+    first: Tessellation | None = None
+    for k, (lin, ang) in enumerate(((1.0, 1.0), *COARSER)):
+        if k:
+            BRepTools.Clean_s(shape)  # a coarser mesh is made afresh
+        v, f, unmeshed = tessellate(shape, deflection * lin, min(angular * ang, 0.8))
+        closed = len(f) > 0 and _core.check(v, f.astype(np.uint32)).closed
+        got = Tessellation(v, f, unmeshed, deflection * lin, not closed)
+        # untriangulated faces stay so when coarser: their holes are said and closed
+        if closed or (unmeshed and k == 0):
+            return got
+        first = first or got
+    assert first is not None
+    return first
