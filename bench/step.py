@@ -69,17 +69,25 @@ def trimesh_step(path: str) -> float:
     return total * 1e9
 
 
-def times(path: str, have_trimesh: bool) -> tuple[float, float, float, str]:
-    """OCCT alone, massprop from the B-rep and from the mesh (s), and trimesh's (text)."""
-    t_occt = best(lambda: occt_alone(path))
-    t_brep = best(lambda: massprop.mass_properties(step_model.read_step(path)))
-    t_mesh = best(lambda: massprop.mass_properties(step_model.read_step(path, source="mesh")))
-    if not have_trimesh:
-        return t_occt, t_brep, t_mesh, "not installed"
+def against(t: float, reference: float) -> str:
+    """A time and its ratio to OpenCASCADE alone."""
+    return f"{1e3 * t:.0f} ms ({t / reference:.2f}×)"
+
+
+def massprop_time(path: str, source: str, reference: float) -> str:
+    """massprop's time from reading to the result, or why it refuses the file."""
+    try:
+        t = best(lambda: massprop.mass_properties(step_model.read_step(path, source=source)))
+    except massprop.MassPropError as err:
+        return f"refused ({str(err).split(': ', 1)[-1][:40]}...)"
+    return against(t, reference)
+
+
+def trimesh_time(path: str) -> str:
+    """trimesh's time through cascadio, and how far its volume is from the B-rep's."""
     brep = sum(s.brep.volume for s in step_model.read_step(path).solids)
     off = abs(trimesh_step(path) - brep) / brep
-    t_tri = f"{1e3 * best(lambda: trimesh_step(path)):.0f} ms (volume {off:.1e} off)"
-    return t_occt, t_brep, t_mesh, t_tri
+    return f"{1e3 * best(lambda: trimesh_step(path)):.0f} ms (volume {off:.1e} off)"
 
 
 def timing_table() -> list[str]:
@@ -99,12 +107,17 @@ def timing_table() -> list[str]:
         if not name.endswith(".step"):
             continue
         path = os.path.join(folder, name)
-        model = step_model.read_step(path)
-        t_occt, t_brep, t_mesh, t_tri = times(path, have_trimesh)
+        try:
+            model = step_model.read_step(path)
+        except massprop.MassPropError as err:
+            # the sample also holds files refused on purpose (an assembly of other files)
+            rows.append(f"| {name} | refused: {str(err).split(': ', 2)[-1][:70]} | | | | | |")
+            continue
+        t_occt = best(lambda: occt_alone(path))  # noqa: B023 - called in the iteration
         rows.append(
             f"| {name} | {len(model.solids)} | {len(model.faces)} | {1e3 * t_occt:.0f} ms | "
-            f"{1e3 * t_brep:.0f} ms ({t_brep / t_occt:.2f}×) | "
-            f"{1e3 * t_mesh:.0f} ms ({t_mesh / t_occt:.2f}×) | {t_tri} |"
+            f"{massprop_time(path, 'brep', t_occt)} | {massprop_time(path, 'mesh', t_occt)} | "
+            f"{trimesh_time(path) if have_trimesh else 'not installed'} |"
         )
     return rows
 

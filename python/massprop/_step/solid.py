@@ -172,7 +172,8 @@ def closed_tessellation(shape: Any, deflection: float, angular: float) -> Tessel
     for k, (lin, ang) in enumerate(((1.0, 1.0), *COARSER)):
         if k:
             BRepTools.Clean_s(shape)  # a coarser mesh is made afresh
-        v, f, unmeshed = tessellate(shape, deflection * lin, min(angular * ang, 0.8))
+        # coarser angles up to 0.8 rad, never finer than the one asked
+        v, f, unmeshed = tessellate(shape, deflection * lin, max(angular, min(angular * ang, 0.8)))
         closed = len(f) > 0 and _core.check(v, f.astype(np.uint32)).closed
         got = Tessellation(v, f, unmeshed, deflection * lin, not closed)
         # untriangulated faces stay so when coarser: their holes are said and closed
