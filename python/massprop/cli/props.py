@@ -241,25 +241,33 @@ def _loadable(args: argparse.Namespace, path: str, mesh: Any) -> tuple[str, bool
     return (target if target != os.path.abspath(path) else path), False
 
 
-def _step_text(path: str, opts: dict[str, Any]) -> str:
-    """For a STEP file, where the figures come from and how far the other source is."""
+def _step_model(path: str) -> Any:
+    """The STEP file's model (read once: the reader keeps the last file), None for
+    another file."""
     from .._step import is_step
 
     if not is_step(path):
-        return ""
+        return None
     from .._mesh import load
+
+    return load(path)
+
+
+def _step_text(path: str, opts: dict[str, Any]) -> str:
+    """For a STEP file, where the figures come from and how far the other source is."""
+    model = _step_model(path)
+    if model is None:
+        return ""
     from .._step.compare import text
 
-    return "\n" + text(load(path), opts)  # type: ignore[arg-type]
+    return "\n" + text(model, opts)
 
 
 def _step_record(path: str, opts: dict[str, Any]) -> dict[str, Any]:
     """For a STEP file, the JSON's ``step`` key (see ``_step.compare.record``)."""
-    from .._step import is_step
-
-    if not is_step(path):
+    model = _step_model(path)
+    if model is None:
         return {}
-    from .._mesh import load
     from .._step.compare import record
 
-    return {"step": record(load(path), opts)}  # type: ignore[arg-type]
+    return {"step": record(model, opts)}

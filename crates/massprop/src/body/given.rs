@@ -7,7 +7,7 @@
 //! are the given ones; density, mass, unit and the assembly's composition are applied
 //! to them exactly as to a mesh's, once, here.
 use crate::body::inertia::{from_parts, MassProperties};
-use crate::kernels::monomials::{count, exponents, index};
+use crate::kernels::monomials::{count, exponents};
 use crate::numeric::accumulate::Sum2;
 use crate::{Error, Result};
 
@@ -103,40 +103,31 @@ impl GivenMoments {
     /// that every order is moved by the same centroid and second moments:
     /// `∫ xᵢxⱼxₖ = Tᵢⱼₖ + dᵢSⱼₖ + dⱼSᵢₖ + dₖSᵢⱼ + V dᵢdⱼdₖ` with `d` the centroid from `o`.
     pub(crate) fn replace_sums(&self, sums: &mut [Sum2], o: [f64; 3], third: &[f64; 10]) {
-        let v = self.volume;
+        let (v, s) = (self.volume, &self.second);
         let d: [f64; 3] = std::array::from_fn(|k| self.center[k] - o[k]);
-        let unit = |k: usize| {
-            let mut e = [0; 3];
-            e[k] = 1;
-            e
-        };
-        sums[index(0, 0, 0)] = Sum2::new(v);
-        for k in 0..3 {
-            let [p, q, r] = unit(k);
-            sums[index(p, q, r)] = Sum2::new(v * d[k]);
-        }
-        for i in 0..3 {
-            for j in i..3 {
-                let (a, b) = (unit(i), unit(j));
-                let mut s = Sum2::new(self.second[i][j]);
-                s.add(v * d[i] * d[j]);
-                sums[index(a[0] + b[0], a[1] + b[1], a[2] + b[2])] = s;
-            }
-        }
-        if sums.len() < count(3) {
-            return;
-        }
-        let s = &self.second;
-        for (t, e) in third.iter().zip(exponents(3).into_iter().skip(count(2))) {
-            // the axes of the monomial x^p y^q z^r, p + q + r = 3
+        let order = if sums.len() >= count(3) { 3 } else { 2 };
+        // graded order: the n-th exponent is the n-th sum
+        for (n, e) in exponents(order).into_iter().enumerate() {
+            // the axes of the monomial x^p y^q z^r, one per degree
             let ax: Vec<usize> = (0..3).flat_map(|k| std::iter::repeat_n(k, e[k])).collect();
-            let (i, j, k) = (ax[0], ax[1], ax[2]);
-            let mut m = Sum2::new(*t);
-            m.add(d[i] * s[j][k]);
-            m.add(d[j] * s[i][k]);
-            m.add(d[k] * s[i][j]);
-            m.add(v * d[i] * d[j] * d[k]);
-            sums[index(e[0], e[1], e[2])] = m;
+            sums[n] = match ax[..] {
+                [] => Sum2::new(v),
+                [i] => Sum2::new(v * d[i]),
+                [i, j] => {
+                    let mut m = Sum2::new(s[i][j]);
+                    m.add(v * d[i] * d[j]);
+                    m
+                }
+                [i, j, k] => {
+                    let mut m = Sum2::new(third[n - count(2)]);
+                    m.add(d[i] * s[j][k]);
+                    m.add(d[j] * s[i][k]);
+                    m.add(d[k] * s[i][j]);
+                    m.add(v * d[i] * d[j] * d[k]);
+                    m
+                }
+                _ => unreachable!("orders above 3 are not replaced"),
+            };
         }
     }
 }
